@@ -1,0 +1,107 @@
+//! Parsers for the command line's composite values.
+
+use crate::model::Design;
+use std::str::FromStr;
+
+/// `--design A1,A2,B1,B2`.
+#[derive(Debug, Clone, Copy)]
+pub struct DesignArg(pub Design);
+
+/// Parses `n` comma-separated plain decimals.
+pub fn numbers<const N: usize>(text: &str, what: &str) -> Result<[f64; N], String> {
+    let parts: Vec<&str> = text.split(',').map(str::trim).collect();
+    if parts.len() != N {
+        return Err(format!(
+            "{what} needs {N} comma-separated numbers, got {} in '{text}'",
+            parts.len()
+        ));
+    }
+    let mut out = [0.0; N];
+    for (slot, part) in out.iter_mut().zip(&parts) {
+        *slot = number(part).map_err(|e| format!("{what}: {e}"))?;
+    }
+    Ok(out)
+}
+
+/// Parses one plain decimal, rejecting NaN and infinities.
+pub fn number(text: &str) -> Result<f64, String> {
+    let v: f64 = text
+        .trim()
+        .parse()
+        .map_err(|_| format!("'{text}' is not a number"))?;
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err(format!("'{text}' is not a finite number"))
+    }
+}
+
+impl FromStr for DesignArg {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        let [a1, a2, b1, b2] = numbers::<4>(s, "--design A1,A2,B1,B2")?;
+        Design::new(a1, a2, b1, b2)
+            .map(DesignArg)
+            .map_err(|e| e.to_string())
+    }
+}
+
+/// `--view L1MIN,L1MAX,L2MIN,L2MAX`: a rectangle of the joint plane.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ViewArg {
+    /// Left edge (l1).
+    pub l1_min: f64,
+    /// Right edge (l1).
+    pub l1_max: f64,
+    /// Bottom edge (l2).
+    pub l2_min: f64,
+    /// Top edge (l2).
+    pub l2_max: f64,
+}
+
+impl FromStr for ViewArg {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        let [l1_min, l1_max, l2_min, l2_max] = numbers::<4>(s, "--view L1MIN,L1MAX,L2MIN,L2MAX")?;
+        if !(l1_min < l1_max && l2_min < l2_max) {
+            return Err(format!("--view {s}: needs L1MIN < L1MAX and L2MIN < L2MAX"));
+        }
+        Ok(ViewArg {
+            l1_min,
+            l1_max,
+            l2_min,
+            l2_max,
+        })
+    }
+}
+
+/// `--size WxH` in pixels.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct SizeArg {
+    /// Width in pixels.
+    pub width: u32,
+    /// Height in pixels.
+    pub height: u32,
+}
+
+/// The largest accepted side, in pixels.
+pub const MAX_SIDE: u32 = 16384;
+
+impl FromStr for SizeArg {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        let bad = || format!("--size '{s}' must be WIDTHxHEIGHT in pixels, like 1920x1080");
+        let (w, h) = s.split_once(['x', 'X']).ok_or_else(bad)?;
+        let width: u32 = w.trim().parse().map_err(|_| bad())?;
+        let height: u32 = h.trim().parse().map_err(|_| bad())?;
+        if width == 0 || height == 0 {
+            return Err(format!(
+                "--size {s}: width and height must be at least 1 pixel"
+            ));
+        }
+        if width > MAX_SIDE || height > MAX_SIDE {
+            return Err(format!("--size {s}: at most {MAX_SIDE} pixels a side"));
+        }
+        Ok(SizeArg { width, height })
+    }
+}

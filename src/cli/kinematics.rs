@@ -1,0 +1,167 @@
+//! `rprpr fk`, `rprpr ik` and `rprpr singular`.
+
+use super::{CliError, CliResult, batch, json};
+use crate::model::{Design, fk, ik, singular};
+use clap::Args;
+use serde_json::{Value, json};
+
+/// Arguments of `rprpr fk`.
+#[derive(Debug, Args)]
+pub struct FkArgs {
+    /// Length of actuator 1, m.
+    #[arg(long, required_unless_present = "batch", allow_hyphen_values = true)]
+    l1: Option<f64>,
+    /// Length of actuator 2, m.
+    #[arg(long, required_unless_present = "batch", allow_hyphen_values = true)]
+    l2: Option<f64>,
+    /// Print one JSON document.
+    #[arg(long)]
+    json: bool,
+    /// Read JSON Lines `{"design": [a1, a2, b1, b2], "l1": .., "l2": ..}` on stdin and answer
+    /// each with one line (the design is optional; --design is the default).
+    #[arg(long, conflicts_with_all = ["l1", "l2"])]
+    batch: bool,
+}
+
+/// The JSON document of one forward-kinematics solve.
+pub fn fk_json(design: &Design, l1: f64, l2: f64) -> Value {
+    let r = fk::solve(design, l1, l2);
+    json!({
+        "design": json::design(design),
+        "l1": json::num(l1),
+        "l2": json::num(l2),
+        "solutions": json::solutions(&r.solutions),
+        "real_count": r.real_count,
+    })
+}
+
+/// `rprpr fk`.
+pub fn fk(design: &Design, a: FkArgs) -> CliResult {
+    if a.batch {
+        return batch::fk_lines(design, std::io::stdin().lock(), std::io::stdout().lock());
+    }
+    let (Some(l1), Some(l2)) = (a.l1, a.l2) else {
+        return Err(CliError("give both --l1 and --l2 (or --batch)".into()));
+    };
+    fk::check_lengths(l1, l2)?;
+    if a.json {
+        json::print(&fk_json(design, l1, l2));
+        return Ok(());
+    }
+    let r = fk::solve(design, l1, l2);
+    println!(
+        "design a1={} a2={} b1={} b2={}   l1={l1} l2={l2}   real solutions: {}",
+        design.a1, design.a2, design.b1, design.b2, r.real_count
+    );
+    println!("  #  real        y                              phi (rad)");
+    for (i, s) in r.solutions.iter().enumerate() {
+        println!(
+            "  {}  {:<5}  {:>+.9} {:>+.9}j   {:>+.9} {:>+.9}j",
+            i + 1,
+            if s.real { "yes" } else { "no" },
+            s.y.re,
+            s.y.im,
+            s.phi.re,
+            s.phi.im
+        );
+    }
+    if r.real_count == 0 {
+        println!("No real solution: outside R4 the robot cannot be assembled with these lengths.");
+    }
+    Ok(())
+}
+
+/// Arguments of `rprpr ik`.
+#[derive(Debug, Args)]
+pub struct IkArgs {
+    /// Pivot position on the slider, m.
+    #[arg(long, allow_hyphen_values = true)]
+    y: f64,
+    /// Platform angle, rad.
+    #[arg(long, allow_hyphen_values = true)]
+    phi: f64,
+    /// Print one JSON document.
+    #[arg(long)]
+    json: bool,
+}
+
+/// `rprpr ik`.
+pub fn ik(design: &Design, a: IkArgs) -> CliResult {
+    for (name, v) in [("--y", a.y), ("--phi", a.phi)] {
+        if !v.is_finite() {
+            return Err(CliError(format!("{name} {v} is not a finite number")));
+        }
+    }
+    let (l1, l2) = ik::inverse(design, a.y, a.phi);
+    let j = ik::jacobian(design, a.y, a.phi);
+    let det = j[0][0] * j[1][1] - j[0][1] * j[1][0];
+    if a.json {
+        json::print(&json!({
+            "l1": json::num(l1),
+            "l2": json::num(l2),
+            "jacobian": [[json::num(j[0][0]), json::num(j[0][1])], [json::num(j[1][0]), json::num(j[1][1])]],
+            "det_jacobian": json::num(det),
+        }));
+    } else {
+        println!("l1 = {l1:.12}\nl2 = {l2:.12}\ndet J = {det:.6e}");
+    }
+    Ok(())
+}
+
+/// Arguments of `rprpr singular`.
+#[derive(Debug, Args)]
+pub struct SingularArgs {
+    /// Print one JSON document.
+    #[arg(long)]
+    json: bool,
+    /// Also output the singularity curves, sampled at this many angles.
+    #[arg(long, value_name = "SAMPLES")]
+    curves: Option<usize>,
+}
+
+fn quadruple_json(q: &singular::QuadruplePoint) -> Value {
+    json!({"l1": json::num(q.l1), "l2": json::num(q.l2), "enclosable": q.enclosable, "margin": json::num(q.margin)})
+}
+
+/// `rprpr singular`.
+pub fn singular(design: &Design, a: SingularArgs) -> CliResult {
+    let (l0, lpi) = (singular::lambda_0(design), singular::lambda_pi(design));
+    if let Some(n) = a.curves
+        && !(8..=1_000_000).contains(&n)
+    {
+        return Err(CliError(format!(
+            "--curves {n}: give between 8 and 1000000 samples"
+        )));
+    }
+    if a.json {
+        let mut doc = json!({"lambda_0": quadruple_json(&l0), "lambda_pi": quadruple_json(&lpi)});
+        if let Some(n) = a.curves {
+            let pts = |c: Vec<Vec<[f64; 2]>>| -> Value {
+                c.into_iter()
+                    .map(|line| {
+                        line.into_iter()
+                            .map(|[u, v]| json!([json::num(u), json::num(v)]))
+                            .collect::<Value>()
+                    })
+                    .collect()
+            };
+            doc["joint_curves"] = pts(singular::joint_space_curves(design, n));
+            doc["task_curves"] = pts(singular::task_space_curves(design, n));
+        }
+        json::print(&doc);
+        return Ok(());
+    }
+    for (name, q) in [("lambda_0 ", l0), ("lambda_pi", lpi)] {
+        println!(
+            "{name} = ({:.6}, {:.6})  {}",
+            q.l1,
+            q.l2,
+            if q.enclosable {
+                "inside R4: a real loop can encircle it and change assembly mode"
+            } else {
+                "on the singularity curve: no real loop can encircle it"
+            }
+        );
+    }
+    Ok(())
+}

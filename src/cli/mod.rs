@@ -1,0 +1,106 @@
+//! The `rprpr` command line: one subcommand per task, each in its own module.
+
+mod args;
+mod batch;
+mod field;
+mod json;
+mod kinematics;
+mod simulate;
+mod track;
+
+use args::DesignArg;
+use clap::{Parser, Subcommand};
+use std::path::PathBuf;
+
+/// An error for the user: what went wrong and what to do; printed on stderr.
+#[derive(Debug)]
+pub struct CliError(pub String);
+
+impl<E: std::fmt::Display> From<E> for CliError {
+    fn from(e: E) -> Self {
+        CliError(e.to_string())
+    }
+}
+
+/// Result of a command.
+pub type CliResult = Result<(), CliError>;
+
+/// rprpr: kinematics, singularities and dynamics of the 2RPR-PR planar parallel robot.
+#[derive(Debug, Parser)]
+#[command(name = "rprpr", version, about, allow_negative_numbers = true)]
+pub struct Cli {
+    /// Robot design as A1,A2,B1,B2 in metres (default: the paper's 0.4,-0.2,0.6,0.5).
+    #[arg(
+        long,
+        global = true,
+        value_name = "A1,A2,B1,B2",
+        allow_hyphen_values = true
+    )]
+    design: Option<DesignArg>,
+
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// Forward kinematics: all six complex solutions (y, phi) for actuator lengths (l1, l2).
+    Fk(kinematics::FkArgs),
+    /// Inverse kinematics: actuator lengths (l1, l2) for a pose (y, phi).
+    Ik(kinematics::IkArgs),
+    /// The quadruple points lambda_0 and lambda_pi and whether each can be encircled.
+    Singular(kinematics::SingularArgs),
+    /// Track the six solutions around a closed joint-space loop and report the permutation.
+    Track(track::TrackArgs),
+    /// Count real solutions at every pixel of a joint-space grid (the CPU twin of the GPU field).
+    Field(field::FieldArgs),
+    /// Simulate the PD-controlled dynamics of a scene.
+    Simulate(simulate::SimulateArgs),
+    /// List the preset scenes.
+    Presets,
+}
+
+/// Parses the process arguments and runs the command; returns the exit status.
+pub fn main() -> std::process::ExitCode {
+    let cli = Cli::parse();
+    let design = cli.design.map(|d| d.0).unwrap_or_default();
+    let result = match cli.command {
+        Command::Fk(a) => kinematics::fk(&design, a),
+        Command::Ik(a) => kinematics::ik(&design, a),
+        Command::Singular(a) => kinematics::singular(&design, a),
+        Command::Track(a) => track::run(&design, a),
+        Command::Field(a) => field::run(&design, a),
+        Command::Simulate(a) => simulate::run(cli.design.map(|d| d.0), a),
+        Command::Presets => {
+            for (name, description) in crate::scene::presets::PRESETS {
+                println!("{name:<22} {description}");
+            }
+            Ok(())
+        }
+    };
+    match result {
+        Ok(()) => std::process::ExitCode::SUCCESS,
+        Err(CliError(message)) => {
+            eprintln!("error: {message}");
+            std::process::ExitCode::FAILURE
+        }
+    }
+}
+
+/// Where a scene comes from: a file or a preset.
+pub(crate) fn load_scene(
+    file: Option<&PathBuf>,
+    preset: Option<&str>,
+) -> Result<crate::scene::Scene, CliError> {
+    match (file, preset) {
+        (Some(path), None) => Ok(crate::scene::read(path)?),
+        (None, Some(name)) => Ok(crate::scene::presets::preset(name)?),
+        (Some(_), Some(_)) => Err(CliError(
+            "give either a scene file or --preset, not both".into(),
+        )),
+        (None, None) => Err(CliError(
+            "give a scene file (SCENE.toml) or --preset NAME; `rprpr presets` lists the presets"
+                .into(),
+        )),
+    }
+}

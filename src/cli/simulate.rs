@@ -1,0 +1,102 @@
+//! `rprpr simulate`: the PD-controlled dynamics of a scene.
+
+use super::{CliResult, json, load_scene};
+use crate::model::Design;
+use crate::model::dynamics::{Dynamics, simulate};
+use clap::Args;
+use serde_json::json;
+use std::path::PathBuf;
+
+/// Arguments of `rprpr simulate`.
+#[derive(Debug, Args)]
+pub struct SimulateArgs {
+    /// Scene file (TOML).
+    #[arg(value_name = "SCENE.toml")]
+    scene: Option<PathBuf>,
+    /// Use a preset scene instead (see `rprpr presets`).
+    #[arg(long)]
+    preset: Option<String>,
+    /// Override the scene's duration, s.
+    #[arg(long)]
+    duration: Option<f64>,
+    /// Print one JSON document.
+    #[arg(long)]
+    json: bool,
+}
+
+/// `rprpr simulate`.
+pub fn run(design: Option<Design>, a: SimulateArgs) -> CliResult {
+    let mut scene = load_scene(a.scene.as_ref(), a.preset.as_deref())?;
+    if let Some(d) = design {
+        scene.design = d;
+    }
+    if let Some(t) = a.duration {
+        if !(t.is_finite() && t > 0.0 && t <= 3600.0) {
+            return Err(super::CliError(format!(
+                "--duration {t} must be a number of seconds in (0, 3600]"
+            )));
+        }
+        scene.duration = t;
+    }
+    let start = scene.start_state()?;
+    let started = std::time::Instant::now();
+    let dynamics = Dynamics::new(
+        scene.design,
+        scene.dynamics,
+        scene.reference.clone(),
+        &start,
+    );
+    let samples = simulate(dynamics, start, scene.duration, scene.sample_interval);
+    let elapsed = started.elapsed().as_secs_f64() * 1e3;
+    let last = samples[samples.len() - 1];
+    let end = crate::model::dynamics::State {
+        y: last.y,
+        phi: last.phi,
+        y_dot: last.y_dot,
+        phi_dot: last.phi_dot,
+    };
+    let changed = scene.mode_changed(&end)?;
+    let p = scene.dynamics;
+    if a.json {
+        let rows: Vec<_> = samples
+            .iter()
+            .map(|s| {
+                json!({"t": json::num(s.t), "y": json::num(s.y), "phi": json::num(s.phi),
+                       "y_dot": json::num(s.y_dot), "phi_dot": json::num(s.phi_dot),
+                       "l1": json::num(s.l1), "l2": json::num(s.l2),
+                       "l1_ref": json::num(s.l1_ref), "l2_ref": json::num(s.l2_ref)})
+            })
+            .collect();
+        json::print(&json!({
+            "scene": scene.name,
+            "params": {
+                "design": scene.design.to_array(),
+                "mass": p.mass, "slider_mass": p.slider_mass, "gravity": p.gravity,
+                "friction": p.friction, "kp": p.kp, "kd": p.kd,
+            },
+            "samples": rows,
+            "assembly_mode_changed": changed,
+            "elapsed_ms": elapsed,
+        }));
+        return Ok(());
+    }
+    println!(
+        "scene {}: {} s simulated in {elapsed:.2} ms ({} samples)",
+        scene.name,
+        scene.duration,
+        samples.len()
+    );
+    println!("      t        y      phi       l1       l2   l1_ref   l2_ref");
+    let stride = (samples.len() / 20).max(1);
+    for s in samples.iter().step_by(stride).chain(std::iter::once(&last)) {
+        println!(
+            "{:7.3} {:8.4} {:8.4} {:8.4} {:8.4} {:8.4} {:8.4}",
+            s.t, s.y, s.phi, s.l1, s.l2, s.l1_ref, s.l2_ref
+        );
+    }
+    println!(
+        "assembly mode changed: {}",
+        if changed { "yes" } else { "no" }
+    );
+    Ok(())
+}

@@ -1,0 +1,120 @@
+//! `rprpr track --loop FILE.csv`.
+
+use super::{CliError, CliResult, json};
+use crate::model::{Design, fk, tracking::Tracker};
+use clap::Args;
+use serde_json::json;
+use std::path::{Path, PathBuf};
+
+/// Arguments of `rprpr track`.
+#[derive(Debug, Args)]
+pub struct TrackArgs {
+    /// CSV file with header `l1,l2` and one joint point per line: a closed polyline (the last
+    /// point may repeat the first).
+    #[arg(long = "loop", value_name = "FILE.csv")]
+    loop_file: PathBuf,
+    /// Print one JSON document.
+    #[arg(long)]
+    json: bool,
+}
+
+/// Reads a `l1,l2` CSV polyline, reporting every bad line.
+pub fn read_polyline(path: &Path) -> Result<Vec<[f64; 2]>, CliError> {
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| CliError(format!("cannot read loop file {}: {e}", path.display())))?;
+    parse_polyline(&text).map_err(|e| CliError(format!("{}: {e}", path.display())))
+}
+
+/// Parses a `l1,l2` CSV polyline; all bad lines are listed in the error.
+pub fn parse_polyline(text: &str) -> Result<Vec<[f64; 2]>, String> {
+    let mut lines = text
+        .lines()
+        .enumerate()
+        .filter(|(_, l)| !l.trim().is_empty());
+    let Some((_, header)) = lines.next() else {
+        return Err(
+            "the file is empty; expected a header line `l1,l2` and at least 3 points".into(),
+        );
+    };
+    let columns: Vec<&str> = header.split(',').map(str::trim).collect();
+    if columns != ["l1", "l2"] {
+        return Err(format!("line 1 is '{header}', expected the header `l1,l2`"));
+    }
+    let mut points = Vec::new();
+    let mut errors = Vec::new();
+    for (index, line) in lines {
+        match super::args::numbers::<2>(line, "a point") {
+            Ok([l1, l2]) => match fk::check_lengths(l1, l2) {
+                Ok(()) => points.push([l1, l2]),
+                Err(e) => errors.push(format!("line {}: {e}", index + 1)),
+            },
+            Err(e) => errors.push(format!("line {}: {e}", index + 1)),
+        }
+    }
+    if !errors.is_empty() {
+        return Err(errors.join("; "));
+    }
+    if points.len() > 1 && points.first() == points.last() {
+        points.pop();
+    }
+    if points.len() < 3 {
+        return Err(format!(
+            "a loop needs at least 3 distinct points, got {}",
+            points.len()
+        ));
+    }
+    Ok(points)
+}
+
+/// `rprpr track`.
+pub fn run(design: &Design, a: TrackArgs) -> CliResult {
+    let points = read_polyline(&a.loop_file)?;
+    let started = std::time::Instant::now();
+    let result = Tracker::around_loop(*design, &points);
+    let elapsed = started.elapsed().as_secs_f64() * 1e3;
+    if a.json {
+        json::print(&json!({
+            "design": json::design(design),
+            "start": json::solutions(&result.start),
+            "end": json::solutions(&result.end),
+            "permutation": result.permutation,
+            "changed": result.changed,
+            "vertices": points.len(),
+            "steps": result.steps,
+            "forced_steps": result.forced_steps,
+            "elapsed_ms": elapsed,
+        }));
+        return Ok(());
+    }
+    println!(
+        "tracked {} vertices in {} steps ({elapsed:.2} ms)",
+        points.len(),
+        result.steps
+    );
+    for (i, p) in result.permutation.iter().enumerate() {
+        let s = &result.start[i];
+        println!(
+            "  solution {} (phi = {:+.6}{:+.6}j, {}) -> ends as solution {}",
+            i + 1,
+            s.phi.re,
+            s.phi.im,
+            if s.real { "real" } else { "complex" },
+            p + 1
+        );
+    }
+    println!(
+        "{}",
+        if result.changed {
+            "the loop permutes the solutions: assembly modes changed"
+        } else {
+            "every solution returns to itself"
+        }
+    );
+    if result.forced_steps > 0 {
+        println!(
+            "note: the loop passes through a singularity {} time(s), where two solutions meet",
+            result.forced_steps
+        );
+    }
+    Ok(())
+}

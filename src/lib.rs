@@ -1,0 +1,12 @@
+//! rprpr: a visualizer and simulator of the 2RPR-PR planar parallel robot.
+//!
+//! The [`model`] is the CPU core (kinematics, singularities, tracking, dynamics); [`scene`]
+//! reads scene files and presets; [`cli`] is the command line.
+
+// `!(a < b)` is deliberate throughout the numerics: unlike `a >= b` it is also true when a
+// value is NaN, so a failed computation is rejected rather than accepted.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
+pub mod cli;
+pub mod model;
+pub mod scene;

@@ -1,0 +1,150 @@
+//! The forward kinematics as an algebraic system in `x = (y, c, s)`, with `c = cos phi`,
+//! `s = sin phi`, and Newton's method on it.
+//!
+//! Squaring paper eqs. 2-3 and expanding gives polynomial equations whose Jacobian is cheap
+//! and whose determinant is proportional to `det d(l1, l2)/d(y, phi)`. The code is generic
+//! over real and complex scalars, so real assembly modes are refined in real arithmetic.
+
+use super::design::Design;
+use num_complex::Complex64;
+use std::ops::{Add, Div, Mul, Neg, Sub};
+
+/// A field the system can be evaluated in: `f64` or `Complex64`.
+pub trait Scalar:
+    Copy
+    + Add<Output = Self>
+    + Sub<Output = Self>
+    + Mul<Output = Self>
+    + Div<Output = Self>
+    + Neg<Output = Self>
+    + Mul<f64, Output = Self>
+    + Add<f64, Output = Self>
+    + Sub<f64, Output = Self>
+{
+    /// The squared modulus.
+    fn modulus_sqr(self) -> f64;
+    /// A real constant.
+    fn real(v: f64) -> Self;
+}
+
+impl Scalar for f64 {
+    #[inline]
+    fn modulus_sqr(self) -> f64 {
+        self * self
+    }
+    #[inline]
+    fn real(v: f64) -> Self {
+        v
+    }
+}
+
+impl Scalar for Complex64 {
+    #[inline]
+    fn modulus_sqr(self) -> f64 {
+        self.norm_sqr()
+    }
+    #[inline]
+    fn real(v: f64) -> Self {
+        Complex64::new(v, 0.0)
+    }
+}
+
+/// The system, halved:
+/// `G1 = (y^2 + 2 b1 y s - 2 a1 b1 c + a1^2 + b1^2 - l1^2)/2`,
+/// `G2 = (y^2 - 2 b2 y s + 2 a2 b2 c + a2^2 + b2^2 - l2^2)/2`, `G3 = (c^2 + s^2 - 1)/2`.
+#[inline]
+pub fn residual<T: Scalar>(d: &Design, l1: f64, l2: f64, [y, c, s]: [T; 3]) -> [T; 3] {
+    let yy = y * y;
+    [
+        (yy + y * s * (2.0 * d.b1) - c * (2.0 * d.a1 * d.b1)
+            + (d.a1 * d.a1 + d.b1 * d.b1 - l1 * l1))
+            * 0.5,
+        (yy - y * s * (2.0 * d.b2)
+            + c * (2.0 * d.a2 * d.b2)
+            + (d.a2 * d.a2 + d.b2 * d.b2 - l2 * l2))
+            * 0.5,
+        (c * c + s * s - 1.0) * 0.5,
+    ]
+}
+
+/// Solves `J dx = rhs` for the Jacobian of [`residual`] at `x` by Cramer's rule; `None` where
+/// `J` is singular.
+///
+/// `J = [[y + b1 s, -a1 b1, b1 y], [y - b2 s, a2 b2, -b2 y], [0, c, s]]`.
+#[inline]
+pub fn solve_jacobian<T: Scalar>(d: &Design, [y, c, s]: [T; 3], rhs: [T; 3]) -> Option<[T; 3]> {
+    let (a, b) = (y + s * d.b1, y - s * d.b2);
+    let (m01, m02) = (T::real(-d.a1 * d.b1), y * d.b1);
+    let (m11, m12) = (T::real(d.a2 * d.b2), y * (-d.b2));
+    // Cofactors along the first column (the third row starts with 0).
+    let minor0 = m11 * s - m12 * c;
+    let minor1 = m01 * s - m02 * c;
+    let det = a * minor0 - b * minor1;
+    let size = det.modulus_sqr();
+    if size == 0.0 || !size.is_finite() {
+        return None;
+    }
+    let [r0, r1, r2] = rhs;
+    let dy = (r0 * minor0 - r1 * minor1 + r2 * (m01 * m12 - m02 * m11)) / det;
+    let dc = (a * (r1 * s - m12 * r2) - b * (r0 * s - m02 * r2)) / det;
+    let ds = (a * (m11 * r2 - r1 * c) - b * (m01 * r2 - r0 * c)) / det;
+    Some([dy, dc, ds])
+}
+
+/// Derivative `dx/dl` of a solution along a joint-space direction `(dl1, dl2)` (implicit
+/// function theorem: `J dx = (l1 dl1, l2 dl2, 0)`); `None` at a singularity.
+#[inline]
+pub fn tangent<T: Scalar>(d: &Design, l1: f64, l2: f64, x: [T; 3], dl: [f64; 2]) -> Option<[T; 3]> {
+    solve_jacobian(
+        d,
+        x,
+        [T::real(l1 * dl[0]), T::real(l2 * dl[1]), T::real(0.0)],
+    )
+}
+
+/// Reciprocal squared magnitudes of the terms of each equation at `x`: the scale against
+/// which a residual counts as rounding level.
+#[inline]
+fn term_weights<T: Scalar>(d: &Design, l1: f64, l2: f64, [y, c, s]: [T; 3]) -> [f64; 3] {
+    let (ay, ac, as_) = (y.modulus_sqr(), c.modulus_sqr(), s.modulus_sqr());
+    let w1 = ay * ay
+        + d.b1 * d.b1 * ay * as_
+        + (d.a1 * d.b1).powi(2) * ac
+        + (d.a1 * d.a1 + d.b1 * d.b1 + l1 * l1).powi(2);
+    let w2 = ay * ay
+        + d.b2 * d.b2 * ay * as_
+        + (d.a2 * d.b2).powi(2) * ac
+        + (d.a2 * d.a2 + d.b2 * d.b2 + l2 * l2).powi(2);
+    let w3 = (ac + as_ + 1.0).powi(2);
+    [1.0 / w1, 1.0 / w2, 1.0 / w3]
+}
+
+/// Weighted squared residual.
+#[inline]
+fn weighted<T: Scalar>(g: &[T; 3], w: &[f64; 3]) -> f64 {
+    g[0].modulus_sqr() * w[0] + g[1].modulus_sqr() * w[1] + g[2].modulus_sqr() * w[2]
+}
+
+/// Newton's method on the system; each step is kept only if it lowers the residual relative
+/// to the size of the equations' terms, and it stops at rounding level (about `1e-15`).
+pub fn polish<T: Scalar>(d: &Design, l1: f64, l2: f64, mut x: [T; 3]) -> [T; 3] {
+    let weights = term_weights(d, l1, l2, x);
+    let mut g = residual(d, l1, l2, x);
+    let mut size = weighted(&g, &weights);
+    for _ in 0..4 {
+        if size < 1e-30 {
+            break;
+        }
+        let Some(dx) = solve_jacobian(d, x, [-g[0], -g[1], -g[2]]) else {
+            break;
+        };
+        let next = [x[0] + dx[0], x[1] + dx[1], x[2] + dx[2]];
+        let next_g = residual(d, l1, l2, next);
+        let next_size = weighted(&next_g, &weights);
+        if !(next_size < size) {
+            break;
+        }
+        (x, g, size) = (next, next_g, next_size);
+    }
+    x
+}

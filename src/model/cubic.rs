@@ -1,0 +1,210 @@
+//! Roots of a real cubic, accurate where a textbook closed form is not.
+//!
+//! The closed form (Numerical Recipes' trigonometric / Cardano split) only supplies one
+//! well-separated real root. That root is polished by Newton's method, divided out (forward or
+//! backward deflation, whichever is stable for its magnitude), and the remaining quadratic is
+//! solved with the cancellation-free formula. Finally the quadratic's roots are polished on the
+//! full cubic with guarded Newton steps that can never jump onto a neighbouring root.
+
+use num_complex::Complex64;
+
+/// Evaluates `c3 x^3 + c2 x^2 + c1 x + c0` and its derivative (Horner).
+#[inline]
+fn eval_real(c: &[f64; 4], x: f64) -> (f64, f64) {
+    let f = ((c[0] * x + c[1]) * x + c[2]) * x + c[3];
+    let df = (3.0 * c[0] * x + 2.0 * c[1]) * x + c[2];
+    (f, df)
+}
+
+/// Complex Horner evaluation of the cubic and its derivative.
+#[inline]
+fn eval_complex(c: &[f64; 4], x: Complex64) -> (Complex64, Complex64) {
+    let f = ((x * c[0] + c[1]) * x + c[2]) * x + c[3];
+    let df = (x * (3.0 * c[0]) + 2.0 * c[1]) * x + c[2];
+    (f, df)
+}
+
+/// Newton polish of a real root, each step accepted only if it lowers `|f|`.
+fn polish_real(c: &[f64; 4], mut x: f64) -> f64 {
+    let (mut f, mut df) = eval_real(c, x);
+    for _ in 0..4 {
+        if f == 0.0 || df == 0.0 {
+            break;
+        }
+        let next = x - f / df;
+        let (nf, ndf) = eval_real(c, next);
+        if !(nf.abs() < f.abs()) {
+            break;
+        }
+        (x, f, df) = (next, nf, ndf);
+    }
+    x
+}
+
+/// Newton polish of a real root that never moves more than `max_step`.
+fn polish_real_guarded(c: &[f64; 4], mut x: f64, max_step: f64) -> f64 {
+    let (mut f, mut df) = eval_real(c, x);
+    for _ in 0..3 {
+        if f == 0.0 || df == 0.0 {
+            break;
+        }
+        let step = f / df;
+        if !(step.abs() < max_step) {
+            break;
+        }
+        let (nf, ndf) = eval_real(c, x - step);
+        if !(nf.abs() < f.abs()) {
+            break;
+        }
+        (x, f, df) = (x - step, nf, ndf);
+    }
+    x
+}
+
+/// Newton polish of a complex root that never moves more than `max_step`, so it cannot
+/// wander onto a neighbouring root.
+fn polish_complex(c: &[f64; 4], mut x: Complex64, max_step: f64) -> Complex64 {
+    let (mut f, mut df) = eval_complex(c, x);
+    for _ in 0..3 {
+        if f.norm_sqr() == 0.0 || df.norm_sqr() == 0.0 {
+            break;
+        }
+        let step = f / df;
+        if !(step.norm() < max_step) {
+            break;
+        }
+        let next = x - step;
+        let (nf, ndf) = eval_complex(c, next);
+        if !(nf.norm_sqr() < f.norm_sqr()) {
+            break;
+        }
+        (x, f, df) = (next, nf, ndf);
+    }
+    x
+}
+
+/// One real root of the cubic, chosen to be well separated from the other two.
+fn isolated_real_root(c: &[f64; 4]) -> f64 {
+    let a = c[1] / c[0];
+    let b = c[2] / c[0];
+    let d = c[3] / c[0];
+    let q = (a * a - 3.0 * b) / 9.0;
+    let r = (2.0 * a * a * a - 9.0 * a * b + 27.0 * d) / 54.0;
+    let shift = a / 3.0;
+    if r * r < q * q * q {
+        // Three real roots x_k = -2 sqrt(q) cos((theta + 2 pi k)/3) - a/3. k = 2 is always the
+        // middle one; k = 0 is the most isolated for theta < pi/2 (at theta = 0 the other two
+        // coincide), k = 1 beyond. Only that one is computed.
+        let theta = (r / (q * q * q).sqrt()).clamp(-1.0, 1.0).acos();
+        let k = if theta < std::f64::consts::FRAC_PI_2 {
+            0.0
+        } else {
+            1.0
+        };
+        -2.0 * q.sqrt() * ((theta + 2.0 * std::f64::consts::PI * k) / 3.0).cos() - shift
+    } else {
+        // One real root (or a multiple one): Cardano, written to avoid cancellation.
+        let big = -r.signum() * (r.abs() + (r * r - q * q * q).max(0.0).sqrt()).cbrt();
+        let small = if big != 0.0 { q / big } else { 0.0 };
+        big + small - shift
+    }
+}
+
+/// All three roots of `c[0] x^3 + c[1] x^2 + c[2] x + c[3]`, with `c[0] != 0`.
+///
+/// Real roots are returned with an imaginary part of exactly zero, and a complex pair as
+/// exact conjugates. The first root returned is always real.
+pub fn roots(coefficients: [f64; 4]) -> [Complex64; 3] {
+    let scale = coefficients.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+    let c = coefficients.map(|v| v / scale);
+
+    let r = polish_real(&c, isolated_real_root(&c));
+
+    // Divide out (x - r): forward deflation is stable when r is the largest root in
+    // magnitude, backward deflation when it is the smallest. |x2 x3| = |c0 / (c3 r)|.
+    let others = if r != 0.0 {
+        (c[3] / (c[0] * r)).abs().sqrt()
+    } else {
+        0.0
+    };
+    let (e2, e1, e0) = if r.abs() >= others || r == 0.0 {
+        let e1 = c[1] + c[0] * r;
+        (c[0], e1, c[2] + e1 * r)
+    } else {
+        let e0 = -c[3] / r;
+        (c[0], (e0 - c[2]) / r, e0)
+    };
+
+    // Quadratic e2 x^2 + e1 x + e0 without cancellation.
+    let disc = e1 * e1 - 4.0 * e2 * e0;
+    let (x2, x3) = if disc >= 0.0 {
+        let qq = -0.5 * (e1 + e1.signum() * disc.sqrt());
+        if qq == 0.0 {
+            (Complex64::new(0.0, 0.0), Complex64::new(0.0, 0.0))
+        } else {
+            (Complex64::new(qq / e2, 0.0), Complex64::new(e0 / qq, 0.0))
+        }
+    } else {
+        let re = -e1 / (2.0 * e2);
+        let im = (-disc).sqrt() / (2.0 * e2).abs();
+        (Complex64::new(re, im), Complex64::new(re, -im))
+    };
+
+    // Guarded polish on the full cubic: a step may not exceed a third of the distance to the
+    // nearest other root.
+    let gap = |x: Complex64, o1: Complex64, o2: Complex64| {
+        ((x - o1).norm().min((x - o2).norm()) / 3.0).max(f64::MIN_POSITIVE)
+    };
+    let rc = Complex64::new(r, 0.0);
+    if x2.im == 0.0 {
+        let p2 = polish_real_guarded(&c, x2.re, gap(x2, x3, rc));
+        let p3 = polish_real_guarded(&c, x3.re, gap(x3, x2, rc));
+        [rc, Complex64::new(p2, 0.0), Complex64::new(p3, 0.0)]
+    } else {
+        let p2 = polish_complex(&c, x2, gap(x2, x3, rc));
+        [rc, p2, p2.conj()]
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn check(expected: [f64; 3]) {
+        let [r1, r2, r3] = expected;
+        let c = [
+            2.0,
+            -2.0 * (r1 + r2 + r3),
+            2.0 * (r1 * r2 + r2 * r3 + r1 * r3),
+            -2.0 * r1 * r2 * r3,
+        ];
+        let mut got: Vec<f64> = roots(c).iter().map(|z| z.re).collect();
+        got.sort_by(f64::total_cmp);
+        let mut want = expected.to_vec();
+        want.sort_by(f64::total_cmp);
+        for (g, w) in got.iter().zip(&want) {
+            assert!(
+                (g - w).abs() < 1e-7 * (1.0 + w.abs()),
+                "{got:?} vs {want:?}"
+            );
+        }
+    }
+
+    #[test]
+    fn distinct_and_clustered_real_roots() {
+        check([1.0, 2.0, 3.0]);
+        check([-0.5, 0.25, 1e6]);
+        check([0.3, 0.3 + 1e-9, -2.0]);
+        check([0.0, 1.0, -1.0]);
+    }
+
+    #[test]
+    fn complex_pair_is_conjugate() {
+        // (x - 2)(x^2 + 1)
+        let z = roots([1.0, -2.0, 1.0, -2.0]);
+        assert_eq!(z[0].im, 0.0);
+        assert!((z[0].re - 2.0).abs() < 1e-14);
+        assert_eq!(z[1], z[2].conj());
+        assert!((z[1].im.abs() - 1.0).abs() < 1e-14 && z[1].re.abs() < 1e-14);
+    }
+}

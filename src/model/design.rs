@@ -1,0 +1,144 @@
+//! The robot's geometric design `{a1, a2, b1, b2}` and the quantities of the forward
+//! kinematics that depend only on it and on the joint lengths (GUIDE section 1).
+
+use serde::{Deserialize, Serialize};
+
+/// Why a design was rejected.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum DesignError {
+    /// A parameter is NaN or infinite.
+    #[error(
+        "design parameter {name} = {value} is not a finite number; give a plain decimal in metres"
+    )]
+    NotFinite {
+        /// Parameter name (`a1`, `a2`, `b1` or `b2`).
+        name: &'static str,
+        /// The offending value.
+        value: f64,
+    },
+    /// `b1` or `b2` is zero or negative.
+    #[error(
+        "design parameter {name} = {value} must be positive (it is a length of the platform, in metres)"
+    )]
+    NotPositive {
+        /// Parameter name (`b1` or `b2`).
+        name: &'static str,
+        /// The offending value.
+        value: f64,
+    },
+    /// `a1` and `a2` coincide (the robot degenerates: both actuators share a base joint).
+    #[error(
+        "design parameters a1 = {a1} and a2 = {a2} must differ: with both base joints at one point the robot is degenerate"
+    )]
+    CoincidentBase {
+        /// First base abscissa.
+        a1: f64,
+        /// Second base abscissa.
+        a2: f64,
+    },
+}
+
+/// Geometric design of a 2RPR-PR robot, in metres.
+///
+/// Base joints `A1 = (a1, 0)`, `A2 = (a2, 0)`; platform points at distances `b1` and `b2`
+/// from the pivot that slides on the Y axis (paper Fig. 1).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Design {
+    /// Abscissa of the first base joint.
+    pub a1: f64,
+    /// Abscissa of the second base joint.
+    pub a2: f64,
+    /// Distance from the pivot to platform point B1.
+    pub b1: f64,
+    /// Distance from the pivot to platform point B2.
+    pub b2: f64,
+}
+
+/// The paper's Fig. 7a design, the default everywhere.
+pub const PAPER_DESIGN: Design = Design {
+    a1: 0.4,
+    a2: -0.2,
+    b1: 0.6,
+    b2: 0.5,
+};
+
+impl Default for Design {
+    fn default() -> Self {
+        PAPER_DESIGN
+    }
+}
+
+impl Design {
+    /// Builds a validated design: all finite, `b1, b2 > 0`, `a1 != a2`.
+    ///
+    /// `a1` and `a2` count as coinciding when they differ by less than `1e-12` times the
+    /// design's size, where the forward kinematics would overflow.
+    pub fn new(a1: f64, a2: f64, b1: f64, b2: f64) -> Result<Self, DesignError> {
+        for (name, value) in [("a1", a1), ("a2", a2), ("b1", b1), ("b2", b2)] {
+            if !value.is_finite() {
+                return Err(DesignError::NotFinite { name, value });
+            }
+        }
+        for (name, value) in [("b1", b1), ("b2", b2)] {
+            if value <= 0.0 {
+                return Err(DesignError::NotPositive { name, value });
+            }
+        }
+        let size = a1.abs().max(a2.abs()).max(b1).max(b2);
+        if (a1 - a2).abs() <= 1e-12 * size {
+            return Err(DesignError::CoincidentBase { a1, a2 });
+        }
+        Ok(Design { a1, a2, b1, b2 })
+    }
+
+    /// Re-checks a design that may have been built field by field.
+    pub fn validated(self) -> Result<Self, DesignError> {
+        Design::new(self.a1, self.a2, self.b1, self.b2)
+    }
+
+    /// The parameters as an array `[a1, a2, b1, b2]`.
+    pub fn to_array(self) -> [f64; 4] {
+        [self.a1, self.a2, self.b1, self.b2]
+    }
+
+    /// A characteristic length of the robot, used to make tolerances relative.
+    pub fn scale(self) -> f64 {
+        self.a1.abs().max(self.a2.abs()).max(self.b1).max(self.b2)
+    }
+
+    /// The coefficients `P, Q, R, S` of `y^2 = P + Q c` and `y s = R + S c` at joint lengths
+    /// `(l1, l2)` (GUIDE section 1).
+    pub fn elimination(self, l1: f64, l2: f64) -> Elimination {
+        let Design { a1, a2, b1, b2 } = self;
+        let k = b1 + b2;
+        let (l1s, l2s) = (l1 * l1, l2 * l2);
+        Elimination {
+            p: (b2 * l1s + b1 * l2s - b2 * (b1 * b1 + a1 * a1) - b1 * (b2 * b2 + a2 * a2)) / k,
+            q: 2.0 * b1 * b2 * (a1 - a2) / k,
+            r: (l1s - l2s - b1 * b1 + b2 * b2 - a1 * a1 + a2 * a2) / (2.0 * k),
+            s: (a1 * b1 + a2 * b2) / k,
+        }
+    }
+}
+
+/// The eliminated forward-kinematics system `y^2 = P + Q c`, `y s = R + S c`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Elimination {
+    /// Constant term of `y^2`.
+    pub p: f64,
+    /// Coefficient of `c` in `y^2`.
+    pub q: f64,
+    /// Constant term of `y s`.
+    pub r: f64,
+    /// Coefficient of `c` in `y s`.
+    pub s: f64,
+}
+
+impl Elimination {
+    /// Coefficients `[c3, c2, c1, c0]` of the cubic in `psi = cos phi` obtained from
+    /// `(P + Q psi)(1 - psi^2) = (R + S psi)^2`.
+    pub fn cubic(self) -> [f64; 4] {
+        let Elimination { p, q, r, s } = self;
+        [-q, -(p + s * s), q - 2.0 * r * s, p - r * r]
+    }
+}

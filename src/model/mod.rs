@@ -1,0 +1,16 @@
+//! The CPU core: kinematics, singularities, solution tracking and dynamics.
+//!
+//! Pure computation on plain data; nothing here knows about GPUs, windows or files.
+
+pub mod algebraic;
+pub mod assembly;
+pub mod cubic;
+pub mod design;
+pub mod dynamics;
+pub mod fk;
+pub mod ik;
+pub mod singular;
+pub mod tracking;
+
+pub use design::{Design, DesignError, PAPER_DESIGN};
+pub use fk::{ForwardKinematics, JointError, Solution};

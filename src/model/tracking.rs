@@ -1,0 +1,288 @@
+//! Continuous tracking of the six forward-kinematics solutions along a joint-space path.
+//!
+//! Each segment is walked in steps. A step predicts every solution at the step's end with
+//! its implicit derivative (Euler predictor), matches the predictions to the exact solutions
+//! there (the corrector: freshly solved and Newton-polished), and accepts the matching only if
+//! it is unambiguous in both directions: the forward prediction of solution `i` and the
+//! backward prediction from its match must each land well within the match's distance to its
+//! neighbours. A step that fails is halved, so coarse input (an 8-vertex polygon) and fine input
+//! give the same result. Only a step shorter than `1e-10` of the design's size that still fails,
+//! which happens when the path passes through a singularity where two solutions coincide, is
+//! accepted as the closest matching and counted in [`Tracker::forced_steps`].
+
+use super::algebraic::tangent;
+use super::design::Design;
+use super::fk::{self, Solution};
+use num_complex::Complex64;
+
+/// Algebraic coordinates `(y, cos phi, sin phi)` of one solution.
+type Point = [Complex64; 3];
+
+/// The six solutions followed continuously as the joints move: index `i` always refers to the
+/// same continuously varying solution.
+#[derive(Debug, Clone)]
+pub struct Tracker {
+    design: Design,
+    l: [f64; 2],
+    current: [Solution; 6],
+    /// Squared neighbour distances of `current`, kept from the step that produced it.
+    current_separation: [f64; 6],
+    steps: usize,
+    forced_steps: usize,
+}
+
+/// Result of tracking the solutions around a closed loop.
+#[derive(Debug, Clone)]
+pub struct LoopResult {
+    /// The solutions at the loop's first vertex, in the canonical order of [`fk::solve`].
+    pub start: [Solution; 6],
+    /// `end[i]` is where `start[i]` arrives after one turn; it equals `start[permutation[i]]`.
+    pub end: [Solution; 6],
+    /// Tracking `start[i]` around the loop ends at `start[permutation[i]]`.
+    pub permutation: [usize; 6],
+    /// Whether any solution ends somewhere other than where it started.
+    pub changed: bool,
+    /// Steps taken (after adaptive subdivision).
+    pub steps: usize,
+    /// Steps that had to be accepted at the minimum size because two solutions met.
+    pub forced_steps: usize,
+}
+
+/// Squared distance between two algebraic points, with `y` measured in units of the design's
+/// size.
+#[inline]
+fn distance_sqr(a: &Point, b: &Point, inv_scale: f64) -> f64 {
+    (a[0] - b[0]).norm_sqr() * inv_scale * inv_scale
+        + (a[1] - b[1]).norm_sqr()
+        + (a[2] - b[2]).norm_sqr()
+}
+
+/// For each solution, the squared distance to its nearest neighbour in the set.
+fn separations_sqr(points: &[Point; 6], inv_scale: f64) -> [f64; 6] {
+    let mut sep = [f64::INFINITY; 6];
+    for i in 0..6 {
+        for j in (i + 1)..6 {
+            let d = distance_sqr(&points[i], &points[j], inv_scale);
+            sep[i] = sep[i].min(d);
+            sep[j] = sep[j].min(d);
+        }
+    }
+    sep
+}
+
+/// `x + dx`, or `x` itself where the derivative does not exist (at a singularity).
+#[inline]
+fn predict(x: &Point, dx: Option<Point>) -> Point {
+    match dx {
+        Some(d) => [x[0] + d[0], x[1] + d[1], x[2] + d[2]],
+        None => *x,
+    }
+}
+
+/// How far one step may be trusted: a prediction error must stay below this fraction of the
+/// distance between neighbouring solutions.
+const SAFETY: f64 = 0.25;
+
+impl Tracker {
+    /// Starts tracking at `(l1, l2)` with the solutions in canonical order.
+    pub fn new(design: Design, l1: f64, l2: f64) -> Self {
+        let current = fk::solve(&design, l1, l2).solutions;
+        let inv_scale = 1.0 / design.scale();
+        Tracker {
+            design,
+            l: [l1, l2],
+            current,
+            current_separation: separations_sqr(&current.map(|s| s.algebraic()), inv_scale),
+            steps: 0,
+            forced_steps: 0,
+        }
+    }
+
+    /// The robot design being tracked.
+    pub fn design(&self) -> &Design {
+        &self.design
+    }
+
+    /// The current joint point.
+    pub fn joints(&self) -> [f64; 2] {
+        self.l
+    }
+
+    /// The six tracked solutions at the current joint point.
+    pub fn solutions(&self) -> &[Solution; 6] {
+        &self.current
+    }
+
+    /// Steps taken so far.
+    pub fn steps(&self) -> usize {
+        self.steps
+    }
+
+    /// Steps accepted at the minimum size because two solutions met (the path went through a
+    /// singularity, where any continuation is as good as another).
+    pub fn forced_steps(&self) -> usize {
+        self.forced_steps
+    }
+
+    /// Moves the joints along the straight segment to `(l1, l2)`, following every solution.
+    pub fn move_to(&mut self, l1: f64, l2: f64) {
+        let from = self.l;
+        let to = [l1, l2];
+        let min_step = 1e-10 * self.design.scale();
+        // Pending sub-segments as (t0, t1) on the segment, walked in order.
+        let mut pending = vec![(0.0_f64, 1.0_f64)];
+        let at = |t: f64| {
+            if t >= 1.0 {
+                to
+            } else {
+                [
+                    from[0] + (to[0] - from[0]) * t,
+                    from[1] + (to[1] - from[1]) * t,
+                ]
+            }
+        };
+        while let Some((t0, t1)) = pending.pop() {
+            let target = at(t1);
+            let length = (target[0] - self.l[0]).hypot(target[1] - self.l[1]);
+            if length == 0.0 {
+                continue;
+            }
+            let forced = length <= min_step;
+            if self.try_step(target, forced) {
+                self.steps += 1;
+                if forced {
+                    self.forced_steps += 1;
+                }
+            } else {
+                let mid = 0.5 * (t0 + t1);
+                pending.push((mid, t1));
+                pending.push((t0, mid));
+            }
+        }
+        self.l = to;
+    }
+
+    /// Follows a polyline of joint points, starting with a segment from the current point to
+    /// the first vertex.
+    pub fn follow(&mut self, path: &[[f64; 2]]) {
+        for p in path {
+            self.move_to(p[0], p[1]);
+        }
+    }
+
+    /// One predictor-corrector step to `target`; returns whether it was accepted. With `force`
+    /// the closest matching is accepted whatever its quality.
+    fn try_step(&mut self, target: [f64; 2], force: bool) -> bool {
+        let d = self.design;
+        let inv_scale = 1.0 / d.scale();
+        let h = [target[0] - self.l[0], target[1] - self.l[1]];
+        let next = fk::solve(&d, target[0], target[1]).solutions;
+        let now: [Point; 6] = self.current.map(|s| s.algebraic());
+        let there: [Point; 6] = next.map(|s| s.algebraic());
+        let predicted: [Point; 6] =
+            now.map(|x| predict(&x, tangent(&d, self.l[0], self.l[1], x, h)));
+
+        // Nearest exact solution to each prediction; the matching must be a bijection.
+        let mut matched = [usize::MAX; 6];
+        let mut used = [false; 6];
+        let sep_there = separations_sqr(&there, inv_scale);
+        if force {
+            greedy_assignment(&predicted, &there, inv_scale, &mut matched);
+        } else {
+            for i in 0..6 {
+                let (mut best, mut best_d) = (0, f64::INFINITY);
+                for (j, x) in there.iter().enumerate() {
+                    let dist = distance_sqr(&predicted[i], x, inv_scale);
+                    if dist < best_d {
+                        (best, best_d) = (j, dist);
+                    }
+                }
+                if used[best] {
+                    return false;
+                }
+                used[best] = true;
+                matched[i] = best;
+                // Forward check: the prediction lands well within the match's neighbourhood.
+                let limit = SAFETY * SAFETY * self.current_separation[i].min(sep_there[best]);
+                if !(best_d < limit) {
+                    return false;
+                }
+            }
+            // Backward check: predicting back from each match lands on where it came from.
+            let back = [-h[0], -h[1]];
+            for i in 0..6 {
+                let j = matched[i];
+                let Some(dx_back) = tangent(&d, target[0], target[1], there[j], back) else {
+                    return false;
+                };
+                let error = distance_sqr(&predict(&there[j], Some(dx_back)), &now[i], inv_scale);
+                let limit = SAFETY * SAFETY * self.current_separation[i].min(sep_there[j]);
+                if !(error < limit) {
+                    return false;
+                }
+            }
+        }
+        self.current = std::array::from_fn(|i| next[matched[i]]);
+        self.current_separation = std::array::from_fn(|i| sep_there[matched[i]]);
+        self.l = target;
+        true
+    }
+
+    /// Tracks all six solutions once around the closed polyline `vertices` (the last vertex may
+    /// repeat the first) and reports the permutation it induces.
+    pub fn around_loop(design: Design, vertices: &[[f64; 2]]) -> LoopResult {
+        let first = vertices[0];
+        let mut tracker = Tracker::new(design, first[0], first[1]);
+        let start = tracker.current;
+        tracker.follow(&vertices[1..]);
+        tracker.move_to(first[0], first[1]);
+        let inv_scale = 1.0 / design.scale();
+        // At the same joint point the tracked set is the canonical set permuted, exactly.
+        let mut permutation = [0usize; 6];
+        for (i, s) in tracker.current.iter().enumerate() {
+            let x = s.algebraic();
+            permutation[i] = (0..6)
+                .min_by(|&a, &b| {
+                    distance_sqr(&x, &start[a].algebraic(), inv_scale).total_cmp(&distance_sqr(
+                        &x,
+                        &start[b].algebraic(),
+                        inv_scale,
+                    ))
+                })
+                .unwrap_or(i);
+        }
+        LoopResult {
+            start,
+            end: tracker.current,
+            permutation,
+            changed: permutation.iter().enumerate().any(|(i, &p)| i != p),
+            steps: tracker.steps,
+            forced_steps: tracker.forced_steps,
+        }
+    }
+}
+
+/// Assigns predictions to solutions by increasing distance (closest pairs first), so that the
+/// result is always a bijection.
+fn greedy_assignment(
+    predicted: &[Point; 6],
+    there: &[Point; 6],
+    inv_scale: f64,
+    out: &mut [usize; 6],
+) {
+    let mut pairs = Vec::with_capacity(36);
+    for (i, p) in predicted.iter().enumerate() {
+        for (j, x) in there.iter().enumerate() {
+            pairs.push((distance_sqr(p, x, inv_scale), i, j));
+        }
+    }
+    pairs.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let (mut row_done, mut col_done) = ([false; 6], [false; 6]);
+    for (_, i, j) in pairs {
+        if !row_done[i] && !col_done[j] {
+            out[i] = j;
+            row_done[i] = true;
+            col_done[j] = true;
+        }
+    }
+}

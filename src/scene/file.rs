@@ -1,0 +1,285 @@
+//! The TOML scene format.
+//!
+//! ```toml
+//! name = "my-scene"                 # optional
+//! description = "what it shows"     # optional
+//! [design]                          # optional, default: the paper's Fig. 7a design
+//! a1 = 0.4
+//! a2 = -0.2
+//! b1 = 0.6
+//! b2 = 0.5
+//! [dynamics]                        # optional, every key optional
+//! mass = 1.0          # kg, platform
+//! slider_mass = 0.0   # kg
+//! gravity = 9.81      # m/s^2, or true / false
+//! friction = 1.0      # N s/m on the slider
+//! kp = 400.0          # N/m
+//! kd = 40.0           # N s/m
+//! [start]             # either y, phi (and optionally y_dot, phi_dot) or l1, l2, mode
+//! l1 = 0.9
+//! l2 = 0.5
+//! mode = 1
+//! [[reference]]       # joint-space keyframes, times strictly increasing
+//! t = 0.0
+//! l1 = 0.9
+//! l2 = 0.5
+//! [simulation]
+//! duration = 5.0          # s, default: the last keyframe's time (or 5 s)
+//! sample_interval = 0.01  # s, at most 0.01
+//! ```
+
+use super::{Scene, SceneError, Start};
+use crate::model::Design;
+use crate::model::dynamics::{Keyframe, Params, Reference, State};
+use serde::Deserialize;
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawScene {
+    name: Option<String>,
+    description: Option<String>,
+    design: Option<RawDesign>,
+    dynamics: Option<RawDynamics>,
+    start: Option<RawStart>,
+    #[serde(default)]
+    reference: Vec<RawKeyframe>,
+    simulation: Option<RawSimulation>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawDesign {
+    a1: f64,
+    a2: f64,
+    b1: f64,
+    b2: f64,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(untagged)]
+enum Gravity {
+    On(bool),
+    Value(f64),
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawDynamics {
+    mass: Option<f64>,
+    slider_mass: Option<f64>,
+    gravity: Option<Gravity>,
+    friction: Option<f64>,
+    kp: Option<f64>,
+    kd: Option<f64>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawStart {
+    y: Option<f64>,
+    phi: Option<f64>,
+    y_dot: Option<f64>,
+    phi_dot: Option<f64>,
+    l1: Option<f64>,
+    l2: Option<f64>,
+    mode: Option<i64>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawKeyframe {
+    t: f64,
+    l1: f64,
+    l2: f64,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawSimulation {
+    duration: Option<f64>,
+    sample_interval: Option<f64>,
+}
+
+/// Standard gravity, used for `gravity = true`.
+const STANDARD_GRAVITY: f64 = 9.81;
+
+fn value_error(key: &str, message: impl Into<String>) -> SceneError {
+    SceneError::Value {
+        key: key.into(),
+        message: message.into(),
+    }
+}
+
+/// Parses and validates a scene from TOML text; `name` is used when the file gives none.
+pub fn parse(text: &str, name: &str) -> Result<Scene, SceneError> {
+    let raw: RawScene = toml::from_str(text).map_err(|e| SceneError::Syntax(e.to_string()))?;
+
+    let design = match raw.design {
+        None => Design::default(),
+        Some(d) => Design::new(d.a1, d.a2, d.b1, d.b2)
+            .map_err(|e| value_error("[design]", e.to_string()))?,
+    };
+
+    let mut dynamics = Params::default();
+    if let Some(d) = raw.dynamics {
+        let set = |slot: &mut f64, value: Option<f64>| {
+            if let Some(v) = value {
+                *slot = v;
+            }
+        };
+        set(&mut dynamics.mass, d.mass);
+        set(&mut dynamics.slider_mass, d.slider_mass);
+        set(&mut dynamics.friction, d.friction);
+        set(&mut dynamics.kp, d.kp);
+        set(&mut dynamics.kd, d.kd);
+        match d.gravity {
+            None => {}
+            Some(Gravity::On(on)) => dynamics.gravity = if on { STANDARD_GRAVITY } else { 0.0 },
+            Some(Gravity::Value(g)) => dynamics.gravity = g,
+        }
+    }
+    let dynamics = dynamics
+        .validated()
+        .map_err(|e| value_error(&format!("[dynamics] {}", e.name), e.to_string()))?;
+
+    let keyframes: Vec<Keyframe> = raw
+        .reference
+        .iter()
+        .map(|k| Keyframe {
+            t: k.t,
+            l1: k.l1,
+            l2: k.l2,
+        })
+        .collect();
+    let reference =
+        Reference::new(keyframes).map_err(|e| value_error("[[reference]]", e.to_string()))?;
+
+    let start = parse_start(raw.start, &reference)?;
+
+    let last_time = reference.keyframes().last().map(|k| k.t);
+    let (duration, sample_interval) = match raw.simulation {
+        None => (None, None),
+        Some(s) => (s.duration, s.sample_interval),
+    };
+    let duration = duration.or(last_time).unwrap_or(5.0);
+    if !(duration.is_finite() && duration > 0.0) {
+        return Err(value_error(
+            "[simulation] duration",
+            format!("{duration} must be a positive number of seconds"),
+        ));
+    }
+    if duration > 3600.0 {
+        return Err(value_error(
+            "[simulation] duration",
+            format!("{duration} s is over the limit of 3600 s"),
+        ));
+    }
+    let sample_interval = sample_interval.unwrap_or(0.01);
+    if !(sample_interval.is_finite() && sample_interval > 0.0 && sample_interval <= 0.01) {
+        return Err(value_error(
+            "[simulation] sample_interval",
+            format!("{sample_interval} must be greater than 0 and at most 0.01 s"),
+        ));
+    }
+
+    let scene = Scene {
+        name: raw.name.unwrap_or_else(|| name.to_string()),
+        description: raw.description.unwrap_or_default(),
+        design,
+        dynamics,
+        start,
+        reference,
+        duration,
+        sample_interval,
+    };
+    // Resolve the start now, so that an impossible one is reported when the file is read.
+    scene.start_state()?;
+    Ok(scene)
+}
+
+fn parse_start(raw: Option<RawStart>, reference: &Reference) -> Result<Start, SceneError> {
+    let Some(s) = raw else {
+        let first = reference.keyframes().first().ok_or_else(|| {
+            value_error("[start]", "missing: give [start] (y, phi or l1, l2, mode) or at least one [[reference]] keyframe")
+        })?;
+        return Ok(Start::Joints {
+            l1: first.l1,
+            l2: first.l2,
+            mode: 1,
+        });
+    };
+    let finite = |key: &str, v: f64| {
+        if v.is_finite() {
+            Ok(v)
+        } else {
+            Err(value_error(
+                &format!("[start] {key}"),
+                format!("{v} is not a finite number"),
+            ))
+        }
+    };
+    match (s.y, s.phi, s.l1, s.l2) {
+        (Some(y), Some(phi), None, None) => {
+            if s.mode.is_some() {
+                return Err(value_error(
+                    "[start] mode",
+                    "only goes with l1 and l2, not with y and phi",
+                ));
+            }
+            Ok(Start::Pose(State {
+                y: finite("y", y)?,
+                phi: finite("phi", phi)?,
+                y_dot: finite("y_dot", s.y_dot.unwrap_or(0.0))?,
+                phi_dot: finite("phi_dot", s.phi_dot.unwrap_or(0.0))?,
+            }))
+        }
+        (None, None, Some(l1), Some(l2)) => {
+            if s.y_dot.is_some() || s.phi_dot.is_some() {
+                return Err(value_error(
+                    "[start] y_dot, phi_dot",
+                    "only go with y and phi; a start given by l1, l2 is at rest",
+                ));
+            }
+            for (key, v) in [("l1", l1), ("l2", l2)] {
+                if !(finite(key, v)? >= 0.0) {
+                    return Err(value_error(
+                        &format!("[start] {key}"),
+                        format!("{v} is negative; lengths must be >= 0"),
+                    ));
+                }
+            }
+            let mode = s.mode.unwrap_or(1);
+            if !(1..=4).contains(&mode) {
+                return Err(value_error(
+                    "[start] mode",
+                    format!("{mode} must be 1, 2, 3 or 4"),
+                ));
+            }
+            Ok(Start::Joints {
+                l1,
+                l2,
+                mode: mode as usize,
+            })
+        }
+        _ => Err(value_error(
+            "[start]",
+            "give either both y and phi (optionally y_dot, phi_dot) or both l1 and l2 (optionally mode), not a mix",
+        )),
+    }
+}
+
+/// Reads and parses a scene file.
+pub fn read(path: &std::path::Path) -> Result<Scene, SceneError> {
+    let text = std::fs::read_to_string(path).map_err(|e| SceneError::Io {
+        path: path.display().to_string(),
+        message: e.to_string(),
+    })?;
+    let name = path
+        .file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    parse(&text, &name).map_err(|e| match e {
+        SceneError::Syntax(m) => SceneError::Syntax(format!("{}: {m}", path.display())),
+        other => other,
+    })
+}
