@@ -1,7 +1,8 @@
 //! rprpr: a visualizer and simulator of the 2RPR-PR planar parallel robot.
 //!
 //! The [`model`] is the CPU core (kinematics, singularities, tracking, dynamics); [`scene`]
-//! reads scene files and presets; [`cli`] is the command line.
+//! reads scene files and presets; [`render`] draws frames with wgpu; [`cli`] is the command
+//! line.
 
 // `!(a < b)` is deliberate throughout the numerics: unlike `a >= b` it is also true when a
 // value is NaN, so a failed computation is rejected rather than accepted.
@@ -9,4 +10,5 @@
 
 pub mod cli;
 pub mod model;
+pub mod render;
 pub mod scene;

@@ -5,6 +5,7 @@ mod batch;
 mod field;
 mod json;
 mod kinematics;
+mod render;
 mod simulate;
 mod track;
 
@@ -56,6 +57,8 @@ enum Command {
     Field(field::FieldArgs),
     /// Simulate the PD-controlled dynamics of a scene.
     Simulate(simulate::SimulateArgs),
+    /// Render the GPU views of one state to a PNG (offscreen), optionally timing frames.
+    Render(render::RenderArgs),
     /// List the preset scenes.
     Presets,
 }
@@ -71,6 +74,7 @@ pub fn main() -> std::process::ExitCode {
         Command::Track(a) => track::run(&design, a),
         Command::Field(a) => field::run(&design, a),
         Command::Simulate(a) => simulate::run(cli.design.map(|d| d.0), a),
+        Command::Render(a) => render::run(cli.design.map(|d| d.0), a),
         Command::Presets => {
             for (name, description) in crate::scene::presets::PRESETS {
                 println!("{name:<22} {description}");

@@ -1,0 +1,60 @@
+// Task-space singularity curves det J = 0 in the (phi, y) plane, per pixel (src/render/task.rs).
+//
+// l1 l2 det J = -(b1 + b2) f with f(phi, y) = cos(phi) y^2 + S sin(phi) y - (Q/2) sin(phi)^2
+// (GUIDE section 1; model::ik::jacobian_det_numerator). The two sides of the curves are tinted
+// by the sign of det J (= -sign f, lengths being positive), and the curves are drawn as lines of
+// constant screen width from the distance estimate f / |grad f| in pixels.
+
+struct Uniforms {
+    // Q, S of the design, then unused.
+    qs: vec4<f32>,
+    // phi_min, phi_max (radians), y_min, y_max (metres).
+    range: vec4<f32>,
+    // The viewport in target pixels: x, y, width, height.
+    viewport: vec4<f32>,
+    positive: vec4<f32>,
+    negative: vec4<f32>,
+    curve: vec4<f32>,
+    curve_width: f32,
+    pad0: f32,
+    pad1: f32,
+    pad2: f32,
+};
+
+@group(0) @binding(0) var<uniform> u: Uniforms;
+
+@vertex
+fn vs_main(@builtin(vertex_index) index: u32) -> @builtin(position) vec4<f32> {
+    let x = f32((index << 1u) & 2u) * 2.0 - 1.0;
+    let y = f32(index & 2u) * 2.0 - 1.0;
+    return vec4<f32>(x, y, 0.0, 1.0);
+}
+
+fn line_coverage(d: f32, width: f32) -> f32 {
+    return clamp(0.5 * width + 0.5 - abs(d), 0.0, 1.0);
+}
+
+@fragment
+fn fs_main(@builtin(position) pos: vec4<f32>) -> @location(0) vec4<f32> {
+    let uv = (pos.xy - u.viewport.xy) / u.viewport.zw;
+    let phi = mix(u.range.x, u.range.y, uv.x);
+    let y = mix(u.range.w, u.range.z, uv.y);
+    let px_per_unit = u.viewport.zw / vec2<f32>(u.range.y - u.range.x, u.range.w - u.range.z);
+
+    let q = u.qs.x;
+    let s_coef = u.qs.y;
+    let c = cos(phi);
+    let s = sin(phi);
+    let f = c * y * y + s_coef * s * y - 0.5 * q * s * s;
+    // Partial derivatives along phi and y, then per pixel.
+    let df_dphi = -s * y * y + s_coef * c * y - q * s * c;
+    let df_dy = 2.0 * c * y + s_coef * s;
+    let grad_px = vec2<f32>(df_dphi, df_dy) / px_per_unit;
+    let d = f / max(length(grad_px), 1e-30);
+
+    // det J > 0 where f < 0; blend across the curve over one pixel.
+    let t = clamp(0.5 - d, 0.0, 1.0);
+    var col = mix(u.negative.rgb, u.positive.rgb, t);
+    col = mix(col, u.curve.rgb, line_coverage(d, u.curve_width));
+    return vec4<f32>(col, 1.0);
+}

@@ -1,0 +1,370 @@
+//! `rprpr render`: one frame of the GPU views into a PNG, offscreen, and optionally timings.
+
+use super::args::{SizeArg, ViewArg};
+use super::field::{OUTSIDE_COLOUR, R4_COLOUR};
+use super::{CliError, CliResult, json, load_scene};
+use crate::model::{Design, fk, ik, singular};
+use crate::render::{
+    BackendPreference, BareColours, Frame, Layout, OffscreenRenderer, Panel, Range2, Theme,
+    ViewRange,
+};
+use clap::{Args, ValueEnum};
+use serde_json::json;
+use std::path::{Path, PathBuf};
+use std::str::FromStr;
+use std::time::{Duration, Instant};
+
+/// Arguments of `rprpr render`.
+#[derive(Debug, Args)]
+pub struct RenderArgs {
+    /// Where to write the PNG.
+    #[arg(long, value_name = "FILE.png")]
+    out: PathBuf,
+    /// What to draw: `all` (the full frame), one panel (robot, joint, task, phi, y, plots), or
+    /// several separated by commas, each where the full frame puts it.
+    #[arg(long, default_value = "all", value_name = "PANEL[,PANEL..]")]
+    panel: PanelArg,
+    /// Image size in pixels, WIDTHxHEIGHT.
+    #[arg(long, default_value = "1920x1080", value_name = "WxH")]
+    size: SizeArg,
+    /// Scene file (TOML) whose start is drawn.
+    #[arg(long, value_name = "SCENE.toml", conflicts_with = "preset")]
+    scene: Option<PathBuf>,
+    /// Preset scene whose start is drawn (see `rprpr presets`).
+    #[arg(long, value_name = "NAME")]
+    preset: Option<String>,
+    /// Actuator length l1 of the joint point, metres.
+    #[arg(long, allow_hyphen_values = true)]
+    l1: Option<f64>,
+    /// Actuator length l2 of the joint point, metres.
+    #[arg(long, allow_hyphen_values = true)]
+    l2: Option<f64>,
+    /// The selected solution, 1 to 6 (default: the scene's assembly mode, or 1).
+    #[arg(long, value_name = "K")]
+    select: Option<usize>,
+    /// Colour theme.
+    #[arg(long, value_enum, default_value_t = ThemeArg::Dark)]
+    theme: ThemeArg,
+    /// Joint panel only: just the field over exactly --view, R4 and the rest in the colours of
+    /// `rprpr field --out`, with no axes, labels, markers or margins.
+    #[arg(long)]
+    bare: bool,
+    /// The joint-space rectangle shown, L1MIN,L1MAX,L2MIN,L2MAX in metres (default: framed
+    /// from the design).
+    #[arg(
+        long,
+        value_name = "L1MIN,L1MAX,L2MIN,L2MAX",
+        allow_hyphen_values = true
+    )]
+    view: Option<ViewArg>,
+    /// A line of text at the top right of the picture.
+    #[arg(long)]
+    caption: Option<String>,
+    /// Also render this many frames after warm-up and report the median frame time and the
+    /// median time of a clear-only frame of the same size.
+    #[arg(long, value_name = "N")]
+    frames: Option<usize>,
+    /// Print the timings as one JSON document.
+    #[arg(long)]
+    json: bool,
+    /// Say which GPU adapter is used.
+    #[arg(long)]
+    verbose: bool,
+}
+
+/// `--theme`.
+#[derive(Debug, Clone, Copy, ValueEnum)]
+enum ThemeArg {
+    Dark,
+    Light,
+}
+
+/// `--panel`: the full frame or a list of panels.
+#[derive(Debug, Clone, PartialEq)]
+enum PanelArg {
+    All,
+    Some(Vec<Panel>),
+}
+
+impl FromStr for PanelArg {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        if s.trim() == "all" {
+            return Ok(PanelArg::All);
+        }
+        let mut panels = Vec::new();
+        for name in s.split(',').map(str::trim) {
+            let panel = match name {
+                "robot" => Panel::Robot,
+                "joint" => Panel::Joint,
+                "task" => Panel::Task,
+                "phi" => Panel::Phi,
+                "y" => Panel::YPlane,
+                "plots" => Panel::Plots,
+                _ => {
+                    return Err(format!(
+                        "unknown panel '{name}': use all, robot, joint, task, phi, y or plots \
+                         (several separated by commas)"
+                    ));
+                }
+            };
+            if !panels.contains(&panel) {
+                panels.push(panel);
+            }
+        }
+        Ok(PanelArg::Some(panels))
+    }
+}
+
+/// Frames rendered untimed before timing starts (shaders compile at the first draw).
+const WARM_UP: usize = 3;
+
+/// `rprpr render`.
+pub fn run(design: Option<Design>, a: RenderArgs) -> CliResult {
+    check_output_path(&a.out)?;
+    if a.frames == Some(0) {
+        return Err(CliError("--frames must be at least 1".into()));
+    }
+    if a.json && a.frames.is_none() {
+        return Err(CliError(
+            "--json prints timings: give --frames N as well".into(),
+        ));
+    }
+    let (width, height) = (a.size.width, a.size.height);
+    let layout = layout_for(&a, width, height)?;
+    let frame = frame_for(design, &a)?;
+
+    let mut r = OffscreenRenderer::new(BackendPreference::from_env().unwrap_or_default())?;
+    if a.verbose {
+        eprintln!("adapter: {}", r.gpu.describe());
+    }
+    let max = r.gpu.max_texture_side();
+    if width > max || height > max {
+        return Err(CliError(format!(
+            "--size {width}x{height}: this device ({}) allows at most {max} pixels a side",
+            r.gpu.adapter_info.name
+        )));
+    }
+    let mut pixels = Vec::new();
+    r.render_into(&frame, &layout, &mut pixels)?;
+    image::save_buffer_with_format(
+        &a.out,
+        &pixels,
+        width,
+        height,
+        image::ExtendedColorType::Rgba8,
+        image::ImageFormat::Png,
+    )
+    .map_err(|e| CliError(format!("cannot write {}: {e}", a.out.display())))?;
+
+    let Some(n) = a.frames else {
+        if a.verbose {
+            eprintln!("wrote {}", a.out.display());
+        }
+        return Ok(());
+    };
+    let frame_time = median_time(n, || r.render_into(&frame, &layout, &mut pixels))?;
+    let clear_time = median_time(n, || r.clear_only_into(width, height, &mut pixels))?;
+    let (frame_ms, clear_ms) = (ms(frame_time), ms(clear_time));
+    if a.json {
+        json::print(&json!({
+            "width": width,
+            "height": height,
+            "panels": layout.panels.iter().map(|(p, _)| format!("{p:?}")).collect::<Vec<_>>(),
+            "frames": n,
+            "warm_up": WARM_UP,
+            "median_frame_ms": frame_ms,
+            "median_clear_ms": clear_ms,
+            "ratio": frame_ms / clear_ms,
+            "adapter": r.gpu.describe(),
+        }));
+    } else {
+        println!(
+            "{width}x{height}, median of {n} frames after {WARM_UP} warm-up (render + readback): \
+             frame {frame_ms:.2} ms, clear-only {clear_ms:.2} ms ({:.2}x) on {}",
+            frame_ms / clear_ms,
+            r.gpu.describe()
+        );
+    }
+    Ok(())
+}
+
+/// Fails early, before any rendering, if the PNG could not be written where asked.
+fn check_output_path(path: &Path) -> Result<(), CliError> {
+    if path.is_dir() {
+        return Err(CliError(format!(
+            "--out {} is a directory; give a file name like frame.png",
+            path.display()
+        )));
+    }
+    let parent = path
+        .parent()
+        .filter(|p| !p.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
+    if !parent.is_dir() {
+        return Err(CliError(format!(
+            "cannot write {}: the directory {} does not exist",
+            path.display(),
+            parent.display()
+        )));
+    }
+    Ok(())
+}
+
+fn layout_for(a: &RenderArgs, width: u32, height: u32) -> Result<Layout, CliError> {
+    if a.bare && a.panel != PanelArg::Some(vec![Panel::Joint]) {
+        return Err(CliError(
+            "--bare draws the joint field only: use it with --panel joint".into(),
+        ));
+    }
+    Ok(match &a.panel {
+        PanelArg::All => Layout::full(width, height, false),
+        PanelArg::Some(panels) if panels.len() == 1 => Layout::single(panels[0], width, height),
+        PanelArg::Some(panels) => {
+            Layout::subset(width, height, panels.contains(&Panel::Plots), panels)
+        }
+    })
+}
+
+/// The state to draw: the scene's start (or the design's default point), overridden by the
+/// command line.
+fn frame_for(design: Option<Design>, a: &RenderArgs) -> Result<Frame, CliError> {
+    let scene = match (&a.scene, &a.preset) {
+        (None, None) => None,
+        (file, preset) => Some(load_scene(file.as_ref(), preset.as_deref())?),
+    };
+    let design = design
+        .or(scene.as_ref().map(|s| s.design))
+        .unwrap_or_default();
+    let (start, start_pose) = match &scene {
+        Some(s) => {
+            let state = s.start_state()?;
+            let (l1, l2) = ik::inverse(&design, state.y, state.phi);
+            ([l1, l2], Some((state.y, state.phi)))
+        }
+        None => (default_joint_point(&design), None),
+    };
+    let l1 = a.l1.unwrap_or(start[0]);
+    let l2 = a.l2.unwrap_or(start[1]);
+    fk::check_lengths(l1, l2)?;
+    let mut frame = Frame::at_joints(design, l1, l2);
+    frame.selected = match (a.select, start_pose) {
+        (Some(k), _) if (1..=6).contains(&k) => k - 1,
+        (Some(k), _) => {
+            return Err(CliError(format!(
+                "--select {k}: there are six solutions, give 1 to 6"
+            )));
+        }
+        // The scene's assembly mode: the solution nearest to its starting pose.
+        (None, Some((y, phi))) if a.l1.is_none() && a.l2.is_none() => {
+            nearest_solution(&frame, y, phi)
+        }
+        _ => 0,
+    };
+    if let Some(s) = &scene {
+        frame.reference_path = s.path();
+        frame.caption = Some(format!("scene: {}", s.name));
+    }
+    frame.theme = match a.theme {
+        ThemeArg::Dark => Theme::Dark,
+        ThemeArg::Light => Theme::Light,
+    };
+    if let Some(v) = a.view {
+        frame.ranges.joint = ViewRange {
+            range: Range2::new(v.l1_min, v.l1_max, v.l2_min, v.l2_max),
+            equal_aspect: false,
+        };
+    }
+    if a.bare {
+        frame.bare = Some(BareColours {
+            inside: R4_COLOUR,
+            outside: OUTSIDE_COLOUR,
+        });
+    }
+    if a.caption.is_some() {
+        frame.caption = a.caption.clone();
+    }
+    Ok(frame)
+}
+
+/// Index of the real solution nearest to the pose `(y, phi)`.
+fn nearest_solution(frame: &Frame, y: f64, phi: f64) -> usize {
+    let distance = |i: usize| {
+        let s = &frame.solutions[i];
+        let dphi = crate::model::fk::wrap_angle(s.phi.re - phi);
+        (s.y.re - y).powi(2) + dphi.powi(2) + s.y.im.powi(2) + s.phi.im.powi(2)
+    };
+    (0..6)
+        .min_by(|&i, &j| distance(i).total_cmp(&distance(j)))
+        .unwrap_or(0)
+}
+
+/// A point inside R4 near the quadruple point that can be encircled (or, where neither can,
+/// the joint point of a generic real pose), so that the default picture shows what matters.
+pub fn default_joint_point(design: &Design) -> [f64; 2] {
+    let r = 0.25 * design.scale();
+    for q in [singular::lambda_pi(design), singular::lambda_0(design)] {
+        if !q.enclosable {
+            continue;
+        }
+        for k in 0..16 {
+            let angle = -std::f64::consts::FRAC_PI_2 + std::f64::consts::TAU * f64::from(k) / 16.0;
+            let (l1, l2) = (q.l1 + r * angle.cos(), q.l2 + r * angle.sin());
+            if l1 > 0.0 && l2 > 0.0 && singular::real_count(design, l1, l2) == 4 {
+                return [l1, l2];
+            }
+        }
+    }
+    let (l1, l2) = ik::inverse(design, 0.8 * design.scale(), 0.4);
+    [l1, l2]
+}
+
+/// Median wall time of `n` calls of `f`, after [`WARM_UP`] untimed ones.
+fn median_time(
+    n: usize,
+    mut f: impl FnMut() -> Result<(), crate::render::RenderError>,
+) -> Result<Duration, CliError> {
+    for _ in 0..WARM_UP {
+        f()?;
+    }
+    let mut times = Vec::with_capacity(n);
+    for _ in 0..n {
+        let t = Instant::now();
+        f()?;
+        times.push(t.elapsed());
+    }
+    times.sort();
+    Ok(times[times.len() / 2])
+}
+
+fn ms(d: Duration) -> f64 {
+    d.as_secs_f64() * 1e3
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn panel_lists_parse() {
+        assert_eq!("all".parse::<PanelArg>(), Ok(PanelArg::All));
+        assert_eq!(
+            "joint, y,joint".parse::<PanelArg>(),
+            Ok(PanelArg::Some(vec![Panel::Joint, Panel::YPlane]))
+        );
+        let e = "joints".parse::<PanelArg>().unwrap_err();
+        assert!(e.contains("unknown panel 'joints'"), "{e}");
+    }
+
+    #[test]
+    fn default_point_is_inside_r4() {
+        for d in [
+            crate::model::PAPER_DESIGN,
+            Design::new(-1.0, -0.2, 0.6, 0.5).unwrap(),
+            Design::new(-0.19, -0.2, 0.6, 0.5).unwrap(),
+        ] {
+            let [l1, l2] = default_joint_point(&d);
+            assert_eq!(singular::real_count(&d, l1, l2), 4, "{d:?}");
+        }
+    }
+}

@@ -1,0 +1,319 @@
+//! Axes: the mapping from a data rectangle to a plot's pixels, "nice" ticks (1-2-5 steps, or
+//! multiples of pi/4 for angles), tick labels, grid lines and axis titles.
+
+use super::frame::Range2;
+use super::layout::Rect;
+use super::palette::Palette;
+use super::shapes::ShapeList;
+use super::text::{Glyphs, HAlign, Span, TextList, VAlign};
+
+/// A data rectangle shown in a pixel rectangle; `y` grows upwards in data, downwards in pixels.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Mapping {
+    /// The plot area in target pixels.
+    pub rect: Rect,
+    /// The data shown there.
+    pub range: Range2,
+}
+
+impl Mapping {
+    /// Pixel position of the data point `(x, y)`.
+    pub fn to_px(&self, x: f64, y: f64) -> [f32; 2] {
+        let u = (x - self.range.x_min) / self.range.width();
+        let v = (self.range.y_max - y) / self.range.height();
+        [
+            self.rect.x + (u * f64::from(self.rect.w)) as f32,
+            self.rect.y + (v * f64::from(self.rect.h)) as f32,
+        ]
+    }
+
+    /// Pixels per data unit along x and y.
+    pub fn scale(&self) -> [f64; 2] {
+        [
+            f64::from(self.rect.w) / self.range.width(),
+            f64::from(self.rect.h) / self.range.height(),
+        ]
+    }
+}
+
+/// How tick values are written.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum TickFormat {
+    /// Decimal numbers (metres): steps of 1, 2 or 5 times a power of ten.
+    Decimal,
+    /// Angles in radians as fractions of pi: `-pi`, `-pi/2`, `0`, `pi/2`, `pi`.
+    Pi,
+}
+
+/// One axis: its title and tick format.
+#[derive(Clone, Copy, Debug)]
+pub struct Axis<'a> {
+    /// The title, e.g. `l` with subscript `1`, then ` (m)`.
+    pub title: &'a [Span<'a>],
+    /// How ticks are chosen and written.
+    pub format: TickFormat,
+}
+
+/// Sizes in points (multiplied by pixels-per-point when drawn).
+pub mod size {
+    /// Panel titles.
+    pub const TITLE: f32 = 20.0;
+    /// Axis titles.
+    pub const AXIS_TITLE: f32 = 18.0;
+    /// Tick labels and marker labels.
+    pub const LABEL: f32 = 16.0;
+    /// Length of a tick mark.
+    pub const TICK: f32 = 6.0;
+}
+
+/// The plot area inside a panel: room on the left for tick labels, at the top for the panel
+/// title and the y-axis title, at the bottom for tick labels and the x-axis title.
+pub fn plot_area(panel: Rect, ppp: f32) -> Rect {
+    panel
+        .inset(66.0 * ppp, 62.0 * ppp, 22.0 * ppp, 58.0 * ppp)
+        .snapped()
+}
+
+/// Tick positions between `min` and `max` with a step of 1, 2 or 5 times a power of ten, about
+/// `target` of them; and the step.
+pub fn nice_ticks(min: f64, max: f64, target: usize) -> (Vec<f64>, f64) {
+    if !(min.is_finite() && max.is_finite() && max > min) {
+        return (Vec::new(), 1.0);
+    }
+    let raw = (max - min) / target.max(1) as f64;
+    let magnitude = 10f64.powf(raw.log10().floor());
+    let step = [1.0, 2.0, 5.0, 10.0]
+        .iter()
+        .map(|m| m * magnitude)
+        .find(|s| *s >= raw)
+        .unwrap_or(10.0 * magnitude);
+    let first = (min / step).ceil() as i64;
+    let last = (max / step).floor() as i64;
+    let ticks = (first..=last).map(|k| k as f64 * step).collect();
+    (ticks, step)
+}
+
+/// A tick value written with as many decimals as the step needs, with a true minus sign.
+pub fn format_decimal(value: f64, step: f64) -> String {
+    let decimals = (-step.log10().floor()).max(0.0) as usize;
+    let text = format!("{:.*}", decimals, value.abs());
+    let is_zero = text.chars().all(|c| c == '0' || c == '.');
+    if value < 0.0 && !is_zero {
+        format!("\u{2212}{text}")
+    } else {
+        text
+    }
+}
+
+/// Multiples of pi/2 in `[min, max]` (of pi where fewer than 4 ticks fit), labelled as
+/// fractions of pi.
+pub fn pi_ticks(min: f64, max: f64, target: usize) -> Vec<(f64, String)> {
+    use std::f64::consts::PI;
+    if !(min.is_finite() && max.is_finite() && max > min) {
+        return Vec::new();
+    }
+    let den: i64 = if target >= 4 { 2 } else { 1 };
+    let step = PI / den as f64;
+    let first = (min / step - 1e-9).ceil() as i64;
+    let last = (max / step + 1e-9).floor() as i64;
+    (first..=last)
+        .map(|k| (k as f64 * step, pi_label(k, den)))
+        .collect()
+}
+
+/// `k / den` of pi, reduced: `0`, `pi`, `-pi/2`, `3pi/2`.
+fn pi_label(k: i64, den: i64) -> String {
+    if k == 0 {
+        return "0".into();
+    }
+    let g = gcd(k.abs(), den);
+    let (num, den) = (k / g, den / g);
+    let sign = if num < 0 { "\u{2212}" } else { "" };
+    let n = num.abs();
+    let numerator = if n == 1 {
+        "\u{3c0}".to_string()
+    } else {
+        format!("{n}\u{3c0}")
+    };
+    if den == 1 {
+        format!("{sign}{numerator}")
+    } else {
+        format!("{sign}{numerator}/{den}")
+    }
+}
+
+fn gcd(a: i64, b: i64) -> i64 {
+    if b == 0 { a.max(1) } else { gcd(b, a % b) }
+}
+
+/// Ticks along one axis: positions and labels.
+fn ticks(format: TickFormat, min: f64, max: f64, length_px: f32, ppp: f32) -> Vec<(f64, String)> {
+    // About one tick per 90 points of axis.
+    let target = ((length_px / (90.0 * ppp)).round() as usize).clamp(2, 10);
+    match format {
+        TickFormat::Decimal => {
+            let (values, step) = nice_ticks(min, max, target);
+            values
+                .into_iter()
+                .map(|v| (v, format_decimal(v, step)))
+                .collect()
+        }
+        TickFormat::Pi => pi_ticks(min, max, target),
+    }
+}
+
+/// Draws the plot frame, grid lines, ticks, tick labels and both axis titles around `map`.
+#[allow(clippy::too_many_arguments)]
+pub fn draw_axes(
+    shapes: &mut ShapeList,
+    text: &mut TextList,
+    glyphs: &mut Glyphs,
+    palette: &Palette,
+    ppp: f32,
+    map: &Mapping,
+    x: Axis<'_>,
+    y: Axis<'_>,
+) {
+    let r = map.rect;
+    let line = 1.0 * ppp;
+    let tick = size::TICK * ppp;
+    let label = (size::LABEL * ppp).round();
+    let x_ticks = ticks(x.format, map.range.x_min, map.range.x_max, r.w, ppp);
+    let y_ticks = ticks(y.format, map.range.y_min, map.range.y_max, r.h, ppp);
+
+    for (v, s) in &x_ticks {
+        let px = map.to_px(*v, map.range.y_min)[0].round() + 0.5;
+        shapes.segment([px, r.y], [px, r.bottom()], line, palette.grid);
+        shapes.segment(
+            [px, r.bottom()],
+            [px, r.bottom() + tick],
+            1.5 * ppp,
+            palette.axis,
+        );
+        text.text(
+            glyphs,
+            s,
+            [px, r.bottom() + tick + 5.0 * ppp],
+            label,
+            palette.text,
+            HAlign::Center,
+            VAlign::Top,
+        );
+    }
+    for (v, s) in &y_ticks {
+        let py = map.to_px(map.range.x_min, *v)[1].round() + 0.5;
+        shapes.segment([r.x, py], [r.right(), py], line, palette.grid);
+        shapes.segment([r.x - tick, py], [r.x, py], 1.5 * ppp, palette.axis);
+        text.text(
+            glyphs,
+            s,
+            [r.x - tick - 5.0 * ppp, py],
+            label,
+            palette.text,
+            HAlign::Right,
+            VAlign::Center,
+        );
+    }
+    shapes.rect_outline(r, 1.5 * ppp, palette.axis);
+
+    // x title centred below the tick labels; y title above the plot's top-left corner.
+    let title = (size::AXIS_TITLE * ppp).round();
+    text.rich(
+        glyphs,
+        x.title,
+        [
+            r.x + 0.5 * r.w,
+            r.bottom() + tick + 5.0 * ppp + label + 10.0 * ppp,
+        ],
+        title,
+        palette.text,
+        HAlign::Center,
+        VAlign::Top,
+    );
+    text.rich(
+        glyphs,
+        y.title,
+        [r.x, r.y - 10.0 * ppp],
+        title,
+        palette.text,
+        HAlign::Left,
+        VAlign::Baseline,
+    );
+}
+
+/// Draws a panel's border and its title at the top-left corner.
+pub fn draw_panel_frame(
+    shapes: &mut ShapeList,
+    text: &mut TextList,
+    glyphs: &mut Glyphs,
+    palette: &Palette,
+    ppp: f32,
+    panel: Rect,
+    title: &str,
+) {
+    shapes.rect_outline(panel, 1.0 * ppp, palette.panel_border);
+    text.text(
+        glyphs,
+        title,
+        [panel.x + 14.0 * ppp, panel.y + 12.0 * ppp],
+        (size::TITLE * ppp).round(),
+        palette.text,
+        HAlign::Left,
+        VAlign::Top,
+    );
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn nice_ticks_use_1_2_5_steps() {
+        let (t, s) = nice_ticks(0.0, 2.4, 5);
+        assert_eq!(s, 0.5);
+        assert_eq!(t, vec![0.0, 0.5, 1.0, 1.5, 2.0]);
+        let (_, s) = nice_ticks(-0.13, 0.13, 5);
+        assert!((s - 0.1).abs() < 1e-12, "{s}");
+        let (_, s) = nice_ticks(0.0, 7.0, 4);
+        assert_eq!(s, 2.0);
+        assert!(nice_ticks(1.0, 1.0, 4).0.is_empty());
+        assert!(nice_ticks(f64::NAN, 1.0, 4).0.is_empty());
+    }
+
+    #[test]
+    fn decimals_follow_the_step() {
+        assert_eq!(format_decimal(0.5, 0.5), "0.5");
+        assert_eq!(format_decimal(-0.25, 0.05), "\u{2212}0.25");
+        assert_eq!(format_decimal(2.0, 1.0), "2");
+        assert_eq!(format_decimal(-1e-17, 0.5), "0.0");
+        assert_eq!(format_decimal(10.0, 5.0), "10");
+    }
+
+    #[test]
+    fn pi_ticks_cover_the_circle() {
+        use std::f64::consts::PI;
+        let t = pi_ticks(-PI, PI, 5);
+        let labels: Vec<&str> = t.iter().map(|(_, s)| s.as_str()).collect();
+        assert_eq!(
+            labels,
+            [
+                "\u{2212}\u{3c0}",
+                "\u{2212}\u{3c0}/2",
+                "0",
+                "\u{3c0}/2",
+                "\u{3c0}"
+            ]
+        );
+        assert!((t[0].0 + PI).abs() < 1e-12);
+    }
+
+    #[test]
+    fn mapping_puts_y_up() {
+        let m = Mapping {
+            rect: Rect::new(10.0, 20.0, 100.0, 50.0),
+            range: Range2::new(0.0, 1.0, 0.0, 1.0),
+        };
+        assert_eq!(m.to_px(0.0, 0.0), [10.0, 70.0]);
+        assert_eq!(m.to_px(1.0, 1.0), [110.0, 20.0]);
+    }
+}

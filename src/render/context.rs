@@ -1,0 +1,187 @@
+//! [`GpuContext`]: instance, adapter, device and queue; one context serves offscreen targets and
+//! (later) a window surface.
+//!
+//! The instance is created first and kept, so a window surface can be created from it and passed
+//! to [`GpuContext::with_instance`] as the surface the adapter must be able to present to.
+//! Offscreen use passes `None`. Adapters are tried backend by backend (Vulkan first, then GL),
+//! so on a machine with no GPU Mesa's lavapipe (Vulkan) wins over llvmpipe (GL).
+
+use super::error::RenderError;
+
+/// Which backends to try, and in which order.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum BackendPreference {
+    /// Vulkan first, then GL.
+    #[default]
+    Auto,
+    /// Vulkan only.
+    Vulkan,
+    /// GL (EGL on Linux) only.
+    Gl,
+}
+
+impl BackendPreference {
+    /// Parses `auto`, `vulkan`/`vk` or `gl`/`gles`/`opengl` (case-insensitive).
+    pub fn from_name(name: &str) -> Option<Self> {
+        match name.to_ascii_lowercase().as_str() {
+            "auto" => Some(Self::Auto),
+            "vulkan" | "vk" => Some(Self::Vulkan),
+            "gl" | "gles" | "opengl" => Some(Self::Gl),
+            _ => None,
+        }
+    }
+
+    /// Reads the standard `WGPU_BACKEND` variable (`vulkan`, `gl`), if set to one of ours.
+    pub fn from_env() -> Option<Self> {
+        let backends = wgpu::Backends::from_env()?;
+        if backends == wgpu::Backends::VULKAN {
+            Some(Self::Vulkan)
+        } else if backends == wgpu::Backends::GL {
+            Some(Self::Gl)
+        } else {
+            Some(Self::Auto)
+        }
+    }
+
+    /// Backends in the order they are tried.
+    fn order(self) -> &'static [wgpu::Backends] {
+        match self {
+            Self::Auto => &[wgpu::Backends::VULKAN, wgpu::Backends::GL],
+            Self::Vulkan => &[wgpu::Backends::VULKAN],
+            Self::Gl => &[wgpu::Backends::GL],
+        }
+    }
+
+    /// All backends the instance must enable.
+    fn instance_backends(self) -> wgpu::Backends {
+        self.order()
+            .iter()
+            .fold(wgpu::Backends::empty(), |acc, b| acc | *b)
+    }
+}
+
+/// A device and queue plus what they were created from.
+pub struct GpuContext {
+    /// Kept so window surfaces can be created later from the same instance.
+    pub instance: wgpu::Instance,
+    /// The chosen adapter.
+    pub adapter: wgpu::Adapter,
+    /// The logical device.
+    pub device: wgpu::Device,
+    /// The device's queue.
+    pub queue: wgpu::Queue,
+    /// Name, backend, device type of the adapter.
+    pub adapter_info: wgpu::AdapterInfo,
+}
+
+impl GpuContext {
+    /// Creates an instance with the backends `preference` may use and no display handle.
+    ///
+    /// For a window on GL (Wayland in particular) the instance also needs the display handle:
+    /// use `InstanceDescriptor::new_with_display_handle` there instead.
+    pub fn create_instance(preference: BackendPreference) -> wgpu::Instance {
+        let mut desc = wgpu::InstanceDescriptor::new_without_display_handle();
+        desc.backends = preference.instance_backends();
+        wgpu::Instance::new(desc)
+    }
+
+    /// Headless context: creates an instance, picks an adapter, creates the device.
+    pub fn new_headless(preference: BackendPreference) -> Result<Self, RenderError> {
+        let instance = Self::create_instance(preference);
+        pollster::block_on(Self::with_instance(instance, preference, None))
+    }
+
+    /// Picks an adapter from `instance` (backend by backend, in `preference` order; within one
+    /// backend the most capable device type) that can present to `compatible_surface` if one is
+    /// given, and creates a device with the adapter's own limits.
+    pub async fn with_instance(
+        instance: wgpu::Instance,
+        preference: BackendPreference,
+        compatible_surface: Option<&wgpu::Surface<'_>>,
+    ) -> Result<Self, RenderError> {
+        let adapter = pick_adapter(&instance, preference, compatible_surface)
+            .await
+            .ok_or_else(|| RenderError::NoAdapter {
+                tried: preference
+                    .order()
+                    .iter()
+                    .map(|b| backend_name(*b))
+                    .collect::<Vec<_>>()
+                    .join(", "),
+            })?;
+        let adapter_info = adapter.get_info();
+        let (device, queue) = adapter
+            .request_device(&wgpu::DeviceDescriptor {
+                label: Some("rprpr device"),
+                required_features: wgpu::Features::empty(),
+                // The adapter's own limits: on lavapipe/llvmpipe these are what the CPU driver
+                // offers (e.g. the largest texture), and GL would fail wgpu's default limits.
+                required_limits: adapter.limits(),
+                experimental_features: wgpu::ExperimentalFeatures::disabled(),
+                memory_hints: wgpu::MemoryHints::Performance,
+                trace: wgpu::Trace::Off,
+            })
+            .await?;
+        Ok(Self {
+            instance,
+            adapter,
+            device,
+            queue,
+            adapter_info,
+        })
+    }
+
+    /// The largest texture side this device accepts, in pixels.
+    pub fn max_texture_side(&self) -> u32 {
+        self.device.limits().max_texture_dimension_2d
+    }
+
+    /// One line for logs: `"llvmpipe (LLVM 15.0.6, 256 bits)" (Vulkan, Cpu, driver ...)`.
+    pub fn describe(&self) -> String {
+        let i = &self.adapter_info;
+        format!(
+            "\"{}\" ({:?}, {:?}, driver \"{}\" {})",
+            i.name, i.backend, i.device_type, i.driver, i.driver_info
+        )
+    }
+}
+
+/// First backend in order that has a usable adapter; the best device type within it.
+async fn pick_adapter(
+    instance: &wgpu::Instance,
+    preference: BackendPreference,
+    compatible_surface: Option<&wgpu::Surface<'_>>,
+) -> Option<wgpu::Adapter> {
+    for &backends in preference.order() {
+        let adapters = instance.enumerate_adapters(backends).await;
+        let best = adapters
+            .into_iter()
+            .filter(|a| compatible_surface.is_none_or(|s| a.is_surface_supported(s)))
+            .min_by_key(|a| device_type_rank(a.get_info().device_type));
+        if best.is_some() {
+            return best;
+        }
+    }
+    None
+}
+
+/// Lower is better.
+fn device_type_rank(t: wgpu::DeviceType) -> u8 {
+    match t {
+        wgpu::DeviceType::DiscreteGpu => 0,
+        wgpu::DeviceType::IntegratedGpu => 1,
+        wgpu::DeviceType::VirtualGpu => 2,
+        wgpu::DeviceType::Cpu => 3,
+        wgpu::DeviceType::Other => 4,
+    }
+}
+
+fn backend_name(b: wgpu::Backends) -> &'static str {
+    if b == wgpu::Backends::VULKAN {
+        "Vulkan"
+    } else if b == wgpu::Backends::GL {
+        "GL"
+    } else {
+        "other"
+    }
+}

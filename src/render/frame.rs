@@ -1,0 +1,282 @@
+//! [`Frame`]: the plain description of one picture. Built by the CLI or the app from the
+//! model's state; the renderer reads it and knows nothing else about the world.
+
+use super::palette::Theme;
+use crate::model::dynamics::Sample;
+use crate::model::{Design, Solution, fk};
+
+/// An axis-aligned rectangle of a data plane: `x` from `x_min` to `x_max` (left to right) and
+/// `y` from `y_min` to `y_max` (bottom to top).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Range2 {
+    /// Left edge.
+    pub x_min: f64,
+    /// Right edge.
+    pub x_max: f64,
+    /// Bottom edge.
+    pub y_min: f64,
+    /// Top edge.
+    pub y_max: f64,
+}
+
+impl Range2 {
+    /// The rectangle `[x_min, x_max] x [y_min, y_max]`.
+    pub const fn new(x_min: f64, x_max: f64, y_min: f64, y_max: f64) -> Self {
+        Range2 {
+            x_min,
+            x_max,
+            y_min,
+            y_max,
+        }
+    }
+
+    /// Width in data units.
+    pub fn width(&self) -> f64 {
+        self.x_max - self.x_min
+    }
+
+    /// Height in data units.
+    pub fn height(&self) -> f64 {
+        self.y_max - self.y_min
+    }
+
+    /// Whether both spans are finite and positive.
+    pub fn is_valid(&self) -> bool {
+        [self.x_min, self.x_max, self.y_min, self.y_max]
+            .iter()
+            .all(|v| v.is_finite())
+            && self.width() > 0.0
+            && self.height() > 0.0
+    }
+
+    /// This rectangle grown along one axis so that one data unit spans as many pixels
+    /// horizontally as vertically on a `width_px` x `height_px` plot (equal aspect); it grows
+    /// about its centre, or away from its minimum corner with [`Anchor::Min`].
+    pub fn fit_aspect(&self, width_px: f32, height_px: f32, anchor: Anchor) -> Range2 {
+        if !(width_px > 0.0 && height_px > 0.0) {
+            return *self;
+        }
+        let want = f64::from(width_px) / f64::from(height_px);
+        let have = self.width() / self.height();
+        let (cx, cy) = (
+            0.5 * (self.x_min + self.x_max),
+            0.5 * (self.y_min + self.y_max),
+        );
+        if have < want {
+            let span = self.height() * want;
+            let x0 = match anchor {
+                Anchor::Centre => cx - 0.5 * span,
+                Anchor::Min => self.x_min,
+            };
+            Range2::new(x0, x0 + span, self.y_min, self.y_max)
+        } else {
+            let span = self.width() / want;
+            let y0 = match anchor {
+                Anchor::Centre => cy - 0.5 * span,
+                Anchor::Min => self.y_min,
+            };
+            Range2::new(self.x_min, self.x_max, y0, y0 + span)
+        }
+    }
+}
+
+/// Which point of a rectangle stays put when [`Range2::fit_aspect`] widens it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Anchor {
+    /// The centre (for planes centred on 0, like the complex y plane).
+    Centre,
+    /// The minimum corner (for the joint plane, which starts near zero length).
+    Min,
+}
+
+/// The data rectangle a view shows and whether it is widened to equal aspect.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ViewRange {
+    /// The rectangle that must be visible.
+    pub range: Range2,
+    /// Grow `range` (about its centre) so that both axes have the same scale. Without it the
+    /// rectangle fills the plot exactly.
+    pub equal_aspect: bool,
+}
+
+/// What each view shows of its plane.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ViewRanges {
+    /// Joint space: `x = l1`, `y = l2`, metres.
+    pub joint: ViewRange,
+    /// Task space: `phi` always spans `[-pi, pi]`; this is the span of `y`, metres.
+    pub task_y: [f64; 2],
+    /// The complex `y` plane: `x = Re y`, `y = Im y`, metres.
+    pub y_plane: ViewRange,
+}
+
+impl ViewRanges {
+    /// Ranges that frame the design well: both quadruple points with the part of R4 around
+    /// them in joint space, the task-space curves, and the solutions in the y plane.
+    pub fn for_design(design: &Design, solutions: &[Solution; 6]) -> ViewRanges {
+        let scale = design.scale();
+        ViewRanges {
+            joint: ViewRange {
+                range: default_joint_range(design),
+                equal_aspect: true,
+            },
+            task_y: [-2.0 * scale, 2.0 * scale],
+            y_plane: ViewRange {
+                range: fit_y_plane(solutions, scale),
+                equal_aspect: true,
+            },
+        }
+    }
+}
+
+/// A square of the joint plane from near 0 to well beyond the farther quadruple point: R4 is a
+/// band along the diagonal `l1 ~ l2`, and both lambda points and the curve's corners near them
+/// are what a student looks at.
+pub fn default_joint_range(design: &Design) -> Range2 {
+    let Design { a1, a2, b1, b2 } = *design;
+    let lambda = [
+        (b1 - a1).abs(),
+        (b2 + a2).abs(),
+        (a1 + b1).abs(),
+        (b2 - a2).abs(),
+    ];
+    let far = lambda.iter().fold(0.0_f64, |m, v| m.max(*v));
+    let hi = 1.45 * far + 0.25 * design.scale();
+    let lo = -0.04 * hi;
+    Range2::new(lo, hi, lo, hi)
+}
+
+/// A square about 0 of the complex y plane that holds all six solutions with a margin.
+pub fn fit_y_plane(solutions: &[Solution; 6], scale: f64) -> Range2 {
+    let reach = solutions
+        .iter()
+        .map(|s| s.y.re.abs().max(s.y.im.abs()))
+        .filter(|v| v.is_finite())
+        .fold(0.5 * scale, f64::max);
+    let half = 1.25 * reach;
+    Range2::new(-half, half, -half, half)
+}
+
+/// The orbit camera of the phi cylinder view.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CylinderCamera {
+    /// Rotation about the cylinder's axis, radians.
+    pub yaw: f32,
+    /// Elevation above the plane of the real circle, radians.
+    pub pitch: f32,
+    /// Magnification, 1 = the cylinder fits the panel.
+    pub zoom: f32,
+}
+
+impl Default for CylinderCamera {
+    fn default() -> Self {
+        CylinderCamera {
+            yaw: 0.6,
+            pitch: 0.45,
+            zoom: 1.0,
+        }
+    }
+}
+
+/// Everything one picture shows. Plain data: no GPU types.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Frame {
+    /// The robot's design.
+    pub design: Design,
+    /// The current joint point `(l1, l2)`, metres.
+    pub joints: [f64; 2],
+    /// The six solutions, tracked: index `i` is the same continuously varying solution from
+    /// frame to frame, and is drawn in colour `i` in every view.
+    pub solutions: [Solution; 6],
+    /// Index (0..6) of the selected solution, the one the robot view shows.
+    pub selected: usize,
+    /// Joint points visited so far, oldest first.
+    pub trail: Vec<[f64; 2]>,
+    /// The PD controller's current reference `(l1, l2)`, when the dynamics run.
+    pub reference: Option<[f64; 2]>,
+    /// The reference path (the keyframes joined), drawn faintly in joint space.
+    pub reference_path: Vec<[f64; 2]>,
+    /// Recorded dynamics samples, for the time plots.
+    pub samples: Vec<Sample>,
+    /// Current simulation time, s, when there is one.
+    pub time: Option<f64>,
+    /// Dark or light.
+    pub theme: Theme,
+    /// What each view shows of its plane.
+    pub ranges: ViewRanges,
+    /// The phi cylinder's camera.
+    pub camera: CylinderCamera,
+    /// A line of text shown at the top right of the picture.
+    pub caption: Option<String>,
+    /// Draw the joint view bare: only the field over exactly `ranges.joint.range` (no equal
+    /// aspect, no margins, axes, labels or markers), R4 and the rest in these two colours.
+    pub bare: Option<BareColours>,
+}
+
+/// The two colours of a bare joint field, as sRGB bytes (they come out exactly).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct BareColours {
+    /// Pixels with four real solutions.
+    pub inside: [u8; 3],
+    /// Pixels with none.
+    pub outside: [u8; 3],
+}
+
+impl Frame {
+    /// A frame at joint point `(l1, l2)` with the solutions of [`fk::solve`], solution 0
+    /// selected, default ranges and the dark theme.
+    pub fn at_joints(design: Design, l1: f64, l2: f64) -> Frame {
+        let solutions = fk::solve(&design, l1, l2).solutions;
+        Frame::with_solutions(design, [l1, l2], solutions)
+    }
+
+    /// A frame with the given (tracked) solutions, solution 0 selected, default ranges.
+    pub fn with_solutions(design: Design, joints: [f64; 2], solutions: [Solution; 6]) -> Frame {
+        Frame {
+            design,
+            joints,
+            solutions,
+            selected: 0,
+            trail: Vec::new(),
+            reference: None,
+            reference_path: Vec::new(),
+            samples: Vec::new(),
+            time: None,
+            theme: Theme::Dark,
+            ranges: ViewRanges::for_design(&design, &solutions),
+            camera: CylinderCamera::default(),
+            caption: None,
+            bare: None,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn fit_aspect_grows_the_short_side() {
+        let r = Range2::new(0.0, 2.0, 0.0, 2.0).fit_aspect(200.0, 100.0, Anchor::Centre);
+        assert_eq!(r, Range2::new(-1.0, 3.0, 0.0, 2.0));
+        let r = Range2::new(0.0, 2.0, 0.0, 2.0).fit_aspect(100.0, 200.0, Anchor::Centre);
+        assert_eq!(r, Range2::new(0.0, 2.0, -1.0, 3.0));
+        let r = Range2::new(0.0, 2.0, 0.0, 2.0).fit_aspect(200.0, 100.0, Anchor::Min);
+        assert_eq!(r, Range2::new(0.0, 4.0, 0.0, 2.0));
+    }
+
+    #[test]
+    fn default_joint_range_holds_both_quadruple_points() {
+        for design in [
+            crate::model::PAPER_DESIGN,
+            Design::new(-1.0, -0.2, 0.6, 0.5).unwrap(),
+        ] {
+            let r = default_joint_range(&design);
+            let q0 = crate::model::singular::lambda_0(&design);
+            let qpi = crate::model::singular::lambda_pi(&design);
+            for (l1, l2) in [(q0.l1, q0.l2), (qpi.l1, qpi.l2)] {
+                assert!(l1 > r.x_min && l1 < r.x_max && l2 > r.y_min && l2 < r.y_max);
+            }
+        }
+    }
+}

@@ -1,0 +1,71 @@
+//! [`InstanceBuffer`]: a GPU vertex buffer of per-instance data, sized with headroom and
+//! rewritten in place each frame with `queue.write_buffer`. It grows (doubling) only when a
+//! frame needs more than it has ever held, so after warm-up no frame allocates.
+
+use std::marker::PhantomData;
+
+/// A growable instance buffer of `T`.
+#[derive(Debug)]
+pub struct InstanceBuffer<T: bytemuck::Pod> {
+    buffer: wgpu::Buffer,
+    capacity: usize,
+    len: usize,
+    label: &'static str,
+    _marker: PhantomData<T>,
+}
+
+impl<T: bytemuck::Pod> InstanceBuffer<T> {
+    /// A buffer for `capacity` instances.
+    pub fn new(device: &wgpu::Device, label: &'static str, capacity: usize) -> Self {
+        let capacity = capacity.max(1);
+        InstanceBuffer {
+            buffer: Self::create(device, label, capacity),
+            capacity,
+            len: 0,
+            label,
+            _marker: PhantomData,
+        }
+    }
+
+    fn create(device: &wgpu::Device, label: &'static str, capacity: usize) -> wgpu::Buffer {
+        device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some(label),
+            size: (capacity * std::mem::size_of::<T>()) as u64,
+            usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        })
+    }
+
+    /// Replaces the contents with `data`, growing the buffer first if it is too small.
+    pub fn upload(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, data: &[T]) {
+        if data.len() > self.capacity {
+            self.capacity = data.len().next_power_of_two();
+            self.buffer = Self::create(device, self.label, self.capacity);
+        }
+        if !data.is_empty() {
+            queue.write_buffer(&self.buffer, 0, bytemuck::cast_slice(data));
+        }
+        self.len = data.len();
+    }
+
+    /// Number of instances uploaded by the last [`Self::upload`].
+    pub fn len(&self) -> usize {
+        self.len
+    }
+
+    /// Whether the last upload was empty.
+    pub fn is_empty(&self) -> bool {
+        self.len == 0
+    }
+
+    /// How many instances fit without growing.
+    pub fn capacity(&self) -> usize {
+        self.capacity
+    }
+
+    /// The part of the buffer holding the uploaded instances.
+    pub fn slice(&self) -> wgpu::BufferSlice<'_> {
+        self.buffer
+            .slice(..(self.len.max(1) * std::mem::size_of::<T>()) as u64)
+    }
+}

@@ -1,0 +1,260 @@
+//! The joint-space view (paper p2): the field of R4 computed per pixel in
+//! `shaders/joint_field.wgsl`, the quadruple points (lambda_0 a magenta circle, lambda_pi a green
+//! square, as in the paper), the trail, the PD reference, the current joint point (a small white
+//! square) and axes in metres.
+
+use super::axes::{self, Axis, Mapping, TickFormat};
+use super::error::RenderError;
+use super::frame::{Anchor, Frame, Range2};
+use super::layout::{Panel, Rect};
+use super::overlay::{Overlay, Pipelines, PrepareContext, restrict_to, unrestrict};
+use super::palette::Rgba;
+use super::shapes::Paint;
+use super::text::{HAlign, Span, VAlign};
+use super::view::View;
+use crate::model::singular;
+
+const FLAG_BARE: u32 = 1;
+
+/// Uniform block; layout matches `Uniforms` in `joint_field.wgsl` (112 bytes).
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
+struct Uniforms {
+    design: [f32; 4],
+    range: [f32; 4],
+    viewport: [f32; 4],
+    r4: [f32; 4],
+    outside: [f32; 4],
+    curve: [f32; 4],
+    curve_width: f32,
+    flags: u32,
+    pad: [f32; 2],
+}
+
+/// The joint-space view.
+#[derive(Debug)]
+pub struct JointView {
+    pipeline: wgpu::RenderPipeline,
+    uniforms: wgpu::Buffer,
+    bind_group: wgpu::BindGroup,
+    overlay: Overlay,
+    /// Where the field goes this frame, in target pixels.
+    plot: Rect,
+    target: [u32; 2],
+}
+
+impl JointView {
+    /// Compiles the field shader for targets of `format`.
+    pub fn new(
+        device: &wgpu::Device,
+        format: wgpu::TextureFormat,
+        pipelines: &Pipelines,
+    ) -> Result<Self, RenderError> {
+        let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
+        let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("joint_field.wgsl"),
+            source: wgpu::ShaderSource::Wgsl(include_str!("../../shaders/joint_field.wgsl").into()),
+        });
+        let (uniforms, layout, bind_group) = super::util::uniform_binding::<Uniforms>(
+            device,
+            "joint field uniforms",
+            wgpu::ShaderStages::FRAGMENT,
+        );
+        let pipeline =
+            super::util::fullscreen_pipeline(device, "joint field", &shader, &layout, format);
+        if let Some(error) = pollster::block_on(scope.pop()) {
+            return Err(RenderError::Validation(error.to_string()));
+        }
+        Ok(JointView {
+            pipeline,
+            uniforms,
+            bind_group,
+            overlay: Overlay::new(device, pipelines),
+            plot: Rect::new(0.0, 0.0, 0.0, 0.0),
+            target: [1, 1],
+        })
+    }
+}
+
+/// The part of the joint plane shown in a plot of the given size.
+pub fn shown_range(frame: &Frame, plot: Rect) -> Range2 {
+    let r = frame.ranges.joint;
+    if r.equal_aspect && frame.bare.is_none() {
+        r.range.fit_aspect(plot.w, plot.h, Anchor::Min)
+    } else {
+        r.range
+    }
+}
+
+impl View for JointView {
+    fn panel(&self) -> Panel {
+        Panel::Joint
+    }
+
+    fn prepare(
+        &mut self,
+        cx: &mut PrepareContext<'_>,
+        frame: &Frame,
+        viewport: Rect,
+    ) -> Result<(), RenderError> {
+        let p = cx.palette;
+        let ppp = cx.ppp;
+        self.target = cx.target;
+        self.overlay.begin();
+        self.plot = if frame.bare.is_some() {
+            viewport.snapped()
+        } else {
+            axes::plot_area(viewport, ppp)
+        };
+        let range = shown_range(frame, self.plot);
+        let (r4, outside, flags) = match frame.bare {
+            Some(b) => (
+                Rgba::from_srgb8(b.inside),
+                Rgba::from_srgb8(b.outside),
+                FLAG_BARE,
+            ),
+            None => (p.r4, p.outside, 0),
+        };
+        let d = frame.design;
+        let u = Uniforms {
+            design: [d.a1, d.a2, d.b1, d.b2].map(|v| v as f32),
+            range: [range.x_min, range.x_max, range.y_min, range.y_max].map(|v| v as f32),
+            viewport: [self.plot.x, self.plot.y, self.plot.w, self.plot.h],
+            r4: r4.to_array(),
+            outside: outside.to_array(),
+            curve: p.curve.to_array(),
+            curve_width: 2.5 * ppp,
+            flags,
+            pad: [0.0; 2],
+        };
+        cx.queue
+            .write_buffer(&self.uniforms, 0, bytemuck::bytes_of(&u));
+        if frame.bare.is_none() {
+            self.overlay_for(cx, frame, viewport, range);
+        }
+        self.overlay.upload(cx);
+        Ok(())
+    }
+
+    fn draw(&self, pass: &mut wgpu::RenderPass<'_>) {
+        if restrict_to(pass, self.plot, self.target) {
+            pass.set_pipeline(&self.pipeline);
+            pass.set_bind_group(0, &self.bind_group, &[]);
+            pass.draw(0..3, 0..1);
+            unrestrict(pass, self.target);
+        }
+        self.overlay.draw(pass);
+    }
+}
+
+impl JointView {
+    /// Axes, markers, trail and labels.
+    fn overlay_for(
+        &mut self,
+        cx: &mut PrepareContext<'_>,
+        frame: &Frame,
+        viewport: Rect,
+        range: Range2,
+    ) {
+        let p = cx.palette;
+        let ppp = cx.ppp;
+        let map = Mapping {
+            rect: self.plot,
+            range,
+        };
+        let o = &mut self.overlay;
+        axes::draw_panel_frame(
+            &mut o.shapes,
+            &mut o.text,
+            cx.glyphs,
+            p,
+            ppp,
+            viewport,
+            Panel::Joint.title(),
+        );
+        axes::draw_axes(
+            &mut o.shapes,
+            &mut o.text,
+            cx.glyphs,
+            p,
+            ppp,
+            &map,
+            Axis {
+                title: &[Span::normal("l"), Span::sub("1"), Span::normal("  (m)")],
+                format: TickFormat::Decimal,
+            },
+            Axis {
+                title: &[Span::normal("l"), Span::sub("2"), Span::normal("  (m)")],
+                format: TickFormat::Decimal,
+            },
+        );
+
+        o.shapes.set_clip(self.plot);
+        let to_px = |q: &[f64; 2]| map.to_px(q[0], q[1]);
+        if frame.reference_path.len() > 1 {
+            let path: Vec<[f32; 2]> = frame.reference_path.iter().map(to_px).collect();
+            let faint = p.reference.mix(p.r4, 0.45).with_alpha(1.0);
+            o.shapes.polyline(&path, 1.5 * ppp, faint);
+        }
+        if frame.trail.len() > 1 {
+            let trail: Vec<[f32; 2]> = frame.trail.iter().map(to_px).collect();
+            o.shapes
+                .polyline(&trail, 2.0 * ppp, p.trail.with_alpha(1.0));
+        }
+
+        // Quadruple points, labelled.
+        let q0 = singular::lambda_0(&frame.design);
+        let qpi = singular::lambda_pi(&frame.design);
+        let c0 = map.to_px(q0.l1, q0.l2);
+        let cpi = map.to_px(qpi.l1, qpi.l2);
+        let halo = Paint::stroke(p.outside, 5.5 * ppp);
+        o.shapes.circle(c0, 9.0 * ppp, halo);
+        o.shapes.ring(c0, 9.0 * ppp, 3.0 * ppp, p.lambda_0);
+        o.shapes.square(cpi, 8.0 * ppp, halo);
+        o.shapes
+            .square(cpi, 8.0 * ppp, Paint::stroke(p.lambda_pi, 3.0 * ppp));
+
+        if let Some(r) = frame.reference {
+            let c = to_px(&r);
+            let arm = 7.0 * ppp;
+            o.shapes.segment(
+                [c[0] - arm, c[1]],
+                [c[0] + arm, c[1]],
+                2.0 * ppp,
+                p.reference,
+            );
+            o.shapes.segment(
+                [c[0], c[1] - arm],
+                [c[0], c[1] + arm],
+                2.0 * ppp,
+                p.reference,
+            );
+            o.shapes.ring(c, 0.6 * arm, 1.5 * ppp, p.reference);
+        }
+
+        // The current joint point: the paper's small white square.
+        let j = to_px(&frame.joints);
+        o.shapes.square(
+            j,
+            6.0 * ppp,
+            Paint::filled_outlined(p.marker, p.marker_outline, 1.5 * ppp),
+        );
+        o.shapes.clear_clip();
+
+        let label = (axes::size::LABEL * ppp).round();
+        let offset = 11.0 * ppp;
+        for (c, sub) in [(c0, "0"), (cpi, "\u{3c0}")] {
+            if self.plot.contains(c) {
+                o.text.rich(
+                    cx.glyphs,
+                    &[Span::normal("\u{3bb}"), Span::sub(sub)],
+                    [c[0] + offset, c[1] - offset],
+                    label + 2.0,
+                    p.text,
+                    HAlign::Left,
+                    VAlign::Baseline,
+                );
+            }
+        }
+    }
+}

@@ -1,0 +1,237 @@
+//! Where the panels go: pixel rectangles of the target for each view.
+//!
+//! The full frame follows the paper's Fig. 2: the robot (p1) top left, the joint space (p2) and
+//! the task space (p4) beside it, the control area (p3) bottom left (left empty here: the
+//! window's UI draws it), the phi cylinder (p5) and the complex y plane (p6) beside that, and
+//! optionally a strip of time plots along the bottom.
+
+/// A rectangle in target pixels, origin at the top-left corner, `y` down.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Rect {
+    /// Left edge.
+    pub x: f32,
+    /// Top edge.
+    pub y: f32,
+    /// Width.
+    pub w: f32,
+    /// Height.
+    pub h: f32,
+}
+
+impl Rect {
+    /// The rectangle with top-left corner `(x, y)` and size `w` x `h`.
+    pub const fn new(x: f32, y: f32, w: f32, h: f32) -> Self {
+        Rect { x, y, w, h }
+    }
+
+    /// Right edge.
+    pub fn right(&self) -> f32 {
+        self.x + self.w
+    }
+
+    /// Bottom edge.
+    pub fn bottom(&self) -> f32 {
+        self.y + self.h
+    }
+
+    /// The rectangle shrunk by `left`, `top`, `right`, `bottom` (never below zero size).
+    pub fn inset(&self, left: f32, top: f32, right: f32, bottom: f32) -> Rect {
+        Rect {
+            x: self.x + left,
+            y: self.y + top,
+            w: (self.w - left - right).max(0.0),
+            h: (self.h - top - bottom).max(0.0),
+        }
+    }
+
+    /// Shrunk to whole pixels, so that scissor rectangles and the pixels a view covers agree
+    /// exactly.
+    pub fn snapped(&self) -> Rect {
+        let x0 = self.x.ceil();
+        let y0 = self.y.ceil();
+        let x1 = self.right().floor().max(x0);
+        let y1 = self.bottom().floor().max(y0);
+        Rect::new(x0, y0, x1 - x0, y1 - y0)
+    }
+
+    /// The part of this rectangle inside a `width` x `height` target, in whole pixels, as
+    /// `(x, y, w, h)` for `set_scissor_rect`; `None` if nothing is left.
+    pub fn scissor(&self, width: u32, height: u32) -> Option<(u32, u32, u32, u32)> {
+        let s = self.snapped();
+        let x0 = s.x.clamp(0.0, width as f32) as u32;
+        let y0 = s.y.clamp(0.0, height as f32) as u32;
+        let x1 = s.right().clamp(0.0, width as f32) as u32;
+        let y1 = s.bottom().clamp(0.0, height as f32) as u32;
+        (x1 > x0 && y1 > y0).then_some((x0, y0, x1 - x0, y1 - y0))
+    }
+
+    /// Whether the point lies inside.
+    pub fn contains(&self, p: [f32; 2]) -> bool {
+        p[0] >= self.x && p[0] <= self.right() && p[1] >= self.y && p[1] <= self.bottom()
+    }
+}
+
+/// One of the application's panels.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Panel {
+    /// p1: the robot.
+    Robot,
+    /// p2: the joint space `(l1, l2)`.
+    Joint,
+    /// p3: the controls (drawn by the window's UI, not by the renderer).
+    Controls,
+    /// p4: the task space `(phi, y)`.
+    Task,
+    /// p5: the complex angles on a cylinder.
+    Phi,
+    /// p6: the complex y plane.
+    YPlane,
+    /// The time plots of the dynamics.
+    Plots,
+}
+
+impl Panel {
+    /// Every panel, in the order of the paper's numbering, plots last.
+    pub const ALL: [Panel; 7] = [
+        Panel::Robot,
+        Panel::Joint,
+        Panel::Controls,
+        Panel::Task,
+        Panel::Phi,
+        Panel::YPlane,
+        Panel::Plots,
+    ];
+
+    /// Title shown at the panel's top-left corner.
+    pub fn title(self) -> &'static str {
+        match self {
+            Panel::Robot => "Robot",
+            Panel::Joint => "Joint space",
+            Panel::Controls => "Controls",
+            Panel::Task => "Task space",
+            Panel::Phi => "Complex angle \u{3c6}",
+            Panel::YPlane => "Complex position y",
+            Panel::Plots => "Actuator lengths over time",
+        }
+    }
+}
+
+/// Where each panel goes on a target of a given size.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Layout {
+    /// Target width in pixels.
+    pub width: u32,
+    /// Target height in pixels.
+    pub height: u32,
+    /// Pixels per logical point: text and line widths scale with it (1 at 1080p, 2 at 4K).
+    pub pixels_per_point: f32,
+    /// The panels drawn and their rectangles.
+    pub panels: Vec<(Panel, Rect)>,
+}
+
+/// The pixels per point that make a `width` x `height` target look like 1080p: 1 up to
+/// 1920x1080, proportionally more above (2 at 3840x2160).
+pub fn default_pixels_per_point(width: u32, height: u32) -> f32 {
+    let s = (width as f32 / 1920.0).min(height as f32 / 1080.0);
+    s.clamp(1.0, 4.0)
+}
+
+impl Layout {
+    /// One panel covering the whole target.
+    pub fn single(panel: Panel, width: u32, height: u32) -> Layout {
+        Layout {
+            width,
+            height,
+            pixels_per_point: default_pixels_per_point(width, height),
+            panels: vec![(panel, Rect::new(0.0, 0.0, width as f32, height as f32))],
+        }
+    }
+
+    /// The full application frame (paper Fig. 2), with the time-plot strip if `plots`.
+    pub fn full(width: u32, height: u32, plots: bool) -> Layout {
+        let ppp = default_pixels_per_point(width, height);
+        let rects = full_rects(width as f32, height as f32, ppp, plots);
+        Layout {
+            width,
+            height,
+            pixels_per_point: ppp,
+            panels: rects,
+        }
+    }
+
+    /// Only the listed panels, each where the full frame puts it.
+    pub fn subset(width: u32, height: u32, plots: bool, panels: &[Panel]) -> Layout {
+        let mut layout = Layout::full(width, height, plots);
+        layout.panels.retain(|(p, _)| panels.contains(p));
+        layout
+    }
+
+    /// The rectangle of `panel`, if it is laid out.
+    pub fn rect_of(&self, panel: Panel) -> Option<Rect> {
+        self.panels
+            .iter()
+            .find(|(p, _)| *p == panel)
+            .map(|(_, r)| *r)
+    }
+}
+
+/// Rectangles of the full frame: two rows of three panels over an optional plot strip, with a
+/// gap of 8 points between panels and around the edge.
+fn full_rects(w: f32, h: f32, ppp: f32, plots: bool) -> Vec<(Panel, Rect)> {
+    let gap = (8.0 * ppp).round();
+    let strip = if plots { (0.24 * h).round() } else { 0.0 };
+    let rows_h = h - strip - if plots { gap } else { 0.0 };
+    // The left column (robot, controls) is a little narrower than the two plot columns.
+    let inner_w = w - 4.0 * gap;
+    let col = [0.28 * inner_w, 0.36 * inner_w, 0.36 * inner_w];
+    let x = [gap, 2.0 * gap + col[0], 3.0 * gap + col[0] + col[1]];
+    let row_h = (rows_h - 3.0 * gap) / 2.0;
+    let y = [gap, 2.0 * gap + row_h];
+    let cell = |c: usize, r: usize| Rect::new(x[c], y[r], col[c], row_h).snapped();
+    let mut out = vec![
+        (Panel::Robot, cell(0, 0)),
+        (Panel::Joint, cell(1, 0)),
+        (Panel::Controls, cell(0, 1)),
+        (Panel::Task, cell(2, 0)),
+        (Panel::Phi, cell(1, 1)),
+        (Panel::YPlane, cell(2, 1)),
+    ];
+    if plots {
+        out.push((
+            Panel::Plots,
+            Rect::new(gap, rows_h, w - 2.0 * gap, strip - gap).snapped(),
+        ));
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn overlap(a: &Rect, b: &Rect) -> bool {
+        a.x < b.right() && b.x < a.right() && a.y < b.bottom() && b.y < a.bottom()
+    }
+
+    #[test]
+    fn full_layout_panels_are_disjoint_and_inside() {
+        for plots in [false, true] {
+            let l = Layout::full(1920, 1080, plots);
+            assert_eq!(l.panels.len(), if plots { 7 } else { 6 });
+            for (i, (_, a)) in l.panels.iter().enumerate() {
+                assert!(a.x >= 0.0 && a.y >= 0.0 && a.right() <= 1920.0 && a.bottom() <= 1080.0);
+                assert!(a.w > 100.0 && a.h > 100.0, "{a:?}");
+                for (_, b) in &l.panels[i + 1..] {
+                    assert!(!overlap(a, b), "{a:?} overlaps {b:?}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn scissor_clips_to_the_target() {
+        let r = Rect::new(-5.5, 10.2, 100.0, 2000.0);
+        assert_eq!(r.scissor(50, 100), Some((0, 11, 50, 89)));
+        assert_eq!(Rect::new(60.0, 0.0, 5.0, 5.0).scissor(50, 50), None);
+    }
+}

@@ -1,0 +1,299 @@
+//! The renderer: turns a plain [`Frame`] into pixels, into a window surface or an offscreen
+//! texture by the same code path. Knows nothing of egui or winit.
+//!
+//! - [`context`]: the wgpu instance, adapter (Vulkan, then GL) and device.
+//! - [`frame`]: what one picture shows; [`layout`]: where each panel goes.
+//! - [`shapes`], [`text`], [`axes`]: the 2D drawing every view shares.
+//! - one module per view ([`joint`], [`task`], [`yplane`]), each with its WGSL file in
+//!   `shaders/`, implementing [`View`].
+//! - [`Renderer`] owns the views and draws a whole frame; [`OffscreenRenderer`] adds a target
+//!   and reads the pixels back.
+
+pub mod axes;
+pub mod context;
+pub mod error;
+pub mod frame;
+pub mod instances;
+pub mod joint;
+pub mod layout;
+pub mod offscreen;
+pub mod overlay;
+pub mod palette;
+pub mod shapes;
+pub mod task;
+pub mod text;
+mod util;
+pub mod view;
+pub mod yplane;
+
+pub use context::{BackendPreference, GpuContext};
+pub use error::RenderError;
+pub use frame::{BareColours, Frame, Range2, ViewRange, ViewRanges};
+pub use layout::{Layout, Panel, Rect};
+pub use offscreen::OffscreenTarget;
+pub use palette::{Palette, Theme};
+pub use view::View;
+
+use overlay::{Overlay, Pipelines, PrepareContext};
+use shapes::ShapePipeline;
+use text::{Glyphs, HAlign, TextPipeline, VAlign};
+
+/// Owns every view and the shared pipelines; draws a [`Frame`] laid out by a [`Layout`] into
+/// any colour target of the format it was made for.
+pub struct Renderer {
+    pipelines: Pipelines,
+    glyphs: Glyphs,
+    views: Vec<Box<dyn View>>,
+    /// Frame-wide text (the caption).
+    chrome: Overlay,
+    clear: wgpu::Color,
+    /// Indices into `views` of the views prepared for the current frame, in layout order.
+    prepared: Vec<usize>,
+}
+
+impl Renderer {
+    /// Builds every view's pipeline for targets of `format`.
+    pub fn new(gpu: &GpuContext, format: wgpu::TextureFormat) -> Result<Self, RenderError> {
+        let device = &gpu.device;
+        let pipelines = Pipelines {
+            shapes: ShapePipeline::new(device, format)?,
+            text: TextPipeline::new(device, format)?,
+        };
+        let views: Vec<Box<dyn View>> = vec![
+            Box::new(joint::JointView::new(device, format, &pipelines)?),
+            Box::new(task::TaskView::new(device, format, &pipelines)?),
+            Box::new(yplane::YPlaneView::new(device, &pipelines)),
+        ];
+        Ok(Renderer {
+            chrome: Overlay::new(device, &pipelines),
+            glyphs: Glyphs::new()?,
+            pipelines,
+            views,
+            clear: wgpu::Color::BLACK,
+            prepared: Vec::new(),
+        })
+    }
+
+    /// Whether a view exists for `panel`.
+    pub fn has_view(&self, panel: Panel) -> bool {
+        self.views.iter().any(|v| v.panel() == panel)
+    }
+
+    /// Writes everything `frame` needs into the views' buffers. Fails, drawing nothing, if the
+    /// layout names a panel without a view (the controls panel is skipped: the UI draws it).
+    pub fn prepare(
+        &mut self,
+        gpu: &GpuContext,
+        frame: &Frame,
+        layout: &Layout,
+    ) -> Result<(), RenderError> {
+        for (panel, _) in &layout.panels {
+            if *panel != Panel::Controls && !self.has_view(*panel) {
+                return Err(RenderError::NotImplemented(match panel {
+                    Panel::Robot => "robot view",
+                    Panel::Phi => "phi cylinder view",
+                    Panel::Plots => "time-plot view",
+                    _ => "view",
+                }));
+            }
+        }
+        let palette = Palette::of(frame.theme);
+        self.clear = palette.background.to_wgpu();
+        let target = [layout.width, layout.height];
+        let mut cx = PrepareContext {
+            device: &gpu.device,
+            queue: &gpu.queue,
+            glyphs: &mut self.glyphs,
+            palette: &palette,
+            ppp: layout.pixels_per_point,
+            target,
+        };
+        self.prepared.clear();
+        for (panel, rect) in &layout.panels {
+            if let Some(i) = self.views.iter().position(|v| v.panel() == *panel) {
+                self.views[i].prepare(&mut cx, frame, *rect)?;
+                self.prepared.push(i);
+            }
+        }
+        self.chrome.begin();
+        if let (Some(caption), None) = (&frame.caption, frame.bare) {
+            let ppp = layout.pixels_per_point;
+            self.chrome.text.text(
+                cx.glyphs,
+                caption,
+                [layout.width as f32 - 18.0 * ppp, 12.0 * ppp],
+                (axes::size::AXIS_TITLE * ppp).round(),
+                palette.text_muted,
+                HAlign::Right,
+                VAlign::Top,
+            );
+        }
+        self.chrome.upload(&cx);
+        self.pipelines
+            .shapes
+            .set_target_size(&gpu.queue, layout.width, layout.height);
+        self.pipelines
+            .text
+            .prepare(&gpu.queue, &mut self.glyphs, layout.width, layout.height);
+        Ok(())
+    }
+
+    /// The clear colour of the last prepared frame (its theme's background).
+    pub fn clear_colour(&self) -> wgpu::Color {
+        self.clear
+    }
+
+    /// Records the prepared frame's draws into `pass`, which must target the size the last
+    /// layout was made for.
+    pub fn draw(&self, pass: &mut wgpu::RenderPass<'_>) {
+        for &i in &self.prepared {
+            self.views[i].draw(pass);
+        }
+        self.chrome.draw(pass);
+    }
+
+    /// Prepares `frame` and records it into `view` (a window's surface texture or an offscreen
+    /// texture) in one render pass that first clears to the theme's background. The caller
+    /// submits the encoder (after adding, say, a readback copy).
+    pub fn render(
+        &mut self,
+        gpu: &GpuContext,
+        view: &wgpu::TextureView,
+        frame: &Frame,
+        layout: &Layout,
+    ) -> Result<wgpu::CommandEncoder, RenderError> {
+        self.prepare(gpu, frame, layout)?;
+        let mut encoder = gpu
+            .device
+            .create_command_encoder(&wgpu::CommandEncoderDescriptor {
+                label: Some("rprpr frame"),
+            });
+        {
+            let mut pass = begin_clear_pass(&mut encoder, view, self.clear);
+            self.draw(&mut pass);
+        }
+        Ok(encoder)
+    }
+}
+
+/// A render pass over `view` that clears it to `clear` and stores the result.
+pub fn begin_clear_pass<'e>(
+    encoder: &'e mut wgpu::CommandEncoder,
+    view: &wgpu::TextureView,
+    clear: wgpu::Color,
+) -> wgpu::RenderPass<'e> {
+    encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+        label: Some("rprpr pass"),
+        color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+            view,
+            depth_slice: None,
+            resolve_target: None,
+            ops: wgpu::Operations {
+                load: wgpu::LoadOp::Clear(clear),
+                store: wgpu::StoreOp::Store,
+            },
+        })],
+        depth_stencil_attachment: None,
+        timestamp_writes: None,
+        occlusion_query_set: None,
+        multiview_mask: None,
+    })
+}
+
+/// A [`Renderer`] with an offscreen target of its own: frames in, RGBA8 pixels out.
+pub struct OffscreenRenderer {
+    /// The GPU context.
+    pub gpu: GpuContext,
+    /// The renderer, for `Rgba8UnormSrgb` targets.
+    pub renderer: Renderer,
+    target: Option<OffscreenTarget>,
+}
+
+impl OffscreenRenderer {
+    /// A context on the best adapter (`preference` order) and a renderer for it.
+    pub fn new(preference: BackendPreference) -> Result<Self, RenderError> {
+        let gpu = GpuContext::new_headless(preference)?;
+        let renderer = Renderer::new(&gpu, OffscreenTarget::FORMAT)?;
+        Ok(OffscreenRenderer {
+            gpu,
+            renderer,
+            target: None,
+        })
+    }
+
+    /// The target of this size, (re)created when the size changes.
+    fn target(&mut self, width: u32, height: u32) -> Result<&OffscreenTarget, RenderError> {
+        let fits = self
+            .target
+            .as_ref()
+            .is_some_and(|t| t.width() == width && t.height() == height);
+        if !fits {
+            self.target = Some(OffscreenTarget::new(&self.gpu.device, width, height)?);
+        }
+        self.target.as_ref().ok_or(RenderError::EmptyTarget)
+    }
+
+    /// Renders `frame` laid out by `layout` and reads it back into `out` as tightly packed
+    /// sRGB RGBA8 rows, top row first.
+    pub fn render_into(
+        &mut self,
+        frame: &Frame,
+        layout: &Layout,
+        out: &mut Vec<u8>,
+    ) -> Result<(), RenderError> {
+        self.target(layout.width, layout.height)?;
+        let target = self.target.as_ref().ok_or(RenderError::EmptyTarget)?;
+        let scope = self
+            .gpu
+            .device
+            .push_error_scope(wgpu::ErrorFilter::Validation);
+        let mut encoder = self
+            .renderer
+            .render(&self.gpu, target.view(), frame, layout)?;
+        target.encode_readback(&mut encoder);
+        self.gpu.queue.submit([encoder.finish()]);
+        if let Some(error) = pollster::block_on(scope.pop()) {
+            return Err(RenderError::Validation(error.to_string()));
+        }
+        target.read_rgba_into(&self.gpu.device, out)
+    }
+
+    /// As [`Self::render_into`], into a new buffer.
+    pub fn render(&mut self, frame: &Frame, layout: &Layout) -> Result<Vec<u8>, RenderError> {
+        let mut out = Vec::new();
+        self.render_into(frame, layout, &mut out)?;
+        Ok(out)
+    }
+
+    /// A frame that only clears a `width` x `height` target and reads it back: the floor
+    /// of what any frame costs on this device.
+    pub fn clear_only_into(
+        &mut self,
+        width: u32,
+        height: u32,
+        out: &mut Vec<u8>,
+    ) -> Result<(), RenderError> {
+        self.target(width, height)?;
+        let target = self.target.as_ref().ok_or(RenderError::EmptyTarget)?;
+        let mut encoder = self
+            .gpu
+            .device
+            .create_command_encoder(&wgpu::CommandEncoderDescriptor {
+                label: Some("clear-only frame"),
+            });
+        drop(begin_clear_pass(
+            &mut encoder,
+            target.view(),
+            self.renderer.clear_colour(),
+        ));
+        target.encode_readback(&mut encoder);
+        self.gpu.queue.submit([encoder.finish()]);
+        target.read_rgba_into(&self.gpu.device, out)
+    }
+}
+
+/// Renders one frame offscreen: a new context and renderer, `frame` laid out by `layout`,
+/// RGBA8 pixels back. For many frames keep an [`OffscreenRenderer`] instead.
+pub fn render_png(frame: &Frame, layout: &Layout) -> Result<Vec<u8>, RenderError> {
+    OffscreenRenderer::new(BackendPreference::from_env().unwrap_or_default())?.render(frame, layout)
+}

@@ -1,0 +1,91 @@
+//! [`Overlay`]: a view's shapes and text, collected on the CPU each frame and uploaded into the
+//! view's own instance buffers; and [`PrepareContext`], what a view's `prepare` may use.
+
+use super::layout::Rect;
+use super::palette::Palette;
+use super::shapes::{ShapeLayer, ShapeList, ShapePipeline};
+use super::text::{Glyphs, TextLayer, TextList, TextPipeline};
+
+/// The GPU objects every view shares: the two overlay pipelines.
+#[derive(Clone, Debug)]
+pub struct Pipelines {
+    /// Anti-aliased 2D primitives.
+    pub shapes: ShapePipeline,
+    /// Glyph quads.
+    pub text: TextPipeline,
+}
+
+/// What a view's `prepare` gets: the device and queue (for uploads in place), the glyph cache,
+/// the palette of the frame's theme and the size of things.
+pub struct PrepareContext<'a> {
+    /// The device (only used to grow a buffer that overflows its headroom).
+    pub device: &'a wgpu::Device,
+    /// The queue, for `write_buffer`.
+    pub queue: &'a wgpu::Queue,
+    /// The font and the glyph atlas's CPU side.
+    pub glyphs: &'a mut Glyphs,
+    /// Colours of the frame's theme.
+    pub palette: &'a Palette,
+    /// Pixels per point: multiply every size in points by it.
+    pub ppp: f32,
+    /// Target size in pixels.
+    pub target: [u32; 2],
+}
+
+/// Shapes drawn first, then text, both clipped by the caller's choice of clip rectangles.
+#[derive(Debug)]
+pub struct Overlay {
+    /// This frame's primitives (cleared by [`Overlay::begin`]).
+    pub shapes: ShapeList,
+    /// This frame's glyphs.
+    pub text: TextList,
+    shape_layer: ShapeLayer,
+    text_layer: TextLayer,
+}
+
+impl Overlay {
+    /// An empty overlay with its own instance buffers.
+    pub fn new(device: &wgpu::Device, pipelines: &Pipelines) -> Self {
+        Overlay {
+            shapes: ShapeList::new(),
+            text: TextList::new(),
+            shape_layer: ShapeLayer::new(device, &pipelines.shapes),
+            text_layer: TextLayer::new(device, &pipelines.text),
+        }
+    }
+
+    /// Starts a frame: forgets the last frame's shapes and text (keeping the allocations).
+    pub fn begin(&mut self) {
+        self.shapes.clear();
+        self.text.clear();
+    }
+
+    /// Uploads this frame's shapes and text.
+    pub fn upload(&mut self, cx: &PrepareContext<'_>) {
+        self.shape_layer.upload(cx.device, cx.queue, &self.shapes);
+        self.text_layer.upload(cx.device, cx.queue, &self.text);
+    }
+
+    /// Draws the shapes, then the text.
+    pub fn draw(&self, pass: &mut wgpu::RenderPass<'_>) {
+        self.shape_layer.draw(pass);
+        self.text_layer.draw(pass);
+    }
+}
+
+/// Restricts the next draws of `pass` to `rect` (viewport and scissor), so that a per-pixel
+/// shader runs only over its own panel. Returns false if nothing of `rect` is on the target.
+pub fn restrict_to(pass: &mut wgpu::RenderPass<'_>, rect: Rect, target: [u32; 2]) -> bool {
+    let Some((x, y, w, h)) = rect.scissor(target[0], target[1]) else {
+        return false;
+    };
+    pass.set_viewport(x as f32, y as f32, w as f32, h as f32, 0.0, 1.0);
+    pass.set_scissor_rect(x, y, w, h);
+    true
+}
+
+/// Undoes [`restrict_to`]: the whole target again.
+pub fn unrestrict(pass: &mut wgpu::RenderPass<'_>, target: [u32; 2]) {
+    pass.set_viewport(0.0, 0.0, target[0] as f32, target[1] as f32, 0.0, 1.0);
+    pass.set_scissor_rect(0, 0, target[0], target[1]);
+}

@@ -1,0 +1,325 @@
+//! Anti-aliased 2D primitives for every 2D view: line segments with round caps, polylines,
+//! circles and rings, (rounded) squares, filled discs; all through ONE instanced pipeline
+//! (`shaders/shapes.wgsl`) whose fragment shader computes coverage from a signed distance.
+//!
+//! A view fills a [`ShapeList`] on the CPU (positions in target pixels), uploads it into its
+//! own [`ShapeLayer`], and draws the layer inside the render pass.
+
+use super::error::RenderError;
+use super::instances::InstanceBuffer;
+use super::layout::Rect;
+use super::palette::Rgba;
+
+const KIND_SEGMENT: u32 = 0;
+const KIND_CIRCLE: u32 = 1;
+const KIND_BOX: u32 = 2;
+
+/// One primitive as the shader reads it (80 bytes).
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
+pub struct ShapeInstance {
+    p0: [f32; 2],
+    p1: [f32; 2],
+    radius: f32,
+    stroke_width: f32,
+    kind: u32,
+    pad: u32,
+    fill: [f32; 4],
+    stroke: [f32; 4],
+    clip: [f32; 4],
+}
+
+/// The fill and outline of a closed shape.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Paint {
+    /// Interior colour (alpha 0 for an outline only).
+    pub fill: Rgba,
+    /// Outline colour, centred on the boundary.
+    pub stroke: Rgba,
+    /// Outline width in pixels, 0 for none.
+    pub stroke_width: f32,
+}
+
+impl Paint {
+    /// A filled shape without outline.
+    pub fn fill(fill: Rgba) -> Paint {
+        Paint {
+            fill,
+            stroke: fill,
+            stroke_width: 0.0,
+        }
+    }
+
+    /// An outline only.
+    pub fn stroke(stroke: Rgba, width: f32) -> Paint {
+        Paint {
+            fill: stroke.with_alpha(0.0),
+            stroke,
+            stroke_width: width,
+        }
+    }
+
+    /// A filled shape with an outline.
+    pub fn filled_outlined(fill: Rgba, stroke: Rgba, width: f32) -> Paint {
+        Paint {
+            fill,
+            stroke,
+            stroke_width: width,
+        }
+    }
+}
+
+/// Primitives collected on the CPU for one layer, in drawing order.
+#[derive(Clone, Debug, Default)]
+pub struct ShapeList {
+    instances: Vec<ShapeInstance>,
+    clip: [f32; 4],
+}
+
+/// No clipping.
+const NO_CLIP: [f32; 4] = [-1e9, -1e9, 1e9, 1e9];
+
+impl ShapeList {
+    /// An empty list without clipping.
+    pub fn new() -> Self {
+        ShapeList {
+            instances: Vec::new(),
+            clip: NO_CLIP,
+        }
+    }
+
+    /// Removes every primitive (keeping the allocation) and the clip rectangle.
+    pub fn clear(&mut self) {
+        self.instances.clear();
+        self.clip = NO_CLIP;
+    }
+
+    /// Primitives added from now on are cut off outside `rect`.
+    pub fn set_clip(&mut self, rect: Rect) {
+        self.clip = [rect.x, rect.y, rect.right(), rect.bottom()];
+    }
+
+    /// Primitives added from now on are not clipped.
+    pub fn clear_clip(&mut self) {
+        self.clip = NO_CLIP;
+    }
+
+    /// The collected instances.
+    pub fn instances(&self) -> &[ShapeInstance] {
+        &self.instances
+    }
+
+    /// Number of primitives.
+    pub fn len(&self) -> usize {
+        self.instances.len()
+    }
+
+    /// Whether nothing was added.
+    pub fn is_empty(&self) -> bool {
+        self.instances.is_empty()
+    }
+
+    fn push(&mut self, kind: u32, p0: [f32; 2], p1: [f32; 2], radius: f32, paint: Paint) {
+        if !(p0.iter().chain(&p1).all(|v| v.is_finite()) && radius.is_finite()) {
+            return;
+        }
+        self.instances.push(ShapeInstance {
+            p0,
+            p1,
+            radius,
+            stroke_width: paint.stroke_width.max(0.0),
+            kind,
+            pad: 0,
+            fill: paint.fill.to_array(),
+            stroke: paint.stroke.to_array(),
+            clip: self.clip,
+        });
+    }
+
+    /// A line from `a` to `b`, `width` pixels wide, with round caps.
+    pub fn segment(&mut self, a: [f32; 2], b: [f32; 2], width: f32, colour: Rgba) {
+        self.push(KIND_SEGMENT, a, b, 0.5 * width, Paint::fill(colour));
+    }
+
+    /// A line through `points`, as round-capped segments (round joins follow). Use opaque
+    /// colours: where segments overlap at a joint, translucent ones would show darker dots.
+    pub fn polyline(&mut self, points: &[[f32; 2]], width: f32, colour: Rgba) {
+        for pair in points.windows(2) {
+            self.segment(pair[0], pair[1], width, colour);
+        }
+    }
+
+    /// A disc of `radius` around `centre`, painted with `paint`.
+    pub fn circle(&mut self, centre: [f32; 2], radius: f32, paint: Paint) {
+        self.push(KIND_CIRCLE, centre, [0.0; 2], radius, paint);
+    }
+
+    /// A ring: the circle of `radius` stroked `width` pixels wide.
+    pub fn ring(&mut self, centre: [f32; 2], radius: f32, width: f32, colour: Rgba) {
+        self.circle(centre, radius, Paint::stroke(colour, width));
+    }
+
+    /// A rectangle of half-size `half` around `centre` with corner radius `corner`.
+    pub fn rounded_rect(&mut self, centre: [f32; 2], half: [f32; 2], corner: f32, paint: Paint) {
+        self.push(KIND_BOX, centre, half, corner.max(0.0), paint);
+    }
+
+    /// A square of side `2 * half` around `centre`.
+    pub fn square(&mut self, centre: [f32; 2], half: f32, paint: Paint) {
+        self.rounded_rect(centre, [half, half], 0.0, paint);
+    }
+
+    /// The outline of `rect` (a frame), `width` pixels wide, inside the rectangle. Drawn as
+    /// four thin segments so that only the border's pixels are shaded, not the interior.
+    pub fn rect_outline(&mut self, rect: Rect, width: f32, colour: Rgba) {
+        let h = 0.5 * width;
+        let (x0, y0, x1, y1) = (rect.x + h, rect.y + h, rect.right() - h, rect.bottom() - h);
+        // Square ends: each side runs from corner to corner, the caps overlap only there.
+        for (a, b) in [
+            ([x0, y0], [x1, y0]),
+            ([x1, y0], [x1, y1]),
+            ([x1, y1], [x0, y1]),
+            ([x0, y1], [x0, y0]),
+        ] {
+            self.segment(a, b, width, colour);
+        }
+    }
+}
+
+/// Vertex attributes of [`ShapeInstance`]; the pad word after `kind` is skipped, so the colours
+/// and the clip rectangle start 4 bytes later than a packed layout would put them.
+const SHAPE_ATTRIBUTES: [wgpu::VertexAttribute; 8] = {
+    let mut a = wgpu::vertex_attr_array![
+        0 => Float32x2, 1 => Float32x2, 2 => Float32, 3 => Float32, 4 => Uint32,
+        5 => Float32x4, 6 => Float32x4, 7 => Float32x4
+    ];
+    a[5].offset += 4;
+    a[6].offset += 4;
+    a[7].offset += 4;
+    a
+};
+
+/// Uniforms of the shape pipeline; matches `Globals` in `shapes.wgsl`.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, bytemuck::Pod, bytemuck::Zeroable)]
+struct Globals {
+    size: [f32; 2],
+    pad: [f32; 2],
+}
+
+/// The shape pipeline and its per-frame uniforms, shared by every layer (cheap to clone: the
+/// wgpu handles are reference counted).
+#[derive(Clone, Debug)]
+pub struct ShapePipeline {
+    pipeline: wgpu::RenderPipeline,
+    globals: wgpu::Buffer,
+    bind_group: wgpu::BindGroup,
+}
+
+impl ShapePipeline {
+    /// Compiles `shapes.wgsl` for targets of `format`.
+    pub fn new(device: &wgpu::Device, format: wgpu::TextureFormat) -> Result<Self, RenderError> {
+        let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
+        let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("shapes.wgsl"),
+            source: wgpu::ShaderSource::Wgsl(include_str!("../../shaders/shapes.wgsl").into()),
+        });
+        let (globals, layout, bind_group) = super::util::uniform_binding::<Globals>(
+            device,
+            "shape globals",
+            wgpu::ShaderStages::VERTEX,
+        );
+        let pipeline = super::util::overlay_pipeline(
+            device,
+            "shape pipeline",
+            &shader,
+            &layout,
+            wgpu::VertexBufferLayout {
+                array_stride: std::mem::size_of::<ShapeInstance>() as u64,
+                step_mode: wgpu::VertexStepMode::Instance,
+                attributes: &SHAPE_ATTRIBUTES,
+            },
+            format,
+        );
+        if let Some(error) = pollster::block_on(scope.pop()) {
+            return Err(RenderError::Validation(error.to_string()));
+        }
+        Ok(ShapePipeline {
+            pipeline,
+            globals,
+            bind_group,
+        })
+    }
+
+    /// Sets the target size for this frame.
+    pub fn set_target_size(&self, queue: &wgpu::Queue, width: u32, height: u32) {
+        let g = Globals {
+            size: [width as f32, height as f32],
+            pad: [0.0; 2],
+        };
+        queue.write_buffer(&self.globals, 0, bytemuck::bytes_of(&g));
+    }
+}
+
+/// A view's shapes on the GPU: the shared pipeline and the view's own instance buffer.
+#[derive(Debug)]
+pub struct ShapeLayer {
+    pipeline: ShapePipeline,
+    buffer: InstanceBuffer<ShapeInstance>,
+}
+
+impl ShapeLayer {
+    /// A layer with room for 2048 primitives before it ever grows.
+    pub fn new(device: &wgpu::Device, pipeline: &ShapePipeline) -> Self {
+        ShapeLayer {
+            pipeline: pipeline.clone(),
+            buffer: InstanceBuffer::new(device, "shape instances", 2048),
+        }
+    }
+
+    /// Uploads `list` (in place, unless it outgrows every earlier frame).
+    pub fn upload(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, list: &ShapeList) {
+        self.buffer.upload(device, queue, list.instances());
+    }
+
+    /// Draws the uploaded primitives.
+    pub fn draw(&self, pass: &mut wgpu::RenderPass<'_>) {
+        if self.buffer.is_empty() {
+            return;
+        }
+        pass.set_pipeline(&self.pipeline.pipeline);
+        pass.set_bind_group(0, &self.pipeline.bind_group, &[]);
+        pass.set_vertex_buffer(0, self.buffer.slice());
+        pass.draw(0..4, 0..self.buffer.len() as u32);
+    }
+
+    /// Instances that fit without reallocation.
+    pub fn capacity(&self) -> usize {
+        self.buffer.capacity()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn instance_is_80_bytes_and_attributes_match_fields() {
+        assert_eq!(std::mem::size_of::<ShapeInstance>(), 80);
+        let offsets: Vec<u64> = SHAPE_ATTRIBUTES.iter().map(|a| a.offset).collect();
+        assert_eq!(offsets, [0, 8, 16, 20, 24, 32, 48, 64]);
+    }
+
+    #[test]
+    fn non_finite_shapes_are_dropped() {
+        let mut list = ShapeList::new();
+        list.segment(
+            [0.0, 0.0],
+            [f32::NAN, 1.0],
+            1.0,
+            Rgba::from_srgb8([1, 2, 3]),
+        );
+        list.circle([1.0, 1.0], 2.0, Paint::fill(Rgba::from_srgb8([1, 2, 3])));
+        assert_eq!(list.len(), 1);
+    }
+}

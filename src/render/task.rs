@@ -1,0 +1,190 @@
+//! The task-space view (paper p4): the singularity curves `det J = 0` in the `(phi, y)` plane,
+//! computed per pixel in `shaders/task_field.wgsl`, with `phi` across `[-pi, pi]` and `y` up;
+//! the selected pose as a small square and the other real solutions as dots, each in its
+//! solution's colour; axes in radians and metres.
+
+use std::f64::consts::PI;
+
+use super::axes::{self, Axis, Mapping, TickFormat};
+use super::error::RenderError;
+use super::frame::{Frame, Range2};
+use super::layout::{Panel, Rect};
+use super::overlay::{Overlay, Pipelines, PrepareContext, restrict_to, unrestrict};
+use super::shapes::Paint;
+use super::text::{HAlign, Span, VAlign};
+use super::view::View;
+
+/// Uniform block; layout matches `Uniforms` in `task_field.wgsl` (112 bytes).
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
+struct Uniforms {
+    qs: [f32; 4],
+    range: [f32; 4],
+    viewport: [f32; 4],
+    positive: [f32; 4],
+    negative: [f32; 4],
+    curve: [f32; 4],
+    curve_width: f32,
+    pad: [f32; 3],
+}
+
+/// The task-space view.
+#[derive(Debug)]
+pub struct TaskView {
+    pipeline: wgpu::RenderPipeline,
+    uniforms: wgpu::Buffer,
+    bind_group: wgpu::BindGroup,
+    overlay: Overlay,
+    plot: Rect,
+    target: [u32; 2],
+}
+
+impl TaskView {
+    /// Compiles the field shader for targets of `format`.
+    pub fn new(
+        device: &wgpu::Device,
+        format: wgpu::TextureFormat,
+        pipelines: &Pipelines,
+    ) -> Result<Self, RenderError> {
+        let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
+        let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("task_field.wgsl"),
+            source: wgpu::ShaderSource::Wgsl(include_str!("../../shaders/task_field.wgsl").into()),
+        });
+        let (uniforms, layout, bind_group) = super::util::uniform_binding::<Uniforms>(
+            device,
+            "task field uniforms",
+            wgpu::ShaderStages::FRAGMENT,
+        );
+        let pipeline =
+            super::util::fullscreen_pipeline(device, "task field", &shader, &layout, format);
+        if let Some(error) = pollster::block_on(scope.pop()) {
+            return Err(RenderError::Validation(error.to_string()));
+        }
+        Ok(TaskView {
+            pipeline,
+            uniforms,
+            bind_group,
+            overlay: Overlay::new(device, pipelines),
+            plot: Rect::new(0.0, 0.0, 0.0, 0.0),
+            target: [1, 1],
+        })
+    }
+}
+
+impl View for TaskView {
+    fn panel(&self) -> Panel {
+        Panel::Task
+    }
+
+    fn prepare(
+        &mut self,
+        cx: &mut PrepareContext<'_>,
+        frame: &Frame,
+        viewport: Rect,
+    ) -> Result<(), RenderError> {
+        let p = cx.palette;
+        let ppp = cx.ppp;
+        self.target = cx.target;
+        self.plot = axes::plot_area(viewport, ppp);
+        let [y_min, y_max] = frame.ranges.task_y;
+        let range = Range2::new(-PI, PI, y_min, y_max);
+        let e = frame.design.elimination(0.0, 0.0);
+        let u = Uniforms {
+            qs: [e.q as f32, e.s as f32, 0.0, 0.0],
+            range: [range.x_min, range.x_max, range.y_min, range.y_max].map(|v| v as f32),
+            viewport: [self.plot.x, self.plot.y, self.plot.w, self.plot.h],
+            positive: p.task_positive.to_array(),
+            negative: p.task_negative.to_array(),
+            curve: p.curve.to_array(),
+            curve_width: 2.5 * ppp,
+            pad: [0.0; 3],
+        };
+        cx.queue
+            .write_buffer(&self.uniforms, 0, bytemuck::bytes_of(&u));
+
+        let map = Mapping {
+            rect: self.plot,
+            range,
+        };
+        let o = &mut self.overlay;
+        o.begin();
+        axes::draw_panel_frame(
+            &mut o.shapes,
+            &mut o.text,
+            cx.glyphs,
+            p,
+            ppp,
+            viewport,
+            Panel::Task.title(),
+        );
+        axes::draw_axes(
+            &mut o.shapes,
+            &mut o.text,
+            cx.glyphs,
+            p,
+            ppp,
+            &map,
+            Axis {
+                title: &[Span::normal("\u{3c6}  (rad)")],
+                format: TickFormat::Pi,
+            },
+            Axis {
+                title: &[Span::normal("y  (m)")],
+                format: TickFormat::Decimal,
+            },
+        );
+
+        // Real solutions: dots, the selected one a square, each in its own colour.
+        o.shapes.set_clip(self.plot);
+        let label = (axes::size::LABEL * ppp).round();
+        let mut labels = Vec::new();
+        for (i, s) in frame.solutions.iter().enumerate() {
+            if !s.real || i == frame.selected {
+                continue;
+            }
+            let c = map.to_px(s.phi.re, s.y.re);
+            o.shapes.circle(
+                c,
+                6.0 * ppp,
+                Paint::filled_outlined(p.solutions[i], p.background, 1.5 * ppp),
+            );
+            labels.push((i, c));
+        }
+        if let Some(s) = frame.solutions.get(frame.selected).filter(|s| s.real) {
+            let c = map.to_px(s.phi.re, s.y.re);
+            o.shapes.square(
+                c,
+                6.5 * ppp,
+                Paint::filled_outlined(p.solutions[frame.selected], p.text, 2.0 * ppp),
+            );
+            labels.push((frame.selected, c));
+        }
+        o.shapes.clear_clip();
+        for (i, c) in labels {
+            if self.plot.contains(c) {
+                o.text.text(
+                    cx.glyphs,
+                    &(i + 1).to_string(),
+                    [c[0] + 10.0 * ppp, c[1] - 8.0 * ppp],
+                    label,
+                    p.text,
+                    HAlign::Left,
+                    VAlign::Baseline,
+                );
+            }
+        }
+        o.upload(cx);
+        Ok(())
+    }
+
+    fn draw(&self, pass: &mut wgpu::RenderPass<'_>) {
+        if restrict_to(pass, self.plot, self.target) {
+            pass.set_pipeline(&self.pipeline);
+            pass.set_bind_group(0, &self.bind_group, &[]);
+            pass.draw(0..3, 0..1);
+            unrestrict(pass, self.target);
+        }
+        self.overlay.draw(pass);
+    }
+}

@@ -1,0 +1,568 @@
+//! Text: a glyph atlas filled with ab_glyph and drawn as textured quads (`shaders/text.wgsl`).
+//!
+//! A glyph is rasterised once per pixel size, the first time it is used, into a fixed R8
+//! atlas texture (the upload is a `write_texture` of that glyph's rectangle only). Quads are
+//! placed on whole pixels and read the atlas texel for texel, so text is crisp at any scale
+//! (sizes are given in pixels; the caller multiplies by pixels-per-point). The font is egui's
+//! default proportional font (Ubuntu Light, from `epaint_default_fonts`), so the window's UI
+//! and these labels match.
+
+use std::collections::HashMap;
+
+use ab_glyph::{Font, FontArc, GlyphId, PxScale, ScaleFont, point};
+
+use super::error::RenderError;
+use super::instances::InstanceBuffer;
+use super::palette::Rgba;
+
+/// Side of the square atlas texture, in texels.
+const ATLAS_SIDE: u32 = 2048;
+
+/// Horizontal placement of a text relative to its anchor point.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum HAlign {
+    /// The text starts at the anchor.
+    Left,
+    /// The text is centred on the anchor.
+    Center,
+    /// The text ends at the anchor.
+    Right,
+}
+
+/// Vertical placement of a text relative to its anchor point.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum VAlign {
+    /// The anchor is at the top of the capitals.
+    Top,
+    /// The anchor is half-way up the capitals.
+    Center,
+    /// The anchor is on the baseline.
+    Baseline,
+}
+
+/// A run of text with one style; [`TextList::rich`] lays out several in a row.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Span<'a> {
+    /// The characters.
+    pub text: &'a str,
+    /// Whether this run is a subscript (smaller, lowered), as in `l1`'s `1`.
+    pub subscript: bool,
+}
+
+impl<'a> Span<'a> {
+    /// Normal text.
+    pub fn normal(text: &'a str) -> Self {
+        Span {
+            text,
+            subscript: false,
+        }
+    }
+
+    /// A subscript.
+    pub fn sub(text: &'a str) -> Self {
+        Span {
+            text,
+            subscript: true,
+        }
+    }
+}
+
+/// Subscripts are this fraction of the size, lowered by `SUB_DROP` of the size.
+const SUB_SCALE: f32 = 0.7;
+const SUB_DROP: f32 = 0.22;
+/// Height of capitals as a fraction of the pixel size (Ubuntu: 693/1000 em; the pixel size
+/// ab_glyph uses is ascent - descent, about 1.1 em, so about 0.63 of it).
+const CAP_HEIGHT: f32 = 0.63;
+
+/// Where a rasterised glyph sits in the atlas.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct AtlasGlyph {
+    /// Top-left texel in the atlas.
+    uv: [u32; 2],
+    /// Size in texels (0 for blank glyphs such as spaces).
+    size: [u32; 2],
+    /// Offset of the bitmap's top-left corner from the pen position on the baseline.
+    offset: [i32; 2],
+}
+
+/// A glyph rectangle waiting to be written into the atlas texture.
+#[derive(Debug)]
+struct Upload {
+    origin: [u32; 2],
+    size: [u32; 2],
+    coverage: Vec<u8>,
+}
+
+/// The font and the CPU side of the atlas: which glyph at which size is where, plus the
+/// rectangles not yet uploaded.
+#[derive(Debug)]
+pub struct Glyphs {
+    font: FontArc,
+    map: HashMap<(GlyphId, u32), AtlasGlyph>,
+    /// Shelf packer: current shelf's left cursor, top and height.
+    cursor: [u32; 2],
+    shelf_height: u32,
+    pending: Vec<Upload>,
+    /// Whether a glyph did not fit (it is then drawn as nothing).
+    overflowed: bool,
+}
+
+impl Glyphs {
+    /// Loads egui's default proportional font.
+    pub fn new() -> Result<Self, RenderError> {
+        let font = FontArc::try_from_slice(epaint_default_fonts::UBUNTU_LIGHT)
+            .map_err(|e| RenderError::Font(e.to_string()))?;
+        Ok(Glyphs {
+            font,
+            map: HashMap::new(),
+            cursor: [1, 1],
+            shelf_height: 0,
+            pending: Vec::new(),
+            overflowed: false,
+        })
+    }
+
+    /// Whether some glyph did not fit into the atlas (it was skipped).
+    pub fn overflowed(&self) -> bool {
+        self.overflowed
+    }
+
+    /// Width in pixels of `text` at `size` pixels.
+    pub fn width(&self, text: &str, size: f32) -> f32 {
+        let scaled = self.font.as_scaled(PxScale::from(size));
+        let mut width = 0.0;
+        let mut previous: Option<GlyphId> = None;
+        for c in text.chars() {
+            let id = scaled.glyph_id(c);
+            if let Some(p) = previous {
+                width += scaled.kern(p, id);
+            }
+            width += scaled.h_advance(id);
+            previous = Some(id);
+        }
+        width
+    }
+
+    /// Width in pixels of a row of spans whose normal text is `size` pixels.
+    pub fn rich_width(&self, spans: &[Span<'_>], size: f32) -> f32 {
+        spans
+            .iter()
+            .map(|s| self.width(s.text, span_size(s, size)))
+            .sum()
+    }
+
+    /// The atlas entry of glyph `id` at `size` pixels, rasterising it on first use.
+    fn glyph(&mut self, id: GlyphId, size: f32) -> Option<AtlasGlyph> {
+        // Sizes are keyed in quarter pixels; the glyph is rasterised at the keyed size.
+        let key = (id, (size * 4.0).round() as u32);
+        if let Some(g) = self.map.get(&key) {
+            return Some(*g);
+        }
+        let scale = PxScale::from(key.1 as f32 / 4.0);
+        let glyph = id.with_scale_and_position(scale, point(0.0, 0.0));
+        let entry = match self.font.outline_glyph(glyph) {
+            None => AtlasGlyph {
+                uv: [0, 0],
+                size: [0, 0],
+                offset: [0, 0],
+            },
+            Some(outlined) => {
+                let bounds = outlined.px_bounds();
+                let w = bounds.width() as u32;
+                let h = bounds.height() as u32;
+                let uv = self.allocate(w, h)?;
+                let mut coverage = vec![0u8; (w * h) as usize];
+                outlined.draw(|x, y, c| {
+                    if x < w && y < h {
+                        coverage[(y * w + x) as usize] = (c.clamp(0.0, 1.0) * 255.0).round() as u8;
+                    }
+                });
+                self.pending.push(Upload {
+                    origin: uv,
+                    size: [w, h],
+                    coverage,
+                });
+                AtlasGlyph {
+                    uv,
+                    size: [w, h],
+                    offset: [bounds.min.x as i32, bounds.min.y as i32],
+                }
+            }
+        };
+        self.map.insert(key, entry);
+        Some(entry)
+    }
+
+    /// Finds room for a `w` x `h` bitmap (with one texel of padding), shelf by shelf.
+    fn allocate(&mut self, w: u32, h: u32) -> Option<[u32; 2]> {
+        if w + 2 > ATLAS_SIDE || h + 2 > ATLAS_SIDE {
+            self.overflowed = true;
+            return None;
+        }
+        if self.cursor[0] + w + 1 > ATLAS_SIDE {
+            self.cursor = [1, self.cursor[1] + self.shelf_height + 1];
+            self.shelf_height = 0;
+        }
+        if self.cursor[1] + h + 1 > ATLAS_SIDE {
+            self.overflowed = true;
+            return None;
+        }
+        let at = self.cursor;
+        self.cursor[0] += w + 1;
+        self.shelf_height = self.shelf_height.max(h);
+        Some(at)
+    }
+}
+
+fn span_size(span: &Span<'_>, size: f32) -> f32 {
+    if span.subscript {
+        (size * SUB_SCALE).round()
+    } else {
+        size
+    }
+}
+
+/// One glyph quad as the shader reads it (48 bytes).
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
+pub struct GlyphInstance {
+    pos: [f32; 2],
+    size: [f32; 2],
+    uv: [f32; 2],
+    exponent: f32,
+    pad: f32,
+    colour: [f32; 4],
+}
+
+/// Glyph quads collected on the CPU for one layer.
+#[derive(Clone, Debug, Default)]
+pub struct TextList {
+    instances: Vec<GlyphInstance>,
+}
+
+impl TextList {
+    /// An empty list.
+    pub fn new() -> Self {
+        TextList::default()
+    }
+
+    /// Removes every glyph, keeping the allocation.
+    pub fn clear(&mut self) {
+        self.instances.clear();
+    }
+
+    /// The collected glyph quads.
+    pub fn instances(&self) -> &[GlyphInstance] {
+        &self.instances
+    }
+
+    /// Lays out `text` at `size` pixels, anchored at `anchor` as `h` and `v` say.
+    #[allow(clippy::too_many_arguments)]
+    pub fn text(
+        &mut self,
+        glyphs: &mut Glyphs,
+        text: &str,
+        anchor: [f32; 2],
+        size: f32,
+        colour: Rgba,
+        h: HAlign,
+        v: VAlign,
+    ) {
+        self.rich(glyphs, &[Span::normal(text)], anchor, size, colour, h, v);
+    }
+
+    /// Lays out a row of spans (normal text and subscripts) like [`Self::text`]; returns the
+    /// laid-out width in pixels.
+    #[allow(clippy::too_many_arguments)]
+    pub fn rich(
+        &mut self,
+        glyphs: &mut Glyphs,
+        spans: &[Span<'_>],
+        anchor: [f32; 2],
+        size: f32,
+        colour: Rgba,
+        h: HAlign,
+        v: VAlign,
+    ) -> f32 {
+        let size = size.max(1.0);
+        let width = glyphs.rich_width(spans, size);
+        let x0 = match h {
+            HAlign::Left => anchor[0],
+            HAlign::Center => anchor[0] - 0.5 * width,
+            HAlign::Right => anchor[0] - width,
+        };
+        let baseline = match v {
+            VAlign::Top => anchor[1] + CAP_HEIGHT * size,
+            VAlign::Center => anchor[1] + 0.5 * CAP_HEIGHT * size,
+            VAlign::Baseline => anchor[1],
+        };
+        // Light text on a dark ground keeps its weight; dark text on light is thickened.
+        let luminance = 0.2126 * colour.r + 0.7152 * colour.g + 0.0722 * colour.b;
+        let exponent = if luminance < 0.18 { 0.75 } else { 0.9 };
+        let mut pen = x0;
+        for span in spans {
+            let s = span_size(span, size);
+            let base = if span.subscript {
+                baseline + (SUB_DROP * size).round()
+            } else {
+                baseline
+            };
+            let font = glyphs.font.clone();
+            let scaled = font.as_scaled(PxScale::from(s));
+            let mut previous: Option<GlyphId> = None;
+            for c in span.text.chars() {
+                let id = scaled.glyph_id(c);
+                if let Some(p) = previous {
+                    pen += scaled.kern(p, id);
+                }
+                let advance = scaled.h_advance(id);
+                previous = Some(id);
+                if let Some(g) = glyphs.glyph(id, s)
+                    && g.size[0] > 0
+                {
+                    self.instances.push(GlyphInstance {
+                        pos: [
+                            pen.round() + g.offset[0] as f32,
+                            base.round() + g.offset[1] as f32,
+                        ],
+                        size: [g.size[0] as f32, g.size[1] as f32],
+                        uv: [g.uv[0] as f32, g.uv[1] as f32],
+                        exponent,
+                        pad: 0.0,
+                        colour: colour.to_array(),
+                    });
+                }
+                pen += advance;
+            }
+        }
+        width
+    }
+}
+
+/// Vertex attributes of [`GlyphInstance`]: `pos`, `size`, `uv`, `exponent`, then `colour` after
+/// the pad word (at byte 32).
+const GLYPH_ATTRIBUTES: [wgpu::VertexAttribute; 5] = {
+    let mut a = wgpu::vertex_attr_array![
+        0 => Float32x2, 1 => Float32x2, 2 => Float32x2, 3 => Float32, 4 => Float32x4
+    ];
+    a[4].offset += 4;
+    a
+};
+
+/// Uniforms of the text pipeline; matches `Globals` in `text.wgsl`.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, bytemuck::Pod, bytemuck::Zeroable)]
+struct Globals {
+    size: [f32; 2],
+    pad: [f32; 2],
+}
+
+/// The text pipeline, the atlas texture and the per-frame uniforms, shared by every layer.
+#[derive(Clone, Debug)]
+pub struct TextPipeline {
+    pipeline: wgpu::RenderPipeline,
+    globals: wgpu::Buffer,
+    atlas: wgpu::Texture,
+    bind_group: wgpu::BindGroup,
+}
+
+impl TextPipeline {
+    /// Compiles `text.wgsl` for targets of `format` and creates the (empty) atlas.
+    pub fn new(device: &wgpu::Device, format: wgpu::TextureFormat) -> Result<Self, RenderError> {
+        let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
+        let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("text.wgsl"),
+            source: wgpu::ShaderSource::Wgsl(include_str!("../../shaders/text.wgsl").into()),
+        });
+        let atlas = device.create_texture(&wgpu::TextureDescriptor {
+            label: Some("glyph atlas"),
+            size: wgpu::Extent3d {
+                width: ATLAS_SIDE,
+                height: ATLAS_SIDE,
+                depth_or_array_layers: 1,
+            },
+            mip_level_count: 1,
+            sample_count: 1,
+            dimension: wgpu::TextureDimension::D2,
+            format: wgpu::TextureFormat::R8Unorm,
+            usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
+            view_formats: &[],
+        });
+        let atlas_view = atlas.create_view(&wgpu::TextureViewDescriptor::default());
+        let globals = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("text globals"),
+            size: std::mem::size_of::<Globals>() as u64,
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("text bind group layout"),
+            entries: &[
+                super::util::uniform_entry(
+                    0,
+                    wgpu::ShaderStages::VERTEX,
+                    std::mem::size_of::<Globals>() as u64,
+                ),
+                wgpu::BindGroupLayoutEntry {
+                    binding: 1,
+                    visibility: wgpu::ShaderStages::FRAGMENT,
+                    ty: wgpu::BindingType::Texture {
+                        sample_type: wgpu::TextureSampleType::Float { filterable: false },
+                        view_dimension: wgpu::TextureViewDimension::D2,
+                        multisampled: false,
+                    },
+                    count: None,
+                },
+            ],
+        });
+        let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("text bind group"),
+            layout: &layout,
+            entries: &[
+                wgpu::BindGroupEntry {
+                    binding: 0,
+                    resource: globals.as_entire_binding(),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 1,
+                    resource: wgpu::BindingResource::TextureView(&atlas_view),
+                },
+            ],
+        });
+        let pipeline = super::util::overlay_pipeline(
+            device,
+            "text pipeline",
+            &shader,
+            &layout,
+            wgpu::VertexBufferLayout {
+                array_stride: std::mem::size_of::<GlyphInstance>() as u64,
+                step_mode: wgpu::VertexStepMode::Instance,
+                attributes: &GLYPH_ATTRIBUTES,
+            },
+            format,
+        );
+        if let Some(error) = pollster::block_on(scope.pop()) {
+            return Err(RenderError::Validation(error.to_string()));
+        }
+        Ok(TextPipeline {
+            pipeline,
+            globals,
+            atlas,
+            bind_group,
+        })
+    }
+
+    /// Sets the target size and writes the glyphs rasterised since the last call into the
+    /// atlas (only their rectangles).
+    pub fn prepare(&self, queue: &wgpu::Queue, glyphs: &mut Glyphs, width: u32, height: u32) {
+        let g = Globals {
+            size: [width as f32, height as f32],
+            pad: [0.0; 2],
+        };
+        queue.write_buffer(&self.globals, 0, bytemuck::bytes_of(&g));
+        for upload in glyphs.pending.drain(..) {
+            queue.write_texture(
+                wgpu::TexelCopyTextureInfo {
+                    texture: &self.atlas,
+                    mip_level: 0,
+                    origin: wgpu::Origin3d {
+                        x: upload.origin[0],
+                        y: upload.origin[1],
+                        z: 0,
+                    },
+                    aspect: wgpu::TextureAspect::All,
+                },
+                &upload.coverage,
+                wgpu::TexelCopyBufferLayout {
+                    offset: 0,
+                    bytes_per_row: Some(upload.size[0]),
+                    rows_per_image: Some(upload.size[1]),
+                },
+                wgpu::Extent3d {
+                    width: upload.size[0],
+                    height: upload.size[1],
+                    depth_or_array_layers: 1,
+                },
+            );
+        }
+    }
+}
+
+/// A view's text on the GPU: the shared pipeline and the view's own glyph-quad buffer.
+#[derive(Debug)]
+pub struct TextLayer {
+    pipeline: TextPipeline,
+    buffer: InstanceBuffer<GlyphInstance>,
+}
+
+impl TextLayer {
+    /// A layer with room for 2048 glyphs before it ever grows.
+    pub fn new(device: &wgpu::Device, pipeline: &TextPipeline) -> Self {
+        TextLayer {
+            pipeline: pipeline.clone(),
+            buffer: InstanceBuffer::new(device, "glyph instances", 2048),
+        }
+    }
+
+    /// Uploads `list` in place.
+    pub fn upload(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, list: &TextList) {
+        self.buffer.upload(device, queue, list.instances());
+    }
+
+    /// Draws the uploaded glyphs.
+    pub fn draw(&self, pass: &mut wgpu::RenderPass<'_>) {
+        if self.buffer.is_empty() {
+            return;
+        }
+        pass.set_pipeline(&self.pipeline.pipeline);
+        pass.set_bind_group(0, &self.pipeline.bind_group, &[]);
+        pass.set_vertex_buffer(0, self.buffer.slice());
+        pass.draw(0..4, 0..self.buffer.len() as u32);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn glyph_instance_is_48_bytes_and_attributes_match_fields() {
+        assert_eq!(std::mem::size_of::<GlyphInstance>(), 48);
+        let offsets: Vec<u64> = GLYPH_ATTRIBUTES.iter().map(|a| a.offset).collect();
+        assert_eq!(offsets, [0, 8, 16, 24, 32]);
+    }
+
+    #[test]
+    fn glyphs_are_rasterised_once_per_size() {
+        let mut glyphs = Glyphs::new().unwrap();
+        let mut list = TextList::new();
+        let white = Rgba::from_srgb8([255, 255, 255]);
+        for _ in 0..3 {
+            list.text(
+                &mut glyphs,
+                "l2 = 0.5",
+                [10.0, 10.0],
+                17.0,
+                white,
+                HAlign::Left,
+                VAlign::Top,
+            );
+        }
+        // "l2 = 0.5": l, 2, =, 0, ., 5 have ink (spaces do not): 6 bitmaps.
+        assert_eq!(glyphs.pending.len(), 6);
+        assert_eq!(list.instances().len(), 18);
+        // Quads sit on whole pixels.
+        assert!(
+            list.instances()
+                .iter()
+                .all(|g| g.pos[0].fract() == 0.0 && g.pos[1].fract() == 0.0)
+        );
+    }
+
+    #[test]
+    fn width_grows_with_size_and_length() {
+        let glyphs = Glyphs::new().unwrap();
+        assert!(glyphs.width("0.5", 34.0) > 1.9 * glyphs.width("0.5", 17.0));
+        assert!(glyphs.width("0.55", 17.0) > glyphs.width("0.5", 17.0));
+    }
+}

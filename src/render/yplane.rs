@@ -1,0 +1,147 @@
+//! The complex y plane (paper p6): axes `Re y` and `Im y` in metres, the six solutions as discs
+//! in their colours with their numbers, the selected one in a white rounded square (as in the
+//! paper). Only shapes and text: no per-pixel shader of its own.
+
+use super::axes::{self, Axis, Mapping, TickFormat};
+use super::error::RenderError;
+use super::frame::{Anchor, Frame};
+use super::layout::{Panel, Rect};
+use super::overlay::{Overlay, Pipelines, PrepareContext};
+use super::shapes::Paint;
+use super::text::{HAlign, Span, VAlign};
+use super::view::View;
+
+/// The y-plane view.
+#[derive(Debug)]
+pub struct YPlaneView {
+    overlay: Overlay,
+}
+
+impl YPlaneView {
+    /// A view with its own overlay buffers.
+    pub fn new(device: &wgpu::Device, pipelines: &Pipelines) -> Self {
+        YPlaneView {
+            overlay: Overlay::new(device, pipelines),
+        }
+    }
+}
+
+impl View for YPlaneView {
+    fn panel(&self) -> Panel {
+        Panel::YPlane
+    }
+
+    fn prepare(
+        &mut self,
+        cx: &mut PrepareContext<'_>,
+        frame: &Frame,
+        viewport: Rect,
+    ) -> Result<(), RenderError> {
+        let p = cx.palette;
+        let ppp = cx.ppp;
+        let plot = axes::plot_area(viewport, ppp);
+        let r = frame.ranges.y_plane;
+        let range = if r.equal_aspect {
+            r.range.fit_aspect(plot.w, plot.h, Anchor::Centre)
+        } else {
+            r.range
+        };
+        let map = Mapping { rect: plot, range };
+        let o = &mut self.overlay;
+        o.begin();
+        // The plot's ground: one quad over the plot area (the cheapest shader there is).
+        o.shapes.rounded_rect(
+            [plot.x + 0.5 * plot.w, plot.y + 0.5 * plot.h],
+            [0.5 * plot.w, 0.5 * plot.h],
+            0.0,
+            Paint::fill(p.outside),
+        );
+        axes::draw_panel_frame(
+            &mut o.shapes,
+            &mut o.text,
+            cx.glyphs,
+            p,
+            ppp,
+            viewport,
+            Panel::YPlane.title(),
+        );
+        axes::draw_axes(
+            &mut o.shapes,
+            &mut o.text,
+            cx.glyphs,
+            p,
+            ppp,
+            &map,
+            Axis {
+                title: &[Span::normal("Re y  (m)")],
+                format: TickFormat::Decimal,
+            },
+            Axis {
+                title: &[Span::normal("Im y  (m)")],
+                format: TickFormat::Decimal,
+            },
+        );
+
+        o.shapes.set_clip(plot);
+        // The real axis, where real solutions lie, and the imaginary axis.
+        let left = map.to_px(range.x_min, 0.0);
+        let right = map.to_px(range.x_max, 0.0);
+        o.shapes.segment(left, right, 2.0 * ppp, p.axis);
+        let bottom = map.to_px(0.0, range.y_min);
+        let top = map.to_px(0.0, range.y_max);
+        o.shapes
+            .segment(bottom, top, 1.0 * ppp, p.axis.with_alpha(0.6));
+
+        let radius = 7.0 * ppp;
+        let mut labels = Vec::new();
+        for (i, s) in frame.solutions.iter().enumerate() {
+            let c = map.to_px(s.y.re, s.y.im);
+            o.shapes.circle(
+                c,
+                radius,
+                Paint::filled_outlined(p.solutions[i], p.background, 1.5 * ppp),
+            );
+            labels.push((i, c));
+        }
+        if let Some(s) = frame.solutions.get(frame.selected) {
+            let c = map.to_px(s.y.re, s.y.im);
+            let half = radius + 5.0 * ppp;
+            o.shapes.rounded_rect(
+                c,
+                [half, half],
+                4.0 * ppp,
+                Paint::stroke(p.marker_outline, 5.0 * ppp),
+            );
+            o.shapes.rounded_rect(
+                c,
+                [half, half],
+                4.0 * ppp,
+                Paint::stroke(p.marker, 2.5 * ppp),
+            );
+        }
+        o.shapes.clear_clip();
+
+        // Numbers beside the discs; solutions come in pairs (y, -y) and conjugates, so the
+        // label goes up-right, which stays clear of a mirrored partner.
+        let label = (axes::size::LABEL * ppp).round();
+        for (i, c) in labels {
+            if plot.contains(c) {
+                o.text.text(
+                    cx.glyphs,
+                    &(i + 1).to_string(),
+                    [c[0] + radius + 6.0 * ppp, c[1] - radius - 2.0 * ppp],
+                    label,
+                    p.text,
+                    HAlign::Left,
+                    VAlign::Baseline,
+                );
+            }
+        }
+        o.upload(cx);
+        Ok(())
+    }
+
+    fn draw(&self, pass: &mut wgpu::RenderPass<'_>) {
+        self.overlay.draw(pass);
+    }
+}
