@@ -147,8 +147,8 @@ fn fs_main(@builtin(position) pos: vec4<f32>) -> @location(0) vec4<f32> {
     var col = mix(u.outside.rgb, u.r4.rgb, fill);
     col = mix(col, u.curve.rgb, line_coverage(d_curve, u.curve_width) * gate);
 
-    // Negative lengths are only the algebra's mirror image: dim them.
+    // Negative lengths are only the algebra's mirror image: fade them towards the ground.
     let physical = edge_coverage(min(l.x * px_per_m.x, l.y * px_per_m.y));
-    col *= mix(0.55, 1.0, physical);
+    col = mix(mix(col, u.outside.rgb, 0.6), col, physical);
     return vec4<f32>(col, 1.0);
 }

@@ -6,7 +6,10 @@
 // constant screen width from the distance estimate f / |grad f| in pixels.
 
 struct Uniforms {
-    // Q, S of the design, then unused.
+    // Q, S of the design; then, in pixels, the radius around (0, 0) and around (+-pi, 0) within
+    // which no curve is drawn (0 for none): there the images of lambda_0 and lambda_pi are
+    // isolated points of det J = 0 when they can be encircled, drawn as markers instead (the
+    // distance estimate would draw a smudge there, elongated by the axes' different scales).
     qs: vec4<f32>,
     // phi_min, phi_max (radians), y_min, y_max (metres).
     range: vec4<f32>,
@@ -55,6 +58,9 @@ fn fs_main(@builtin(position) pos: vec4<f32>) -> @location(0) vec4<f32> {
     // det J > 0 where f < 0; blend across the curve over one pixel.
     let t = clamp(0.5 - d, 0.0, 1.0);
     var col = mix(u.negative.rgb, u.positive.rgb, t);
-    col = mix(col, u.curve.rgb, line_coverage(d, u.curve_width));
+    let to_zero = length(vec2<f32>(phi, y) * px_per_unit);
+    let to_pi = length(vec2<f32>(3.14159265 - abs(phi), y) * px_per_unit);
+    let hidden = to_zero < u.qs.z || to_pi < u.qs.w;
+    col = mix(col, u.curve.rgb, select(line_coverage(d, u.curve_width), 0.0, hidden));
     return vec4<f32>(col, 1.0);
 }

@@ -3,10 +3,10 @@
 use super::args::{SizeArg, ViewArg};
 use super::field::{OUTSIDE_COLOUR, R4_COLOUR};
 use super::{CliError, CliResult, json, load_scene};
-use crate::model::{Design, fk, ik, singular};
+use crate::model::{Design, fk, ik};
 use crate::render::{
     BackendPreference, BareColours, Frame, Layout, OffscreenRenderer, Panel, Range2, Theme,
-    ViewRange,
+    ViewRange, frame,
 };
 use clap::{Args, ValueEnum};
 use serde_json::json;
@@ -242,7 +242,7 @@ fn frame_for(design: Option<Design>, a: &RenderArgs) -> Result<Frame, CliError> 
             let (l1, l2) = ik::inverse(&design, state.y, state.phi);
             ([l1, l2], Some((state.y, state.phi)))
         }
-        None => (default_joint_point(&design), None),
+        None => (frame::default_joint_point(&design), None),
     };
     let l1 = a.l1.unwrap_or(start[0]);
     let l2 = a.l2.unwrap_or(start[1]);
@@ -299,26 +299,6 @@ fn nearest_solution(frame: &Frame, y: f64, phi: f64) -> usize {
         .unwrap_or(0)
 }
 
-/// A point inside R4 near the quadruple point that can be encircled (or, where neither can,
-/// the joint point of a generic real pose), so that the default picture shows what matters.
-pub fn default_joint_point(design: &Design) -> [f64; 2] {
-    let r = 0.25 * design.scale();
-    for q in [singular::lambda_pi(design), singular::lambda_0(design)] {
-        if !q.enclosable {
-            continue;
-        }
-        for k in 0..16 {
-            let angle = -std::f64::consts::FRAC_PI_2 + std::f64::consts::TAU * f64::from(k) / 16.0;
-            let (l1, l2) = (q.l1 + r * angle.cos(), q.l2 + r * angle.sin());
-            if l1 > 0.0 && l2 > 0.0 && singular::real_count(design, l1, l2) == 4 {
-                return [l1, l2];
-            }
-        }
-    }
-    let (l1, l2) = ik::inverse(design, 0.8 * design.scale(), 0.4);
-    [l1, l2]
-}
-
 /// Median wall time of `n` calls of `f`, after [`WARM_UP`] untimed ones.
 fn median_time(
     n: usize,
@@ -354,17 +334,5 @@ mod tests {
         );
         let e = "joints".parse::<PanelArg>().unwrap_err();
         assert!(e.contains("unknown panel 'joints'"), "{e}");
-    }
-
-    #[test]
-    fn default_point_is_inside_r4() {
-        for d in [
-            crate::model::PAPER_DESIGN,
-            Design::new(-1.0, -0.2, 0.6, 0.5).unwrap(),
-            Design::new(-0.19, -0.2, 0.6, 0.5).unwrap(),
-        ] {
-            let [l1, l2] = default_joint_point(&d);
-            assert_eq!(singular::real_count(&d, l1, l2), 4, "{d:?}");
-        }
     }
 }

@@ -57,11 +57,11 @@ pub struct Axis<'a> {
 /// Sizes in points (multiplied by pixels-per-point when drawn).
 pub mod size {
     /// Panel titles.
-    pub const TITLE: f32 = 20.0;
+    pub const TITLE: f32 = 21.0;
     /// Axis titles.
-    pub const AXIS_TITLE: f32 = 18.0;
+    pub const AXIS_TITLE: f32 = 19.0;
     /// Tick labels and marker labels.
-    pub const LABEL: f32 = 16.0;
+    pub const LABEL: f32 = 17.0;
     /// Length of a tick mark.
     pub const TICK: f32 = 6.0;
 }

@@ -3,7 +3,7 @@
 
 use super::palette::Theme;
 use crate::model::dynamics::Sample;
-use crate::model::{Design, Solution, fk};
+use crate::model::{Design, Solution, fk, ik, singular};
 
 /// An axis-aligned rectangle of a data plane: `x` from `x_min` to `x_max` (left to right) and
 /// `y` from `y_min` to `y_max` (bottom to top).
@@ -142,8 +142,48 @@ pub fn default_joint_range(design: &Design) -> Range2 {
     ];
     let far = lambda.iter().fold(0.0_f64, |m, v| m.max(*v));
     let hi = 1.45 * far + 0.25 * design.scale();
-    let lo = -0.04 * hi;
-    Range2::new(lo, hi, lo, hi)
+    Range2::new(0.0, hi, 0.0, hi)
+}
+
+/// A point inside R4 near the quadruple point that can be encircled (or, where neither can,
+/// the joint point of a generic real pose), so that the default picture shows what matters.
+///
+/// Of 16 points on a circle around the quadruple point, the one whose own neighbourhood lies
+/// most inside R4 (most of 12 points on a small ring around it have four real solutions) wins,
+/// so the default point keeps clear of the singularity curve.
+pub fn default_joint_point(design: &Design) -> [f64; 2] {
+    use std::f64::consts::{FRAC_PI_2, TAU};
+    let scale = design.scale();
+    let (r, probe) = (0.25 * scale, 0.12 * scale);
+    let inside =
+        |l1: f64, l2: f64| l1 > 0.0 && l2 > 0.0 && singular::real_count(design, l1, l2) == 4;
+    for q in [singular::lambda_pi(design), singular::lambda_0(design)] {
+        if !q.enclosable {
+            continue;
+        }
+        let mut best: Option<([f64; 2], usize)> = None;
+        for k in 0..16 {
+            let a = -FRAC_PI_2 + TAU * f64::from(k) / 16.0;
+            let (l1, l2) = (q.l1 + r * a.cos(), q.l2 + r * a.sin());
+            if !inside(l1, l2) {
+                continue;
+            }
+            let depth = (0..12)
+                .filter(|&j| {
+                    let b = TAU * f64::from(j) / 12.0;
+                    inside(l1 + probe * b.cos(), l2 + probe * b.sin())
+                })
+                .count();
+            if best.is_none_or(|(_, d)| depth > d) {
+                best = Some(([l1, l2], depth));
+            }
+        }
+        if let Some((point, _)) = best {
+            return point;
+        }
+    }
+    let (l1, l2) = ik::inverse(design, 0.8 * scale, 0.4);
+    [l1, l2]
 }
 
 /// A square about 0 of the complex y plane that holds all six solutions with a margin.
@@ -263,6 +303,18 @@ mod tests {
         assert_eq!(r, Range2::new(0.0, 2.0, -1.0, 3.0));
         let r = Range2::new(0.0, 2.0, 0.0, 2.0).fit_aspect(200.0, 100.0, Anchor::Min);
         assert_eq!(r, Range2::new(0.0, 4.0, 0.0, 2.0));
+    }
+
+    #[test]
+    fn default_point_is_inside_r4() {
+        for d in [
+            crate::model::PAPER_DESIGN,
+            Design::new(-1.0, -0.2, 0.6, 0.5).unwrap(),
+            Design::new(-0.19, -0.2, 0.6, 0.5).unwrap(),
+        ] {
+            let [l1, l2] = default_joint_point(&d);
+            assert_eq!(singular::real_count(&d, l1, l2), 4, "{d:?}");
+        }
     }
 
     #[test]

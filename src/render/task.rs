@@ -13,6 +13,7 @@ use super::overlay::{Overlay, Pipelines, PrepareContext, restrict_to, unrestrict
 use super::shapes::Paint;
 use super::text::{HAlign, Span, VAlign};
 use super::view::View;
+use crate::model::singular;
 
 /// Uniform block; layout matches `Uniforms` in `task_field.wgsl` (112 bytes).
 #[repr(C)]
@@ -90,8 +91,17 @@ impl View for TaskView {
         let [y_min, y_max] = frame.ranges.task_y;
         let range = Range2::new(-PI, PI, y_min, y_max);
         let e = frame.design.elimination(0.0, 0.0);
+        let q0 = singular::lambda_0(&frame.design);
+        let qpi = singular::lambda_pi(&frame.design);
+        let marker = 9.0 * ppp;
+        let hide = |enclosable: bool| if enclosable { marker } else { 0.0 };
         let u = Uniforms {
-            qs: [e.q as f32, e.s as f32, 0.0, 0.0],
+            qs: [
+                e.q as f32,
+                e.s as f32,
+                hide(q0.enclosable),
+                hide(qpi.enclosable),
+            ],
             range: [range.x_min, range.x_max, range.y_min, range.y_max].map(|v| v as f32),
             viewport: [self.plot.x, self.plot.y, self.plot.w, self.plot.h],
             positive: p.task_positive.to_array(),
@@ -135,8 +145,22 @@ impl View for TaskView {
             },
         );
 
-        // Real solutions: dots, the selected one a square, each in its own colour.
+        // The quadruple points' images: lambda_0 at (0, 0), lambda_pi at (+-pi, 0), marked as in
+        // the joint view (isolated points of the curve where they can be encircled, crossings of
+        // two branches where they cannot).
         o.shapes.set_clip(self.plot);
+        let halo = Paint::stroke(p.background, 5.0 * ppp);
+        let c0 = map.to_px(0.0, 0.0);
+        o.shapes.circle(c0, marker - 1.0 * ppp, halo);
+        o.shapes.ring(c0, marker - 1.0 * ppp, 2.5 * ppp, p.lambda_0);
+        for phi in [-PI, PI] {
+            let c = map.to_px(phi, 0.0);
+            o.shapes.square(c, marker - 2.0 * ppp, halo);
+            o.shapes
+                .square(c, marker - 2.0 * ppp, Paint::stroke(p.lambda_pi, 2.5 * ppp));
+        }
+
+        // Real solutions: dots, the selected one a square, each in its own colour.
         let label = (axes::size::LABEL * ppp).round();
         let mut labels = Vec::new();
         for (i, s) in frame.solutions.iter().enumerate() {

@@ -74,6 +74,9 @@ const SUB_DROP: f32 = 0.22;
 /// ab_glyph uses is ascent - descent, about 1.1 em, so about 0.63 of it).
 const CAP_HEIGHT: f32 = 0.63;
 
+/// Strokes are thickened by this fraction of the pixel size (0.5 px at 17 px).
+const EMBOLDEN: f32 = 0.03;
+
 /// Where a rasterised glyph sits in the atlas.
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct AtlasGlyph {
@@ -158,35 +161,59 @@ impl Glyphs {
         if let Some(g) = self.map.get(&key) {
             return Some(*g);
         }
-        let scale = PxScale::from(key.1 as f32 / 4.0);
-        let glyph = id.with_scale_and_position(scale, point(0.0, 0.0));
-        let entry = match self.font.outline_glyph(glyph) {
-            None => AtlasGlyph {
+        let px = key.1 as f32 / 4.0;
+        let scale = PxScale::from(px);
+        // Synthetic bold: the outline is rasterised at four sub-pixel offsets (right and down by
+        // `EMBOLDEN` of the size) and the coverages combined by maximum, which thickens every
+        // stroke by that much. Ubuntu Light is egui's font but too thin for a projector.
+        let shift = EMBOLDEN * px;
+        let outlines: Vec<_> = [(0.0, 0.0), (shift, 0.0), (0.0, shift), (shift, shift)]
+            .iter()
+            .filter_map(|&(dx, dy)| {
+                self.font
+                    .outline_glyph(id.with_scale_and_position(scale, point(dx, dy)))
+            })
+            .collect();
+        let entry = if outlines.is_empty() {
+            AtlasGlyph {
                 uv: [0, 0],
                 size: [0, 0],
                 offset: [0, 0],
-            },
-            Some(outlined) => {
-                let bounds = outlined.px_bounds();
-                let w = bounds.width() as u32;
-                let h = bounds.height() as u32;
-                let uv = self.allocate(w, h)?;
-                let mut coverage = vec![0u8; (w * h) as usize];
-                outlined.draw(|x, y, c| {
+            }
+        } else {
+            // The union of the pixel bounds (whole pixels) of the four rasterisations.
+            let (mut x0, mut y0, mut x1, mut y1) = (i32::MAX, i32::MAX, i32::MIN, i32::MIN);
+            for o in &outlines {
+                let b = o.px_bounds();
+                x0 = x0.min(b.min.x as i32);
+                y0 = y0.min(b.min.y as i32);
+                x1 = x1.max(b.max.x as i32);
+                y1 = y1.max(b.max.y as i32);
+            }
+            let (w, h) = ((x1 - x0) as u32, (y1 - y0) as u32);
+            let uv = self.allocate(w, h)?;
+            let mut coverage = vec![0u8; (w * h) as usize];
+            for o in &outlines {
+                let b = o.px_bounds();
+                let (ox, oy) = ((b.min.x as i32 - x0) as u32, (b.min.y as i32 - y0) as u32);
+                o.draw(|x, y, c| {
+                    let (x, y) = (x + ox, y + oy);
                     if x < w && y < h {
-                        coverage[(y * w + x) as usize] = (c.clamp(0.0, 1.0) * 255.0).round() as u8;
+                        let v = (c.clamp(0.0, 1.0) * 255.0).round() as u8;
+                        let cell = &mut coverage[(y * w + x) as usize];
+                        *cell = (*cell).max(v);
                     }
                 });
-                self.pending.push(Upload {
-                    origin: uv,
-                    size: [w, h],
-                    coverage,
-                });
-                AtlasGlyph {
-                    uv,
-                    size: [w, h],
-                    offset: [bounds.min.x as i32, bounds.min.y as i32],
-                }
+            }
+            self.pending.push(Upload {
+                origin: uv,
+                size: [w, h],
+                coverage,
+            });
+            AtlasGlyph {
+                uv,
+                size: [w, h],
+                offset: [x0, y0],
             }
         };
         self.map.insert(key, entry);
@@ -298,7 +325,7 @@ impl TextList {
         };
         // Light text on a dark ground keeps its weight; dark text on light is thickened.
         let luminance = 0.2126 * colour.r + 0.7152 * colour.g + 0.0722 * colour.b;
-        let exponent = if luminance < 0.18 { 0.75 } else { 0.9 };
+        let exponent = if luminance < 0.18 { 0.8 } else { 1.0 };
         let mut pen = x0;
         for span in spans {
             let s = span_size(span, size);

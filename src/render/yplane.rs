@@ -105,19 +105,27 @@ impl View for YPlaneView {
         }
         if let Some(s) = frame.solutions.get(frame.selected) {
             let c = map.to_px(s.y.re, s.y.im);
+            // The paper's white rounded square, on a dark underlay so it shows over anything; on
+            // the light theme a dark square instead (white would vanish on white).
             let half = radius + 5.0 * ppp;
-            o.shapes.rounded_rect(
-                c,
-                [half, half],
-                4.0 * ppp,
-                Paint::stroke(p.marker_outline, 5.0 * ppp),
-            );
-            o.shapes.rounded_rect(
-                c,
-                [half, half],
-                4.0 * ppp,
-                Paint::stroke(p.marker, 2.5 * ppp),
-            );
+            let corner = 4.0 * ppp;
+            if p.background.r > 0.5 {
+                o.shapes.rounded_rect(
+                    c,
+                    [half, half],
+                    corner,
+                    Paint::stroke(p.marker_outline, 2.5 * ppp),
+                );
+            } else {
+                o.shapes.rounded_rect(
+                    c,
+                    [half, half],
+                    corner,
+                    Paint::stroke(p.marker_outline, 5.0 * ppp),
+                );
+                o.shapes
+                    .rounded_rect(c, [half, half], corner, Paint::stroke(p.marker, 2.5 * ppp));
+            }
         }
         o.shapes.clear_clip();
 

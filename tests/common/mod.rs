@@ -1,0 +1,121 @@
+//! Shared helpers of the GPU tests: a renderer (failing loudly when there is no adapter) and
+//! snapshot comparison with NVIDIA's FLIP metric.
+#![allow(dead_code)]
+
+use rprpr::model::Design;
+use rprpr::render::{BackendPreference, OffscreenRenderer};
+use std::path::{Path, PathBuf};
+
+/// The paper's Fig. 7a design (a1 > a2).
+pub const PAPER: Design = rprpr::model::PAPER_DESIGN;
+/// The paper's Fig. 7b design (a1 < a2).
+pub const FIG7B: Design = Design {
+    a1: -1.0,
+    a2: -0.2,
+    b1: 0.6,
+    b2: 0.5,
+};
+
+/// A renderer on the best adapter. Panics, saying what to install, where there is none: CI
+/// always has lavapipe, so a missing adapter is a broken setup, not a reason to skip.
+pub fn renderer() -> OffscreenRenderer {
+    match OffscreenRenderer::new(BackendPreference::from_env().unwrap_or_default()) {
+        Ok(r) => r,
+        Err(e) => panic!("GPU tests need an adapter: {e}"),
+    }
+}
+
+/// The pixel at `(x, y)` of a tightly packed RGBA8 image `width` wide.
+pub fn pixel(rgba: &[u8], width: u32, x: u32, y: u32) -> [u8; 3] {
+    let i = ((y * width + x) * 4) as usize;
+    [rgba[i], rgba[i + 1], rgba[i + 2]]
+}
+
+/// Largest per-channel difference between two colours.
+pub fn channel_distance(a: [u8; 3], b: [u8; 3]) -> u8 {
+    (0..3).map(|i| a[i].abs_diff(b[i])).max().unwrap_or(0)
+}
+
+fn snapshot_dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests")
+        .join("snapshots")
+}
+
+fn save_rgb(path: &Path, width: u32, height: u32, rgb: &[u8]) {
+    image::save_buffer(path, rgb, width, height, image::ExtendedColorType::Rgb8)
+        .unwrap_or_else(|e| panic!("cannot write {}: {e}", path.display()));
+}
+
+fn rgba_to_rgb(rgba: &[u8]) -> Vec<u8> {
+    rgba.chunks_exact(4)
+        .flat_map(|p| [p[0], p[1], p[2]])
+        .collect()
+}
+
+/// Mean FLIP error allowed over the whole image.
+const MAX_MEAN_ERROR: f32 = 0.005;
+/// A pixel with a FLIP error above this is visibly different...
+const PIXEL_ERROR: f32 = 0.2;
+/// ...and at most this fraction of the pixels may be (Vulkan and GL differ by at most 2 per
+/// channel, which stays far below `PIXEL_ERROR`; a missing marker or a moved curve does not).
+const MAX_BAD_FRACTION: f64 = 1e-4;
+
+/// Compares `rgba` with `tests/snapshots/NAME.png`. `UPDATE_SNAPSHOTS=1` rewrites the
+/// snapshot instead. On a mismatch (or a missing snapshot) writes `NAME.new.png` and
+/// `NAME.diff.png` (FLIP error map, magma colours) next to it and panics.
+pub fn check_snapshot(name: &str, width: u32, height: u32, rgba: &[u8]) {
+    let dir = snapshot_dir();
+    let reference_path = dir.join(format!("{name}.png"));
+    let new_path = dir.join(format!("{name}.new.png"));
+    let diff_path = dir.join(format!("{name}.diff.png"));
+    let rgb = rgba_to_rgb(rgba);
+    if std::env::var_os("UPDATE_SNAPSHOTS").is_some_and(|v| v == "1") {
+        save_rgb(&reference_path, width, height, &rgb);
+        let _ = std::fs::remove_file(&new_path);
+        let _ = std::fs::remove_file(&diff_path);
+        return;
+    }
+    let Ok(reference) = image::open(&reference_path) else {
+        save_rgb(&new_path, width, height, &rgb);
+        panic!(
+            "no snapshot {}; wrote {} (look at it; run with UPDATE_SNAPSHOTS=1 to accept)",
+            reference_path.display(),
+            new_path.display()
+        );
+    };
+    let reference = reference.into_rgb8();
+    if reference.dimensions() != (width, height) {
+        save_rgb(&new_path, width, height, &rgb);
+        panic!(
+            "snapshot {name} is {:?}, the render {width}x{height}; wrote {}",
+            reference.dimensions(),
+            new_path.display()
+        );
+    }
+    let error = nv_flip::flip(
+        nv_flip::FlipImageRgb8::with_data(width, height, reference.as_raw()),
+        nv_flip::FlipImageRgb8::with_data(width, height, &rgb),
+        nv_flip::DEFAULT_PIXELS_PER_DEGREE,
+    );
+    let values = error.to_vec();
+    let mean = values.iter().sum::<f32>() / values.len() as f32;
+    let bad = values.iter().filter(|e| **e > PIXEL_ERROR).count();
+    let bad_fraction = bad as f64 / values.len() as f64;
+    if mean > MAX_MEAN_ERROR || bad_fraction > MAX_BAD_FRACTION {
+        save_rgb(&new_path, width, height, &rgb);
+        let map = error.apply_color_lut(&nv_flip::magma_lut());
+        save_rgb(&diff_path, width, height, &map.to_vec());
+        panic!(
+            "snapshot {name} differs: mean FLIP error {mean:.5} (max {MAX_MEAN_ERROR}), {bad} \
+             pixels above {PIXEL_ERROR} ({:.4} %, max {:.4} %); wrote {} and {}; if the change \
+             is intended, look at them and rerun with UPDATE_SNAPSHOTS=1",
+            100.0 * bad_fraction,
+            100.0 * MAX_BAD_FRACTION,
+            new_path.display(),
+            diff_path.display()
+        );
+    }
+    let _ = std::fs::remove_file(&new_path);
+    let _ = std::fs::remove_file(&diff_path);
+}

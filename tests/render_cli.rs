@@ -1,0 +1,150 @@
+//! `rprpr render` from the outside: files written, timings printed, clear errors with a
+//! non-zero exit status and no panic for bad input.
+
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+fn rprpr(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_rprpr"))
+        .args(args)
+        .env("NODEVICE_SELECT", "1")
+        .output()
+        .expect("run rprpr")
+}
+
+fn temp(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("rprpr-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir.join(name)
+}
+
+/// Asserts failure with `needle` in stderr and no panic.
+fn fails_with(args: &[&str], needle: &str) {
+    let out = rprpr(args);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success(), "{args:?} succeeded");
+    assert!(stderr.contains(needle), "{args:?}: stderr was {stderr}");
+    assert!(!stderr.contains("panicked"), "{args:?} panicked: {stderr}");
+}
+
+#[test]
+fn writes_a_png_of_the_requested_size() {
+    let out = temp("task.png");
+    let o = rprpr(&[
+        "render",
+        "--panel",
+        "task",
+        "--size",
+        "320x200",
+        "--preset",
+        "crossing",
+        "--theme",
+        "light",
+        "--verbose",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("adapter:"));
+    let img = image::open(&out).unwrap();
+    assert_eq!((img.width(), img.height()), (320, 200));
+}
+
+#[test]
+fn frames_json_reports_frame_and_clear_medians() {
+    let out = temp("timed.png");
+    let o = rprpr(&[
+        "render",
+        "--panel",
+        "joint,task,y",
+        "--size",
+        "480x270",
+        "--frames",
+        "3",
+        "--json",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).expect("one JSON document");
+    let frame = v["median_frame_ms"].as_f64().unwrap();
+    let clear = v["median_clear_ms"].as_f64().unwrap();
+    assert!(frame > 0.0 && clear > 0.0, "{v}");
+    assert_eq!(v["frames"], 3);
+    assert_eq!(v["panels"].as_array().unwrap().len(), 3);
+}
+
+#[test]
+fn bad_input_is_a_clear_error() {
+    let out = temp("x.png");
+    let out = out.to_str().unwrap();
+    fails_with(
+        &["render", "--panel", "robot", "--out", out],
+        "not implemented yet",
+    );
+    fails_with(
+        &["render", "--panel", "phi", "--out", out],
+        "not implemented yet",
+    );
+    fails_with(
+        &["render", "--panel", "plots", "--out", out],
+        "not implemented yet",
+    );
+    fails_with(&["render", "--out", out], "not implemented yet");
+    fails_with(
+        &["render", "--panel", "joints", "--out", out],
+        "unknown panel 'joints'",
+    );
+    fails_with(
+        &["render", "--size", "0x100", "--out", out],
+        "at least 1 pixel",
+    );
+    fails_with(&["render", "--size", "99999x100", "--out", out], "at most");
+    fails_with(&["render", "--size", "big", "--out", out], "WIDTHxHEIGHT");
+    fails_with(
+        &[
+            "render",
+            "--panel",
+            "joint",
+            "--out",
+            "/nonexistent-dir/x.png",
+        ],
+        "does not exist",
+    );
+    fails_with(
+        &[
+            "render",
+            "--panel",
+            "joint",
+            "--out",
+            std::env::temp_dir().to_str().unwrap(),
+        ],
+        "is a directory",
+    );
+    fails_with(
+        &["render", "--panel", "task", "--bare", "--out", out],
+        "--bare",
+    );
+    fails_with(
+        &["render", "--panel", "y", "--select", "7", "--out", out],
+        "1 to 6",
+    );
+    fails_with(
+        &["render", "--panel", "y", "--l1", "-1", "--out", out],
+        "negative",
+    );
+    fails_with(
+        &["render", "--panel", "y", "--json", "--out", out],
+        "--frames",
+    );
+    fails_with(
+        &["render", "--panel", "y", "--frames", "0", "--out", out],
+        "at least 1",
+    );
+    fails_with(
+        &[
+            "render", "--panel", "joint", "--view", "2,1,0,1", "--out", out,
+        ],
+        "L1MIN < L1MAX",
+    );
+}

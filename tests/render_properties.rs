@@ -1,0 +1,174 @@
+//! Properties of rendered pixels: markers where the model puts them, task-space tint by the
+//! sign of det J, determinism, no state carried between frames, clear errors.
+
+mod common;
+
+use common::{FIG7B, PAPER, channel_distance, pixel, renderer};
+use rprpr::model::{ik, singular};
+use rprpr::render::axes::{Mapping, plot_area};
+use rprpr::render::frame::default_joint_point;
+use rprpr::render::joint::shown_range;
+use rprpr::render::{Frame, Layout, OffscreenTarget, Palette, Panel, Range2, Rect, Theme};
+
+const W: u32 = 800;
+const H: u32 = 500;
+
+/// sRGB bytes of a palette colour (linear, opaque).
+fn srgb(c: rprpr::render::palette::Rgba) -> [u8; 3] {
+    let enc = |v: f32| {
+        let s = if v <= 0.0031308 {
+            12.92 * v
+        } else {
+            1.055 * v.powf(1.0 / 2.4) - 0.055
+        };
+        (s * 255.0).round() as u8
+    };
+    [enc(c.r), enc(c.g), enc(c.b)]
+}
+
+fn joint_mapping(frame: &Frame) -> Mapping {
+    let plot = plot_area(Rect::new(0.0, 0.0, W as f32, H as f32), 1.0);
+    Mapping {
+        rect: plot,
+        range: shown_range(frame, plot),
+    }
+}
+
+#[test]
+fn joint_markers_sit_where_the_model_says() {
+    for theme in [Theme::Dark, Theme::Light] {
+        let [l1, l2] = default_joint_point(&PAPER);
+        let mut frame = Frame::at_joints(PAPER, l1, l2);
+        frame.theme = theme;
+        let palette = Palette::of(theme);
+        let pixels = renderer()
+            .render(&frame, &Layout::single(Panel::Joint, W, H))
+            .unwrap();
+        let map = joint_mapping(&frame);
+        let at = |p: [f32; 2]| pixel(&pixels, W, p[0] as u32, p[1] as u32);
+
+        // The joint point: a white square.
+        let j = map.to_px(l1, l2);
+        assert_eq!(at(j), [255, 255, 255], "{theme:?}: joint point");
+        // lambda_0: a ring of radius 9 px in the lambda_0 colour (check its right-hand side).
+        let q0 = singular::lambda_0(&PAPER);
+        let c = map.to_px(q0.l1, q0.l2);
+        assert!(
+            channel_distance(at([c[0] + 9.0, c[1]]), srgb(palette.lambda_0)) <= 30,
+            "{theme:?}: lambda_0 ring is {:?}",
+            at([c[0] + 9.0, c[1]])
+        );
+        // lambda_pi: a square of half-side 8 px in the lambda_pi colour.
+        let qpi = singular::lambda_pi(&PAPER);
+        let c = map.to_px(qpi.l1, qpi.l2);
+        assert!(
+            channel_distance(at([c[0] + 8.0, c[1] + 3.0]), srgb(palette.lambda_pi)) <= 30,
+            "{theme:?}: lambda_pi square is {:?}",
+            at([c[0] + 8.0, c[1] + 3.0])
+        );
+        // Half-way between the two lambda points (deep inside R4 for this design) the field is
+        // the R4 colour.
+        let mid = map.to_px(0.5 * (q0.l1 + qpi.l1) + 0.1, 0.5 * (q0.l2 + qpi.l2) + 0.25);
+        assert_eq!(singular::real_count(&PAPER, 0.7, 0.75), 4);
+        assert!(
+            channel_distance(at(mid), srgb(palette.r4)) <= 2,
+            "{theme:?}: R4 at {mid:?} is {:?}",
+            at(mid)
+        );
+    }
+}
+
+#[test]
+fn task_tint_follows_the_sign_of_det_j() {
+    for design in [PAPER, FIG7B] {
+        let frame = Frame::at_joints(design, 1.0, 1.0);
+        let palette = Palette::of(Theme::Dark);
+        let pixels = renderer()
+            .render(&frame, &Layout::single(Panel::Task, W, H))
+            .unwrap();
+        let plot = plot_area(Rect::new(0.0, 0.0, W as f32, H as f32), 1.0);
+        let [y0, y1] = frame.ranges.task_y;
+        let map = Mapping {
+            rect: plot,
+            range: Range2::new(-std::f64::consts::PI, std::f64::consts::PI, y0, y1),
+        };
+        let (pos, neg) = (srgb(palette.task_positive), srgb(palette.task_negative));
+        let mut checked = 0;
+        for i in 0..25 {
+            for k in 0..15 {
+                let phi = -3.0 + 6.0 * f64::from(i) / 24.0;
+                let y = y0 + (y1 - y0) * (0.05 + 0.9 * f64::from(k) / 14.0);
+                let det = ik::jacobian_det_numerator(&design, y, phi);
+                // Skip points near the curve (and near grid lines) where colours blend.
+                let scale = design.scale() * design.scale();
+                if det.abs() < 0.05 * scale {
+                    continue;
+                }
+                let p = map.to_px(phi, y);
+                let (x, yy) = (p[0].floor() as u32 + 2, p[1].floor() as u32 + 2);
+                let got = pixel(&pixels, W, x, yy);
+                let (want, other) = if det > 0.0 { (pos, neg) } else { (neg, pos) };
+                // Grid lines brighten both tints alike: the right one must stay the nearer.
+                let d2 = |a: [u8; 3], b: [u8; 3]| {
+                    (0..3)
+                        .map(|i| (i32::from(a[i]) - i32::from(b[i])).pow(2))
+                        .sum::<i32>()
+                };
+                assert!(
+                    d2(got, want) < d2(got, other),
+                    "{design:?}: at phi {phi:.2}, y {y:.2} (det J numerator {det:.3}) the tint \
+                     is {got:?}, expected {want:?}"
+                );
+                checked += 1;
+            }
+        }
+        assert!(checked > 100, "only {checked} points checked");
+    }
+}
+
+#[test]
+fn frames_are_deterministic_and_independent() {
+    let mut r = renderer();
+    let layout = Layout::subset(960, 540, false, &[Panel::Joint, Panel::Task, Panel::YPlane]);
+    let a = Frame::at_joints(PAPER, 1.0, 0.5);
+    let [l1, l2] = default_joint_point(&FIG7B);
+    let mut b = Frame::at_joints(FIG7B, l1, l2);
+    b.theme = Theme::Light;
+    let first = r.render(&a, &layout).unwrap();
+    let other = r.render(&b, &layout).unwrap();
+    let again = r.render(&a, &layout).unwrap();
+    assert!(first == again, "the same frame rendered twice differs");
+    assert!(first != other, "two different frames gave the same pixels");
+    // A fresh renderer gives the same bytes as a used one.
+    let fresh = renderer().render(&a, &layout).unwrap();
+    assert!(first == fresh, "a fresh renderer draws differently");
+}
+
+#[test]
+fn missing_views_and_bad_targets_are_clear_errors() {
+    let mut r = renderer();
+    let frame = Frame::at_joints(PAPER, 1.0, 0.5);
+    for panel in [Panel::Robot, Panel::Phi, Panel::Plots] {
+        let e = r
+            .render(&frame, &Layout::single(panel, 64, 64))
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("not implemented yet"), "{panel:?}: {e}");
+    }
+    let e = r
+        .render(&frame, &Layout::full(640, 360, false))
+        .unwrap_err();
+    assert!(e.to_string().contains("not implemented yet"), "{e}");
+    let max = r.gpu.max_texture_side();
+    let e = OffscreenTarget::new(&r.gpu.device, max + 1, 16)
+        .err()
+        .expect("oversized target must fail");
+    assert!(
+        e.to_string().contains("exceeds what this device allows"),
+        "{e}"
+    );
+    let e = OffscreenTarget::new(&r.gpu.device, 0, 16)
+        .err()
+        .expect("empty");
+    assert!(e.to_string().contains("at least 1x1"), "{e}");
+}

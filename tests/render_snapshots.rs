@@ -1,0 +1,99 @@
+//! Snapshot tests of the GPU views against PNGs in tests/snapshots/ (perceptual comparison with
+//! FLIP; see tests/common). Run with UPDATE_SNAPSHOTS=1 to rewrite them after looking at them.
+
+mod common;
+
+use common::{FIG7B, PAPER, check_snapshot, renderer};
+use rprpr::model::Design;
+use rprpr::model::tracking::Tracker;
+use rprpr::render::frame::default_joint_point;
+use rprpr::render::{Frame, Layout, Panel, Theme};
+
+const W: u32 = 800;
+const H: u32 = 500;
+
+/// The paper's design part-way round the loop that encircles lambda_pi (preset
+/// `encircle-lambda-pi`): tracked solutions, the trail so far, the reference path and the
+/// current reference, solution 2 selected.
+fn paper_frame() -> Frame {
+    let scene = rprpr::scene::presets::preset("encircle-lambda-pi").expect("preset");
+    let path = scene.path();
+    let mut tracker = Tracker::new(PAPER, path[0][0], path[0][1]);
+    let mut trail = vec![path[0]];
+    for p in &path[1..4] {
+        // Record the trail densely so it draws as a curve-following polyline.
+        let from = tracker.joints();
+        for k in 1..=8 {
+            let t = f64::from(k) / 8.0;
+            let q = [
+                from[0] + (p[0] - from[0]) * t,
+                from[1] + (p[1] - from[1]) * t,
+            ];
+            tracker.move_to(q[0], q[1]);
+            trail.push(q);
+        }
+    }
+    let mut frame = Frame::with_solutions(PAPER, tracker.joints(), *tracker.solutions());
+    frame.trail = trail;
+    frame.reference_path = path.clone();
+    frame.reference = Some(path[4]);
+    frame.selected = 1;
+    frame
+}
+
+/// A design at its default joint point, solution 1 selected.
+fn default_frame(design: Design) -> Frame {
+    let [l1, l2] = default_joint_point(&design);
+    Frame::at_joints(design, l1, l2)
+}
+
+fn snapshot(name: &str, frame: &Frame, panel: Panel) {
+    let mut r = renderer();
+    let layout = Layout::single(panel, W, H);
+    let pixels = r.render(frame, &layout).expect("render");
+    check_snapshot(name, W, H, &pixels);
+}
+
+#[test]
+fn joint_paper() {
+    snapshot("joint_paper", &paper_frame(), Panel::Joint);
+}
+
+#[test]
+fn joint_fig7b() {
+    snapshot("joint_fig7b", &default_frame(FIG7B), Panel::Joint);
+}
+
+#[test]
+fn joint_paper_light() {
+    let mut frame = paper_frame();
+    frame.theme = Theme::Light;
+    snapshot("joint_paper_light", &frame, Panel::Joint);
+}
+
+#[test]
+fn task_paper() {
+    snapshot("task_paper", &paper_frame(), Panel::Task);
+}
+
+#[test]
+fn task_fig7b() {
+    snapshot("task_fig7b", &default_frame(FIG7B), Panel::Task);
+}
+
+#[test]
+fn y_plane_paper() {
+    snapshot("y_plane_paper", &paper_frame(), Panel::YPlane);
+}
+
+#[test]
+fn y_plane_fig7b() {
+    snapshot("y_plane_fig7b", &default_frame(FIG7B), Panel::YPlane);
+}
+
+#[test]
+fn y_plane_fig7b_light() {
+    let mut frame = default_frame(FIG7B);
+    frame.theme = Theme::Light;
+    snapshot("y_plane_fig7b_light", &frame, Panel::YPlane);
+}
