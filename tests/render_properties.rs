@@ -99,12 +99,25 @@ fn task_tint_follows_the_sign_of_det_j() {
                 let phi = -3.0 + 6.0 * f64::from(i) / 24.0;
                 let y = y0 + (y1 - y0) * (0.05 + 0.9 * f64::from(k) / 14.0);
                 let det = ik::jacobian_det_numerator(&design, y, phi);
-                // Skip points near the curve (and near grid lines) where colours blend.
-                let scale = design.scale() * design.scale();
-                if det.abs() < 0.05 * scale {
+                // Skip points within 8 px of the curve (first-order distance |f| / |grad f| with
+                // the gradient per pixel, by central differences) and of the lambda markers.
+                let f = |phi: f64, y: f64| ik::jacobian_det_numerator(&design, y, phi);
+                let [sx, sy] = map.scale();
+                let h = 1e-6;
+                let gx = (f(phi + h, y) - f(phi - h, y)) / (2.0 * h) / sx;
+                let gy = (f(phi, y + h) - f(phi, y - h)) / (2.0 * h) / sy;
+                if det.abs() / gx.hypot(gy) < 8.0 || (phi.abs() < 0.3 && y.abs() < 0.3) {
                     continue;
                 }
                 let p = map.to_px(phi, y);
+                // ... and of the solution markers and their labels.
+                let near_marker = frame.solutions.iter().filter(|s| s.real).any(|s| {
+                    let m = map.to_px(s.phi.re, s.y.re);
+                    (m[0] - p[0]).abs() < 30.0 && (m[1] - p[1]).abs() < 30.0
+                });
+                if near_marker {
+                    continue;
+                }
                 let (x, yy) = (p[0].floor() as u32 + 2, p[1].floor() as u32 + 2);
                 let got = pixel(&pixels, W, x, yy);
                 let (want, other) = if det > 0.0 { (pos, neg) } else { (neg, pos) };
