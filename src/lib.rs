@@ -8,6 +8,7 @@
 // value is NaN, so a failed computation is rejected rather than accepted.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
+pub mod app;
 pub mod cli;
 pub mod model;
 pub mod render;

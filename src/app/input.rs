@@ -1,0 +1,136 @@
+//! Pointer input on the views: presses, drags, releases and scrolling, in target pixels,
+//! turned into actions on the [`AppState`]. The window feeds it from winit (through egui, which
+//! says when the pointer is over the controls); tests feed it synthetic positions.
+
+use super::picking;
+use super::state::{AppState, Tab};
+use crate::render::{Layout, Panel};
+
+/// Radius, in points, within which a click picks a solution marker.
+const PICK_RADIUS: f32 = 14.0;
+
+/// What a drag in progress is doing.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Drag {
+    /// Moving the joint point in joint space.
+    Joints,
+    /// Moving the pose in task space.
+    Pose,
+    /// Orbiting the phi cylinder's camera from the last pointer position.
+    Orbit([f32; 2]),
+}
+
+/// The state of the pointer between events.
+#[derive(Debug, Default, Clone)]
+pub struct Pointer {
+    drag: Option<Drag>,
+}
+
+impl Pointer {
+    /// Whether a drag is in progress.
+    pub fn is_dragging(&self) -> bool {
+        self.drag.is_some()
+    }
+
+    /// A button press at `pos`.
+    pub fn press(&mut self, state: &mut AppState, layout: &Layout, pos: [f32; 2]) {
+        let Some((panel, rect)) = picking::panel_at(layout, pos) else {
+            return;
+        };
+        let ppp = layout.pixels_per_point;
+        let frame = state.frame();
+        match panel {
+            Panel::Joint => {
+                let m = picking::joint_mapping(&frame, rect, ppp);
+                if !picking::in_plot(&m, pos) {
+                    return;
+                }
+                let [l1, l2] = picking::to_data(&m, pos);
+                if state.tab == Tab::Control {
+                    state.set_reference(l1, l2);
+                } else {
+                    state.checkpoint();
+                    state.drag_joints(l1, l2);
+                    self.drag = Some(Drag::Joints);
+                }
+            }
+            Panel::Task => {
+                let m = picking::task_mapping(&frame, rect, ppp);
+                if !picking::in_plot(&m, pos) {
+                    return;
+                }
+                let [phi, y] = picking::to_data(&m, pos);
+                state.checkpoint();
+                state.set_pose(y, phi);
+                self.drag = Some(Drag::Pose);
+            }
+            Panel::YPlane => {
+                let m = picking::y_plane_mapping(&frame, rect, ppp);
+                if let Some(k) = picking::solution_in_y_plane(&frame, &m, pos, PICK_RADIUS * ppp) {
+                    state.select(k);
+                }
+            }
+            Panel::Phi => {
+                self.drag = Some(Drag::Orbit(pos));
+            }
+            Panel::Robot | Panel::Controls | Panel::Plots => {}
+        }
+    }
+
+    /// The pointer moved to `pos` (with or without a button held).
+    pub fn moved(&mut self, state: &mut AppState, layout: &Layout, pos: [f32; 2]) {
+        let Some(drag) = self.drag else {
+            return;
+        };
+        let ppp = layout.pixels_per_point;
+        let frame = state.frame();
+        match drag {
+            Drag::Joints => {
+                if let Some(rect) = layout.rect_of(Panel::Joint) {
+                    let [l1, l2] = picking::to_data(&picking::joint_mapping(&frame, rect, ppp), pos);
+                    state.drag_joints(l1, l2);
+                }
+            }
+            Drag::Pose => {
+                if let Some(rect) = layout.rect_of(Panel::Task) {
+                    let [phi, y] = picking::to_data(&picking::task_mapping(&frame, rect, ppp), pos);
+                    state.set_pose(y, phi.clamp(-std::f64::consts::PI, std::f64::consts::PI));
+                }
+            }
+            Drag::Orbit(last) => {
+                let (dx, dy) = (pos[0] - last[0], pos[1] - last[1]);
+                let speed = 0.01 / ppp.max(0.1);
+                state.camera.yaw += dx * speed;
+                state.camera.pitch = (state.camera.pitch + dy * speed).clamp(-1.45, 1.45);
+                self.drag = Some(Drag::Orbit(pos));
+                state.mark_changed();
+            }
+        }
+    }
+
+    /// The button was released.
+    pub fn release(&mut self) {
+        self.drag = None;
+    }
+
+    /// Scrolling by `lines` (positive = away from the user) at `pos`: zooms the view under it.
+    pub fn scroll(&mut self, state: &mut AppState, layout: &Layout, pos: [f32; 2], lines: f32) {
+        let Some((panel, rect)) = picking::panel_at(layout, pos) else {
+            return;
+        };
+        let factor = 0.9_f64.powf(f64::from(lines));
+        match panel {
+            Panel::Joint => {
+                let m = picking::joint_mapping(&state.frame(), rect, layout.pixels_per_point);
+                if picking::in_plot(&m, pos) {
+                    state.zoom_joint_view(factor, picking::to_data(&m, pos));
+                }
+            }
+            Panel::Phi => {
+                state.camera.zoom = (state.camera.zoom / factor as f32).clamp(0.3, 4.0);
+                state.mark_changed();
+            }
+            _ => {}
+        }
+    }
+}

@@ -1,0 +1,9 @@
+//! The interactive application: its state and actions ([`state`]), the mapping from pointer
+//! positions to data in each panel ([`picking`]), the controls ([`ui`], egui) and the window
+//! ([`window`], winit). Only `window` knows about winit.
+
+pub mod input;
+pub mod picking;
+pub mod state;
+
+pub use state::{AppState, Tab};

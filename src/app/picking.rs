@@ -1,0 +1,63 @@
+//! From a pointer position in the window to what it points at: which panel, and where in that
+//! panel's data plane, using the same plot areas and ranges the views draw with.
+
+use crate::render::axes::{self, Mapping};
+use crate::render::frame::Anchor;
+use crate::render::{Frame, Layout, Panel, Range2, Rect, joint};
+use std::f64::consts::PI;
+
+/// The panel under `pos` (target pixels) and its rectangle.
+pub fn panel_at(layout: &Layout, pos: [f32; 2]) -> Option<(Panel, Rect)> {
+    layout.panels.iter().find(|(_, r)| r.contains(pos)).map(|(p, r)| (*p, *r))
+}
+
+/// Data coordinates of a pixel under `mapping` (the inverse of [`Mapping::to_px`]).
+pub fn to_data(mapping: &Mapping, pos: [f32; 2]) -> [f64; 2] {
+    let u = f64::from(pos[0] - mapping.rect.x) / f64::from(mapping.rect.w);
+    let v = f64::from(pos[1] - mapping.rect.y) / f64::from(mapping.rect.h);
+    [
+        mapping.range.x_min + u * mapping.range.width(),
+        mapping.range.y_max - v * mapping.range.height(),
+    ]
+}
+
+/// The joint view's mapping for a panel rectangle.
+pub fn joint_mapping(frame: &Frame, panel: Rect, ppp: f32) -> Mapping {
+    let plot = axes::plot_area(panel, ppp);
+    Mapping { rect: plot, range: joint::shown_range(frame, plot) }
+}
+
+/// The task view's mapping (phi horizontal over `[-pi, pi]`, y vertical).
+pub fn task_mapping(frame: &Frame, panel: Rect, ppp: f32) -> Mapping {
+    let plot = axes::plot_area(panel, ppp);
+    let [y_min, y_max] = frame.ranges.task_y;
+    Mapping { rect: plot, range: Range2::new(-PI, PI, y_min, y_max) }
+}
+
+/// The complex y plane's mapping.
+pub fn y_plane_mapping(frame: &Frame, panel: Rect, ppp: f32) -> Mapping {
+    let plot = axes::plot_area(panel, ppp);
+    let r = frame.ranges.y_plane;
+    let range = if r.equal_aspect { r.range.fit_aspect(plot.w, plot.h, Anchor::Centre) } else { r.range };
+    Mapping { rect: plot, range }
+}
+
+/// Whether `pos` lies in the plot area (not the margins) of `mapping`.
+pub fn in_plot(mapping: &Mapping, pos: [f32; 2]) -> bool {
+    mapping.rect.contains(pos)
+}
+
+/// The solution whose marker in the y plane is nearest `pos`, within `radius` pixels.
+pub fn solution_in_y_plane(frame: &Frame, mapping: &Mapping, pos: [f32; 2], radius: f32) -> Option<usize> {
+    nearest_marker(pos, radius, frame.solutions.iter().map(|s| mapping.to_px(s.y.re, s.y.im)))
+}
+
+/// Index of the marker nearest `pos` within `radius` pixels.
+pub fn nearest_marker(pos: [f32; 2], radius: f32, markers: impl Iterator<Item = [f32; 2]>) -> Option<usize> {
+    markers
+        .enumerate()
+        .map(|(i, m)| (i, (m[0] - pos[0]).hypot(m[1] - pos[1])))
+        .filter(|&(_, d)| d <= radius)
+        .min_by(|a, b| a.1.total_cmp(&b.1))
+        .map(|(i, _)| i)
+}

@@ -1,0 +1,585 @@
+//! The application's state and every action a user can take, with no window or GPU types:
+//! the window, the offscreen renderer and the tests all drive the same [`AppState`].
+
+use crate::model::dynamics::{Dynamics, Integrator, Keyframe, Params, Reference, Sample, State};
+use crate::model::tracking::Tracker;
+use crate::model::{Design, assembly, ik};
+use crate::render::frame::{CylinderCamera, ViewRanges, default_joint_point, fit_y_plane};
+use crate::render::{Frame, Range2, Theme};
+use crate::scene::Scene;
+
+/// The tabs of the control panel (paper p3).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Tab {
+    /// Joint lengths: sliders and number boxes.
+    Kinematics,
+    /// The design `a1, a2, b1, b2`.
+    Geometry,
+    /// Dynamics and PD control: a click in joint space sets the reference.
+    Control,
+}
+
+/// How many joint points the trail keeps.
+const TRAIL_LENGTH: usize = 4000;
+/// How many recorded samples the time plots keep (10 minutes at 100 Hz).
+const MAX_SAMPLES: usize = 60_000;
+/// How many undo steps are kept.
+const UNDO_DEPTH: usize = 100;
+/// Interval between recorded dynamics samples, s.
+const SAMPLE_INTERVAL: f64 = 0.01;
+/// The longest stretch of simulated time one frame may advance (a stalled window must not
+/// make the simulation jump).
+const MAX_FRAME_STEP: f64 = 0.1;
+
+/// A running or paused simulation of the dynamics.
+#[derive(Debug, Clone)]
+struct Simulation {
+    integrator: Integrator,
+    samples: Vec<Sample>,
+    /// Pose the simulation started from (for Reset and the mode-change verdict).
+    start: State,
+}
+
+/// A kinematic scene being played back: the joints follow the scene's reference path in time.
+#[derive(Debug, Clone)]
+struct Playback {
+    reference: Reference,
+    time: f64,
+    duration: f64,
+}
+
+/// What Undo restores.
+#[derive(Debug, Clone)]
+struct Snapshot {
+    design: Design,
+    tracker: Tracker,
+    selected: usize,
+    params: Params,
+    reference: [f64; 2],
+    trail: Vec<[f64; 2]>,
+    ranges: ViewRanges,
+}
+
+/// Everything the application shows and every change a user can make.
+#[derive(Debug, Clone)]
+pub struct AppState {
+    design: Design,
+    tracker: Tracker,
+    selected: usize,
+    trail: Vec<[f64; 2]>,
+    ranges: ViewRanges,
+    /// Active tab of the control panel.
+    pub tab: Tab,
+    /// Dynamics and control parameters.
+    pub params: Params,
+    reference: [f64; 2],
+    reference_path: Vec<[f64; 2]>,
+    scene_reference: Option<Reference>,
+    simulation: Option<Simulation>,
+    running: bool,
+    playback: Option<Playback>,
+    /// Colour theme.
+    pub theme: Theme,
+    /// Multiplier of every size in the UI and the views (Ctrl + / Ctrl -).
+    pub ui_scale: f32,
+    /// Whether the time plots are shown (View menu).
+    pub show_plots: bool,
+    /// Whether the help overlay is shown (F1).
+    pub show_help: bool,
+    /// The phi cylinder's camera.
+    pub camera: CylinderCamera,
+    /// A line shown at the top right of the views.
+    pub caption: Option<String>,
+    /// Name of the loaded preset or scene.
+    pub scene_name: Option<String>,
+    undo: Vec<Snapshot>,
+    revision: u64,
+}
+
+impl Default for AppState {
+    fn default() -> Self {
+        AppState::new(Design::default())
+    }
+}
+
+impl AppState {
+    /// A fresh state for `design`, at a joint point inside R4 next to the quadruple point that
+    /// can be encircled (if any).
+    pub fn new(design: Design) -> Self {
+        let [l1, l2] = default_joint_point(&design);
+        let tracker = Tracker::new(design, l1, l2);
+        let selected = first_real(tracker.solutions()).unwrap_or(0);
+        let ranges = ViewRanges::for_design(&design, tracker.solutions());
+        AppState {
+            design,
+            tracker,
+            selected,
+            trail: vec![[l1, l2]],
+            ranges,
+            tab: Tab::Kinematics,
+            params: Params::default(),
+            reference: [l1, l2],
+            reference_path: Vec::new(),
+            scene_reference: None,
+            simulation: None,
+            running: false,
+            playback: None,
+            theme: Theme::Dark,
+            ui_scale: 1.0,
+            show_plots: false,
+            show_help: false,
+            camera: CylinderCamera::default(),
+            caption: None,
+            scene_name: None,
+            undo: Vec::new(),
+            revision: 0,
+        }
+    }
+
+    /// Counts changes: the window redraws when this differs from what it last drew.
+    pub fn revision(&self) -> u64 {
+        self.revision
+    }
+
+    fn touch(&mut self) {
+        self.revision = self.revision.wrapping_add(1);
+    }
+
+    /// Records a change made directly to a public field (camera, theme, ...), so the window
+    /// redraws.
+    pub fn mark_changed(&mut self) {
+        self.touch();
+    }
+
+    /// The robot's design.
+    pub fn design(&self) -> Design {
+        self.design
+    }
+
+    /// The current joint point.
+    pub fn joints(&self) -> [f64; 2] {
+        self.tracker.joints()
+    }
+
+    /// The six tracked solutions (index = identity = colour).
+    pub fn solutions(&self) -> &[crate::model::Solution; 6] {
+        self.tracker.solutions()
+    }
+
+    /// Index of the selected solution.
+    pub fn selected(&self) -> usize {
+        self.selected
+    }
+
+    /// Whether the selected solution is a real assembly mode.
+    pub fn selected_is_real(&self) -> bool {
+        self.solutions()[self.selected].real
+    }
+
+    /// Number of real solutions at the current joint point.
+    pub fn real_count(&self) -> usize {
+        self.solutions().iter().filter(|s| s.real).count()
+    }
+
+    /// The PD reference lengths.
+    pub fn reference(&self) -> [f64; 2] {
+        self.reference
+    }
+
+    /// Whether the dynamics are running.
+    pub fn is_running(&self) -> bool {
+        self.running
+    }
+
+    /// Whether a kinematic scene is playing.
+    pub fn is_playing(&self) -> bool {
+        self.playback.is_some()
+    }
+
+    /// Whether the picture changes by itself (the window then keeps redrawing).
+    pub fn is_animating(&self) -> bool {
+        self.running || self.playback.is_some()
+    }
+
+    /// Simulated time, when a simulation exists.
+    pub fn time(&self) -> Option<f64> {
+        self.simulation.as_ref().map(|s| s.integrator.time())
+    }
+
+    /// Recorded samples of the current simulation.
+    pub fn samples(&self) -> &[Sample] {
+        self.simulation.as_ref().map(|s| s.samples.as_slice()).unwrap_or(&[])
+    }
+
+    /// Whether the robot, simulated, is now in a different assembly mode than it started in.
+    pub fn mode_changed(&self) -> Option<bool> {
+        let sim = self.simulation.as_ref()?;
+        let end = sim.integrator.state();
+        Some(assembly::changed_between(&self.design, (sim.start.y, sim.start.phi), (end.y, end.phi)))
+    }
+
+    fn snapshot(&self) -> Snapshot {
+        Snapshot {
+            design: self.design,
+            tracker: self.tracker.clone(),
+            selected: self.selected,
+            params: self.params,
+            reference: self.reference,
+            trail: self.trail.clone(),
+            ranges: self.ranges,
+        }
+    }
+
+    /// Remembers the current state so that [`AppState::undo`] can return to it. Called by every
+    /// discrete change, and once at the start of a drag.
+    pub fn checkpoint(&mut self) {
+        if self.undo.len() == UNDO_DEPTH {
+            self.undo.remove(0);
+        }
+        self.undo.push(self.snapshot());
+    }
+
+    /// Whether there is something to undo.
+    pub fn can_undo(&self) -> bool {
+        !self.undo.is_empty()
+    }
+
+    /// Returns to the state before the last change.
+    pub fn undo(&mut self) -> bool {
+        let Some(s) = self.undo.pop() else {
+            return false;
+        };
+        self.stop_motion();
+        self.design = s.design;
+        self.tracker = s.tracker;
+        self.selected = s.selected;
+        self.params = s.params;
+        self.reference = s.reference;
+        self.trail = s.trail;
+        self.ranges = s.ranges;
+        self.touch();
+        true
+    }
+
+    fn stop_motion(&mut self) {
+        self.running = false;
+        self.playback = None;
+        self.simulation = None;
+    }
+
+    /// Moves the joints to `(l1, l2)` with the solutions tracked continuously, so that colours
+    /// and the selected assembly mode follow (a loop around lambda_pi swaps modes). Lengths are
+    /// clamped at zero.
+    pub fn drag_joints(&mut self, l1: f64, l2: f64) {
+        if !(l1.is_finite() && l2.is_finite()) {
+            return;
+        }
+        self.stop_motion();
+        self.move_joints(l1.max(0.0), l2.max(0.0));
+    }
+
+    fn move_joints(&mut self, l1: f64, l2: f64) {
+        self.tracker.move_to(l1, l2);
+        self.push_trail([l1, l2]);
+        self.touch();
+    }
+
+    fn push_trail(&mut self, p: [f64; 2]) {
+        if self.trail.last() != Some(&p) {
+            if self.trail.len() >= TRAIL_LENGTH {
+                self.trail.drain(..TRAIL_LENGTH / 4);
+            }
+            self.trail.push(p);
+        }
+    }
+
+    /// Sets the joints from the control panel (a slider or number box): tracked like a drag.
+    pub fn set_joints(&mut self, l1: f64, l2: f64) {
+        self.drag_joints(l1, l2);
+    }
+
+    /// Clears the trail of visited joint points.
+    pub fn clear_trail(&mut self) {
+        self.trail.clear();
+        let j = self.joints();
+        self.trail.push(j);
+        self.touch();
+    }
+
+    /// A click or drag in the task space at pose `(phi, y)`: the inverse kinematics set the
+    /// joints (tracked), and the solution nearest the pose is selected.
+    pub fn set_pose(&mut self, y: f64, phi: f64) {
+        if !(y.is_finite() && phi.is_finite()) {
+            return;
+        }
+        let (l1, l2) = ik::inverse(&self.design, y, phi);
+        self.drag_joints(l1, l2);
+        self.selected = assembly::nearest(self.tracker.solutions(), y, phi);
+        self.touch();
+    }
+
+    /// Selects solution `k` (0..6) for the robot view.
+    pub fn select(&mut self, k: usize) {
+        if k < 6 && k != self.selected {
+            self.checkpoint();
+            self.selected = k;
+            self.touch();
+        }
+    }
+
+    /// A click in joint space while the Control tab is active: the PD reference.
+    pub fn set_reference(&mut self, l1: f64, l2: f64) {
+        if !(l1.is_finite() && l2.is_finite()) {
+            return;
+        }
+        self.checkpoint();
+        self.reference = [l1.max(0.0), l2.max(0.0)];
+        self.scene_reference = None;
+        self.reference_path.clear();
+        if let Some(sim) = &mut self.simulation {
+            let reference = Reference::new(vec![Keyframe { t: 0.0, l1: self.reference[0], l2: self.reference[1] }])
+                .unwrap_or_default();
+            sim.integrator.dynamics.reference = reference;
+        }
+        self.touch();
+    }
+
+    /// Changes the design (Geometry tab, or dragging a base joint): the singularity curves and
+    /// quadruple points follow; the joints are kept and the solutions re-solved.
+    pub fn set_design(&mut self, design: Design) {
+        if design == self.design || design.validated().is_err() {
+            return;
+        }
+        self.stop_motion();
+        let [l1, l2] = self.joints();
+        let previous = self.solutions()[self.selected];
+        self.design = design;
+        self.tracker = Tracker::new(design, l1, l2);
+        // Keep showing the closest thing to what was shown.
+        self.selected = assembly::nearest(self.tracker.solutions(), previous.y.re, previous.phi.re);
+        self.ranges = ViewRanges::for_design(&design, self.tracker.solutions());
+        self.trail = vec![[l1, l2]];
+        self.touch();
+    }
+
+    /// Moves base joint `which` (0 for A1, 1 for A2) to abscissa `x`; refused where it would
+    /// make `a1 = a2`.
+    pub fn drag_base_joint(&mut self, which: usize, x: f64) {
+        let mut d = self.design;
+        match which {
+            0 => d.a1 = x,
+            1 => d.a2 = x,
+            _ => return,
+        }
+        if let Ok(d) = d.validated() {
+            self.set_design(d);
+        }
+    }
+
+    /// What each view shows.
+    pub fn ranges(&self) -> ViewRanges {
+        self.ranges
+    }
+
+    /// Zooms the joint view by `factor` (< 1 zooms in) about the data point `centre`.
+    pub fn zoom_joint_view(&mut self, factor: f64, centre: [f64; 2]) {
+        if !(factor.is_finite() && factor > 0.0) {
+            return;
+        }
+        let r = self.ranges.joint.range;
+        let f = factor.clamp(0.2, 5.0);
+        let zoomed = Range2::new(
+            centre[0] - (centre[0] - r.x_min) * f,
+            centre[0] + (r.x_max - centre[0]) * f,
+            centre[1] - (centre[1] - r.y_min) * f,
+            centre[1] + (r.y_max - centre[1]) * f,
+        );
+        if zoomed.is_valid() && zoomed.width() > 1e-3 && zoomed.width() < 1e3 {
+            self.ranges.joint.range = zoomed;
+            self.touch();
+        }
+    }
+
+    /// Loads a scene (a preset or a file): its design, start and reference. A scene with
+    /// dynamics parameters starts paused in the Control tab when it is a dynamic one.
+    pub fn load_scene(&mut self, scene: &Scene) -> Result<(), crate::scene::SceneError> {
+        let start = scene.start_state()?;
+        self.checkpoint();
+        self.stop_motion();
+        self.design = scene.design;
+        self.params = scene.dynamics;
+        let (l1, l2) = ik::inverse(&self.design, start.y, start.phi);
+        self.tracker = Tracker::new(self.design, l1, l2);
+        self.selected = assembly::nearest(self.tracker.solutions(), start.y, start.phi);
+        self.ranges = ViewRanges::for_design(&self.design, self.tracker.solutions());
+        self.trail = vec![[l1, l2]];
+        self.reference_path = scene.path();
+        self.reference = self.reference_path.first().copied().unwrap_or([l1, l2]);
+        self.scene_reference = Some(scene.reference.clone());
+        self.scene_name = Some(scene.name.clone());
+        self.caption = None;
+        self.touch();
+        Ok(())
+    }
+
+    /// Plays the loaded scene's joint path kinematically (the joints follow it in time).
+    pub fn play_path(&mut self) {
+        if let Some(reference) = self.scene_reference.clone() {
+            let duration = reference.keyframes().last().map(|k| k.t).unwrap_or(0.0);
+            self.running = false;
+            self.simulation = None;
+            self.playback = Some(Playback { reference, time: 0.0, duration });
+            self.touch();
+        }
+    }
+
+    /// Starts or resumes the dynamics (Run).
+    pub fn run(&mut self) {
+        if self.simulation.is_none() && !self.start_simulation() {
+            return;
+        }
+        self.playback = None;
+        self.running = true;
+        self.touch();
+    }
+
+    /// Pauses the dynamics.
+    pub fn pause(&mut self) {
+        self.running = false;
+        self.touch();
+    }
+
+    /// Advances the dynamics, or the kinematic playback, by one 1/60 s frame while paused.
+    pub fn step(&mut self) {
+        if self.playback.is_none() && self.simulation.is_none() && !self.start_simulation() {
+            return;
+        }
+        self.running = false;
+        self.advance(1.0 / 60.0);
+    }
+
+    /// Back to where the simulation (or playback) started, paused.
+    pub fn reset(&mut self) {
+        if let Some(sim) = self.simulation.take() {
+            let start = sim.start;
+            let (l1, l2) = ik::inverse(&self.design, start.y, start.phi);
+            self.tracker = Tracker::new(self.design, l1, l2);
+            self.selected = assembly::nearest(self.tracker.solutions(), start.y, start.phi);
+            self.trail = vec![[l1, l2]];
+        }
+        if let Some(p) = self.playback.take()
+            && let Some([l1, l2]) = p.reference.at(0.0)
+        {
+            self.tracker = Tracker::new(self.design, l1, l2);
+            self.trail = vec![[l1, l2]];
+        }
+        self.running = false;
+        self.touch();
+    }
+
+    fn start_simulation(&mut self) -> bool {
+        let s = self.solutions()[self.selected];
+        if !s.real {
+            return false;
+        }
+        let start = State { y: s.y.re, phi: s.phi.re, y_dot: 0.0, phi_dot: 0.0 };
+        let reference = match &self.scene_reference {
+            Some(r) if !r.keyframes().is_empty() => r.clone(),
+            _ => Reference::new(vec![Keyframe { t: 0.0, l1: self.reference[0], l2: self.reference[1] }])
+                .unwrap_or_default(),
+        };
+        let dynamics = Dynamics::new(self.design, self.params, reference, &start);
+        let mut integrator = Integrator::new(dynamics, start);
+        let first = integrator.sample();
+        integrator.advance_to(0.0);
+        self.simulation = Some(Simulation { integrator, samples: vec![first], start });
+        true
+    }
+
+    /// Advances whatever is animating by `dt` seconds of wall-clock time (the window calls this
+    /// once per frame). Returns whether anything changed.
+    pub fn tick(&mut self, dt: f64) -> bool {
+        if !(dt.is_finite() && dt > 0.0) {
+            return false;
+        }
+        if self.running || self.playback.is_some() {
+            self.advance(dt.min(MAX_FRAME_STEP));
+            return true;
+        }
+        false
+    }
+
+    fn advance(&mut self, dt: f64) {
+        if let Some(p) = &mut self.playback {
+            p.time = (p.time + dt).min(p.duration);
+            let done = p.time >= p.duration;
+            if let Some([l1, l2]) = p.reference.at(p.time) {
+                self.move_joints(l1, l2);
+            }
+            if done {
+                self.playback = None;
+            }
+            self.touch();
+            return;
+        }
+        let Some(sim) = &mut self.simulation else {
+            return;
+        };
+        let params = self.params;
+        sim.integrator.dynamics.params = params;
+        let target = sim.integrator.time() + dt;
+        // Record samples at the fixed interval up to the frame's time.
+        let mut next = sim.samples.last().map(|s| s.t + SAMPLE_INTERVAL).unwrap_or(0.0);
+        while next <= target + 1e-12 {
+            sim.integrator.advance_to(next);
+            sim.samples.push(sim.integrator.sample());
+            next += SAMPLE_INTERVAL;
+        }
+        sim.integrator.advance_to(target);
+        if sim.samples.len() > MAX_SAMPLES {
+            sim.samples.drain(..MAX_SAMPLES / 10);
+        }
+        let pose = sim.integrator.state();
+        let (l1, l2) = ik::inverse(&self.design, pose.y, pose.phi);
+        self.move_joints(l1, l2);
+        // Through a singularity the tracker's continuation is arbitrary; the robot's own pose
+        // says which solution it is in.
+        self.selected = assembly::nearest(self.tracker.solutions(), pose.y, pose.phi);
+        self.touch();
+    }
+
+    /// The picture of this state.
+    pub fn frame(&self) -> Frame {
+        let mut frame = Frame::with_solutions(self.design, self.joints(), *self.solutions());
+        frame.selected = self.selected;
+        frame.trail = self.trail.clone();
+        frame.ranges = self.ranges;
+        frame.theme = self.theme;
+        frame.camera = self.camera;
+        frame.caption = self.caption.clone();
+        let control = self.tab == Tab::Control || self.simulation.is_some();
+        if control {
+            let reference = self
+                .simulation
+                .as_ref()
+                .map(|s| s.integrator.dynamics.reference_at(s.integrator.time()))
+                .unwrap_or(self.reference);
+            frame.reference = Some(reference);
+        }
+        frame.reference_path = self.reference_path.clone();
+        frame.samples = self.samples().to_vec();
+        frame.time = self.time();
+        // Keep the y plane steady while the solutions move; grow it only when one leaves it.
+        let y_fit = fit_y_plane(self.solutions(), self.design.scale());
+        let r = frame.ranges.y_plane.range;
+        if y_fit.x_max > r.x_max {
+            frame.ranges.y_plane.range = y_fit;
+        }
+        frame
+    }
+}
+
+/// Index of the first real solution, if any.
+fn first_real(solutions: &[crate::model::Solution; 6]) -> Option<usize> {
+    solutions.iter().position(|s| s.real)
+}

@@ -1,0 +1,197 @@
+//! The application driven without a window: synthetic pointer input on a full-frame layout.
+
+use rprpr::app::input::Pointer;
+use rprpr::app::{AppState, Tab, picking};
+use rprpr::model::{Design, fk, ik, singular};
+use rprpr::render::{Layout, Panel};
+use std::f64::consts::{FRAC_PI_2, PI, TAU};
+
+fn layout() -> Layout {
+    Layout::full(1920, 1080, false)
+}
+
+/// The pixel where the joint view draws `(l1, l2)`.
+fn joint_px(state: &AppState, layout: &Layout, l: [f64; 2]) -> [f32; 2] {
+    let m = picking::joint_mapping(&state.frame(), layout.rect_of(Panel::Joint).unwrap(), layout.pixels_per_point);
+    m.to_px(l[0], l[1])
+}
+
+#[test]
+fn dragging_the_joint_point_around_lambda_pi_changes_the_displayed_mode() {
+    let layout = layout();
+    let mut state = AppState::new(Design::default());
+    let lpi = singular::lambda_pi(&state.design());
+    let start = [lpi.l1, lpi.l2 - 0.25];
+    let mut pointer = Pointer::default();
+    let px = joint_px(&state, &layout, start);
+    pointer.press(&mut state, &layout, px);
+    // Select the real mode nearest phi = pi (one of the two that swap).
+    let k = (0..6)
+        .filter(|&i| state.solutions()[i].real)
+        .min_by(|&a, &b| {
+            let d = |i: usize| (PI - state.solutions()[i].phi.re.abs()).abs();
+            d(a).total_cmp(&d(b))
+        })
+        .unwrap();
+    state.select(k);
+    let before = state.solutions()[k];
+    assert!(before.real);
+    // Drag once around lambda_pi in 200 pointer moves, then release at the start.
+    for step in 1..=200 {
+        let a = -FRAC_PI_2 + TAU * step as f64 / 200.0;
+        let p = [lpi.l1 + 0.25 * a.cos(), lpi.l2 + 0.25 * a.sin()];
+        let px = joint_px(&state, &layout, p);
+        pointer.moved(&mut state, &layout, px);
+    }
+    pointer.release();
+    let j = state.joints();
+    assert!((j[0] - start[0]).abs() < 2e-3 && (j[1] - start[1]).abs() < 2e-3, "back at the start: {j:?}");
+    let after = state.solutions()[state.selected()];
+    assert!(after.real);
+    assert_eq!(state.selected(), k, "the selection follows the tracked solution");
+    // Same lengths, another assembly mode: the robot now shows the other real mode near pi.
+    assert!((after.phi.re - before.phi.re).abs() > 0.5, "before {:?} after {:?}", before.phi, after.phi);
+    let (l1, l2) = ik::inverse(&state.design(), after.y.re, after.phi.re);
+    assert!((l1 - j[0]).abs() < 1e-9 && (l2 - j[1]).abs() < 1e-9);
+    // A loop beside it changes nothing.
+    let mut state = AppState::new(Design::default());
+    state.drag_joints(1.0, 0.45);
+    state.select(k);
+    let before = state.solutions()[k];
+    for step in 1..=100 {
+        let a = FRAC_PI_2 + TAU * step as f64 / 100.0;
+        state.drag_joints(1.0 + 0.15 * a.cos(), 0.3 + 0.15 * a.sin());
+    }
+    assert!((state.solutions()[k].phi.re - before.phi.re).abs() < 1e-6);
+}
+
+#[test]
+fn clicking_the_task_space_sets_the_joints_by_inverse_kinematics() {
+    let layout = layout();
+    let mut state = AppState::new(Design::default());
+    let rect = layout.rect_of(Panel::Task).unwrap();
+    let m = picking::task_mapping(&state.frame(), rect, layout.pixels_per_point);
+    let (phi, y) = (0.7, 0.3);
+    let mut pointer = Pointer::default();
+    pointer.press(&mut state, &layout, m.to_px(phi, y));
+    pointer.release();
+    let picked = picking::to_data(&m, m.to_px(phi, y));
+    let (l1, l2) = ik::inverse(&state.design(), picked[1], picked[0]);
+    let j = state.joints();
+    assert!((j[0] - l1).abs() < 1e-12 && (j[1] - l2).abs() < 1e-12);
+    let s = state.solutions()[state.selected()];
+    assert!(s.real);
+    assert!((s.y.re - picked[1]).abs() < 1e-6 && (s.phi.re - picked[0]).abs() < 1e-6);
+}
+
+#[test]
+fn clicking_a_solution_in_the_y_plane_selects_it() {
+    let layout = layout();
+    let mut state = AppState::new(Design::default());
+    let rect = layout.rect_of(Panel::YPlane).unwrap();
+    let frame = state.frame();
+    let m = picking::y_plane_mapping(&frame, rect, layout.pixels_per_point);
+    let target = (0..6).find(|&i| i != state.selected() && state.solutions()[i].real).unwrap();
+    let s = state.solutions()[target];
+    let mut pointer = Pointer::default();
+    pointer.press(&mut state, &layout, m.to_px(s.y.re, s.y.im));
+    assert_eq!(state.selected(), target);
+    assert!(state.can_undo());
+    state.undo();
+    assert_ne!(state.selected(), target);
+}
+
+#[test]
+fn control_tab_click_sets_the_reference_and_the_dynamics_follow() {
+    let layout = layout();
+    let mut state = AppState::new(Design::default());
+    state.tab = Tab::Control;
+    state.params.kp = 800.0;
+    state.params.kd = 60.0;
+    state.params.gravity = 0.0;
+    let j0 = state.joints();
+    let target = [j0[0] + 0.05, j0[1] + 0.03];
+    let mut pointer = Pointer::default();
+    let px = joint_px(&state, &layout, target);
+    pointer.press(&mut state, &layout, px);
+    pointer.release();
+    // The click set the reference, not the joints.
+    assert_eq!(state.joints(), j0);
+    let r = state.reference();
+    assert!((r[0] - target[0]).abs() < 2e-3 && (r[1] - target[1]).abs() < 2e-3);
+    state.run();
+    assert!(state.is_running());
+    for _ in 0..180 {
+        state.tick(1.0 / 60.0);
+    }
+    let j = state.joints();
+    assert!((j[0] - r[0]).abs() < 1e-3 && (j[1] - r[1]).abs() < 1e-3, "{j:?} vs {r:?}");
+    assert!(state.samples().len() >= 299, "samples every 10 ms: {}", state.samples().len());
+    let frame = state.frame();
+    assert_eq!(frame.reference, Some(r));
+    assert!(!frame.samples.is_empty());
+    state.pause();
+    assert!(!state.tick(0.1));
+    state.reset();
+    assert_eq!(state.joints(), j0);
+}
+
+#[test]
+fn the_singular_transition_preset_changes_mode_when_run_in_the_app() {
+    let mut state = AppState::default();
+    state.load_scene(&rprpr::scene::presets::preset("singular-transition").unwrap()).unwrap();
+    state.tab = Tab::Control;
+    state.run();
+    for _ in 0..(3 * 60) {
+        state.tick(1.0 / 60.0);
+    }
+    assert_eq!(state.mode_changed(), Some(true));
+    assert!(state.selected_is_real());
+}
+
+#[test]
+fn geometry_changes_move_the_quadruple_points_and_undo_restores() {
+    let mut state = AppState::default();
+    let before = state.frame();
+    state.checkpoint();
+    state.set_design(Design::new(-1.0, -0.2, 0.6, 0.5).unwrap());
+    let after = state.frame();
+    assert_ne!(before.design, after.design);
+    assert!(singular::lambda_0(&after.design).enclosable);
+    // Dragging a base joint onto the other one is refused (a1 = a2).
+    let d = state.design();
+    state.drag_base_joint(0, d.a2);
+    assert_eq!(state.design(), d);
+    assert!(state.undo());
+    assert_eq!(state.design(), Design::default());
+    assert_eq!(state.joints(), before.joints);
+}
+
+#[test]
+fn outside_r4_nothing_is_real_and_the_state_says_so() {
+    let mut state = AppState::default();
+    state.drag_joints(0.1, 1.5);
+    assert_eq!(fk::solve(&state.design(), 0.1, 1.5).real_count, 0);
+    assert_eq!(state.real_count(), 0);
+    assert!(!state.selected_is_real());
+    // Running the dynamics needs a real pose: refused.
+    state.run();
+    assert!(!state.is_running());
+}
+
+#[test]
+fn playing_a_kinematic_preset_walks_its_path() {
+    let mut state = AppState::default();
+    state.load_scene(&rprpr::scene::presets::preset("encircle-lambda-pi").unwrap()).unwrap();
+    let start = state.solutions()[state.selected()];
+    state.play_path();
+    assert!(state.is_playing());
+    let mut frames = 0;
+    while state.is_playing() && frames < 100_000 {
+        state.tick(1.0 / 60.0);
+        frames += 1;
+    }
+    let end = state.solutions()[state.selected()];
+    // Back at the start of the loop, the displayed mode is another one.
+    assert!((end.phi.re - start.phi.re).abs() > 0.5);
+}
