@@ -2,8 +2,12 @@
 //! positions to data in each panel ([`picking`]), the controls ([`ui`], egui) and the window
 //! ([`window`], winit). Only `window` knows about winit.
 
+pub mod egui_layer;
+pub mod frame;
 pub mod input;
 pub mod picking;
 pub mod state;
+pub mod ui;
+pub mod window;
 
 pub use state::{AppState, Tab};
