@@ -5,9 +5,10 @@
 
 use super::axes::{self, Axis, Mapping, TickFormat};
 use super::error::RenderError;
+use super::field_cache::FieldCache;
 use super::frame::{Anchor, Frame, Range2};
 use super::layout::{Panel, Rect};
-use super::overlay::{Overlay, Pipelines, PrepareContext, restrict_to, unrestrict};
+use super::overlay::{Overlay, Pipelines, PrepareContext};
 use super::palette::Rgba;
 use super::shapes::Paint;
 use super::text::{HAlign, Span, VAlign};
@@ -38,9 +39,9 @@ pub struct JointView {
     uniforms: wgpu::Buffer,
     bind_group: wgpu::BindGroup,
     overlay: Overlay,
+    cache: FieldCache,
     /// Where the field goes this frame, in target pixels.
     plot: Rect,
-    target: [u32; 2],
 }
 
 impl JointView {
@@ -70,8 +71,8 @@ impl JointView {
             uniforms,
             bind_group,
             overlay: Overlay::new(device, pipelines),
+            cache: FieldCache::new(device, &pipelines.blit),
             plot: Rect::new(0.0, 0.0, 0.0, 0.0),
-            target: [1, 1],
         })
     }
 }
@@ -99,7 +100,6 @@ impl View for JointView {
     ) -> Result<(), RenderError> {
         let p = cx.palette;
         let ppp = cx.ppp;
-        self.target = cx.target;
         self.overlay.begin();
         self.plot = if frame.bare.is_some() {
             viewport.snapped()
@@ -119,7 +119,8 @@ impl View for JointView {
         let u = Uniforms {
             design: [d.a1, d.a2, d.b1, d.b2].map(|v| v as f32),
             range: [range.x_min, range.x_max, range.y_min, range.y_max].map(|v| v as f32),
-            viewport: [self.plot.x, self.plot.y, self.plot.w, self.plot.h],
+            // The field is drawn into its cache, whose origin is the plot's corner.
+            viewport: [0.0, 0.0, self.plot.w, self.plot.h],
             r4: r4.to_array(),
             outside: outside.to_array(),
             curve: p.curve.to_array(),
@@ -129,6 +130,13 @@ impl View for JointView {
         };
         cx.queue
             .write_buffer(&self.uniforms, 0, bytemuck::bytes_of(&u));
+        let (pipeline, bind_group) = (&self.pipeline, &self.bind_group);
+        self.cache
+            .prepare(cx, self.plot, bytemuck::bytes_of(&u), |pass| {
+                pass.set_pipeline(pipeline);
+                pass.set_bind_group(0, bind_group, &[]);
+                pass.draw(0..3, 0..1);
+            });
         if frame.bare.is_none() {
             self.overlay_for(cx, frame, viewport, range);
         }
@@ -136,13 +144,16 @@ impl View for JointView {
         Ok(())
     }
 
+    fn copy_cached(&mut self, encoder: &mut wgpu::CommandEncoder, target: &wgpu::Texture) {
+        self.cache.copy_into(encoder, target);
+    }
+
+    fn has_cached(&self) -> bool {
+        true
+    }
+
     fn draw(&self, pass: &mut wgpu::RenderPass<'_>) {
-        if restrict_to(pass, self.plot, self.target) {
-            pass.set_pipeline(&self.pipeline);
-            pass.set_bind_group(0, &self.bind_group, &[]);
-            pass.draw(0..3, 0..1);
-            unrestrict(pass, self.target);
-        }
+        self.cache.draw(pass);
         self.overlay.draw(pass);
     }
 }

@@ -12,6 +12,7 @@
 pub mod axes;
 pub mod context;
 pub mod error;
+pub mod field_cache;
 pub mod frame;
 pub mod instances;
 pub mod joint;
@@ -46,6 +47,7 @@ pub struct Renderer {
     views: Vec<Box<dyn View>>,
     /// Frame-wide text (the caption).
     chrome: Overlay,
+    format: wgpu::TextureFormat,
     clear: wgpu::Color,
     /// Indices into `views` of the views prepared for the current frame, in layout order.
     prepared: Vec<usize>,
@@ -58,6 +60,7 @@ impl Renderer {
         let pipelines = Pipelines {
             shapes: ShapePipeline::new(device, format)?,
             text: TextPipeline::new(device, format)?,
+            blit: field_cache::BlitPipeline::new(device, format)?,
         };
         let views: Vec<Box<dyn View>> = vec![
             Box::new(joint::JointView::new(device, format, &pipelines)?),
@@ -69,6 +72,7 @@ impl Renderer {
             glyphs: Glyphs::new()?,
             pipelines,
             views,
+            format,
             clear: wgpu::Color::BLACK,
             prepared: Vec::new(),
         })
@@ -152,12 +156,17 @@ impl Renderer {
         self.chrome.draw(pass);
     }
 
-    /// Prepares `frame` and records it into `view` (a window's surface texture or an offscreen
-    /// texture) in one render pass that first clears to the theme's background. The caller
-    /// submits the encoder (after adding, say, a readback copy).
+    /// Prepares `frame` and records it into `target` (a window's surface texture or an
+    /// offscreen texture) through `view`, a view of it; the caller submits the encoder (after
+    /// adding, say, a readback copy).
+    ///
+    /// Where `target` allows `COPY_DST`, the cached fields are copied in between a clearing
+    /// pass and the pass that draws the rest (a copy shades no pixels: on a CPU rasteriser this
+    /// is the cheap way); otherwise one pass clears and draws everything.
     pub fn render(
         &mut self,
         gpu: &GpuContext,
+        target: &wgpu::Texture,
         view: &wgpu::TextureView,
         frame: &Frame,
         layout: &Layout,
@@ -168,8 +177,17 @@ impl Renderer {
             .create_command_encoder(&wgpu::CommandEncoderDescriptor {
                 label: Some("rprpr frame"),
             });
+        let copy = target.usage().contains(wgpu::TextureUsages::COPY_DST)
+            && target.format() == self.format
+            && self.prepared.iter().any(|&i| self.views[i].has_cached());
+        if copy {
+            drop(begin_pass(&mut encoder, view, Some(self.clear)));
+            for &i in &self.prepared {
+                self.views[i].copy_cached(&mut encoder, target);
+            }
+        }
         {
-            let mut pass = begin_clear_pass(&mut encoder, view, self.clear);
+            let mut pass = begin_pass(&mut encoder, view, (!copy).then_some(self.clear));
             self.draw(&mut pass);
         }
         Ok(encoder)
@@ -182,6 +200,15 @@ pub fn begin_clear_pass<'e>(
     view: &wgpu::TextureView,
     clear: wgpu::Color,
 ) -> wgpu::RenderPass<'e> {
+    begin_pass(encoder, view, Some(clear))
+}
+
+/// A render pass over `view` that clears it to `clear`, or keeps its contents with `None`.
+fn begin_pass<'e>(
+    encoder: &'e mut wgpu::CommandEncoder,
+    view: &wgpu::TextureView,
+    clear: Option<wgpu::Color>,
+) -> wgpu::RenderPass<'e> {
     encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
         label: Some("rprpr pass"),
         color_attachments: &[Some(wgpu::RenderPassColorAttachment {
@@ -189,7 +216,7 @@ pub fn begin_clear_pass<'e>(
             depth_slice: None,
             resolve_target: None,
             ops: wgpu::Operations {
-                load: wgpu::LoadOp::Clear(clear),
+                load: clear.map_or(wgpu::LoadOp::Load, wgpu::LoadOp::Clear),
                 store: wgpu::StoreOp::Store,
             },
         })],
@@ -247,9 +274,9 @@ impl OffscreenRenderer {
             .gpu
             .device
             .push_error_scope(wgpu::ErrorFilter::Validation);
-        let mut encoder = self
-            .renderer
-            .render(&self.gpu, target.view(), frame, layout)?;
+        let mut encoder =
+            self.renderer
+                .render(&self.gpu, target.texture(), target.view(), frame, layout)?;
         target.encode_readback(&mut encoder);
         self.gpu.queue.submit([encoder.finish()]);
         if let Some(error) = pollster::block_on(scope.pop()) {

@@ -1,18 +1,21 @@
 //! [`Overlay`]: a view's shapes and text, collected on the CPU each frame and uploaded into the
 //! view's own instance buffers; and [`PrepareContext`], what a view's `prepare` may use.
 
+use super::field_cache::BlitPipeline;
 use super::layout::Rect;
 use super::palette::Palette;
 use super::shapes::{ShapeLayer, ShapeList, ShapePipeline};
 use super::text::{Glyphs, TextLayer, TextList, TextPipeline};
 
-/// The GPU objects every view shares: the two overlay pipelines.
+/// The GPU objects every view shares: the two overlay pipelines and the field-cache copy.
 #[derive(Clone, Debug)]
 pub struct Pipelines {
     /// Anti-aliased 2D primitives.
     pub shapes: ShapePipeline,
     /// Glyph quads.
     pub text: TextPipeline,
+    /// Copies cached field images into the target.
+    pub blit: BlitPipeline,
 }
 
 /// What a view's `prepare` gets: the device and queue (for uploads in place), the glyph cache,

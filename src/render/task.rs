@@ -7,9 +7,10 @@ use std::f64::consts::PI;
 
 use super::axes::{self, Axis, Mapping, TickFormat};
 use super::error::RenderError;
+use super::field_cache::FieldCache;
 use super::frame::{Frame, Range2};
 use super::layout::{Panel, Rect};
-use super::overlay::{Overlay, Pipelines, PrepareContext, restrict_to, unrestrict};
+use super::overlay::{Overlay, Pipelines, PrepareContext};
 use super::shapes::Paint;
 use super::text::{HAlign, Span, VAlign};
 use super::view::View;
@@ -36,8 +37,8 @@ pub struct TaskView {
     uniforms: wgpu::Buffer,
     bind_group: wgpu::BindGroup,
     overlay: Overlay,
+    cache: FieldCache,
     plot: Rect,
-    target: [u32; 2],
 }
 
 impl TaskView {
@@ -67,8 +68,8 @@ impl TaskView {
             uniforms,
             bind_group,
             overlay: Overlay::new(device, pipelines),
+            cache: FieldCache::new(device, &pipelines.blit),
             plot: Rect::new(0.0, 0.0, 0.0, 0.0),
-            target: [1, 1],
         })
     }
 }
@@ -86,7 +87,6 @@ impl View for TaskView {
     ) -> Result<(), RenderError> {
         let p = cx.palette;
         let ppp = cx.ppp;
-        self.target = cx.target;
         self.plot = axes::plot_area(viewport, ppp);
         let [y_min, y_max] = frame.ranges.task_y;
         let range = Range2::new(-PI, PI, y_min, y_max);
@@ -103,7 +103,8 @@ impl View for TaskView {
                 hide(qpi.enclosable),
             ],
             range: [range.x_min, range.x_max, range.y_min, range.y_max].map(|v| v as f32),
-            viewport: [self.plot.x, self.plot.y, self.plot.w, self.plot.h],
+            // The field is drawn into its cache, whose origin is the plot's corner.
+            viewport: [0.0, 0.0, self.plot.w, self.plot.h],
             positive: p.task_positive.to_array(),
             negative: p.task_negative.to_array(),
             curve: p.curve.to_array(),
@@ -112,6 +113,13 @@ impl View for TaskView {
         };
         cx.queue
             .write_buffer(&self.uniforms, 0, bytemuck::bytes_of(&u));
+        let (pipeline, bind_group) = (&self.pipeline, &self.bind_group);
+        self.cache
+            .prepare(cx, self.plot, bytemuck::bytes_of(&u), |pass| {
+                pass.set_pipeline(pipeline);
+                pass.set_bind_group(0, bind_group, &[]);
+                pass.draw(0..3, 0..1);
+            });
 
         let map = Mapping {
             rect: self.plot,
@@ -202,13 +210,16 @@ impl View for TaskView {
         Ok(())
     }
 
+    fn copy_cached(&mut self, encoder: &mut wgpu::CommandEncoder, target: &wgpu::Texture) {
+        self.cache.copy_into(encoder, target);
+    }
+
+    fn has_cached(&self) -> bool {
+        true
+    }
+
     fn draw(&self, pass: &mut wgpu::RenderPass<'_>) {
-        if restrict_to(pass, self.plot, self.target) {
-            pass.set_pipeline(&self.pipeline);
-            pass.set_bind_group(0, &self.bind_group, &[]);
-            pass.draw(0..3, 0..1);
-            unrestrict(pass, self.target);
-        }
+        self.cache.draw(pass);
         self.overlay.draw(pass);
     }
 }

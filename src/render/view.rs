@@ -22,6 +22,18 @@ pub trait View {
         viewport: Rect,
     ) -> Result<(), RenderError>;
 
+    /// Records, before the frame's render pass, copies of cached images into `target` (the
+    /// renderer calls it only when `target` allows `COPY_DST`); whatever is copied here `draw`
+    /// must then skip. Views without cached images keep the default, which does nothing.
+    fn copy_cached(&mut self, encoder: &mut wgpu::CommandEncoder, target: &wgpu::Texture) {
+        let _ = (encoder, target);
+    }
+
+    /// Whether [`View::copy_cached`] has anything to copy this frame.
+    fn has_cached(&self) -> bool {
+        false
+    }
+
     /// Records the draws prepared last into `pass`. The pass's viewport and scissor cover the
     /// whole target when this is called and must be left so.
     fn draw(&self, pass: &mut wgpu::RenderPass<'_>);

@@ -49,13 +49,6 @@ impl View for YPlaneView {
         let map = Mapping { rect: plot, range };
         let o = &mut self.overlay;
         o.begin();
-        // The plot's ground: one quad over the plot area (the cheapest shader there is).
-        o.shapes.rounded_rect(
-            [plot.x + 0.5 * plot.w, plot.y + 0.5 * plot.h],
-            [0.5 * plot.w, 0.5 * plot.h],
-            0.0,
-            Paint::fill(p.outside),
-        );
         axes::draw_panel_frame(
             &mut o.shapes,
             &mut o.text,

@@ -1,0 +1,255 @@
+//! [`FieldCache`]: a per-pixel field (joint or task space) drawn into a texture of its own and
+//! redrawn only when what it depends on changes (design, view range, size, colours); each frame
+//! then copies it into the target with a trivial shader.
+//!
+//! On a CPU rasteriser the field shader costs about 11 ns a pixel and the copy about a fifth
+//! of that, while the field changes only when the design or the view does, not when the joint
+//! point moves. The pixels are the same either way: the field is still computed by the GPU,
+//! per pixel, at the target's resolution; nothing is computed on the CPU or uploaded.
+
+use super::error::RenderError;
+use super::layout::Rect;
+use super::overlay::{PrepareContext, restrict_to, unrestrict};
+
+/// The copy pipeline, shared by every cache.
+#[derive(Clone, Debug)]
+pub struct BlitPipeline {
+    pipeline: wgpu::RenderPipeline,
+    layout: wgpu::BindGroupLayout,
+    format: wgpu::TextureFormat,
+}
+
+/// Uniforms of `blit.wgsl`.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, bytemuck::Pod, bytemuck::Zeroable)]
+struct Params {
+    origin: [f32; 2],
+    pad: [f32; 2],
+}
+
+impl BlitPipeline {
+    /// Compiles `blit.wgsl` for targets of `format`.
+    pub fn new(device: &wgpu::Device, format: wgpu::TextureFormat) -> Result<Self, RenderError> {
+        let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
+        let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("blit.wgsl"),
+            source: wgpu::ShaderSource::Wgsl(include_str!("../../shaders/blit.wgsl").into()),
+        });
+        let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("blit bind group layout"),
+            entries: &[
+                super::util::uniform_entry(
+                    0,
+                    wgpu::ShaderStages::FRAGMENT,
+                    std::mem::size_of::<Params>() as u64,
+                ),
+                wgpu::BindGroupLayoutEntry {
+                    binding: 1,
+                    visibility: wgpu::ShaderStages::FRAGMENT,
+                    ty: wgpu::BindingType::Texture {
+                        sample_type: wgpu::TextureSampleType::Float { filterable: false },
+                        view_dimension: wgpu::TextureViewDimension::D2,
+                        multisampled: false,
+                    },
+                    count: None,
+                },
+            ],
+        });
+        let pipeline = super::util::fullscreen_pipeline(device, "blit", &shader, &layout, format);
+        if let Some(error) = pollster::block_on(scope.pop()) {
+            return Err(RenderError::Validation(error.to_string()));
+        }
+        Ok(BlitPipeline {
+            pipeline,
+            layout,
+            format,
+        })
+    }
+}
+
+/// The cached image of one field and where it goes this frame.
+#[derive(Debug)]
+pub struct FieldCache {
+    blit: BlitPipeline,
+    params: wgpu::Buffer,
+    /// The cache texture, its bind group and its size; made again only when the size changes.
+    image: Option<(wgpu::Texture, wgpu::BindGroup, [u32; 2])>,
+    /// What the cached image was drawn from (the field's uniform bytes); empty when stale.
+    key: Vec<u8>,
+    /// Where the image goes this frame, in whole target pixels.
+    rect: Rect,
+    target: [u32; 2],
+    redraws: usize,
+    /// Whether this frame's image was copied into the target already (then `draw` skips it).
+    copied: bool,
+}
+
+impl FieldCache {
+    /// An empty cache.
+    pub fn new(device: &wgpu::Device, blit: &BlitPipeline) -> Self {
+        FieldCache {
+            blit: blit.clone(),
+            params: device.create_buffer(&wgpu::BufferDescriptor {
+                label: Some("blit params"),
+                size: std::mem::size_of::<Params>() as u64,
+                usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+                mapped_at_creation: false,
+            }),
+            image: None,
+            key: Vec::new(),
+            rect: Rect::new(0.0, 0.0, 0.0, 0.0),
+            target: [1, 1],
+            redraws: 0,
+            copied: false,
+        }
+    }
+
+    /// How many times the field has been drawn into the cache (for tests and diagnostics).
+    pub fn redraws(&self) -> usize {
+        self.redraws
+    }
+
+    /// Places the field at `rect` (snapped to whole pixels) this frame. If the cached image was
+    /// drawn from other uniforms (`key`) or at another size, `draw_field` is called to draw the
+    /// field into the cache, filling a `width` x `height` viewport at its origin; the commands
+    /// are submitted at once, before the frame's own.
+    pub fn prepare(
+        &mut self,
+        cx: &PrepareContext<'_>,
+        rect: Rect,
+        key: &[u8],
+        draw_field: impl FnOnce(&mut wgpu::RenderPass<'_>),
+    ) {
+        self.target = cx.target;
+        self.copied = false;
+        self.rect = rect.snapped();
+        let size = [self.rect.w as u32, self.rect.h as u32];
+        if size[0] == 0 || size[1] == 0 {
+            return;
+        }
+        if self.image.as_ref().is_none_or(|(_, _, s)| *s != size) {
+            self.image = Some(self.create_image(cx.device, size));
+            self.key.clear();
+        }
+        let params = Params {
+            origin: [self.rect.x, self.rect.y],
+            pad: [0.0; 2],
+        };
+        cx.queue
+            .write_buffer(&self.params, 0, bytemuck::bytes_of(&params));
+        if self.key == key {
+            return;
+        }
+        let Some((texture, _, _)) = &self.image else {
+            return;
+        };
+        let view = texture.create_view(&wgpu::TextureViewDescriptor::default());
+        let mut encoder = cx
+            .device
+            .create_command_encoder(&wgpu::CommandEncoderDescriptor {
+                label: Some("field cache"),
+            });
+        {
+            let mut pass = super::begin_clear_pass(&mut encoder, &view, wgpu::Color::TRANSPARENT);
+            draw_field(&mut pass);
+        }
+        cx.queue.submit([encoder.finish()]);
+        self.key.clear();
+        self.key.extend_from_slice(key);
+        self.redraws += 1;
+    }
+
+    fn create_image(
+        &self,
+        device: &wgpu::Device,
+        size: [u32; 2],
+    ) -> (wgpu::Texture, wgpu::BindGroup, [u32; 2]) {
+        let texture = device.create_texture(&wgpu::TextureDescriptor {
+            label: Some("field cache"),
+            size: wgpu::Extent3d {
+                width: size[0],
+                height: size[1],
+                depth_or_array_layers: 1,
+            },
+            mip_level_count: 1,
+            sample_count: 1,
+            dimension: wgpu::TextureDimension::D2,
+            format: self.blit.format,
+            usage: wgpu::TextureUsages::RENDER_ATTACHMENT
+                | wgpu::TextureUsages::TEXTURE_BINDING
+                | wgpu::TextureUsages::COPY_SRC,
+            view_formats: &[],
+        });
+        let view = texture.create_view(&wgpu::TextureViewDescriptor::default());
+        let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("field cache bind group"),
+            layout: &self.blit.layout,
+            entries: &[
+                wgpu::BindGroupEntry {
+                    binding: 0,
+                    resource: self.params.as_entire_binding(),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 1,
+                    resource: wgpu::BindingResource::TextureView(&view),
+                },
+            ],
+        });
+        (texture, bind_group, size)
+    }
+
+    /// Records a texture-to-texture copy of the cached field into its rectangle of `target`
+    /// (outside any render pass; `target` needs `COPY_DST` and the renderer's format). A copy
+    /// shades no pixels, so it costs a fraction of [`Self::draw`]; `draw` then does nothing
+    /// this frame.
+    pub fn copy_into(&mut self, encoder: &mut wgpu::CommandEncoder, target: &wgpu::Texture) {
+        let Some((texture, _, _)) = &self.image else {
+            return;
+        };
+        let Some((x, y, w, h)) = self.rect.scissor(target.width(), target.height()) else {
+            return;
+        };
+        encoder.copy_texture_to_texture(
+            wgpu::TexelCopyTextureInfo {
+                texture,
+                mip_level: 0,
+                // The rectangle may start off the target: skip the part of the image there.
+                origin: wgpu::Origin3d {
+                    x: (x as f32 - self.rect.x) as u32,
+                    y: (y as f32 - self.rect.y) as u32,
+                    z: 0,
+                },
+                aspect: wgpu::TextureAspect::All,
+            },
+            wgpu::TexelCopyTextureInfo {
+                texture: target,
+                mip_level: 0,
+                origin: wgpu::Origin3d { x, y, z: 0 },
+                aspect: wgpu::TextureAspect::All,
+            },
+            wgpu::Extent3d {
+                width: w,
+                height: h,
+                depth_or_array_layers: 1,
+            },
+        );
+        self.copied = true;
+    }
+
+    /// Draws the cached field into its rectangle of the target with the copy shader, unless
+    /// [`Self::copy_into`] did it this frame.
+    pub fn draw(&self, pass: &mut wgpu::RenderPass<'_>) {
+        let Some((_, bind_group, _)) = &self.image else {
+            return;
+        };
+        if self.copied {
+            return;
+        }
+        if restrict_to(pass, self.rect, self.target) {
+            pass.set_pipeline(&self.blit.pipeline);
+            pass.set_bind_group(0, bind_group, &[]);
+            pass.draw(0..3, 0..1);
+            unrestrict(pass, self.target);
+        }
+    }
+}
