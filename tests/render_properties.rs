@@ -185,3 +185,41 @@ fn missing_views_and_bad_targets_are_clear_errors() {
         .expect("empty");
     assert!(e.to_string().contains("at least 1x1"), "{e}");
 }
+
+#[test]
+fn fields_are_redrawn_only_when_their_inputs_change() {
+    let mut r = renderer();
+    let layout = Layout::subset(960, 540, false, &[Panel::Joint, Panel::Task, Panel::YPlane]);
+    let mut frame = Frame::at_joints(PAPER, 1.0, 0.5);
+    r.render(&frame, &layout).unwrap();
+    let after_first = r.renderer.cache_redraws();
+    assert_eq!(after_first, 2, "the joint and task fields are drawn once");
+    // Moving the joint point (and the selection) changes no field.
+    for k in 0..5 {
+        frame = Frame::at_joints(PAPER, 1.0 + 0.02 * f64::from(k), 0.5);
+        frame.selected = k as usize % 6;
+        r.render(&frame, &layout).unwrap();
+    }
+    assert_eq!(r.renderer.cache_redraws(), after_first);
+    // A new design changes both; a new theme too.
+    let [l1, l2] = default_joint_point(&FIG7B);
+    let mut other = Frame::at_joints(FIG7B, l1, l2);
+    r.render(&other, &layout).unwrap();
+    assert_eq!(r.renderer.cache_redraws(), after_first + 2);
+    other.theme = Theme::Light;
+    r.render(&other, &layout).unwrap();
+    assert_eq!(r.renderer.cache_redraws(), after_first + 4);
+}
+
+#[test]
+fn the_single_pass_path_gives_the_same_pixels() {
+    // Window surfaces may not allow copies into them: the renderer then draws the cached
+    // fields with a copy shader inside the one pass. Same pixels either way.
+    let layout = Layout::subset(960, 540, false, &[Panel::Joint, Panel::Task, Panel::YPlane]);
+    let frame = Frame::at_joints(PAPER, 1.0, 0.5);
+    let mut r = renderer();
+    let copied = r.render(&frame, &layout).unwrap();
+    r.set_target_copy_dst(false);
+    let drawn = r.render(&frame, &layout).unwrap();
+    assert!(copied == drawn, "the copy and the single-pass paths differ");
+}

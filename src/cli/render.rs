@@ -60,8 +60,9 @@ pub struct RenderArgs {
     /// A line of text at the top right of the picture.
     #[arg(long)]
     caption: Option<String>,
-    /// Also render this many frames after warm-up and report the median frame time and the
-    /// median time of a clear-only frame of the same size.
+    /// Also render this many frames after warm-up and report the median frame time (fields
+    /// cached, as while the joint point moves), the median with the fields redrawn every frame
+    /// (as while the design changes), and the median of a clear-only frame of the same size.
     #[arg(long, value_name = "N")]
     frames: Option<usize>,
     /// Print the timings as one JSON document.
@@ -164,8 +165,13 @@ pub fn run(design: Option<Design>, a: RenderArgs) -> CliResult {
         return Ok(());
     };
     let frame_time = median_time(n, || r.render_into(&frame, &layout, &mut pixels))?;
+    // The same frame with every field redrawn, as after a change of design or view.
+    let uncached_time = median_time(n, || {
+        r.renderer.invalidate_caches();
+        r.render_into(&frame, &layout, &mut pixels)
+    })?;
     let clear_time = median_time(n, || r.clear_only_into(width, height, &mut pixels))?;
-    let (frame_ms, clear_ms) = (ms(frame_time), ms(clear_time));
+    let (frame_ms, uncached_ms, clear_ms) = (ms(frame_time), ms(uncached_time), ms(clear_time));
     if a.json {
         json::print(&json!({
             "width": width,
@@ -174,6 +180,7 @@ pub fn run(design: Option<Design>, a: RenderArgs) -> CliResult {
             "frames": n,
             "warm_up": WARM_UP,
             "median_frame_ms": frame_ms,
+            "median_field_redraw_frame_ms": uncached_ms,
             "median_clear_ms": clear_ms,
             "ratio": frame_ms / clear_ms,
             "adapter": r.gpu.describe(),
@@ -181,7 +188,8 @@ pub fn run(design: Option<Design>, a: RenderArgs) -> CliResult {
     } else {
         println!(
             "{width}x{height}, median of {n} frames after {WARM_UP} warm-up (render + readback): \
-             frame {frame_ms:.2} ms, clear-only {clear_ms:.2} ms ({:.2}x) on {}",
+             frame {frame_ms:.2} ms, with the fields redrawn {uncached_ms:.2} ms, clear-only \
+             {clear_ms:.2} ms ({:.2}x) on {}",
             frame_ms / clear_ms,
             r.gpu.describe()
         );

@@ -104,6 +104,11 @@ impl FieldCache {
         }
     }
 
+    /// Marks the image stale: the next [`Self::prepare`] draws the field again.
+    pub fn invalidate(&mut self) {
+        self.key.clear();
+    }
+
     /// How many times the field has been drawn into the cache (for tests and diagnostics).
     pub fn redraws(&self) -> usize {
         self.redraws

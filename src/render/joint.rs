@@ -152,6 +152,14 @@ impl View for JointView {
         true
     }
 
+    fn invalidate_cache(&mut self) {
+        self.cache.invalidate();
+    }
+
+    fn cache_redraws(&self) -> usize {
+        self.cache.redraws()
+    }
+
     fn draw(&self, pass: &mut wgpu::RenderPass<'_>) {
         self.cache.draw(pass);
         self.overlay.draw(pass);

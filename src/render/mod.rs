@@ -78,6 +78,19 @@ impl Renderer {
         })
     }
 
+    /// Makes every view redraw its cached images at the next frame.
+    pub fn invalidate_caches(&mut self) {
+        for v in &mut self.views {
+            v.invalidate_cache();
+        }
+    }
+
+    /// How many times the views have redrawn cached images (fields) so far: it grows only
+    /// when a field's inputs (design, range, size, theme) change.
+    pub fn cache_redraws(&self) -> usize {
+        self.views.iter().map(|v| v.cache_redraws()).sum()
+    }
+
     /// Whether a view exists for `panel`.
     pub fn has_view(&self, panel: Panel) -> bool {
         self.views.iter().any(|v| v.panel() == panel)
@@ -234,6 +247,9 @@ pub struct OffscreenRenderer {
     /// The renderer, for `Rgba8UnormSrgb` targets.
     pub renderer: Renderer,
     target: Option<OffscreenTarget>,
+    /// Whether the target allows copies into it (as offscreen targets do; some window
+    /// surfaces do not).
+    copy_dst: bool,
 }
 
 impl OffscreenRenderer {
@@ -245,7 +261,18 @@ impl OffscreenRenderer {
             gpu,
             renderer,
             target: None,
+            copy_dst: true,
         })
+    }
+
+    /// Whether the target allows `COPY_DST` (the default). Without it the renderer takes the
+    /// path a window surface without copies takes: one pass that also draws the cached
+    /// fields with a copy shader. The pixels are the same.
+    pub fn set_target_copy_dst(&mut self, copy_dst: bool) {
+        if copy_dst != self.copy_dst {
+            self.copy_dst = copy_dst;
+            self.target = None;
+        }
     }
 
     /// The target of this size, (re)created when the size changes.
@@ -255,7 +282,12 @@ impl OffscreenRenderer {
             .as_ref()
             .is_some_and(|t| t.width() == width && t.height() == height);
         if !fits {
-            self.target = Some(OffscreenTarget::new(&self.gpu.device, width, height)?);
+            self.target = Some(OffscreenTarget::with_usage(
+                &self.gpu.device,
+                width,
+                height,
+                self.copy_dst,
+            )?);
         }
         self.target.as_ref().ok_or(RenderError::EmptyTarget)
     }

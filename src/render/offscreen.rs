@@ -25,6 +25,16 @@ impl OffscreenTarget {
 
     /// Creates a `width` x `height` target, checked against the device's texture size limit.
     pub fn new(device: &wgpu::Device, width: u32, height: u32) -> Result<Self, RenderError> {
+        Self::with_usage(device, width, height, true)
+    }
+
+    /// As [`Self::new`]; `copy_dst` says whether copies into the texture are allowed.
+    pub fn with_usage(
+        device: &wgpu::Device,
+        width: u32,
+        height: u32,
+        copy_dst: bool,
+    ) -> Result<Self, RenderError> {
         if width == 0 || height == 0 {
             return Err(RenderError::EmptyTarget);
         }
@@ -49,9 +59,13 @@ impl OffscreenTarget {
             sample_count: 1,
             dimension: wgpu::TextureDimension::D2,
             format: Self::FORMAT,
-            usage: wgpu::TextureUsages::RENDER_ATTACHMENT
-                | wgpu::TextureUsages::COPY_SRC
-                | wgpu::TextureUsages::COPY_DST,
+            usage: if copy_dst {
+                wgpu::TextureUsages::RENDER_ATTACHMENT
+                    | wgpu::TextureUsages::COPY_SRC
+                    | wgpu::TextureUsages::COPY_DST
+            } else {
+                wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC
+            },
             view_formats: &[],
         });
         let view = texture.create_view(&wgpu::TextureViewDescriptor::default());

@@ -34,6 +34,15 @@ pub trait View {
         false
     }
 
+    /// Forgets cached images, so the next `prepare` draws them again (for timing the cost of
+    /// a frame whose field changed, and after device loss).
+    fn invalidate_cache(&mut self) {}
+
+    /// How many times this view has redrawn its cached images so far.
+    fn cache_redraws(&self) -> usize {
+        0
+    }
+
     /// Records the draws prepared last into `pass`. The pass's viewport and scissor cover the
     /// whole target when this is called and must be left so.
     fn draw(&self, pass: &mut wgpu::RenderPass<'_>);
