@@ -223,3 +223,12 @@ fn the_single_pass_path_gives_the_same_pixels() {
     let drawn = r.render(&frame, &layout).unwrap();
     assert!(copied == drawn, "the copy and the single-pass paths differ");
 }
+
+#[test]
+fn render_rgba_covers_the_requested_size() {
+    let frame = Frame::at_joints(PAPER, 1.0, 0.5);
+    let pixels = rprpr::render::render_rgba(&frame, 321, 123, Some(Panel::YPlane)).unwrap();
+    assert_eq!(pixels.len(), 321 * 123 * 4);
+    let e = rprpr::render::render_rgba(&frame, 320, 200, None).unwrap_err();
+    assert!(e.to_string().contains("not implemented yet"), "{e}");
+}

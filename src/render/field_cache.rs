@@ -67,13 +67,23 @@ impl BlitPipeline {
     }
 }
 
+/// The texture a field is cached in, with what drawing into it and reading from it needs.
+#[derive(Debug)]
+struct CacheImage {
+    texture: wgpu::Texture,
+    view: wgpu::TextureView,
+    bind_group: wgpu::BindGroup,
+    size: [u32; 2],
+}
+
 /// The cached image of one field and where it goes this frame.
 #[derive(Debug)]
 pub struct FieldCache {
     blit: BlitPipeline,
     params: wgpu::Buffer,
-    /// The cache texture, its bind group and its size; made again only when the size changes.
-    image: Option<(wgpu::Texture, wgpu::BindGroup, [u32; 2])>,
+    /// The cache texture, its view, its bind group and its size; made again only when the
+    /// size changes.
+    image: Option<CacheImage>,
     /// What the cached image was drawn from (the field's uniform bytes); empty when stale.
     key: Vec<u8>,
     /// Where the image goes this frame, in whole target pixels.
@@ -132,7 +142,7 @@ impl FieldCache {
         if size[0] == 0 || size[1] == 0 {
             return;
         }
-        if self.image.as_ref().is_none_or(|(_, _, s)| *s != size) {
+        if self.image.as_ref().is_none_or(|image| image.size != size) {
             self.image = Some(self.create_image(cx.device, size));
             self.key.clear();
         }
@@ -145,17 +155,17 @@ impl FieldCache {
         if self.key == key {
             return;
         }
-        let Some((texture, _, _)) = &self.image else {
+        let Some(image) = &self.image else {
             return;
         };
-        let view = texture.create_view(&wgpu::TextureViewDescriptor::default());
         let mut encoder = cx
             .device
             .create_command_encoder(&wgpu::CommandEncoderDescriptor {
                 label: Some("field cache"),
             });
         {
-            let mut pass = super::begin_clear_pass(&mut encoder, &view, wgpu::Color::TRANSPARENT);
+            let mut pass =
+                super::begin_clear_pass(&mut encoder, &image.view, wgpu::Color::TRANSPARENT);
             draw_field(&mut pass);
         }
         cx.queue.submit([encoder.finish()]);
@@ -164,11 +174,7 @@ impl FieldCache {
         self.redraws += 1;
     }
 
-    fn create_image(
-        &self,
-        device: &wgpu::Device,
-        size: [u32; 2],
-    ) -> (wgpu::Texture, wgpu::BindGroup, [u32; 2]) {
+    fn create_image(&self, device: &wgpu::Device, size: [u32; 2]) -> CacheImage {
         let texture = device.create_texture(&wgpu::TextureDescriptor {
             label: Some("field cache"),
             size: wgpu::Extent3d {
@@ -200,7 +206,12 @@ impl FieldCache {
                 },
             ],
         });
-        (texture, bind_group, size)
+        CacheImage {
+            texture,
+            view,
+            bind_group,
+            size,
+        }
     }
 
     /// Records a texture-to-texture copy of the cached field into its rectangle of `target`
@@ -208,7 +219,7 @@ impl FieldCache {
     /// shades no pixels, so it costs a fraction of [`Self::draw`]; `draw` then does nothing
     /// this frame.
     pub fn copy_into(&mut self, encoder: &mut wgpu::CommandEncoder, target: &wgpu::Texture) {
-        let Some((texture, _, _)) = &self.image else {
+        let Some(image) = &self.image else {
             return;
         };
         let Some((x, y, w, h)) = self.rect.scissor(target.width(), target.height()) else {
@@ -216,7 +227,7 @@ impl FieldCache {
         };
         encoder.copy_texture_to_texture(
             wgpu::TexelCopyTextureInfo {
-                texture,
+                texture: &image.texture,
                 mip_level: 0,
                 // The rectangle may start off the target: skip the part of the image there.
                 origin: wgpu::Origin3d {
@@ -244,7 +255,7 @@ impl FieldCache {
     /// Draws the cached field into its rectangle of the target with the copy shader, unless
     /// [`Self::copy_into`] did it this frame.
     pub fn draw(&self, pass: &mut wgpu::RenderPass<'_>) {
-        let Some((_, bind_group, _)) = &self.image else {
+        let Some(image) = &self.image else {
             return;
         };
         if self.copied {
@@ -252,7 +263,7 @@ impl FieldCache {
         }
         if restrict_to(pass, self.rect, self.target) {
             pass.set_pipeline(&self.blit.pipeline);
-            pass.set_bind_group(0, bind_group, &[]);
+            pass.set_bind_group(0, &image.bind_group, &[]);
             pass.draw(0..3, 0..1);
             unrestrict(pass, self.target);
         }

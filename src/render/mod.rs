@@ -351,8 +351,20 @@ impl OffscreenRenderer {
     }
 }
 
-/// Renders one frame offscreen: a new context and renderer, `frame` laid out by `layout`,
-/// RGBA8 pixels back. For many frames keep an [`OffscreenRenderer`] instead.
-pub fn render_png(frame: &Frame, layout: &Layout) -> Result<Vec<u8>, RenderError> {
-    OffscreenRenderer::new(BackendPreference::from_env().unwrap_or_default())?.render(frame, layout)
+/// Renders one frame offscreen with a new context and renderer and returns its pixels as
+/// tightly packed sRGB RGBA8 rows, top first: `panel` alone covering the `width` x `height`
+/// image, or the full frame (paper Fig. 2) for `None`. For many frames keep an
+/// [`OffscreenRenderer`] instead.
+pub fn render_rgba(
+    frame: &Frame,
+    width: u32,
+    height: u32,
+    panel: Option<Panel>,
+) -> Result<Vec<u8>, RenderError> {
+    let layout = match panel {
+        Some(p) => Layout::single(p, width, height),
+        None => Layout::full(width, height, !frame.samples.is_empty()),
+    };
+    OffscreenRenderer::new(BackendPreference::from_env().unwrap_or_default())?
+        .render(frame, &layout)
 }
