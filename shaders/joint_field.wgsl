@@ -24,6 +24,8 @@ struct Uniforms {
     // Bit 0: bare classification, R4 in `r4` and the rest in `outside`, no curve, no AA.
     flags: u32,
     pad: vec2<f32>,
+    // Grid lines (grid.wgsl); none in the bare field.
+    grid: Grid,
 };
 
 @group(0) @binding(0) var<uniform> u: Uniforms;
@@ -145,6 +147,7 @@ fn fs_main(@builtin(position) pos: vec4<f32>) -> @location(0) vec4<f32> {
 
     let fill = edge_coverage(d_curve) * gate;
     var col = mix(u.outside.rgb, u.r4.rgb, fill);
+    col = mix(col, u.grid.colour.rgb, u.grid.colour.a * grid_coverage(pos.xy - u.viewport.xy, u.grid));
     col = mix(col, u.curve.rgb, line_coverage(d_curve, u.curve_width) * gate);
 
     // Negative lengths are only the algebra's mirror image: fade them towards the ground.

@@ -193,10 +193,16 @@ fn fields_are_redrawn_only_when_their_inputs_change() {
     let mut frame = Frame::at_joints(PAPER, 1.0, 0.5);
     r.render(&frame, &layout).unwrap();
     let after_first = r.renderer.cache_redraws();
-    assert_eq!(after_first, 2, "the joint and task fields are drawn once");
-    // Moving the joint point (and the selection) changes no field.
+    assert_eq!(
+        after_first, 3,
+        "the joint and task fields and the y-plane ground are drawn once"
+    );
+    // Moving the joint point (and the selection) changes no field, as long as the ranges stay
+    // (the caller owns them: an app keeps the y plane's range steady while the point moves).
+    let ranges = frame.ranges;
     for k in 0..5 {
         frame = Frame::at_joints(PAPER, 1.0 + 0.02 * f64::from(k), 0.5);
+        frame.ranges = ranges;
         frame.selected = k as usize % 6;
         r.render(&frame, &layout).unwrap();
     }
@@ -205,10 +211,10 @@ fn fields_are_redrawn_only_when_their_inputs_change() {
     let [l1, l2] = default_joint_point(&FIG7B);
     let mut other = Frame::at_joints(FIG7B, l1, l2);
     r.render(&other, &layout).unwrap();
-    assert_eq!(r.renderer.cache_redraws(), after_first + 2);
+    assert_eq!(r.renderer.cache_redraws(), after_first + 3);
     other.theme = Theme::Light;
     r.render(&other, &layout).unwrap();
-    assert_eq!(r.renderer.cache_redraws(), after_first + 4);
+    assert_eq!(r.renderer.cache_redraws(), after_first + 6);
 }
 
 #[test]

@@ -146,23 +146,94 @@ fn gcd(a: i64, b: i64) -> i64 {
     if b == 0 { a.max(1) } else { gcd(b, a % b) }
 }
 
-/// Ticks along one axis: positions and labels.
-fn ticks(format: TickFormat, min: f64, max: f64, length_px: f32, ppp: f32) -> Vec<(f64, String)> {
+/// Ticks along one axis: positions and labels, and their spacing.
+fn ticks(
+    format: TickFormat,
+    min: f64,
+    max: f64,
+    length_px: f32,
+    ppp: f32,
+) -> (Vec<(f64, String)>, f64) {
     // About one tick per 90 points of axis.
     let target = ((length_px / (90.0 * ppp)).round() as usize).clamp(2, 10);
     match format {
         TickFormat::Decimal => {
             let (values, step) = nice_ticks(min, max, target);
-            values
+            let labelled = values
                 .into_iter()
                 .map(|v| (v, format_decimal(v, step)))
-                .collect()
+                .collect();
+            (labelled, step)
         }
-        TickFormat::Pi => pi_ticks(min, max, target),
+        TickFormat::Pi => {
+            let step = if target >= 4 {
+                std::f64::consts::FRAC_PI_2
+            } else {
+                std::f64::consts::PI
+            };
+            (pi_ticks(min, max, target), step)
+        }
     }
 }
 
-/// Draws the plot frame, grid lines, ticks, tick labels and both axis titles around `map`.
+/// Pixel position of the tick (and grid line) at `v` along x, on a pixel centre.
+fn tick_x(map: &Mapping, v: f64) -> f32 {
+    map.to_px(v, map.range.y_min)[0].round() + 0.5
+}
+
+/// Pixel position of the tick (and grid line) at `v` along y, on a pixel centre.
+fn tick_y(map: &Mapping, v: f64) -> f32 {
+    map.to_px(map.range.x_min, v)[1].round() + 0.5
+}
+
+/// Grid lines as the plot shaders take them (`Grid` in `shaders/grid.wgsl`, 160 bytes): up to
+/// 16 positions per axis in pixels from the plot's top-left corner, colour, counts and width.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
+pub struct GridUniform {
+    xs: [f32; 16],
+    ys: [f32; 16],
+    colour: [f32; 4],
+    counts: [f32; 4],
+}
+
+impl GridUniform {
+    /// No grid.
+    pub fn none() -> Self {
+        bytemuck::Zeroable::zeroed()
+    }
+}
+
+/// The grid at the ticks of `map` (exactly where [`draw_axes`] puts the tick marks), in
+/// `colour`, one point wide.
+pub fn grid_lines(
+    map: &Mapping,
+    x: TickFormat,
+    y: TickFormat,
+    ppp: f32,
+    colour: super::palette::Rgba,
+) -> GridUniform {
+    let r = map.rect;
+    let mut g = GridUniform::none();
+    let (xt, _) = ticks(x, map.range.x_min, map.range.x_max, r.w, ppp);
+    let (yt, _) = ticks(y, map.range.y_min, map.range.y_max, r.h, ppp);
+    let mut nx = 0;
+    for (v, _) in xt.iter().take(16) {
+        g.xs[nx] = tick_x(map, *v) - r.x;
+        nx += 1;
+    }
+    let mut ny = 0;
+    for (v, _) in yt.iter().take(16) {
+        g.ys[ny] = tick_y(map, *v) - r.y;
+        ny += 1;
+    }
+    g.colour = colour.to_array();
+    g.counts = [nx as f32, ny as f32, 1.0 * ppp, 0.0];
+    g
+}
+
+/// Draws the plot frame, ticks, tick labels and both axis titles around `map`. The grid lines
+/// are the plot shader's (see [`grid_lines`]): drawn here they would cost every tile each frame.
 #[allow(clippy::too_many_arguments)]
 pub fn draw_axes(
     shapes: &mut ShapeList,
@@ -175,15 +246,13 @@ pub fn draw_axes(
     y: Axis<'_>,
 ) {
     let r = map.rect;
-    let line = 1.0 * ppp;
     let tick = size::TICK * ppp;
     let label = (size::LABEL * ppp).round();
-    let x_ticks = ticks(x.format, map.range.x_min, map.range.x_max, r.w, ppp);
-    let y_ticks = ticks(y.format, map.range.y_min, map.range.y_max, r.h, ppp);
+    let (x_ticks, _) = ticks(x.format, map.range.x_min, map.range.x_max, r.w, ppp);
+    let (y_ticks, _) = ticks(y.format, map.range.y_min, map.range.y_max, r.h, ppp);
 
     for (v, s) in &x_ticks {
-        let px = map.to_px(*v, map.range.y_min)[0].round() + 0.5;
-        shapes.segment([px, r.y], [px, r.bottom()], line, palette.grid);
+        let px = tick_x(map, *v);
         shapes.segment(
             [px, r.bottom()],
             [px, r.bottom() + tick],
@@ -201,8 +270,7 @@ pub fn draw_axes(
         );
     }
     for (v, s) in &y_ticks {
-        let py = map.to_px(map.range.x_min, *v)[1].round() + 0.5;
-        shapes.segment([r.x, py], [r.right(), py], line, palette.grid);
+        let py = tick_y(map, *v);
         shapes.segment([r.x - tick, py], [r.x, py], 1.5 * ppp, palette.axis);
         text.text(
             glyphs,

@@ -3,7 +3,7 @@
 //! square, as in the paper), the trail, the PD reference, the current joint point (a small white
 //! square) and axes in metres.
 
-use super::axes::{self, Axis, Mapping, TickFormat};
+use super::axes::{self, Axis, GridUniform, Mapping, TickFormat};
 use super::error::RenderError;
 use super::field_cache::FieldCache;
 use super::frame::{Anchor, Frame, Range2};
@@ -17,7 +17,7 @@ use crate::model::singular;
 
 const FLAG_BARE: u32 = 1;
 
-/// Uniform block; layout matches `Uniforms` in `joint_field.wgsl` (112 bytes).
+/// Uniform block; layout matches `Uniforms` in `joint_field.wgsl` (272 bytes).
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
 struct Uniforms {
@@ -30,6 +30,7 @@ struct Uniforms {
     curve_width: f32,
     flags: u32,
     pad: [f32; 2],
+    grid: GridUniform,
 }
 
 /// The joint-space view.
@@ -54,7 +55,13 @@ impl JointView {
         let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
         let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
             label: Some("joint_field.wgsl"),
-            source: wgpu::ShaderSource::Wgsl(include_str!("../../shaders/joint_field.wgsl").into()),
+            source: wgpu::ShaderSource::Wgsl(
+                concat!(
+                    include_str!("../../shaders/grid.wgsl"),
+                    include_str!("../../shaders/joint_field.wgsl")
+                )
+                .into(),
+            ),
         });
         let (uniforms, layout, bind_group) = super::util::uniform_binding::<Uniforms>(
             device,
@@ -115,6 +122,15 @@ impl View for JointView {
             ),
             None => (p.r4, p.outside, 0),
         };
+        let grid = if frame.bare.is_some() {
+            GridUniform::none()
+        } else {
+            let map = Mapping {
+                rect: self.plot,
+                range,
+            };
+            axes::grid_lines(&map, TickFormat::Decimal, TickFormat::Decimal, ppp, p.grid)
+        };
         let d = frame.design;
         let u = Uniforms {
             design: [d.a1, d.a2, d.b1, d.b2].map(|v| v as f32),
@@ -127,6 +143,7 @@ impl View for JointView {
             curve_width: 2.5 * ppp,
             flags,
             pad: [0.0; 2],
+            grid,
         };
         cx.queue
             .write_buffer(&self.uniforms, 0, bytemuck::bytes_of(&u));

@@ -14,6 +14,7 @@ pub mod context;
 pub mod error;
 pub mod field_cache;
 pub mod frame;
+pub mod ground;
 pub mod instances;
 pub mod joint;
 pub mod layout;
@@ -65,7 +66,7 @@ impl Renderer {
         let views: Vec<Box<dyn View>> = vec![
             Box::new(joint::JointView::new(device, format, &pipelines)?),
             Box::new(task::TaskView::new(device, format, &pipelines)?),
-            Box::new(yplane::YPlaneView::new(device, &pipelines)),
+            Box::new(yplane::YPlaneView::new(device, format, &pipelines)?),
         ];
         Ok(Renderer {
             chrome: Overlay::new(device, &pipelines),

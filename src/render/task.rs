@@ -5,7 +5,7 @@
 
 use std::f64::consts::PI;
 
-use super::axes::{self, Axis, Mapping, TickFormat};
+use super::axes::{self, Axis, GridUniform, Mapping, TickFormat};
 use super::error::RenderError;
 use super::field_cache::FieldCache;
 use super::frame::{Frame, Range2};
@@ -16,7 +16,7 @@ use super::text::{HAlign, Span, VAlign};
 use super::view::View;
 use crate::model::singular;
 
-/// Uniform block; layout matches `Uniforms` in `task_field.wgsl` (112 bytes).
+/// Uniform block; layout matches `Uniforms` in `task_field.wgsl` (272 bytes).
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
 struct Uniforms {
@@ -28,6 +28,7 @@ struct Uniforms {
     curve: [f32; 4],
     curve_width: f32,
     pad: [f32; 3],
+    grid: GridUniform,
 }
 
 /// The task-space view.
@@ -51,7 +52,13 @@ impl TaskView {
         let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
         let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
             label: Some("task_field.wgsl"),
-            source: wgpu::ShaderSource::Wgsl(include_str!("../../shaders/task_field.wgsl").into()),
+            source: wgpu::ShaderSource::Wgsl(
+                concat!(
+                    include_str!("../../shaders/grid.wgsl"),
+                    include_str!("../../shaders/task_field.wgsl")
+                )
+                .into(),
+            ),
         });
         let (uniforms, layout, bind_group) = super::util::uniform_binding::<Uniforms>(
             device,
@@ -95,6 +102,11 @@ impl View for TaskView {
         let qpi = singular::lambda_pi(&frame.design);
         let marker = 9.0 * ppp;
         let hide = |enclosable: bool| if enclosable { marker } else { 0.0 };
+        let map = Mapping {
+            rect: self.plot,
+            range,
+        };
+        let grid = axes::grid_lines(&map, TickFormat::Pi, TickFormat::Decimal, ppp, p.grid);
         let u = Uniforms {
             qs: [
                 e.q as f32,
@@ -110,6 +122,7 @@ impl View for TaskView {
             curve: p.curve.to_array(),
             curve_width: 2.5 * ppp,
             pad: [0.0; 3],
+            grid,
         };
         cx.queue
             .write_buffer(&self.uniforms, 0, bytemuck::bytes_of(&u));
@@ -121,10 +134,6 @@ impl View for TaskView {
                 pass.draw(0..3, 0..1);
             });
 
-        let map = Mapping {
-            rect: self.plot,
-            range,
-        };
         let o = &mut self.overlay;
         o.begin();
         axes::draw_panel_frame(

@@ -1,10 +1,11 @@
 //! The complex y plane (paper p6): axes `Re y` and `Im y` in metres, the six solutions as discs
 //! in their colours with their numbers, the selected one in a white rounded square (as in the
-//! paper). Only shapes and text: no per-pixel shader of its own.
+//! paper). Shapes and text over a cached ground with the grid ([`PlotGround`]).
 
 use super::axes::{self, Axis, Mapping, TickFormat};
 use super::error::RenderError;
 use super::frame::{Anchor, Frame};
+use super::ground::PlotGround;
 use super::layout::{Panel, Rect};
 use super::overlay::{Overlay, Pipelines, PrepareContext};
 use super::shapes::Paint;
@@ -14,15 +15,21 @@ use super::view::View;
 /// The y-plane view.
 #[derive(Debug)]
 pub struct YPlaneView {
+    ground: PlotGround,
     overlay: Overlay,
 }
 
 impl YPlaneView {
-    /// A view with its own overlay buffers.
-    pub fn new(device: &wgpu::Device, pipelines: &Pipelines) -> Self {
-        YPlaneView {
+    /// A view with its own ground and overlay buffers.
+    pub fn new(
+        device: &wgpu::Device,
+        format: wgpu::TextureFormat,
+        pipelines: &Pipelines,
+    ) -> Result<Self, RenderError> {
+        Ok(YPlaneView {
+            ground: PlotGround::new(device, format, pipelines)?,
             overlay: Overlay::new(device, pipelines),
-        }
+        })
     }
 }
 
@@ -47,6 +54,13 @@ impl View for YPlaneView {
             r.range
         };
         let map = Mapping { rect: plot, range };
+        self.ground.prepare(
+            cx,
+            &map,
+            TickFormat::Decimal,
+            TickFormat::Decimal,
+            p.outside,
+        );
         let o = &mut self.overlay;
         o.begin();
         axes::draw_panel_frame(
@@ -142,7 +156,24 @@ impl View for YPlaneView {
         Ok(())
     }
 
+    fn copy_cached(&mut self, encoder: &mut wgpu::CommandEncoder, target: &wgpu::Texture) {
+        self.ground.cache_mut().copy_into(encoder, target);
+    }
+
+    fn has_cached(&self) -> bool {
+        true
+    }
+
+    fn invalidate_cache(&mut self) {
+        self.ground.cache_mut().invalidate();
+    }
+
+    fn cache_redraws(&self) -> usize {
+        self.ground.cache().redraws()
+    }
+
     fn draw(&self, pass: &mut wgpu::RenderPass<'_>) {
+        self.ground.cache().draw(pass);
         self.overlay.draw(pass);
     }
 }

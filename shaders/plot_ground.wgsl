@@ -1,0 +1,28 @@
+// The ground of a plot without a field of its own (the y plane): one colour and the grid,
+// drawn once into a cache (src/render/ground.rs).
+
+struct Uniforms {
+    // x_min, x_max, y_min, y_max of the data shown (unused: the grid comes in pixels).
+    range: vec4<f32>,
+    // The viewport in target pixels: x, y, width, height (the cache's: x = y = 0).
+    viewport: vec4<f32>,
+    ground: vec4<f32>,
+    // Grid lines (grid.wgsl).
+    grid: Grid,
+};
+
+@group(0) @binding(0) var<uniform> u: Uniforms;
+
+@vertex
+fn vs_main(@builtin(vertex_index) index: u32) -> @builtin(position) vec4<f32> {
+    let x = f32((index << 1u) & 2u) * 2.0 - 1.0;
+    let y = f32(index & 2u) * 2.0 - 1.0;
+    return vec4<f32>(x, y, 0.0, 1.0);
+}
+
+@fragment
+fn fs_main(@builtin(position) pos: vec4<f32>) -> @location(0) vec4<f32> {
+    let p = pos.xy - u.viewport.xy;
+    let g = grid_coverage(p, u.grid);
+    return vec4<f32>(mix(u.ground.rgb, u.grid.colour.rgb, u.grid.colour.a * g), 1.0);
+}

@@ -1,0 +1,103 @@
+//! [`PlotGround`]: the ground colour and grid of a plot that has no per-pixel field of its own
+//! (the y plane; later the time plots), drawn once into a [`FieldCache`] by
+//! `shaders/plot_ground.wgsl` and copied in each frame like the fields.
+
+use super::axes::{self, GridUniform, Mapping, TickFormat};
+use super::error::RenderError;
+use super::field_cache::FieldCache;
+use super::overlay::{Pipelines, PrepareContext};
+use super::palette::Rgba;
+
+/// Uniform block; layout matches `Uniforms` in `plot_ground.wgsl` (208 bytes).
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
+struct Uniforms {
+    range: [f32; 4],
+    viewport: [f32; 4],
+    ground: [f32; 4],
+    grid: GridUniform,
+}
+
+/// A plot's ground and grid, cached.
+#[derive(Debug)]
+pub struct PlotGround {
+    pipeline: wgpu::RenderPipeline,
+    uniforms: wgpu::Buffer,
+    bind_group: wgpu::BindGroup,
+    cache: FieldCache,
+}
+
+impl PlotGround {
+    /// Compiles the ground shader for targets of `format`.
+    pub fn new(
+        device: &wgpu::Device,
+        format: wgpu::TextureFormat,
+        pipelines: &Pipelines,
+    ) -> Result<Self, RenderError> {
+        let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
+        let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("plot_ground.wgsl"),
+            source: wgpu::ShaderSource::Wgsl(
+                concat!(
+                    include_str!("../../shaders/grid.wgsl"),
+                    include_str!("../../shaders/plot_ground.wgsl")
+                )
+                .into(),
+            ),
+        });
+        let (uniforms, layout, bind_group) = super::util::uniform_binding::<Uniforms>(
+            device,
+            "plot ground uniforms",
+            wgpu::ShaderStages::FRAGMENT,
+        );
+        let pipeline =
+            super::util::fullscreen_pipeline(device, "plot ground", &shader, &layout, format);
+        if let Some(error) = pollster::block_on(scope.pop()) {
+            return Err(RenderError::Validation(error.to_string()));
+        }
+        Ok(PlotGround {
+            pipeline,
+            uniforms,
+            bind_group,
+            cache: FieldCache::new(device, &pipelines.blit),
+        })
+    }
+
+    /// Places the ground under `map` with a grid at the ticks of `x` and `y`.
+    pub fn prepare(
+        &mut self,
+        cx: &PrepareContext<'_>,
+        map: &Mapping,
+        x: TickFormat,
+        y: TickFormat,
+        ground: Rgba,
+    ) {
+        let plot = map.rect;
+        let r = map.range;
+        let u = Uniforms {
+            range: [r.x_min, r.x_max, r.y_min, r.y_max].map(|v| v as f32),
+            viewport: [0.0, 0.0, plot.w, plot.h],
+            ground: ground.to_array(),
+            grid: axes::grid_lines(map, x, y, cx.ppp, cx.palette.grid),
+        };
+        cx.queue
+            .write_buffer(&self.uniforms, 0, bytemuck::bytes_of(&u));
+        let (pipeline, bind_group) = (&self.pipeline, &self.bind_group);
+        self.cache
+            .prepare(cx, plot, bytemuck::bytes_of(&u), |pass| {
+                pass.set_pipeline(pipeline);
+                pass.set_bind_group(0, bind_group, &[]);
+                pass.draw(0..3, 0..1);
+            });
+    }
+
+    /// The cache, for the view's `copy_cached`, `draw` and statistics.
+    pub fn cache(&self) -> &FieldCache {
+        &self.cache
+    }
+
+    /// The cache, mutably.
+    pub fn cache_mut(&mut self) -> &mut FieldCache {
+        &mut self.cache
+    }
+}
