@@ -1,30 +1,69 @@
 // Grid lines for the per-pixel plot shaders (prepended to joint_field.wgsl, task_field.wgsl
-// and plot_ground.wgsl). A grid drawn here lands in the cached image, so it costs nothing per
-// frame; drawn as shapes it would touch every tile of the plot every frame.
+// and plot_ground.wgsl, each of which declares `var<uniform> u` with a `grid: Grid` member).
+// A grid drawn here lands in the cached image, so it costs nothing per frame; drawn as shapes
+// it would touch every tile of the plot every frame.
 //
 // The CPU sends the lines' pixel positions (relative to the plot's top-left corner, on pixel
 // centres) exactly where it draws the tick marks (src/render/axes.rs, `GridUniform`).
 
 struct Grid {
-    // x positions of the vertical lines, four per vec4.
+    // x positions of the vertical lines, in order, four per vec4.
     xs: array<vec4<f32>, 4>,
-    // y positions of the horizontal lines.
+    // y positions of the horizontal lines, in order.
     ys: array<vec4<f32>, 4>,
     colour: vec4<f32>,
     // Number of vertical lines, of horizontal lines, line width in pixels, unused.
     counts: vec4<f32>,
+    // Mean spacing of the vertical and of the horizontal lines (signed), unused, unused.
+    spacing: vec4<f32>,
 };
 
+fn grid_x(i: u32) -> f32 {
+    return u.grid.xs[i / 4u][i % 4u];
+}
+
+fn grid_y(i: u32) -> f32 {
+    return u.grid.ys[i / 4u][i % 4u];
+}
+
+// Distance from `p` to the nearest vertical line. The lines are nearly evenly spaced (each is
+// rounded to a pixel centre), so the nearest is the one the mean spacing points at, or a
+// neighbour: three lookups instead of a loop over all of them.
+fn grid_distance_x(p: f32) -> f32 {
+    let n = u32(u.grid.counts.x);
+    if n == 0u {
+        return 1e9;
+    }
+    let k = u32(clamp(round((p - grid_x(0u)) / u.grid.spacing.x), 0.0, f32(n - 1u)));
+    var d = abs(p - grid_x(k));
+    if k > 0u {
+        d = min(d, abs(p - grid_x(k - 1u)));
+    }
+    if k + 1u < n {
+        d = min(d, abs(p - grid_x(k + 1u)));
+    }
+    return d;
+}
+
+// As grid_distance_x, for the horizontal lines.
+fn grid_distance_y(p: f32) -> f32 {
+    let n = u32(u.grid.counts.y);
+    if n == 0u {
+        return 1e9;
+    }
+    let k = u32(clamp(round((p - grid_y(0u)) / u.grid.spacing.y), 0.0, f32(n - 1u)));
+    var d = abs(p - grid_y(k));
+    if k > 0u {
+        d = min(d, abs(p - grid_y(k - 1u)));
+    }
+    if k + 1u < n {
+        d = min(d, abs(p - grid_y(k + 1u)));
+    }
+    return d;
+}
+
 // Coverage of the grid at `p`, the pixel centre relative to the plot's top-left corner.
-fn grid_coverage(p: vec2<f32>, g: Grid) -> f32 {
-    var d = 1e9;
-    let nx = u32(g.counts.x);
-    for (var i = 0u; i < nx; i++) {
-        d = min(d, abs(p.x - g.xs[i / 4u][i % 4u]));
-    }
-    let ny = u32(g.counts.y);
-    for (var i = 0u; i < ny; i++) {
-        d = min(d, abs(p.y - g.ys[i / 4u][i % 4u]));
-    }
-    return clamp(0.5 * g.counts.z + 0.5 - d, 0.0, 1.0);
+fn grid_coverage(p: vec2<f32>) -> f32 {
+    let d = min(grid_distance_x(p.x), grid_distance_y(p.y));
+    return clamp(0.5 * u.grid.counts.z + 0.5 - d, 0.0, 1.0);
 }

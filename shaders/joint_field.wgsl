@@ -147,7 +147,7 @@ fn fs_main(@builtin(position) pos: vec4<f32>) -> @location(0) vec4<f32> {
 
     let fill = edge_coverage(d_curve) * gate;
     var col = mix(u.outside.rgb, u.r4.rgb, fill);
-    col = mix(col, u.grid.colour.rgb, u.grid.colour.a * grid_coverage(pos.xy - u.viewport.xy, u.grid));
+    col = mix(col, u.grid.colour.rgb, u.grid.colour.a * grid_coverage(pos.xy - u.viewport.xy));
     col = mix(col, u.curve.rgb, line_coverage(d_curve, u.curve_width) * gate);
 
     // Negative lengths are only the algebra's mirror image: fade them towards the ground.

@@ -23,6 +23,6 @@ fn vs_main(@builtin(vertex_index) index: u32) -> @builtin(position) vec4<f32> {
 @fragment
 fn fs_main(@builtin(position) pos: vec4<f32>) -> @location(0) vec4<f32> {
     let p = pos.xy - u.viewport.xy;
-    let g = grid_coverage(p, u.grid);
+    let g = grid_coverage(p);
     return vec4<f32>(mix(u.ground.rgb, u.grid.colour.rgb, u.grid.colour.a * g), 1.0);
 }

@@ -186,8 +186,9 @@ fn tick_y(map: &Mapping, v: f64) -> f32 {
     map.to_px(map.range.x_min, v)[1].round() + 0.5
 }
 
-/// Grid lines as the plot shaders take them (`Grid` in `shaders/grid.wgsl`, 160 bytes): up to
-/// 16 positions per axis in pixels from the plot's top-left corner, colour, counts and width.
+/// Grid lines as the plot shaders take them (`Grid` in `shaders/grid.wgsl`, 176 bytes): up to
+/// 16 positions per axis in pixels from the plot's top-left corner, colour, counts and width,
+/// mean spacings.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
 pub struct GridUniform {
@@ -195,6 +196,7 @@ pub struct GridUniform {
     ys: [f32; 16],
     colour: [f32; 4],
     counts: [f32; 4],
+    spacing: [f32; 4],
 }
 
 impl GridUniform {
@@ -229,6 +231,14 @@ pub fn grid_lines(
     }
     g.colour = colour.to_array();
     g.counts = [nx as f32, ny as f32, 1.0 * ppp, 0.0];
+    let mean = |v: &[f32], n: usize| {
+        if n >= 2 {
+            (v[n - 1] - v[0]) / (n - 1) as f32
+        } else {
+            1.0
+        }
+    };
+    g.spacing = [mean(&g.xs, nx), mean(&g.ys, ny), 0.0, 0.0];
     g
 }
 
