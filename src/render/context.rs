@@ -122,6 +122,12 @@ impl GpuContext {
                 trace: wgpu::Trace::Off,
             })
             .await?;
+        // wgpu's default for an error outside any error scope is to panic. The renderer scopes
+        // everything it can fail at (pipelines, frames, targets) and reports those as
+        // `RenderError`s; anything else is printed rather than taking the program down.
+        device.on_uncaptured_error(std::sync::Arc::new(|error: wgpu::Error| {
+            eprintln!("wgpu error outside an error scope: {error}");
+        }));
         Ok(Self {
             instance,
             adapter,

@@ -26,6 +26,8 @@ pub enum RenderError {
     },
     /// wgpu reported a validation error (shader compilation, pipeline layout, ...).
     Validation(String),
+    /// The device ran out of memory.
+    OutOfMemory(String),
     /// Waiting for the GPU failed.
     Poll(wgpu::PollError),
     /// Mapping the readback buffer failed.
@@ -54,6 +56,10 @@ impl fmt::Display for RenderError {
                  smaller --size"
             ),
             Self::Validation(msg) => write!(f, "wgpu validation error: {msg}"),
+            Self::OutOfMemory(what) => write!(
+                f,
+                "the GPU ran out of memory for {what}; choose a smaller --size"
+            ),
             Self::Poll(e) => write!(f, "waiting for the GPU failed: {e}"),
             Self::Map(msg) => write!(f, "reading the rendered image back failed: {msg}"),
             Self::Font(msg) => write!(f, "the embedded font could not be loaded: {msg}"),

@@ -48,6 +48,7 @@ impl OffscreenTarget {
             return Err(RenderError::TargetTooLarge { width, height, max });
         }
 
+        let scope = device.push_error_scope(wgpu::ErrorFilter::OutOfMemory);
         let texture = device.create_texture(&wgpu::TextureDescriptor {
             label: Some("offscreen colour"),
             size: wgpu::Extent3d {
@@ -75,6 +76,11 @@ impl OffscreenTarget {
             usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
             mapped_at_creation: false,
         });
+        if let Some(error) = pollster::block_on(scope.pop()) {
+            return Err(RenderError::OutOfMemory(format!(
+                "a {width}x{height} image and its readback buffer: {error}"
+            )));
+        }
         Ok(Self {
             texture,
             view,
