@@ -2,10 +2,12 @@
 //! redrawn only when what it depends on changes (design, view range, size, colours); each frame
 //! then copies it into the target with a trivial shader.
 //!
-//! On a CPU rasteriser the field shader costs about 11 ns a pixel and the copy about a fifth
-//! of that, while the field changes only when the design or the view does, not when the joint
-//! point moves. The pixels are the same either way: the field is still computed by the GPU,
-//! per pixel, at the target's resolution; nothing is computed on the CPU or uploaded.
+//! On a CPU rasteriser (llvmpipe) the joint field costs about 50 ms for a whole 1080p frame,
+//! while it changes only when the design or the view does, not when the joint point moves.
+//! Where the target allows it the cached image goes in by a texture-to-texture copy (no pixel
+//! is shaded); otherwise by a one-texel-per-pixel copy shader inside the pass. The pixels are
+//! the same either way: the field is still computed by the GPU, per pixel, at the target's
+//! resolution; nothing of it is computed on the CPU or uploaded.
 
 use super::error::RenderError;
 use super::layout::Rect;
