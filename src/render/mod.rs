@@ -12,7 +12,9 @@
 pub mod axes;
 pub mod context;
 pub mod error;
+pub mod field_cache;
 pub mod frame;
+pub mod ground;
 pub mod instances;
 pub mod joint;
 pub mod layout;
@@ -46,6 +48,7 @@ pub struct Renderer {
     views: Vec<Box<dyn View>>,
     /// Frame-wide text (the caption).
     chrome: Overlay,
+    format: wgpu::TextureFormat,
     clear: wgpu::Color,
     /// Indices into `views` of the views prepared for the current frame, in layout order.
     prepared: Vec<usize>,
@@ -58,20 +61,35 @@ impl Renderer {
         let pipelines = Pipelines {
             shapes: ShapePipeline::new(device, format)?,
             text: TextPipeline::new(device, format)?,
+            blit: field_cache::BlitPipeline::new(device, format)?,
         };
         let views: Vec<Box<dyn View>> = vec![
             Box::new(joint::JointView::new(device, format, &pipelines)?),
             Box::new(task::TaskView::new(device, format, &pipelines)?),
-            Box::new(yplane::YPlaneView::new(device, &pipelines)),
+            Box::new(yplane::YPlaneView::new(device, format, &pipelines)?),
         ];
         Ok(Renderer {
             chrome: Overlay::new(device, &pipelines),
             glyphs: Glyphs::new()?,
             pipelines,
             views,
+            format,
             clear: wgpu::Color::BLACK,
             prepared: Vec::new(),
         })
+    }
+
+    /// Makes every view redraw its cached images at the next frame.
+    pub fn invalidate_caches(&mut self) {
+        for v in &mut self.views {
+            v.invalidate_cache();
+        }
+    }
+
+    /// How many times the views have redrawn cached images (fields) so far: it grows only
+    /// when a field's inputs (design, range, size, theme) change.
+    pub fn cache_redraws(&self) -> usize {
+        self.views.iter().map(|v| v.cache_redraws()).sum()
     }
 
     /// Whether a view exists for `panel`.
@@ -152,12 +170,17 @@ impl Renderer {
         self.chrome.draw(pass);
     }
 
-    /// Prepares `frame` and records it into `view` (a window's surface texture or an offscreen
-    /// texture) in one render pass that first clears to the theme's background. The caller
-    /// submits the encoder (after adding, say, a readback copy).
+    /// Prepares `frame` and records it into `target` (a window's surface texture or an
+    /// offscreen texture) through `view`, a view of it; the caller submits the encoder (after
+    /// adding, say, a readback copy).
+    ///
+    /// Where `target` allows `COPY_DST`, the cached fields are copied in between a clearing
+    /// pass and the pass that draws the rest (a copy shades no pixels: on a CPU rasteriser this
+    /// is the cheap way); otherwise one pass clears and draws everything.
     pub fn render(
         &mut self,
         gpu: &GpuContext,
+        target: &wgpu::Texture,
         view: &wgpu::TextureView,
         frame: &Frame,
         layout: &Layout,
@@ -168,8 +191,17 @@ impl Renderer {
             .create_command_encoder(&wgpu::CommandEncoderDescriptor {
                 label: Some("rprpr frame"),
             });
+        let copy = target.usage().contains(wgpu::TextureUsages::COPY_DST)
+            && target.format() == self.format
+            && self.prepared.iter().any(|&i| self.views[i].has_cached());
+        if copy {
+            drop(begin_pass(&mut encoder, view, Some(self.clear)));
+            for &i in &self.prepared {
+                self.views[i].copy_cached(&mut encoder, target);
+            }
+        }
         {
-            let mut pass = begin_clear_pass(&mut encoder, view, self.clear);
+            let mut pass = begin_pass(&mut encoder, view, (!copy).then_some(self.clear));
             self.draw(&mut pass);
         }
         Ok(encoder)
@@ -182,6 +214,15 @@ pub fn begin_clear_pass<'e>(
     view: &wgpu::TextureView,
     clear: wgpu::Color,
 ) -> wgpu::RenderPass<'e> {
+    begin_pass(encoder, view, Some(clear))
+}
+
+/// A render pass over `view` that clears it to `clear`, or keeps its contents with `None`.
+fn begin_pass<'e>(
+    encoder: &'e mut wgpu::CommandEncoder,
+    view: &wgpu::TextureView,
+    clear: Option<wgpu::Color>,
+) -> wgpu::RenderPass<'e> {
     encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
         label: Some("rprpr pass"),
         color_attachments: &[Some(wgpu::RenderPassColorAttachment {
@@ -189,7 +230,7 @@ pub fn begin_clear_pass<'e>(
             depth_slice: None,
             resolve_target: None,
             ops: wgpu::Operations {
-                load: wgpu::LoadOp::Clear(clear),
+                load: clear.map_or(wgpu::LoadOp::Load, wgpu::LoadOp::Clear),
                 store: wgpu::StoreOp::Store,
             },
         })],
@@ -207,6 +248,9 @@ pub struct OffscreenRenderer {
     /// The renderer, for `Rgba8UnormSrgb` targets.
     pub renderer: Renderer,
     target: Option<OffscreenTarget>,
+    /// Whether the target allows copies into it (as offscreen targets do; some window
+    /// surfaces do not).
+    copy_dst: bool,
 }
 
 impl OffscreenRenderer {
@@ -218,7 +262,18 @@ impl OffscreenRenderer {
             gpu,
             renderer,
             target: None,
+            copy_dst: true,
         })
+    }
+
+    /// Whether the target allows `COPY_DST` (the default). Without it the renderer takes the
+    /// path a window surface without copies takes: one pass that also draws the cached
+    /// fields with a copy shader. The pixels are the same.
+    pub fn set_target_copy_dst(&mut self, copy_dst: bool) {
+        if copy_dst != self.copy_dst {
+            self.copy_dst = copy_dst;
+            self.target = None;
+        }
     }
 
     /// The target of this size, (re)created when the size changes.
@@ -228,7 +283,12 @@ impl OffscreenRenderer {
             .as_ref()
             .is_some_and(|t| t.width() == width && t.height() == height);
         if !fits {
-            self.target = Some(OffscreenTarget::new(&self.gpu.device, width, height)?);
+            self.target = Some(OffscreenTarget::with_usage(
+                &self.gpu.device,
+                width,
+                height,
+                self.copy_dst,
+            )?);
         }
         self.target.as_ref().ok_or(RenderError::EmptyTarget)
     }
@@ -247,9 +307,9 @@ impl OffscreenRenderer {
             .gpu
             .device
             .push_error_scope(wgpu::ErrorFilter::Validation);
-        let mut encoder = self
-            .renderer
-            .render(&self.gpu, target.view(), frame, layout)?;
+        let mut encoder =
+            self.renderer
+                .render(&self.gpu, target.texture(), target.view(), frame, layout)?;
         target.encode_readback(&mut encoder);
         self.gpu.queue.submit([encoder.finish()]);
         if let Some(error) = pollster::block_on(scope.pop()) {
@@ -292,8 +352,20 @@ impl OffscreenRenderer {
     }
 }
 
-/// Renders one frame offscreen: a new context and renderer, `frame` laid out by `layout`,
-/// RGBA8 pixels back. For many frames keep an [`OffscreenRenderer`] instead.
-pub fn render_png(frame: &Frame, layout: &Layout) -> Result<Vec<u8>, RenderError> {
-    OffscreenRenderer::new(BackendPreference::from_env().unwrap_or_default())?.render(frame, layout)
+/// Renders one frame offscreen with a new context and renderer and returns its pixels as
+/// tightly packed sRGB RGBA8 rows, top first: `panel` alone covering the `width` x `height`
+/// image, or the full frame (paper Fig. 2) for `None`. For many frames keep an
+/// [`OffscreenRenderer`] instead.
+pub fn render_rgba(
+    frame: &Frame,
+    width: u32,
+    height: u32,
+    panel: Option<Panel>,
+) -> Result<Vec<u8>, RenderError> {
+    let layout = match panel {
+        Some(p) => Layout::single(p, width, height),
+        None => Layout::full(width, height, !frame.samples.is_empty()),
+    };
+    OffscreenRenderer::new(BackendPreference::from_env().unwrap_or_default())?
+        .render(frame, &layout)
 }

@@ -5,17 +5,18 @@
 
 use std::f64::consts::PI;
 
-use super::axes::{self, Axis, Mapping, TickFormat};
+use super::axes::{self, Axis, GridUniform, Mapping, TickFormat};
 use super::error::RenderError;
+use super::field_cache::FieldCache;
 use super::frame::{Frame, Range2};
 use super::layout::{Panel, Rect};
-use super::overlay::{Overlay, Pipelines, PrepareContext, restrict_to, unrestrict};
+use super::overlay::{Overlay, Pipelines, PrepareContext};
 use super::shapes::Paint;
 use super::text::{HAlign, Span, VAlign};
 use super::view::View;
 use crate::model::singular;
 
-/// Uniform block; layout matches `Uniforms` in `task_field.wgsl` (112 bytes).
+/// Uniform block; layout matches `Uniforms` in `task_field.wgsl` (288 bytes).
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
 struct Uniforms {
@@ -27,6 +28,7 @@ struct Uniforms {
     curve: [f32; 4],
     curve_width: f32,
     pad: [f32; 3],
+    grid: GridUniform,
 }
 
 /// The task-space view.
@@ -36,8 +38,8 @@ pub struct TaskView {
     uniforms: wgpu::Buffer,
     bind_group: wgpu::BindGroup,
     overlay: Overlay,
+    cache: FieldCache,
     plot: Rect,
-    target: [u32; 2],
 }
 
 impl TaskView {
@@ -50,7 +52,13 @@ impl TaskView {
         let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
         let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
             label: Some("task_field.wgsl"),
-            source: wgpu::ShaderSource::Wgsl(include_str!("../../shaders/task_field.wgsl").into()),
+            source: wgpu::ShaderSource::Wgsl(
+                concat!(
+                    include_str!("../../shaders/grid.wgsl"),
+                    include_str!("../../shaders/task_field.wgsl")
+                )
+                .into(),
+            ),
         });
         let (uniforms, layout, bind_group) = super::util::uniform_binding::<Uniforms>(
             device,
@@ -67,8 +75,8 @@ impl TaskView {
             uniforms,
             bind_group,
             overlay: Overlay::new(device, pipelines),
+            cache: FieldCache::new(device, &pipelines.blit),
             plot: Rect::new(0.0, 0.0, 0.0, 0.0),
-            target: [1, 1],
         })
     }
 }
@@ -86,7 +94,6 @@ impl View for TaskView {
     ) -> Result<(), RenderError> {
         let p = cx.palette;
         let ppp = cx.ppp;
-        self.target = cx.target;
         self.plot = axes::plot_area(viewport, ppp);
         let [y_min, y_max] = frame.ranges.task_y;
         let range = Range2::new(-PI, PI, y_min, y_max);
@@ -95,6 +102,11 @@ impl View for TaskView {
         let qpi = singular::lambda_pi(&frame.design);
         let marker = 9.0 * ppp;
         let hide = |enclosable: bool| if enclosable { marker } else { 0.0 };
+        let map = Mapping {
+            rect: self.plot,
+            range,
+        };
+        let grid = axes::grid_lines(&map, TickFormat::Pi, TickFormat::Decimal, ppp, p.grid);
         let u = Uniforms {
             qs: [
                 e.q as f32,
@@ -103,20 +115,25 @@ impl View for TaskView {
                 hide(qpi.enclosable),
             ],
             range: [range.x_min, range.x_max, range.y_min, range.y_max].map(|v| v as f32),
-            viewport: [self.plot.x, self.plot.y, self.plot.w, self.plot.h],
+            // The field is drawn into its cache, whose origin is the plot's corner.
+            viewport: [0.0, 0.0, self.plot.w, self.plot.h],
             positive: p.task_positive.to_array(),
             negative: p.task_negative.to_array(),
             curve: p.curve.to_array(),
             curve_width: 2.5 * ppp,
             pad: [0.0; 3],
+            grid,
         };
         cx.queue
             .write_buffer(&self.uniforms, 0, bytemuck::bytes_of(&u));
+        let (pipeline, bind_group) = (&self.pipeline, &self.bind_group);
+        self.cache
+            .prepare(cx, self.plot, bytemuck::bytes_of(&u), |pass| {
+                pass.set_pipeline(pipeline);
+                pass.set_bind_group(0, bind_group, &[]);
+                pass.draw(0..3, 0..1);
+            });
 
-        let map = Mapping {
-            rect: self.plot,
-            range,
-        };
         let o = &mut self.overlay;
         o.begin();
         axes::draw_panel_frame(
@@ -202,13 +219,24 @@ impl View for TaskView {
         Ok(())
     }
 
+    fn copy_cached(&mut self, encoder: &mut wgpu::CommandEncoder, target: &wgpu::Texture) {
+        self.cache.copy_into(encoder, target);
+    }
+
+    fn has_cached(&self) -> bool {
+        true
+    }
+
+    fn invalidate_cache(&mut self) {
+        self.cache.invalidate();
+    }
+
+    fn cache_redraws(&self) -> usize {
+        self.cache.redraws()
+    }
+
     fn draw(&self, pass: &mut wgpu::RenderPass<'_>) {
-        if restrict_to(pass, self.plot, self.target) {
-            pass.set_pipeline(&self.pipeline);
-            pass.set_bind_group(0, &self.bind_group, &[]);
-            pass.draw(0..3, 0..1);
-            unrestrict(pass, self.target);
-        }
+        self.cache.draw(pass);
         self.overlay.draw(pass);
     }
 }
