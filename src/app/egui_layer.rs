@@ -14,8 +14,26 @@ impl EguiLayer {
         EguiLayer { renderer: egui_wgpu::Renderer::new(&gpu.device, format, egui_wgpu::RendererOptions::default()) }
     }
 
+    /// Uploads the textures egui created or changed this frame. Must run for every egui frame,
+    /// drawn or not (a skipped frame must not lose the font atlas).
+    pub fn update_textures(&mut self, gpu: &GpuContext, delta: &egui::TexturesDelta) {
+        for (id, deltas) in &delta.set {
+            for d in deltas {
+                self.renderer.update_texture(&gpu.device, &gpu.queue, *id, d);
+            }
+        }
+    }
+
+    /// Frees the textures egui no longer needs (after the frame that last used them).
+    pub fn free_textures(&mut self, delta: &egui::TexturesDelta) {
+        for id in &delta.free {
+            self.renderer.free_texture(id);
+        }
+    }
+
     /// Tessellates `output` and records it into `encoder` over `view` (which already holds the
-    /// views; it is loaded, not cleared). `size` is the target in pixels.
+    /// views; it is loaded, not cleared). `size` is the target in pixels. Textures must have
+    /// been updated with [`EguiLayer::update_textures`].
     pub fn paint(
         &mut self,
         gpu: &GpuContext,
@@ -27,11 +45,6 @@ impl EguiLayer {
     ) {
         let ppp = output.pixels_per_point;
         let screen = egui_wgpu::ScreenDescriptor { size_in_pixels: size, pixels_per_point: ppp };
-        for (id, deltas) in &output.textures_delta.set {
-            for delta in deltas {
-                self.renderer.update_texture(&gpu.device, &gpu.queue, *id, delta);
-            }
-        }
         let primitives = ctx.tessellate(output.shapes, ppp);
         let extra = self.renderer.update_buffers(&gpu.device, &gpu.queue, encoder, &primitives, &screen);
         if !extra.is_empty() {
@@ -52,9 +65,6 @@ impl EguiLayer {
                 multiview_mask: None,
             });
             self.renderer.render(&mut pass.forget_lifetime(), &primitives, &screen);
-        }
-        for id in &output.textures_delta.free {
-            self.renderer.free_texture(id);
         }
     }
 }

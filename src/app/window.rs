@@ -154,6 +154,8 @@ impl WindowApp {
         g.layout = frame::layout(&self.state, size.width, size.height);
         let input = g.egui_state.take_egui_input(&g.window);
         let (output, requests) = frame::run_ui(&g.egui_ctx, &mut self.state, &g.layout, input);
+        g.egui_layer.update_textures(&g.gpu, &output.textures_delta);
+        let textures_delta = output.textures_delta.clone();
         let platform = output.platform_output.clone();
         g.egui_state.handle_platform_output(&g.window, platform);
         let repaint_soon = output.viewport_output.get(&egui::ViewportId::ROOT).is_some_and(|v| v.repaint_delay.is_zero());
@@ -168,32 +170,12 @@ impl WindowApp {
         }
         // The UI may have changed the layout (time plots, UI scale).
         g.layout = frame::layout(&self.state, size.width, size.height);
-        let texture = match g.surface.get_current_texture() {
-            wgpu::CurrentSurfaceTexture::Success(t) => t,
-            wgpu::CurrentSurfaceTexture::Suboptimal(t) => {
-                g.surface.configure(&g.gpu.device, &g.config);
-                t
-            }
-            wgpu::CurrentSurfaceTexture::Timeout | wgpu::CurrentSurfaceTexture::Occluded => {
-                g.window.request_redraw();
-                return;
-            }
-            wgpu::CurrentSurfaceTexture::Outdated | wgpu::CurrentSurfaceTexture::Validation => {
-                g.surface.configure(&g.gpu.device, &g.config);
-                g.window.request_redraw();
-                return;
-            }
-            wgpu::CurrentSurfaceTexture::Lost => {
-                match g.gpu.instance.create_surface(g.window.clone()) {
-                    Ok(surface) => {
-                        g.surface = surface;
-                        g.surface.configure(&g.gpu.device, &g.config);
-                    }
-                    Err(e) => eprintln!("rprpr: the window's surface was lost and cannot be recreated: {e}"),
-                }
-                g.window.request_redraw();
-                return;
-            }
+        let renderer = &g.renderer;
+        g.layout.panels.retain(|(p, _)| *p == crate::render::Panel::Controls || renderer.has_view(*p));
+        let Some(texture) = acquire(g) else {
+            g.egui_layer.free_textures(&textures_delta);
+            g.window.request_redraw();
+            return;
         };
         let view = texture.texture.create_view(&wgpu::TextureViewDescriptor::default());
         let frame = self.state.frame();
@@ -202,10 +184,11 @@ impl WindowApp {
                 g.egui_layer.paint(&g.gpu, &g.egui_ctx, &mut encoder, &view, [size.width, size.height], output);
                 g.gpu.queue.submit([encoder.finish()]);
                 g.window.pre_present_notify();
-                texture.present();
+                g.gpu.queue.present(texture);
             }
             Err(e) => eprintln!("rprpr: cannot draw the frame: {e}"),
         }
+        g.egui_layer.free_textures(&textures_delta);
         self.drawn_revision = Some(self.state.revision());
         if repaint_soon || self.state.is_animating() {
             g.window.request_redraw();
@@ -285,6 +268,33 @@ impl ApplicationHandler for WindowApp {
             && (animating || self.drawn_revision != Some(self.state.revision()))
         {
             g.window.request_redraw();
+        }
+    }
+}
+
+/// The next surface texture, or `None` when this frame must be skipped (the surface is
+/// reconfigured or recreated as needed, and the caller asks for another redraw).
+fn acquire(g: &mut Graphics) -> Option<wgpu::SurfaceTexture> {
+    match g.surface.get_current_texture() {
+        wgpu::CurrentSurfaceTexture::Success(t) => Some(t),
+        wgpu::CurrentSurfaceTexture::Suboptimal(t) => {
+            g.surface.configure(&g.gpu.device, &g.config);
+            Some(t)
+        }
+        wgpu::CurrentSurfaceTexture::Timeout | wgpu::CurrentSurfaceTexture::Occluded => None,
+        wgpu::CurrentSurfaceTexture::Outdated | wgpu::CurrentSurfaceTexture::Validation => {
+            g.surface.configure(&g.gpu.device, &g.config);
+            None
+        }
+        wgpu::CurrentSurfaceTexture::Lost => {
+            match g.gpu.instance.create_surface(g.window.clone()) {
+                Ok(surface) => {
+                    g.surface = surface;
+                    g.surface.configure(&g.gpu.device, &g.config);
+                }
+                Err(e) => eprintln!("rprpr: the window's surface was lost and cannot be recreated: {e}"),
+            }
+            None
         }
     }
 }

@@ -8,6 +8,7 @@ mod kinematics;
 mod render;
 mod simulate;
 mod track;
+mod window;
 
 use args::DesignArg;
 use clap::{Parser, Subcommand};
@@ -40,7 +41,7 @@ pub struct Cli {
     design: Option<DesignArg>,
 
     #[command(subcommand)]
-    command: Command,
+    command: Option<Command>,
 }
 
 #[derive(Debug, Subcommand)]
@@ -57,6 +58,8 @@ enum Command {
     Field(field::FieldArgs),
     /// Simulate the PD-controlled dynamics of a scene.
     Simulate(simulate::SimulateArgs),
+    /// Open the interactive window (the default when no command is given).
+    Window(window::WindowArgs),
     /// Render the GPU views of one state to a PNG (offscreen), optionally timing frames.
     Render(render::RenderArgs),
     /// List the preset scenes.
@@ -67,7 +70,9 @@ enum Command {
 pub fn main() -> std::process::ExitCode {
     let cli = Cli::parse();
     let design = cli.design.map(|d| d.0).unwrap_or_default();
-    let result = match cli.command {
+    let command = cli.command.unwrap_or(Command::Window(window::WindowArgs::default()));
+    let result = match command {
+        Command::Window(a) => window::run(cli.design.map(|d| d.0), a),
         Command::Fk(a) => kinematics::fk(&design, a),
         Command::Ik(a) => kinematics::ik(&design, a),
         Command::Singular(a) => kinematics::singular(&design, a),

@@ -53,7 +53,7 @@ impl BackendPreference {
     }
 
     /// All backends the instance must enable.
-    fn instance_backends(self) -> wgpu::Backends {
+    pub fn instance_backends(self) -> wgpu::Backends {
         self.order()
             .iter()
             .fold(wgpu::Backends::empty(), |acc, b| acc | *b)
