@@ -5,6 +5,7 @@
 pub mod egui_layer;
 pub mod frame;
 pub mod input;
+pub mod offscreen;
 pub mod picking;
 pub mod state;
 pub mod ui;

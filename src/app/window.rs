@@ -53,10 +53,12 @@ struct WindowApp {
     fullscreen: bool,
     verbose: bool,
     last_cursor: Option<[f32; 2]>,
+    size: Option<[u32; 2]>,
 }
 
 /// Opens the window on `state` and runs until it is closed.
-pub fn run(state: AppState, preference: BackendPreference, verbose: bool) -> Result<(), WindowError> {
+/// `size` is the initial drawing area in physical pixels (default 1600x900 logical).
+pub fn run(state: AppState, preference: BackendPreference, size: Option<[u32; 2]>, verbose: bool) -> Result<(), WindowError> {
     let has_display = ["DISPLAY", "WAYLAND_DISPLAY"].iter().any(|v| std::env::var_os(v).is_some_and(|s| !s.is_empty()));
     if !has_display && cfg!(all(unix, not(target_os = "macos"))) {
         return Err(WindowError::NoDisplay("DISPLAY and WAYLAND_DISPLAY are not set".into()));
@@ -74,6 +76,7 @@ pub fn run(state: AppState, preference: BackendPreference, verbose: bool) -> Res
         fullscreen: false,
         verbose,
         last_cursor: None,
+        size,
     };
     event_loop.run_app(&mut app).map_err(|e| WindowError::Graphics(e.to_string()))?;
     match app.error {
@@ -84,10 +87,13 @@ pub fn run(state: AppState, preference: BackendPreference, verbose: bool) -> Res
 
 impl WindowApp {
     fn create_graphics(&self, event_loop: &ActiveEventLoop) -> Result<Graphics, WindowError> {
-        let attributes = Window::default_attributes()
+        let mut attributes = Window::default_attributes()
             .with_title("rprpr — the 2RPR-PR parallel robot")
             .with_inner_size(winit::dpi::LogicalSize::new(1600.0, 900.0))
-            .with_min_inner_size(winit::dpi::LogicalSize::new(640.0, 400.0));
+            .with_min_inner_size(winit::dpi::LogicalSize::new(320.0, 200.0));
+        if let Some([w, h]) = self.size {
+            attributes = attributes.with_inner_size(winit::dpi::PhysicalSize::new(w, h));
+        }
         let window = Arc::new(event_loop.create_window(attributes).map_err(|e| WindowError::Graphics(e.to_string()))?);
         let mut desc = wgpu::InstanceDescriptor::new_with_display_handle(Box::new(self.display.clone()));
         desc.backends = self.preference.instance_backends();

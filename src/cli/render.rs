@@ -131,6 +131,9 @@ pub fn run(design: Option<Design>, a: RenderArgs) -> CliResult {
             "--json prints timings: give --frames N as well".into(),
         ));
     }
+    if a.panel == PanelArg::All && !a.bare {
+        return run_full_frame(design, &a);
+    }
     let (width, height) = (a.size.width, a.size.height);
     let layout = layout_for(&a, width, height)?;
     let frame = frame_for(design, &a)?;
@@ -343,4 +346,70 @@ mod tests {
         let e = "joints".parse::<PanelArg>().unwrap_err();
         assert!(e.contains("unknown panel 'joints'"), "{e}");
     }
+}
+
+/// `--panel all`: the whole application frame, controls included, exactly as the window
+/// (`rprpr window` with the same scene or preset) shows it.
+fn run_full_frame(design: Option<Design>, a: &RenderArgs) -> CliResult {
+    let mut state = super::window::initial_state(design, a.scene.as_ref(), a.preset.as_deref())?;
+    if a.l1.is_some() || a.l2.is_some() {
+        let [l1, l2] = state.joints();
+        let (l1, l2) = (a.l1.unwrap_or(l1), a.l2.unwrap_or(l2));
+        fk::check_lengths(l1, l2)?;
+        state.set_joints(l1, l2);
+    }
+    if let Some(k) = a.select {
+        if !(1..=6).contains(&k) {
+            return Err(CliError(format!("--select {k}: there are six solutions, give 1 to 6")));
+        }
+        state.select(k - 1);
+    }
+    state.theme = match a.theme {
+        ThemeArg::Dark => Theme::Dark,
+        ThemeArg::Light => Theme::Light,
+    };
+    if a.caption.is_some() {
+        state.caption = a.caption.clone();
+    }
+    if a.view.is_some() {
+        return Err(CliError("--view applies to --panel joint; the full frame frames the joint space itself".into()));
+    }
+    let (width, height) = (a.size.width, a.size.height);
+    let mut r = crate::app::offscreen::AppRenderer::new(BackendPreference::from_env().unwrap_or_default())?;
+    if a.verbose {
+        eprintln!("adapter: {}", r.offscreen.gpu.describe());
+    }
+    let max = r.offscreen.gpu.max_texture_side();
+    if width > max || height > max {
+        return Err(CliError(format!("--size {width}x{height}: this device allows at most {max} pixels a side")));
+    }
+    let mut pixels = Vec::new();
+    r.render_into(&mut state, width, height, &mut pixels)?;
+    image::save_buffer_with_format(&a.out, &pixels, width, height, image::ExtendedColorType::Rgba8, image::ImageFormat::Png)
+        .map_err(|e| CliError(format!("cannot write {}: {e}", a.out.display())))?;
+    let Some(n) = a.frames else {
+        return Ok(());
+    };
+    let frame_time = median_time(n, || r.render_into(&mut state, width, height, &mut pixels))?;
+    let clear_time = median_time(n, || r.offscreen.clear_only_into(width, height, &mut pixels))?;
+    let (frame_ms, clear_ms) = (ms(frame_time), ms(clear_time));
+    if a.json {
+        json::print(&json!({
+            "width": width,
+            "height": height,
+            "panels": "all",
+            "frames": n,
+            "warm_up": WARM_UP,
+            "median_frame_ms": frame_ms,
+            "median_clear_ms": clear_ms,
+            "ratio": frame_ms / clear_ms,
+            "adapter": r.offscreen.gpu.describe(),
+        }));
+    } else {
+        println!(
+            "{width}x{height} full frame, median of {n} frames after {WARM_UP} warm-up (render + readback): {frame_ms:.2} ms, clear-only {clear_ms:.2} ms ({:.2}x)",
+            frame_ms / clear_ms
+        );
+    }
+    Ok(())
 }

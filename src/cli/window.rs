@@ -16,6 +16,10 @@ pub struct WindowArgs {
     /// Open with this preset loaded (see `rprpr presets`).
     #[arg(long, conflicts_with = "scene")]
     preset: Option<String>,
+    /// Initial size of the window's drawing area in pixels, WIDTHxHEIGHT (default 1600x900
+    /// logical pixels).
+    #[arg(long, value_name = "WxH")]
+    size: Option<super::args::SizeArg>,
     /// Say which GPU adapter is used.
     #[arg(long)]
     verbose: bool,
@@ -42,5 +46,6 @@ pub fn initial_state(design: Option<Design>, scene: Option<&PathBuf>, preset: Op
 pub fn run(design: Option<Design>, a: WindowArgs) -> CliResult {
     let state = initial_state(design, a.scene.as_ref(), a.preset.as_deref())?;
     let preference = BackendPreference::from_env().unwrap_or(BackendPreference::Auto);
-    crate::app::window::run(state, preference, a.verbose).map_err(|e| CliError(e.to_string()))
+    let size = a.size.map(|s| [s.width, s.height]);
+    crate::app::window::run(state, preference, size, a.verbose).map_err(|e| CliError(e.to_string()))
 }

@@ -301,6 +301,19 @@ impl OffscreenRenderer {
         layout: &Layout,
         out: &mut Vec<u8>,
     ) -> Result<(), RenderError> {
+        self.render_with_overlay_into(frame, layout, out, |_, _, _| {})
+    }
+
+    /// Like [`OffscreenRenderer::render_into`], with `overlay` recording more drawing (the
+    /// application's controls) into the same encoder over the target's view before the
+    /// readback.
+    pub fn render_with_overlay_into(
+        &mut self,
+        frame: &Frame,
+        layout: &Layout,
+        out: &mut Vec<u8>,
+        overlay: impl FnOnce(&GpuContext, &mut wgpu::CommandEncoder, &wgpu::TextureView),
+    ) -> Result<(), RenderError> {
         self.target(layout.width, layout.height)?;
         let target = self.target.as_ref().ok_or(RenderError::EmptyTarget)?;
         let scope = self
@@ -310,6 +323,7 @@ impl OffscreenRenderer {
         let mut encoder =
             self.renderer
                 .render(&self.gpu, target.texture(), target.view(), frame, layout)?;
+        overlay(&self.gpu, &mut encoder, target.view());
         target.encode_readback(&mut encoder);
         self.gpu.queue.submit([encoder.finish()]);
         if let Some(error) = pollster::block_on(scope.pop()) {

@@ -1,0 +1,67 @@
+//! The whole application frame, controls included, rendered offscreen: what the window shows
+//! for a state, as pixels (for `rprpr render --panel all`, recordings and tests).
+
+use super::egui_layer::EguiLayer;
+use super::frame;
+use super::state::AppState;
+use crate::render::{BackendPreference, Layout, OffscreenRenderer, OffscreenTarget, Panel, RenderError};
+
+/// An offscreen renderer of the views plus an egui context and painter for the controls.
+pub struct AppRenderer {
+    /// The views' renderer and its target.
+    pub offscreen: OffscreenRenderer,
+    egui_layer: EguiLayer,
+    ctx: egui::Context,
+}
+
+impl AppRenderer {
+    /// A renderer on the best adapter in `preference` order.
+    pub fn new(preference: BackendPreference) -> Result<Self, RenderError> {
+        let offscreen = OffscreenRenderer::new(preference)?;
+        let egui_layer = EguiLayer::new(&offscreen.gpu, OffscreenTarget::FORMAT);
+        Ok(AppRenderer { offscreen, egui_layer, ctx: egui::Context::default() })
+    }
+
+    /// The layout of the full frame for `state` at this size, without panels that have no
+    /// view yet.
+    pub fn layout(&self, state: &AppState, width: u32, height: u32) -> Layout {
+        let mut layout = frame::layout(state, width, height);
+        let renderer = &self.offscreen.renderer;
+        layout.panels.retain(|(p, _)| *p == Panel::Controls || renderer.has_view(*p));
+        layout
+    }
+
+    /// Renders `state` as the window would show it at `width` x `height`, into `out` as
+    /// tightly packed RGBA8 (sRGB).
+    pub fn render_into(&mut self, state: &mut AppState, width: u32, height: u32, out: &mut Vec<u8>) -> Result<(), RenderError> {
+        let layout = self.layout(state, width, height);
+        // egui lays a frame out from what it measured in the previous one: two passes settle.
+        let mut output = None;
+        for _ in 0..2 {
+            let (o, _) = frame::run_ui(&self.ctx, state, &layout, egui::RawInput::default());
+            self.egui_layer.update_textures(&self.offscreen.gpu, &o.textures_delta);
+            if let Some(previous) = output.replace(o) {
+                let previous: egui::FullOutput = previous;
+                self.egui_layer.free_textures(&previous.textures_delta);
+            }
+        }
+        let Some(output) = output else {
+            return Err(RenderError::EmptyTarget);
+        };
+        let delta = output.textures_delta.clone();
+        let picture = state.frame();
+        let (layer, ctx) = (&mut self.egui_layer, &self.ctx);
+        self.offscreen.render_with_overlay_into(&picture, &layout, out, |gpu, encoder, view| {
+            layer.paint(gpu, ctx, encoder, view, [width, height], output);
+        })?;
+        self.egui_layer.free_textures(&delta);
+        Ok(())
+    }
+
+    /// Like [`AppRenderer::render_into`], returning the pixels.
+    pub fn render(&mut self, state: &mut AppState, width: u32, height: u32) -> Result<Vec<u8>, RenderError> {
+        let mut out = Vec::new();
+        self.render_into(state, width, height, &mut out)?;
+        Ok(out)
+    }
+}
