@@ -17,17 +17,20 @@ struct Globals {
 const KIND_SEGMENT: u32 = 0u;
 const KIND_CIRCLE: u32 = 1u;
 const KIND_BOX: u32 = 2u;
+const KIND_BAR: u32 = 3u;
 
 struct Instance {
-    // Segment: start. Circle, box: centre.
+    // Segment, bar: start. Circle, box: centre.
     @location(0) p0: vec2<f32>,
-    // Segment: end. Box: half-size. Circle: unused.
+    // Segment, bar: end. Box: half-size. Circle: unused.
     @location(1) p1: vec2<f32>,
-    // Segment: half-width. Circle: radius. Box: corner radius.
+    // Segment, bar: half-width. Circle: radius. Box: corner radius.
     @location(2) radius: f32,
     // Width of the outline centred on the boundary, 0 for none.
     @location(3) stroke_width: f32,
     @location(4) kind: u32,
+    // Bar: corner radius.
+    @location(8) corner: f32,
     @location(5) fill: vec4<f32>,
     @location(6) stroke: vec4<f32>,
     // Clip rectangle x0, y0, x1, y1 in pixels.
@@ -38,7 +41,7 @@ struct VsOut {
     @builtin(position) position: vec4<f32>,
     // The pixel's position in the shape's own frame, in pixels.
     @location(0) local: vec2<f32>,
-    // Segment: (half-length, 0). Box: half-size.
+    // Segment: (half-length, 0). Bar: (half-length, half-width). Box: half-size.
     @location(1) @interpolate(flat) extent: vec2<f32>,
     @location(2) @interpolate(flat) radius: f32,
     @location(3) @interpolate(flat) stroke_width: f32,
@@ -46,6 +49,7 @@ struct VsOut {
     @location(5) @interpolate(flat) fill: vec4<f32>,
     @location(6) @interpolate(flat) stroke: vec4<f32>,
     @location(7) @interpolate(flat) clip: vec4<f32>,
+    @location(8) @interpolate(flat) corner: f32,
 };
 
 @vertex
@@ -56,17 +60,19 @@ fn vs_main(@builtin(vertex_index) vi: u32, inst: Instance) -> VsOut {
     var world: vec2<f32>;
     var local: vec2<f32>;
     var extent = vec2<f32>(0.0);
-    if inst.kind == KIND_SEGMENT {
-        // An oriented quad along the segment, so a diagonal line covers few pixels.
+    if inst.kind == KIND_SEGMENT || inst.kind == KIND_BAR {
+        // An oriented quad along the segment, so a diagonal line covers few pixels. A capsule
+        // reaches its half-width beyond the ends, a bar ends flat at them.
         let d = inst.p1 - inst.p0;
         let len = length(d);
         let dir = select(vec2<f32>(1.0, 0.0), d / max(len, 1e-6), len > 1e-6);
         let normal = vec2<f32>(-dir.y, dir.x);
         let half_len = 0.5 * len;
         let r = inst.radius + margin;
-        local = corner * vec2<f32>(half_len + r, r);
+        let reach = select(r, margin, inst.kind == KIND_BAR);
+        local = corner * vec2<f32>(half_len + reach, r);
         world = 0.5 * (inst.p0 + inst.p1) + dir * local.x + normal * local.y;
-        extent = vec2<f32>(half_len, 0.0);
+        extent = vec2<f32>(half_len, select(0.0, inst.radius, inst.kind == KIND_BAR));
     } else if inst.kind == KIND_CIRCLE {
         local = corner * (inst.radius + margin);
         world = inst.p0 + local;
@@ -85,6 +91,7 @@ fn vs_main(@builtin(vertex_index) vi: u32, inst: Instance) -> VsOut {
     out.fill = inst.fill;
     out.stroke = inst.stroke;
     out.clip = inst.clip;
+    out.corner = inst.corner;
     return out;
 }
 
@@ -96,6 +103,11 @@ fn shape_distance(in: VsOut) -> f32 {
         return length(q) - in.radius;
     } else if in.kind == KIND_CIRCLE {
         return length(in.local) - in.radius;
+    } else if in.kind == KIND_BAR {
+        // Oriented rounded rectangle with half-size `extent` and corner radius `corner`.
+        let r = min(in.corner, min(in.extent.x, in.extent.y));
+        let q = abs(in.local) - in.extent + vec2<f32>(r);
+        return length(max(q, vec2<f32>(0.0))) + min(max(q.x, q.y), 0.0) - r;
     }
     // Rounded box with half-size `extent` and corner radius `radius`.
     let r = min(in.radius, min(in.extent.x, in.extent.y));

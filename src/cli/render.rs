@@ -3,6 +3,7 @@
 use super::args::{SizeArg, ViewArg};
 use super::field::{OUTSIDE_COLOUR, R4_COLOUR};
 use super::{CliError, CliResult, json, load_scene};
+use crate::model::dynamics::{Dynamics, simulate};
 use crate::model::{Design, fk, ik};
 use crate::render::{
     BackendPreference, BareColours, Frame, Layout, OffscreenRenderer, Panel, Range2, Theme,
@@ -132,7 +133,10 @@ pub fn run(design: Option<Design>, a: RenderArgs) -> CliResult {
     }
     let (width, height) = (a.size.width, a.size.height);
     let layout = layout_for(&a, width, height)?;
-    let frame = frame_for(design, &a)?;
+    let mut frame = frame_for(design, &a)?;
+    if layout.rect_of(Panel::Plots).is_some() {
+        frame.samples = simulate_scene(design, &a)?;
+    }
 
     let mut r = OffscreenRenderer::new(BackendPreference::from_env().unwrap_or_default())?;
     if a.verbose {
@@ -285,6 +289,34 @@ fn frame_for(design: Option<Design>, a: &RenderArgs) -> Result<Frame, CliError> 
         frame.caption = a.caption.clone();
     }
     Ok(frame)
+}
+
+/// The dynamics of the scene given (`--scene` or `--preset`, with `--design` applied), for the
+/// time plots; no samples without a scene.
+fn simulate_scene(
+    design: Option<Design>,
+    a: &RenderArgs,
+) -> Result<Vec<crate::model::dynamics::Sample>, CliError> {
+    if a.scene.is_none() && a.preset.is_none() {
+        return Ok(Vec::new());
+    }
+    let mut scene = load_scene(a.scene.as_ref(), a.preset.as_deref())?;
+    if let Some(d) = design {
+        scene.design = d;
+    }
+    let start = scene.start_state()?;
+    let dynamics = Dynamics::new(
+        scene.design,
+        scene.dynamics,
+        scene.reference.clone(),
+        &start,
+    );
+    Ok(simulate(
+        dynamics,
+        start,
+        scene.duration,
+        scene.sample_interval,
+    ))
 }
 
 /// Index of the real solution nearest to the pose `(y, phi)`.

@@ -148,8 +148,11 @@ fn gcd(a: i64, b: i64) -> i64 {
 
 /// Ticks along one axis: positions and labels.
 fn ticks(format: TickFormat, min: f64, max: f64, length_px: f32, ppp: f32) -> Vec<(f64, String)> {
-    // About one tick per 90 points of axis.
-    let target = ((length_px / (90.0 * ppp)).round() as usize).clamp(2, 10);
+    // About one tick per 90 points of axis, but three on a short axis (from 100 points) so
+    // that a 1-2-5 step still leaves more than one labelled tick.
+    let per_90 = (length_px / (90.0 * ppp)).round() as usize;
+    let short = ((length_px / (33.0 * ppp)) as usize).min(3);
+    let target = per_90.max(short).clamp(2, 10);
     match format {
         TickFormat::Decimal => {
             let (values, step) = nice_ticks(min, max, target);

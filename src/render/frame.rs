@@ -108,6 +108,10 @@ pub struct ViewRanges {
     pub task_y: [f64; 2],
     /// The complex `y` plane: `x = Re y`, `y = Im y`, metres.
     pub y_plane: ViewRange,
+    /// The robot's plane (x right, y up, metres). The robot view always shows it at equal
+    /// aspect, grown where needed so the drawn poses stay inside; keep it fixed while the robot
+    /// moves so the picture does not zoom.
+    pub robot: Range2,
 }
 
 impl ViewRanges {
@@ -125,8 +129,59 @@ impl ViewRanges {
                 range: fit_y_plane(solutions, scale),
                 equal_aspect: true,
             },
+            robot: fit_robot(design, solutions),
         }
     }
+}
+
+/// A rectangle of the robot's plane that holds the base joints, the slider's origin and every
+/// real assembly mode of `solutions` (pivot and both platform joints), with a margin of a tenth
+/// of the design's scale; without a real mode, the platform's reach around the origin.
+pub fn fit_robot(design: &Design, solutions: &[Solution; 6]) -> Range2 {
+    let scale = design.scale();
+    let reach = design.b1.max(design.b2);
+    let mut points = vec![[design.a1, 0.0], [design.a2, 0.0], [0.0, 0.0]];
+    for s in solutions.iter().filter(|s| s.real) {
+        let p = ik::points(design, s.y.re, s.phi.re);
+        points.extend([p.pivot, p.b1, p.b2]);
+    }
+    if points.len() == 3 {
+        points.extend([[-reach, -reach], [reach, reach]]);
+    }
+    let bounds = bounds_of(&points);
+    let pad = 0.1 * scale;
+    // At least the platform's reach above and below the base, so that a pose near y = 0 does
+    // not fill the panel edge to edge.
+    Range2::new(
+        bounds.x_min - pad,
+        bounds.x_max + pad,
+        bounds.y_min.min(-0.5 * reach) - pad,
+        bounds.y_max.max(0.5 * reach) + pad,
+    )
+}
+
+/// The smallest rectangle holding every finite point of `points` (the unit square about the
+/// origin when there is none).
+pub fn bounds_of(points: &[[f64; 2]]) -> Range2 {
+    let mut r = Range2::new(
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+    );
+    for p in points
+        .iter()
+        .filter(|p| p[0].is_finite() && p[1].is_finite())
+    {
+        r.x_min = r.x_min.min(p[0]);
+        r.x_max = r.x_max.max(p[0]);
+        r.y_min = r.y_min.min(p[1]);
+        r.y_max = r.y_max.max(p[1]);
+    }
+    if r.x_min > r.x_max {
+        return Range2::new(-0.5, 0.5, -0.5, 0.5);
+    }
+    r
 }
 
 /// A square of the joint plane from near 0 to well beyond the farther quadruple point: R4 is a
@@ -246,6 +301,8 @@ pub struct Frame {
     pub ranges: ViewRanges,
     /// The phi cylinder's camera.
     pub camera: CylinderCamera,
+    /// Draw the other real assembly modes faintly behind the selected one in the robot view.
+    pub ghosts: bool,
     /// A line of text shown at the top right of the picture.
     pub caption: Option<String>,
     /// Draw the joint view bare: only the field over exactly `ranges.joint.range` (no equal
@@ -285,6 +342,7 @@ impl Frame {
             theme: Theme::Dark,
             ranges: ViewRanges::for_design(&design, &solutions),
             camera: CylinderCamera::default(),
+            ghosts: true,
             caption: None,
             bare: None,
         }

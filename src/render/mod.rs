@@ -4,8 +4,9 @@
 //! - [`context`]: the wgpu instance, adapter (Vulkan, then GL) and device.
 //! - [`frame`]: what one picture shows; [`layout`]: where each panel goes.
 //! - [`shapes`], [`text`], [`axes`]: the 2D drawing every view shares.
-//! - one module per view ([`joint`], [`task`], [`yplane`]), each with its WGSL file in
-//!   `shaders/`, implementing [`View`].
+//! - one module per view ([`joint`], [`task`], [`yplane`], [`robot`], [`plots`]), implementing
+//!   [`View`]; the field views have a WGSL file of their own in `shaders/`, the others draw
+//!   shapes and text only ([`notice`] is their shared large message).
 //! - [`Renderer`] owns the views and draws a whole frame; [`OffscreenRenderer`] adds a target
 //!   and reads the pixels back.
 
@@ -17,9 +18,12 @@ pub mod frame;
 pub mod instances;
 pub mod joint;
 pub mod layout;
+pub mod notice;
 pub mod offscreen;
 pub mod overlay;
 pub mod palette;
+pub mod plots;
+pub mod robot;
 pub mod shapes;
 pub mod task;
 pub mod text;
@@ -66,6 +70,8 @@ impl Renderer {
             Box::new(joint::JointView::new(device, format, &pipelines)?),
             Box::new(task::TaskView::new(device, format, &pipelines)?),
             Box::new(yplane::YPlaneView::new(device, &pipelines)),
+            Box::new(robot::RobotView::new(device, &pipelines)),
+            Box::new(plots::PlotsView::new(device, &pipelines)),
         ];
         Ok(Renderer {
             chrome: Overlay::new(device, &pipelines),

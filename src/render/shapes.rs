@@ -13,6 +13,7 @@ use super::palette::Rgba;
 const KIND_SEGMENT: u32 = 0;
 const KIND_CIRCLE: u32 = 1;
 const KIND_BOX: u32 = 2;
+const KIND_BAR: u32 = 3;
 
 /// One primitive as the shader reads it (80 bytes).
 #[repr(C)]
@@ -23,7 +24,8 @@ pub struct ShapeInstance {
     radius: f32,
     stroke_width: f32,
     kind: u32,
-    pad: u32,
+    /// Bar: corner radius. Other kinds: unused.
+    corner: f32,
     fill: [f32; 4],
     stroke: [f32; 4],
     clip: [f32; 4],
@@ -76,6 +78,9 @@ pub struct ShapeList {
     clip: [f32; 4],
 }
 
+/// A segment of a dashed line longer than this many periods is drawn solid.
+const MAX_DASHES: f32 = 10_000.0;
+
 /// No clipping.
 const NO_CLIP: [f32; 4] = [-1e9, -1e9, 1e9, 1e9];
 
@@ -120,7 +125,22 @@ impl ShapeList {
     }
 
     fn push(&mut self, kind: u32, p0: [f32; 2], p1: [f32; 2], radius: f32, paint: Paint) {
-        if !(p0.iter().chain(&p1).all(|v| v.is_finite()) && radius.is_finite()) {
+        self.push_with_corner(kind, p0, p1, radius, 0.0, paint);
+    }
+
+    fn push_with_corner(
+        &mut self,
+        kind: u32,
+        p0: [f32; 2],
+        p1: [f32; 2],
+        radius: f32,
+        corner: f32,
+        paint: Paint,
+    ) {
+        if !(p0.iter().chain(&p1).all(|v| v.is_finite())
+            && radius.is_finite()
+            && corner.is_finite())
+        {
             return;
         }
         self.instances.push(ShapeInstance {
@@ -129,7 +149,7 @@ impl ShapeList {
             radius,
             stroke_width: paint.stroke_width.max(0.0),
             kind,
-            pad: 0,
+            corner: corner.max(0.0),
             fill: paint.fill.to_array(),
             stroke: paint.stroke.to_array(),
             clip: self.clip,
@@ -147,6 +167,77 @@ impl ShapeList {
         for pair in points.windows(2) {
             self.segment(pair[0], pair[1], width, colour);
         }
+    }
+
+    /// A dashed line through `points`: dashes `dash` pixels long (round caps included) with
+    /// `gap` pixels between them, the pattern running on across vertices. A non-finite point
+    /// breaks the line (and restarts the pattern). Falls back to a solid line when the pattern
+    /// is degenerate.
+    pub fn dashed_polyline(
+        &mut self,
+        points: &[[f32; 2]],
+        width: f32,
+        dash: f32,
+        gap: f32,
+        colour: Rgba,
+    ) {
+        // Round caps add half the width at each end of a piece, so the drawn part of each
+        // period is shortened by the width and the gap lengthened by it.
+        let valid = [width, dash, gap].iter().all(|v| v.is_finite()) && dash > 0.0 && gap > 0.0;
+        let on = (dash - width).max(0.0);
+        let off = gap + width.max(0.0);
+        if !valid || on + off < 0.5 {
+            self.polyline(points, width, colour);
+            return;
+        }
+        // Where in the period the pen is: `in_dash` and the length left of the current part.
+        let (mut in_dash, mut left) = (true, on);
+        for pair in points.windows(2) {
+            let (a, b) = (pair[0], pair[1]);
+            if !(a.iter().chain(&b).all(|v| v.is_finite())) {
+                (in_dash, left) = (true, on);
+                continue;
+            }
+            let d = [b[0] - a[0], b[1] - a[1]];
+            let length = d[0].hypot(d[1]);
+            if length > MAX_DASHES * (on + off) {
+                // Far off the target (a runaway point): not worth dashing.
+                self.segment(a, b, width, colour);
+                continue;
+            }
+            let mut t = 0.0;
+            while t < length {
+                let step = left.min(length - t);
+                if in_dash {
+                    let (t0, t1) = (t / length, (t + step) / length);
+                    self.segment(
+                        [a[0] + d[0] * t0, a[1] + d[1] * t0],
+                        [a[0] + d[0] * t1, a[1] + d[1] * t1],
+                        width,
+                        colour,
+                    );
+                }
+                t += step;
+                left -= step;
+                if left <= 0.0 {
+                    in_dash = !in_dash;
+                    left = if in_dash { on } else { off };
+                }
+            }
+        }
+    }
+
+    /// A capsule (a segment with round ends) from `a` to `b`, `width` pixels across, filled and
+    /// outlined with `paint`.
+    pub fn capsule(&mut self, a: [f32; 2], b: [f32; 2], width: f32, paint: Paint) {
+        self.push(KIND_SEGMENT, a, b, 0.5 * width, paint);
+    }
+
+    /// A bar: the rectangle along the segment from `a` to `b` (its flat ends exactly at `a` and
+    /// `b`), `width` pixels across, corners rounded by `corner`, filled and outlined with
+    /// `paint`. Drawn as a cylinder seen from the side.
+    pub fn bar(&mut self, a: [f32; 2], b: [f32; 2], width: f32, corner: f32, paint: Paint) {
+        self.push_with_corner(KIND_BAR, a, b, 0.5 * width, corner, paint);
     }
 
     /// A disc of `radius` around `centre`, painted with `paint`.
@@ -186,18 +277,12 @@ impl ShapeList {
     }
 }
 
-/// Vertex attributes of [`ShapeInstance`]; the pad word after `kind` is skipped, so the colours
-/// and the clip rectangle start 4 bytes later than a packed layout would put them.
-const SHAPE_ATTRIBUTES: [wgpu::VertexAttribute; 8] = {
-    let mut a = wgpu::vertex_attr_array![
-        0 => Float32x2, 1 => Float32x2, 2 => Float32, 3 => Float32, 4 => Uint32,
-        5 => Float32x4, 6 => Float32x4, 7 => Float32x4
-    ];
-    a[5].offset += 4;
-    a[6].offset += 4;
-    a[7].offset += 4;
-    a
-};
+/// Vertex attributes of [`ShapeInstance`], in field order (`corner`, the word after `kind`, is
+/// shader location 8).
+const SHAPE_ATTRIBUTES: [wgpu::VertexAttribute; 9] = wgpu::vertex_attr_array![
+    0 => Float32x2, 1 => Float32x2, 2 => Float32, 3 => Float32, 4 => Uint32, 8 => Float32,
+    5 => Float32x4, 6 => Float32x4, 7 => Float32x4
+];
 
 /// Uniforms of the shape pipeline; matches `Globals` in `shapes.wgsl`.
 #[repr(C)]
@@ -307,7 +392,49 @@ mod tests {
     fn instance_is_80_bytes_and_attributes_match_fields() {
         assert_eq!(std::mem::size_of::<ShapeInstance>(), 80);
         let offsets: Vec<u64> = SHAPE_ATTRIBUTES.iter().map(|a| a.offset).collect();
-        assert_eq!(offsets, [0, 8, 16, 20, 24, 32, 48, 64]);
+        assert_eq!(offsets, [0, 8, 16, 20, 24, 28, 32, 48, 64]);
+    }
+
+    #[test]
+    fn dashes_follow_the_pattern_across_vertices() {
+        let c = Rgba::from_srgb8([1, 2, 3]);
+        let mut list = ShapeList::new();
+        // 100 px in two legs, width 2, dash 10 (8 drawn + caps), gap 6 (+2 for caps): a
+        // period of 16 px, so dashes start at 0, 16, 32, 48, 64, 80, 96.
+        list.dashed_polyline(&[[0.0, 0.0], [50.0, 0.0], [50.0, 50.0]], 2.0, 10.0, 6.0, c);
+        let starts: Vec<[f32; 2]> = list
+            .instances()
+            .iter()
+            .map(|i| i.p0)
+            .filter(|p| !(p[0] == 50.0 && p[1] == 0.0))
+            .collect();
+        let expected = [
+            [0.0, 0.0],
+            [16.0, 0.0],
+            [32.0, 0.0],
+            [48.0, 0.0],
+            [50.0, 14.0],
+            [50.0, 30.0],
+            [50.0, 46.0],
+        ];
+        assert_eq!(starts.len(), expected.len(), "{starts:?}");
+        for (s, e) in starts.iter().zip(expected) {
+            assert!(
+                (s[0] - e[0]).abs() < 1e-4 && (s[1] - e[1]).abs() < 1e-4,
+                "{s:?} {e:?}"
+            );
+        }
+        // Every piece is at most 8 px long (the drawn part of a dash).
+        for i in list.instances() {
+            let len = (i.p1[0] - i.p0[0]).hypot(i.p1[1] - i.p0[1]);
+            assert!(len <= 8.0 + 1e-4, "{len}");
+        }
+        // A NaN point breaks the line without panicking; a degenerate pattern draws solid.
+        let mut list = ShapeList::new();
+        list.dashed_polyline(&[[0.0, 0.0], [f32::NAN, 0.0], [9.0, 0.0]], 2.0, 0.0, 0.0, c);
+        assert!(list.is_empty());
+        list.dashed_polyline(&[[0.0, 0.0], [30.0, 0.0]], 2.0, f32::NAN, 1.0, c);
+        assert_eq!(list.len(), 1);
     }
 
     #[test]

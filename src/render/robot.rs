@@ -1,0 +1,1042 @@
+//! The robot view (paper p1, Fig. 1): the selected real pose drawn as a mechanism, at equal
+//! aspect in metres. The ground (the base line, hatched) with the revolute base joints A1 and
+//! A2; the Y-axis slider as a vertical guide with its carriage at the pivot `(0, y)`; both
+//! linear actuators as two-part cylinders (a housing of fixed length from the base joint and a
+//! thinner rod sliding out of it to the platform joint, so a length change shows); the platform
+//! bar from B2 to B1; labels; the pose in a corner. The moving parts take the selected
+//! solution's colour, as in every other view. The other real assembly modes can be drawn as
+//! faint ghosts behind. Where the selected solution is not real, only the base and a large
+//! notice are drawn.
+//!
+//! Everything is shapes and text on the shared pipelines (`shaders/shapes.wgsl`): bars
+//! (oriented rounded rectangles) for the cylinders and the platform, discs for the joints.
+
+use super::axes::{self, Mapping};
+use super::error::RenderError;
+use super::frame::{Anchor, Frame, Range2, bounds_of, fit_robot};
+use super::layout::{Panel, Rect};
+use super::notice::{NoticeStyle, draw_notice};
+use super::overlay::{Overlay, Pipelines, PrepareContext};
+use super::palette::{Palette, Rgba};
+use super::shapes::{Paint, ShapeList};
+use super::text::{Glyphs, HAlign, Span, TextList, VAlign};
+use super::view::View;
+use crate::model::{Design, ik};
+
+/// Sizes of the mechanism in points at the reference zoom (see [`part_unit`]).
+pub mod size {
+    /// Width of an actuator's housing.
+    pub const HOUSING: f32 = 18.0;
+    /// Width of an actuator's rod.
+    pub const ROD: f32 = 8.0;
+    /// Radius of a platform joint (B1, B2) and of the pivot.
+    pub const JOINT: f32 = 7.0;
+    /// Radius of a base joint (A1, A2).
+    pub const BASE_JOINT: f32 = 9.0;
+    /// Half the gap between the slider's two rails.
+    pub const GUIDE_HALF_GAP: f32 = 9.0;
+    /// Half-size of the slider's carriage.
+    pub const CARRIAGE: [f32; 2] = [16.0, 24.0];
+    /// Thickness of the base line.
+    pub const BASE_LINE: f32 = 4.0;
+    /// Depth of the ground hatching below the base line.
+    pub const HATCH: f32 = 13.0;
+    /// Outline of every part.
+    pub const OUTLINE: f32 = 2.0;
+}
+
+/// Housing length as a fraction of the platform length `b1 + b2`.
+const HOUSING_FRACTION: f64 = 0.3;
+/// The housing never covers more than this fraction of an actuator: some rod always shows.
+const HOUSING_MAX_SHARE: f64 = 0.7;
+
+/// The notice where no real assembly mode exists at the joint point.
+pub const NO_REAL_MESSAGE: &str =
+    "No real assembly mode here: the robot cannot be assembled with these lengths";
+/// The notice where a complex solution is selected and real ones exist.
+pub const COMPLEX_SELECTED_MESSAGE: &str = "The selected solution is complex; pick a real one";
+
+/// The robot view.
+#[derive(Debug)]
+pub struct RobotView {
+    overlay: Overlay,
+}
+
+impl RobotView {
+    /// A view with its own overlay buffers.
+    pub fn new(device: &wgpu::Device, pipelines: &Pipelines) -> Self {
+        RobotView {
+            overlay: Overlay::new(device, pipelines),
+        }
+    }
+}
+
+/// The part of the panel the mechanism is drawn in: below the title, above the pose readout,
+/// with room around for joints and labels at the edge of the world rectangle.
+pub fn drawing_area(viewport: Rect, ppp: f32) -> Rect {
+    viewport
+        .inset(34.0 * ppp, 56.0 * ppp, 34.0 * ppp, 62.0 * ppp)
+        .snapped()
+}
+
+/// The selected pose `(y, phi)`, if the selected solution is a real assembly mode.
+pub fn selected_pose(frame: &Frame) -> Option<(f64, f64)> {
+    frame
+        .solutions
+        .get(frame.selected)
+        .filter(|s| s.real && s.y.re.is_finite() && s.phi.re.is_finite())
+        .map(|s| (s.y.re, s.phi.re))
+}
+
+/// Indices of the real solutions drawn: the selected one, and the others where ghosts are on.
+fn drawn_solutions(frame: &Frame) -> Vec<usize> {
+    let Some(_) = selected_pose(frame) else {
+        return Vec::new();
+    };
+    (0..frame.solutions.len())
+        .filter(|&i| {
+            let s = &frame.solutions[i];
+            s.real && (i == frame.selected || frame.ghosts)
+        })
+        .collect()
+}
+
+/// The world rectangle shown (before widening to equal aspect): `frame.ranges.robot` grown to
+/// hold every drawn pose with a margin, so nothing is clipped even if the range was fitted to
+/// another joint point.
+pub fn world_range(frame: &Frame) -> Range2 {
+    let design = &frame.design;
+    let stored = if frame.ranges.robot.is_valid() {
+        frame.ranges.robot
+    } else {
+        fit_robot(design, &frame.solutions)
+    };
+    let mut points = vec![[stored.x_min, stored.y_min], [stored.x_max, stored.y_max]];
+    let pad = 0.1 * design.scale();
+    for i in drawn_solutions(frame) {
+        let s = &frame.solutions[i];
+        let p = ik::points(design, s.y.re, s.phi.re);
+        for q in [p.pivot, p.b1, p.b2] {
+            points.push([q[0] - pad, q[1] - pad]);
+            points.push([q[0] + pad, q[1] + pad]);
+        }
+    }
+    bounds_of(&points)
+}
+
+/// The world-to-pixel mapping of the robot view in `viewport` (equal aspect, centred).
+pub fn mapping(frame: &Frame, viewport: Rect, ppp: f32) -> Mapping {
+    let rect = drawing_area(viewport, ppp);
+    Mapping {
+        rect,
+        range: world_range(frame).fit_aspect(rect.w, rect.h, Anchor::Centre),
+    }
+}
+
+/// Screen positions (target pixels) of the base joints A1 and A2 in a robot view drawn into
+/// `viewport` at `ppp` pixels per point: where the window lets the user drag them.
+pub fn base_joint_positions(frame: &Frame, viewport: Rect, ppp: f32) -> [[f32; 2]; 2] {
+    let map = mapping(frame, viewport, ppp);
+    [
+        map.to_px(frame.design.a1, 0.0),
+        map.to_px(frame.design.a2, 0.0),
+    ]
+}
+
+/// The world point (metres, y up) under the pixel `px` of a robot view drawn into `viewport`
+/// at `ppp`: the inverse of the view's mapping (NaN where the view has no area).
+pub fn pixel_to_world(frame: &Frame, viewport: Rect, ppp: f32, px: [f32; 2]) -> [f64; 2] {
+    let map = mapping(frame, viewport, ppp);
+    let (r, range) = (map.rect, map.range);
+    let u = f64::from(px[0] - r.x) / f64::from(r.w);
+    let v = f64::from(px[1] - r.y) / f64::from(r.h);
+    [
+        range.x_min + u * range.width(),
+        range.y_max - v * range.height(),
+    ]
+}
+
+/// Length of an actuator's housing for `design`, metres: fixed, so that a change of length
+/// shows as the rod sliding out.
+pub fn housing_length(design: &Design) -> f64 {
+    HOUSING_FRACTION * (design.b1 + design.b2)
+}
+
+/// Where the housing of an actuator from `a` (base joint) to `b` (platform joint) ends: `housing`
+/// metres along it, but never more than [`HOUSING_MAX_SHARE`] of the actuator, so some rod
+/// always shows; `a` itself for a zero-length actuator.
+pub fn housing_end(a: [f64; 2], b: [f64; 2], housing: f64) -> [f64; 2] {
+    let d = [b[0] - a[0], b[1] - a[1]];
+    let l = d[0].hypot(d[1]);
+    if !(l > 0.0 && l.is_finite()) {
+        return a;
+    }
+    let h = housing.clamp(0.0, HOUSING_MAX_SHARE * l);
+    [a[0] + d[0] * h / l, a[1] + d[1] * h / l]
+}
+
+/// Pixel positions of the selected pose's joints in a robot view.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PosePixels {
+    /// Base joint A1.
+    pub a1: [f32; 2],
+    /// Base joint A2.
+    pub a2: [f32; 2],
+    /// The pivot on the slider, `(0, y)`.
+    pub pivot: [f32; 2],
+    /// Platform joint B1 (where actuator 1's rod ends).
+    pub b1: [f32; 2],
+    /// Platform joint B2 (where actuator 2's rod ends).
+    pub b2: [f32; 2],
+    /// Where each actuator's housing ends and its rod comes out (actuator 1, then 2).
+    pub housing_ends: [[f32; 2]; 2],
+}
+
+/// Where the selected pose's joints are drawn in `viewport` at `ppp`; `None` when the selected
+/// solution is not real (then no pose is drawn).
+pub fn pose_pixels(frame: &Frame, viewport: Rect, ppp: f32) -> Option<PosePixels> {
+    let (y, phi) = selected_pose(frame)?;
+    let map = mapping(frame, viewport, ppp);
+    let p = ik::points(&frame.design, y, phi);
+    let h = housing_length(&frame.design);
+    let px = |q: [f64; 2]| map.to_px(q[0], q[1]);
+    Some(PosePixels {
+        a1: px(p.a1),
+        a2: px(p.a2),
+        pivot: px(p.pivot),
+        b1: px(p.b1),
+        b2: px(p.b2),
+        housing_ends: [
+            px(housing_end(p.a1, p.b1, h)),
+            px(housing_end(p.a2, p.b2, h)),
+        ],
+    })
+}
+
+/// Pixels per point of the mechanism's parts: the panel's pixels per point, scaled with the
+/// zoom (how many pixels the design's size covers) within limits, so that a robot shown small
+/// keeps slender parts and a robot shown large gets sturdy ones.
+pub fn part_unit(map: &Mapping, design: &Design, ppp: f32) -> f32 {
+    let scale_px = (map.scale()[1] * design.scale()) as f32;
+    let k = scale_px / (80.0 * ppp);
+    if k.is_finite() {
+        ppp * k.clamp(0.55, 1.6)
+    } else {
+        ppp
+    }
+}
+
+/// Colours of the mechanism for a palette.
+#[derive(Clone, Copy, Debug)]
+struct Colours {
+    /// Outlines that separate parts.
+    ink: Rgba,
+    ground: Rgba,
+    hatch: Rgba,
+    rail: Rgba,
+    channel: Rgba,
+    carriage: Rgba,
+    joint: Rgba,
+}
+
+impl Colours {
+    fn of(p: &Palette) -> Colours {
+        let dark = p.background.r < 0.5;
+        let ink = if dark { p.background } else { p.text };
+        Colours {
+            ink,
+            ground: p.axis,
+            hatch: p.axis.mix(p.background, 0.45),
+            rail: p.axis.mix(p.background, 0.2),
+            channel: p.background.mix(p.axis, if dark { 0.07 } else { 0.07 }),
+            carriage: p.background.mix(p.axis, if dark { 0.42 } else { 0.3 }),
+            joint: p.marker,
+        }
+    }
+}
+
+/// A unit vector along `d`, or `fallback` where `d` has no length.
+fn unit(d: [f32; 2], fallback: [f32; 2]) -> [f32; 2] {
+    let l = d[0].hypot(d[1]);
+    if l > 1e-6 && l.is_finite() {
+        [d[0] / l, d[1] / l]
+    } else {
+        fallback
+    }
+}
+
+fn add(a: [f32; 2], b: [f32; 2], k: f32) -> [f32; 2] {
+    [a[0] + k * b[0], a[1] + k * b[1]]
+}
+
+/// Where to centre a label `w` x `h` pixels so that it sits `gap` pixels from `point` in the
+/// direction `dir` (a unit vector).
+fn label_centre(point: [f32; 2], dir: [f32; 2], gap: f32, w: f32, h: f32) -> [f32; 2] {
+    let reach = gap + 0.5 * (dir[0].abs() * w + dir[1].abs() * h);
+    add(point, dir, reach)
+}
+
+/// `c` moved just enough for a label `w` x `h` pixels centred there to lie inside `bounds`
+/// (with 4 pixels to spare).
+fn clamp_into(c: [f32; 2], w: f32, h: f32, bounds: Rect) -> [f32; 2] {
+    let (hw, hh) = (0.5 * w + 4.0, 0.5 * h + 4.0);
+    [
+        c[0].clamp(bounds.x + hw, (bounds.right() - hw).max(bounds.x + hw)),
+        c[1].clamp(bounds.y + hh, (bounds.bottom() - hh).max(bounds.y + hh)),
+    ]
+}
+
+/// A part of the drawing a label should not cover: the pixels within `r` of a segment.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Obstacle {
+    a: [f32; 2],
+    b: [f32; 2],
+    r: f32,
+}
+
+impl Obstacle {
+    fn new(a: [f32; 2], b: [f32; 2], r: f32) -> Self {
+        Obstacle { a, b, r }
+    }
+
+    /// A label already placed, centre `c` and half-size `half`.
+    fn around_box(c: [f32; 2], half: [f32; 2]) -> Self {
+        let w = (half[0] - half[1]).max(0.0);
+        Obstacle::new([c[0] - w, c[1]], [c[0] + w, c[1]], half[1])
+    }
+
+    /// How far a box (centre `c`, half-size `half`) reaches into this obstacle, in pixels; 0
+    /// when they are apart. Measured at points along the segment (exact enough for placing
+    /// labels, and cheap).
+    fn overlap(&self, c: [f32; 2], half: [f32; 2]) -> f32 {
+        const STEPS: usize = 24;
+        let mut worst = 0.0_f32;
+        for k in 0..=STEPS {
+            let t = k as f32 / STEPS as f32;
+            let q = [
+                self.a[0] + (self.b[0] - self.a[0]) * t,
+                self.a[1] + (self.b[1] - self.a[1]) * t,
+            ];
+            let dx = ((q[0] - c[0]).abs() - half[0]).max(0.0);
+            let dy = ((q[1] - c[1]).abs() - half[1]).max(0.0);
+            worst = worst.max(self.r - dx.hypot(dy));
+        }
+        worst
+    }
+}
+
+/// The centre of a label with half-size `half` among `candidates` (a point and a unit
+/// direction: the label sits `gap` pixels from the point that way): the first that covers no
+/// obstacle, else the one that covers least, each kept inside `bounds` (moving it there counts
+/// as covering).
+fn place_label(
+    candidates: &[([f32; 2], [f32; 2])],
+    gap: f32,
+    half: [f32; 2],
+    obstacles: &[Obstacle],
+    bounds: Rect,
+) -> [f32; 2] {
+    let mut best: Option<([f32; 2], f32)> = None;
+    for (k, &(point, dir)) in candidates.iter().enumerate() {
+        let (w, h) = (2.0 * half[0], 2.0 * half[1]);
+        let wanted = label_centre(point, dir, gap, w, h);
+        let c = clamp_into(wanted, w, h, bounds);
+        let moved = (c[0] - wanted[0]).hypot(c[1] - wanted[1]);
+        let covered: f32 = obstacles.iter().map(|o| o.overlap(c, half)).sum();
+        // Later candidates are a little less preferred, so ties go to the natural place.
+        let score = covered + moved + 0.25 * k as f32;
+        if covered == 0.0 && moved == 0.0 {
+            return c;
+        }
+        if best.is_none_or(|(_, s)| score < s) {
+            best = Some((c, score));
+        }
+    }
+    best.map_or(candidates.first().map_or([0.0; 2], |c| c.0), |(c, _)| c)
+}
+
+impl View for RobotView {
+    fn panel(&self) -> Panel {
+        Panel::Robot
+    }
+
+    fn prepare(
+        &mut self,
+        cx: &mut PrepareContext<'_>,
+        frame: &Frame,
+        viewport: Rect,
+    ) -> Result<(), RenderError> {
+        let p = cx.palette;
+        let ppp = cx.ppp;
+        let o = &mut self.overlay;
+        o.begin();
+        axes::draw_panel_frame(
+            &mut o.shapes,
+            &mut o.text,
+            cx.glyphs,
+            p,
+            ppp,
+            viewport,
+            Panel::Robot.title(),
+        );
+        let map = mapping(frame, viewport, ppp);
+        if map.rect.w >= 8.0 && map.rect.h >= 8.0 {
+            let mut d = Drawing {
+                shapes: &mut o.shapes,
+                text: &mut o.text,
+                glyphs: cx.glyphs,
+                palette: p,
+                colours: Colours::of(p),
+                frame,
+                map,
+                viewport,
+                ppp,
+                u: part_unit(&map, &frame.design, ppp),
+            };
+            d.draw();
+        }
+        o.upload(cx);
+        Ok(())
+    }
+
+    fn draw(&self, pass: &mut wgpu::RenderPass<'_>) {
+        self.overlay.draw(pass);
+    }
+}
+
+/// One frame's drawing of the robot view.
+struct Drawing<'a, 'g> {
+    shapes: &'a mut ShapeList,
+    text: &'a mut TextList,
+    glyphs: &'g mut Glyphs,
+    palette: &'a Palette,
+    colours: Colours,
+    frame: &'a Frame,
+    map: Mapping,
+    viewport: Rect,
+    ppp: f32,
+    /// Pixels per point of the parts ([`part_unit`]).
+    u: f32,
+}
+
+impl Drawing<'_, '_> {
+    fn px(&self, q: [f64; 2]) -> [f32; 2] {
+        self.map.to_px(q[0], q[1])
+    }
+
+    fn draw(&mut self) {
+        // Everything of the mechanism stays inside the panel (labels are placed inside).
+        self.shapes
+            .set_clip(self.viewport.inset(1.0, 1.0, 1.0, 1.0));
+        self.ground();
+        self.guide();
+        let pose = selected_pose(self.frame);
+        if let Some((y, phi)) = pose {
+            if self.frame.ghosts {
+                for i in drawn_solutions(self.frame) {
+                    if i != self.frame.selected {
+                        self.ghost(i);
+                    }
+                }
+            }
+            self.robot(y, phi);
+        }
+        self.base_joints();
+        self.shapes.clear_clip();
+        self.labels(pose);
+        let readout_end = match pose {
+            Some((y, phi)) => self.pose_readout(y, phi),
+            None => self.joint_readout(),
+        };
+        self.scale_bar(readout_end);
+        if pose.is_none() {
+            self.notice();
+        }
+    }
+
+    /// The large notice where no pose is drawn, above the base line where there is room for
+    /// it, else in the middle.
+    fn notice(&mut self) {
+        let r = self.map.rect;
+        let any_real = self.frame.solutions.iter().any(|s| s.real);
+        let message = if any_real {
+            COMPLEX_SELECTED_MESSAGE
+        } else {
+            NO_REAL_MESSAGE
+        };
+        let base = self.px([0.0, 0.0])[1];
+        let size = (30.0 * self.ppp).round();
+        let centre_y = if base - r.y > 5.0 * size {
+            0.5 * (r.y + base)
+        } else {
+            r.y + 0.5 * r.h
+        };
+        let fill = self
+            .palette
+            .background
+            .mix(self.palette.text, 0.03)
+            .with_alpha(0.97);
+        draw_notice(
+            self.shapes,
+            self.text,
+            self.glyphs,
+            message,
+            [r.x + 0.5 * r.w, centre_y],
+            (self.viewport.w - 40.0 * self.ppp).min(36.0 * size),
+            size,
+            3.0 * self.ppp,
+            NoticeStyle {
+                fill,
+                border: self.palette.reference,
+                text: self.palette.text,
+            },
+        );
+    }
+
+    /// The base line across the drawing with hatching below it: the fixed ground.
+    fn ground(&mut self) {
+        let u = self.u;
+        let v = self.viewport;
+        let y0 = self.px([0.0, 0.0])[1];
+        let (x0, x1) = (v.x + 8.0 * self.ppp, v.right() - 8.0 * self.ppp);
+        let line = size::BASE_LINE * u;
+        let depth = size::HATCH * u;
+        let spacing = 0.8 * depth;
+        let top = y0 + 0.5 * line;
+        // Diagonal strokes down to the left, cut to the band [x0, x1].
+        self.shapes.set_clip(Rect::new(x0, top, x1 - x0, depth));
+        let mut x = x0;
+        while x < x1 + depth {
+            self.shapes.segment(
+                [x, top],
+                [x - depth, top + depth],
+                1.6 * u,
+                self.colours.hatch,
+            );
+            x += spacing;
+        }
+        self.shapes
+            .set_clip(self.viewport.inset(1.0, 1.0, 1.0, 1.0));
+        self.shapes
+            .segment([x0, y0], [x1, y0], line, self.colours.ground);
+    }
+
+    /// The Y-axis slider: a channel between two rails along x = 0, over the whole drawing.
+    fn guide(&mut self) {
+        let u = self.u;
+        let v = self.viewport;
+        let x = self.px([0.0, 0.0])[0];
+        let gap = size::GUIDE_HALF_GAP * u;
+        let (top, bottom) = (v.y + 48.0 * self.ppp, v.bottom() - 54.0 * self.ppp);
+        self.shapes.rounded_rect(
+            [x, 0.5 * (top + bottom)],
+            [gap, 0.5 * (bottom - top)],
+            0.0,
+            Paint::fill(self.colours.channel),
+        );
+        for side in [-1.0, 1.0] {
+            let xr = x + side * gap;
+            self.shapes
+                .segment([xr, top], [xr, bottom], 2.5 * u, self.colours.rail);
+        }
+    }
+
+    /// A faint ghost of real assembly mode `i`: actuators and platform as thin lines.
+    fn ghost(&mut self, i: usize) {
+        let s = &self.frame.solutions[i];
+        let p = ik::points(&self.frame.design, s.y.re, s.phi.re);
+        let fade = if self.palette.background.r < 0.5 {
+            0.66
+        } else {
+            0.4
+        };
+        let colour = self.palette.solutions[i].mix(self.palette.background, fade);
+        let u = self.u;
+        let (a1, a2, b1, b2, pivot) = (
+            self.px(p.a1),
+            self.px(p.a2),
+            self.px(p.b1),
+            self.px(p.b2),
+            self.px(p.pivot),
+        );
+        self.shapes.segment(a1, b1, 2.5 * u, colour);
+        self.shapes.segment(a2, b2, 2.5 * u, colour);
+        self.shapes.segment(b2, b1, 5.0 * u, colour);
+        for q in [b1, b2, pivot] {
+            self.shapes.circle(
+                q,
+                3.5 * u,
+                Paint::filled_outlined(self.palette.background, colour, 2.0 * u),
+            );
+        }
+        // The solution's number beside the ghost's B1 end, in its colour.
+        let out = unit([b1[0] - pivot[0], b1[1] - pivot[1]], [1.0, 0.0]);
+        let size = (axes::size::LABEL * self.ppp).round();
+        let label = (i + 1).to_string();
+        let w = self.glyphs.width(&label, size);
+        let h = 0.63 * size;
+        let c = clamp_into(label_centre(b1, out, 8.0 * u, w, h), w, h, self.viewport);
+        self.text.text(
+            self.glyphs,
+            &label,
+            c,
+            size,
+            self.palette.solutions[i].mix(self.palette.background, 0.25),
+            HAlign::Center,
+            VAlign::Center,
+        );
+    }
+
+    /// The selected pose: actuators (rod, then housing over it), the carriage, the platform
+    /// and its joints.
+    fn robot(&mut self, y: f64, phi: f64) {
+        let design = self.frame.design;
+        let p = ik::points(&design, y, phi);
+        let colour = self.palette.solutions[self.frame.selected];
+        let ink = self.colours.ink;
+        let u = self.u;
+        let outline = size::OUTLINE * u;
+        let housing = housing_length(&design);
+        let rod = colour.mix(Rgba::hex(0xFFFFFF).linear(), 0.35);
+
+        for (a, b) in [(p.a1, p.b1), (p.a2, p.b2)] {
+            let (pa, pb) = (self.px(a), self.px(b));
+            let pe = self.px(housing_end(a, b, housing));
+            let dir = unit([pb[0] - pa[0], pb[1] - pa[1]], [0.0, -1.0]);
+            // The rod starts inside the housing so that no gap shows between them.
+            let rod_start = add(pe, dir, -0.5 * size::HOUSING * u);
+            self.shapes.bar(
+                rod_start,
+                pb,
+                size::ROD * u,
+                1.5 * u,
+                Paint::filled_outlined(rod, ink, outline),
+            );
+            self.shapes.bar(
+                pa,
+                pe,
+                size::HOUSING * u,
+                3.0 * u,
+                Paint::filled_outlined(colour, ink, outline),
+            );
+            // The gland at the housing's open end, where the rod comes out.
+            self.shapes.bar(
+                add(pe, dir, -4.0 * u),
+                pe,
+                size::HOUSING * u + 3.0 * u,
+                1.5 * u,
+                Paint::filled_outlined(colour.mix(ink, 0.45), ink, outline),
+            );
+        }
+
+        // The carriage rides on the slider at the pivot.
+        let pivot = self.px(p.pivot);
+        let [cw, ch] = size::CARRIAGE;
+        self.shapes.rounded_rect(
+            pivot,
+            [cw * u, ch * u],
+            4.0 * u,
+            Paint::filled_outlined(self.colours.carriage, ink, outline),
+        );
+        // The platform: a link from B2 to B1, its rounded ends around the joints.
+        let (b1, b2) = (self.px(p.b1), self.px(p.b2));
+        self.shapes.capsule(
+            b2,
+            b1,
+            2.0 * size::JOINT * u + 3.0 * u,
+            Paint::filled_outlined(colour, ink, outline),
+        );
+        for q in [b1, b2, pivot] {
+            self.joint(q, size::JOINT * u);
+        }
+    }
+
+    /// A revolute joint: a light disc with an outline and a pin.
+    fn joint(&mut self, centre: [f32; 2], radius: f32) {
+        let u = self.u;
+        self.shapes.circle(
+            centre,
+            radius,
+            Paint::filled_outlined(self.colours.joint, self.colours.ink, size::OUTLINE * u),
+        );
+        self.shapes
+            .circle(centre, 0.3 * radius, Paint::fill(self.colours.ink));
+    }
+
+    /// A1 and A2 on the base line.
+    fn base_joints(&mut self) {
+        let d = self.frame.design;
+        for a in [d.a1, d.a2] {
+            let c = self.px([a, 0.0]);
+            self.joint(c, size::BASE_JOINT * self.u);
+        }
+    }
+
+    /// `spans` centred on `centre` on a pill of the background colour, so that it reads over
+    /// anything drawn below.
+    fn label_pill(&mut self, spans: &[Span<'_>], centre: [f32; 2], size: f32, colour: Rgba) {
+        let w = self.glyphs.rich_width(spans, size);
+        let h = 0.63 * size;
+        self.shapes.rounded_rect(
+            centre,
+            [0.5 * w + 5.0 * self.ppp, 0.5 * h + 5.0 * self.ppp],
+            4.0 * self.ppp,
+            Paint::fill(self.palette.background.with_alpha(0.8)),
+        );
+        self.text.rich(
+            self.glyphs,
+            spans,
+            centre,
+            size,
+            colour,
+            HAlign::Center,
+            VAlign::Center,
+        );
+    }
+
+    /// "A1" and "A2" by the base joints (below the ground where there is room); with a pose,
+    /// "l1 = ..." beside each actuator and "B1", "B2" beside the platform's ends. Each goes
+    /// where it covers the least of the mechanism (see [`place_label`]).
+    fn labels(&mut self, pose: Option<(f64, f64)>) {
+        let design = self.frame.design;
+        let u = self.u;
+        let ppp = self.ppp;
+        let v = self.viewport;
+        let base = self.px([0.0, 0.0]);
+        let line = size::BASE_LINE * u;
+        let hatch = size::HATCH * u;
+        let bounds = v.inset(0.0, 44.0 * ppp, 0.0, 50.0 * ppp);
+        let pad = 5.0 * ppp;
+        let small = (axes::size::LABEL * ppp).round();
+        let points = pose.map(|(y, phi)| ik::points(&design, y, phi));
+        // What labels should not cover: the base line, the slider and, with a pose, the
+        // actuators, the platform and the carriage (ghosts are faint and may be covered).
+        let mut obstacles = vec![
+            Obstacle::new([v.x, base[1]], [v.right(), base[1]], 0.5 * line),
+            Obstacle::new(
+                [base[0], v.y],
+                [base[0], v.bottom()],
+                size::GUIDE_HALF_GAP * u,
+            ),
+        ];
+        if let Some(p) = &points {
+            let [a1, a2, b1, b2, pivot] = [p.a1, p.a2, p.b1, p.b2, p.pivot].map(|q| self.px(q));
+            let [cw, ch] = size::CARRIAGE;
+            obstacles.extend([
+                Obstacle::new(a1, b1, 0.5 * size::HOUSING * u),
+                Obstacle::new(a2, b2, 0.5 * size::HOUSING * u),
+                Obstacle::new(b2, b1, (size::JOINT + 2.0) * u),
+                Obstacle::new(
+                    [pivot[0], pivot[1] - (ch - cw) * u],
+                    [pivot[0], pivot[1] + (ch - cw) * u],
+                    cw * u,
+                ),
+            ]);
+        }
+
+        // A1, A2: below the hatching first, then beside the joint.
+        for (a, sub) in [(design.a1, "1"), (design.a2, "2")] {
+            let c = self.px([a, 0.0]);
+            let spans = [Span::normal("A"), Span::sub(sub)];
+            let half = [
+                0.5 * self.glyphs.rich_width(&spans, small) + pad,
+                0.5 * 0.63 * small + pad,
+            ];
+            let below = [c[0], c[1] + 0.5 * line + hatch - size::BASE_JOINT * u];
+            let diagonal = std::f32::consts::FRAC_1_SQRT_2;
+            let candidates = [
+                (below, [0.0, 1.0]),
+                (below, [-diagonal, diagonal]),
+                (below, [diagonal, diagonal]),
+                (c, [-diagonal, -diagonal]),
+                (c, [diagonal, -diagonal]),
+                (c, [0.0, -1.0]),
+            ];
+            let at = place_label(
+                &candidates,
+                size::BASE_JOINT * u + 3.0 * ppp,
+                half,
+                &obstacles,
+                bounds,
+            );
+            self.label_pill(&spans, at, small, self.palette.text);
+            obstacles.push(Obstacle::around_box(at, half));
+        }
+        let Some(p) = points else { return };
+        // The hatching, which the A labels may sit on, is kept clear of the others.
+        obstacles.push(Obstacle::new(
+            [v.x, base[1] + 0.5 * (line + hatch)],
+            [v.right(), base[1] + 0.5 * (line + hatch)],
+            0.5 * (line + hatch),
+        ));
+        let [a1, a2, b1, b2, pivot] = [p.a1, p.a2, p.b1, p.b2, p.pivot].map(|q| self.px(q));
+        let (l1, l2) = (
+            (p.b1[0] - p.a1[0]).hypot(p.b1[1] - p.a1[1]),
+            (p.b2[0] - p.a2[0]).hypot(p.b2[1] - p.a2[1]),
+        );
+        let size = (19.0 * ppp).round();
+        for (pa, pb, l, sub) in [(a1, b1, l1, "1"), (a2, b2, l2, "2")] {
+            let value = format!(" = {} m", axes::format_decimal(l, 0.001));
+            let spans = [Span::normal("l"), Span::sub(sub), Span::normal(&value)];
+            let half = [
+                0.5 * self.glyphs.rich_width(&spans, size) + pad,
+                0.5 * 0.63 * size + pad,
+            ];
+            let dir = unit([pb[0] - pa[0], pb[1] - pa[1]], [0.0, -1.0]);
+            let n = [-dir[1], dir[0]];
+            // Beside the actuator at a few points along it, on either side, the middle first.
+            let mut candidates = Vec::new();
+            for t in [0.5, 0.62, 0.38, 0.75, 0.25, 0.86, 0.14] {
+                let at = [pa[0] + (pb[0] - pa[0]) * t, pa[1] + (pb[1] - pa[1]) * t];
+                for side in [1.0, -1.0] {
+                    candidates.push((at, [side * n[0], side * n[1]]));
+                }
+            }
+            let gap = 0.5 * size::HOUSING * u + 6.0 * ppp;
+            let c = place_label(&candidates, gap, half, &obstacles, bounds);
+            self.label_pill(&spans, c, size, self.palette.text);
+            obstacles.push(Obstacle::around_box(c, half));
+        }
+        for (pb, pa, sub) in [(b1, a1, "1"), (b2, a2, "2")] {
+            let out = unit([pb[0] - pivot[0], pb[1] - pivot[1]], [1.0, 0.0]);
+            let on = unit([pb[0] - pa[0], pb[1] - pa[1]], out);
+            // First between "along the platform, outwards" and "on along the actuator", then
+            // turning away from that by steps of 45 degrees.
+            let first = unit([out[0] + on[0], out[1] + on[1]], out);
+            let candidates: Vec<([f32; 2], [f32; 2])> =
+                [0.0_f32, 45.0, -45.0, 90.0, -90.0, 135.0, -135.0]
+                    .iter()
+                    .map(|deg| {
+                        let (s, c) = deg.to_radians().sin_cos();
+                        (
+                            pb,
+                            [c * first[0] - s * first[1], s * first[0] + c * first[1]],
+                        )
+                    })
+                    .collect();
+            let spans = [Span::normal("B"), Span::sub(sub)];
+            let half = [
+                0.5 * self.glyphs.rich_width(&spans, small) + pad,
+                0.5 * 0.63 * small + pad,
+            ];
+            let c = place_label(
+                &candidates,
+                (size::JOINT + 1.0) * u,
+                half,
+                &obstacles,
+                bounds,
+            );
+            self.label_pill(&spans, c, small, self.palette.text);
+            obstacles.push(Obstacle::around_box(c, half));
+        }
+    }
+
+    /// The baseline of the readout row at the bottom of the panel.
+    fn readout_baseline(&self) -> f32 {
+        (self.viewport.bottom() - 20.0 * self.ppp).round()
+    }
+
+    /// Bottom left: the selected solution (a disc of its colour and its number) and the pose,
+    /// shortened where the panel is narrow; returns where the text ends.
+    fn pose_readout(&mut self, y: f64, phi: f64) -> f32 {
+        let size = (axes::size::AXIS_TITLE * self.ppp).round();
+        let base = self.readout_baseline();
+        let x = self.viewport.x + 16.0 * self.ppp;
+        let colour = self.palette.solutions[self.frame.selected];
+        let r = 0.42 * size;
+        self.shapes.circle(
+            [x + r, base - 0.32 * size],
+            r,
+            Paint::filled_outlined(colour, self.colours.ink, 1.5 * self.ppp),
+        );
+        let number = self.frame.selected + 1;
+        let y = axes::format_decimal(y, 0.001);
+        let rad = axes::format_decimal(phi, 0.001);
+        let degrees = axes::format_decimal(phi.to_degrees(), 0.1);
+        let x_text = x + 2.0 * r + 8.0 * self.ppp;
+        let room = self.viewport.right() - 16.0 * self.ppp - x_text;
+        let texts = [
+            format!("Solution {number}    y = {y} m    \u{3c6} = {rad} rad ({degrees}\u{b0})"),
+            format!("Solution {number}   y = {y} m   \u{3c6} = {rad} rad"),
+            format!("{number}:  y = {y} m   \u{3c6} = {rad}"),
+        ];
+        let text = texts
+            .iter()
+            .find(|t| self.glyphs.width(t, size) <= room)
+            .unwrap_or(&texts[2]);
+        let w = self.text.rich(
+            self.glyphs,
+            &[Span::normal(text)],
+            [x_text, base],
+            size,
+            self.palette.text,
+            HAlign::Left,
+            VAlign::Baseline,
+        );
+        x_text + w
+    }
+
+    /// Bottom left, where no pose is drawn: the joint lengths; returns where the text ends.
+    fn joint_readout(&mut self) -> f32 {
+        let size = (axes::size::AXIS_TITLE * self.ppp).round();
+        let [l1, l2] = self.frame.joints;
+        let v1 = format!(" = {} m    ", axes::format_decimal(l1, 0.001));
+        let v2 = format!(" = {} m", axes::format_decimal(l2, 0.001));
+        let x = self.viewport.x + 16.0 * self.ppp;
+        let w = self.text.rich(
+            self.glyphs,
+            &[
+                Span::normal("l"),
+                Span::sub("1"),
+                Span::normal(&v1),
+                Span::normal("l"),
+                Span::sub("2"),
+                Span::normal(&v2),
+            ],
+            [x, self.readout_baseline()],
+            size,
+            self.palette.text,
+            HAlign::Left,
+            VAlign::Baseline,
+        );
+        x + w
+    }
+
+    /// Bottom right: a bar of a round length in metres, for the scale.
+    /// Drawn only where it fits right of `after`, the end of the readout.
+    fn scale_bar(&mut self, after: f32) {
+        let px_per_m = self.map.scale()[0];
+        if !(px_per_m.is_finite() && px_per_m > 0.0) {
+            return;
+        }
+        // About a sixth of the drawing's width, rounded to 1, 2 or 5 times a power of ten.
+        let world = f64::from(self.map.rect.w) / px_per_m;
+        let (_, step) = axes::nice_ticks(0.0, world, 6);
+        let len = (step * px_per_m) as f32;
+        let base = self.readout_baseline();
+        let x1 = self.viewport.right() - 18.0 * self.ppp;
+        let x0 = x1 - len;
+        let y = base - 4.0 * self.ppp;
+        let colour = self.palette.text_muted;
+        let w = 2.0 * self.ppp;
+        let label = format!("{} m", axes::format_decimal(step, step));
+        let size = (axes::size::LABEL * self.ppp).round();
+        if x0 - 10.0 * self.ppp - self.glyphs.width(&label, size) < after + 24.0 * self.ppp {
+            return;
+        }
+        self.shapes.segment([x0, y], [x1, y], w, colour);
+        for x in [x0, x1] {
+            self.shapes
+                .segment([x, y - 6.0 * self.ppp], [x, y + 3.0 * self.ppp], w, colour);
+        }
+        self.text.text(
+            self.glyphs,
+            &label,
+            [x0 - 10.0 * self.ppp, base],
+            size,
+            colour,
+            HAlign::Right,
+            VAlign::Baseline,
+        );
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::PAPER_DESIGN;
+    use crate::render::frame::default_joint_point;
+
+    fn paper_frame() -> Frame {
+        let [l1, l2] = default_joint_point(&PAPER_DESIGN);
+        Frame::at_joints(PAPER_DESIGN, l1, l2)
+    }
+
+    #[test]
+    fn pixel_to_world_inverts_the_mapping() {
+        let frame = paper_frame();
+        let viewport = Rect::new(20.0, 30.0, 700.0, 450.0);
+        let map = mapping(&frame, viewport, 1.0);
+        for q in [[0.0, 0.0], [0.4, -0.2], [-0.7, 1.3], [0.123, 0.456]] {
+            let px = map.to_px(q[0], q[1]);
+            let back = pixel_to_world(&frame, viewport, 1.0, px);
+            assert!(
+                (back[0] - q[0]).abs() < 1e-4 && (back[1] - q[1]).abs() < 1e-4,
+                "{q:?} {back:?}"
+            );
+        }
+        // Equal aspect: a metre is as many pixels across as up.
+        let [sx, sy] = map.scale();
+        assert!((sx - sy).abs() < 1e-6 * sx, "{sx} {sy}");
+    }
+
+    #[test]
+    fn base_joints_sit_on_the_base_line_in_order() {
+        let frame = paper_frame();
+        let viewport = Rect::new(0.0, 0.0, 800.0, 500.0);
+        let [a1, a2] = base_joint_positions(&frame, viewport, 1.0);
+        // a1 = 0.4 right of a2 = -0.2; both on the line y = 0.
+        assert!(a1[0] > a2[0]);
+        assert!((a1[1] - a2[1]).abs() < 1e-3);
+        let w1 = pixel_to_world(&frame, viewport, 1.0, a1);
+        let w2 = pixel_to_world(&frame, viewport, 1.0, a2);
+        assert!((w1[0] - 0.4).abs() < 1e-4 && w1[1].abs() < 1e-4, "{w1:?}");
+        assert!((w2[0] + 0.2).abs() < 1e-4 && w2[1].abs() < 1e-4, "{w2:?}");
+        // Both inside the drawing area, which is inside the viewport.
+        let area = drawing_area(viewport, 1.0);
+        assert!(area.contains(a1) && area.contains(a2));
+    }
+
+    #[test]
+    fn every_drawn_pose_lies_inside_the_drawing() {
+        let frame = paper_frame();
+        let viewport = Rect::new(0.0, 0.0, 640.0, 480.0);
+        let map = mapping(&frame, viewport, 1.0);
+        for s in frame.solutions.iter().filter(|s| s.real) {
+            let p = ik::points(&frame.design, s.y.re, s.phi.re);
+            for q in [p.a1, p.a2, p.pivot, p.b1, p.b2] {
+                assert!(map.rect.contains(map.to_px(q[0], q[1])), "{q:?}");
+            }
+        }
+        // A range fitted elsewhere (too small) is grown to hold the pose.
+        let mut shrunk = frame.clone();
+        shrunk.ranges.robot = Range2::new(-0.1, 0.1, -0.1, 0.1);
+        let pose = pose_pixels(&shrunk, viewport, 1.0).unwrap();
+        let area = drawing_area(viewport, 1.0);
+        for q in [pose.a1, pose.a2, pose.pivot, pose.b1, pose.b2] {
+            assert!(area.contains(q), "{q:?}");
+        }
+    }
+
+    #[test]
+    fn housing_is_fixed_and_clamped() {
+        let a = [0.0, 0.0];
+        // A long actuator: the housing is its fixed length, the rod the rest.
+        let e = housing_end(a, [3.0, 4.0], 1.0);
+        assert!((e[0] - 0.6).abs() < 1e-12 && (e[1] - 0.8).abs() < 1e-12);
+        // Shorter than the housing: the housing covers 70 %, the rod shows the rest.
+        let e = housing_end(a, [0.5, 0.0], 1.0);
+        assert!((e[0] - 0.35).abs() < 1e-12);
+        // Degenerate input does not panic or produce NaN.
+        assert_eq!(housing_end(a, a, 1.0), a);
+        assert_eq!(housing_end(a, [f64::NAN, 0.0], 1.0), a);
+        assert!((housing_length(&PAPER_DESIGN) - 0.33).abs() < 1e-12);
+    }
+
+    #[test]
+    fn no_pose_where_the_selected_solution_is_complex() {
+        let mut frame = paper_frame();
+        let complex = frame.solutions.iter().position(|s| !s.real).unwrap();
+        frame.selected = complex;
+        assert!(pose_pixels(&frame, Rect::new(0.0, 0.0, 800.0, 500.0), 1.0).is_none());
+        // Outside R4: no real solution at all; the mapping still holds the base.
+        let frame = Frame::at_joints(PAPER_DESIGN, 0.1, 2.0);
+        assert!(frame.solutions.iter().all(|s| !s.real));
+        let [a1, a2] = base_joint_positions(&frame, Rect::new(0.0, 0.0, 800.0, 500.0), 1.0);
+        assert!(a1.iter().chain(&a2).all(|v| v.is_finite()));
+        // An out-of-range selection does not panic either.
+        let mut frame = paper_frame();
+        frame.selected = 17;
+        assert!(selected_pose(&frame).is_none());
+    }
+}
