@@ -79,15 +79,7 @@ fn bad_input_is_a_clear_error() {
     let out = temp("x.png");
     let out = out.to_str().unwrap();
     fails_with(
-        &["render", "--panel", "robot", "--out", out],
-        "not implemented yet",
-    );
-    fails_with(
         &["render", "--panel", "phi", "--out", out],
-        "not implemented yet",
-    );
-    fails_with(
-        &["render", "--panel", "plots", "--out", out],
         "not implemented yet",
     );
     fails_with(&["render", "--out", out], "not implemented yet");
@@ -147,4 +139,58 @@ fn bad_input_is_a_clear_error() {
         ],
         "L1MIN < L1MAX",
     );
+}
+
+#[test]
+fn robot_and_plots_render_and_the_plots_simulate_the_scene() {
+    let robot = temp("robot.png");
+    let o = rprpr(&[
+        "render",
+        "--panel",
+        "robot",
+        "--size",
+        "400x300",
+        "--preset",
+        "encircle-lambda-pi",
+        "--out",
+        robot.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    // Outside R4 the robot view still renders (with its notice).
+    let o = rprpr(&[
+        "render",
+        "--panel",
+        "robot",
+        "--size",
+        "400x300",
+        "--l1",
+        "0.1",
+        "--l2",
+        "2",
+        "--out",
+        robot.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    // With a scene the plots have data: the picture differs from the empty state's.
+    let (with, without) = (temp("plots.png"), temp("empty.png"));
+    for (out, scene) in [(&with, Some("singular-transition")), (&without, None)] {
+        let mut args = vec![
+            "render",
+            "--panel",
+            "robot,plots",
+            "--size",
+            "640x480",
+            "--out",
+            out.to_str().unwrap(),
+        ];
+        if let Some(s) = scene {
+            args.extend(["--preset", s]);
+        }
+        let o = rprpr(&args);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    }
+    let a = image::open(&with).unwrap().into_rgb8();
+    let b = image::open(&without).unwrap().into_rgb8();
+    assert_eq!(a.dimensions(), (640, 480));
+    assert!(a != b);
 }

@@ -161,13 +161,11 @@ fn frames_are_deterministic_and_independent() {
 fn missing_views_and_bad_targets_are_clear_errors() {
     let mut r = renderer();
     let frame = Frame::at_joints(PAPER, 1.0, 0.5);
-    for panel in [Panel::Robot, Panel::Phi, Panel::Plots] {
-        let e = r
-            .render(&frame, &Layout::single(panel, 64, 64))
-            .unwrap_err()
-            .to_string();
-        assert!(e.contains("not implemented yet"), "{panel:?}: {e}");
-    }
+    let e = r
+        .render(&frame, &Layout::single(Panel::Phi, 64, 64))
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("not implemented yet"), "{e}");
     let e = r
         .render(&frame, &Layout::full(640, 360, false))
         .unwrap_err();

@@ -4,8 +4,9 @@
 mod common;
 
 use common::{FIG7B, PAPER, check_snapshot, renderer};
-use rprpr::model::Design;
+use rprpr::model::dynamics::{Dynamics, simulate};
 use rprpr::model::tracking::Tracker;
+use rprpr::model::{Design, ik};
 use rprpr::render::frame::default_joint_point;
 use rprpr::render::{Frame, Layout, Panel, Theme};
 
@@ -96,4 +97,96 @@ fn y_plane_fig7b_light() {
     let mut frame = default_frame(FIG7B);
     frame.theme = Theme::Light;
     snapshot("y_plane_fig7b_light", &frame, Panel::YPlane);
+}
+
+/// The pose `(y, phi)` of `design`: its joint point, with the solution that is this pose
+/// selected.
+fn pose_frame(design: Design, y: f64, phi: f64) -> Frame {
+    let (l1, l2) = ik::inverse(&design, y, phi);
+    let mut frame = Frame::at_joints(design, l1, l2);
+    frame.selected = frame
+        .solutions
+        .iter()
+        .position(|s| s.real && (s.y.re - y).abs() < 1e-9 && (s.phi.re - phi).abs() < 1e-9)
+        .expect("the pose is one of the solutions");
+    frame
+}
+
+/// A preset's start with its simulated dynamics, the time marker at `time`.
+fn simulated_frame(preset: &str, time: f64) -> Frame {
+    let scene = rprpr::scene::presets::preset(preset).expect("preset");
+    let start = scene.start_state().expect("start");
+    let dynamics = Dynamics::new(
+        scene.design,
+        scene.dynamics,
+        scene.reference.clone(),
+        &start,
+    );
+    let [l1, l2] = scene.start_joints().expect("start");
+    let mut frame = Frame::at_joints(scene.design, l1, l2);
+    frame.samples = simulate(dynamics, start, scene.duration, scene.sample_interval);
+    frame.time = Some(time);
+    frame
+}
+
+/// The paper's design (Fig. 1 and 7a) above the base: the pose y = 0.75 m, phi = 0.3 rad, with
+/// the other three real assembly modes as ghosts.
+#[test]
+fn robot_paper() {
+    snapshot("robot_paper", &pose_frame(PAPER, 0.75, 0.3), Panel::Robot);
+}
+
+/// Fig. 7b's design (a1 < a2) in the pose y = 0.8 m, phi = pi - 0.3 (the actuators apart).
+#[test]
+fn robot_fig7b() {
+    let frame = pose_frame(FIG7B, 0.8, std::f64::consts::PI - 0.3);
+    snapshot("robot_fig7b", &frame, Panel::Robot);
+}
+
+#[test]
+fn robot_fig7b_light() {
+    let mut frame = pose_frame(FIG7B, 0.8, std::f64::consts::PI - 0.3);
+    frame.theme = Theme::Light;
+    snapshot("robot_fig7b_light", &frame, Panel::Robot);
+}
+
+/// Outside R4: the base only and the notice that the robot cannot be assembled.
+#[test]
+fn robot_cannot_be_assembled() {
+    let frame = Frame::at_joints(PAPER, 0.3, 1.5);
+    assert!(frame.solutions.iter().all(|s| !s.real));
+    snapshot("robot_cannot_be_assembled", &frame, Panel::Robot);
+}
+
+/// Fig. 8's singular transition (paper design) after 0.6 s.
+#[test]
+fn plots_singular_transition() {
+    snapshot(
+        "plots_singular_transition",
+        &simulated_frame("singular-transition", 0.6),
+        Panel::Plots,
+    );
+}
+
+#[test]
+fn plots_singular_transition_light() {
+    let mut frame = simulated_frame("singular-transition", 0.6);
+    frame.theme = Theme::Light;
+    snapshot("plots_singular_transition_light", &frame, Panel::Plots);
+}
+
+/// Fig. 7b's design following the loop around lambda_0 under PD control.
+#[test]
+fn plots_fig7b() {
+    snapshot(
+        "plots_fig7b",
+        &simulated_frame("design-a1-lt-a2", 4.0),
+        Panel::Plots,
+    );
+}
+
+/// No samples: the empty state.
+#[test]
+fn plots_empty() {
+    snapshot("plots_empty", &default_frame(PAPER), Panel::Plots);
 }

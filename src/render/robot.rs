@@ -226,6 +226,27 @@ pub fn part_unit(map: &Mapping, design: &Design, ppp: f32) -> f32 {
     }
 }
 
+/// Colours of solution `i`'s moving parts: the housings and the platform in the solution's
+/// colour, the rods a lighter tint of it (polished steel catching the light).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PartColours {
+    /// The actuators' housings and the platform.
+    pub body: Rgba,
+    /// The actuators' rods.
+    pub rod: Rgba,
+}
+
+impl PartColours {
+    /// The parts of solution `i` (taken modulo 6) in `palette`.
+    pub fn of(palette: &Palette, i: usize) -> PartColours {
+        let body = palette.solutions[i % palette.solutions.len()];
+        PartColours {
+            body,
+            rod: body.mix(Rgba::hex(0xFFFFFF).linear(), 0.35),
+        }
+    }
+}
+
 /// Colours of the mechanism for a palette.
 #[derive(Clone, Copy, Debug)]
 struct Colours {
@@ -248,7 +269,7 @@ impl Colours {
             ground: p.axis,
             hatch: p.axis.mix(p.background, 0.45),
             rail: p.axis.mix(p.background, 0.2),
-            channel: p.background.mix(p.axis, if dark { 0.07 } else { 0.07 }),
+            channel: p.background.mix(p.axis, 0.07),
             carriage: p.background.mix(p.axis, if dark { 0.42 } else { 0.3 }),
             joint: p.marker,
         }
@@ -581,7 +602,7 @@ impl Drawing<'_, '_> {
             &label,
             c,
             size,
-            self.palette.solutions[i].mix(self.palette.background, 0.25),
+            self.palette.solutions[i],
             HAlign::Center,
             VAlign::Center,
         );
@@ -592,12 +613,11 @@ impl Drawing<'_, '_> {
     fn robot(&mut self, y: f64, phi: f64) {
         let design = self.frame.design;
         let p = ik::points(&design, y, phi);
-        let colour = self.palette.solutions[self.frame.selected];
+        let PartColours { body: colour, rod } = PartColours::of(self.palette, self.frame.selected);
         let ink = self.colours.ink;
         let u = self.u;
         let outline = size::OUTLINE * u;
         let housing = housing_length(&design);
-        let rod = colour.mix(Rgba::hex(0xFFFFFF).linear(), 0.35);
 
         for (a, b) in [(p.a1, p.b1), (p.a2, p.b2)] {
             let (pa, pb) = (self.px(a), self.px(b));
