@@ -15,6 +15,7 @@ pub mod context;
 pub mod error;
 pub mod field_cache;
 pub mod frame;
+pub mod ground;
 pub mod instances;
 pub mod joint;
 pub mod layout;
@@ -69,9 +70,9 @@ impl Renderer {
         let views: Vec<Box<dyn View>> = vec![
             Box::new(joint::JointView::new(device, format, &pipelines)?),
             Box::new(task::TaskView::new(device, format, &pipelines)?),
-            Box::new(yplane::YPlaneView::new(device, &pipelines)),
+            Box::new(yplane::YPlaneView::new(device, format, &pipelines)?),
             Box::new(robot::RobotView::new(device, &pipelines)),
-            Box::new(plots::PlotsView::new(device, &pipelines)),
+            Box::new(plots::PlotsView::new(device, format, &pipelines)?),
         ];
         Ok(Renderer {
             chrome: Overlay::new(device, &pipelines),
@@ -82,6 +83,19 @@ impl Renderer {
             clear: wgpu::Color::BLACK,
             prepared: Vec::new(),
         })
+    }
+
+    /// Makes every view redraw its cached images at the next frame.
+    pub fn invalidate_caches(&mut self) {
+        for v in &mut self.views {
+            v.invalidate_cache();
+        }
+    }
+
+    /// How many times the views have redrawn cached images (fields) so far: it grows only
+    /// when a field's inputs (design, range, size, theme) change.
+    pub fn cache_redraws(&self) -> usize {
+        self.views.iter().map(|v| v.cache_redraws()).sum()
     }
 
     /// Whether a view exists for `panel`.
@@ -240,6 +254,9 @@ pub struct OffscreenRenderer {
     /// The renderer, for `Rgba8UnormSrgb` targets.
     pub renderer: Renderer,
     target: Option<OffscreenTarget>,
+    /// Whether the target allows copies into it (as offscreen targets do; some window
+    /// surfaces do not).
+    copy_dst: bool,
 }
 
 impl OffscreenRenderer {
@@ -251,7 +268,18 @@ impl OffscreenRenderer {
             gpu,
             renderer,
             target: None,
+            copy_dst: true,
         })
+    }
+
+    /// Whether the target allows `COPY_DST` (the default). Without it the renderer takes the
+    /// path a window surface without copies takes: one pass that also draws the cached
+    /// fields with a copy shader. The pixels are the same.
+    pub fn set_target_copy_dst(&mut self, copy_dst: bool) {
+        if copy_dst != self.copy_dst {
+            self.copy_dst = copy_dst;
+            self.target = None;
+        }
     }
 
     /// The target of this size, (re)created when the size changes.
@@ -261,7 +289,12 @@ impl OffscreenRenderer {
             .as_ref()
             .is_some_and(|t| t.width() == width && t.height() == height);
         if !fits {
-            self.target = Some(OffscreenTarget::new(&self.gpu.device, width, height)?);
+            self.target = Some(OffscreenTarget::with_usage(
+                &self.gpu.device,
+                width,
+                height,
+                self.copy_dst,
+            )?);
         }
         self.target.as_ref().ok_or(RenderError::EmptyTarget)
     }
@@ -325,8 +358,20 @@ impl OffscreenRenderer {
     }
 }
 
-/// Renders one frame offscreen: a new context and renderer, `frame` laid out by `layout`,
-/// RGBA8 pixels back. For many frames keep an [`OffscreenRenderer`] instead.
-pub fn render_png(frame: &Frame, layout: &Layout) -> Result<Vec<u8>, RenderError> {
-    OffscreenRenderer::new(BackendPreference::from_env().unwrap_or_default())?.render(frame, layout)
+/// Renders one frame offscreen with a new context and renderer and returns its pixels as
+/// tightly packed sRGB RGBA8 rows, top first: `panel` alone covering the `width` x `height`
+/// image, or the full frame (paper Fig. 2) for `None`. For many frames keep an
+/// [`OffscreenRenderer`] instead.
+pub fn render_rgba(
+    frame: &Frame,
+    width: u32,
+    height: u32,
+    panel: Option<Panel>,
+) -> Result<Vec<u8>, RenderError> {
+    let layout = match panel {
+        Some(p) => Layout::single(p, width, height),
+        None => Layout::full(width, height, !frame.samples.is_empty()),
+    };
+    OffscreenRenderer::new(BackendPreference::from_env().unwrap_or_default())?
+        .render(frame, &layout)
 }

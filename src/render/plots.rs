@@ -5,12 +5,13 @@
 //!
 //! A simulation records tens of thousands of samples; each line is decimated on the CPU to at
 //! most four vertices per pixel column (the first, lowest, highest and last sample falling in
-//! it, in time order), which draws the same picture as every sample would. Only shapes and
-//! text: no per-pixel shader of its own.
+//! it, in time order), which draws the same picture as every sample would. Shapes and text
+//! over a cached ground with the grid for each plot ([`PlotGround`]), as the y plane has.
 
 use super::axes::{self, Axis, Mapping, TickFormat};
 use super::error::RenderError;
 use super::frame::{Frame, Range2};
+use super::ground::PlotGround;
 use super::layout::{Panel, Rect};
 use super::notice::{NoticeStyle, draw_notice};
 use super::overlay::{Overlay, Pipelines, PrepareContext};
@@ -31,18 +32,28 @@ const DASH: [f32; 2] = [11.0, 7.0];
 /// The time-plot view.
 #[derive(Debug)]
 pub struct PlotsView {
+    /// The ground and grid of the `l1` and the `l2` plot.
+    grounds: [PlotGround; 2],
     overlay: Overlay,
     /// Decimated vertices, reused from frame to frame.
     scratch: Vec<[f32; 2]>,
 }
 
 impl PlotsView {
-    /// A view with its own overlay buffers.
-    pub fn new(device: &wgpu::Device, pipelines: &Pipelines) -> Self {
-        PlotsView {
+    /// A view with its own grounds and overlay buffers.
+    pub fn new(
+        device: &wgpu::Device,
+        format: wgpu::TextureFormat,
+        pipelines: &Pipelines,
+    ) -> Result<Self, RenderError> {
+        Ok(PlotsView {
+            grounds: [
+                PlotGround::new(device, format, pipelines)?,
+                PlotGround::new(device, format, pipelines)?,
+            ],
             overlay: Overlay::new(device, pipelines),
             scratch: Vec::new(),
-        }
+        })
     }
 }
 
@@ -266,7 +277,21 @@ impl View for PlotsView {
             ))
         });
         let Some((t, lengths)) = ranges else {
-            // The empty state: one large notice in the middle of the panel.
+            // The empty state: no plots (their grounds placed nowhere), one large notice in
+            // the middle of the panel.
+            let nowhere = Mapping {
+                rect: Rect::new(0.0, 0.0, 0.0, 0.0),
+                range: Range2::new(0.0, 1.0, 0.0, 1.0),
+            };
+            for ground in &mut self.grounds {
+                ground.prepare(
+                    cx,
+                    &nowhere,
+                    TickFormat::Decimal,
+                    TickFormat::Decimal,
+                    p.outside,
+                );
+            }
             let size = (26.0 * ppp).round();
             draw_notice(
                 &mut o.shapes,
@@ -298,6 +323,13 @@ impl View for PlotsView {
                 rect: rects[k],
                 range: Range2::new(t[0], t[1], lengths[k][0], lengths[k][1]),
             };
+            self.grounds[k].prepare(
+                cx,
+                &map,
+                TickFormat::Decimal,
+                TickFormat::Decimal,
+                p.outside,
+            );
             // Stacked plots share the time axis: only the lower one is titled.
             let time_title: &[Span<'_>] = if arrangement == Arrangement::Stacked && k == 0 {
                 &[]
@@ -423,7 +455,30 @@ impl View for PlotsView {
         Ok(())
     }
 
+    fn copy_cached(&mut self, encoder: &mut wgpu::CommandEncoder, target: &wgpu::Texture) {
+        for ground in &mut self.grounds {
+            ground.cache_mut().copy_into(encoder, target);
+        }
+    }
+
+    fn has_cached(&self) -> bool {
+        true
+    }
+
+    fn invalidate_cache(&mut self) {
+        for ground in &mut self.grounds {
+            ground.cache_mut().invalidate();
+        }
+    }
+
+    fn cache_redraws(&self) -> usize {
+        self.grounds.iter().map(|g| g.cache().redraws()).sum()
+    }
+
     fn draw(&self, pass: &mut wgpu::RenderPass<'_>) {
+        for ground in &self.grounds {
+            ground.cache().draw(pass);
+        }
         self.overlay.draw(pass);
     }
 }
