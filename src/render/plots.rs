@@ -123,7 +123,24 @@ pub fn plot_rects(viewport: Rect, ppp: f32) -> ([Rect; 2], Arrangement) {
     ([left, right], Arrangement::SideBySide)
 }
 
-/// The time span of `samples` (finite times only), widened to a second about a lone sample.
+/// `[lo, hi]` widened outwards to whole multiples of a 1-2-5 step of about `1 / parts` of the
+/// span. While a simulation runs the plotted span grows a little every frame; snapped like
+/// this the axes (and the cached grounds drawn from them) change only now and then.
+fn snap_out([lo, hi]: [f64; 2], parts: usize) -> [f64; 2] {
+    let (_, step) = axes::nice_ticks(lo, hi, parts);
+    let (a, b) = (
+        (lo / step + 1e-9).floor() * step,
+        (hi / step - 1e-9).ceil() * step,
+    );
+    if a.is_finite() && b.is_finite() && b > a {
+        [a, b]
+    } else {
+        [lo, hi]
+    }
+}
+
+/// The time span of `samples` (finite times only), snapped to round values; a second about a
+/// lone sample.
 pub fn time_range(samples: &[Sample]) -> Option<[f64; 2]> {
     let (lo, hi) = samples
         .iter()
@@ -136,14 +153,15 @@ pub fn time_range(samples: &[Sample]) -> Option<[f64; 2]> {
         return None;
     }
     Some(if hi > lo {
-        [lo, hi]
+        // Coarsely: the time axis grows all through a simulation.
+        snap_out([lo, hi], 5)
     } else {
         [lo - 0.5, hi + 0.5]
     })
 }
 
-/// The span of actuator `which`'s actual and reference lengths, padded by 8 % and at least
-/// [`MIN_LENGTH_SPAN`] wide; `None` without a finite value.
+/// The span of actuator `which`'s actual and reference lengths, padded by 4 %, at least
+/// [`MIN_LENGTH_SPAN`] wide and snapped to round values; `None` without a finite value.
 pub fn length_range(samples: &[Sample], which: Actuator) -> Option<[f64; 2]> {
     let (lo, hi) = samples
         .iter()
@@ -155,13 +173,13 @@ pub fn length_range(samples: &[Sample], which: Actuator) -> Option<[f64; 2]> {
     if lo > hi {
         return None;
     }
-    let pad = 0.08 * (hi - lo);
+    let pad = 0.04 * (hi - lo);
     let (mut lo, mut hi) = (lo - pad, hi + pad);
     if hi - lo < MIN_LENGTH_SPAN {
         let mid = 0.5 * (lo + hi);
         (lo, hi) = (mid - 0.5 * MIN_LENGTH_SPAN, mid + 0.5 * MIN_LENGTH_SPAN);
     }
-    Some([lo, hi])
+    Some(snap_out([lo, hi], 20))
 }
 
 /// The value of `f` at time `t`, linearly interpolated between the samples around it (samples
@@ -576,11 +594,25 @@ mod tests {
         assert_eq!(time_range(&samples), Some([0.0, 2.0]));
         assert_eq!(time_range(&samples[..1]), Some([-0.5, 0.5]));
         assert_eq!(time_range(&[]), None);
+        // 1.0 to 1.2 padded to 0.992..1.208, snapped to steps of 0.02.
         let [lo, hi] = length_range(&samples, Actuator::One).unwrap();
-        assert!((lo - (1.0 - 0.016)).abs() < 1e-12 && (hi - (1.2 + 0.016)).abs() < 1e-12);
-        // A constant length still gets a readable span.
+        assert!(
+            (lo - 0.98).abs() < 1e-12 && (hi - 1.22).abs() < 1e-12,
+            "{lo} {hi}"
+        );
+        // A constant length still gets a readable span about it.
         let [lo, hi] = length_range(&samples, Actuator::Two).unwrap();
-        assert!((hi - lo - MIN_LENGTH_SPAN).abs() < 1e-12 && (0.5 - 0.5 * (lo + hi)).abs() < 1e-12);
+        assert!(
+            hi - lo >= MIN_LENGTH_SPAN - 1e-12 && lo < 0.5 && hi > 0.5,
+            "{lo} {hi}"
+        );
+        assert!((0.5 - 0.5 * (lo + hi)).abs() < 0.01, "{lo} {hi}");
+        // A growing simulation changes the time axis only at round values.
+        let mut grown = samples.to_vec();
+        grown.push(sample(2.03, 1.1, 0.5));
+        assert_eq!(time_range(&grown), Some([0.0, 2.5]));
+        grown.push(sample(2.41, 1.1, 0.5));
+        assert_eq!(time_range(&grown), Some([0.0, 2.5]));
         let v = value_at(&samples, 0.25, |s| s.l1).unwrap();
         assert!((v - 1.05).abs() < 1e-12);
         assert_eq!(value_at(&samples, 2.0, |s| s.l1), Some(1.1));
