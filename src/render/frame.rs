@@ -135,8 +135,8 @@ impl ViewRanges {
 }
 
 /// A rectangle of the robot's plane that holds the base joints, the slider's origin and every
-/// real assembly mode of `solutions` (pivot and both platform joints), with a margin of a tenth
-/// of the design's scale; without a real mode, the platform's reach around the origin.
+/// real assembly mode of `solutions` (pivot and both platform joints), with a margin of 6 % of
+/// the design's scale; without a real mode, the platform's reach around the origin.
 pub fn fit_robot(design: &Design, solutions: &[Solution; 6]) -> Range2 {
     let scale = design.scale();
     let reach = design.b1.max(design.b2);
@@ -149,7 +149,7 @@ pub fn fit_robot(design: &Design, solutions: &[Solution; 6]) -> Range2 {
         points.extend([[-reach, -reach], [reach, reach]]);
     }
     let bounds = bounds_of(&points);
-    let pad = 0.1 * scale;
+    let pad = 0.06 * scale;
     // At least the platform's reach above and below the base, so that a pose near y = 0 does
     // not fill the panel edge to edge.
     Range2::new(

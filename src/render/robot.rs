@@ -15,7 +15,7 @@ use super::axes::{self, Mapping};
 use super::error::RenderError;
 use super::frame::{Anchor, Frame, Range2, bounds_of, fit_robot};
 use super::layout::{Panel, Rect};
-use super::notice::{NoticeStyle, draw_notice};
+use super::notice::{NoticeLayout, NoticeStyle};
 use super::overlay::{Overlay, Pipelines, PrepareContext};
 use super::palette::{Palette, Rgba};
 use super::shapes::{Paint, ShapeList};
@@ -75,7 +75,7 @@ impl RobotView {
 /// with room around for joints and labels at the edge of the world rectangle.
 pub fn drawing_area(viewport: Rect, ppp: f32) -> Rect {
     viewport
-        .inset(34.0 * ppp, 56.0 * ppp, 34.0 * ppp, 62.0 * ppp)
+        .inset(34.0 * ppp, 50.0 * ppp, 34.0 * ppp, 56.0 * ppp)
         .snapped()
 }
 
@@ -112,7 +112,7 @@ pub fn world_range(frame: &Frame) -> Range2 {
         fit_robot(design, &frame.solutions)
     };
     let mut points = vec![[stored.x_min, stored.y_min], [stored.x_max, stored.y_max]];
-    let pad = 0.1 * design.scale();
+    let pad = 0.06 * design.scale();
     for i in drawn_solutions(frame) {
         let s = &frame.solutions[i];
         let p = ik::points(design, s.y.re, s.phi.re);
@@ -446,12 +446,16 @@ impl Drawing<'_, '_> {
     }
 
     fn draw(&mut self) {
+        let pose = selected_pose(self.frame);
+        let notice = match pose {
+            Some(_) => None,
+            None => Some(self.place_notice()),
+        };
         // Everything of the mechanism stays inside the panel (labels are placed inside).
         self.shapes
             .set_clip(self.viewport.inset(1.0, 1.0, 1.0, 1.0));
         self.ground();
         self.guide();
-        let pose = selected_pose(self.frame);
         if let Some((y, phi)) = pose {
             if self.frame.ghosts {
                 for i in drawn_solutions(self.frame) {
@@ -464,20 +468,38 @@ impl Drawing<'_, '_> {
         }
         self.base_joints();
         self.shapes.clear_clip();
-        self.labels(pose);
+        self.labels(pose, notice.as_ref().map(|(layout, c)| layout.rect_at(*c)));
         let readout_end = match pose {
             Some((y, phi)) => self.pose_readout(y, phi),
             None => self.joint_readout(),
         };
         self.scale_bar(readout_end);
-        if pose.is_none() {
-            self.notice();
+        if let Some((layout, centre)) = notice {
+            let fill = self
+                .palette
+                .background
+                .mix(self.palette.text, 0.03)
+                .with_alpha(0.97);
+            layout.draw(
+                self.shapes,
+                self.text,
+                self.glyphs,
+                centre,
+                3.0 * self.ppp,
+                NoticeStyle {
+                    fill,
+                    border: self.palette.reference,
+                    text: self.palette.text,
+                },
+            );
         }
     }
 
-    /// The large notice where no pose is drawn, above the base line where there is room for
-    /// it, else in the middle.
-    fn notice(&mut self) {
+    /// Where no pose is drawn: the notice saying why, as large as fits above or below the
+    /// ground (whichever has more room), so that it covers neither the base joints nor their
+    /// labels; in the middle, smallest, where neither has room.
+    fn place_notice(&mut self) -> (NoticeLayout, [f32; 2]) {
+        let (u, ppp, v) = (self.u, self.ppp, self.viewport);
         let r = self.map.rect;
         let any_real = self.frame.solutions.iter().any(|s| s.real);
         let message = if any_real {
@@ -486,32 +508,34 @@ impl Drawing<'_, '_> {
             NO_REAL_MESSAGE
         };
         let base = self.px([0.0, 0.0])[1];
-        let size = (30.0 * self.ppp).round();
-        let centre_y = if base - r.y > 5.0 * size {
-            0.5 * (r.y + base)
+        // The ground's band: the base joints above the line, the hatching and the labels
+        // below it.
+        let band_top = base - size::BASE_JOINT * u - 8.0 * ppp;
+        let band_bottom =
+            base + (size::HATCH + size::BASE_LINE) * u + (axes::size::LABEL + 22.0) * ppp;
+        let above = [v.y + 44.0 * ppp, band_top];
+        let below = [band_bottom, v.bottom() - 50.0 * ppp];
+        let region = if above[1] - above[0] >= below[1] - below[0] {
+            above
+        } else {
+            below
+        };
+        let sizes = [30.0, 26.0, 22.0, 19.0].map(|s| (s * ppp).round());
+        let max_width = (v.w - 40.0 * ppp).min(36.0 * sizes[0]);
+        let layout = NoticeLayout::fitting(
+            self.glyphs,
+            message,
+            max_width,
+            region[1] - region[0],
+            &sizes,
+        );
+        let fits = 2.0 * layout.half[1] <= region[1] - region[0];
+        let centre_y = if fits {
+            0.5 * (region[0] + region[1])
         } else {
             r.y + 0.5 * r.h
         };
-        let fill = self
-            .palette
-            .background
-            .mix(self.palette.text, 0.03)
-            .with_alpha(0.97);
-        draw_notice(
-            self.shapes,
-            self.text,
-            self.glyphs,
-            message,
-            [r.x + 0.5 * r.w, centre_y],
-            (self.viewport.w - 40.0 * self.ppp).min(36.0 * size),
-            size,
-            3.0 * self.ppp,
-            NoticeStyle {
-                fill,
-                border: self.palette.reference,
-                text: self.palette.text,
-            },
-        );
+        (layout, [v.x + 0.5 * v.w, centre_y])
     }
 
     /// The base line across the drawing with hatching below it: the fixed ground.
@@ -717,7 +741,7 @@ impl Drawing<'_, '_> {
     /// "A1" and "A2" by the base joints (below the ground where there is room); with a pose,
     /// "l1 = ..." beside each actuator and "B1", "B2" beside the platform's ends. Each goes
     /// where it covers the least of the mechanism (see [`place_label`]).
-    fn labels(&mut self, pose: Option<(f64, f64)>) {
+    fn labels(&mut self, pose: Option<(f64, f64)>, notice: Option<Rect>) {
         let design = self.frame.design;
         let u = self.u;
         let ppp = self.ppp;
@@ -779,6 +803,14 @@ impl Drawing<'_, '_> {
                 &obstacles,
                 bounds,
             );
+            // A label the notice would cover (text is drawn over every shape) is left out.
+            let hidden = notice.is_some_and(|n| {
+                (at[0] - (n.x + 0.5 * n.w)).abs() < half[0] + 0.5 * n.w
+                    && (at[1] - (n.y + 0.5 * n.h)).abs() < half[1] + 0.5 * n.h
+            });
+            if hidden {
+                continue;
+            }
             self.label_pill(&spans, at, small, self.palette.text);
             obstacles.push(Obstacle::around_box(at, half));
         }
