@@ -161,7 +161,7 @@ pub fn time_range(samples: &[Sample]) -> Option<[f64; 2]> {
 }
 
 /// The span of actuator `which`'s actual and reference lengths, padded by 4 %, at least
-/// [`MIN_LENGTH_SPAN`] wide and snapped to round values; `None` without a finite value.
+/// 5 cm wide and snapped to round values; `None` without a finite value.
 pub fn length_range(samples: &[Sample], which: Actuator) -> Option<[f64; 2]> {
     let (lo, hi) = samples
         .iter()

@@ -163,7 +163,7 @@ pub fn housing_length(design: &Design) -> f64 {
 }
 
 /// Where the housing of an actuator from `a` (base joint) to `b` (platform joint) ends: `housing`
-/// metres along it, but never more than [`HOUSING_MAX_SHARE`] of the actuator, so some rod
+/// metres along it, but never more than 70 % of the actuator, so some rod
 /// always shows; `a` itself for a zero-length actuator.
 pub fn housing_end(a: [f64; 2], b: [f64; 2], housing: f64) -> [f64; 2] {
     let d = [b[0] - a[0], b[1] - a[1]];
