@@ -125,6 +125,12 @@ fn weighted<T: Scalar>(g: &[T; 3], w: &[f64; 3]) -> f64 {
     g[0].modulus_sqr() * w[0] + g[1].modulus_sqr() * w[1] + g[2].modulus_sqr() * w[2]
 }
 
+/// The residual of the system at `x` relative to the size of its terms (about `1e-16` at a
+/// solution computed to rounding level).
+pub fn relative_residual<T: Scalar>(d: &Design, l1: f64, l2: f64, x: [T; 3]) -> f64 {
+    weighted(&residual(d, l1, l2, x), &term_weights(d, l1, l2, x)).sqrt()
+}
+
 /// Newton's method on the system; each step is kept only if it lowers the residual relative
 /// to the size of the equations' terms, and it stops at rounding level (about `1e-15`).
 pub fn polish<T: Scalar>(d: &Design, l1: f64, l2: f64, mut x: [T; 3]) -> [T; 3] {

@@ -110,6 +110,43 @@ fn isolated_real_root(c: &[f64; 4]) -> f64 {
     }
 }
 
+/// Turns a pair of (nearly) equal real roots `x2, x3` that rounding has put on the real axis
+/// into the complex-conjugate pair they really are, found by Newton's method from just off the
+/// axis; `x1` is the third root, which the pair's iterates must stay away from.
+///
+/// Near a double root `m` the cubic is locally `a (x - m)^2 + a e^2`; from `m + j h` Newton's
+/// step gives `m + j (h + e^2/h)/2`, Heron's iteration for `e`, which converges from any `h > 0`.
+pub fn split_real_pair(
+    coefficients: [f64; 4],
+    x1: f64,
+    x2: f64,
+    x3: f64,
+) -> (Complex64, Complex64) {
+    let scale = coefficients.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+    let c = coefficients.map(|v| v / scale);
+    let m = 0.5 * (x2 + x3);
+    let h = (0.5 * (x2 - x3).abs()).max(1e-8 * (1.0 + m.abs()));
+    let limit = 0.5 * (x1 - m).abs();
+    let mut x = Complex64::new(m, h);
+    let (mut best, mut best_f) = (x, eval_complex(&c, x).0.norm_sqr());
+    for _ in 0..40 {
+        let (f, df) = eval_complex(&c, x);
+        if f.norm_sqr() == 0.0 || df.norm_sqr() == 0.0 {
+            break;
+        }
+        let next = x - f / df;
+        if !((next - m).norm() < limit) || next.im <= 0.0 {
+            break;
+        }
+        x = next;
+        let size = eval_complex(&c, x).0.norm_sqr();
+        if size < best_f {
+            (best, best_f) = (x, size);
+        }
+    }
+    (best, best.conj())
+}
+
 /// All three roots of `c[0] x^3 + c[1] x^2 + c[2] x + c[3]`, with `c[0] != 0`.
 ///
 /// Real roots are returned with an imaginary part of exactly zero, and a complex pair as
@@ -120,19 +157,21 @@ pub fn roots(coefficients: [f64; 4]) -> [Complex64; 3] {
 
     let r = polish_real(&c, isolated_real_root(&c));
 
-    // Divide out (x - r): forward deflation is stable when r is the largest root in
-    // magnitude, backward deflation when it is the smallest. |x2 x3| = |c0 / (c3 r)|.
+    // Divide out (x - r). Removing a root larger than the others is stable from the constant
+    // term up (backward deflation: errors are divided by r); removing a smaller one is stable
+    // from the leading term down (forward deflation). |x2 x3| = |c0 / (c3 r)|.
     let others = if r != 0.0 {
         (c[3] / (c[0] * r)).abs().sqrt()
     } else {
-        0.0
+        f64::INFINITY
     };
-    let (e2, e1, e0) = if r.abs() >= others || r == 0.0 {
+    let (e2, e1, e0) = if r.abs() > others {
+        let e0 = -c[3] / r;
+        let e1 = (e0 - c[2]) / r;
+        ((e1 - c[1]) / r, e1, e0)
+    } else {
         let e1 = c[1] + c[0] * r;
         (c[0], e1, c[2] + e1 * r)
-    } else {
-        let e0 = -c[3] / r;
-        (c[0], (e0 - c[2]) / r, e0)
     };
 
     // Quadratic e2 x^2 + e1 x + e0 without cancellation.

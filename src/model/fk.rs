@@ -9,6 +9,7 @@
 use super::algebraic;
 use super::cubic;
 use super::design::{Design, Elimination};
+use super::quadruple;
 use super::singular;
 use num_complex::Complex64;
 use std::f64::consts::PI;
@@ -25,7 +26,8 @@ pub struct Solution {
     /// `sin phi`.
     pub sin_phi: Complex64,
     /// Whether this is a real assembly mode (decided by the same discriminant test as the
-    /// joint-space field, so the two always agree).
+    /// joint-space field, so the two agree, except within `1e-5` (relative) of a quadruple
+    /// point, where the discriminant is below rounding and the solutions decide).
     pub real: bool,
 }
 
@@ -39,9 +41,15 @@ impl Solution {
     /// Builds a solution from algebraic coordinates, computing the angle on the branch that
     /// avoids cancellation.
     pub fn from_algebraic(y: Complex64, c: Complex64, s: Complex64, real: bool) -> Self {
+        let phi = if real {
+            // c^2 + s^2 = 1 only to rounding: keep a real angle exactly real.
+            Complex64::new(s.re.atan2(c.re), 0.0)
+        } else {
+            angle_of(c, s)
+        };
         Solution {
             y,
-            phi: angle_of(c, s),
+            phi,
             cos_phi: c,
             sin_phi: s,
             real,
@@ -149,6 +157,7 @@ pub fn complex_sqrt(z: Complex64) -> Complex64 {
 /// `1 - psi^2` or `P + Q psi`, whichever has lost fewer digits to cancellation.
 fn pair_member(e: &Elimination, psi: Complex64, real: bool) -> [Complex64; 3] {
     let mut w = 1.0 - psi * psi;
+    debug_assert!(psi.is_finite());
     let mut t = e.p + psi * e.q;
     if real {
         // Both are >= 0 for a real solution; clip rounding so the square roots stay real.
@@ -186,11 +195,23 @@ pub fn solve(design: &Design, l1: f64, l2: f64) -> ForwardKinematics {
     let coefficients = e.cubic();
     let real_count = singular::real_count_of_cubic(coefficients);
     let mut roots = cubic::roots(coefficients);
+    if let Some(near) = quadruple::neighbourhood(design, l1, l2) {
+        return solve_near_quadruple(design, l1, l2, &e, &near, &roots, real_count);
+    }
 
     // The real solutions come from the two roots in [-1, 1] (there are exactly two when the
     // count is 4). Near the curve these can come out as a complex pair with a tiny imaginary
     // part: they are a real double root perturbed by rounding, so make them real.
     let mut real_root = [false; 3];
+    if real_count == 0 && roots[1].im == 0.0 {
+        // No real solution, yet the quadratic factor gave two real roots: if both lie in
+        // [-1, 1] they would be real solutions, so rounding has merged a complex pair (near the
+        // curve and the quadruple points). Recover the pair.
+        let (x2, x3) = (roots[1].re, roots[2].re);
+        if x2.abs() <= 1.0 && x3.abs() <= 1.0 {
+            (roots[1], roots[2]) = cubic::split_real_pair(coefficients, roots[0].re, x2, x3);
+        }
+    }
     if real_count == 4 {
         let distance_to_interval = |z: Complex64| z.im.abs() + (z.re.abs() - 1.0).max(0.0);
         let mut order = [0usize, 1, 2];
@@ -203,30 +224,124 @@ pub fn solve(design: &Design, l1: f64, l2: f64) -> ForwardKinematics {
         }
     }
 
-    let mut solutions = [Solution::from_algebraic(
-        Complex64::default(),
-        Complex64::new(1.0, 0.0),
-        Complex64::default(),
-        false,
-    ); 6];
+    let mut solutions = [PLACEHOLDER; 6];
     for (k, (&psi, &real)) in roots.iter().zip(&real_root).enumerate() {
-        let [y, c, s] = if real {
-            let [y, c, s] = pair_member(&e, psi, true).map(|z| z.re);
-            algebraic::polish(design, l1, l2, [y, c, s]).map(|v| Complex64::new(v, 0.0))
-        } else {
-            algebraic::polish(design, l1, l2, pair_member(&e, psi, false))
-        };
-        // The system is invariant under (y, s) -> (-y, -s): the partner needs no own polish.
-        let first = Solution::from_algebraic(y, c, s, real);
-        solutions[2 * k] = first;
-        solutions[2 * k + 1] = Solution {
-            y: -y,
-            // e^{j phi} of the partner is c - j s = 1 / (c + j s): its angle is -phi.
-            phi: Complex64::new(wrap_angle(-first.phi.re), -first.phi.im),
-            cos_phi: c,
-            sin_phi: -s,
-            real,
-        };
+        let [first, second] = polished_pair(design, l1, l2, pair_member(&e, psi, real), real);
+        (solutions[2 * k], solutions[2 * k + 1]) = (first, second);
+    }
+    sort_solutions(&mut solutions);
+    ForwardKinematics {
+        l1,
+        l2,
+        solutions,
+        real_count,
+    }
+}
+
+/// An unused slot value, overwritten before any solution is returned.
+const PLACEHOLDER: Solution = Solution {
+    y: Complex64::new(0.0, 0.0),
+    phi: Complex64::new(0.0, 0.0),
+    cos_phi: Complex64::new(1.0, 0.0),
+    sin_phi: Complex64::new(0.0, 0.0),
+    real: false,
+};
+
+/// Polishes `x` (in real arithmetic when `real`) and returns it with its partner
+/// `(-y, c, -s)`: the system is invariant under `(y, s) -> (-y, -s)`, so the partner needs no
+/// polish of its own.
+fn polished_pair(d: &Design, l1: f64, l2: f64, x: [Complex64; 3], real: bool) -> [Solution; 2] {
+    let [y, c, s] = if real {
+        let start = x.map(|z| z.re);
+        algebraic::polish(d, l1, l2, start).map(|v| Complex64::new(v, 0.0))
+    } else {
+        algebraic::polish(d, l1, l2, x)
+    };
+    let first = Solution::from_algebraic(y, c, s, real);
+    let second = Solution {
+        y: -y,
+        // e^{j phi} of the partner is c - j s = 1 / (c + j s): its angle is -phi.
+        phi: Complex64::new(wrap_angle(-first.phi.re), -first.phi.im + 0.0),
+        cos_phi: c,
+        sin_phi: -s,
+        real,
+    };
+    [first, second]
+}
+
+/// The six solutions next to a quadruple point.
+///
+/// Two sets of starting points compete: the three root pairs of the cubic, and the two pairs
+/// of the local closed form of [`quadruple`] (exact to leading order when the cubic's third
+/// root is far from `+-1`, poor when it is not). All are polished; the three best distinct pairs
+/// win, and the pairs closest to the real axis are the real ones, as many as the discriminant
+/// test says.
+fn solve_near_quadruple(
+    design: &Design,
+    l1: f64,
+    l2: f64,
+    e: &Elimination,
+    near: &quadruple::Neighbourhood,
+    roots: &[Complex64; 3],
+    real_count: u8,
+) -> ForwardKinematics {
+    let polish = |x: [Complex64; 3]| algebraic::polish(design, l1, l2, x);
+    let mut candidates: Vec<[Complex64; 3]> = roots
+        .iter()
+        .map(|&psi| polish(pair_member(e, psi, false)))
+        .collect();
+    let local = quadruple::local_solutions(near, design);
+    candidates.extend([polish(local[0]), polish(local[2])]);
+    let residual = |x: &[Complex64; 3]| algebraic::relative_residual(design, l1, l2, *x);
+    candidates.sort_by(|a, b| residual(a).total_cmp(&residual(b)));
+
+    let inv_scale = 1.0 / design.scale();
+    let distance = |a: &[Complex64; 3], b: &[Complex64; 3]| {
+        ((a[0] - b[0]).norm_sqr() * inv_scale * inv_scale
+            + (a[1] - b[1]).norm_sqr()
+            + (a[2] - b[2]).norm_sqr())
+        .sqrt()
+    };
+    let partner = |x: &[Complex64; 3]| [-x[0], x[1], -x[2]];
+    let mut chosen: Vec<[Complex64; 3]> = Vec::with_capacity(3);
+    for x in &candidates {
+        let duplicate = chosen
+            .iter()
+            .any(|c| distance(c, x) < 1e-9 || distance(&partner(c), x) < 1e-9);
+        if !duplicate && chosen.len() < 3 {
+            chosen.push(*x);
+        }
+    }
+    // Should rounding have merged two candidates, fall back to the cubic's own pairs.
+    for (k, &psi) in roots.iter().enumerate() {
+        if chosen.len() < 3 {
+            chosen.push(
+                candidates
+                    .get(k)
+                    .copied()
+                    .unwrap_or_else(|| polish(pair_member(e, psi, false))),
+            );
+        }
+    }
+    // How far from real a pair is, relative to its own (small) size.
+    let imaginary = |x: &[Complex64; 3]| {
+        (x[0].im.abs() * inv_scale + x[2].im.abs())
+            / (x[0].norm() * inv_scale + x[2].norm()).max(f64::MIN_POSITIVE)
+    };
+    chosen.sort_by(|a, b| imaginary(a).total_cmp(&imaginary(b)));
+    // This close to the point the discriminant is below rounding (it vanishes to second
+    // order there), so the solutions themselves say which are real when they clearly can.
+    let clearly_real = chosen.iter().filter(|x| imaginary(x) < 1e-6).count().min(2);
+    let real_pairs = if clearly_real == 1 {
+        real_count as usize / 2
+    } else {
+        clearly_real
+    };
+    let real_count = 2 * real_pairs as u8;
+    let mut solutions = [PLACEHOLDER; 6];
+    for (k, x) in chosen.iter().enumerate() {
+        [solutions[2 * k], solutions[2 * k + 1]] =
+            polished_pair(design, l1, l2, *x, k < real_pairs);
     }
     sort_solutions(&mut solutions);
     ForwardKinematics {
