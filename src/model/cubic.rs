@@ -191,17 +191,22 @@ pub fn roots(coefficients: [f64; 4]) -> [Complex64; 3] {
 
     // Guarded polish on the full cubic: a step may not exceed a third of the distance to the
     // nearest other root.
-    let gap = |x: Complex64, o1: Complex64, o2: Complex64| {
-        ((x - o1).norm().min((x - o2).norm()) / 3.0).max(f64::MIN_POSITIVE)
-    };
-    let rc = Complex64::new(r, 0.0);
+    let floor = f64::MIN_POSITIVE;
     if x2.im == 0.0 {
-        let p2 = polish_real_guarded(&c, x2.re, gap(x2, x3, rc));
-        let p3 = polish_real_guarded(&c, x3.re, gap(x3, x2, rc));
-        [rc, Complex64::new(p2, 0.0), Complex64::new(p3, 0.0)]
+        let (a, b) = (x2.re, x3.re);
+        let gap_a = ((a - b).abs().min((a - r).abs()) / 3.0).max(floor);
+        let gap_b = ((a - b).abs().min((b - r).abs()) / 3.0).max(floor);
+        let p2 = polish_real_guarded(&c, a, gap_a);
+        let p3 = polish_real_guarded(&c, b, gap_b);
+        [
+            Complex64::new(r, 0.0),
+            Complex64::new(p2, 0.0),
+            Complex64::new(p3, 0.0),
+        ]
     } else {
-        let p2 = polish_complex(&c, x2, gap(x2, x3, rc));
-        [rc, p2, p2.conj()]
+        let gap = ((2.0 * x2.im.abs()).min((x2 - r).norm()) / 3.0).max(floor);
+        let p2 = polish_complex(&c, x2, gap);
+        [Complex64::new(r, 0.0), p2, p2.conj()]
     }
 }
 

@@ -214,11 +214,10 @@ pub fn solve(design: &Design, l1: f64, l2: f64) -> ForwardKinematics {
     }
     if real_count == 4 {
         let distance_to_interval = |z: Complex64| z.im.abs() + (z.re.abs() - 1.0).max(0.0);
-        let mut order = [0usize, 1, 2];
-        order.sort_by(|&i, &j| {
-            distance_to_interval(roots[i]).total_cmp(&distance_to_interval(roots[j]))
-        });
-        for &i in &order[..2] {
+        // The two roots nearest [-1, 1]: all but the farthest.
+        let distances = roots.map(distance_to_interval);
+        let farthest = (0..3).fold(0, |f, i| if distances[i] > distances[f] { i } else { f });
+        for i in (0..3).filter(|&i| i != farthest) {
             roots[i] = Complex64::new(roots[i].re.clamp(-1.0, 1.0), 0.0);
             real_root[i] = true;
         }

@@ -83,6 +83,9 @@ fn predict(x: &Point, dx: Option<Point>) -> Point {
 /// distance between neighbouring solutions.
 const SAFETY: f64 = 0.25;
 
+/// Forward predictions this much closer than the neighbour distance need no backward check.
+const CONFIDENT: f64 = SAFETY * SAFETY;
+
 impl Tracker {
     /// Starts tracking at `(l1, l2)` with the solutions in canonical order.
     pub fn new(design: Design, l1: f64, l2: f64) -> Self {
@@ -209,8 +212,16 @@ impl Tracker {
                 }
             }
             // Backward check: predicting back from each match lands on where it came from.
+            // Skipped when every forward prediction is already far closer than needed: landing
+            // that close to a wrong solution by accident is practically impossible (a ball of
+            // radius SAFETY^2 sep in six real dimensions).
+            let confident = (0..6).all(|i| {
+                let j = matched[i];
+                distance_sqr(&predicted[i], &there[j], inv_scale)
+                    < CONFIDENT * CONFIDENT * self.current_separation[i].min(sep_there[j])
+            });
             let back = [-h[0], -h[1]];
-            for i in 0..6 {
+            for i in (0..6).filter(|_| !confident) {
                 let j = matched[i];
                 let Some(dx_back) = tangent(&d, target[0], target[1], there[j], back) else {
                     return false;

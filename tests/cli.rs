@@ -1,0 +1,346 @@
+//! The command line's contract: JSON shapes, batch behaviour, and a clear error (non-zero
+//! exit, message on stderr, nothing on stdout) for every kind of bad input.
+
+use serde_json::Value;
+use std::io::Write;
+use std::process::{Command, Output, Stdio};
+
+fn rprpr(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_rprpr"))
+        .args(args)
+        .output()
+        .expect("the binary runs")
+}
+
+fn json_of(args: &[&str]) -> Value {
+    let out = rprpr(args);
+    assert!(
+        out.status.success(),
+        "{args:?} failed: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).expect("one JSON document on stdout")
+}
+
+fn fails_with(args: &[&str], needle: &str) {
+    let out = rprpr(args);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success(), "{args:?} should fail");
+    assert!(out.stdout.is_empty(), "{args:?} printed on stdout");
+    assert!(
+        stderr.to_lowercase().contains(&needle.to_lowercase()),
+        "{args:?}: stderr does not mention '{needle}': {stderr}"
+    );
+    assert!(!stderr.contains("panicked"), "{args:?} panicked: {stderr}");
+}
+
+fn temp_file(name: &str, contents: &str) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("rprpr-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join(name);
+    std::fs::write(&path, contents).unwrap();
+    path
+}
+
+#[test]
+fn fk_json_has_the_documented_shape() {
+    let v = json_of(&["fk", "--l1", "0.9", "--l2", "0.5", "--json"]);
+    assert_eq!(v["design"]["a1"], 0.4);
+    assert_eq!(v["l1"], 0.9);
+    assert_eq!(v["real_count"], 4);
+    let sols = v["solutions"].as_array().unwrap();
+    assert_eq!(sols.len(), 6);
+    for s in sols {
+        assert_eq!(s["y"].as_array().unwrap().len(), 2);
+        let phi = s["phi"][0].as_f64().unwrap();
+        assert!(phi > -std::f64::consts::PI && phi <= std::f64::consts::PI);
+        assert!(s["real"].is_boolean());
+    }
+    assert_eq!(sols.iter().filter(|s| s["real"] == true).count(), 4);
+    // --design is accepted everywhere.
+    let v = json_of(&[
+        "--design",
+        "-1,-0.2,0.6,0.5",
+        "fk",
+        "--l1",
+        "1.5",
+        "--l2",
+        "0.3",
+        "--json",
+    ]);
+    assert_eq!(v["design"]["a1"], -1.0);
+}
+
+#[test]
+fn fk_batch_answers_every_line() {
+    let input = [
+        r#"{"design": [0.4, -0.2, 0.6, 0.5], "l1": 0.9, "l2": 0.5}"#,
+        r#"{"design": [0.4, 0.4, 0.6, 0.5], "l1": 0.9, "l2": 0.5}"#,
+        "this is not json",
+        r#"{"l1": 1.0, "l2": 0.7}"#,
+        r#"{"design": [0.4, -0.2, -0.6, 0.5], "l1": 0.9, "l2": 0.5}"#,
+        r#"{"design": [0.4, -0.2, 0.6, 0.5], "l1": -0.9, "l2": 0.5}"#,
+        "",
+        r#"{"design": [0.4, -0.2, 0.6], "l1": 0.9, "l2": 0.5}"#,
+        r#"{"design": [0.4, -0.2, 0.6, 0.5], "l1": 0.3, "l2": 0.6}"#,
+    ];
+    let mut child = Command::new(env!("CARGO_BIN_EXE_rprpr"))
+        .args(["fk", "--batch"])
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    child
+        .stdin
+        .take()
+        .unwrap()
+        .write_all((input.join("\n") + "\n").as_bytes())
+        .unwrap();
+    let out = child.wait_with_output().unwrap();
+    assert!(
+        !out.status.success(),
+        "bad lines make the exit status non-zero"
+    );
+    let lines: Vec<Value> = String::from_utf8(out.stdout)
+        .unwrap()
+        .lines()
+        .map(|l| serde_json::from_str(l).expect("each output line is JSON"))
+        .collect();
+    assert_eq!(lines.len(), input.len(), "one output line per input line");
+    let good = [0, 3, 8];
+    for (i, line) in lines.iter().enumerate() {
+        if good.contains(&i) {
+            assert_eq!(line["solutions"].as_array().unwrap().len(), 6, "line {i}");
+        } else {
+            assert!(
+                line["error"]
+                    .as_str()
+                    .unwrap()
+                    .contains(&format!("line {}", i + 1)),
+                "line {i}: {line}"
+            );
+        }
+    }
+    assert!(lines[1]["error"].as_str().unwrap().contains("a1"));
+    assert!(lines[4]["error"].as_str().unwrap().contains("b1"));
+    assert!(lines[5]["error"].as_str().unwrap().contains("negative"));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("6 of 9"));
+}
+
+#[test]
+fn ik_and_fk_agree() {
+    let v = json_of(&["ik", "--y", "0.3", "--phi", "0.7", "--json"]);
+    let (l1, l2) = (v["l1"].as_f64().unwrap(), v["l2"].as_f64().unwrap());
+    let f = json_of(&[
+        "fk",
+        "--l1",
+        &l1.to_string(),
+        "--l2",
+        &l2.to_string(),
+        "--json",
+    ]);
+    let found = f["solutions"].as_array().unwrap().iter().any(|s| {
+        (s["y"][0].as_f64().unwrap() - 0.3).abs() < 1e-9
+            && (s["phi"][0].as_f64().unwrap() - 0.7).abs() < 1e-9
+    });
+    assert!(found);
+    // Negative numbers are plain decimals too.
+    let v = json_of(&["ik", "--y", "-0.3", "--phi", "-2.5", "--json"]);
+    assert!(v["l1"].as_f64().unwrap() > 0.0);
+}
+
+#[test]
+fn singular_reports_both_points() {
+    let v = json_of(&["singular", "--json"]);
+    assert_eq!(v["lambda_0"]["enclosable"], false);
+    assert_eq!(v["lambda_pi"]["enclosable"], true);
+    assert_eq!(v["lambda_pi"]["l1"], 1.0);
+    let v = json_of(&[
+        "--design",
+        "-1,-0.2,0.6,0.5",
+        "singular",
+        "--json",
+        "--curves",
+        "100",
+    ]);
+    assert_eq!(v["lambda_0"]["enclosable"], true);
+    assert!(!v["joint_curves"].as_array().unwrap().is_empty());
+}
+
+#[test]
+fn track_reports_the_permutation_of_loop_u() {
+    let mut csv = String::from("l1,l2\n");
+    for k in 0..8 {
+        let a = -std::f64::consts::FRAC_PI_2 + std::f64::consts::TAU * k as f64 / 8.0;
+        csv += &format!("{},{}\n", 1.0 + 0.25 * a.cos(), 0.7 + 0.25 * a.sin());
+    }
+    csv += "1.0,0.45\n"; // the last point may repeat the first
+    let path = temp_file("u.csv", &csv);
+    let v = json_of(&["track", "--loop", path.to_str().unwrap(), "--json"]);
+    assert_eq!(v["changed"], true);
+    let p: Vec<usize> = v["permutation"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_u64().unwrap() as usize)
+        .collect();
+    assert_eq!(p.len(), 6);
+    let mut sorted = p.clone();
+    sorted.sort();
+    assert_eq!(sorted, vec![0, 1, 2, 3, 4, 5]);
+    // end[i] == start[p[i]]
+    for i in 0..6 {
+        assert_eq!(v["end"][i]["real"], v["start"][p[i]]["real"]);
+        let (a, b) = (
+            v["end"][i]["phi"][0].as_f64().unwrap(),
+            v["start"][p[i]]["phi"][0].as_f64().unwrap(),
+        );
+        assert!((a - b).abs() < 1e-9);
+    }
+}
+
+#[test]
+fn field_counts_and_writes_an_image() {
+    let png = std::env::temp_dir().join(format!("rprpr-field-{}.png", std::process::id()));
+    let v = json_of(&[
+        "field",
+        "--view",
+        "0,2,0,2",
+        "--size",
+        "200x100",
+        "--json",
+        "--out",
+        png.to_str().unwrap(),
+    ]);
+    let h = &v["real_count_histogram"];
+    let (n0, n4) = (h["0"].as_u64().unwrap(), h["4"].as_u64().unwrap());
+    assert_eq!(n0 + n4, 20_000);
+    assert!(n4 > 5_000 && n0 > 2_000);
+    let image = image::open(&png).unwrap().to_rgb8();
+    assert_eq!(image.dimensions(), (200, 100));
+    // Bottom-left pixel (l1 ~ 0, l2 ~ 0) is outside R4; (1.0, 0.7) = lambda_pi is inside.
+    let r4 = image::Rgb([0x3a, 0x7b, 0xd5]);
+    assert_ne!(*image.get_pixel(0, 99), r4);
+    assert_eq!(*image.get_pixel(100, 65), r4);
+    let inside = image.pixels().filter(|p| **p == r4).count() as u64;
+    assert_eq!(inside, n4);
+}
+
+#[test]
+fn simulate_json_has_the_documented_shape() {
+    let v = json_of(&["simulate", "--preset", "singular-transition", "--json"]);
+    assert_eq!(v["assembly_mode_changed"], true);
+    assert_eq!(v["params"]["design"].as_array().unwrap().len(), 4);
+    for key in ["mass", "slider_mass", "gravity", "friction", "kp", "kd"] {
+        assert!(v["params"][key].is_number(), "{key}");
+    }
+    let samples = v["samples"].as_array().unwrap();
+    let times: Vec<f64> = samples.iter().map(|s| s["t"].as_f64().unwrap()).collect();
+    assert!(
+        times
+            .windows(2)
+            .all(|w| w[1] - w[0] <= 0.01 + 1e-12 && w[1] > w[0])
+    );
+    for key in [
+        "t", "y", "phi", "y_dot", "phi_dot", "l1", "l2", "l1_ref", "l2_ref",
+    ] {
+        assert!(samples[0][key].is_number(), "{key}");
+    }
+    let scene = temp_file(
+        "s.toml",
+        "[start]\nl1 = 0.9\nl2 = 0.5\n[simulation]\nduration = 0.5\n",
+    );
+    let v = json_of(&["simulate", scene.to_str().unwrap(), "--json"]);
+    assert_eq!(v["assembly_mode_changed"], false);
+}
+
+#[test]
+fn presets_are_listed() {
+    let out = rprpr(&["presets"]);
+    let text = String::from_utf8(out.stdout).unwrap();
+    for name in [
+        "crossing",
+        "encircle-lambda-pi",
+        "beside-lambda-pi",
+        "design-a1-gt-a2",
+        "design-a1-lt-a2",
+        "design-a1-near-a2",
+        "singular-transition",
+    ] {
+        assert!(text.lines().any(|l| l.starts_with(name)), "{name}");
+    }
+}
+
+#[test]
+fn bad_input_is_a_clear_error() {
+    fails_with(
+        &[
+            "--design",
+            "0.4,0.4,0.6,0.5",
+            "fk",
+            "--l1",
+            "1",
+            "--l2",
+            "1",
+        ],
+        "must differ",
+    );
+    fails_with(
+        &["--design", "0.4,-0.2,0,0.5", "fk", "--l1", "1", "--l2", "1"],
+        "b1",
+    );
+    fails_with(&["--design", "0.4,-0.2,0.6,-0.5", "singular"], "b2");
+    fails_with(&["--design", "nan,-0.2,0.6,0.5", "singular"], "finite");
+    fails_with(
+        &["--design", "0.4,-0.2,0.6", "singular"],
+        "4 comma-separated",
+    );
+    fails_with(&["fk", "--l1", "-1", "--l2", "0.5"], "negative");
+    fails_with(&["fk", "--l1", "NaN", "--l2", "0.5"], "finite");
+    fails_with(&["fk", "--l1", "abc", "--l2", "0.5"], "invalid value");
+    fails_with(&["fk", "--l1", "0.5"], "l2");
+    fails_with(&["ik", "--y", "inf", "--phi", "0"], "finite");
+    fails_with(
+        &["field", "--view", "0,2,0,2", "--size", "0x10"],
+        "at least 1",
+    );
+    fails_with(
+        &["field", "--view", "0,2,0,2", "--size", "big"],
+        "WIDTHxHEIGHT",
+    );
+    fails_with(
+        &["field", "--view", "2,0,0,2", "--size", "10x10"],
+        "L1MIN < L1MAX",
+    );
+    fails_with(
+        &[
+            "field",
+            "--view",
+            "0,2,0,2",
+            "--size",
+            "10x10",
+            "--out",
+            "/nonexistent-dir/x.png",
+        ],
+        "cannot write",
+    );
+    fails_with(&["simulate", "--preset", "nope"], "unknown preset");
+    fails_with(&["simulate"], "scene file");
+    fails_with(&["simulate", "/nonexistent.toml"], "cannot read");
+    let bad_toml = temp_file(
+        "bad.toml",
+        "[design]\na1 = 0.4\na2 = -0.2\nb1 = 0.6\nb2 = 0.5\nb3 = 2\n",
+    );
+    fails_with(&["simulate", bad_toml.to_str().unwrap()], "b3");
+    let broken = temp_file("broken.toml", "[design\n");
+    fails_with(&["simulate", broken.to_str().unwrap()], "line 1");
+    let bad_csv = temp_file("bad.csv", "l1,l2\n0.9,0.5\nx,0.5\n1.0,-2\n1.1,0.6\n");
+    fails_with(&["track", "--loop", bad_csv.to_str().unwrap()], "line 3");
+    fails_with(&["track", "--loop", bad_csv.to_str().unwrap()], "line 4");
+    let no_header = temp_file("nohead.csv", "0.9,0.5\n1.0,0.6\n1.1,0.5\n");
+    fails_with(&["track", "--loop", no_header.to_str().unwrap()], "header");
+    let short = temp_file("short.csv", "l1,l2\n0.9,0.5\n1.0,0.6\n");
+    fails_with(&["track", "--loop", short.to_str().unwrap()], "at least 3");
+    fails_with(&["track", "--loop", "/nonexistent.csv"], "cannot read");
+}
