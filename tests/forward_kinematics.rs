@@ -103,6 +103,8 @@ fn exactly_at_the_quadruple_points_four_solutions_meet() {
             .count();
         assert_eq!(meeting, 4, "{:?}: {:?}", q.kind, r.solutions);
         assert!(worst_residual(&d, q.l1, q.l2) < 1e-9);
+        // Angles are reported in (-pi, pi]: pi itself, never -pi.
+        assert!(r.solutions.iter().all(|s| s.phi.re > -PI && s.phi.re <= PI));
     }
 }
 

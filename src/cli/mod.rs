@@ -39,7 +39,7 @@ pub struct Cli {
     design: Option<DesignArg>,
 
     #[command(subcommand)]
-    command: Command,
+    command: Option<Command>,
 }
 
 #[derive(Debug, Subcommand)]
@@ -64,7 +64,15 @@ enum Command {
 pub fn main() -> std::process::ExitCode {
     let cli = Cli::parse();
     let design = cli.design.map(|d| d.0).unwrap_or_default();
-    let result = match cli.command {
+    let Some(command) = cli.command else {
+        use clap::CommandFactory;
+        eprintln!(
+            "rprpr's interactive window is not part of this version yet; the command-line tools are:\n"
+        );
+        Cli::command().print_help().ok();
+        return std::process::ExitCode::from(2);
+    };
+    let result = match command {
         Command::Fk(a) => kinematics::fk(&design, a),
         Command::Ik(a) => kinematics::ik(&design, a),
         Command::Singular(a) => kinematics::singular(&design, a),

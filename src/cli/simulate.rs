@@ -88,7 +88,11 @@ pub fn run(design: Option<Design>, a: SimulateArgs) -> CliResult {
     );
     println!("      t        y      phi       l1       l2   l1_ref   l2_ref");
     let stride = (samples.len() / 20).max(1);
-    for s in samples.iter().step_by(stride).chain(std::iter::once(&last)) {
+    let shown = samples
+        .iter()
+        .enumerate()
+        .filter(|(i, _)| i % stride == 0 || *i == samples.len() - 1);
+    for (_, s) in shown {
         println!(
             "{:7.3} {:8.4} {:8.4} {:8.4} {:8.4} {:8.4} {:8.4}",
             s.t, s.y, s.phi, s.l1, s.l2, s.l1_ref, s.l2_ref

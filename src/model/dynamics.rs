@@ -17,6 +17,7 @@
 
 use super::design::Design;
 use super::ik;
+use nalgebra::{Matrix2, Vector2};
 use serde::{Deserialize, Serialize};
 
 /// Physical and control parameters.
@@ -291,13 +292,15 @@ impl Dynamics {
             + j[0][0] * force[0]
             + j[1][0] * force[1];
         let rhs_phi = -m * g * d * c + j[0][1] * force[0] + j[1][1] * force[1];
-        // Solve the 2x2 mass-matrix system (positive definite).
-        let (m11, m12, m22) = (m + ms, m * d * c, m * d * d + inertia);
-        let det = m11 * m22 - m12 * m12;
-        [
-            (m22 * rhs_y - m12 * rhs_phi) / det,
-            (m11 * rhs_phi - m12 * rhs_y) / det,
-        ]
+        // M(q) q'' = rhs with the mass matrix, symmetric positive definite: Cholesky.
+        let mass_matrix = Matrix2::new(m + ms, m * d * c, m * d * c, m * d * d + inertia);
+        let rhs = Vector2::new(rhs_y, rhs_phi);
+        let q_ddot = match mass_matrix.cholesky() {
+            Some(factor) => factor.solve(&rhs),
+            // Unreachable for valid parameters (det M >= M I > 0); stay finite regardless.
+            None => Vector2::zeros(),
+        };
+        [q_ddot.x, q_ddot.y]
     }
 
     /// Kinetic plus gravitational potential energy (the PD springs are not included).

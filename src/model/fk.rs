@@ -43,7 +43,7 @@ impl Solution {
     pub fn from_algebraic(y: Complex64, c: Complex64, s: Complex64, real: bool) -> Self {
         let phi = if real {
             // c^2 + s^2 = 1 only to rounding: keep a real angle exactly real.
-            Complex64::new(s.re.atan2(c.re), 0.0)
+            Complex64::new(wrap_angle(s.re.atan2(c.re)), 0.0)
         } else {
             angle_of(c, s)
         };
