@@ -32,5 +32,8 @@ pub fn cases(n: u32) -> proptest::test_runner::Config {
     if std::env::var_os("PROPTEST_CASES").is_none() {
         config.cases = n;
     }
+    // Filters (points too close to l = 0, designs on the edge of enclosability) reject a
+    // share of the cases; allow that share at any case count.
+    config.max_global_rejects = config.max_global_rejects.max(config.cases);
     config
 }
