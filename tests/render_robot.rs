@@ -356,3 +356,32 @@ fn many_samples_are_decimated_and_still_drawn() {
     assert!(elapsed.as_secs_f64() < 2.0, "{elapsed:?}");
     assert!(count_near(&pixels, srgb(Palette::of(Theme::Dark).text), 30) > 2000);
 }
+
+#[test]
+fn plot_grounds_are_cached_and_both_paths_agree() {
+    let layout = Layout::subset(960, 540, true, &[Panel::Robot, Panel::Plots]);
+    let mut frame = simulated_frame("singular-transition", 0.5, Theme::Dark);
+    let mut r = renderer();
+    let copied = r.render(&frame, &layout).unwrap();
+    // The two plots' grounds, drawn once; moving the time marker redraws neither.
+    assert_eq!(r.renderer.cache_redraws(), 2);
+    for k in 0..4 {
+        frame.time = Some(0.5 + 0.5 * f64::from(k));
+        r.render(&frame, &layout).unwrap();
+    }
+    assert_eq!(r.renderer.cache_redraws(), 2);
+    // Without copies into the target (some window surfaces), the same pixels.
+    frame.time = Some(0.5);
+    r.set_target_copy_dst(false);
+    let drawn = r.render(&frame, &layout).unwrap();
+    assert!(copied == drawn, "the copy and the single-pass paths differ");
+    // The empty state after a simulation: no stale plot ground is left behind.
+    frame.samples.clear();
+    r.set_target_copy_dst(true);
+    let empty = r.render(&frame, &layout).unwrap();
+    let fresh = renderer().render(&frame, &layout).unwrap();
+    assert!(
+        empty == fresh,
+        "a used renderer draws the empty state differently"
+    );
+}
