@@ -12,7 +12,11 @@ fn layout() -> Layout {
 
 /// The pixel where the joint view draws `(l1, l2)`.
 fn joint_px(state: &AppState, layout: &Layout, l: [f64; 2]) -> [f32; 2] {
-    let m = picking::joint_mapping(&state.frame(), layout.rect_of(Panel::Joint).unwrap(), layout.pixels_per_point);
+    let m = picking::joint_mapping(
+        &state.frame(),
+        layout.rect_of(Panel::Joint).unwrap(),
+        layout.pixels_per_point,
+    );
     m.to_px(l[0], l[1])
 }
 
@@ -45,12 +49,24 @@ fn dragging_the_joint_point_around_lambda_pi_changes_the_displayed_mode() {
     }
     pointer.release();
     let j = state.joints();
-    assert!((j[0] - start[0]).abs() < 2e-3 && (j[1] - start[1]).abs() < 2e-3, "back at the start: {j:?}");
+    assert!(
+        (j[0] - start[0]).abs() < 2e-3 && (j[1] - start[1]).abs() < 2e-3,
+        "back at the start: {j:?}"
+    );
     let after = state.solutions()[state.selected()];
     assert!(after.real);
-    assert_eq!(state.selected(), k, "the selection follows the tracked solution");
+    assert_eq!(
+        state.selected(),
+        k,
+        "the selection follows the tracked solution"
+    );
     // Same lengths, another assembly mode: the robot now shows the other real mode near pi.
-    assert!((after.phi.re - before.phi.re).abs() > 0.5, "before {:?} after {:?}", before.phi, after.phi);
+    assert!(
+        (after.phi.re - before.phi.re).abs() > 0.5,
+        "before {:?} after {:?}",
+        before.phi,
+        after.phi
+    );
     let (l1, l2) = ik::inverse(&state.design(), after.y.re, after.phi.re);
     assert!((l1 - j[0]).abs() < 1e-9 && (l2 - j[1]).abs() < 1e-9);
     // A loop beside it changes nothing.
@@ -91,7 +107,9 @@ fn clicking_a_solution_in_the_y_plane_selects_it() {
     let rect = layout.rect_of(Panel::YPlane).unwrap();
     let frame = state.frame();
     let m = picking::y_plane_mapping(&frame, rect, layout.pixels_per_point);
-    let target = (0..6).find(|&i| i != state.selected() && state.solutions()[i].real).unwrap();
+    let target = (0..6)
+        .find(|&i| i != state.selected() && state.solutions()[i].real)
+        .unwrap();
     let s = state.solutions()[target];
     let mut pointer = Pointer::default();
     pointer.press(&mut state, &layout, m.to_px(s.y.re, s.y.im));
@@ -125,8 +143,15 @@ fn control_tab_click_sets_the_reference_and_the_dynamics_follow() {
         state.tick(1.0 / 60.0);
     }
     let j = state.joints();
-    assert!((j[0] - r[0]).abs() < 1e-3 && (j[1] - r[1]).abs() < 1e-3, "{j:?} vs {r:?}");
-    assert!(state.samples().len() >= 299, "samples every 10 ms: {}", state.samples().len());
+    assert!(
+        (j[0] - r[0]).abs() < 1e-3 && (j[1] - r[1]).abs() < 1e-3,
+        "{j:?} vs {r:?}"
+    );
+    assert!(
+        state.samples().len() >= 299,
+        "samples every 10 ms: {}",
+        state.samples().len()
+    );
     let frame = state.frame();
     assert_eq!(frame.reference, Some(r));
     assert!(!frame.samples.is_empty());
@@ -139,7 +164,9 @@ fn control_tab_click_sets_the_reference_and_the_dynamics_follow() {
 #[test]
 fn the_singular_transition_preset_changes_mode_when_run_in_the_app() {
     let mut state = AppState::default();
-    state.load_scene(&rprpr::scene::presets::preset("singular-transition").unwrap()).unwrap();
+    state
+        .load_scene(&rprpr::scene::presets::preset("singular-transition").unwrap())
+        .unwrap();
     state.tab = Tab::Control;
     state.run();
     for _ in 0..(3 * 60) {
@@ -182,7 +209,9 @@ fn outside_r4_nothing_is_real_and_the_state_says_so() {
 #[test]
 fn playing_a_kinematic_preset_walks_its_path() {
     let mut state = AppState::default();
-    state.load_scene(&rprpr::scene::presets::preset("encircle-lambda-pi").unwrap()).unwrap();
+    state
+        .load_scene(&rprpr::scene::presets::preset("encircle-lambda-pi").unwrap())
+        .unwrap();
     let start = state.solutions()[state.selected()];
     state.play_path();
     assert!(state.is_playing());
@@ -194,4 +223,33 @@ fn playing_a_kinematic_preset_walks_its_path() {
     let end = state.solutions()[state.selected()];
     // Back at the start of the loop, the displayed mode is another one.
     assert!((end.phi.re - start.phi.re).abs() > 0.5);
+}
+
+#[test]
+fn dragging_a_base_joint_in_the_robot_view_changes_the_design() {
+    let layout = layout();
+    let mut state = AppState::default();
+    let rect = layout.rect_of(Panel::Robot).unwrap();
+    let ppp = layout.pixels_per_point;
+    let [a1_px, _] = rprpr::render::robot::base_joint_positions(&state.frame(), rect, ppp);
+    let mut pointer = Pointer::default();
+    pointer.press(&mut state, &layout, a1_px);
+    assert!(pointer.is_dragging());
+    let target = [a1_px[0] + 30.0, a1_px[1]];
+    // The base joint goes where the pointer is in the drawing as it was shown.
+    let expected = rprpr::render::robot::pixel_to_world(&state.frame(), rect, ppp, target)[0];
+    pointer.moved(&mut state, &layout, target);
+    pointer.release();
+    let d = state.design();
+    assert!(
+        (d.a1 - expected).abs() < 1e-9,
+        "a1 = {} expected {expected}",
+        d.a1
+    );
+    assert!(d.a1 > 0.4, "moved right");
+    assert_eq!(d.a2, -0.2);
+    // The quadruple points moved with it.
+    assert!((singular::lambda_pi(&d).l1 - (d.a1 + d.b1)).abs() < 1e-12);
+    assert!(state.undo());
+    assert_eq!(state.design(), Design::default());
 }

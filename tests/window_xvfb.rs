@@ -10,7 +10,9 @@ fn bin() -> &'static str {
 }
 
 fn load(path: &Path) -> image::RgbImage {
-    image::open(path).unwrap_or_else(|e| panic!("cannot read {}: {e}", path.display())).to_rgb8()
+    image::open(path)
+        .unwrap_or_else(|e| panic!("cannot read {}: {e}", path.display()))
+        .to_rgb8()
 }
 
 #[test]
@@ -20,7 +22,16 @@ fn the_window_shows_the_same_pixels_as_render_panel_all() {
     let (reference, shot) = (dir.join("reference.png"), dir.join("window.png"));
     let size = "1280x720";
     let status = Command::new(bin())
-        .args(["render", "--panel", "all", "--preset", "encircle-lambda-pi", "--size", size, "--out"])
+        .args([
+            "render",
+            "--panel",
+            "all",
+            "--preset",
+            "encircle-lambda-pi",
+            "--size",
+            size,
+            "--out",
+        ])
         .arg(&reference)
         .status()
         .expect("rprpr runs");
@@ -44,7 +55,11 @@ kill $pid; wait $pid 2>/dev/null; true"#,
         .args(["-a", "-s", "-screen 0 1280x720x24", "bash", "-c", &script])
         .output()
         .expect("xvfb-run is installed (./scripts/test installs it)");
-    assert!(shot.exists(), "no screenshot: {}", String::from_utf8_lossy(&output.stderr));
+    assert!(
+        shot.exists(),
+        "no screenshot: {}",
+        String::from_utf8_lossy(&output.stderr)
+    );
 
     let (a, b) = (load(&reference), load(&shot));
     assert_eq!(a.dimensions(), b.dimensions());
@@ -54,8 +69,15 @@ kill $pid; wait $pid 2>/dev/null; true"#,
         .filter(|(p, q)| p.0.iter().zip(q.0.iter()).any(|(x, y)| x.abs_diff(*y) > 8))
         .count();
     let share = differing as f64 / (a.width() * a.height()) as f64;
-    assert!(share < 0.005, "{:.3} % of the pixels differ between the window and render --panel all", share * 100.0);
+    assert!(
+        share < 0.005,
+        "{:.3} % of the pixels differ between the window and render --panel all",
+        share * 100.0
+    );
     // And the picture is not empty: the controls and the joint field are there.
     let distinct: std::collections::HashSet<[u8; 3]> = b.pixels().map(|p| p.0).collect();
-    assert!(distinct.len() > 200, "the window shows a nearly uniform picture");
+    assert!(
+        distinct.len() > 200,
+        "the window shows a nearly uniform picture"
+    );
 }

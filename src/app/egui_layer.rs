@@ -11,7 +11,13 @@ pub struct EguiLayer {
 impl EguiLayer {
     /// A painter for targets of `format`.
     pub fn new(gpu: &GpuContext, format: wgpu::TextureFormat) -> Self {
-        EguiLayer { renderer: egui_wgpu::Renderer::new(&gpu.device, format, egui_wgpu::RendererOptions::default()) }
+        EguiLayer {
+            renderer: egui_wgpu::Renderer::new(
+                &gpu.device,
+                format,
+                egui_wgpu::RendererOptions::default(),
+            ),
+        }
     }
 
     /// Uploads the textures egui created or changed this frame. Must run for every egui frame,
@@ -19,7 +25,8 @@ impl EguiLayer {
     pub fn update_textures(&mut self, gpu: &GpuContext, delta: &egui::TexturesDelta) {
         for (id, deltas) in &delta.set {
             for d in deltas {
-                self.renderer.update_texture(&gpu.device, &gpu.queue, *id, d);
+                self.renderer
+                    .update_texture(&gpu.device, &gpu.queue, *id, d);
             }
         }
     }
@@ -44,9 +51,14 @@ impl EguiLayer {
         output: egui::FullOutput,
     ) {
         let ppp = output.pixels_per_point;
-        let screen = egui_wgpu::ScreenDescriptor { size_in_pixels: size, pixels_per_point: ppp };
+        let screen = egui_wgpu::ScreenDescriptor {
+            size_in_pixels: size,
+            pixels_per_point: ppp,
+        };
         let primitives = ctx.tessellate(output.shapes, ppp);
-        let extra = self.renderer.update_buffers(&gpu.device, &gpu.queue, encoder, &primitives, &screen);
+        let extra =
+            self.renderer
+                .update_buffers(&gpu.device, &gpu.queue, encoder, &primitives, &screen);
         if !extra.is_empty() {
             gpu.queue.submit(extra);
         }
@@ -57,14 +69,18 @@ impl EguiLayer {
                     view,
                     depth_slice: None,
                     resolve_target: None,
-                    ops: wgpu::Operations { load: wgpu::LoadOp::Load, store: wgpu::StoreOp::Store },
+                    ops: wgpu::Operations {
+                        load: wgpu::LoadOp::Load,
+                        store: wgpu::StoreOp::Store,
+                    },
                 })],
                 depth_stencil_attachment: None,
                 timestamp_writes: None,
                 occlusion_query_set: None,
                 multiview_mask: None,
             });
-            self.renderer.render(&mut pass.forget_lifetime(), &primitives, &screen);
+            self.renderer
+                .render(&mut pass.forget_lifetime(), &primitives, &screen);
         }
     }
 }

@@ -4,7 +4,7 @@
 
 use super::picking;
 use super::state::{AppState, Tab};
-use crate::render::{Layout, Panel};
+use crate::render::{Layout, Panel, robot};
 
 /// Radius, in points, within which a click picks a solution marker.
 const PICK_RADIUS: f32 = 14.0;
@@ -18,6 +18,8 @@ enum Drag {
     Pose,
     /// Orbiting the phi cylinder's camera from the last pointer position.
     Orbit([f32; 2]),
+    /// Moving base joint A1 (0) or A2 (1) along the base.
+    Base(usize),
 }
 
 /// The state of the pointer between events.
@@ -73,7 +75,16 @@ impl Pointer {
             Panel::Phi => {
                 self.drag = Some(Drag::Orbit(pos));
             }
-            Panel::Robot | Panel::Controls | Panel::Plots => {}
+            Panel::Robot => {
+                let joints = robot::base_joint_positions(&frame, rect, ppp);
+                if let Some(which) =
+                    picking::nearest_marker(pos, PICK_RADIUS * ppp, joints.into_iter())
+                {
+                    state.checkpoint();
+                    self.drag = Some(Drag::Base(which));
+                }
+            }
+            Panel::Controls | Panel::Plots => {}
         }
     }
 
@@ -87,7 +98,8 @@ impl Pointer {
         match drag {
             Drag::Joints => {
                 if let Some(rect) = layout.rect_of(Panel::Joint) {
-                    let [l1, l2] = picking::to_data(&picking::joint_mapping(&frame, rect, ppp), pos);
+                    let [l1, l2] =
+                        picking::to_data(&picking::joint_mapping(&frame, rect, ppp), pos);
                     state.drag_joints(l1, l2);
                 }
             }
@@ -95,6 +107,12 @@ impl Pointer {
                 if let Some(rect) = layout.rect_of(Panel::Task) {
                     let [phi, y] = picking::to_data(&picking::task_mapping(&frame, rect, ppp), pos);
                     state.set_pose(y, phi.clamp(-std::f64::consts::PI, std::f64::consts::PI));
+                }
+            }
+            Drag::Base(which) => {
+                if let Some(rect) = layout.rect_of(Panel::Robot) {
+                    let [x, _] = robot::pixel_to_world(&frame, rect, ppp, pos);
+                    state.drag_base_joint(which, x);
                 }
             }
             Drag::Orbit(last) => {

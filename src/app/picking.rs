@@ -8,7 +8,11 @@ use std::f64::consts::PI;
 
 /// The panel under `pos` (target pixels) and its rectangle.
 pub fn panel_at(layout: &Layout, pos: [f32; 2]) -> Option<(Panel, Rect)> {
-    layout.panels.iter().find(|(_, r)| r.contains(pos)).map(|(p, r)| (*p, *r))
+    layout
+        .panels
+        .iter()
+        .find(|(_, r)| r.contains(pos))
+        .map(|(p, r)| (*p, *r))
 }
 
 /// Data coordinates of a pixel under `mapping` (the inverse of [`Mapping::to_px`]).
@@ -24,21 +28,31 @@ pub fn to_data(mapping: &Mapping, pos: [f32; 2]) -> [f64; 2] {
 /// The joint view's mapping for a panel rectangle.
 pub fn joint_mapping(frame: &Frame, panel: Rect, ppp: f32) -> Mapping {
     let plot = axes::plot_area(panel, ppp);
-    Mapping { rect: plot, range: joint::shown_range(frame, plot) }
+    Mapping {
+        rect: plot,
+        range: joint::shown_range(frame, plot),
+    }
 }
 
 /// The task view's mapping (phi horizontal over `[-pi, pi]`, y vertical).
 pub fn task_mapping(frame: &Frame, panel: Rect, ppp: f32) -> Mapping {
     let plot = axes::plot_area(panel, ppp);
     let [y_min, y_max] = frame.ranges.task_y;
-    Mapping { rect: plot, range: Range2::new(-PI, PI, y_min, y_max) }
+    Mapping {
+        rect: plot,
+        range: Range2::new(-PI, PI, y_min, y_max),
+    }
 }
 
 /// The complex y plane's mapping.
 pub fn y_plane_mapping(frame: &Frame, panel: Rect, ppp: f32) -> Mapping {
     let plot = axes::plot_area(panel, ppp);
     let r = frame.ranges.y_plane;
-    let range = if r.equal_aspect { r.range.fit_aspect(plot.w, plot.h, Anchor::Centre) } else { r.range };
+    let range = if r.equal_aspect {
+        r.range.fit_aspect(plot.w, plot.h, Anchor::Centre)
+    } else {
+        r.range
+    };
     Mapping { rect: plot, range }
 }
 
@@ -48,12 +62,28 @@ pub fn in_plot(mapping: &Mapping, pos: [f32; 2]) -> bool {
 }
 
 /// The solution whose marker in the y plane is nearest `pos`, within `radius` pixels.
-pub fn solution_in_y_plane(frame: &Frame, mapping: &Mapping, pos: [f32; 2], radius: f32) -> Option<usize> {
-    nearest_marker(pos, radius, frame.solutions.iter().map(|s| mapping.to_px(s.y.re, s.y.im)))
+pub fn solution_in_y_plane(
+    frame: &Frame,
+    mapping: &Mapping,
+    pos: [f32; 2],
+    radius: f32,
+) -> Option<usize> {
+    nearest_marker(
+        pos,
+        radius,
+        frame
+            .solutions
+            .iter()
+            .map(|s| mapping.to_px(s.y.re, s.y.im)),
+    )
 }
 
 /// Index of the marker nearest `pos` within `radius` pixels.
-pub fn nearest_marker(pos: [f32; 2], radius: f32, markers: impl Iterator<Item = [f32; 2]>) -> Option<usize> {
+pub fn nearest_marker(
+    pos: [f32; 2],
+    radius: f32,
+    markers: impl Iterator<Item = [f32; 2]>,
+) -> Option<usize> {
     markers
         .enumerate()
         .map(|(i, m)| (i, (m[0] - pos[0]).hypot(m[1] - pos[1])))

@@ -208,14 +208,21 @@ impl AppState {
 
     /// Recorded samples of the current simulation.
     pub fn samples(&self) -> &[Sample] {
-        self.simulation.as_ref().map(|s| s.samples.as_slice()).unwrap_or(&[])
+        self.simulation
+            .as_ref()
+            .map(|s| s.samples.as_slice())
+            .unwrap_or(&[])
     }
 
     /// Whether the robot, simulated, is now in a different assembly mode than it started in.
     pub fn mode_changed(&self) -> Option<bool> {
         let sim = self.simulation.as_ref()?;
         let end = sim.integrator.state();
-        Some(assembly::changed_between(&self.design, (sim.start.y, sim.start.phi), (end.y, end.phi)))
+        Some(assembly::changed_between(
+            &self.design,
+            (sim.start.y, sim.start.phi),
+            (end.y, end.phi),
+        ))
     }
 
     fn snapshot(&self) -> Snapshot {
@@ -337,8 +344,12 @@ impl AppState {
         self.scene_reference = None;
         self.reference_path.clear();
         if let Some(sim) = &mut self.simulation {
-            let reference = Reference::new(vec![Keyframe { t: 0.0, l1: self.reference[0], l2: self.reference[1] }])
-                .unwrap_or_default();
+            let reference = Reference::new(vec![Keyframe {
+                t: 0.0,
+                l1: self.reference[0],
+                l2: self.reference[1],
+            }])
+            .unwrap_or_default();
             sim.integrator.dynamics.reference = reference;
         }
         self.touch();
@@ -372,7 +383,10 @@ impl AppState {
             _ => return,
         }
         if let Ok(d) = d.validated() {
+            // Keep the robot's drawing still under the pointer while the base joint moves.
+            let robot = self.ranges.robot;
             self.set_design(d);
+            self.ranges.robot = robot;
         }
     }
 
@@ -428,7 +442,11 @@ impl AppState {
             let duration = reference.keyframes().last().map(|k| k.t).unwrap_or(0.0);
             self.running = false;
             self.simulation = None;
-            self.playback = Some(Playback { reference, time: 0.0, duration });
+            self.playback = Some(Playback {
+                reference,
+                time: 0.0,
+                duration,
+            });
             self.touch();
         }
     }
@@ -482,17 +500,30 @@ impl AppState {
         if !s.real {
             return false;
         }
-        let start = State { y: s.y.re, phi: s.phi.re, y_dot: 0.0, phi_dot: 0.0 };
+        let start = State {
+            y: s.y.re,
+            phi: s.phi.re,
+            y_dot: 0.0,
+            phi_dot: 0.0,
+        };
         let reference = match &self.scene_reference {
             Some(r) if !r.keyframes().is_empty() => r.clone(),
-            _ => Reference::new(vec![Keyframe { t: 0.0, l1: self.reference[0], l2: self.reference[1] }])
-                .unwrap_or_default(),
+            _ => Reference::new(vec![Keyframe {
+                t: 0.0,
+                l1: self.reference[0],
+                l2: self.reference[1],
+            }])
+            .unwrap_or_default(),
         };
         let dynamics = Dynamics::new(self.design, self.params, reference, &start);
         let mut integrator = Integrator::new(dynamics, start);
         let first = integrator.sample();
         integrator.advance_to(0.0);
-        self.simulation = Some(Simulation { integrator, samples: vec![first], start });
+        self.simulation = Some(Simulation {
+            integrator,
+            samples: vec![first],
+            start,
+        });
         true
     }
 
@@ -529,7 +560,11 @@ impl AppState {
         sim.integrator.dynamics.params = params;
         let target = sim.integrator.time() + dt;
         // Record samples at the fixed interval up to the frame's time.
-        let mut next = sim.samples.last().map(|s| s.t + SAMPLE_INTERVAL).unwrap_or(0.0);
+        let mut next = sim
+            .samples
+            .last()
+            .map(|s| s.t + SAMPLE_INTERVAL)
+            .unwrap_or(0.0);
         while next <= target + 1e-12 {
             sim.integrator.advance_to(next);
             sim.samples.push(sim.integrator.sample());

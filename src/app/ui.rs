@@ -24,15 +24,24 @@ pub const SHORTCUTS: &[(&str, &str)] = &[
     ("Ctrl +  /  Ctrl -", "larger / smaller text and lines"),
     ("Ctrl 0", "default size"),
     ("Ctrl Z", "undo the last change"),
-    ("Space", "run / pause the dynamics (or play the scene's path)"),
+    (
+        "Space",
+        "run / pause the dynamics (or play the scene's path)",
+    ),
     ("→  or  .", "step one frame"),
     ("Home", "reset the simulation"),
     ("1 … 6", "show solution 1 to 6 in the robot view"),
     ("T", "dark / light theme"),
     ("P", "time plots"),
-    ("drag in joint space", "move the joints (control tab: set the PD reference)"),
+    (
+        "drag in joint space",
+        "move the joints (control tab: set the PD reference)",
+    ),
     ("drag in task space", "move the pose (inverse kinematics)"),
-    ("click a solution", "in the y plane or on the φ cylinder: show it"),
+    (
+        "click a solution",
+        "in the y plane or on the φ cylinder: show it",
+    ),
     ("drag / scroll on the cylinder", "orbit / zoom"),
     ("drag A1 or A2", "in the robot view: move a base joint"),
 ];
@@ -66,8 +75,13 @@ pub fn show(ui: &mut egui::Ui, state: &mut AppState, rect: Rect, ppp: f32) -> Ve
     apply_style(&ctx, state.theme);
     let mut requests = Vec::new();
     shortcuts(&ctx, state, &mut requests);
-    let area = egui::Rect::from_min_size(egui::pos2(rect.x / ppp, rect.y / ppp), egui::vec2(rect.w / ppp, rect.h / ppp));
-    let builder = egui::UiBuilder::new().max_rect(area).layout(Layout::top_down(Align::Min));
+    let area = egui::Rect::from_min_size(
+        egui::pos2(rect.x / ppp, rect.y / ppp),
+        egui::vec2(rect.w / ppp, rect.h / ppp),
+    );
+    let builder = egui::UiBuilder::new()
+        .max_rect(area)
+        .layout(Layout::top_down(Align::Min));
     ui.scope_builder(builder, |ui| {
         egui::Frame::new()
             .fill(ui.visuals().panel_fill)
@@ -81,11 +95,13 @@ pub fn show(ui: &mut egui::Ui, state: &mut AppState, rect: Rect, ppp: f32) -> Ve
                 ui.separator();
                 tabs(ui, state);
                 ui.separator();
-                egui::ScrollArea::vertical().auto_shrink([false, false]).show(ui, |ui| match state.tab {
-                    Tab::Kinematics => kinematics_tab(ui, state),
-                    Tab::Geometry => geometry_tab(ui, state),
-                    Tab::Control => control_tab(ui, state),
-                });
+                egui::ScrollArea::vertical()
+                    .auto_shrink([false, false])
+                    .show(ui, |ui| match state.tab {
+                        Tab::Kinematics => kinematics_tab(ui, state),
+                        Tab::Geometry => geometry_tab(ui, state),
+                        Tab::Control => control_tab(ui, state),
+                    });
             });
     });
     if state.show_help {
@@ -141,7 +157,14 @@ fn shortcuts(ctx: &egui::Context, state: &mut AppState, requests: &mut Vec<Windo
         state.show_plots = !state.show_plots;
         state.mark_changed();
     }
-    let digits = [Key::Num1, Key::Num2, Key::Num3, Key::Num4, Key::Num5, Key::Num6];
+    let digits = [
+        Key::Num1,
+        Key::Num2,
+        Key::Num3,
+        Key::Num4,
+        Key::Num5,
+        Key::Num6,
+    ];
     for (k, key) in digits.into_iter().enumerate() {
         if pressed(key) {
             state.select(k);
@@ -178,13 +201,19 @@ fn menu_row(ui: &mut egui::Ui, state: &mut AppState, requests: &mut Vec<WindowRe
     ui.horizontal(|ui| {
         ui.menu_button("Presets", |ui| {
             for (name, description) in PRESETS {
-                let button = ui.button(RichText::new(*name).strong()).on_hover_text(*description);
+                let button = ui
+                    .button(RichText::new(*name).strong())
+                    .on_hover_text(*description);
                 ui.label(RichText::new(*description).small().weak());
                 if button.clicked()
                     && let Ok(scene) = preset(name)
                     && state.load_scene(&scene).is_ok()
                 {
-                    state.tab = if *name == "singular-transition" { Tab::Control } else { Tab::Kinematics };
+                    state.tab = if *name == "singular-transition" {
+                        Tab::Control
+                    } else {
+                        Tab::Kinematics
+                    };
                     state.caption = Some(description.split(':').next().unwrap_or(name).to_string());
                     ui.close();
                 }
@@ -192,11 +221,21 @@ fn menu_row(ui: &mut egui::Ui, state: &mut AppState, requests: &mut Vec<WindowRe
             }
         });
         ui.menu_button("View", |ui| {
-            if ui.checkbox(&mut state.show_plots, "Time plots (P)").changed() {
+            if ui
+                .checkbox(&mut state.show_plots, "Time plots (P)")
+                .changed()
+            {
                 state.mark_changed();
             }
             let dark = state.theme == Theme::Dark;
-            if ui.button(if dark { "Light theme (T)" } else { "Dark theme (T)" }).clicked() {
+            if ui
+                .button(if dark {
+                    "Light theme (T)"
+                } else {
+                    "Dark theme (T)"
+                })
+                .clicked()
+            {
                 toggle_theme(state);
             }
             if ui.button("Full screen (F11)").clicked() {
@@ -221,10 +260,18 @@ fn menu_row(ui: &mut egui::Ui, state: &mut AppState, requests: &mut Vec<WindowRe
                 state.mark_changed();
             }
         });
-        if ui.add_enabled(state.can_undo(), egui::Button::new("Undo")).on_hover_text("Ctrl Z").clicked() {
+        if ui
+            .add_enabled(state.can_undo(), egui::Button::new("Undo"))
+            .on_hover_text("Ctrl Z")
+            .clicked()
+        {
             state.undo();
         }
-        if ui.selectable_label(state.show_help, "Help").on_hover_text("F1").clicked() {
+        if ui
+            .selectable_label(state.show_help, "Help")
+            .on_hover_text("F1")
+            .clicked()
+        {
             state.show_help = !state.show_help;
             state.mark_changed();
         }
@@ -233,8 +280,16 @@ fn menu_row(ui: &mut egui::Ui, state: &mut AppState, requests: &mut Vec<WindowRe
 
 fn tabs(ui: &mut egui::Ui, state: &mut AppState) {
     ui.horizontal(|ui| {
-        for (tab, label) in [(Tab::Kinematics, "Kinematics"), (Tab::Geometry, "Geometry"), (Tab::Control, "Control")] {
-            if ui.selectable_label(state.tab == tab, RichText::new(label).strong()).clicked() && state.tab != tab {
+        for (tab, label) in [
+            (Tab::Kinematics, "Kinematics"),
+            (Tab::Geometry, "Geometry"),
+            (Tab::Control, "Control"),
+        ] {
+            if ui
+                .selectable_label(state.tab == tab, RichText::new(label).strong())
+                .clicked()
+                && state.tab != tab
+            {
                 state.tab = tab;
                 state.mark_changed();
             }
@@ -243,13 +298,23 @@ fn tabs(ui: &mut egui::Ui, state: &mut AppState) {
 }
 
 /// A slider with a number box for a length in metres; returns the new value when it changed.
-fn length_row(ui: &mut egui::Ui, label: &str, value: f64, range: std::ops::RangeInclusive<f64>) -> Option<f64> {
+fn length_row(
+    ui: &mut egui::Ui,
+    label: &str,
+    value: f64,
+    range: std::ops::RangeInclusive<f64>,
+) -> Option<f64> {
     let mut v = value;
     let changed = ui
         .horizontal(|ui| {
             ui.label(RichText::new(label).strong());
             let slider = ui.add(egui::Slider::new(&mut v, range).show_value(false));
-            let number = ui.add(egui::DragValue::new(&mut v).speed(0.002).max_decimals(4).suffix(" m"));
+            let number = ui.add(
+                egui::DragValue::new(&mut v)
+                    .speed(0.002)
+                    .max_decimals(4)
+                    .suffix(" m"),
+            );
             slider.changed() || number.changed()
         })
         .inner;
@@ -268,7 +333,13 @@ fn kinematics_tab(ui: &mut egui::Ui, state: &mut AppState) {
     ui.add_space(6.0);
     let real = state.real_count();
     if real == 0 {
-        ui.colored_label(ui.visuals().warn_fg_color, RichText::new("No real solution: outside R4 the robot cannot be assembled with these lengths.").strong());
+        ui.colored_label(
+            ui.visuals().warn_fg_color,
+            RichText::new(
+                "No real solution: outside R4 the robot cannot be assembled with these lengths.",
+            )
+            .strong(),
+        );
     } else {
         ui.label(format!("{real} real assembly modes; 2 complex solutions."));
     }
@@ -294,7 +365,11 @@ fn kinematics_tab(ui: &mut egui::Ui, state: &mut AppState) {
         ui.add_space(6.0);
         ui.horizontal(|ui| {
             ui.label(format!("Scene: {name}"));
-            let label = if state.is_playing() { "Stop" } else { "Play path" };
+            let label = if state.is_playing() {
+                "Stop"
+            } else {
+                "Play path"
+            };
             if ui.button(label).on_hover_text("Space").clicked() {
                 if state.is_playing() {
                     state.reset();
@@ -334,8 +409,15 @@ fn geometry_tab(ui: &mut egui::Ui, state: &mut AppState) {
         }
     }
     ui.add_space(6.0);
-    for (name, q) in [("λ₀", singular::lambda_0(&state.design())), ("λπ", singular::lambda_pi(&state.design()))] {
-        let verdict = if q.enclosable { "inside R4: can be encircled" } else { "on the curve: cannot be encircled" };
+    for (name, q) in [
+        ("λ₀", singular::lambda_0(&state.design())),
+        ("λπ", singular::lambda_pi(&state.design())),
+    ] {
+        let verdict = if q.enclosable {
+            "inside R4: can be encircled"
+        } else {
+            "on the curve: cannot be encircled"
+        };
         ui.label(format!("{name} = ({:.3}, {:.3}) m, {verdict}", q.l1, q.l2));
     }
 }
@@ -345,21 +427,32 @@ fn control_tab(ui: &mut egui::Ui, state: &mut AppState) {
     let mut p = state.params;
     let mut gravity_on = p.gravity > 0.0;
     let mut changed = false;
-    egui::Grid::new("control-grid").num_columns(2).spacing([12.0, 6.0]).show(ui, |ui| {
-        let mut row = |ui: &mut egui::Ui, label: &str, value: &mut f64, speed: f64, suffix: &str| {
-            ui.label(label);
-            changed |= ui.add(egui::DragValue::new(value).speed(speed).range(0.0..=1e5).suffix(suffix)).changed();
+    egui::Grid::new("control-grid")
+        .num_columns(2)
+        .spacing([12.0, 6.0])
+        .show(ui, |ui| {
+            let mut row =
+                |ui: &mut egui::Ui, label: &str, value: &mut f64, speed: f64, suffix: &str| {
+                    ui.label(label);
+                    changed |= ui
+                        .add(
+                            egui::DragValue::new(value)
+                                .speed(speed)
+                                .range(0.0..=1e5)
+                                .suffix(suffix),
+                        )
+                        .changed();
+                    ui.end_row();
+                };
+            row(ui, "mass", &mut p.mass, 0.01, " kg");
+            row(ui, "slider mass", &mut p.slider_mass, 0.01, " kg");
+            row(ui, "friction", &mut p.friction, 0.05, " N s/m");
+            row(ui, "kp", &mut p.kp, 5.0, " N/m");
+            row(ui, "kd", &mut p.kd, 0.5, " N s/m");
+            ui.label("gravity");
+            changed |= ui.checkbox(&mut gravity_on, "9.81 m/s²").changed();
             ui.end_row();
-        };
-        row(ui, "mass", &mut p.mass, 0.01, " kg");
-        row(ui, "slider mass", &mut p.slider_mass, 0.01, " kg");
-        row(ui, "friction", &mut p.friction, 0.05, " N s/m");
-        row(ui, "kp", &mut p.kp, 5.0, " N/m");
-        row(ui, "kd", &mut p.kd, 0.5, " N s/m");
-        ui.label("gravity");
-        changed |= ui.checkbox(&mut gravity_on, "9.81 m/s²").changed();
-        ui.end_row();
-    });
+        });
     if changed {
         p.gravity = if gravity_on { 9.81 } else { 0.0 };
         if let Ok(valid) = p.validated() {
@@ -372,15 +465,33 @@ fn control_tab(ui: &mut egui::Ui, state: &mut AppState) {
     ui.horizontal(|ui| {
         ui.label("reference");
         let (mut a, mut b) = (r1, r2);
-        let ca = ui.add(egui::DragValue::new(&mut a).speed(0.002).range(0.0..=10.0).suffix(" m")).changed();
-        let cb = ui.add(egui::DragValue::new(&mut b).speed(0.002).range(0.0..=10.0).suffix(" m")).changed();
+        let ca = ui
+            .add(
+                egui::DragValue::new(&mut a)
+                    .speed(0.002)
+                    .range(0.0..=10.0)
+                    .suffix(" m"),
+            )
+            .changed();
+        let cb = ui
+            .add(
+                egui::DragValue::new(&mut b)
+                    .speed(0.002)
+                    .range(0.0..=10.0)
+                    .suffix(" m"),
+            )
+            .changed();
         if ca || cb {
             state.set_reference(a, b);
         }
     });
     ui.horizontal(|ui| {
         let run_label = if state.is_running() { "Pause" } else { "Run" };
-        if ui.button(RichText::new(run_label).strong()).on_hover_text("Space").clicked() {
+        if ui
+            .button(RichText::new(run_label).strong())
+            .on_hover_text("Space")
+            .clicked()
+        {
             if state.is_running() {
                 state.pause();
             } else {
@@ -396,10 +507,16 @@ fn control_tab(ui: &mut egui::Ui, state: &mut AppState) {
     });
     match (state.time(), state.mode_changed()) {
         (Some(t), Some(changed)) => {
-            ui.label(format!("t = {t:.2} s   assembly mode {}", if changed { "CHANGED" } else { "unchanged" }));
+            ui.label(format!(
+                "t = {t:.2} s   assembly mode {}",
+                if changed { "CHANGED" } else { "unchanged" }
+            ));
         }
         _ if !state.selected_is_real() => {
-            ui.colored_label(ui.visuals().warn_fg_color, "Select a real assembly mode to simulate.");
+            ui.colored_label(
+                ui.visuals().warn_fg_color,
+                "Select a real assembly mode to simulate.",
+            );
         }
         _ => {
             ui.label("Not started.");
@@ -415,13 +532,16 @@ fn help_overlay(ctx: &egui::Context, state: &mut AppState) {
         .resizable(false)
         .anchor(egui::Align2::CENTER_CENTER, egui::vec2(0.0, 0.0))
         .show(ctx, |ui| {
-            egui::Grid::new("help-grid").num_columns(2).spacing([24.0, 8.0]).show(ui, |ui| {
-                for (keys, what) in SHORTCUTS {
-                    ui.label(RichText::new(*keys).strong().monospace());
-                    ui.label(*what);
-                    ui.end_row();
-                }
-            });
+            egui::Grid::new("help-grid")
+                .num_columns(2)
+                .spacing([24.0, 8.0])
+                .show(ui, |ui| {
+                    for (keys, what) in SHORTCUTS {
+                        ui.label(RichText::new(*keys).strong().monospace());
+                        ui.label(*what);
+                        ui.end_row();
+                    }
+                });
         });
     if !open {
         state.show_help = false;

@@ -58,10 +58,19 @@ struct WindowApp {
 
 /// Opens the window on `state` and runs until it is closed.
 /// `size` is the initial drawing area in physical pixels (default 1600x900 logical).
-pub fn run(state: AppState, preference: BackendPreference, size: Option<[u32; 2]>, verbose: bool) -> Result<(), WindowError> {
-    let has_display = ["DISPLAY", "WAYLAND_DISPLAY"].iter().any(|v| std::env::var_os(v).is_some_and(|s| !s.is_empty()));
+pub fn run(
+    state: AppState,
+    preference: BackendPreference,
+    size: Option<[u32; 2]>,
+    verbose: bool,
+) -> Result<(), WindowError> {
+    let has_display = ["DISPLAY", "WAYLAND_DISPLAY"]
+        .iter()
+        .any(|v| std::env::var_os(v).is_some_and(|s| !s.is_empty()));
     if !has_display && cfg!(all(unix, not(target_os = "macos"))) {
-        return Err(WindowError::NoDisplay("DISPLAY and WAYLAND_DISPLAY are not set".into()));
+        return Err(WindowError::NoDisplay(
+            "DISPLAY and WAYLAND_DISPLAY are not set".into(),
+        ));
     }
     let event_loop = EventLoop::new().map_err(|e| WindowError::NoDisplay(e.to_string()))?;
     let mut app = WindowApp {
@@ -78,7 +87,9 @@ pub fn run(state: AppState, preference: BackendPreference, size: Option<[u32; 2]
         last_cursor: None,
         size,
     };
-    event_loop.run_app(&mut app).map_err(|e| WindowError::Graphics(e.to_string()))?;
+    event_loop
+        .run_app(&mut app)
+        .map_err(|e| WindowError::Graphics(e.to_string()))?;
     match app.error {
         Some(e) => Err(e),
         None => Ok(()),
@@ -94,18 +105,34 @@ impl WindowApp {
         if let Some([w, h]) = self.size {
             attributes = attributes.with_inner_size(winit::dpi::PhysicalSize::new(w, h));
         }
-        let window = Arc::new(event_loop.create_window(attributes).map_err(|e| WindowError::Graphics(e.to_string()))?);
-        let mut desc = wgpu::InstanceDescriptor::new_with_display_handle(Box::new(self.display.clone()));
+        let window = Arc::new(
+            event_loop
+                .create_window(attributes)
+                .map_err(|e| WindowError::Graphics(e.to_string()))?,
+        );
+        let mut desc =
+            wgpu::InstanceDescriptor::new_with_display_handle(Box::new(self.display.clone()));
         desc.backends = self.preference.instance_backends();
         let instance = wgpu::Instance::new(desc);
-        let surface = instance.create_surface(window.clone()).map_err(|e| WindowError::Graphics(e.to_string()))?;
-        let gpu = pollster::block_on(GpuContext::with_instance(instance, self.preference, Some(&surface)))
+        let surface = instance
+            .create_surface(window.clone())
             .map_err(|e| WindowError::Graphics(e.to_string()))?;
+        let gpu = pollster::block_on(GpuContext::with_instance(
+            instance,
+            self.preference,
+            Some(&surface),
+        ))
+        .map_err(|e| WindowError::Graphics(e.to_string()))?;
         if self.verbose {
             eprintln!("rprpr: adapter {}", gpu.describe());
         }
         let caps = surface.get_capabilities(&gpu.adapter);
-        let format = caps.formats.iter().copied().find(|f| f.is_srgb()).unwrap_or(caps.formats[0]);
+        let format = caps
+            .formats
+            .iter()
+            .copied()
+            .find(|f| f.is_srgb())
+            .unwrap_or(caps.formats[0]);
         let mut usage = wgpu::TextureUsages::RENDER_ATTACHMENT;
         if caps.usages.contains(wgpu::TextureUsages::COPY_DST) {
             usage |= wgpu::TextureUsages::COPY_DST;
@@ -125,7 +152,8 @@ impl WindowApp {
         if size.width > 0 && size.height > 0 {
             surface.configure(&gpu.device, &config);
         }
-        let renderer = Renderer::new(&gpu, format).map_err(|e| WindowError::Graphics(e.to_string()))?;
+        let renderer =
+            Renderer::new(&gpu, format).map_err(|e| WindowError::Graphics(e.to_string()))?;
         let egui_layer = EguiLayer::new(&gpu, format);
         let egui_ctx = egui::Context::default();
         let egui_state = egui_winit::State::new(
@@ -137,7 +165,17 @@ impl WindowApp {
             Some(gpu.max_texture_side() as usize),
         );
         let layout = frame::layout(&self.state, config.width, config.height);
-        Ok(Graphics { window, surface, config, gpu, renderer, egui_layer, egui_ctx, egui_state, layout })
+        Ok(Graphics {
+            window,
+            surface,
+            config,
+            gpu,
+            renderer,
+            egui_layer,
+            egui_ctx,
+            egui_state,
+            layout,
+        })
     }
 
     fn redraw(&mut self, event_loop: &ActiveEventLoop) {
@@ -164,12 +202,16 @@ impl WindowApp {
         let textures_delta = output.textures_delta.clone();
         let platform = output.platform_output.clone();
         g.egui_state.handle_platform_output(&g.window, platform);
-        let repaint_soon = output.viewport_output.get(&egui::ViewportId::ROOT).is_some_and(|v| v.repaint_delay.is_zero());
+        let repaint_soon = output
+            .viewport_output
+            .get(&egui::ViewportId::ROOT)
+            .is_some_and(|v| v.repaint_delay.is_zero());
         for request in requests {
             match request {
                 WindowRequest::ToggleFullscreen => {
                     self.fullscreen = !self.fullscreen;
-                    g.window.set_fullscreen(self.fullscreen.then_some(Fullscreen::Borderless(None)));
+                    g.window
+                        .set_fullscreen(self.fullscreen.then_some(Fullscreen::Borderless(None)));
                 }
                 WindowRequest::Quit => event_loop.exit(),
             }
@@ -177,17 +219,31 @@ impl WindowApp {
         // The UI may have changed the layout (time plots, UI scale).
         g.layout = frame::layout(&self.state, size.width, size.height);
         let renderer = &g.renderer;
-        g.layout.panels.retain(|(p, _)| *p == crate::render::Panel::Controls || renderer.has_view(*p));
+        g.layout
+            .panels
+            .retain(|(p, _)| *p == crate::render::Panel::Controls || renderer.has_view(*p));
         let Some(texture) = acquire(g) else {
             g.egui_layer.free_textures(&textures_delta);
             g.window.request_redraw();
             return;
         };
-        let view = texture.texture.create_view(&wgpu::TextureViewDescriptor::default());
+        let view = texture
+            .texture
+            .create_view(&wgpu::TextureViewDescriptor::default());
         let frame = self.state.frame();
-        match g.renderer.render(&g.gpu, &texture.texture, &view, &frame, &g.layout) {
+        match g
+            .renderer
+            .render(&g.gpu, &texture.texture, &view, &frame, &g.layout)
+        {
             Ok(mut encoder) => {
-                g.egui_layer.paint(&g.gpu, &g.egui_ctx, &mut encoder, &view, [size.width, size.height], output);
+                g.egui_layer.paint(
+                    &g.gpu,
+                    &g.egui_ctx,
+                    &mut encoder,
+                    &view,
+                    [size.width, size.height],
+                    output,
+                );
                 g.gpu.queue.submit([encoder.finish()]);
                 g.window.pre_present_notify();
                 g.gpu.queue.present(texture);
@@ -228,7 +284,8 @@ impl ApplicationHandler for WindowApp {
             return;
         };
         let response = g.egui_state.on_window_event(&g.window, &event);
-        let over_controls = g.egui_ctx.is_pointer_over_egui() || g.egui_ctx.egui_wants_pointer_input();
+        let over_controls =
+            g.egui_ctx.is_pointer_over_egui() || g.egui_ctx.egui_wants_pointer_input();
         let before = self.state.revision();
         match event {
             WindowEvent::CloseRequested => event_loop.exit(),
@@ -236,18 +293,28 @@ impl ApplicationHandler for WindowApp {
                 self.redraw(event_loop);
                 return;
             }
-            WindowEvent::Resized(_) | WindowEvent::ScaleFactorChanged { .. } => g.window.request_redraw(),
+            WindowEvent::Resized(_) | WindowEvent::ScaleFactorChanged { .. } => {
+                g.window.request_redraw()
+            }
             WindowEvent::CursorMoved { position, .. } => {
                 let pos = Self::pointer_position(g, position);
                 self.pointer.moved(&mut self.state, &g.layout, pos);
                 self.last_cursor = Some(pos);
             }
-            WindowEvent::MouseInput { state: ElementState::Pressed, button: MouseButton::Left, .. } => {
+            WindowEvent::MouseInput {
+                state: ElementState::Pressed,
+                button: MouseButton::Left,
+                ..
+            } => {
                 if !over_controls && let Some(pos) = self.last_cursor {
                     self.pointer.press(&mut self.state, &g.layout, pos);
                 }
             }
-            WindowEvent::MouseInput { state: ElementState::Released, button: MouseButton::Left, .. } => {
+            WindowEvent::MouseInput {
+                state: ElementState::Released,
+                button: MouseButton::Left,
+                ..
+            } => {
                 self.pointer.release();
             }
             WindowEvent::MouseWheel { delta, .. } => {
@@ -298,7 +365,9 @@ fn acquire(g: &mut Graphics) -> Option<wgpu::SurfaceTexture> {
                     g.surface = surface;
                     g.surface.configure(&g.gpu.device, &g.config);
                 }
-                Err(e) => eprintln!("rprpr: the window's surface was lost and cannot be recreated: {e}"),
+                Err(e) => {
+                    eprintln!("rprpr: the window's surface was lost and cannot be recreated: {e}")
+                }
             }
             None
         }

@@ -70,7 +70,9 @@ enum Command {
 pub fn main() -> std::process::ExitCode {
     let cli = Cli::parse();
     let design = cli.design.map(|d| d.0).unwrap_or_default();
-    let command = cli.command.unwrap_or(Command::Window(window::WindowArgs::default()));
+    let command = cli
+        .command
+        .unwrap_or(Command::Window(window::WindowArgs::default()));
     let result = match command {
         Command::Window(a) => window::run(cli.design.map(|d| d.0), a),
         Command::Fk(a) => kinematics::fk(&design, a),

@@ -3,6 +3,7 @@
 use super::args::{SizeArg, ViewArg};
 use super::field::{OUTSIDE_COLOUR, R4_COLOUR};
 use super::{CliError, CliResult, json, load_scene};
+use crate::model::dynamics::{Dynamics, simulate};
 use crate::model::{Design, fk, ik};
 use crate::render::{
     BackendPreference, BareColours, Frame, Layout, OffscreenRenderer, Panel, Range2, Theme,
@@ -136,7 +137,10 @@ pub fn run(design: Option<Design>, a: RenderArgs) -> CliResult {
     }
     let (width, height) = (a.size.width, a.size.height);
     let layout = layout_for(&a, width, height)?;
-    let frame = frame_for(design, &a)?;
+    let mut frame = frame_for(design, &a)?;
+    if layout.rect_of(Panel::Plots).is_some() {
+        frame.samples = simulate_scene(design, &a)?;
+    }
 
     let mut r = OffscreenRenderer::new(BackendPreference::from_env().unwrap_or_default())?;
     if a.verbose {
@@ -298,6 +302,34 @@ fn frame_for(design: Option<Design>, a: &RenderArgs) -> Result<Frame, CliError> 
     Ok(frame)
 }
 
+/// The dynamics of the scene given (`--scene` or `--preset`, with `--design` applied), for the
+/// time plots; no samples without a scene.
+fn simulate_scene(
+    design: Option<Design>,
+    a: &RenderArgs,
+) -> Result<Vec<crate::model::dynamics::Sample>, CliError> {
+    if a.scene.is_none() && a.preset.is_none() {
+        return Ok(Vec::new());
+    }
+    let mut scene = load_scene(a.scene.as_ref(), a.preset.as_deref())?;
+    if let Some(d) = design {
+        scene.design = d;
+    }
+    let start = scene.start_state()?;
+    let dynamics = Dynamics::new(
+        scene.design,
+        scene.dynamics,
+        scene.reference.clone(),
+        &start,
+    );
+    Ok(simulate(
+        dynamics,
+        start,
+        scene.duration,
+        scene.sample_interval,
+    ))
+}
+
 /// Index of the real solution nearest to the pose `(y, phi)`.
 fn nearest_solution(frame: &Frame, y: f64, phi: f64) -> usize {
     let distance = |i: usize| {
@@ -332,22 +364,6 @@ fn ms(d: Duration) -> f64 {
     d.as_secs_f64() * 1e3
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn panel_lists_parse() {
-        assert_eq!("all".parse::<PanelArg>(), Ok(PanelArg::All));
-        assert_eq!(
-            "joint, y,joint".parse::<PanelArg>(),
-            Ok(PanelArg::Some(vec![Panel::Joint, Panel::YPlane]))
-        );
-        let e = "joints".parse::<PanelArg>().unwrap_err();
-        assert!(e.contains("unknown panel 'joints'"), "{e}");
-    }
-}
-
 /// `--panel all`: the whole application frame, controls included, exactly as the window
 /// (`rprpr window` with the same scene or preset) shows it.
 fn run_full_frame(design: Option<Design>, a: &RenderArgs) -> CliResult {
@@ -360,7 +376,9 @@ fn run_full_frame(design: Option<Design>, a: &RenderArgs) -> CliResult {
     }
     if let Some(k) = a.select {
         if !(1..=6).contains(&k) {
-            return Err(CliError(format!("--select {k}: there are six solutions, give 1 to 6")));
+            return Err(CliError(format!(
+                "--select {k}: there are six solutions, give 1 to 6"
+            )));
         }
         state.select(k - 1);
     }
@@ -372,26 +390,40 @@ fn run_full_frame(design: Option<Design>, a: &RenderArgs) -> CliResult {
         state.caption = a.caption.clone();
     }
     if a.view.is_some() {
-        return Err(CliError("--view applies to --panel joint; the full frame frames the joint space itself".into()));
+        return Err(CliError(
+            "--view applies to --panel joint; the full frame frames the joint space itself".into(),
+        ));
     }
     let (width, height) = (a.size.width, a.size.height);
-    let mut r = crate::app::offscreen::AppRenderer::new(BackendPreference::from_env().unwrap_or_default())?;
+    let mut r =
+        crate::app::offscreen::AppRenderer::new(BackendPreference::from_env().unwrap_or_default())?;
     if a.verbose {
         eprintln!("adapter: {}", r.offscreen.gpu.describe());
     }
     let max = r.offscreen.gpu.max_texture_side();
     if width > max || height > max {
-        return Err(CliError(format!("--size {width}x{height}: this device allows at most {max} pixels a side")));
+        return Err(CliError(format!(
+            "--size {width}x{height}: this device allows at most {max} pixels a side"
+        )));
     }
     let mut pixels = Vec::new();
     r.render_into(&mut state, width, height, &mut pixels)?;
-    image::save_buffer_with_format(&a.out, &pixels, width, height, image::ExtendedColorType::Rgba8, image::ImageFormat::Png)
-        .map_err(|e| CliError(format!("cannot write {}: {e}", a.out.display())))?;
+    image::save_buffer_with_format(
+        &a.out,
+        &pixels,
+        width,
+        height,
+        image::ExtendedColorType::Rgba8,
+        image::ImageFormat::Png,
+    )
+    .map_err(|e| CliError(format!("cannot write {}: {e}", a.out.display())))?;
     let Some(n) = a.frames else {
         return Ok(());
     };
     let frame_time = median_time(n, || r.render_into(&mut state, width, height, &mut pixels))?;
-    let clear_time = median_time(n, || r.offscreen.clear_only_into(width, height, &mut pixels))?;
+    let clear_time = median_time(n, || {
+        r.offscreen.clear_only_into(width, height, &mut pixels)
+    })?;
     let (frame_ms, clear_ms) = (ms(frame_time), ms(clear_time));
     if a.json {
         json::print(&json!({
@@ -412,4 +444,20 @@ fn run_full_frame(design: Option<Design>, a: &RenderArgs) -> CliResult {
         );
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn panel_lists_parse() {
+        assert_eq!("all".parse::<PanelArg>(), Ok(PanelArg::All));
+        assert_eq!(
+            "joint, y,joint".parse::<PanelArg>(),
+            Ok(PanelArg::Some(vec![Panel::Joint, Panel::YPlane]))
+        );
+        let e = "joints".parse::<PanelArg>().unwrap_err();
+        assert!(e.contains("unknown panel 'joints'"), "{e}");
+    }
 }

@@ -26,7 +26,11 @@ pub struct WindowArgs {
 }
 
 /// The application's starting state for these arguments.
-pub fn initial_state(design: Option<Design>, scene: Option<&PathBuf>, preset: Option<&str>) -> Result<AppState, CliError> {
+pub fn initial_state(
+    design: Option<Design>,
+    scene: Option<&PathBuf>,
+    preset: Option<&str>,
+) -> Result<AppState, CliError> {
     let mut state = AppState::new(design.unwrap_or_default());
     if scene.is_some() || preset.is_some() {
         let mut scene = load_scene(scene, preset)?;
@@ -37,7 +41,14 @@ pub fn initial_state(design: Option<Design>, scene: Option<&PathBuf>, preset: Op
         if scene.name == "singular-transition" {
             state.tab = Tab::Control;
         }
-        state.caption = Some(scene.description.split(':').next().unwrap_or(&scene.name).to_string());
+        state.caption = Some(
+            scene
+                .description
+                .split(':')
+                .next()
+                .unwrap_or(&scene.name)
+                .to_string(),
+        );
     }
     Ok(state)
 }

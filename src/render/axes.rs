@@ -154,8 +154,11 @@ fn ticks(
     length_px: f32,
     ppp: f32,
 ) -> (Vec<(f64, String)>, f64) {
-    // About one tick per 90 points of axis.
-    let target = ((length_px / (90.0 * ppp)).round() as usize).clamp(2, 10);
+    // About one tick per 90 points of axis, but three on a short axis (from 100 points) so
+    // that a 1-2-5 step still leaves more than one labelled tick.
+    let per_90 = (length_px / (90.0 * ppp)).round() as usize;
+    let short = ((length_px / (33.0 * ppp)) as usize).min(3);
+    let target = per_90.max(short).clamp(2, 10);
     match format {
         TickFormat::Decimal => {
             let (values, step) = nice_ticks(min, max, target);
