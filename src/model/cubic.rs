@@ -70,7 +70,7 @@ fn polish_complex(c: &[f64; 4], mut x: Complex64, max_step: f64) -> Complex64 {
             break;
         }
         let step = f / df;
-        if !(step.norm() < max_step) {
+        if !(step.norm_sqr() < max_step * max_step) {
             break;
         }
         let next = x - step;

@@ -125,6 +125,13 @@ pub fn angle_of(c: Complex64, s: Complex64) -> Complex64 {
 
 /// Wraps an angle into `(-pi, pi]`.
 pub fn wrap_angle(a: f64) -> f64 {
+    // Angles from atan2 are already in [-pi, pi]: handle that without a division.
+    if a > -PI && a <= PI {
+        return a;
+    }
+    if a == -PI {
+        return PI;
+    }
     let w = a.rem_euclid(2.0 * PI);
     if w > PI { w - 2.0 * PI } else { w }
 }

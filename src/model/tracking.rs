@@ -70,6 +70,17 @@ fn separations_sqr(points: &[Point; 6], inv_scale: f64) -> [f64; 6] {
     sep
 }
 
+/// The implicit derivative of a solution along `dl`, in real arithmetic when the solution is
+/// real (four times cheaper, and most tracked solutions are real inside R4).
+#[inline]
+fn derivative(d: &Design, l: [f64; 2], x: Point, dl: [f64; 2]) -> Option<Point> {
+    if x.iter().all(|z| z.im == 0.0) {
+        tangent(d, l[0], l[1], x.map(|z| z.re), dl).map(|v| v.map(|r| Complex64::new(r, 0.0)))
+    } else {
+        tangent(d, l[0], l[1], x, dl)
+    }
+}
+
 /// `x + dx`, or `x` itself where the derivative does not exist (at a singularity).
 #[inline]
 fn predict(x: &Point, dx: Option<Point>) -> Point {
@@ -146,7 +157,8 @@ impl Tracker {
         };
         while let Some((t0, t1)) = pending.pop() {
             let target = at(t1);
-            let length = (target[0] - self.l[0]).hypot(target[1] - self.l[1]);
+            let (dx, dy) = (target[0] - self.l[0], target[1] - self.l[1]);
+            let length = (dx * dx + dy * dy).sqrt();
             if length == 0.0 {
                 continue;
             }
@@ -183,7 +195,7 @@ impl Tracker {
         let now: [Point; 6] = self.current.map(|s| s.algebraic());
         let there: [Point; 6] = next.map(|s| s.algebraic());
         let predicted: [Point; 6] =
-            now.map(|x| predict(&x, tangent(&d, self.l[0], self.l[1], x, h)));
+            now.map(|x| predict(&x, derivative(&d, self.l, x, h)));
 
         // Nearest exact solution to each prediction; the matching must be a bijection.
         let mut matched = [usize::MAX; 6];
@@ -223,7 +235,7 @@ impl Tracker {
             let back = [-h[0], -h[1]];
             for i in (0..6).filter(|_| !confident) {
                 let j = matched[i];
-                let Some(dx_back) = tangent(&d, target[0], target[1], there[j], back) else {
+                let Some(dx_back) = derivative(&d, target, there[j], back) else {
                     return false;
                 };
                 let error = distance_sqr(&predict(&there[j], Some(dx_back)), &now[i], inv_scale);
