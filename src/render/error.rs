@@ -59,7 +59,7 @@ impl fmt::Display for RenderError {
             Self::Font(msg) => write!(f, "the embedded font could not be loaded: {msg}"),
             Self::NotImplemented(what) => write!(
                 f,
-                "the {what} is not implemented yet; the panels available are joint, task and y"
+                "the {what} is not implemented yet; the panels available are joint, task, phi and y"
             ),
         }
     }

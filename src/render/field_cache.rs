@@ -6,6 +6,10 @@
 //! of that, while the field changes only when the design or the view does, not when the joint
 //! point moves. The pixels are the same either way: the field is still computed by the GPU,
 //! per pixel, at the target's resolution; nothing is computed on the CPU or uploaded.
+//!
+//! A cache made by [`FieldCache::with_depth`] also owns a depth texture of the same size,
+//! cleared with the image: that is how a 3D view (the phi cylinder) gets a depth buffer of
+//! its own, sized to its panel, without the frame's pass needing one.
 
 use super::error::RenderError;
 use super::layout::Rect;
@@ -67,6 +71,14 @@ impl BlitPipeline {
     }
 }
 
+/// The views a cache image is drawn through: its colour and, with
+/// [`FieldCache::with_depth`], a depth texture of the same size.
+#[derive(Debug)]
+struct Attachments {
+    colour: wgpu::TextureView,
+    depth: Option<wgpu::TextureView>,
+}
+
 /// The cached image of one field and where it goes this frame.
 #[derive(Debug)]
 pub struct FieldCache {
@@ -74,6 +86,12 @@ pub struct FieldCache {
     params: wgpu::Buffer,
     /// The cache texture, its bind group and its size; made again only when the size changes.
     image: Option<(wgpu::Texture, wgpu::BindGroup, [u32; 2])>,
+    /// What the image is drawn through; made with it.
+    attachments: Option<Attachments>,
+    /// Whether the image has a depth attachment.
+    depth: bool,
+    /// What the image is cleared to before each redraw.
+    clear: wgpu::Color,
     /// What the cached image was drawn from (the field's uniform bytes); empty when stale.
     key: Vec<u8>,
     /// Where the image goes this frame, in whole target pixels.
@@ -96,12 +114,35 @@ impl FieldCache {
                 mapped_at_creation: false,
             }),
             image: None,
+            attachments: None,
+            depth: false,
+            clear: wgpu::Color::TRANSPARENT,
             key: Vec::new(),
             rect: Rect::new(0.0, 0.0, 0.0, 0.0),
             target: [1, 1],
             redraws: 0,
             copied: false,
         }
+    }
+
+    /// An empty cache whose image comes with a depth attachment ([`Self::DEPTH_FORMAT`],
+    /// cleared to 1, the far plane, before each redraw): pipelines drawing into it must use
+    /// that depth format.
+    pub fn with_depth(device: &wgpu::Device, blit: &BlitPipeline) -> Self {
+        FieldCache {
+            depth: true,
+            ..FieldCache::new(device, blit)
+        }
+    }
+
+    /// The depth format of caches made by [`Self::with_depth`].
+    pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
+
+    /// Sets what the image is cleared to before each redraw (transparent unless set; the
+    /// colour is part of what the caller's key must cover). An opaque colour lets the image be
+    /// copied over the target as it stands.
+    pub fn set_clear(&mut self, colour: wgpu::Color) {
+        self.clear = colour;
     }
 
     /// How many times the field has been drawn into the cache (for tests and diagnostics).
@@ -128,7 +169,9 @@ impl FieldCache {
             return;
         }
         if self.image.as_ref().is_none_or(|(_, _, s)| *s != size) {
-            self.image = Some(self.create_image(cx.device, size));
+            let (image, attachments) = self.create_image(cx.device, size);
+            self.image = Some(image);
+            self.attachments = Some(attachments);
             self.key.clear();
         }
         let params = Params {
@@ -140,17 +183,45 @@ impl FieldCache {
         if self.key == key {
             return;
         }
-        let Some((texture, _, _)) = &self.image else {
+        let Some(Attachments {
+            colour: view,
+            depth,
+        }) = &self.attachments
+        else {
             return;
         };
-        let view = texture.create_view(&wgpu::TextureViewDescriptor::default());
         let mut encoder = cx
             .device
             .create_command_encoder(&wgpu::CommandEncoderDescriptor {
                 label: Some("field cache"),
             });
         {
-            let mut pass = super::begin_clear_pass(&mut encoder, &view, wgpu::Color::TRANSPARENT);
+            let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+                label: Some("field cache pass"),
+                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                    view,
+                    depth_slice: None,
+                    resolve_target: None,
+                    ops: wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(self.clear),
+                        store: wgpu::StoreOp::Store,
+                    },
+                })],
+                depth_stencil_attachment: depth.as_ref().map(|view| {
+                    wgpu::RenderPassDepthStencilAttachment {
+                        view,
+                        depth_ops: Some(wgpu::Operations {
+                            load: wgpu::LoadOp::Clear(1.0),
+                            // Only this pass reads it.
+                            store: wgpu::StoreOp::Discard,
+                        }),
+                        stencil_ops: None,
+                    }
+                }),
+                timestamp_writes: None,
+                occlusion_query_set: None,
+                multiview_mask: None,
+            });
             draw_field(&mut pass);
         }
         cx.queue.submit([encoder.finish()]);
@@ -163,14 +234,29 @@ impl FieldCache {
         &self,
         device: &wgpu::Device,
         size: [u32; 2],
-    ) -> (wgpu::Texture, wgpu::BindGroup, [u32; 2]) {
+    ) -> ((wgpu::Texture, wgpu::BindGroup, [u32; 2]), Attachments) {
+        let extent = wgpu::Extent3d {
+            width: size[0],
+            height: size[1],
+            depth_or_array_layers: 1,
+        };
+        let depth = self.depth.then(|| {
+            device
+                .create_texture(&wgpu::TextureDescriptor {
+                    label: Some("field cache depth"),
+                    size: extent,
+                    mip_level_count: 1,
+                    sample_count: 1,
+                    dimension: wgpu::TextureDimension::D2,
+                    format: Self::DEPTH_FORMAT,
+                    usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
+                    view_formats: &[],
+                })
+                .create_view(&wgpu::TextureViewDescriptor::default())
+        });
         let texture = device.create_texture(&wgpu::TextureDescriptor {
             label: Some("field cache"),
-            size: wgpu::Extent3d {
-                width: size[0],
-                height: size[1],
-                depth_or_array_layers: 1,
-            },
+            size: extent,
             mip_level_count: 1,
             sample_count: 1,
             dimension: wgpu::TextureDimension::D2,
@@ -195,7 +281,13 @@ impl FieldCache {
                 },
             ],
         });
-        (texture, bind_group, size)
+        (
+            (texture, bind_group, size),
+            Attachments {
+                colour: view,
+                depth,
+            },
+        )
     }
 
     /// Records a texture-to-texture copy of the cached field into its rectangle of `target`

@@ -109,7 +109,7 @@ impl Panel {
             Panel::Joint => "Joint space",
             Panel::Controls => "Controls",
             Panel::Task => "Task space",
-            Panel::Phi => "Complex angle \u{3c6}",
+            Panel::Phi => "\u{3c6} cylinder",
             Panel::YPlane => "Complex position y",
             Panel::Plots => "Actuator lengths over time",
         }

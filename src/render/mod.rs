@@ -4,7 +4,7 @@
 //! - [`context`]: the wgpu instance, adapter (Vulkan, then GL) and device.
 //! - [`frame`]: what one picture shows; [`layout`]: where each panel goes.
 //! - [`shapes`], [`text`], [`axes`]: the 2D drawing every view shares.
-//! - one module per view ([`joint`], [`task`], [`yplane`]), each with its WGSL file in
+//! - one module per view ([`joint`], [`task`], [`phi`], [`yplane`]), each with its WGSL file in
 //!   `shaders/`, implementing [`View`].
 //! - [`Renderer`] owns the views and draws a whole frame; [`OffscreenRenderer`] adds a target
 //!   and reads the pixels back.
@@ -20,6 +20,7 @@ pub mod layout;
 pub mod offscreen;
 pub mod overlay;
 pub mod palette;
+pub mod phi;
 pub mod shapes;
 pub mod task;
 pub mod text;
@@ -65,6 +66,7 @@ impl Renderer {
         let views: Vec<Box<dyn View>> = vec![
             Box::new(joint::JointView::new(device, format, &pipelines)?),
             Box::new(task::TaskView::new(device, format, &pipelines)?),
+            Box::new(phi::PhiView::new(device, format, &pipelines)?),
             Box::new(yplane::YPlaneView::new(device, &pipelines)),
         ];
         Ok(Renderer {
@@ -95,7 +97,6 @@ impl Renderer {
             if *panel != Panel::Controls && !self.has_view(*panel) {
                 return Err(RenderError::NotImplemented(match panel {
                     Panel::Robot => "robot view",
-                    Panel::Phi => "phi cylinder view",
                     Panel::Plots => "time-plot view",
                     _ => "view",
                 }));
