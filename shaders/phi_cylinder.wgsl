@@ -18,7 +18,8 @@ struct Uniforms {
     view_proj: mat4x4<f32>,
     // xyz: the camera's position. w: world size of one pixel at unit distance from the eye.
     eye: vec4<f32>,
-    // The camera's up direction (world), for the sphere billboards.
+    // xyz: the camera's up direction (world), for the sphere billboards. w: the most a far
+    // sphere fades for the near wall in front of it (see `veil`).
     up: vec4<f32>,
     // x, y: size of the scene texture in pixels. z: width of the spheres' outline, pixels.
     // w: how far lines are pulled towards the eye (world units) so they win over the wall
@@ -114,7 +115,7 @@ fn veil(c: vec3<f32>) -> f32 {
     if disc > 0.0 && qa > 1e-8 {
         let entry = o + dir * ((-qb - sqrt(disc)) / qa);
         if abs(entry.y) <= u.wall_params.z {
-            wall = min(wall_alpha(entry, dir), 0.15);
+            wall = min(wall_alpha(entry, dir), u.up.w);
         }
     }
     return u.haze.a + wall;
@@ -143,6 +144,22 @@ fn vs_sphere(@builtin(vertex_index) vi: u32, inst: SphereIn) -> SphereOut {
     out.colour = inst.colour;
     out.veil = veil(c);
     return out;
+}
+
+// sRGB encoding and decoding (approximate gamma 2.2; only used for fading).
+fn encode(c: vec3<f32>) -> vec3<f32> {
+    return pow(max(c, vec3<f32>(0.0)), vec3<f32>(1.0 / 2.2));
+}
+
+fn decode(c: vec3<f32>) -> vec3<f32> {
+    return pow(max(c, vec3<f32>(0.0)), vec3<f32>(2.2));
+}
+
+// `rgb` faded by `amount` towards `ground`, mixed in (about) sRGB: even steps to the eye, so
+// fading towards white does not wash a colour out at the first few per cent, as a mix in
+// linear light does.
+fn fade(rgb: vec3<f32>, ground: vec3<f32>, amount: f32) -> vec3<f32> {
+    return decode(mix(encode(rgb), encode(ground), amount));
 }
 
 struct SphereFragment {
@@ -184,7 +201,7 @@ fn fs_sphere(in: SphereOut) -> SphereFragment {
     let h = normalize(l + v);
     let specular = u.outline.a * pow(max(dot(n, h), 0.0), 48.0);
     var rgb = in.colour.rgb * (0.32 + 0.78 * diffuse) + vec3<f32>(specular);
-    rgb = mix(rgb, u.haze.rgb, in.veil);
+    rgb = fade(rgb, u.haze.rgb, in.veil);
     // The outline: `viewport.z` pixels wide, anti-aliased on its inner side too.
     let ring = clamp(u.viewport.z + 0.5 - inside, 0.0, 1.0);
     rgb = mix(rgb, u.outline.rgb, ring);

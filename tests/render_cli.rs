@@ -83,10 +83,6 @@ fn bad_input_is_a_clear_error() {
         "not implemented yet",
     );
     fails_with(
-        &["render", "--panel", "phi", "--out", out],
-        "not implemented yet",
-    );
-    fails_with(
         &["render", "--panel", "plots", "--out", out],
         "not implemented yet",
     );

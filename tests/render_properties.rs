@@ -161,7 +161,7 @@ fn frames_are_deterministic_and_independent() {
 fn missing_views_and_bad_targets_are_clear_errors() {
     let mut r = renderer();
     let frame = Frame::at_joints(PAPER, 1.0, 0.5);
-    for panel in [Panel::Robot, Panel::Phi, Panel::Plots] {
+    for panel in [Panel::Robot, Panel::Plots] {
         let e = r
             .render(&frame, &Layout::single(panel, 64, 64))
             .unwrap_err()

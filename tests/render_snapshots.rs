@@ -41,6 +41,14 @@ fn paper_frame() -> Frame {
     frame
 }
 
+/// The Fig. 7b design at a joint point outside R4, where all six solutions are complex
+/// (two near 0, four near ±2.43 rad), solution 3 selected.
+fn fig7b_outside_frame() -> Frame {
+    let mut frame = Frame::at_joints(FIG7B, 0.6, 1.2);
+    frame.selected = 2;
+    frame
+}
+
 /// A design at its default joint point, solution 1 selected.
 fn default_frame(design: Design) -> Frame {
     let [l1, l2] = default_joint_point(&design);
@@ -79,6 +87,32 @@ fn task_paper() {
 #[test]
 fn task_fig7b() {
     snapshot("task_fig7b", &default_frame(FIG7B), Panel::Task);
+}
+
+#[test]
+fn phi_paper() {
+    let frame = paper_frame();
+    assert_eq!(frame.solutions.iter().filter(|s| s.real).count(), 4);
+    snapshot("phi_paper", &frame, Panel::Phi);
+}
+
+#[test]
+fn phi_fig7b_outside_r4() {
+    let frame = fig7b_outside_frame();
+    assert!(
+        frame
+            .solutions
+            .iter()
+            .all(|s| !s.real && s.phi.im.abs() > 0.1)
+    );
+    snapshot("phi_fig7b", &frame, Panel::Phi);
+}
+
+#[test]
+fn phi_paper_light() {
+    let mut frame = paper_frame();
+    frame.theme = Theme::Light;
+    snapshot("phi_paper_light", &frame, Panel::Phi);
 }
 
 #[test]

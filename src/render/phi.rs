@@ -64,6 +64,8 @@ const SEGMENTS: u32 = 192;
 const HEIGHT_LINES: [f64; 6] = [2.0, 1.0, 0.5, -0.5, -1.0, -2.0];
 /// Tick labels sit about this far from the axis (radii); the fit leaves room for them.
 const LABEL_RADIUS: f32 = 1.2;
+/// Points between a selected sphere's outline and its ring.
+const RING_GAP: f32 = 5.0;
 /// Length of the ticks at multiples of pi/2 (radii); the others are shorter.
 const MAJOR_TICK: f32 = 0.11;
 
@@ -303,8 +305,10 @@ struct SceneColours {
     rim: Rgba,
     outline: Rgba,
     specular: f32,
-    /// How far spheres on the far half fade towards the background.
+    /// How far spheres on the far half fade towards the background, and at most how much
+    /// further for the near wall in front of them.
     haze: f32,
+    haze_wall: f32,
 }
 
 impl SceneColours {
@@ -320,7 +324,8 @@ impl SceneColours {
                 rim: p.axis.with_alpha(0.55),
                 outline: p.background,
                 specular: 0.55,
-                haze: 0.18,
+                haze: 0.22,
+                haze_wall: 0.15,
             }
         } else {
             SceneColours {
@@ -332,7 +337,8 @@ impl SceneColours {
                 rim: p.axis.with_alpha(0.55),
                 outline: Rgba::hex(0x1D232B).linear(),
                 specular: 0.45,
-                haze: 0.06,
+                haze: 0.12,
+                haze_wall: 0.1,
             }
         }
     }
@@ -356,6 +362,8 @@ pub struct PhiView {
     back_lines: u32,
     /// What the cached scene was drawn from; reused.
     key: Vec<u8>,
+    /// Boxes of this frame's labels and spheres on screen, for placing the numbers; reused.
+    taken: Vec<Rect>,
     cache: FieldCache,
     overlay: Overlay,
 }
@@ -440,6 +448,7 @@ impl PhiView {
             sphere_list: Vec::new(),
             back_lines: 0,
             key: Vec::new(),
+            taken: Vec::new(),
             cache: FieldCache::with_depth(device, &pipelines.blit),
             overlay: Overlay::new(device, pipelines),
         })
@@ -511,6 +520,11 @@ fn scene_pipeline(
     })
 }
 
+/// Whether two rectangles share interior points.
+fn overlaps(a: &Rect, b: &Rect) -> bool {
+    a.x < b.right() && b.x < a.right() && a.y < b.bottom() && b.y < a.bottom()
+}
+
 /// Collects the scene's lines on the CPU (world space).
 struct LineBuilder<'a> {
     out: &'a mut Vec<LineInstance>,
@@ -567,7 +581,7 @@ impl View for PhiView {
             eye: eye
                 .extend(2.0 * projection.tan_half / scene.h.max(1.0))
                 .to_array(),
-            up: projection.up.extend(0.0).to_array(),
+            up: projection.up.extend(colours.haze_wall).to_array(),
             viewport: [scene.w, scene.h, 1.5 * ppp, 0.02],
             wall: colours.wall.with_alpha(colours.wall_alpha).to_array(),
             wall_params: [colours.wall_grazing, RADIUS, HALF_HEIGHT, SEGMENTS as f32],
@@ -714,6 +728,7 @@ impl PhiView {
         let scene = projection.viewport();
         let o = &mut self.overlay;
         o.begin();
+        self.taken.clear();
         axes::draw_panel_frame(
             &mut o.shapes,
             &mut o.text,
@@ -780,6 +795,11 @@ impl PhiView {
                 continue;
             }
             leftmost = leftmost.min(q.x - half.x);
+            let pad = glam::Vec2::splat(4.0 * ppp);
+            let corner = q - half - pad;
+            let size = 2.0 * (half + pad);
+            self.taken
+                .push(Rect::new(corner.x, corner.y, size.x, size.y));
             o.shapes.rounded_rect(
                 q.into(),
                 (half + glam::Vec2::splat(4.0 * ppp)).into(),
@@ -851,44 +871,92 @@ impl PhiView {
             }
         }
 
-        // Numbers beside the spheres, and the ring around the selected one.
-        for (i, s) in frame.solutions.iter().enumerate() {
-            let Some(centre) = solution_centre(s) else {
-                continue;
-            };
-            let Some(q) = projection.to_screen(centre).filter(|q| visible(*q)) else {
-                continue;
-            };
-            let r = SPHERE_RADIUS * projection.pixels_per_unit(centre);
+        // Numbers beside the spheres, and the ring around the selected one (the paper's white
+        // square of the y plane, round here; black on the light theme, where white would
+        // vanish), drawn after every number's veil so that none covers it. A number goes up
+        // and to the right of its sphere unless that covers an angle label, a sphere or an
+        // earlier number; then to the first free one of the other three diagonals.
+        let mut ring = None;
+        let placed: Vec<(usize, [f32; 2], f32)> = frame
+            .solutions
+            .iter()
+            .enumerate()
+            .filter_map(|(i, s)| {
+                let centre = solution_centre(s)?;
+                let q = projection.to_screen(centre).filter(|q| visible(*q))?;
+                Some((i, q, SPHERE_RADIUS * projection.pixels_per_unit(centre)))
+            })
+            .collect();
+        for &(i, q, r) in &placed {
             if i == frame.selected {
-                let radius = r + 5.0 * ppp;
-                if p.background.r > 0.5 {
-                    o.shapes.ring(q, radius, 2.5 * ppp, p.marker_outline);
-                } else {
-                    o.shapes.ring(q, radius, 5.0 * ppp, p.marker_outline);
-                    o.shapes.ring(q, radius, 2.5 * ppp, p.marker);
-                }
+                ring = Some((q, r + RING_GAP * ppp));
             }
-            // The number up and to the right, on a veil so that it reads over the lines.
-            let offset = r * std::f32::consts::FRAC_1_SQRT_2 + 6.0 * ppp;
             let number = (i + 1).to_string();
-            let at = [q[0] + offset, q[1] - offset];
-            let width = cx.glyphs.width(&number, label);
+            let half = [
+                0.5 * cx.glyphs.width(&number, label) + 3.0 * ppp,
+                0.31 * label + 3.0 * ppp,
+            ];
+            // Off the sphere, or off the selected one's ring.
+            let clear = if i == frame.selected {
+                r + (RING_GAP + 2.5) * ppp
+            } else {
+                r
+            };
+            let offset = clear * std::f32::consts::FRAC_1_SQRT_2 + 3.0 * ppp;
+            let boxed = |sx: f32, sy: f32| {
+                let c = [
+                    q[0] + sx * (offset + half[0]),
+                    q[1] + sy * (offset + half[1]),
+                ];
+                Rect::new(c[0] - half[0], c[1] - half[1], 2.0 * half[0], 2.0 * half[1])
+            };
+            let candidates =
+                [(1.0, -1.0), (-1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)].map(|(x, y)| boxed(x, y));
+            // Kept a little apart too, so that a number does not read as part of a label.
+            let apart = 4.0 * ppp;
+            let free = |b: &Rect| {
+                let b = b.inset(-apart, -apart, -apart, -apart);
+                !self.taken.iter().any(|t| overlaps(t, &b))
+                    && !placed.iter().any(|&(j, c, r)| {
+                        // Another sphere's disc meets the box where its nearest point lies
+                        // within r (the offset keeps the box off this sphere's own).
+                        j != i && {
+                            let nx = c[0].clamp(b.x, b.right());
+                            let ny = c[1].clamp(b.y, b.bottom());
+                            (nx - c[0]).hypot(ny - c[1]) < r
+                        }
+                    })
+            };
+            let b = candidates
+                .iter()
+                .copied()
+                .find(free)
+                .unwrap_or(candidates[0]);
+            self.taken.push(b);
+            let c = [b.x + 0.5 * b.w, b.y + 0.5 * b.h];
             o.shapes.rounded_rect(
-                [at[0] + 0.5 * width, at[1] - 0.31 * label],
-                [0.5 * width + 3.0 * ppp, 0.31 * label + 3.0 * ppp],
+                c,
+                half,
                 3.0 * ppp,
                 Paint::fill(p.background.with_alpha(0.55)),
             );
             o.text.text(
                 cx.glyphs,
                 &number,
-                at,
+                c,
                 label,
                 p.text,
-                HAlign::Left,
-                VAlign::Baseline,
+                HAlign::Center,
+                VAlign::Center,
             );
+        }
+        if let Some((q, radius)) = ring {
+            if p.background.r > 0.5 {
+                o.shapes.ring(q, radius, 2.5 * ppp, p.marker_outline);
+            } else {
+                o.shapes.ring(q, radius, 5.0 * ppp, p.marker_outline);
+                o.shapes.ring(q, radius, 2.5 * ppp, p.marker);
+            }
         }
     }
 }
