@@ -1,9 +1,13 @@
-// The phi cylinder (src/render/phi.rs): a 3D scene drawn into the view's own colour + depth
-// texture, back to front, in five draws that share these uniforms:
+// The phi cylinder (src/render/phi.rs): a 3D scene drawn into textures of the view's own, back
+// to front, in five draws that share these uniforms. Into the walls' layer (no depth; redrawn
+// only when the camera, size or theme change):
 //
 //   1. the inner side of the far wall (translucent),
 //   2. the lines on the far half (the real circle, ticks, height lines),
-//   3. the outer side of the near wall (translucent, veiling everything drawn so far),
+//   3. the outer side of the near wall (translucent, veiling everything drawn so far);
+//
+// then, over a copy of that layer, into the scene's colour + depth texture:
+//
 //   4. the six solutions as ray-cast spheres, writing their true depth, so that they hide one
 //      another and the near lines behind them; a sphere on the far half veils itself about as
 //      the near wall would (see `veil`), while one on the near half is left clear even where it
@@ -22,8 +26,8 @@ struct Uniforms {
     // sphere fades for the near wall in front of it (see `veil`).
     up: vec4<f32>,
     // x, y: size of the scene texture in pixels. z: width of the spheres' outline, pixels.
-    // w: how far lines are pulled towards the eye (world units) so they win over the wall
-    // they are drawn on.
+    // w: how far lines are pulled towards the eye (world units), so that a line is cut cleanly
+    // where it enters a sphere rather than speckled along the surface.
     viewport: vec4<f32>,
     // The walls' colour (rgb) and their opacity seen face on (a).
     wall: vec4<f32>,
@@ -44,7 +48,11 @@ struct Uniforms {
 
 struct WallOut {
     @builtin(position) position: vec4<f32>,
-    @location(0) world: vec3<f32>,
+    // Cosine of the angle between the surface's outward normal and the line of sight (towards
+    // the eye). It varies slowly and smoothly around the tube, so it is computed per vertex
+    // and interpolated, which leaves the walls' fragments almost no work: they cover much of
+    // the panel, twice.
+    @location(0) facing: f32,
 };
 
 // A triangle strip around the tube, two vertices (top, bottom) per step; no vertex buffer.
@@ -57,16 +65,16 @@ fn vs_wall(@builtin(vertex_index) vi: u32) -> WallOut {
     let world = vec3<f32>(u.wall_params.y * cos(theta), height, -u.wall_params.y * sin(theta));
     var out: WallOut;
     out.position = u.view_proj * vec4<f32>(world, 1.0);
-    out.world = world;
+    let normal = vec3<f32>(cos(theta), 0.0, -sin(theta));
+    out.facing = dot(normal, normalize(u.eye.xyz - world));
     return out;
 }
 
-// The wall's opacity where a line of sight in direction `dir` crosses it at `world`. Like
-// glass: nearly clear face on, denser where the line of sight grazes the surface, so the
-// tube's outline shows without a drawn edge.
-fn wall_alpha(world: vec3<f32>, dir: vec3<f32>) -> f32 {
-    let normal = normalize(vec3<f32>(world.x, 0.0, world.z));
-    let grazing = 1.0 - abs(dot(normal, dir));
+// The wall's opacity where the line of sight crosses it at `facing` (see WallOut). Like glass:
+// nearly clear face on, denser where the line of sight grazes the surface, so the tube's
+// outline shows without a drawn edge.
+fn wall_alpha(facing: f32) -> f32 {
+    let grazing = 1.0 - min(abs(facing), 1.0);
     let g2 = grazing * grazing;
     return u.wall.a + u.wall_params.x * g2 * g2;
 }
@@ -74,7 +82,7 @@ fn wall_alpha(world: vec3<f32>, dir: vec3<f32>) -> f32 {
 @fragment
 fn fs_wall(in: WallOut, @builtin(front_facing) outer: bool) -> @location(0) vec4<f32> {
     // The inside (seen through the near wall or the open top) a little fainter than the outside.
-    let a = wall_alpha(in.world, normalize(in.world - u.eye.xyz)) * select(0.7, 1.0, outer);
+    let a = wall_alpha(in.facing) * select(0.7, 1.0, outer);
     return vec4<f32>(u.wall.rgb * a, a);
 }
 
@@ -115,7 +123,8 @@ fn veil(c: vec3<f32>) -> f32 {
     if disc > 0.0 && qa > 1e-8 {
         let entry = o + dir * ((-qb - sqrt(disc)) / qa);
         if abs(entry.y) <= u.wall_params.z {
-            wall = min(wall_alpha(entry, dir), u.up.w);
+            let normal = normalize(vec3<f32>(entry.x, 0.0, entry.z));
+            wall = min(wall_alpha(dot(normal, -dir)), u.up.w);
         }
     }
     return u.haze.a + wall;

@@ -220,3 +220,61 @@ fn tiny_and_odd_panels_render_without_error() {
         assert_eq!(pixels.len(), (w * h * 4) as usize);
     }
 }
+
+/// Not a check: prints what the view costs at 1920x1080 when its whole scene is redrawn every
+/// frame (the camera orbits a little each frame, as while dragging), when only the solutions'
+/// layer is (the joint point moves), when nothing is (the same frame again), and a clear-only
+/// frame. Run with `cargo test --release --test render_phi -- --ignored --nocapture`.
+#[test]
+#[ignore]
+fn timing_at_1080p() {
+    use rprpr::model::tracking::Tracker;
+    use std::time::Instant;
+    #[derive(Clone, Copy, PartialEq)]
+    enum Change {
+        Camera,
+        Joints,
+        Nothing,
+        ClearOnly,
+    }
+    let mut r = renderer();
+    let layout = Layout::single(Panel::Phi, 1920, 1080);
+    let mut tracker = Tracker::new(PAPER, 1.0, 0.3);
+    let mut out = Vec::new();
+    let mut median = |change: Change| {
+        let mut frame = Frame::with_solutions(PAPER, tracker.joints(), *tracker.solutions());
+        let mut times = Vec::new();
+        for k in 0..23 {
+            match change {
+                Change::Camera => frame.camera.orbit(0.01, 0.0),
+                Change::Joints => {
+                    let [l1, l2] = tracker.joints();
+                    tracker.move_to(l1 + 0.002, l2);
+                    frame.joints = tracker.joints();
+                    frame.solutions = *tracker.solutions();
+                }
+                Change::Nothing | Change::ClearOnly => {}
+            }
+            let t = Instant::now();
+            if change == Change::ClearOnly {
+                r.clear_only_into(1920, 1080, &mut out).unwrap();
+            } else {
+                r.render_into(&frame, &layout, &mut out).unwrap();
+            }
+            if k >= 3 {
+                times.push(t.elapsed().as_secs_f64() * 1e3);
+            }
+        }
+        times.sort_by(f64::total_cmp);
+        times[times.len() / 2]
+    };
+    let camera = median(Change::Camera);
+    let joints = median(Change::Joints);
+    let still = median(Change::Nothing);
+    let clear = median(Change::ClearOnly);
+    println!(
+        "phi 1920x1080 on {}, medians of 20 after 3 warm-up: camera orbiting {camera:.2} ms, \
+         joint point moving {joints:.2} ms, unchanged {still:.2} ms, clear-only {clear:.2} ms",
+        r.gpu.describe()
+    );
+}

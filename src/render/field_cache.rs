@@ -161,6 +161,32 @@ impl FieldCache {
         key: &[u8],
         draw_field: impl FnOnce(&mut wgpu::RenderPass<'_>),
     ) {
+        self.prepare_on(cx, rect, key, None, draw_field);
+    }
+
+    /// As [`Self::prepare`], but a redraw starts from a copy of `under`'s image instead of the
+    /// clear colour: `under` is a layer beneath this one, prepared just before at the same
+    /// rectangle, that the caller caches apart because it changes less often (its key must be
+    /// part of this one's). If `under` has no image of this size, the redraw starts cleared.
+    pub fn prepare_over(
+        &mut self,
+        cx: &PrepareContext<'_>,
+        rect: Rect,
+        key: &[u8],
+        under: &FieldCache,
+        draw_field: impl FnOnce(&mut wgpu::RenderPass<'_>),
+    ) {
+        self.prepare_on(cx, rect, key, Some(under), draw_field);
+    }
+
+    fn prepare_on(
+        &mut self,
+        cx: &PrepareContext<'_>,
+        rect: Rect,
+        key: &[u8],
+        under: Option<&FieldCache>,
+        draw_field: impl FnOnce(&mut wgpu::RenderPass<'_>),
+    ) {
         self.target = cx.target;
         self.copied = false;
         self.rect = rect.snapped();
@@ -183,10 +209,13 @@ impl FieldCache {
         if self.key == key {
             return;
         }
-        let Some(Attachments {
-            colour: view,
-            depth,
-        }) = &self.attachments
+        let (
+            Some((texture, _, _)),
+            Some(Attachments {
+                colour: view,
+                depth,
+            }),
+        ) = (&self.image, &self.attachments)
         else {
             return;
         };
@@ -195,6 +224,24 @@ impl FieldCache {
             .create_command_encoder(&wgpu::CommandEncoderDescriptor {
                 label: Some("field cache"),
             });
+        let base = under
+            .and_then(|u| u.image.as_ref())
+            .filter(|(_, _, s)| *s == size);
+        if let Some((base, _, _)) = base {
+            encoder.copy_texture_to_texture(
+                base.as_image_copy(),
+                texture.as_image_copy(),
+                wgpu::Extent3d {
+                    width: size[0],
+                    height: size[1],
+                    depth_or_array_layers: 1,
+                },
+            );
+        }
+        let load = match base {
+            Some(_) => wgpu::LoadOp::Load,
+            None => wgpu::LoadOp::Clear(self.clear),
+        };
         {
             let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
                 label: Some("field cache pass"),
@@ -203,7 +250,7 @@ impl FieldCache {
                     depth_slice: None,
                     resolve_target: None,
                     ops: wgpu::Operations {
-                        load: wgpu::LoadOp::Clear(self.clear),
+                        load,
                         store: wgpu::StoreOp::Store,
                     },
                 })],
@@ -263,7 +310,8 @@ impl FieldCache {
             format: self.blit.format,
             usage: wgpu::TextureUsages::RENDER_ATTACHMENT
                 | wgpu::TextureUsages::TEXTURE_BINDING
-                | wgpu::TextureUsages::COPY_SRC,
+                | wgpu::TextureUsages::COPY_SRC
+                | wgpu::TextureUsages::COPY_DST,
             view_formats: &[],
         });
         let view = texture.create_view(&wgpu::TextureViewDescriptor::default());

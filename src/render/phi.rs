@@ -19,11 +19,14 @@
 //!
 //! **Depth.** The scene is drawn into a colour + depth texture of its own, the size of the
 //! scene's rectangle ([`FieldCache::with_depth`]), created once and again only when that size
-//! changes; it is redrawn only when what it shows changes, and then copied into the frame (a
-//! texture copy, or the blit shader where the target cannot be copied into) before the labels
-//! are drawn over it. So the frame's own pass needs no depth buffer, and the 3D work covers only
-//! this panel. Lines are anti-aliased analytically at a constant width on screen; spheres are
-//! ray-cast impostors that write their true depth; no MSAA.
+//! changes, and then copied into the frame (a texture copy, or the blit shader where the target
+//! cannot be copied into) before the labels are drawn over it. So the frame's own pass needs no
+//! depth buffer, and the 3D work covers only this panel. It is drawn in two cached layers: the
+//! walls and the lines behind them, which depend only on the camera, the size and the theme,
+//! and over a copy of those (with depth) the spheres and the near lines; so while the joint
+//! point moves only the cheap second layer is redrawn, and an unchanged frame redraws nothing.
+//! Lines are anti-aliased analytically at a constant width on screen; spheres are ray-cast
+//! impostors that write their true depth; no MSAA.
 //!
 //! [`project_solution`] gives, without the GPU, where a solution's sphere appears, so that the
 //! window can hit-test clicks.
@@ -58,8 +61,11 @@ pub const SPHERE_RADIUS: f32 = 0.1;
 /// Distance from the camera to the cylinder's centre, in radii: far enough for a mild
 /// perspective that still says which side is near.
 const EYE_DISTANCE: f32 = 5.5;
-/// Segments of the tube and of every circle drawn on it.
+/// Segments of every circle drawn on the tube.
 const SEGMENTS: u32 = 192;
+/// Segments of the tube's walls: their shading is smooth whatever the count, and at 96 the
+/// outline strays from the true circle by under a thousandth of the radius.
+const WALL_SEGMENTS: u32 = 96;
 /// The values of `Im(phi)` with a height line.
 const HEIGHT_LINES: [f64; 6] = [2.0, 1.0, 0.5, -0.5, -1.0, -2.0];
 /// Tick labels sit about this far from the axis (radii); the fit leaves room for them.
@@ -349,7 +355,10 @@ impl SceneColours {
 pub struct PhiView {
     wall_back: wgpu::RenderPipeline,
     wall_front: wgpu::RenderPipeline,
+    /// Lines in the walls' layer (no depth attachment there).
+    back_lines_pipeline: wgpu::RenderPipeline,
     spheres_pipeline: wgpu::RenderPipeline,
+    /// Lines in the spheres' layer, depth-tested against them.
     lines_pipeline: wgpu::RenderPipeline,
     uniforms: wgpu::Buffer,
     bind_group: wgpu::BindGroup,
@@ -360,10 +369,15 @@ pub struct PhiView {
     sphere_list: Vec<SphereInstance>,
     /// How many of `line_list` are on the far half.
     back_lines: u32,
-    /// What the cached scene was drawn from; reused.
+    /// What the cached walls and the cached scene were drawn from; reused.
+    walls_key: Vec<u8>,
     key: Vec<u8>,
     /// Boxes of this frame's labels and spheres on screen, for placing the numbers; reused.
     taken: Vec<Rect>,
+    /// The layer that depends only on the camera, the size and the theme: the walls and the
+    /// lines on the far half. Not redrawn while only the solutions move.
+    walls: FieldCache,
+    /// The whole scene: a copy of `walls`, then the spheres and the near lines, with depth.
     cache: FieldCache,
     overlay: Overlay,
 }
@@ -398,12 +412,23 @@ impl PhiView {
         let wall = |cull| Stage {
             entry: "wall",
             buffers: None,
-            topology: wgpu::PrimitiveTopology::TriangleStrip,
             cull: Some(cull),
-            depth_write: false,
+            depth: Depth::None,
+        };
+        let lines = |depth| Stage {
+            entry: "line",
+            buffers: Some(wgpu::VertexBufferLayout {
+                array_stride: std::mem::size_of::<LineInstance>() as u64,
+                step_mode: wgpu::VertexStepMode::Instance,
+                attributes: &LINE_ATTRIBUTES,
+            }),
+            cull: None,
+            depth,
         };
         let wall_back = build("phi far wall", wall(wgpu::Face::Front));
         let wall_front = build("phi near wall", wall(wgpu::Face::Back));
+        let back_lines_pipeline = build("phi far lines", lines(Depth::None));
+        let lines_pipeline = build("phi near lines", lines(Depth::Test));
         let spheres_pipeline = build(
             "phi spheres",
             Stage {
@@ -413,23 +438,8 @@ impl PhiView {
                     step_mode: wgpu::VertexStepMode::Instance,
                     attributes: &SPHERE_ATTRIBUTES,
                 }),
-                topology: wgpu::PrimitiveTopology::TriangleStrip,
                 cull: None,
-                depth_write: true,
-            },
-        );
-        let lines_pipeline = build(
-            "phi lines",
-            Stage {
-                entry: "line",
-                buffers: Some(wgpu::VertexBufferLayout {
-                    array_stride: std::mem::size_of::<LineInstance>() as u64,
-                    step_mode: wgpu::VertexStepMode::Instance,
-                    attributes: &LINE_ATTRIBUTES,
-                }),
-                topology: wgpu::PrimitiveTopology::TriangleStrip,
-                cull: None,
-                depth_write: false,
+                depth: Depth::TestWrite,
             },
         );
         if let Some(error) = pollster::block_on(scope.pop()) {
@@ -438,6 +448,7 @@ impl PhiView {
         Ok(PhiView {
             wall_back,
             wall_front,
+            back_lines_pipeline,
             spheres_pipeline,
             lines_pipeline,
             uniforms,
@@ -447,16 +458,19 @@ impl PhiView {
             line_list: Vec::new(),
             sphere_list: Vec::new(),
             back_lines: 0,
+            walls_key: Vec::new(),
             key: Vec::new(),
             taken: Vec::new(),
+            walls: FieldCache::new(device, &pipelines.blit),
             cache: FieldCache::with_depth(device, &pipelines.blit),
             overlay: Overlay::new(device, pipelines),
         })
     }
 
-    /// How many times the 3D scene has been drawn (it is redrawn only when it changes).
-    pub fn redraws(&self) -> usize {
-        self.cache.redraws()
+    /// How many times the walls' layer and the whole 3D scene have been drawn (each is
+    /// redrawn only when what it shows changes).
+    pub fn redraws(&self) -> [usize; 2] {
+        [self.walls.redraws(), self.cache.redraws()]
     }
 }
 
@@ -465,13 +479,23 @@ struct Stage<'a> {
     /// `wall`, `sphere` or `line`: the shader's `vs_`/`fs_` entry points.
     entry: &'static str,
     buffers: Option<wgpu::VertexBufferLayout<'a>>,
-    topology: wgpu::PrimitiveTopology,
     cull: Option<wgpu::Face>,
-    depth_write: bool,
+    depth: Depth,
 }
 
-/// A pipeline of the 3D pass: premultiplied alpha blending, depth-tested against the cache's
-/// depth attachment.
+/// How a pipeline uses depth.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Depth {
+    /// For the walls' layer, which has no depth attachment.
+    None,
+    /// Tested against the spheres, not written.
+    Test,
+    /// Tested and written (the spheres).
+    TestWrite,
+}
+
+/// A pipeline of the 3D scene: triangle strips, premultiplied alpha blending, depth as
+/// `stage.depth` says against the scene cache's depth attachment.
 fn scene_pipeline(
     device: &wgpu::Device,
     label: &'static str,
@@ -493,13 +517,13 @@ fn scene_pipeline(
             buffers: if buffers[0].is_some() { &buffers } else { &[] },
         },
         primitive: wgpu::PrimitiveState {
-            topology: stage.topology,
+            topology: wgpu::PrimitiveTopology::TriangleStrip,
             cull_mode: stage.cull,
             ..wgpu::PrimitiveState::default()
         },
-        depth_stencil: Some(wgpu::DepthStencilState {
+        depth_stencil: (stage.depth != Depth::None).then(|| wgpu::DepthStencilState {
             format: FieldCache::DEPTH_FORMAT,
-            depth_write_enabled: Some(stage.depth_write),
+            depth_write_enabled: Some(stage.depth == Depth::TestWrite),
             depth_compare: Some(wgpu::CompareFunction::LessEqual),
             stencil: wgpu::StencilState::default(),
             bias: wgpu::DepthBiasState::default(),
@@ -584,7 +608,12 @@ impl View for PhiView {
             up: projection.up.extend(colours.haze_wall).to_array(),
             viewport: [scene.w, scene.h, 1.5 * ppp, 0.02],
             wall: colours.wall.with_alpha(colours.wall_alpha).to_array(),
-            wall_params: [colours.wall_grazing, RADIUS, HALF_HEIGHT, SEGMENTS as f32],
+            wall_params: [
+                colours.wall_grazing,
+                RADIUS,
+                HALF_HEIGHT,
+                WALL_SEGMENTS as f32,
+            ],
             outline: colours.outline.with_alpha(colours.specular).to_array(),
             light: light.extend(0.0).to_array(),
             haze: p.background.with_alpha(colours.haze).to_array(),
@@ -594,38 +623,49 @@ impl View for PhiView {
         self.spheres.upload(cx.device, cx.queue, &self.sphere_list);
         self.lines.upload(cx.device, cx.queue, &self.line_list);
 
+        // The keys: what each layer is drawn from. The walls' layer depends on the uniforms
+        // (camera, size, colours) and the far lines; the scene on those and the rest.
         let clear = p.background;
+        let (n_lines, n_back) = (self.line_list.len() as u32, self.back_lines);
+        let n_spheres = self.sphere_list.len() as u32;
+        self.walls_key.clear();
+        self.walls_key.extend_from_slice(bytemuck::bytes_of(&u));
+        self.walls_key
+            .extend_from_slice(bytemuck::cast_slice(&self.line_list[..n_back as usize]));
+        self.walls_key
+            .extend_from_slice(bytemuck::cast_slice(&clear.to_array()));
         self.key.clear();
-        self.key.extend_from_slice(bytemuck::bytes_of(&u));
+        self.key.extend_from_slice(&self.walls_key);
         self.key
             .extend_from_slice(bytemuck::cast_slice(&self.sphere_list));
         self.key
-            .extend_from_slice(bytemuck::cast_slice(&self.line_list));
-        self.key.extend_from_slice(&self.back_lines.to_le_bytes());
-        self.key
-            .extend_from_slice(bytemuck::cast_slice(&clear.to_array()));
+            .extend_from_slice(bytemuck::cast_slice(&self.line_list[n_back as usize..]));
+        self.walls.set_clear(clear.to_wgpu());
         self.cache.set_clear(clear.to_wgpu());
-        let (n_lines, n_back) = (self.line_list.len() as u32, self.back_lines);
-        let n_spheres = self.sphere_list.len() as u32;
-        // The five draws of the 3D pass, back to front (see phi_cylinder.wgsl).
-        self.cache.prepare(cx, scene, &self.key, |pass| {
+        // The five draws, back to front (see phi_cylinder.wgsl): three into the walls' layer,
+        // then two over a copy of it, with depth.
+        self.walls.prepare(cx, scene, &self.walls_key, |pass| {
             pass.set_bind_group(0, &self.bind_group, &[]);
             pass.set_pipeline(&self.wall_back);
-            pass.draw(0..2 * (SEGMENTS + 1), 0..1);
-            pass.set_pipeline(&self.lines_pipeline);
+            pass.draw(0..2 * (WALL_SEGMENTS + 1), 0..1);
+            pass.set_pipeline(&self.back_lines_pipeline);
             pass.set_vertex_buffer(0, self.lines.slice());
             pass.draw(0..4, 0..n_back);
             pass.set_pipeline(&self.wall_front);
-            pass.draw(0..2 * (SEGMENTS + 1), 0..1);
-            if n_spheres > 0 {
-                pass.set_pipeline(&self.spheres_pipeline);
-                pass.set_vertex_buffer(0, self.spheres.slice());
-                pass.draw(0..4, 0..n_spheres);
-            }
-            pass.set_pipeline(&self.lines_pipeline);
-            pass.set_vertex_buffer(0, self.lines.slice());
-            pass.draw(0..4, n_back..n_lines);
+            pass.draw(0..2 * (WALL_SEGMENTS + 1), 0..1);
         });
+        self.cache
+            .prepare_over(cx, scene, &self.key, &self.walls, |pass| {
+                pass.set_bind_group(0, &self.bind_group, &[]);
+                if n_spheres > 0 {
+                    pass.set_pipeline(&self.spheres_pipeline);
+                    pass.set_vertex_buffer(0, self.spheres.slice());
+                    pass.draw(0..4, 0..n_spheres);
+                }
+                pass.set_pipeline(&self.lines_pipeline);
+                pass.set_vertex_buffer(0, self.lines.slice());
+                pass.draw(0..4, n_back..n_lines);
+            });
 
         self.overlay_for(cx, frame, viewport, &projection);
         self.overlay.upload(cx);
