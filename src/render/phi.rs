@@ -795,6 +795,32 @@ impl PhiView {
             VAlign::Baseline,
         );
 
+        // The spheres on screen: centres and radii, by solution.
+        let placed: Vec<(usize, [f32; 2], f32)> = frame
+            .solutions
+            .iter()
+            .enumerate()
+            .filter_map(|(i, s)| {
+                let centre = solution_centre(s)?;
+                let q = projection.to_screen(centre).filter(|q| visible(*q))?;
+                Some((i, q, SPHERE_RADIUS * projection.pixels_per_unit(centre)))
+            })
+            .collect();
+        // Whether a box on screen touches another sphere than `own`'s (or its ring).
+        let hits_sphere = |b: &Rect, own: Option<usize>| {
+            placed.iter().any(|&(j, c, r)| {
+                let r = if j == frame.selected {
+                    r + (RING_GAP + 3.0) * ppp
+                } else {
+                    r
+                };
+                // A disc meets a box where its point nearest the centre lies within r.
+                let nx = c[0].clamp(b.x, b.right());
+                let ny = c[1].clamp(b.y, b.bottom());
+                own != Some(j) && (nx - c[0]).hypot(ny - c[1]) < r
+            })
+        };
+
         // Angle labels beyond the long ticks, pushed out along the tick's direction on screen
         // until the text clears it, on a veil of the background so they read over the lines.
         let label_size = label + 2.0 * ppp;
@@ -829,8 +855,18 @@ impl PhiView {
             let out = glam::Vec2::from(foot) - glam::Vec2::from(centre);
             let out = out.try_normalize().unwrap_or(glam::Vec2::X);
             let half = glam::Vec2::new(0.5 * cx.glyphs.width(text, label_size), 0.5 * cap);
+            // Further out, in steps, while the label would cover a sphere.
             let clearance = out.x.abs() * half.x + out.y.abs() * half.y + 6.0 * ppp;
-            let q = glam::Vec2::from(tip) + out * clearance;
+            let at = |k: f32| glam::Vec2::from(tip) + out * (clearance + k * 8.0 * ppp);
+            let boxed = |q: glam::Vec2| {
+                // The veil and a little air.
+                let h = half + glam::Vec2::splat(6.0 * ppp);
+                Rect::new(q.x - h.x, q.y - h.y, 2.0 * h.x, 2.0 * h.y)
+            };
+            let q = (0..6)
+                .map(|k| at(k as f32))
+                .find(|q| !hits_sphere(&boxed(*q), None))
+                .unwrap_or(at(0.0));
             if !visible(q.into()) {
                 continue;
             }
@@ -858,34 +894,44 @@ impl PhiView {
         }
 
         // The Im(phi) ruler, left of everything: its ticks are level with the height lines
-        // where they meet the tube's left outline, so the heights read straight across.
+        // where they meet the tube's left outline, so the heights read straight across. Not
+        // drawn when that outline is off the scene (zoomed in): nothing would line up with it.
         let a = projection.left_outline_angle();
         let (s, c) = a.sin_cos();
-        let y_at = |h: f32| {
-            projection
-                .to_screen(Vec3::new(RADIUS * c, h, -RADIUS * s))
-                .map(|q| q[1])
-        };
+        let outline = |h: f32| projection.to_screen(Vec3::new(RADIUS * c, h, -RADIUS * s));
         let x = (leftmost - 18.0 * ppp).max(viewport.x + (RULER_ROOM - 4.0) * ppp);
-        if let (Some(y0), Some(y1)) = (y_at(-HALF_HEIGHT), y_at(HALF_HEIGHT)) {
+        let ends = (outline(-HALF_HEIGHT), outline(HALF_HEIGHT));
+        if let (Some(bottom), Some(top)) = ends
+            && scene.contains(outline(0.0).unwrap_or(bottom))
+        {
+            let (y0, y1) = (bottom[1], top[1]);
             let tick = axes::size::TICK * ppp;
             o.shapes
                 .set_clip(scene.inset(-RULER_ROOM * ppp, 0.0, 0.0, 0.0));
             o.shapes.segment([x, y0], [x, y1], 1.5 * ppp, p.axis);
-            let mut ticks: Vec<(String, f32)> = HEIGHT_LINES
-                .iter()
-                .map(|&v| {
-                    let step = if v.fract() == 0.0 { 1.0 } else { 0.1 };
-                    (axes::format_decimal(v, step), height_of(v))
-                })
-                .collect();
-            ticks.push(("0".into(), 0.0));
-            ticks.push(("\u{221e}".into(), HALF_HEIGHT));
-            ticks.push(("\u{2212}\u{221e}".into(), -HALF_HEIGHT));
+            // Most telling first; a label is left out where it would touch one placed already
+            // (seen from high above the ruler is short).
+            let mut ticks: Vec<(String, f32)> = vec![
+                ("0".into(), 0.0),
+                ("\u{221e}".into(), HALF_HEIGHT),
+                ("\u{2212}\u{221e}".into(), -HALF_HEIGHT),
+            ];
+            ticks.extend(HEIGHT_LINES.iter().map(|&v| {
+                let step = if v.fract() == 0.0 { 1.0 } else { 0.1 };
+                (axes::format_decimal(v, step), height_of(v))
+            }));
+            let mut used: Vec<f32> = Vec::with_capacity(ticks.len());
             for (text, h) in &ticks {
-                let Some(y) = y_at(*h).filter(|y| *y >= scene.y && *y <= scene.bottom()) else {
+                let Some(y) = outline(*h)
+                    .map(|q| q[1])
+                    .filter(|y| *y >= scene.y && *y <= scene.bottom())
+                else {
                     continue;
                 };
+                if used.iter().any(|u| (u - y).abs() < 1.05 * label) {
+                    continue;
+                }
+                used.push(y);
                 o.shapes.segment([x, y], [x + tick, y], 1.5 * ppp, p.axis);
                 o.text.text(
                     cx.glyphs,
@@ -898,11 +944,12 @@ impl PhiView {
                 );
             }
             o.shapes.clear_clip();
-            if y1 - 1.2 * label >= viewport.y {
+            let title_y = y0.min(y1) - 14.0 * ppp;
+            if title_y - label >= scene.y - 8.0 * ppp {
                 o.text.text(
                     cx.glyphs,
                     "Im \u{3c6}",
-                    [x, y1 - 14.0 * ppp],
+                    [x, title_y],
                     label,
                     p.text,
                     HAlign::Center,
@@ -917,16 +964,6 @@ impl PhiView {
         // and to the right of its sphere unless that covers an angle label, a sphere or an
         // earlier number; then to the first free one of the other three diagonals.
         let mut ring = None;
-        let placed: Vec<(usize, [f32; 2], f32)> = frame
-            .solutions
-            .iter()
-            .enumerate()
-            .filter_map(|(i, s)| {
-                let centre = solution_centre(s)?;
-                let q = projection.to_screen(centre).filter(|q| visible(*q))?;
-                Some((i, q, SPHERE_RADIUS * projection.pixels_per_unit(centre)))
-            })
-            .collect();
         for &(i, q, r) in &placed {
             if i == frame.selected {
                 ring = Some((q, r + RING_GAP * ppp));
@@ -956,16 +993,8 @@ impl PhiView {
             let apart = 4.0 * ppp;
             let free = |b: &Rect| {
                 let b = b.inset(-apart, -apart, -apart, -apart);
-                !self.taken.iter().any(|t| overlaps(t, &b))
-                    && !placed.iter().any(|&(j, c, r)| {
-                        // Another sphere's disc meets the box where its nearest point lies
-                        // within r (the offset keeps the box off this sphere's own).
-                        j != i && {
-                            let nx = c[0].clamp(b.x, b.right());
-                            let ny = c[1].clamp(b.y, b.bottom());
-                            (nx - c[0]).hypot(ny - c[1]) < r
-                        }
-                    })
+                // (The offset keeps the box off this sphere's own disc.)
+                !self.taken.iter().any(|t| overlaps(t, &b)) && !hits_sphere(&b, Some(i))
             };
             let b = candidates
                 .iter()
