@@ -207,6 +207,37 @@ fn the_cached_scene_follows_the_camera() {
 }
 
 #[test]
+fn layers_are_redrawn_only_when_what_they_show_changes() {
+    use rprpr::model::tracking::Tracker;
+    let mut r = renderer();
+    let layout = Layout::single(Panel::Phi, 480, 300);
+    let mut tracker = Tracker::new(PAPER, 1.0, 0.3);
+    let mut frame = Frame::with_solutions(PAPER, tracker.joints(), *tracker.solutions());
+    r.render(&frame, &layout).unwrap();
+    let first = r.renderer.cache_redraws();
+    assert_eq!(first, 2, "the walls' layer and the scene, once each");
+    // The same frame again: nothing.
+    r.render(&frame, &layout).unwrap();
+    assert_eq!(r.renderer.cache_redraws(), first);
+    // The joint point moves: the scene over the (kept) walls' layer, once a frame.
+    for k in 1..=3_usize {
+        tracker.move_to(1.0 + 0.01 * k as f64, 0.3);
+        frame.solutions = *tracker.solutions();
+        frame.joints = tracker.joints();
+        r.render(&frame, &layout).unwrap();
+        assert_eq!(r.renderer.cache_redraws(), first + k);
+    }
+    // The camera turns: both layers.
+    frame.camera.orbit(0.1, 0.0);
+    r.render(&frame, &layout).unwrap();
+    assert_eq!(r.renderer.cache_redraws(), first + 5);
+    // The selection changes only the overlay's ring.
+    frame.selected = (frame.selected + 1) % 6;
+    r.render(&frame, &layout).unwrap();
+    assert_eq!(r.renderer.cache_redraws(), first + 5);
+}
+
+#[test]
 fn tiny_and_odd_panels_render_without_error() {
     let mut r = renderer();
     let mut frame = Frame::at_joints(PAPER, 1.0, 0.3);

@@ -2,14 +2,18 @@
 //! redrawn only when what it depends on changes (design, view range, size, colours); each frame
 //! then copies it into the target with a trivial shader.
 //!
-//! On a CPU rasteriser the field shader costs about 11 ns a pixel and the copy about a fifth
-//! of that, while the field changes only when the design or the view does, not when the joint
-//! point moves. The pixels are the same either way: the field is still computed by the GPU,
-//! per pixel, at the target's resolution; nothing is computed on the CPU or uploaded.
+//! On a CPU rasteriser (llvmpipe) the joint field costs about 50 ms for a whole 1080p frame,
+//! while it changes only when the design or the view does, not when the joint point moves.
+//! Where the target allows it the cached image goes in by a texture-to-texture copy (no pixel
+//! is shaded); otherwise by a one-texel-per-pixel copy shader inside the pass. The pixels are
+//! the same either way: the field is still computed by the GPU, per pixel, at the target's
+//! resolution; nothing of it is computed on the CPU or uploaded.
 //!
 //! A cache made by [`FieldCache::with_depth`] also owns a depth texture of the same size,
-//! cleared with the image: that is how a 3D view (the phi cylinder) gets a depth buffer of
-//! its own, sized to its panel, without the frame's pass needing one.
+//! cleared with the image: that is how a 3D view (the phi cylinder) gets a depth buffer of its
+//! own, sized to its panel, without the frame's pass needing one. [`FieldCache::prepare_over`]
+//! starts a redraw from a copy of another cache's image, so a view can cache a layer that
+//! changes seldom apart from one drawn over it that changes often.
 
 use super::error::RenderError;
 use super::layout::Rect;
@@ -71,12 +75,15 @@ impl BlitPipeline {
     }
 }
 
-/// The views a cache image is drawn through: its colour and, with
-/// [`FieldCache::with_depth`], a depth texture of the same size.
+/// The texture a field is cached in, with what drawing into it and reading from it needs.
 #[derive(Debug)]
-struct Attachments {
-    colour: wgpu::TextureView,
+struct CacheImage {
+    texture: wgpu::Texture,
+    view: wgpu::TextureView,
+    /// The depth attachment of the same size, with [`FieldCache::with_depth`].
     depth: Option<wgpu::TextureView>,
+    bind_group: wgpu::BindGroup,
+    size: [u32; 2],
 }
 
 /// The cached image of one field and where it goes this frame.
@@ -84,10 +91,9 @@ struct Attachments {
 pub struct FieldCache {
     blit: BlitPipeline,
     params: wgpu::Buffer,
-    /// The cache texture, its bind group and its size; made again only when the size changes.
-    image: Option<(wgpu::Texture, wgpu::BindGroup, [u32; 2])>,
-    /// What the image is drawn through; made with it.
-    attachments: Option<Attachments>,
+    /// The cache texture, its view, its bind group and its size; made again only when the
+    /// size changes.
+    image: Option<CacheImage>,
     /// Whether the image has a depth attachment.
     depth: bool,
     /// What the image is cleared to before each redraw.
@@ -114,7 +120,6 @@ impl FieldCache {
                 mapped_at_creation: false,
             }),
             image: None,
-            attachments: None,
             depth: false,
             clear: wgpu::Color::TRANSPARENT,
             key: Vec::new(),
@@ -143,6 +148,11 @@ impl FieldCache {
     /// copied over the target as it stands.
     pub fn set_clear(&mut self, colour: wgpu::Color) {
         self.clear = colour;
+    }
+
+    /// Marks the image stale: the next [`Self::prepare`] draws the field again.
+    pub fn invalidate(&mut self) {
+        self.key.clear();
     }
 
     /// How many times the field has been drawn into the cache (for tests and diagnostics).
@@ -194,10 +204,8 @@ impl FieldCache {
         if size[0] == 0 || size[1] == 0 {
             return;
         }
-        if self.image.as_ref().is_none_or(|(_, _, s)| *s != size) {
-            let (image, attachments) = self.create_image(cx.device, size);
-            self.image = Some(image);
-            self.attachments = Some(attachments);
+        if self.image.as_ref().is_none_or(|image| image.size != size) {
+            self.image = Some(self.create_image(cx.device, size));
             self.key.clear();
         }
         let params = Params {
@@ -209,14 +217,7 @@ impl FieldCache {
         if self.key == key {
             return;
         }
-        let (
-            Some((texture, _, _)),
-            Some(Attachments {
-                colour: view,
-                depth,
-            }),
-        ) = (&self.image, &self.attachments)
-        else {
+        let Some(image) = &self.image else {
             return;
         };
         let mut encoder = cx
@@ -226,11 +227,11 @@ impl FieldCache {
             });
         let base = under
             .and_then(|u| u.image.as_ref())
-            .filter(|(_, _, s)| *s == size);
-        if let Some((base, _, _)) = base {
+            .filter(|b| b.size == size);
+        if let Some(base) = base {
             encoder.copy_texture_to_texture(
-                base.as_image_copy(),
-                texture.as_image_copy(),
+                base.texture.as_image_copy(),
+                image.texture.as_image_copy(),
                 wgpu::Extent3d {
                     width: size[0],
                     height: size[1],
@@ -246,7 +247,7 @@ impl FieldCache {
             let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
                 label: Some("field cache pass"),
                 color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                    view,
+                    view: &image.view,
                     depth_slice: None,
                     resolve_target: None,
                     ops: wgpu::Operations {
@@ -254,7 +255,7 @@ impl FieldCache {
                         store: wgpu::StoreOp::Store,
                     },
                 })],
-                depth_stencil_attachment: depth.as_ref().map(|view| {
+                depth_stencil_attachment: image.depth.as_ref().map(|view| {
                     wgpu::RenderPassDepthStencilAttachment {
                         view,
                         depth_ops: Some(wgpu::Operations {
@@ -277,11 +278,7 @@ impl FieldCache {
         self.redraws += 1;
     }
 
-    fn create_image(
-        &self,
-        device: &wgpu::Device,
-        size: [u32; 2],
-    ) -> ((wgpu::Texture, wgpu::BindGroup, [u32; 2]), Attachments) {
+    fn create_image(&self, device: &wgpu::Device, size: [u32; 2]) -> CacheImage {
         let extent = wgpu::Extent3d {
             width: size[0],
             height: size[1],
@@ -329,13 +326,13 @@ impl FieldCache {
                 },
             ],
         });
-        (
-            (texture, bind_group, size),
-            Attachments {
-                colour: view,
-                depth,
-            },
-        )
+        CacheImage {
+            texture,
+            view,
+            depth,
+            bind_group,
+            size,
+        }
     }
 
     /// Records a texture-to-texture copy of the cached field into its rectangle of `target`
@@ -343,7 +340,7 @@ impl FieldCache {
     /// shades no pixels, so it costs a fraction of [`Self::draw`]; `draw` then does nothing
     /// this frame.
     pub fn copy_into(&mut self, encoder: &mut wgpu::CommandEncoder, target: &wgpu::Texture) {
-        let Some((texture, _, _)) = &self.image else {
+        let Some(image) = &self.image else {
             return;
         };
         let Some((x, y, w, h)) = self.rect.scissor(target.width(), target.height()) else {
@@ -351,7 +348,7 @@ impl FieldCache {
         };
         encoder.copy_texture_to_texture(
             wgpu::TexelCopyTextureInfo {
-                texture,
+                texture: &image.texture,
                 mip_level: 0,
                 // The rectangle may start off the target: skip the part of the image there.
                 origin: wgpu::Origin3d {
@@ -379,7 +376,7 @@ impl FieldCache {
     /// Draws the cached field into its rectangle of the target with the copy shader, unless
     /// [`Self::copy_into`] did it this frame.
     pub fn draw(&self, pass: &mut wgpu::RenderPass<'_>) {
-        let Some((_, bind_group, _)) = &self.image else {
+        let Some(image) = &self.image else {
             return;
         };
         if self.copied {
@@ -387,7 +384,7 @@ impl FieldCache {
         }
         if restrict_to(pass, self.rect, self.target) {
             pass.set_pipeline(&self.blit.pipeline);
-            pass.set_bind_group(0, bind_group, &[]);
+            pass.set_bind_group(0, &image.bind_group, &[]);
             pass.draw(0..3, 0..1);
             unrestrict(pass, self.target);
         }

@@ -466,12 +466,6 @@ impl PhiView {
             overlay: Overlay::new(device, pipelines),
         })
     }
-
-    /// How many times the walls' layer and the whole 3D scene have been drawn (each is
-    /// redrawn only when what it shows changes).
-    pub fn redraws(&self) -> [usize; 2] {
-        [self.walls.redraws(), self.cache.redraws()]
-    }
 }
 
 /// What differs between the scene's pipelines.
@@ -678,6 +672,16 @@ impl View for PhiView {
 
     fn has_cached(&self) -> bool {
         true
+    }
+
+    fn invalidate_cache(&mut self) {
+        self.walls.invalidate();
+        self.cache.invalidate();
+    }
+
+    /// The walls' layer's redraws plus the whole scene's.
+    fn cache_redraws(&self) -> usize {
+        self.walls.redraws() + self.cache.redraws()
     }
 
     fn draw(&self, pass: &mut wgpu::RenderPass<'_>) {
