@@ -14,8 +14,9 @@
 //!
 //! What is drawn: a translucent, open tube; the circle of real angles at zero height, strong,
 //! with ticks every pi/4 and labels at 0, pi/2, pi and -pi/2; faint height lines at
-//! `Im(phi) = ±0.5, ±1, ±2` (and the rims) labelled along the tube's left outline; the six
-//! solutions as lit spheres in their palette colours, numbered; the selected one ringed.
+//! `Im(phi) = ±0.5, ±1, ±2` and the rims, read off an `Im(phi)` ruler beside the tube's left
+//! outline; the six solutions as lit spheres in their palette colours, numbered as in the y
+//! plane, those on the far side fading a little; the selected one ringed.
 //!
 //! **Depth.** The scene is drawn into a colour + depth texture of its own, the size of the
 //! scene's rectangle ([`FieldCache::with_depth`]), created once and again only when that size
@@ -89,7 +90,8 @@ pub fn point_on_cylinder(re: f64, im: f64) -> Vec3 {
     Vec3::new(RADIUS * re.cos(), height_of(im), -RADIUS * re.sin())
 }
 
-/// Where a solution's sphere is centred, or `None` if its angle is not finite.
+/// Where a solution's sphere is centred, or `None` if `Re(phi)` is not finite or `Im(phi)` is
+/// NaN (an infinite `Im(phi)` sits on a rim).
 pub fn solution_centre(solution: &Solution) -> Option<Vec3> {
     let phi = solution.phi;
     (phi.re.is_finite() && !phi.im.is_nan()).then(|| point_on_cylinder(phi.re, phi.im))
@@ -228,7 +230,7 @@ impl Projection {
     }
 
     /// The angle of the point where the tube's outline (the tangent from the eye) is leftmost
-    /// on screen: where the height labels go.
+    /// on screen: the ruler reads heights off it.
     fn left_outline_angle(&self) -> f32 {
         let eye_xz = Vec3::new(self.eye.x, 0.0, self.eye.z);
         let yaw = (-eye_xz.z).atan2(eye_xz.x);
