@@ -7,10 +7,11 @@
 // centres) exactly where it draws the tick marks (src/render/axes.rs, `GridUniform`).
 
 struct Grid {
-    // x positions of the vertical lines, in order, four per vec4.
-    xs: array<vec4<f32>, 4>,
-    // y positions of the horizontal lines, in order.
-    ys: array<vec4<f32>, 4>,
+    // x positions of the vertical lines, in order, in .x (one line per 16-byte element: plain
+    // array indexing is cheaper than picking a vector component by a computed index).
+    xs: array<vec4<f32>, 16>,
+    // y positions of the horizontal lines, in order, in .x.
+    ys: array<vec4<f32>, 16>,
     colour: vec4<f32>,
     // Number of vertical lines, of horizontal lines, line width in pixels, unused.
     counts: vec4<f32>,
@@ -19,11 +20,11 @@ struct Grid {
 };
 
 fn grid_x(i: u32) -> f32 {
-    return u.grid.xs[i / 4u][i % 4u];
+    return u.grid.xs[i].x;
 }
 
 fn grid_y(i: u32) -> f32 {
-    return u.grid.ys[i / 4u][i % 4u];
+    return u.grid.ys[i].x;
 }
 
 // Distance from `p` to the nearest vertical line. The lines are nearly evenly spaced (each is

@@ -186,14 +186,14 @@ fn tick_y(map: &Mapping, v: f64) -> f32 {
     map.to_px(map.range.x_min, v)[1].round() + 0.5
 }
 
-/// Grid lines as the plot shaders take them (`Grid` in `shaders/grid.wgsl`, 176 bytes): up to
-/// 16 positions per axis in pixels from the plot's top-left corner, colour, counts and width,
-/// mean spacings.
+/// Grid lines as the plot shaders take them (`Grid` in `shaders/grid.wgsl`, 560 bytes): up to
+/// 16 positions per axis in pixels from the plot's top-left corner (one per 16-byte element, in
+/// its first float), colour, counts and width, mean spacings.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
 pub struct GridUniform {
-    xs: [f32; 16],
-    ys: [f32; 16],
+    xs: [[f32; 4]; 16],
+    ys: [[f32; 4]; 16],
     colour: [f32; 4],
     counts: [f32; 4],
     spacing: [f32; 4],
@@ -221,19 +221,19 @@ pub fn grid_lines(
     let (yt, _) = ticks(y, map.range.y_min, map.range.y_max, r.h, ppp);
     let mut nx = 0;
     for (v, _) in xt.iter().take(16) {
-        g.xs[nx] = tick_x(map, *v) - r.x;
+        g.xs[nx][0] = tick_x(map, *v) - r.x;
         nx += 1;
     }
     let mut ny = 0;
     for (v, _) in yt.iter().take(16) {
-        g.ys[ny] = tick_y(map, *v) - r.y;
+        g.ys[ny][0] = tick_y(map, *v) - r.y;
         ny += 1;
     }
     g.colour = colour.to_array();
     g.counts = [nx as f32, ny as f32, 1.0 * ppp, 0.0];
-    let mean = |v: &[f32], n: usize| {
+    let mean = |v: &[[f32; 4]], n: usize| {
         if n >= 2 {
-            (v[n - 1] - v[0]) / (n - 1) as f32
+            (v[n - 1][0] - v[0][0]) / (n - 1) as f32
         } else {
             1.0
         }

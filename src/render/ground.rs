@@ -8,7 +8,7 @@ use super::field_cache::FieldCache;
 use super::overlay::{Pipelines, PrepareContext};
 use super::palette::Rgba;
 
-/// Uniform block; layout matches `Uniforms` in `plot_ground.wgsl` (224 bytes).
+/// Uniform block; layout matches `Uniforms` in `plot_ground.wgsl` (608 bytes).
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
 struct Uniforms {

@@ -17,7 +17,7 @@ use crate::model::singular;
 
 const FLAG_BARE: u32 = 1;
 
-/// Uniform block; layout matches `Uniforms` in `joint_field.wgsl` (288 bytes).
+/// Uniform block; layout matches `Uniforms` in `joint_field.wgsl` (672 bytes).
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
 struct Uniforms {

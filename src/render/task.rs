@@ -16,7 +16,7 @@ use super::text::{HAlign, Span, VAlign};
 use super::view::View;
 use crate::model::singular;
 
-/// Uniform block; layout matches `Uniforms` in `task_field.wgsl` (288 bytes).
+/// Uniform block; layout matches `Uniforms` in `task_field.wgsl` (672 bytes).
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
 struct Uniforms {
