@@ -253,3 +253,28 @@ fn dragging_a_base_joint_in_the_robot_view_changes_the_design() {
     assert!(state.undo());
     assert_eq!(state.design(), Design::default());
 }
+
+#[test]
+fn clicking_a_sphere_on_the_phi_cylinder_selects_it_and_dragging_orbits() {
+    let layout = layout();
+    let mut state = AppState::default();
+    let rect = layout.rect_of(Panel::Phi).unwrap();
+    let ppp = layout.pixels_per_point;
+    let frame = state.frame();
+    let scene = rprpr::render::phi::scene_rect(rect, ppp);
+    let target = (0..6).find(|&i| i != state.selected()).unwrap();
+    let at = rprpr::render::phi::project_solution(&frame.camera, scene, &frame.solutions[target])
+        .unwrap();
+    let mut pointer = Pointer::default();
+    pointer.press(&mut state, &layout, at);
+    pointer.release();
+    assert_eq!(state.selected(), target);
+    // Dragging from an empty corner of the panel orbits the camera.
+    let yaw = state.camera.yaw;
+    let corner = [scene.x + 3.0, scene.y + 3.0];
+    pointer.press(&mut state, &layout, corner);
+    assert!(pointer.is_dragging());
+    pointer.moved(&mut state, &layout, [corner[0] + 40.0, corner[1]]);
+    pointer.release();
+    assert!((state.camera.yaw - yaw).abs() > 0.1);
+}

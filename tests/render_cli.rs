@@ -79,10 +79,6 @@ fn bad_input_is_a_clear_error() {
     let out = temp("x.png");
     let out = out.to_str().unwrap();
     fails_with(
-        &["render", "--panel", "phi", "--out", out],
-        "not implemented yet",
-    );
-    fails_with(
         &["render", "--panel", "joints", "--out", out],
         "unknown panel 'joints'",
     );

@@ -161,15 +161,8 @@ fn frames_are_deterministic_and_independent() {
 fn missing_views_and_bad_targets_are_clear_errors() {
     let mut r = renderer();
     let frame = Frame::at_joints(PAPER, 1.0, 0.5);
-    let e = r
-        .render(&frame, &Layout::single(Panel::Phi, 64, 64))
-        .unwrap_err()
-        .to_string();
-    assert!(e.contains("not implemented yet"), "{e}");
-    let e = r
-        .render(&frame, &Layout::full(640, 360, false))
-        .unwrap_err();
-    assert!(e.to_string().contains("not implemented yet"), "{e}");
+    // Every panel has a view now: the full layout renders.
+    r.render(&frame, &Layout::full(640, 360, false)).unwrap();
     let max = r.gpu.max_texture_side();
     let e = OffscreenTarget::new(&r.gpu.device, max + 1, 16)
         .err()
@@ -233,6 +226,7 @@ fn render_rgba_covers_the_requested_size() {
     let frame = Frame::at_joints(PAPER, 1.0, 0.5);
     let pixels = rprpr::render::render_rgba(&frame, 321, 123, Some(Panel::YPlane)).unwrap();
     assert_eq!(pixels.len(), 321 * 123 * 4);
-    let e = rprpr::render::render_rgba(&frame, 320, 200, None).unwrap_err();
-    assert!(e.to_string().contains("not implemented yet"), "{e}");
+    // The full layout (every view; the controls area is left to the window's UI).
+    let full = rprpr::render::render_rgba(&frame, 320, 200, None).unwrap();
+    assert_eq!(full.len(), 320 * 200 * 4);
 }

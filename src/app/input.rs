@@ -4,7 +4,7 @@
 
 use super::picking;
 use super::state::{AppState, Tab};
-use crate::render::{Layout, Panel, robot};
+use crate::render::{Layout, Panel, phi, robot};
 
 /// Radius, in points, within which a click picks a solution marker.
 const PICK_RADIUS: f32 = 14.0;
@@ -73,7 +73,15 @@ impl Pointer {
                 }
             }
             Panel::Phi => {
-                self.drag = Some(Drag::Orbit(pos));
+                // A click on a sphere shows that solution; anywhere else starts an orbit.
+                let scene = phi::scene_rect(rect, ppp);
+                let markers = frame.solutions.iter().map(|s| {
+                    phi::project_solution(&frame.camera, scene, s).unwrap_or([f32::INFINITY; 2])
+                });
+                match picking::nearest_marker(pos, PICK_RADIUS * ppp, markers) {
+                    Some(k) => state.select(k),
+                    None => self.drag = Some(Drag::Orbit(pos)),
+                }
             }
             Panel::Robot => {
                 let joints = robot::base_joint_positions(&frame, rect, ppp);
@@ -118,8 +126,7 @@ impl Pointer {
             Drag::Orbit(last) => {
                 let (dx, dy) = (pos[0] - last[0], pos[1] - last[1]);
                 let speed = 0.01 / ppp.max(0.1);
-                state.camera.yaw += dx * speed;
-                state.camera.pitch = (state.camera.pitch + dy * speed).clamp(-1.45, 1.45);
+                state.camera.orbit(-dx * speed, dy * speed);
                 self.drag = Some(Drag::Orbit(pos));
                 state.mark_changed();
             }
@@ -145,7 +152,7 @@ impl Pointer {
                 }
             }
             Panel::Phi => {
-                state.camera.zoom = (state.camera.zoom / factor as f32).clamp(0.3, 4.0);
+                state.camera.zoom_by(1.0 / factor as f32);
                 state.mark_changed();
             }
             _ => {}

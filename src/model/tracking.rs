@@ -194,8 +194,7 @@ impl Tracker {
         let next = fk::solve(&d, target[0], target[1]).solutions;
         let now: [Point; 6] = self.current.map(|s| s.algebraic());
         let there: [Point; 6] = next.map(|s| s.algebraic());
-        let predicted: [Point; 6] =
-            now.map(|x| predict(&x, derivative(&d, self.l, x, h)));
+        let predicted: [Point; 6] = now.map(|x| predict(&x, derivative(&d, self.l, x, h)));
 
         // Nearest exact solution to each prediction; the matching must be a bijection.
         let mut matched = [usize::MAX; 6];

@@ -8,6 +8,12 @@
 //! is shaded); otherwise by a one-texel-per-pixel copy shader inside the pass. The pixels are
 //! the same either way: the field is still computed by the GPU, per pixel, at the target's
 //! resolution; nothing of it is computed on the CPU or uploaded.
+//!
+//! A cache made by [`FieldCache::with_depth`] also owns a depth texture of the same size,
+//! cleared with the image: that is how a 3D view (the phi cylinder) gets a depth buffer of its
+//! own, sized to its panel, without the frame's pass needing one. [`FieldCache::prepare_over`]
+//! starts a redraw from a copy of another cache's image, so a view can cache a layer that
+//! changes seldom apart from one drawn over it that changes often.
 
 use super::error::RenderError;
 use super::layout::Rect;
@@ -74,6 +80,8 @@ impl BlitPipeline {
 struct CacheImage {
     texture: wgpu::Texture,
     view: wgpu::TextureView,
+    /// The depth attachment of the same size, with [`FieldCache::with_depth`].
+    depth: Option<wgpu::TextureView>,
     bind_group: wgpu::BindGroup,
     size: [u32; 2],
 }
@@ -86,6 +94,10 @@ pub struct FieldCache {
     /// The cache texture, its view, its bind group and its size; made again only when the
     /// size changes.
     image: Option<CacheImage>,
+    /// Whether the image has a depth attachment.
+    depth: bool,
+    /// What the image is cleared to before each redraw.
+    clear: wgpu::Color,
     /// What the cached image was drawn from (the field's uniform bytes); empty when stale.
     key: Vec<u8>,
     /// Where the image goes this frame, in whole target pixels.
@@ -108,12 +120,34 @@ impl FieldCache {
                 mapped_at_creation: false,
             }),
             image: None,
+            depth: false,
+            clear: wgpu::Color::TRANSPARENT,
             key: Vec::new(),
             rect: Rect::new(0.0, 0.0, 0.0, 0.0),
             target: [1, 1],
             redraws: 0,
             copied: false,
         }
+    }
+
+    /// An empty cache whose image comes with a depth attachment ([`Self::DEPTH_FORMAT`],
+    /// cleared to 1, the far plane, before each redraw): pipelines drawing into it must use
+    /// that depth format.
+    pub fn with_depth(device: &wgpu::Device, blit: &BlitPipeline) -> Self {
+        FieldCache {
+            depth: true,
+            ..FieldCache::new(device, blit)
+        }
+    }
+
+    /// The depth format of caches made by [`Self::with_depth`].
+    pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
+
+    /// Sets what the image is cleared to before each redraw (transparent unless set; the
+    /// colour is part of what the caller's key must cover). An opaque colour lets the image be
+    /// copied over the target as it stands.
+    pub fn set_clear(&mut self, colour: wgpu::Color) {
+        self.clear = colour;
     }
 
     /// Marks the image stale: the next [`Self::prepare`] draws the field again.
@@ -135,6 +169,32 @@ impl FieldCache {
         cx: &PrepareContext<'_>,
         rect: Rect,
         key: &[u8],
+        draw_field: impl FnOnce(&mut wgpu::RenderPass<'_>),
+    ) {
+        self.prepare_on(cx, rect, key, None, draw_field);
+    }
+
+    /// As [`Self::prepare`], but a redraw starts from a copy of `under`'s image instead of the
+    /// clear colour: `under` is a layer beneath this one, prepared just before at the same
+    /// rectangle, that the caller caches apart because it changes less often (its key must be
+    /// part of this one's). If `under` has no image of this size, the redraw starts cleared.
+    pub fn prepare_over(
+        &mut self,
+        cx: &PrepareContext<'_>,
+        rect: Rect,
+        key: &[u8],
+        under: &FieldCache,
+        draw_field: impl FnOnce(&mut wgpu::RenderPass<'_>),
+    ) {
+        self.prepare_on(cx, rect, key, Some(under), draw_field);
+    }
+
+    fn prepare_on(
+        &mut self,
+        cx: &PrepareContext<'_>,
+        rect: Rect,
+        key: &[u8],
+        under: Option<&FieldCache>,
         draw_field: impl FnOnce(&mut wgpu::RenderPass<'_>),
     ) {
         self.target = cx.target;
@@ -165,9 +225,51 @@ impl FieldCache {
             .create_command_encoder(&wgpu::CommandEncoderDescriptor {
                 label: Some("field cache"),
             });
+        let base = under
+            .and_then(|u| u.image.as_ref())
+            .filter(|b| b.size == size);
+        if let Some(base) = base {
+            encoder.copy_texture_to_texture(
+                base.texture.as_image_copy(),
+                image.texture.as_image_copy(),
+                wgpu::Extent3d {
+                    width: size[0],
+                    height: size[1],
+                    depth_or_array_layers: 1,
+                },
+            );
+        }
+        let load = match base {
+            Some(_) => wgpu::LoadOp::Load,
+            None => wgpu::LoadOp::Clear(self.clear),
+        };
         {
-            let mut pass =
-                super::begin_clear_pass(&mut encoder, &image.view, wgpu::Color::TRANSPARENT);
+            let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+                label: Some("field cache pass"),
+                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                    view: &image.view,
+                    depth_slice: None,
+                    resolve_target: None,
+                    ops: wgpu::Operations {
+                        load,
+                        store: wgpu::StoreOp::Store,
+                    },
+                })],
+                depth_stencil_attachment: image.depth.as_ref().map(|view| {
+                    wgpu::RenderPassDepthStencilAttachment {
+                        view,
+                        depth_ops: Some(wgpu::Operations {
+                            load: wgpu::LoadOp::Clear(1.0),
+                            // Only this pass reads it.
+                            store: wgpu::StoreOp::Discard,
+                        }),
+                        stencil_ops: None,
+                    }
+                }),
+                timestamp_writes: None,
+                occlusion_query_set: None,
+                multiview_mask: None,
+            });
             draw_field(&mut pass);
         }
         cx.queue.submit([encoder.finish()]);
@@ -177,20 +279,36 @@ impl FieldCache {
     }
 
     fn create_image(&self, device: &wgpu::Device, size: [u32; 2]) -> CacheImage {
+        let extent = wgpu::Extent3d {
+            width: size[0],
+            height: size[1],
+            depth_or_array_layers: 1,
+        };
+        let depth = self.depth.then(|| {
+            device
+                .create_texture(&wgpu::TextureDescriptor {
+                    label: Some("field cache depth"),
+                    size: extent,
+                    mip_level_count: 1,
+                    sample_count: 1,
+                    dimension: wgpu::TextureDimension::D2,
+                    format: Self::DEPTH_FORMAT,
+                    usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
+                    view_formats: &[],
+                })
+                .create_view(&wgpu::TextureViewDescriptor::default())
+        });
         let texture = device.create_texture(&wgpu::TextureDescriptor {
             label: Some("field cache"),
-            size: wgpu::Extent3d {
-                width: size[0],
-                height: size[1],
-                depth_or_array_layers: 1,
-            },
+            size: extent,
             mip_level_count: 1,
             sample_count: 1,
             dimension: wgpu::TextureDimension::D2,
             format: self.blit.format,
             usage: wgpu::TextureUsages::RENDER_ATTACHMENT
                 | wgpu::TextureUsages::TEXTURE_BINDING
-                | wgpu::TextureUsages::COPY_SRC,
+                | wgpu::TextureUsages::COPY_SRC
+                | wgpu::TextureUsages::COPY_DST,
             view_formats: &[],
         });
         let view = texture.create_view(&wgpu::TextureViewDescriptor::default());
@@ -211,6 +329,7 @@ impl FieldCache {
         CacheImage {
             texture,
             view,
+            depth,
             bind_group,
             size,
         }

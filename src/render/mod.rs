@@ -4,9 +4,9 @@
 //! - [`context`]: the wgpu instance, adapter (Vulkan, then GL) and device.
 //! - [`frame`]: what one picture shows; [`layout`]: where each panel goes.
 //! - [`shapes`], [`text`], [`axes`]: the 2D drawing every view shares.
-//! - one module per view ([`joint`], [`task`], [`yplane`], [`robot`], [`plots`]), implementing
-//!   [`View`]; the field views have a WGSL file of their own in `shaders/`, the others draw
-//!   shapes and text only ([`notice`] is their shared large message).
+//! - one module per view ([`joint`], [`task`], [`phi`], [`yplane`], [`robot`], [`plots`]),
+//!   implementing [`View`]; the field views and the phi cylinder have a WGSL file of their own in
+//!   `shaders/`, the others draw shapes and text only ([`notice`] is their shared large message).
 //! - [`Renderer`] owns the views and draws a whole frame; [`OffscreenRenderer`] adds a target
 //!   and reads the pixels back.
 
@@ -23,6 +23,7 @@ pub mod notice;
 pub mod offscreen;
 pub mod overlay;
 pub mod palette;
+pub mod phi;
 pub mod plots;
 pub mod robot;
 pub mod shapes;
@@ -70,6 +71,7 @@ impl Renderer {
         let views: Vec<Box<dyn View>> = vec![
             Box::new(joint::JointView::new(device, format, &pipelines)?),
             Box::new(task::TaskView::new(device, format, &pipelines)?),
+            Box::new(phi::PhiView::new(device, format, &pipelines)?),
             Box::new(yplane::YPlaneView::new(device, format, &pipelines)?),
             Box::new(robot::RobotView::new(device, &pipelines)),
             Box::new(plots::PlotsView::new(device, format, &pipelines)?),
@@ -115,7 +117,6 @@ impl Renderer {
             if *panel != Panel::Controls && !self.has_view(*panel) {
                 return Err(RenderError::NotImplemented(match panel {
                     Panel::Robot => "robot view",
-                    Panel::Phi => "phi cylinder view",
                     Panel::Plots => "time-plot view",
                     _ => "view",
                 }));
