@@ -65,11 +65,23 @@ impl AppRenderer {
         };
         let delta = output.textures_delta.clone();
         let picture = state.frame();
+        let controls = layout.rect_of(Panel::Controls);
         let (layer, ctx) = (&mut self.egui_layer, &self.ctx);
-        self.offscreen
-            .render_with_overlay_into(&picture, &layout, out, |gpu, encoder, view| {
-                layer.paint(gpu, ctx, encoder, view, [width, height], output);
-            })?;
+        let renderer = &mut self.offscreen;
+        let background = crate::render::Palette::of(picture.theme)
+            .background
+            .to_wgpu();
+        renderer.render_with_overlay_into(
+            &picture,
+            &layout,
+            out,
+            |gpu, encoder, texture, view| match controls {
+                Some(rect) => {
+                    layer.paint_region(gpu, ctx, encoder, texture, view, output, rect, background)
+                }
+                None => layer.paint(gpu, ctx, encoder, view, [width, height], output),
+            },
+        )?;
         self.egui_layer.free_textures(&delta);
         Ok(())
     }

@@ -236,14 +236,27 @@ impl WindowApp {
             .render(&g.gpu, &texture.texture, &view, &frame, &g.layout)
         {
             Ok(mut encoder) => {
-                g.egui_layer.paint(
-                    &g.gpu,
-                    &g.egui_ctx,
-                    &mut encoder,
-                    &view,
-                    [size.width, size.height],
-                    output,
-                );
+                let background = g.renderer.clear_colour();
+                match g.layout.rect_of(crate::render::Panel::Controls) {
+                    Some(rect) => g.egui_layer.paint_region(
+                        &g.gpu,
+                        &g.egui_ctx,
+                        &mut encoder,
+                        &texture.texture,
+                        &view,
+                        output,
+                        rect,
+                        background,
+                    ),
+                    None => g.egui_layer.paint(
+                        &g.gpu,
+                        &g.egui_ctx,
+                        &mut encoder,
+                        &view,
+                        [size.width, size.height],
+                        output,
+                    ),
+                }
                 g.gpu.queue.submit([encoder.finish()]);
                 g.window.pre_present_notify();
                 g.gpu.queue.present(texture);

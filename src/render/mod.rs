@@ -308,7 +308,7 @@ impl OffscreenRenderer {
         layout: &Layout,
         out: &mut Vec<u8>,
     ) -> Result<(), RenderError> {
-        self.render_with_overlay_into(frame, layout, out, |_, _, _| {})
+        self.render_with_overlay_into(frame, layout, out, |_, _, _, _| {})
     }
 
     /// Like [`OffscreenRenderer::render_into`], with `overlay` recording more drawing (the
@@ -319,7 +319,7 @@ impl OffscreenRenderer {
         frame: &Frame,
         layout: &Layout,
         out: &mut Vec<u8>,
-        overlay: impl FnOnce(&GpuContext, &mut wgpu::CommandEncoder, &wgpu::TextureView),
+        overlay: impl FnOnce(&GpuContext, &mut wgpu::CommandEncoder, &wgpu::Texture, &wgpu::TextureView),
     ) -> Result<(), RenderError> {
         self.target(layout.width, layout.height)?;
         let target = self.target.as_ref().ok_or(RenderError::EmptyTarget)?;
@@ -330,7 +330,7 @@ impl OffscreenRenderer {
         let mut encoder =
             self.renderer
                 .render(&self.gpu, target.texture(), target.view(), frame, layout)?;
-        overlay(&self.gpu, &mut encoder, target.view());
+        overlay(&self.gpu, &mut encoder, target.texture(), target.view());
         target.encode_readback(&mut encoder);
         self.gpu.queue.submit([encoder.finish()]);
         if let Some(error) = pollster::block_on(scope.pop()) {
