@@ -344,3 +344,16 @@ fn bad_input_is_a_clear_error() {
     fails_with(&["track", "--loop", short.to_str().unwrap()], "at least 3");
     fails_with(&["track", "--loop", "/nonexistent.csv"], "cannot read");
 }
+
+#[test]
+fn without_a_display_the_window_says_so_and_points_to_render() {
+    let out = Command::new(env!("CARGO_BIN_EXE_rprpr"))
+        .env_remove("DISPLAY")
+        .env_remove("WAYLAND_DISPLAY")
+        .output()
+        .unwrap();
+    assert!(!out.status.success());
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(stderr.contains("no display found") && stderr.contains("rprpr render"), "{stderr}");
+    assert!(!stderr.contains("panicked"));
+}
