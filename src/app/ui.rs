@@ -33,6 +33,7 @@ pub const SHORTCUTS: &[(&str, &str)] = &[
     ("1 … 6", "show solution 1 to 6 in the robot view"),
     ("T", "dark / light theme"),
     ("P", "time plots"),
+    ("Ctrl Q", "quit"),
     (
         "drag in joint space",
         "move the joints (control tab: set the PD reference)",
