@@ -354,6 +354,9 @@ fn without_a_display_the_window_says_so_and_points_to_render() {
         .unwrap();
     assert!(!out.status.success());
     let stderr = String::from_utf8_lossy(&out.stderr);
-    assert!(stderr.contains("no display found") && stderr.contains("rprpr render"), "{stderr}");
+    assert!(
+        stderr.contains("no display found") && stderr.contains("rprpr render"),
+        "{stderr}"
+    );
     assert!(!stderr.contains("panicked"));
 }
