@@ -132,7 +132,10 @@ impl WindowApp {
             .iter()
             .copied()
             .find(|f| f.is_srgb())
-            .unwrap_or(caps.formats[0]);
+            .or(caps.formats.first().copied())
+            .ok_or_else(|| {
+                WindowError::Graphics("the adapter cannot present to this window".into())
+            })?;
         let mut usage = wgpu::TextureUsages::RENDER_ATTACHMENT;
         if caps.usages.contains(wgpu::TextureUsages::COPY_DST) {
             usage |= wgpu::TextureUsages::COPY_DST;
@@ -146,7 +149,11 @@ impl WindowApp {
             height: size.height.max(1),
             present_mode: wgpu::PresentMode::AutoVsync,
             desired_maximum_frame_latency: 2,
-            alpha_mode: caps.alpha_modes[0],
+            alpha_mode: caps
+                .alpha_modes
+                .first()
+                .copied()
+                .unwrap_or(wgpu::CompositeAlphaMode::Auto),
             view_formats: vec![],
         };
         if size.width > 0 && size.height > 0 {
