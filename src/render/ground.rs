@@ -7,6 +7,7 @@ use super::error::RenderError;
 use super::field_cache::FieldCache;
 use super::overlay::{Pipelines, PrepareContext};
 use super::palette::Rgba;
+use super::util::GridField;
 
 /// Uniform block; layout matches `Uniforms` in `plot_ground.wgsl` (608 bytes).
 #[repr(C)]
@@ -21,9 +22,7 @@ struct Uniforms {
 /// A plot's ground and grid, cached.
 #[derive(Debug)]
 pub struct PlotGround {
-    pipeline: wgpu::RenderPipeline,
-    uniforms: wgpu::Buffer,
-    bind_group: wgpu::BindGroup,
+    field: GridField,
     cache: FieldCache,
 }
 
@@ -34,31 +33,14 @@ impl PlotGround {
         format: wgpu::TextureFormat,
         pipelines: &Pipelines,
     ) -> Result<Self, RenderError> {
-        let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
-        let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-            label: Some("plot_ground.wgsl"),
-            source: wgpu::ShaderSource::Wgsl(
-                concat!(
-                    include_str!("../../shaders/grid.wgsl"),
-                    include_str!("../../shaders/plot_ground.wgsl")
-                )
-                .into(),
-            ),
-        });
-        let (uniforms, layout, bind_group) = super::util::uniform_binding::<Uniforms>(
+        let field = GridField::new::<Uniforms>(
             device,
-            "plot ground uniforms",
-            wgpu::ShaderStages::FRAGMENT,
-        );
-        let pipeline =
-            super::util::fullscreen_pipeline(device, "plot ground", &shader, &layout, format);
-        if let Some(error) = pollster::block_on(scope.pop()) {
-            return Err(RenderError::Validation(error.to_string()));
-        }
+            format,
+            "plot ground",
+            include_str!("../../shaders/plot_ground.wgsl"),
+        )?;
         Ok(PlotGround {
-            pipeline,
-            uniforms,
-            bind_group,
+            field,
             cache: FieldCache::new(device, &pipelines.blit),
         })
     }
@@ -80,15 +62,7 @@ impl PlotGround {
             ground: ground.to_array(),
             grid: axes::grid_lines(map, x, y, cx.ppp, cx.palette.grid),
         };
-        cx.queue
-            .write_buffer(&self.uniforms, 0, bytemuck::bytes_of(&u));
-        let (pipeline, bind_group) = (&self.pipeline, &self.bind_group);
-        self.cache
-            .prepare(cx, plot, bytemuck::bytes_of(&u), |pass| {
-                pass.set_pipeline(pipeline);
-                pass.set_bind_group(0, bind_group, &[]);
-                pass.draw(0..3, 0..1);
-            });
+        self.field.prepare(cx, &mut self.cache, plot, &u);
     }
 
     /// The cache, for the view's `copy_cached`, `draw` and statistics.

@@ -13,6 +13,7 @@ use super::layout::{Panel, Rect};
 use super::overlay::{Overlay, Pipelines, PrepareContext};
 use super::shapes::Paint;
 use super::text::{HAlign, Span, VAlign};
+use super::util::GridField;
 use super::view::View;
 use crate::model::singular;
 
@@ -34,9 +35,7 @@ struct Uniforms {
 /// The task-space view.
 #[derive(Debug)]
 pub struct TaskView {
-    pipeline: wgpu::RenderPipeline,
-    uniforms: wgpu::Buffer,
-    bind_group: wgpu::BindGroup,
+    field: GridField,
     overlay: Overlay,
     cache: FieldCache,
     plot: Rect,
@@ -49,31 +48,14 @@ impl TaskView {
         format: wgpu::TextureFormat,
         pipelines: &Pipelines,
     ) -> Result<Self, RenderError> {
-        let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
-        let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-            label: Some("task_field.wgsl"),
-            source: wgpu::ShaderSource::Wgsl(
-                concat!(
-                    include_str!("../../shaders/grid.wgsl"),
-                    include_str!("../../shaders/task_field.wgsl")
-                )
-                .into(),
-            ),
-        });
-        let (uniforms, layout, bind_group) = super::util::uniform_binding::<Uniforms>(
+        let field = GridField::new::<Uniforms>(
             device,
-            "task field uniforms",
-            wgpu::ShaderStages::FRAGMENT,
-        );
-        let pipeline =
-            super::util::fullscreen_pipeline(device, "task field", &shader, &layout, format);
-        if let Some(error) = pollster::block_on(scope.pop()) {
-            return Err(RenderError::Validation(error.to_string()));
-        }
+            format,
+            "task field",
+            include_str!("../../shaders/task_field.wgsl"),
+        )?;
         Ok(TaskView {
-            pipeline,
-            uniforms,
-            bind_group,
+            field,
             overlay: Overlay::new(device, pipelines),
             cache: FieldCache::new(device, &pipelines.blit),
             plot: Rect::new(0.0, 0.0, 0.0, 0.0),
@@ -124,15 +106,7 @@ impl View for TaskView {
             pad: [0.0; 3],
             grid,
         };
-        cx.queue
-            .write_buffer(&self.uniforms, 0, bytemuck::bytes_of(&u));
-        let (pipeline, bind_group) = (&self.pipeline, &self.bind_group);
-        self.cache
-            .prepare(cx, self.plot, bytemuck::bytes_of(&u), |pass| {
-                pass.set_pipeline(pipeline);
-                pass.set_bind_group(0, bind_group, &[]);
-                pass.draw(0..3, 0..1);
-            });
+        self.field.prepare(cx, &mut self.cache, self.plot, &u);
 
         let o = &mut self.overlay;
         o.begin();

@@ -133,3 +133,60 @@ pub fn fullscreen_pipeline(
         cache: None,
     })
 }
+
+/// A per-pixel plot shader (`shaders/grid.wgsl` followed by `body`) on the full-viewport
+/// triangle, with its uniform block `U`: the pipeline the joint field, the task field and the
+/// plot grounds share. It draws into a [`super::field_cache::FieldCache`], redrawn only when the
+/// uniforms change.
+#[derive(Debug)]
+pub struct GridField {
+    pipeline: wgpu::RenderPipeline,
+    uniforms: wgpu::Buffer,
+    bind_group: wgpu::BindGroup,
+}
+
+impl GridField {
+    /// Compiles `body` (after the shared grid code) for targets of `format`; validation errors
+    /// come back as [`super::RenderError::Validation`].
+    pub fn new<U: bytemuck::Pod>(
+        device: &wgpu::Device,
+        format: wgpu::TextureFormat,
+        label: &'static str,
+        body: &str,
+    ) -> Result<Self, super::RenderError> {
+        let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
+        let source = format!("{}{}", include_str!("../../shaders/grid.wgsl"), body);
+        let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some(label),
+            source: wgpu::ShaderSource::Wgsl(source.into()),
+        });
+        let (uniforms, layout, bind_group) =
+            uniform_binding::<U>(device, label, wgpu::ShaderStages::FRAGMENT);
+        let pipeline = fullscreen_pipeline(device, label, &shader, &layout, format);
+        if let Some(error) = pollster::block_on(scope.pop()) {
+            return Err(super::RenderError::Validation(error.to_string()));
+        }
+        Ok(GridField {
+            pipeline,
+            uniforms,
+            bind_group,
+        })
+    }
+
+    /// Writes `uniforms` and redraws `cache` over `rect` if they changed since its last redraw.
+    pub fn prepare<U: bytemuck::Pod>(
+        &self,
+        cx: &super::overlay::PrepareContext<'_>,
+        cache: &mut super::field_cache::FieldCache,
+        rect: super::layout::Rect,
+        uniforms: &U,
+    ) {
+        let bytes = bytemuck::bytes_of(uniforms);
+        cx.queue.write_buffer(&self.uniforms, 0, bytes);
+        cache.prepare(cx, rect, bytes, |pass| {
+            pass.set_pipeline(&self.pipeline);
+            pass.set_bind_group(0, &self.bind_group, &[]);
+            pass.draw(0..3, 0..1);
+        });
+    }
+}
