@@ -436,6 +436,25 @@ impl AppState {
         Ok(())
     }
 
+    /// Opens a scene as the Presets menu and `rprpr window --preset` do: loads it, captions the
+    /// views with the first part of its description, and shows the Control tab for the scene
+    /// that is about dynamics (the singular transition), the Kinematics tab otherwise.
+    pub fn open_scene(&mut self, scene: &Scene) -> Result<(), crate::scene::SceneError> {
+        self.load_scene(scene)?;
+        self.tab = if scene.name == "singular-transition" {
+            Tab::Control
+        } else {
+            Tab::Kinematics
+        };
+        let caption = scene.description.split(':').next().unwrap_or(&scene.name);
+        self.caption = Some(if caption.is_empty() {
+            scene.name.clone()
+        } else {
+            caption.to_string()
+        });
+        Ok(())
+    }
+
     /// Plays the loaded scene's joint path kinematically (the joints follow it in time).
     pub fn play_path(&mut self) {
         if let Some(reference) = self.scene_reference.clone() {

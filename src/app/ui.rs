@@ -208,14 +208,8 @@ fn menu_row(ui: &mut egui::Ui, state: &mut AppState, requests: &mut Vec<WindowRe
                 ui.label(RichText::new(*description).small().weak());
                 if button.clicked()
                     && let Ok(scene) = preset(name)
-                    && state.load_scene(&scene).is_ok()
+                    && state.open_scene(&scene).is_ok()
                 {
-                    state.tab = if *name == "singular-transition" {
-                        Tab::Control
-                    } else {
-                        Tab::Kinematics
-                    };
-                    state.caption = Some(description.split(':').next().unwrap_or(name).to_string());
                     ui.close();
                 }
                 ui.add_space(4.0);

@@ -272,7 +272,7 @@ fn frame_for(design: Option<Design>, a: &RenderArgs) -> Result<Frame, CliError> 
         }
         // The scene's assembly mode: the solution nearest to its starting pose.
         (None, Some((y, phi))) if a.l1.is_none() && a.l2.is_none() => {
-            nearest_solution(&frame, y, phi)
+            crate::model::assembly::nearest(&frame.solutions, y, phi)
         }
         _ => 0,
     };
@@ -328,18 +328,6 @@ fn simulate_scene(
         scene.duration,
         scene.sample_interval,
     ))
-}
-
-/// Index of the real solution nearest to the pose `(y, phi)`.
-fn nearest_solution(frame: &Frame, y: f64, phi: f64) -> usize {
-    let distance = |i: usize| {
-        let s = &frame.solutions[i];
-        let dphi = crate::model::fk::wrap_angle(s.phi.re - phi);
-        (s.y.re - y).powi(2) + dphi.powi(2) + s.y.im.powi(2) + s.phi.im.powi(2)
-    };
-    (0..6)
-        .min_by(|&i, &j| distance(i).total_cmp(&distance(j)))
-        .unwrap_or(0)
 }
 
 /// Median wall time of `n` calls of `f`, after [`WARM_UP`] untimed ones.

@@ -1,7 +1,7 @@
 //! `rprpr` with no command, or `rprpr window`: the interactive application.
 
 use super::{CliError, CliResult, load_scene};
-use crate::app::{AppState, Tab};
+use crate::app::AppState;
 use crate::model::Design;
 use crate::render::BackendPreference;
 use clap::Args;
@@ -37,18 +37,7 @@ pub fn initial_state(
         if let Some(d) = design {
             scene.design = d;
         }
-        state.load_scene(&scene)?;
-        if scene.name == "singular-transition" {
-            state.tab = Tab::Control;
-        }
-        state.caption = Some(
-            scene
-                .description
-                .split(':')
-                .next()
-                .unwrap_or(&scene.name)
-                .to_string(),
-        );
+        state.open_scene(&scene)?;
     }
     Ok(state)
 }
