@@ -26,14 +26,30 @@
 //! [simulation]
 //! duration = 5.0          # s, default: the last keyframe's time (or 5 s)
 //! sample_interval = 0.01  # s, at most 0.01
+//! [animation]             # optional: what a recording or a lecture shows
+//! motion = "path"         # "path" (joints follow the reference) or "dynamics" (PD control)
+//! panels = ["robot", "joint", "phi"]   # default: the whole window
+//! fps = 30
+//! size = "1280x720"
+//! theme = "dark"
+//! [[animation.caption]]
+//! from = 0.0
+//! to = 2.0
+//! text = "a loop around lambda_pi"
+//! [[animation.camera]]    # the phi cylinder's camera, linear between keys
+//! t = 0.0
+//! yaw = -0.6
+//! pitch = 0.35
+//! zoom = 1.0
 //! ```
 
+use super::animation::{Animation, CameraKey, Caption, Motion};
 use super::{Scene, SceneError, Start};
 use crate::model::Design;
 use crate::model::dynamics::{Keyframe, Params, Reference, State};
-use serde::Deserialize;
+use serde::{Deserialize, Serialize};
 
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 struct RawScene {
     name: Option<String>,
@@ -44,9 +60,41 @@ struct RawScene {
     #[serde(default)]
     reference: Vec<RawKeyframe>,
     simulation: Option<RawSimulation>,
+    animation: Option<RawAnimation>,
 }
 
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+struct RawAnimation {
+    motion: Option<String>,
+    panels: Option<Vec<String>>,
+    fps: Option<u32>,
+    size: Option<String>,
+    theme: Option<String>,
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    caption: Vec<RawCaption>,
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    camera: Vec<RawCameraKey>,
+}
+
+#[derive(Debug, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+struct RawCaption {
+    from: f64,
+    to: f64,
+    text: String,
+}
+
+#[derive(Debug, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+struct RawCameraKey {
+    t: f64,
+    yaw: f64,
+    pitch: f64,
+    zoom: f64,
+}
+
+#[derive(Debug, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 struct RawDesign {
     a1: f64,
@@ -55,14 +103,14 @@ struct RawDesign {
     b2: f64,
 }
 
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, Serialize)]
 #[serde(untagged)]
 enum Gravity {
     On(bool),
     Value(f64),
 }
 
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 struct RawDynamics {
     mass: Option<f64>,
@@ -73,7 +121,7 @@ struct RawDynamics {
     kd: Option<f64>,
 }
 
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 struct RawStart {
     y: Option<f64>,
@@ -85,7 +133,7 @@ struct RawStart {
     mode: Option<i64>,
 }
 
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 struct RawKeyframe {
     t: f64,
@@ -93,7 +141,7 @@ struct RawKeyframe {
     l2: f64,
 }
 
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 struct RawSimulation {
     duration: Option<f64>,
@@ -120,6 +168,7 @@ pub fn parse(text: &str, name: &str) -> Result<Scene, SceneError> {
             .map_err(|e| value_error("[design]", e.to_string()))?,
     };
 
+    let dynamics_given = raw.dynamics.is_some();
     let mut dynamics = Params::default();
     if let Some(d) = raw.dynamics {
         let set = |slot: &mut f64, value: Option<f64>| {
@@ -182,6 +231,8 @@ pub fn parse(text: &str, name: &str) -> Result<Scene, SceneError> {
         ));
     }
 
+    let animation = parse_animation(raw.animation, dynamics_given, reference.keyframes().len())?;
+
     let scene = Scene {
         name: raw.name.unwrap_or_else(|| name.to_string()),
         description: raw.description.unwrap_or_default(),
@@ -191,10 +242,175 @@ pub fn parse(text: &str, name: &str) -> Result<Scene, SceneError> {
         reference,
         duration,
         sample_interval,
+        animation,
     };
     // Resolve the start now, so that an impossible one is reported when the file is read.
     scene.start_state()?;
     Ok(scene)
+}
+
+/// The `[animation]` table. Without `motion`, a scene with a `[dynamics]` table, or with fewer
+/// than two keyframes, is dynamic; otherwise its joints follow the path.
+fn parse_animation(
+    raw: Option<RawAnimation>,
+    dynamics_given: bool,
+    keyframes: usize,
+) -> Result<Animation, SceneError> {
+    let default_motion = if dynamics_given || keyframes < 2 {
+        Motion::Dynamics
+    } else {
+        Motion::Path
+    };
+    let Some(a) = raw else {
+        return Ok(Animation::plain(default_motion));
+    };
+    let motion = match a.motion.as_deref() {
+        None => default_motion,
+        Some("path") => Motion::Path,
+        Some("dynamics") => Motion::Dynamics,
+        Some(other) => {
+            return Err(value_error(
+                "[animation] motion",
+                format!("unknown motion '{other}': use \"path\" (the joints follow the reference) or \"dynamics\" (PD control)"),
+            ));
+        }
+    };
+    if motion == Motion::Path && keyframes < 2 {
+        return Err(value_error(
+            "[animation] motion",
+            "\"path\" needs at least two [[reference]] keyframes to follow",
+        ));
+    }
+    let size = match a.size {
+        None => None,
+        Some(text) => {
+            let bad = || {
+                value_error(
+                    "[animation] size",
+                    format!("'{text}' must be WIDTHxHEIGHT in pixels, like \"1280x720\""),
+                )
+            };
+            let (w, h) = text.split_once(['x', 'X']).ok_or_else(bad)?;
+            let w: u32 = w.trim().parse().map_err(|_| bad())?;
+            let h: u32 = h.trim().parse().map_err(|_| bad())?;
+            Some([w, h])
+        }
+    };
+    let animation = Animation {
+        motion,
+        panels: a.panels,
+        captions: a
+            .caption
+            .into_iter()
+            .map(|c| Caption {
+                from: c.from,
+                to: c.to,
+                text: c.text,
+            })
+            .collect(),
+        camera: a
+            .camera
+            .into_iter()
+            .map(|k| CameraKey {
+                t: k.t,
+                yaw: k.yaw,
+                pitch: k.pitch,
+                zoom: k.zoom,
+            })
+            .collect(),
+        fps: a.fps,
+        size,
+        theme: a.theme,
+    };
+    animation.validate()?;
+    Ok(animation)
+}
+
+/// Writes a scene as TOML text that [`parse`] reads back to the same scene.
+pub fn to_toml(scene: &Scene) -> String {
+    let d = scene.design;
+    let p = scene.dynamics;
+    let start = match scene.start {
+        Start::Pose(s) => RawStart {
+            y: Some(s.y),
+            phi: Some(s.phi),
+            y_dot: Some(s.y_dot),
+            phi_dot: Some(s.phi_dot),
+            l1: None,
+            l2: None,
+            mode: None,
+        },
+        Start::Joints { l1, l2, mode } => RawStart {
+            y: None,
+            phi: None,
+            y_dot: None,
+            phi_dot: None,
+            l1: Some(l1),
+            l2: Some(l2),
+            mode: Some(mode as i64),
+        },
+    };
+    let a = &scene.animation;
+    let raw = RawScene {
+        name: Some(scene.name.clone()),
+        description: (!scene.description.is_empty()).then(|| scene.description.clone()),
+        design: Some(RawDesign {
+            a1: d.a1,
+            a2: d.a2,
+            b1: d.b1,
+            b2: d.b2,
+        }),
+        dynamics: Some(RawDynamics {
+            mass: Some(p.mass),
+            slider_mass: Some(p.slider_mass),
+            gravity: Some(Gravity::Value(p.gravity)),
+            friction: Some(p.friction),
+            kp: Some(p.kp),
+            kd: Some(p.kd),
+        }),
+        start: Some(start),
+        reference: scene
+            .reference
+            .keyframes()
+            .iter()
+            .map(|k| RawKeyframe {
+                t: k.t,
+                l1: k.l1,
+                l2: k.l2,
+            })
+            .collect(),
+        simulation: Some(RawSimulation {
+            duration: Some(scene.duration),
+            sample_interval: Some(scene.sample_interval),
+        }),
+        animation: Some(RawAnimation {
+            motion: Some(a.motion.name().to_string()),
+            panels: a.panels.clone(),
+            fps: a.fps,
+            size: a.size.map(|[w, h]| format!("{w}x{h}")),
+            theme: a.theme.clone(),
+            caption: a
+                .captions
+                .iter()
+                .map(|c| RawCaption {
+                    from: c.from,
+                    to: c.to,
+                    text: c.text.clone(),
+                })
+                .collect(),
+            camera: a
+                .camera
+                .iter()
+                .map(|k| RawCameraKey {
+                    t: k.t,
+                    yaw: k.yaw,
+                    pitch: k.pitch,
+                    zoom: k.zoom,
+                })
+                .collect(),
+        }),
+    };
+    toml::to_string(&raw).unwrap_or_else(|e| format!("# cannot write this scene as TOML: {e}\n"))
 }
 
 fn parse_start(raw: Option<RawStart>, reference: &Reference) -> Result<Start, SceneError> {

@@ -1,10 +1,12 @@
 //! Scenes: a design, dynamics parameters, a starting state and a joint-space reference, read
 //! from TOML files or taken from the presets of the paper.
 
+pub mod animation;
 mod file;
 pub mod presets;
 
-pub use file::{parse, read};
+pub use animation::{Animation, CameraKey, Caption, Motion};
+pub use file::{parse, read, to_toml};
 
 use crate::model::assembly;
 use crate::model::dynamics::{Keyframe, Params, Reference, State};
@@ -47,6 +49,8 @@ pub struct Scene {
     pub duration: f64,
     /// Interval between recorded samples, s (at most 0.01).
     pub sample_interval: f64,
+    /// How the scene moves and what a recording of it shows.
+    pub animation: Animation,
 }
 
 /// Why a scene could not be used.

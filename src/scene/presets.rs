@@ -1,6 +1,6 @@
 //! The preset scenes, one per phenomenon of the paper.
 
-use super::{Scene, SceneError, Start, keyframes};
+use super::{Animation, Motion, Scene, SceneError, Start, keyframes};
 use crate::model::Design;
 use crate::model::dynamics::Params;
 
@@ -78,6 +78,7 @@ fn kinematic(name: &str, design: Design, path: Vec<(f64, f64, f64)>) -> Scene {
         reference: keyframes(&points),
         duration: last.0 + 1.0,
         sample_interval: 0.01,
+        animation: Animation::plain(Motion::Path),
     }
 }
 
@@ -138,5 +139,6 @@ fn singular_transition() -> Scene {
         reference: keyframes(&[(0.0, s.0, s.1), (0.4, turn.0, turn.1), (0.8, s.0, s.1)]),
         duration: 3.0,
         sample_interval: 0.01,
+        animation: Animation::plain(Motion::Dynamics),
     }
 }
