@@ -1,8 +1,9 @@
 //! rprpr: a visualizer and simulator of the 2RPR-PR planar parallel robot.
 //!
 //! The [`model`] is the CPU core (kinematics, singularities, tracking, dynamics); [`scene`]
-//! reads scene files and presets; [`render`] draws frames with wgpu; [`cli`] is the command
-//! line.
+//! reads scene files and presets; [`render`] draws frames with wgpu; [`record`] writes
+//! animations (GIF, animated PNG, PNG folders, MP4); [`app`] is the application (state,
+//! window, offscreen frames); [`cli`] is the command line.
 
 // `!(a < b)` is deliberate throughout the numerics: unlike `a >= b` it is also true when a
 // value is NaN, so a failed computation is rejected rather than accepted.
@@ -11,5 +12,6 @@
 pub mod app;
 pub mod cli;
 pub mod model;
+pub mod record;
 pub mod render;
 pub mod scene;

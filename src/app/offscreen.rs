@@ -8,6 +8,15 @@ use crate::render::{
     BackendPreference, Layout, OffscreenRenderer, OffscreenTarget, Panel, RenderError,
 };
 
+/// What a picture shows.
+#[derive(Debug, Clone, PartialEq)]
+pub enum PanelChoice {
+    /// The whole window, controls included.
+    Window,
+    /// These views, packed to fill the picture.
+    Panels(Vec<Panel>),
+}
+
 /// An offscreen renderer of the views plus an egui context and painter for the controls.
 pub struct AppRenderer {
     /// The views' renderer and its target.
@@ -84,6 +93,32 @@ impl AppRenderer {
         )?;
         self.egui_layer.free_textures(&delta);
         Ok(())
+    }
+
+    /// Renders `state` as `choice` says: the whole window, or a list of views packed by
+    /// [`Layout::compact`] (no controls). Used by `rprpr record` and `rprpr render`, so that a
+    /// recording's frame and a rendered picture of the same state are the same pixels.
+    pub fn render_choice_into(
+        &mut self,
+        state: &mut AppState,
+        choice: &PanelChoice,
+        width: u32,
+        height: u32,
+        out: &mut Vec<u8>,
+    ) -> Result<(), RenderError> {
+        match choice {
+            PanelChoice::Window => self.render_into(state, width, height, out),
+            PanelChoice::Panels(panels) => {
+                // A strip for the caption when the scene has one, the same in every frame.
+                let captioned = state.caption.is_some()
+                    || state.animation().is_some_and(|a| !a.captions.is_empty());
+                let mut layout = Layout::compact(width, height, panels, captioned);
+                let renderer = &self.offscreen.renderer;
+                layout.panels.retain(|(p, _)| renderer.has_view(*p));
+                let frame = state.frame();
+                self.offscreen.render_into(&frame, &layout, out)
+            }
+        }
     }
 
     /// Like [`AppRenderer::render_into`], returning the pixels.

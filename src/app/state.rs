@@ -6,7 +6,7 @@ use crate::model::tracking::Tracker;
 use crate::model::{Design, assembly, ik};
 use crate::render::frame::{CylinderCamera, ViewRanges, default_joint_point, fit_y_plane};
 use crate::render::{Frame, Range2, Theme};
-use crate::scene::Scene;
+use crate::scene::{Animation, Motion, Scene};
 
 /// The tabs of the control panel (paper p3).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -32,20 +32,56 @@ const SAMPLE_INTERVAL: f64 = 0.01;
 const MAX_FRAME_STEP: f64 = 0.1;
 
 /// A running or paused simulation of the dynamics.
+///
+/// The integrator itself only ever stops on the sample grid `k * SAMPLE_INTERVAL` (and the
+/// reference's keyframes, which it lands on by itself); the pose shown at time `time` comes
+/// from a copy advanced from the last grid point. So the state at a time does not depend on
+/// how the time was reached: a window's irregular frames, a recording's frames and a single
+/// jump (`rprpr render --time`) give the same numbers, bit for bit.
 #[derive(Debug, Clone)]
 struct Simulation {
     integrator: Integrator,
+    /// Index of the grid point the integrator is at.
+    grid: u64,
     samples: Vec<Sample>,
     /// Pose the simulation started from (for Reset and the mode-change verdict).
     start: State,
+    /// Time shown, s.
+    time: f64,
+    /// Pose shown, at `time`.
+    pose: State,
 }
 
 /// A kinematic scene being played back: the joints follow the scene's reference path in time.
+///
+/// As for [`Simulation`], the tracker `base` only steps along the grid `k * SAMPLE_INTERVAL`
+/// of the path; the solutions shown at `time` come from a copy moved on from there.
 #[derive(Debug, Clone)]
 struct Playback {
     reference: Reference,
     time: f64,
     duration: f64,
+    base: Tracker,
+    grid: u64,
+    /// The trail as it was when playback began; the grid points are added to it.
+    trail: Vec<[f64; 2]>,
+}
+
+/// The largest grid index `k` with `k * SAMPLE_INTERVAL <= t`.
+fn grid_index(t: f64) -> u64 {
+    let mut k = (t / SAMPLE_INTERVAL).floor().max(0.0) as u64;
+    while grid_time(k + 1) <= t {
+        k += 1;
+    }
+    while k > 0 && grid_time(k) > t {
+        k -= 1;
+    }
+    k
+}
+
+/// Time of grid point `k`.
+fn grid_time(k: u64) -> f64 {
+    k as f64 * SAMPLE_INTERVAL
 }
 
 /// What Undo restores.
@@ -92,6 +128,10 @@ pub struct AppState {
     pub caption: Option<String>,
     /// Name of the loaded preset or scene.
     pub scene_name: Option<String>,
+    /// What the loaded scene scripts (motion, captions, camera, panels), if one is loaded.
+    animation: Option<Animation>,
+    /// The loaded scene's duration, s.
+    scene_duration: Option<f64>,
     undo: Vec<Snapshot>,
     revision: u64,
 }
@@ -131,6 +171,8 @@ impl AppState {
             camera: CylinderCamera::default(),
             caption: None,
             scene_name: None,
+            animation: None,
+            scene_duration: None,
             undo: Vec::new(),
             revision: 0,
         }
@@ -203,7 +245,25 @@ impl AppState {
 
     /// Simulated time, when a simulation exists.
     pub fn time(&self) -> Option<f64> {
-        self.simulation.as_ref().map(|s| s.integrator.time())
+        self.simulation.as_ref().map(|s| s.time)
+    }
+
+    /// Time of whatever is animating (a simulation or a scene's playback), s.
+    pub fn scene_time(&self) -> Option<f64> {
+        self.playback
+            .as_ref()
+            .map(|p| p.time)
+            .or_else(|| self.time())
+    }
+
+    /// What the loaded scene scripts, if a scene is loaded.
+    pub fn animation(&self) -> Option<&Animation> {
+        self.animation.as_ref()
+    }
+
+    /// The loaded scene's duration, s.
+    pub fn scene_duration(&self) -> Option<f64> {
+        self.scene_duration
     }
 
     /// Recorded samples of the current simulation.
@@ -217,7 +277,7 @@ impl AppState {
     /// Whether the robot, simulated, is now in a different assembly mode than it started in.
     pub fn mode_changed(&self) -> Option<bool> {
         let sim = self.simulation.as_ref()?;
-        let end = sim.integrator.state();
+        let end = sim.pose;
         Some(assembly::changed_between(
             &self.design,
             (sim.start.y, sim.start.phi),
@@ -431,7 +491,10 @@ impl AppState {
         self.reference = self.reference_path.first().copied().unwrap_or([l1, l2]);
         self.scene_reference = Some(scene.reference.clone());
         self.scene_name = Some(scene.name.clone());
+        self.animation = Some(scene.animation.clone());
+        self.scene_duration = Some(scene.duration);
         self.caption = None;
+        self.apply_script(0.0);
         self.touch();
         Ok(())
     }
@@ -441,37 +504,82 @@ impl AppState {
     /// that is about dynamics (the singular transition), the Kinematics tab otherwise.
     pub fn open_scene(&mut self, scene: &Scene) -> Result<(), crate::scene::SceneError> {
         self.load_scene(scene)?;
-        self.tab = if scene.name == "singular-transition" {
-            Tab::Control
-        } else {
-            Tab::Kinematics
+        self.tab = match scene.animation.motion {
+            Motion::Dynamics => Tab::Control,
+            Motion::Path => Tab::Kinematics,
         };
-        let caption = scene.description.split(':').next().unwrap_or(&scene.name);
-        self.caption = Some(if caption.is_empty() {
-            scene.name.clone()
-        } else {
-            caption.to_string()
-        });
+        if scene.animation.captions.is_empty() {
+            let caption = scene.description.split(':').next().unwrap_or(&scene.name);
+            self.caption = Some(if caption.is_empty() {
+                scene.name.clone()
+            } else {
+                caption.to_string()
+            });
+        }
         Ok(())
+    }
+
+    /// Starts the loaded scene's motion from its beginning, as its `[animation] motion` says:
+    /// the joints follow the path, or the dynamics run. Returns whether anything started.
+    pub fn start_scene(&mut self) -> bool {
+        match self.animation.as_ref().map(|a| a.motion) {
+            Some(Motion::Path) => self.play_path(),
+            Some(Motion::Dynamics) => self.run(),
+            None => {}
+        }
+        self.is_animating()
+    }
+
+    /// Sets the scripted caption and camera for scene time `t`.
+    fn apply_script(&mut self, t: f64) {
+        let Some(a) = &self.animation else {
+            return;
+        };
+        if !a.captions.is_empty() {
+            self.caption = a.caption_at(t);
+        }
+        if let Some([yaw, pitch, zoom]) = a.camera_at(t) {
+            self.camera = CylinderCamera {
+                yaw: yaw as f32,
+                pitch: pitch as f32,
+                zoom: zoom as f32,
+            };
+        }
     }
 
     /// Plays the loaded scene's joint path kinematically (the joints follow it in time).
     pub fn play_path(&mut self) {
-        if let Some(reference) = self.scene_reference.clone() {
-            let duration = reference.keyframes().last().map(|k| k.t).unwrap_or(0.0);
-            self.running = false;
-            self.simulation = None;
-            self.playback = Some(Playback {
-                reference,
-                time: 0.0,
-                duration,
-            });
-            self.touch();
-        }
+        let Some(reference) = self.scene_reference.clone() else {
+            return;
+        };
+        let Some([l1, l2]) = reference.at(0.0) else {
+            return;
+        };
+        let last = reference.keyframes().last().map(|k| k.t).unwrap_or(0.0);
+        let duration = self.scene_duration.unwrap_or(last).max(last);
+        self.running = false;
+        self.simulation = None;
+        // From wherever the joints are, to the path's start, tracked.
+        self.tracker.move_to(l1, l2);
+        self.push_trail([l1, l2]);
+        self.playback = Some(Playback {
+            reference,
+            time: 0.0,
+            duration,
+            base: self.tracker.clone(),
+            grid: 0,
+            trail: self.trail.clone(),
+        });
+        self.apply_script(0.0);
+        self.touch();
     }
 
     /// Starts or resumes the dynamics (Run).
     pub fn run(&mut self) {
+        self.run_dynamics();
+    }
+
+    fn run_dynamics(&mut self) {
         if self.simulation.is_none() && !self.start_simulation() {
             return;
         }
@@ -492,7 +600,8 @@ impl AppState {
             return;
         }
         self.running = false;
-        self.advance(1.0 / 60.0);
+        let t = self.scene_time().unwrap_or(0.0);
+        self.advance_to(t + 1.0 / 60.0);
     }
 
     /// Back to where the simulation (or playback) started, paused.
@@ -535,14 +644,17 @@ impl AppState {
             .unwrap_or_default(),
         };
         let dynamics = Dynamics::new(self.design, self.params, reference, &start);
-        let mut integrator = Integrator::new(dynamics, start);
+        let integrator = Integrator::new(dynamics, start);
         let first = integrator.sample();
-        integrator.advance_to(0.0);
         self.simulation = Some(Simulation {
             integrator,
+            grid: 0,
             samples: vec![first],
             start,
+            time: 0.0,
+            pose: start,
         });
+        self.apply_script(0.0);
         true
     }
 
@@ -553,52 +665,79 @@ impl AppState {
             return false;
         }
         if self.running || self.playback.is_some() {
-            self.advance(dt.min(MAX_FRAME_STEP));
+            let t = self.scene_time().unwrap_or(0.0);
+            self.advance_to(t + dt.min(MAX_FRAME_STEP));
             return true;
         }
         false
     }
 
-    fn advance(&mut self, dt: f64) {
+    /// Advances the playing scene, or the simulation, to time `t` (s, from its start; earlier
+    /// times are ignored). The result depends only on `t`, not on the steps taken to reach it
+    /// (see [`Simulation`]): this is how a recording's frame N and `rprpr render --time` agree.
+    pub fn advance_to(&mut self, t: f64) {
+        if !t.is_finite() {
+            return;
+        }
         if let Some(p) = &mut self.playback {
-            p.time = (p.time + dt).min(p.duration);
-            let done = p.time >= p.duration;
-            if let Some([l1, l2]) = p.reference.at(p.time) {
-                self.move_joints(l1, l2);
+            let t = t.clamp(p.time, p.duration);
+            p.time = t;
+            // The base tracker steps along the grid only.
+            let target = grid_index(t);
+            while p.grid < target {
+                p.grid += 1;
+                if let Some([l1, l2]) = p.reference.at(grid_time(p.grid)) {
+                    p.base.move_to(l1, l2);
+                    p.trail.push([l1, l2]);
+                }
             }
+            if p.trail.len() > TRAIL_LENGTH {
+                p.trail.drain(..TRAIL_LENGTH / 4);
+            }
+            let mut shown = p.base.clone();
+            if let Some([l1, l2]) = p.reference.at(t) {
+                shown.move_to(l1, l2);
+            }
+            let done = t >= p.duration;
+            self.tracker = shown;
+            self.trail = p.trail.clone();
+            let joints = self.tracker.joints();
+            self.push_trail(joints);
             if done {
                 self.playback = None;
             }
+            self.apply_script(t);
             self.touch();
             return;
         }
         let Some(sim) = &mut self.simulation else {
             return;
         };
-        let params = self.params;
-        sim.integrator.dynamics.params = params;
-        let target = sim.integrator.time() + dt;
-        // Record samples at the fixed interval up to the frame's time.
-        let mut next = sim
-            .samples
-            .last()
-            .map(|s| s.t + SAMPLE_INTERVAL)
-            .unwrap_or(0.0);
-        while next <= target + 1e-12 {
-            sim.integrator.advance_to(next);
-            sim.samples.push(sim.integrator.sample());
-            next += SAMPLE_INTERVAL;
+        if t <= sim.time {
+            return;
         }
-        sim.integrator.advance_to(target);
+        sim.integrator.dynamics.params = self.params;
+        // The integrator steps along the sample grid, recording a sample at each point.
+        let target = grid_index(t);
+        while sim.grid < target {
+            sim.grid += 1;
+            sim.integrator.advance_to(grid_time(sim.grid));
+            sim.samples.push(sim.integrator.sample());
+        }
         if sim.samples.len() > MAX_SAMPLES {
             sim.samples.drain(..MAX_SAMPLES / 10);
         }
-        let pose = sim.integrator.state();
+        let mut shown = sim.integrator.clone();
+        shown.advance_to(t);
+        let pose = shown.state();
+        sim.time = t;
+        sim.pose = pose;
         let (l1, l2) = ik::inverse(&self.design, pose.y, pose.phi);
         self.move_joints(l1, l2);
         // Through a singularity the tracker's continuation is arbitrary; the robot's own pose
         // says which solution it is in.
         self.selected = assembly::nearest(self.tracker.solutions(), pose.y, pose.phi);
+        self.apply_script(t);
         self.touch();
     }
 
@@ -616,7 +755,7 @@ impl AppState {
             let reference = self
                 .simulation
                 .as_ref()
-                .map(|s| s.integrator.dynamics.reference_at(s.integrator.time()))
+                .map(|s| s.integrator.dynamics.reference_at(s.time))
                 .unwrap_or(self.reference);
             frame.reference = Some(reference);
         }

@@ -21,13 +21,25 @@ pub struct RenderArgs {
     /// Where to write the PNG.
     #[arg(long, value_name = "FILE.png")]
     out: PathBuf,
-    /// What to draw: `all` (the full frame), one panel (robot, joint, task, phi, y, plots), or
-    /// several separated by commas, each where the full frame puts it.
-    #[arg(long, default_value = "all", value_name = "PANEL[,PANEL..]")]
-    panel: PanelArg,
-    /// Image size in pixels, WIDTHxHEIGHT.
-    #[arg(long, default_value = "1920x1080", value_name = "WxH")]
-    size: SizeArg,
+    /// What to draw: `all` (the full frame; the default), one panel (robot, joint, task, phi,
+    /// y, plots), or several separated by commas, packed to fill the picture. With --time or
+    /// --frame, the default is the scene's `[animation] panels`.
+    #[arg(long, value_name = "PANEL[,PANEL..]")]
+    panel: Option<PanelArg>,
+    /// Image size in pixels, WIDTHxHEIGHT (default 1920x1080; with --time or --frame, the
+    /// scene's `[animation] size` or 1280x720, as `rprpr record`).
+    #[arg(long, value_name = "WxH")]
+    size: Option<SizeArg>,
+    /// Draw the scene (--scene or --preset) as it is this many seconds after its start, its
+    /// motion played as `rprpr record` plays it.
+    #[arg(long, value_name = "S", conflicts_with = "frame")]
+    time: Option<f64>,
+    /// Draw frame N of `rprpr record` of the scene (frame 0 is the start): the same pixels.
+    #[arg(long, value_name = "N")]
+    frame: Option<usize>,
+    /// Frames per second used to turn --frame into a time (default: the scene's, or 30).
+    #[arg(long, value_name = "N", requires = "frame")]
+    fps: Option<u32>,
     /// Scene file (TOML) whose start is drawn.
     #[arg(long, value_name = "SCENE.toml", conflicts_with = "preset")]
     scene: Option<PathBuf>,
@@ -44,8 +56,8 @@ pub struct RenderArgs {
     #[arg(long, value_name = "K")]
     select: Option<usize>,
     /// Colour theme.
-    #[arg(long, value_enum, default_value_t = ThemeArg::Dark)]
-    theme: ThemeArg,
+    #[arg(long, value_enum)]
+    theme: Option<ThemeArg>,
     /// Joint panel only: just the field over exactly --view, R4 and the rest in the colours of
     /// `rprpr field --out`, with no axes, labels, markers or margins.
     #[arg(long)]
@@ -76,14 +88,14 @@ pub struct RenderArgs {
 
 /// `--theme`.
 #[derive(Debug, Clone, Copy, ValueEnum)]
-enum ThemeArg {
+pub(crate) enum ThemeArg {
     Dark,
     Light,
 }
 
 /// `--panel`: the full frame or a list of panels.
 #[derive(Debug, Clone, PartialEq)]
-enum PanelArg {
+pub(crate) enum PanelArg {
     All,
     Some(Vec<Panel>),
 }
@@ -132,10 +144,13 @@ pub fn run(design: Option<Design>, a: RenderArgs) -> CliResult {
             "--json prints timings: give --frames N as well".into(),
         ));
     }
-    if a.panel == PanelArg::All && !a.bare {
+    if a.time.is_some() || a.frame.is_some() {
+        return run_scene_time(design, &a);
+    }
+    if a.panel() == PanelArg::All && !a.bare {
         return run_full_frame(design, &a);
     }
-    let (width, height) = (a.size.width, a.size.height);
+    let (width, height) = a.size();
     let layout = layout_for(&a, width, height)?;
     let mut frame = frame_for(design, &a)?;
     if layout.rect_of(Panel::Plots).is_some() {
@@ -226,18 +241,105 @@ fn check_output_path(path: &Path) -> Result<(), CliError> {
     Ok(())
 }
 
+impl RenderArgs {
+    fn panel(&self) -> PanelArg {
+        self.panel.clone().unwrap_or(PanelArg::All)
+    }
+
+    fn size(&self) -> (u32, u32) {
+        self.size
+            .map(|s| (s.width, s.height))
+            .unwrap_or((1920, 1080))
+    }
+
+    fn theme(&self) -> Theme {
+        match self.theme {
+            Some(ThemeArg::Light) => Theme::Light,
+            _ => Theme::Dark,
+        }
+    }
+}
+
+/// `--time` or `--frame`: the scene at that time, exactly as `rprpr record` draws it.
+fn run_scene_time(design: Option<Design>, a: &RenderArgs) -> CliResult {
+    if a.scene.is_none() && a.preset.is_none() {
+        return Err(CliError(
+            "--time and --frame draw a scene's motion: give --scene SCENE.toml or --preset NAME"
+                .into(),
+        ));
+    }
+    for (given, name) in [
+        (a.l1.is_some() || a.l2.is_some(), "--l1/--l2"),
+        (a.select.is_some(), "--select"),
+        (a.bare, "--bare"),
+        (a.view.is_some(), "--view"),
+        (a.frames.is_some(), "--frames"),
+    ] {
+        if given {
+            return Err(CliError(format!(
+                "{name} does not go with --time or --frame: the scene's motion decides the state"
+            )));
+        }
+    }
+    let mut scene = load_scene(a.scene.as_ref(), a.preset.as_deref())?;
+    if let Some(d) = design {
+        scene.design = d;
+    }
+    let s = super::record::settings(&scene, a.size, a.fps, a.panel.as_ref(), None, a.theme)?;
+    let t = match (a.time, a.frame) {
+        (Some(t), _) => t,
+        (None, Some(k)) => crate::record::frame_time(k, s.fps),
+        (None, None) => 0.0,
+    };
+    if !(t.is_finite() && t >= 0.0) {
+        return Err(CliError(format!(
+            "--time {t} must be a number of seconds from 0"
+        )));
+    }
+    let mut state = super::record::scene_state(&scene, s.theme)?;
+    if let Some(caption) = &a.caption {
+        state.caption = Some(caption.clone());
+    }
+    state.advance_to(t);
+    let mut r =
+        crate::app::offscreen::AppRenderer::new(BackendPreference::from_env().unwrap_or_default())?;
+    if a.verbose {
+        eprintln!("adapter: {}", r.offscreen.gpu.describe());
+    }
+    let max = r.offscreen.gpu.max_texture_side();
+    if s.width > max || s.height > max {
+        return Err(CliError(format!(
+            "--size {}x{}: this device allows at most {max} pixels a side",
+            s.width, s.height
+        )));
+    }
+    let mut pixels = Vec::new();
+    r.render_choice_into(&mut state, &s.choice, s.width, s.height, &mut pixels)?;
+    save_png(&a.out, &pixels, s.width, s.height)
+}
+
+fn save_png(path: &Path, pixels: &[u8], width: u32, height: u32) -> CliResult {
+    image::save_buffer_with_format(
+        path,
+        pixels,
+        width,
+        height,
+        image::ExtendedColorType::Rgba8,
+        image::ImageFormat::Png,
+    )
+    .map_err(|e| CliError(format!("cannot write {}: {e}", path.display())))
+}
+
 fn layout_for(a: &RenderArgs, width: u32, height: u32) -> Result<Layout, CliError> {
-    if a.bare && a.panel != PanelArg::Some(vec![Panel::Joint]) {
+    if a.bare && a.panel() != PanelArg::Some(vec![Panel::Joint]) {
         return Err(CliError(
             "--bare draws the joint field only: use it with --panel joint".into(),
         ));
     }
-    Ok(match &a.panel {
+    Ok(match a.panel() {
         PanelArg::All => Layout::full(width, height, false),
         PanelArg::Some(panels) if panels.len() == 1 => Layout::single(panels[0], width, height),
-        PanelArg::Some(panels) => {
-            Layout::subset(width, height, panels.contains(&Panel::Plots), panels)
-        }
+        PanelArg::Some(panels) => Layout::compact(width, height, &panels, false),
     })
 }
 
@@ -280,10 +382,7 @@ fn frame_for(design: Option<Design>, a: &RenderArgs) -> Result<Frame, CliError> 
         frame.reference_path = s.path();
         frame.caption = Some(format!("scene: {}", s.name));
     }
-    frame.theme = match a.theme {
-        ThemeArg::Dark => Theme::Dark,
-        ThemeArg::Light => Theme::Light,
-    };
+    frame.theme = a.theme();
     if let Some(v) = a.view {
         frame.ranges.joint = ViewRange {
             range: Range2::new(v.l1_min, v.l1_max, v.l2_min, v.l2_max),
@@ -370,10 +469,7 @@ fn run_full_frame(design: Option<Design>, a: &RenderArgs) -> CliResult {
         }
         state.select(k - 1);
     }
-    state.theme = match a.theme {
-        ThemeArg::Dark => Theme::Dark,
-        ThemeArg::Light => Theme::Light,
-    };
+    state.theme = a.theme();
     if a.caption.is_some() {
         state.caption = a.caption.clone();
     }
@@ -382,7 +478,7 @@ fn run_full_frame(design: Option<Design>, a: &RenderArgs) -> CliResult {
             "--view applies to --panel joint; the full frame frames the joint space itself".into(),
         ));
     }
-    let (width, height) = (a.size.width, a.size.height);
+    let (width, height) = a.size();
     let mut r =
         crate::app::offscreen::AppRenderer::new(BackendPreference::from_env().unwrap_or_default())?;
     if a.verbose {

@@ -127,6 +127,9 @@ pub struct Layout {
     pub pixels_per_point: f32,
     /// The panels drawn and their rectangles.
     pub panels: Vec<(Panel, Rect)>,
+    /// A strip kept free for the caption, drawn there large and centred (recordings); without
+    /// one the caption goes small at the top right.
+    pub caption_strip: Option<Rect>,
 }
 
 /// The pixels per point that make a `width` x `height` target look like 1080p: 1 up to
@@ -144,6 +147,7 @@ impl Layout {
             height,
             pixels_per_point: default_pixels_per_point(width, height),
             panels: vec![(panel, Rect::new(0.0, 0.0, width as f32, height as f32))],
+            caption_strip: None,
         }
     }
 
@@ -156,6 +160,7 @@ impl Layout {
             height,
             pixels_per_point: ppp,
             panels: rects,
+            caption_strip: None,
         }
     }
 
@@ -164,6 +169,68 @@ impl Layout {
         let mut layout = Layout::full(width, height, plots);
         layout.panels.retain(|(p, _)| panels.contains(p));
         layout
+    }
+
+    /// Only the listed panels, packed in a grid that fills the target (for recordings and
+    /// slides): the time plots, if listed, as a strip along the bottom; the others in the grid
+    /// whose cells come closest to a 4:3 landscape shape, in the order given.
+    ///
+    /// With `caption`, a strip along the top is kept for the caption.
+    pub fn compact(width: u32, height: u32, panels: &[Panel], caption: bool) -> Layout {
+        let ppp = default_pixels_per_point(width, height);
+        let (w, full_h) = (width as f32, height as f32);
+        let gap = (8.0 * ppp).round();
+        // The caption strip: one line of large text (see `CAPTION_SIZE` in render).
+        let strip_h = if caption { (44.0 * ppp).round() } else { 0.0 };
+        let h = full_h - strip_h;
+        let plots = panels.contains(&Panel::Plots);
+        let grid: Vec<Panel> = panels
+            .iter()
+            .copied()
+            .filter(|p| *p != Panel::Plots && *p != Panel::Controls)
+            .collect();
+        let strip = match (plots, grid.is_empty()) {
+            (false, _) => 0.0,
+            (true, true) => h,
+            (true, false) => (0.3 * h).round(),
+        };
+        let grid_h = (h - strip).max(0.0);
+        let mut rects = Vec::new();
+        let n = grid.len();
+        if n > 0 {
+            let (cols, rows) = (1..=n)
+                .map(|rows| (n.div_ceil(rows), rows))
+                .min_by(|a, b| {
+                    let score = |&(cols, rows): &(usize, usize)| {
+                        let aspect = (w / cols as f32) / (grid_h / rows as f32);
+                        (aspect / (4.0 / 3.0)).ln().abs() + 0.6 * (cols * rows - n) as f32
+                    };
+                    score(a).total_cmp(&score(b))
+                })
+                .unwrap_or((1, 1));
+            let cell_w = (w - gap * (cols as f32 + 1.0)) / cols as f32;
+            let cell_h = (grid_h - gap * (rows as f32 + 1.0)) / rows as f32;
+            for (i, p) in grid.iter().enumerate() {
+                let (c, r) = (i % cols, i / cols);
+                let x = gap + c as f32 * (cell_w + gap);
+                let y = strip_h + gap + r as f32 * (cell_h + gap);
+                rects.push((*p, Rect::new(x, y, cell_w, cell_h).snapped()));
+            }
+        }
+        if plots {
+            let top = if n > 0 { grid_h } else { gap };
+            rects.push((
+                Panel::Plots,
+                Rect::new(gap, strip_h + top, w - 2.0 * gap, h - top - gap).snapped(),
+            ));
+        }
+        Layout {
+            width,
+            height,
+            pixels_per_point: ppp,
+            panels: rects,
+            caption_strip: caption.then(|| Rect::new(0.0, 0.0, w, strip_h + gap)),
+        }
     }
 
     /// The rectangle of `panel`, if it is laid out.
@@ -226,6 +293,36 @@ mod tests {
                 }
             }
         }
+    }
+
+    #[test]
+    fn compact_layouts_fill_the_target_without_overlap() {
+        for panels in [
+            vec![Panel::Robot],
+            vec![Panel::Robot, Panel::Joint, Panel::Phi],
+            vec![Panel::Robot, Panel::Joint, Panel::Task, Panel::Plots],
+            vec![Panel::Plots],
+        ] {
+            let l = Layout::compact(1280, 720, &panels, panels.len() == 3);
+            assert_eq!(l.panels.len(), panels.len());
+            let area: f32 = l.panels.iter().map(|(_, r)| r.w * r.h).sum();
+            assert!(area > 0.75 * 1280.0 * 720.0, "{panels:?}: {area}");
+            for (i, (_, a)) in l.panels.iter().enumerate() {
+                assert!(a.x >= 0.0 && a.y >= 0.0 && a.right() <= 1280.0 && a.bottom() <= 720.0);
+                for (_, b) in &l.panels[i + 1..] {
+                    assert!(!overlap(a, b), "{a:?} overlaps {b:?}");
+                }
+            }
+        }
+        // Three panels on a landscape frame sit side by side.
+        let l = Layout::compact(1280, 720, &[Panel::Robot, Panel::Joint, Panel::Phi], true);
+        let strip = l.caption_strip.unwrap();
+        assert!(l.panels.iter().all(|(_, r)| r.y >= strip.bottom() - 8.0));
+        assert!(
+            l.panels
+                .iter()
+                .all(|(_, r)| (r.y - l.panels[0].1.y).abs() < 1.0)
+        );
     }
 
     #[test]

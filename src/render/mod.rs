@@ -59,6 +59,9 @@ pub struct Renderer {
     prepared: Vec<usize>,
 }
 
+/// Size of a caption in its own strip, points.
+const CAPTION_SIZE: f32 = 26.0;
+
 impl Renderer {
     /// Builds every view's pipeline for targets of `format`.
     pub fn new(gpu: &GpuContext, format: wgpu::TextureFormat) -> Result<Self, RenderError> {
@@ -143,15 +146,32 @@ impl Renderer {
         self.chrome.begin();
         if let (Some(caption), None) = (&frame.caption, frame.bare) {
             let ppp = layout.pixels_per_point;
-            self.chrome.text.text(
-                cx.glyphs,
-                caption,
-                [layout.width as f32 - 18.0 * ppp, 12.0 * ppp],
-                (axes::size::AXIS_TITLE * ppp).round(),
-                palette.text_muted,
-                HAlign::Right,
-                VAlign::Top,
-            );
+            match layout.caption_strip {
+                // Recordings: large, bright and centred in its own strip, to be read from the
+                // back of a lecture hall.
+                Some(strip) => {
+                    self.chrome.text.text(
+                        cx.glyphs,
+                        caption,
+                        [strip.x + 0.5 * strip.w, strip.y + 0.5 * strip.h + 2.0 * ppp],
+                        (CAPTION_SIZE * ppp).round(),
+                        palette.text,
+                        HAlign::Center,
+                        VAlign::Center,
+                    );
+                }
+                None => {
+                    self.chrome.text.text(
+                        cx.glyphs,
+                        caption,
+                        [layout.width as f32 - 18.0 * ppp, 12.0 * ppp],
+                        (axes::size::AXIS_TITLE * ppp).round(),
+                        palette.text_muted,
+                        HAlign::Right,
+                        VAlign::Top,
+                    );
+                }
+            }
         }
         self.chrome.upload(&cx);
         self.pipelines

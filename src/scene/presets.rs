@@ -1,6 +1,6 @@
 //! The preset scenes, one per phenomenon of the paper.
 
-use super::{Animation, Motion, Scene, SceneError, Start, keyframes};
+use super::{Animation, CameraKey, Caption, Motion, Scene, SceneError, Start, keyframes};
 use crate::model::Design;
 use crate::model::dynamics::Params;
 
@@ -82,6 +82,151 @@ fn kinematic(name: &str, design: Design, path: Vec<(f64, f64, f64)>) -> Scene {
     }
 }
 
+/// Captions from `(from, to, text)`.
+fn captions(list: &[(f64, f64, &str)]) -> Vec<Caption> {
+    list.iter()
+        .map(|&(from, to, text)| Caption {
+            from,
+            to,
+            text: text.to_string(),
+        })
+        .collect()
+}
+
+/// A slow turn of the phi cylinder's camera over `[0, t_end]`, by `turn` radians, so that the
+/// depth of the 3D picture reads on a flat screen.
+fn slow_turn(t_end: f64, turn: f64) -> Vec<CameraKey> {
+    let start = crate::render::frame::CylinderCamera::default();
+    let (yaw, pitch) = (start.yaw as f64, start.pitch as f64);
+    vec![
+        CameraKey {
+            t: 0.0,
+            yaw,
+            pitch,
+            zoom: 1.0,
+        },
+        CameraKey {
+            t: t_end,
+            yaw: yaw + turn,
+            pitch,
+            zoom: 1.0,
+        },
+    ]
+}
+
+/// The presentation each preset records with: the views that show its phenomenon, timed
+/// captions that say what happens (each claim is checked in `tests/scenes.rs`), and for the
+/// loops a slow turn of the cylinder.
+fn scripted(mut scene: Scene) -> Scene {
+    let panels = |names: &[&str]| Some(names.iter().map(|n| n.to_string()).collect());
+    let a = &mut scene.animation;
+    match scene.name.as_str() {
+        "crossing" => {
+            a.panels = panels(&["robot", "joint", "phi"]);
+            a.captions = captions(&[
+                (
+                    0.0,
+                    2.6,
+                    "Fig. 5: the joints move out of R4 towards the singularity curve",
+                ),
+                (
+                    2.6,
+                    2.75,
+                    "On the curve: two pairs of real solutions collide",
+                ),
+                (
+                    2.75,
+                    4.5,
+                    "Outside R4: all four became complex: no real assembly mode",
+                ),
+            ]);
+        }
+        "encircle-lambda-pi" => {
+            a.panels = panels(&["robot", "joint", "phi"]);
+            a.captions = captions(&[
+                (
+                    0.0,
+                    6.75,
+                    "Loop u: a closed path around lambda_pi, inside R4",
+                ),
+                (6.75, 7.75, "lambda_pi encircled: AM1 and AM4 swap"),
+            ]);
+            a.camera = slow_turn(7.75, 0.5);
+        }
+        "beside-lambda-pi" => {
+            a.panels = panels(&["robot", "joint", "phi"]);
+            a.captions = captions(&[
+                (
+                    0.0,
+                    6.75,
+                    "Loop v: a closed path beside lambda_pi, inside R4",
+                ),
+                (
+                    6.75,
+                    7.75,
+                    "Not encircled: every solution returns to itself",
+                ),
+            ]);
+            a.camera = slow_turn(7.75, 0.5);
+        }
+        "design-a1-gt-a2" => {
+            a.panels = panels(&["robot", "joint", "phi"]);
+            a.captions = captions(&[
+                (
+                    0.0,
+                    6.75,
+                    "Fig. 7a: a1 > a2, lambda_pi inside R4: the loop circles it",
+                ),
+                (6.75, 7.75, "lambda_pi encircled: AM1 and AM4 swap"),
+            ]);
+        }
+        "design-a1-lt-a2" => {
+            a.panels = panels(&["robot", "joint", "phi"]);
+            a.captions = captions(&[
+                (
+                    0.0,
+                    6.75,
+                    "Fig. 7b: a1 < a2, lambda_0 inside R4: the loop circles it",
+                ),
+                (6.75, 7.75, "lambda_0 encircled: AM2 and AM3 swap"),
+            ]);
+        }
+        "design-a1-near-a2" => {
+            a.panels = panels(&["robot", "joint", "phi"]);
+            a.captions = captions(&[
+                (
+                    0.0,
+                    6.75,
+                    "Fig. 7d: a1 close to a2, both lambda points on the curve",
+                ),
+                (
+                    6.75,
+                    7.75,
+                    "No quadruple point inside the loop: every mode returns",
+                ),
+            ]);
+        }
+        "singular-transition" => {
+            a.panels = panels(&["robot", "joint", "task", "plots"]);
+            a.captions = captions(&[
+                (
+                    0.0,
+                    0.4,
+                    "Fig. 8: the PD reference runs to the singularity curve",
+                ),
+                (0.4, 0.8, "... and is reflected back along the same line"),
+                (
+                    0.8,
+                    3.0,
+                    "Inertia carried the robot through the singularity: AM1 became AM2",
+                ),
+            ]);
+        }
+        _ => {}
+    }
+    scene
+}
+
 fn describe(name: &str) -> &'static str {
     PRESETS
         .iter()
@@ -108,12 +253,13 @@ pub fn preset(name: &str) -> Result<Scene, SceneError> {
         "encircle-lambda-pi" => kinematic(name, FIG7_A, octagon(1.0, 0.7, 0.25, -FRAC_PI_2, 0.75)),
         "beside-lambda-pi" => kinematic(name, FIG7_A, octagon(1.0, 0.3, 0.15, FRAC_PI_2, 0.75)),
         "design-a1-gt-a2" => kinematic(name, FIG7_A, octagon(1.0, 0.7, 0.2, -FRAC_PI_2, 0.75)),
-        "design-a1-lt-a2" => kinematic(name, FIG7_B, octagon(1.6, 0.3, 0.2, FRAC_PI_2, 0.75)),
+        // Radius 0.15: a larger octagon around lambda_0 = (1.6, 0.3) leaves R4 on its way.
+        "design-a1-lt-a2" => kinematic(name, FIG7_B, octagon(1.6, 0.3, 0.15, FRAC_PI_2, 0.75)),
         "design-a1-near-a2" => kinematic(name, FIG7_D, octagon(1.1, 0.7, 0.2, -FRAC_PI_2, 0.75)),
         "singular-transition" => singular_transition(),
         _ => return Err(SceneError::UnknownPreset(name.to_string())),
     };
-    Ok(scene)
+    Ok(scripted(scene))
 }
 
 /// Fig. 8: from `s`, the reference runs to the singularity curve and back along the same

@@ -1,0 +1,280 @@
+//! `rprpr record`: a scene rendered frame by frame offscreen into an animation (GIF, animated
+//! PNG, a folder of PNGs, or MP4 through ffmpeg).
+
+use super::args::SizeArg;
+use super::render::{PanelArg, ThemeArg};
+use super::{CliError, CliResult, json, load_scene};
+use crate::app::AppState;
+use crate::app::offscreen::{AppRenderer, PanelChoice};
+use crate::model::Design;
+use crate::record::{self, Format};
+use crate::render::{BackendPreference, Theme};
+use crate::scene::Scene;
+use clap::Args;
+use serde_json::json;
+use std::path::{Path, PathBuf};
+use std::str::FromStr;
+use std::time::Instant;
+
+/// Arguments of `rprpr record`.
+#[derive(Debug, Args)]
+pub struct RecordArgs {
+    /// Scene file (TOML) to record.
+    #[arg(value_name = "SCENE.toml", conflicts_with = "preset")]
+    scene: Option<PathBuf>,
+    /// Record a preset scene instead (see `rprpr presets`).
+    #[arg(long, value_name = "NAME")]
+    preset: Option<String>,
+    /// Output: FILE.gif, FILE.png (animated PNG), FILE.mp4 (needs ffmpeg), or FOLDER/ for
+    /// numbered PNG files.
+    #[arg(long, value_name = "FILE")]
+    out: PathBuf,
+    /// Picture size, WIDTHxHEIGHT (default: the scene's `[animation] size`, or 1280x720).
+    #[arg(long, value_name = "WxH")]
+    size: Option<SizeArg>,
+    /// Frames per second, 1 to 120 (default: the scene's `[animation] fps`, or 30).
+    #[arg(long, value_name = "N")]
+    fps: Option<u32>,
+    /// What to show: `all` (the whole window, controls included) or views separated by commas
+    /// (robot, joint, task, phi, y, plots), packed to fill the picture (default: the scene's
+    /// `[animation] panels`, or all).
+    #[arg(long, value_name = "PANEL[,PANEL..]")]
+    panel: Option<PanelArg>,
+    /// Seconds recorded (default: the scene's duration).
+    #[arg(long, value_name = "S")]
+    duration: Option<f64>,
+    /// Colour theme (default: the scene's `[animation] theme`, or dark).
+    #[arg(long, value_enum)]
+    theme: Option<ThemeArg>,
+    /// No progress bar.
+    #[arg(long)]
+    quiet: bool,
+    /// Print what was written, with timings, as one JSON document.
+    #[arg(long)]
+    json: bool,
+    /// Say which GPU adapter is used.
+    #[arg(long)]
+    verbose: bool,
+}
+
+/// How a scene is recorded: the settings after the command line and the scene are combined.
+#[derive(Debug, Clone)]
+pub(crate) struct Settings {
+    pub width: u32,
+    pub height: u32,
+    pub fps: u32,
+    pub duration: f64,
+    pub choice: PanelChoice,
+    pub theme: Theme,
+}
+
+/// Combines the command line's choices with the scene's `[animation]` table.
+pub(crate) fn settings(
+    scene: &Scene,
+    size: Option<SizeArg>,
+    fps: Option<u32>,
+    panel: Option<&PanelArg>,
+    duration: Option<f64>,
+    theme: Option<ThemeArg>,
+) -> Result<Settings, CliError> {
+    let a = &scene.animation;
+    let [width, height] = size
+        .map(|s| [s.width, s.height])
+        .or(a.size)
+        .unwrap_or([1280, 720]);
+    let fps = fps.or(a.fps).unwrap_or(30);
+    if !(1..=120).contains(&fps) {
+        return Err(CliError(format!(
+            "--fps {fps} must be 1 to 120 frames per second"
+        )));
+    }
+    let duration = duration.unwrap_or(scene.duration);
+    if !(0.0..=3600.0).contains(&duration) {
+        return Err(CliError(format!(
+            "--duration {duration} must be 0 to 3600 seconds"
+        )));
+    }
+    let panel = match (panel, &a.panels) {
+        (Some(p), _) => p.clone(),
+        (None, Some(names)) => PanelArg::from_str(&names.join(",")).map_err(CliError)?,
+        (None, None) => PanelArg::All,
+    };
+    let choice = match panel {
+        PanelArg::All => PanelChoice::Window,
+        PanelArg::Some(panels) => PanelChoice::Panels(panels),
+    };
+    let theme = match (theme, a.theme.as_deref()) {
+        (Some(ThemeArg::Light), _) | (None, Some("light")) => Theme::Light,
+        _ => Theme::Dark,
+    };
+    Ok(Settings {
+        width,
+        height,
+        fps,
+        duration,
+        choice,
+        theme,
+    })
+}
+
+/// The application state at the start of `scene`, with its motion started.
+pub(crate) fn scene_state(scene: &Scene, theme: Theme) -> Result<AppState, CliError> {
+    let mut state = AppState::new(scene.design);
+    state.open_scene(scene)?;
+    state.theme = theme;
+    state.start_scene();
+    Ok(state)
+}
+
+/// Fails before any rendering if the output cannot be written where asked.
+fn check_output(path: &Path, format: Format) -> Result<(), CliError> {
+    if format != Format::PngFolder && path.is_dir() {
+        return Err(CliError(format!(
+            "--out {} is a directory; give a file name like scene.gif, or end the name in / for numbered PNGs",
+            path.display()
+        )));
+    }
+    let parent = path
+        .parent()
+        .filter(|p| !p.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
+    if !parent.is_dir() {
+        return Err(CliError(format!(
+            "cannot write {}: the directory {} does not exist",
+            path.display(),
+            parent.display()
+        )));
+    }
+    Ok(())
+}
+
+/// The progress bar on the terminal (drawn only when stderr is a terminal).
+fn progress(frames: usize, quiet: bool) -> indicatif::ProgressBar {
+    if quiet {
+        return indicatif::ProgressBar::hidden();
+    }
+    let bar = indicatif::ProgressBar::with_draw_target(
+        Some(frames as u64),
+        indicatif::ProgressDrawTarget::stderr(),
+    );
+    if let Ok(style) = indicatif::ProgressStyle::with_template(
+        "{msg} [{bar:40}] {pos}/{len} frames, {elapsed} elapsed, {eta} left",
+    ) {
+        bar.set_style(style.progress_chars("=> "));
+    }
+    bar
+}
+
+/// `rprpr record`.
+pub fn run(design: Option<Design>, a: RecordArgs) -> CliResult {
+    let format = Format::for_path(&a.out)?;
+    check_output(&a.out, format)?;
+    let mut scene = load_scene(a.scene.as_ref(), a.preset.as_deref())?;
+    if let Some(d) = design {
+        scene.design = d;
+    }
+    let s = settings(&scene, a.size, a.fps, a.panel.as_ref(), a.duration, a.theme)?;
+    let mut state = scene_state(&scene, s.theme)?;
+    let mut renderer = AppRenderer::new(BackendPreference::from_env().unwrap_or_default())?;
+    if a.verbose {
+        eprintln!("adapter: {}", renderer.offscreen.gpu.describe());
+    }
+    let max = renderer.offscreen.gpu.max_texture_side();
+    if s.width > max || s.height > max {
+        return Err(CliError(format!(
+            "--size {}x{}: this device allows at most {max} pixels a side",
+            s.width, s.height
+        )));
+    }
+    let frames = record::frame_count(s.duration, s.fps);
+    let mut sink = record::open(&a.out, format, s.width, s.height, s.fps, frames)?;
+    let bar = progress(frames, a.quiet || a.json);
+    bar.set_message(format!("recording {}", scene.name));
+    let started = Instant::now();
+    let mut render_seconds = 0.0;
+
+    // Frames are encoded on a second thread while the next ones render.
+    let (sender, receiver) = std::sync::mpsc::sync_channel::<Vec<u8>>(2);
+    let (result, encode_seconds) = std::thread::scope(|scope| {
+        let encoder = scope.spawn(move || {
+            let mut seconds = 0.0;
+            for frame in receiver {
+                let t = Instant::now();
+                sink.push(&frame)?;
+                seconds += t.elapsed().as_secs_f64();
+            }
+            let t = Instant::now();
+            let summary = sink.finish()?;
+            seconds += t.elapsed().as_secs_f64();
+            Ok::<_, record::RecordError>((summary, seconds))
+        });
+        let mut render_error = None;
+        for k in 0..frames {
+            let t = Instant::now();
+            state.advance_to(record::frame_time(k, s.fps));
+            let mut pixels = Vec::new();
+            if let Err(e) =
+                renderer.render_choice_into(&mut state, &s.choice, s.width, s.height, &mut pixels)
+            {
+                render_error = Some(CliError::from(e));
+                break;
+            }
+            render_seconds += t.elapsed().as_secs_f64();
+            if sender.send(pixels).is_err() {
+                break; // the encoder stopped: its error is reported below
+            }
+            bar.inc(1);
+        }
+        drop(sender);
+        let encoded = encoder
+            .join()
+            .unwrap_or_else(|_| Err(record::RecordError::Encode("the encoder crashed".into())));
+        match (render_error, encoded) {
+            (Some(e), _) => (Err(e), 0.0),
+            (None, Err(e)) => (Err(CliError::from(e)), 0.0),
+            (None, Ok((summary, seconds))) => (Ok(summary), seconds),
+        }
+    });
+    bar.finish_and_clear();
+    let summary = result?;
+    let total = started.elapsed().as_secs_f64();
+    let per_frame = |seconds: f64| seconds * 1e3 / frames.max(1) as f64;
+    if a.json {
+        json::print(&json!({
+            "out": summary.path.display().to_string(),
+            "format": format.name(),
+            "frames": summary.frames,
+            "stored_frames": summary.stored_frames,
+            "width": s.width,
+            "height": s.height,
+            "fps": s.fps,
+            "duration_s": s.duration,
+            "bytes": summary.bytes,
+            "seconds": total,
+            "mean_render_ms": per_frame(render_seconds),
+            "mean_encode_ms": per_frame(encode_seconds),
+            "adapter": renderer.offscreen.gpu.describe(),
+        }));
+    } else {
+        let stored = summary
+            .stored_frames
+            .filter(|&n| n != summary.frames)
+            .map(|n| format!(" ({n} stored; unchanged frames merged)"))
+            .unwrap_or_default();
+        println!(
+            "wrote {} ({}): {} frames{stored}, {}x{} at {} fps, {:.2} s, {:.1} KiB in {:.1} s ({:.1} ms/frame rendering, {:.1} ms/frame encoding)",
+            summary.path.display(),
+            format.name(),
+            summary.frames,
+            s.width,
+            s.height,
+            s.fps,
+            s.duration,
+            summary.bytes as f64 / 1024.0,
+            total,
+            per_frame(render_seconds),
+            per_frame(encode_seconds),
+        );
+    }
+    Ok(())
+}
