@@ -6,6 +6,7 @@ pub mod algebraic;
 pub mod assembly;
 pub mod cubic;
 pub mod design;
+pub mod design_map;
 pub mod dynamics;
 pub mod fk;
 pub mod ik;
