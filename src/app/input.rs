@@ -92,7 +92,7 @@ impl Pointer {
                     self.drag = Some(Drag::Base(which));
                 }
             }
-            Panel::Controls | Panel::Plots => {}
+            Panel::Controls | Panel::Plots | Panel::DesignMap => {}
         }
     }
 

@@ -21,7 +21,8 @@ pub struct RenderArgs {
     /// Where to write the PNG.
     #[arg(long, value_name = "FILE.png")]
     out: PathBuf,
-    /// What to draw: `all` (the full frame), one panel (robot, joint, task, phi, y, plots), or
+    /// What to draw: `all` (the full frame), one panel (robot, joint, task, phi, y, plots,
+    /// design-map), or
     /// several separated by commas, each where the full frame puts it.
     #[arg(long, default_value = "all", value_name = "PANEL[,PANEL..]")]
     panel: PanelArg,
@@ -103,9 +104,10 @@ impl FromStr for PanelArg {
                 "phi" => Panel::Phi,
                 "y" => Panel::YPlane,
                 "plots" => Panel::Plots,
+                "design-map" => Panel::DesignMap,
                 _ => {
                     return Err(format!(
-                        "unknown panel '{name}': use all, robot, joint, task, phi, y or plots \
+                        "unknown panel '{name}': use all, robot, joint, task, phi, y, plots or design-map \
                          (several separated by commas)"
                     ));
                 }

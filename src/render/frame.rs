@@ -112,6 +112,8 @@ pub struct ViewRanges {
     /// aspect, grown where needed so the drawn poses stay inside; keep it fixed while the robot
     /// moves so the picture does not zoom.
     pub robot: Range2,
+    /// The design map: `x = a1`, `y = a2`, metres; widened about its centre to equal aspect.
+    pub design_map: ViewRange,
 }
 
 impl ViewRanges {
@@ -130,8 +132,27 @@ impl ViewRanges {
                 equal_aspect: true,
             },
             robot: fit_robot(design, solutions),
+            design_map: ViewRange {
+                range: default_design_map_range(design),
+                equal_aspect: true,
+            },
         }
     }
+}
+
+/// A square of the `(a1, a2)` plane centred on the origin: `[-2, 2]` times the larger platform
+/// length (the map's regions scale with `b1, b2`), grown where needed so that the design lies
+/// well inside. It depends on `a1, a2` only when they fall outside, so dragging the design
+/// about inside the map does not reframe it.
+pub fn default_design_map_range(design: &Design) -> Range2 {
+    let b = design.b1.max(design.b2);
+    let a = design.a1.abs().max(design.a2.abs());
+    let mut half = 2.0 * b;
+    if a > 0.9 * half {
+        // A round number of platform lengths above 1.25 |a|.
+        half = (1.25 * a / b).ceil() * b;
+    }
+    Range2::new(-half, half, -half, half)
 }
 
 /// A rectangle of the robot's plane that holds the base joints, the slider's origin and every
@@ -458,6 +479,18 @@ mod tests {
             let [l1, l2] = default_joint_point(&d);
             assert_eq!(singular::real_count(&d, l1, l2), 4, "{d:?}");
         }
+    }
+
+    #[test]
+    fn design_map_range_holds_the_design_and_ignores_small_moves() {
+        let d = crate::model::PAPER_DESIGN;
+        let r = default_design_map_range(&d);
+        assert_eq!(r, Range2::new(-1.2, 1.2, -1.2, 1.2));
+        let moved = Design::new(-0.9, 0.7, 0.6, 0.5).unwrap();
+        assert_eq!(default_design_map_range(&moved), r);
+        let far = Design::new(3.0, -0.2, 0.6, 0.5).unwrap();
+        let r = default_design_map_range(&far);
+        assert!(r.x_max > 3.5 && r.x_min < -3.5 && r.width() == r.height(), "{r:?}");
     }
 
     #[test]

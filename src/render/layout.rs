@@ -88,11 +88,14 @@ pub enum Panel {
     YPlane,
     /// The time plots of the dynamics.
     Plots,
+    /// The design map: which quadruple point can be encircled over the `(a1, a2)` plane (not
+    /// part of the paper's frame; the window shows it instead of the task space on request).
+    DesignMap,
 }
 
 impl Panel {
-    /// Every panel, in the order of the paper's numbering, plots last.
-    pub const ALL: [Panel; 7] = [
+    /// Every panel, in the order of the paper's numbering, plots, then the design map last.
+    pub const ALL: [Panel; 8] = [
         Panel::Robot,
         Panel::Joint,
         Panel::Controls,
@@ -100,6 +103,7 @@ impl Panel {
         Panel::Phi,
         Panel::YPlane,
         Panel::Plots,
+        Panel::DesignMap,
     ];
 
     /// Title shown at the panel's top-left corner.
@@ -112,6 +116,7 @@ impl Panel {
             Panel::Phi => "\u{3c6} cylinder",
             Panel::YPlane => "Complex position y",
             Panel::Plots => "Actuator lengths over time",
+            Panel::DesignMap => "Design map",
         }
     }
 }
@@ -164,6 +169,16 @@ impl Layout {
         let mut layout = Layout::full(width, height, plots);
         layout.panels.retain(|(p, _)| panels.contains(p));
         layout
+    }
+
+    /// Puts `to` where `from` is laid out (the window shows the design map in the task space's
+    /// place); does nothing if `from` is not laid out.
+    pub fn replace_panel(&mut self, from: Panel, to: Panel) {
+        for (p, _) in &mut self.panels {
+            if *p == from {
+                *p = to;
+            }
+        }
     }
 
     /// The rectangle of `panel`, if it is laid out.

@@ -12,6 +12,7 @@
 
 pub mod axes;
 pub mod context;
+pub mod design_map;
 pub mod error;
 pub mod field_cache;
 pub mod frame;
@@ -75,6 +76,7 @@ impl Renderer {
             Box::new(yplane::YPlaneView::new(device, format, &pipelines)?),
             Box::new(robot::RobotView::new(device, &pipelines)),
             Box::new(plots::PlotsView::new(device, format, &pipelines)?),
+            Box::new(design_map::DesignMapView::new(device, format, &pipelines)?),
         ];
         Ok(Renderer {
             chrome: Overlay::new(device, &pipelines),

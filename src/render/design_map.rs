@@ -1,0 +1,542 @@
+//! The design map view: over the `(a1, a2)` plane, for the frame's `b1, b2`, where lambda_pi
+//! (bluish green) or lambda_0 (reddish purple) can be encircled, computed per pixel in
+//! `shaders/design_map.wgsl` from the closed form of [`crate::model::design_map`]; where
+//! neither can, grey, hatched in orange on the side `a1 > a2` (where the paper's rule of thumb
+//! promises lambda_pi and is wrong). The line `a1 = a2` (no robot) is dashed and labelled, the
+//! frame's design is a ringed cross, and a legend beside the plot names every mark.
+//!
+//! With [`Frame::bare`] set the view draws only the classification over exactly
+//! `ranges.design_map.range`, one flat colour per class ([`BARE_COLOURS`], the colours of
+//! `rprpr design-map --bare`), for comparing the GPU with the CPU.
+
+use super::axes::{self, Axis, GridUniform, Mapping, TickFormat};
+use super::error::RenderError;
+use super::field_cache::FieldCache;
+use super::frame::{Anchor, Frame, Range2};
+use super::layout::{Panel, Rect};
+use super::overlay::{Overlay, Pipelines, PrepareContext};
+use super::palette::{Rgba, Theme};
+use super::shapes::Paint;
+use super::text::{HAlign, Span, VAlign};
+use super::util::GridField;
+use super::view::View;
+use crate::model::design_map::DesignClass;
+
+/// The flat colours of the bare map (sRGB), indexed by [`DesignClass::index`]: lambda_pi
+/// enclosable `#009E73`, lambda_0 enclosable `#CC79A7` (Okabe-Ito bluish green and reddish
+/// purple), neither `#3C4350`, the line `a1 = a2` `#FFFFFF`.
+pub const BARE_COLOURS: [[u8; 3]; 4] = [
+    [0x00, 0x9e, 0x73],
+    [0xcc, 0x79, 0xa7],
+    [0x3c, 0x43, 0x50],
+    [0xff, 0xff, 0xff],
+];
+
+/// The bare colour of `class`.
+pub fn bare_colour(class: DesignClass) -> [u8; 3] {
+    BARE_COLOURS[class.index()]
+}
+
+const FLAG_BARE: u32 = 1;
+
+/// Uniform block; layout matches `Uniforms` in `design_map.wgsl` (720 bytes).
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
+struct Uniforms {
+    b: [f32; 4],
+    range: [f32; 4],
+    viewport: [f32; 4],
+    lambda_pi: [f32; 4],
+    lambda_0: [f32; 4],
+    neither: [f32; 4],
+    hatch: [f32; 4],
+    boundary: [f32; 4],
+    invalid: [f32; 4],
+    boundary_width: f32,
+    hatch_period: f32,
+    hatch_width: f32,
+    flags: u32,
+    grid: GridUniform,
+}
+
+/// The map's own colours, for one theme (distinct from the joint field's blues).
+#[derive(Clone, Copy, Debug)]
+struct MapColours {
+    lambda_pi: Rgba,
+    lambda_0: Rgba,
+    neither: Rgba,
+    hatch: Rgba,
+    boundary: Rgba,
+    diagonal: Rgba,
+}
+
+fn colours(theme: Theme) -> MapColours {
+    match theme {
+        Theme::Dark => MapColours {
+            lambda_pi: Rgba::hex(0x009E73).linear(),
+            lambda_0: Rgba::hex(0xCC79A7).linear(),
+            neither: Rgba::hex(0x2E343E).linear(),
+            hatch: Rgba::hex(0xE69F00).linear().with_alpha(0.9),
+            boundary: Rgba::hex(0xF2F4F7).linear().with_alpha(0.9),
+            diagonal: Rgba::hex(0xFFFFFF).linear(),
+        },
+        Theme::Light => MapColours {
+            lambda_pi: Rgba::hex(0x6CC9AA).linear(),
+            lambda_0: Rgba::hex(0xE2A9C8).linear(),
+            neither: Rgba::hex(0xE6E8EC).linear(),
+            hatch: Rgba::hex(0xC98A00).linear().with_alpha(0.9),
+            boundary: Rgba::hex(0x11151A).linear().with_alpha(0.85),
+            diagonal: Rgba::hex(0x11151A).linear(),
+        },
+    }
+}
+
+/// The design map view.
+#[derive(Debug)]
+pub struct DesignMapView {
+    field: GridField,
+    overlay: Overlay,
+    cache: FieldCache,
+    plot: Rect,
+}
+
+impl DesignMapView {
+    /// Compiles the map's shader for targets of `format`.
+    pub fn new(
+        device: &wgpu::Device,
+        format: wgpu::TextureFormat,
+        pipelines: &Pipelines,
+    ) -> Result<Self, RenderError> {
+        let field = GridField::new::<Uniforms>(
+            device,
+            format,
+            "design map",
+            include_str!("../../shaders/design_map.wgsl"),
+        )?;
+        Ok(DesignMapView {
+            field,
+            overlay: Overlay::new(device, pipelines),
+            cache: FieldCache::new(device, &pipelines.blit),
+            plot: Rect::new(0.0, 0.0, 0.0, 0.0),
+        })
+    }
+}
+
+/// Legend text size in points: larger than tick labels, for the back row.
+const LEGEND_SIZE: f32 = 19.0;
+
+/// Width in points of the legend column beside the plot.
+const LEGEND_WIDTH: f32 = 300.0;
+
+/// Where the plot and the legend go inside a panel: the legend to the right of the plot when
+/// the panel is wide enough, else below it.
+pub fn plot_and_legend(viewport: Rect, ppp: f32) -> (Rect, Rect) {
+    let w = LEGEND_WIDTH * ppp;
+    if viewport.w - w >= 0.9 * viewport.h {
+        let plot = axes::plot_area(viewport.inset(0.0, 0.0, w, 0.0), ppp);
+        let legend = Rect::new(plot.right() + 24.0 * ppp, plot.y, w - 34.0 * ppp, plot.h);
+        (plot, legend)
+    } else {
+        let h = 190.0 * ppp;
+        let plot = axes::plot_area(viewport.inset(0.0, 0.0, 0.0, h), ppp);
+        let legend = Rect::new(plot.x, plot.bottom() + 62.0 * ppp, plot.w, h - 70.0 * ppp);
+        (plot, legend)
+    }
+}
+
+/// The mapping from `(a1, a2)` to pixels for a panel at `viewport` (what the view draws with,
+/// and what a click in it is read with).
+pub fn mapping(frame: &Frame, viewport: Rect, ppp: f32) -> Mapping {
+    let plot = if frame.bare.is_some() {
+        viewport.snapped()
+    } else {
+        plot_and_legend(viewport, ppp).0
+    };
+    Mapping {
+        rect: plot,
+        range: shown_range(frame, plot),
+    }
+}
+
+/// The part of the `(a1, a2)` plane shown in a plot of the given size.
+pub fn shown_range(frame: &Frame, plot: Rect) -> Range2 {
+    let r = frame.ranges.design_map;
+    if r.equal_aspect && frame.bare.is_none() {
+        r.range.fit_aspect(plot.w, plot.h, Anchor::Centre)
+    } else {
+        r.range
+    }
+}
+
+impl View for DesignMapView {
+    fn panel(&self) -> Panel {
+        Panel::DesignMap
+    }
+
+    fn prepare(
+        &mut self,
+        cx: &mut PrepareContext<'_>,
+        frame: &Frame,
+        viewport: Rect,
+    ) -> Result<(), RenderError> {
+        let p = cx.palette;
+        let ppp = cx.ppp;
+        let c = colours(frame.theme);
+        self.overlay.begin();
+        let map = mapping(frame, viewport, ppp);
+        self.plot = map.rect;
+        let range = map.range;
+        let d = frame.design;
+        let scale = d.b1.max(d.b2);
+        let bare = frame.bare.is_some();
+        let (pi, zero, neither) = if bare {
+            (
+                Rgba::from_srgb8(BARE_COLOURS[0]),
+                Rgba::from_srgb8(BARE_COLOURS[1]),
+                Rgba::from_srgb8(BARE_COLOURS[2]),
+            )
+        } else {
+            (c.lambda_pi, c.lambda_0, c.neither)
+        };
+        let grid = if bare {
+            GridUniform::none()
+        } else {
+            axes::grid_lines(&map, TickFormat::Decimal, TickFormat::Decimal, ppp, p.grid)
+        };
+        let u = Uniforms {
+            b: [d.b1 / scale, d.b2 / scale, 0.0, 0.0].map(|v| v as f32),
+            range: [range.x_min, range.x_max, range.y_min, range.y_max].map(|v| (v / scale) as f32),
+            viewport: [0.0, 0.0, self.plot.w, self.plot.h],
+            lambda_pi: pi.to_array(),
+            lambda_0: zero.to_array(),
+            neither: neither.to_array(),
+            hatch: c.hatch.to_array(),
+            boundary: c.boundary.to_array(),
+            invalid: Rgba::from_srgb8(BARE_COLOURS[3]).to_array(),
+            boundary_width: 1.5 * ppp,
+            hatch_period: 11.0 * ppp,
+            hatch_width: 2.5 * ppp,
+            flags: if bare { FLAG_BARE } else { 0 },
+            grid,
+        };
+        self.field.prepare(cx, &mut self.cache, self.plot, &u);
+        if !bare {
+            self.overlay_for(cx, frame, viewport, &map, &c);
+        }
+        self.overlay.upload(cx);
+        Ok(())
+    }
+
+    fn copy_cached(&mut self, encoder: &mut wgpu::CommandEncoder, target: &wgpu::Texture) {
+        self.cache.copy_into(encoder, target);
+    }
+
+    fn has_cached(&self) -> bool {
+        true
+    }
+
+    fn invalidate_cache(&mut self) {
+        self.cache.invalidate();
+    }
+
+    fn cache_redraws(&self) -> usize {
+        self.cache.redraws()
+    }
+
+    fn draw(&self, pass: &mut wgpu::RenderPass<'_>) {
+        self.cache.draw(pass);
+        self.overlay.draw(pass);
+    }
+}
+
+/// `a` with subscript `i`.
+fn a_sub(i: &str) -> [Span<'_>; 2] {
+    [Span::normal("a"), Span::sub(i)]
+}
+
+impl DesignMapView {
+    /// Axes, the diagonal, the design's marker and the legend.
+    fn overlay_for(
+        &mut self,
+        cx: &mut PrepareContext<'_>,
+        frame: &Frame,
+        viewport: Rect,
+        map: &Mapping,
+        c: &MapColours,
+    ) {
+        let p = cx.palette;
+        let ppp = cx.ppp;
+        let o = &mut self.overlay;
+        let plot = self.plot;
+        axes::draw_panel_frame(
+            &mut o.shapes,
+            &mut o.text,
+            cx.glyphs,
+            p,
+            ppp,
+            viewport,
+            Panel::DesignMap.title(),
+        );
+        axes::draw_axes(
+            &mut o.shapes,
+            &mut o.text,
+            cx.glyphs,
+            p,
+            ppp,
+            map,
+            Axis {
+                title: &[Span::normal("a"), Span::sub("1"), Span::normal("  (m)")],
+                format: TickFormat::Decimal,
+            },
+            Axis {
+                title: &[Span::normal("a"), Span::sub("2"), Span::normal("  (m)")],
+                format: TickFormat::Decimal,
+            },
+        );
+        // Which b the map is for, beside the panel title.
+        let title_size = (axes::size::TITLE * ppp).round();
+        let title_w = cx.glyphs.width(Panel::DesignMap.title(), title_size);
+        let d = frame.design;
+        let b1 = format!(" = {} m,  ", trim(d.b1));
+        let b2 = format!(" = {} m", trim(d.b2));
+        o.text.rich(
+            cx.glyphs,
+            &[
+                Span::normal("for b"),
+                Span::sub("1"),
+                Span::normal(&b1),
+                Span::normal("b"),
+                Span::sub("2"),
+                Span::normal(&b2),
+            ],
+            [viewport.x + 14.0 * ppp + title_w + 18.0 * ppp, viewport.y + 12.0 * ppp],
+            (axes::size::AXIS_TITLE * ppp).round(),
+            p.text_muted,
+            HAlign::Left,
+            VAlign::Top,
+        );
+
+        // The line a1 = a2 across the plot, dashed, labelled near its upper end.
+        let r = map.range;
+        let lo = r.x_min.max(r.y_min);
+        let hi = r.x_max.min(r.y_max);
+        let label = (LEGEND_SIZE * ppp).round();
+        o.shapes.set_clip(plot);
+        if hi > lo {
+            let (s, e) = (map.to_px(lo, lo), map.to_px(hi, hi));
+            let halo = p.background.with_alpha(0.6);
+            o.shapes.segment(s, e, 5.0 * ppp, halo);
+            o.shapes
+                .dashed_polyline(&[s, e], 2.5 * ppp, 12.0 * ppp, 7.0 * ppp, c.diagonal);
+        }
+        // The design: a ringed cross with a dark halo.
+        let m = map.to_px(d.a1, d.a2);
+        let arm = 11.0 * ppp;
+        for (w, col) in [(6.0 * ppp, p.marker_outline), (2.5 * ppp, p.marker)] {
+            o.shapes
+                .segment([m[0] - arm, m[1]], [m[0] + arm, m[1]], w, col);
+            o.shapes
+                .segment([m[0], m[1] - arm], [m[0], m[1] + arm], w, col);
+            o.shapes.ring(m, 0.62 * arm, w, col);
+        }
+        o.shapes.clear_clip();
+
+        if hi > lo {
+            // Labels on the two sides of the diagonal, 78 % of the way up it.
+            let t = lo + 0.78 * (hi - lo);
+            let q = map.to_px(t, t);
+            let off = 14.0 * ppp;
+            let upper = [a_sub("1"), [Span::normal(" < a"), Span::sub("2")]].concat();
+            let lower = [a_sub("1"), [Span::normal(" > a"), Span::sub("2")]].concat();
+            for (spans, at, h) in [
+                (&upper, [q[0] - off, q[1] - off], HAlign::Right),
+                (&lower, [q[0] + off, q[1] + off + 0.6 * label], HAlign::Left),
+            ] {
+                if plot.contains(at) {
+                    // On a dark (light) pad, so that the hatching does not eat the letters.
+                    let w = cx.glyphs.rich_width(spans, label);
+                    let x0 = if h == HAlign::Right { at[0] - w } else { at[0] };
+                    let pad = 4.0 * ppp;
+                    o.shapes.rounded_rect(
+                        [x0 + 0.5 * w, at[1] - 0.3 * label],
+                        [0.5 * w + pad, 0.5 * label + pad],
+                        4.0 * ppp,
+                        Paint::fill(p.background.with_alpha(0.8)),
+                    );
+                    o.text
+                        .rich(cx.glyphs, spans, at, label, p.text, h, VAlign::Baseline);
+                }
+            }
+        }
+        if plot.contains(m) {
+            o.text.text(
+                cx.glyphs,
+                "this design",
+                [m[0] + 15.0 * ppp, m[1] - 12.0 * ppp],
+                label,
+                p.text,
+                HAlign::Left,
+                VAlign::Baseline,
+            );
+        }
+        self.legend(cx, viewport, c);
+    }
+
+    /// The legend: one row per mark, swatch then words.
+    fn legend(&mut self, cx: &mut PrepareContext<'_>, viewport: Rect, c: &MapColours) {
+        let p = cx.palette;
+        let ppp = cx.ppp;
+        let (_, area) = plot_and_legend(viewport, ppp);
+        let o = &mut self.overlay;
+        let size = (LEGEND_SIZE * ppp).round();
+        let row = 1.75 * size;
+        let sw = [30.0 * ppp, 0.95 * size];
+        let wide = area.w > 2.0 * LEGEND_WIDTH * ppp;
+        let rows: [(&[Span<'_>], u8); 6] = [
+            (
+                &[
+                    Span::normal("\u{3bb}"),
+                    Span::sub("\u{3c0}"),
+                    Span::normal(" can be encircled"),
+                ],
+                0,
+            ),
+            (
+                &[
+                    Span::normal("\u{3bb}"),
+                    Span::sub("0"),
+                    Span::normal(" can be encircled"),
+                ],
+                1,
+            ),
+            (&[Span::normal("neither: both on the curve")], 2),
+            (
+                &[
+                    Span::normal("a"),
+                    Span::sub("1"),
+                    Span::normal(" > a"),
+                    Span::sub("2"),
+                    Span::normal(", yet no \u{3bb}"),
+                    Span::sub("\u{3c0}"),
+                ],
+                3,
+            ),
+            (
+                &[
+                    Span::normal("a"),
+                    Span::sub("1"),
+                    Span::normal(" = a"),
+                    Span::sub("2"),
+                    Span::normal(": no robot"),
+                ],
+                4,
+            ),
+            (&[Span::normal("this design")], 5),
+        ];
+        // In a wide strip below the plot: two columns of three rows.
+        let col_w = if wide { 0.5 * area.w } else { area.w };
+        for (i, (spans, kind)) in rows.iter().enumerate() {
+            let (col, r) = if wide { (i / 3, i % 3) } else { (0, i) };
+            let x = area.x + col as f32 * col_w;
+            let y = area.y + 6.0 * ppp + r as f32 * row;
+            let centre = [x + 0.5 * sw[0], y + 0.5 * size];
+            let swatch = Rect::new(x, y, sw[0], sw[1]);
+            let half = [0.5 * sw[0], 0.5 * sw[1]];
+            let outline = |fill: Rgba| Paint::filled_outlined(fill, p.axis, 1.0 * ppp);
+            match kind {
+                0 => o
+                    .shapes
+                    .rounded_rect(centre, half, 2.0 * ppp, outline(c.lambda_pi)),
+                1 => o
+                    .shapes
+                    .rounded_rect(centre, half, 2.0 * ppp, outline(c.lambda_0)),
+                2 => o
+                    .shapes
+                    .rounded_rect(centre, half, 2.0 * ppp, outline(c.neither)),
+                3 => {
+                    o.shapes
+                        .rounded_rect(centre, half, 2.0 * ppp, outline(c.neither));
+                    o.shapes.set_clip(swatch);
+                    let period = 11.0 * ppp;
+                    let mut s = x - sw[1];
+                    while s < x + sw[0] + sw[1] {
+                        o.shapes.segment(
+                            [s + sw[1], y],
+                            [s, y + sw[1]],
+                            2.5 * ppp,
+                            c.hatch.with_alpha(1.0),
+                        );
+                        s += period;
+                    }
+                    o.shapes.clear_clip();
+                    o.shapes.rounded_rect(
+                        centre,
+                        half,
+                        2.0 * ppp,
+                        Paint::stroke(p.axis, 1.0 * ppp),
+                    );
+                }
+                4 => o.shapes.dashed_polyline(
+                    &[[x, centre[1]], [x + sw[0], centre[1]]],
+                    2.5 * ppp,
+                    10.0 * ppp,
+                    6.0 * ppp,
+                    c.diagonal,
+                ),
+                _ => {
+                    let arm = 9.0 * ppp;
+                    let m = centre;
+                    for (w, col) in [(5.0 * ppp, p.marker_outline), (2.5 * ppp, p.marker)] {
+                        o.shapes
+                            .segment([m[0] - arm, m[1]], [m[0] + arm, m[1]], w, col);
+                        o.shapes
+                            .segment([m[0], m[1] - arm], [m[0], m[1] + arm], w, col);
+                        o.shapes.ring(m, 0.62 * arm, w, col);
+                    }
+                }
+            }
+            o.text.rich(
+                cx.glyphs,
+                spans,
+                [x + sw[0] + 12.0 * ppp, centre[1]],
+                size,
+                p.text,
+                HAlign::Left,
+                VAlign::Center,
+            );
+        }
+        // The rule the hatching refers to, under the rows.
+        if !wide {
+            let y = area.y + 6.0 * ppp + 6.0 * row + 0.3 * size;
+            let note = (axes::size::LABEL * ppp).round();
+            let first: &[Span<'_>] = &[Span::normal("hatched: where the rule of thumb")];
+            let second: &[Span<'_>] = &[
+                Span::normal("\u{201c}a"),
+                Span::sub("1"),
+                Span::normal(" > a"),
+                Span::sub("2"),
+                Span::normal(" gives \u{3bb}"),
+                Span::sub("\u{3c0}"),
+                Span::normal("\u{201d} fails"),
+            ];
+            for (k, line) in [first, second].iter().enumerate() {
+                o.text.rich(
+                    cx.glyphs,
+                    line,
+                    [area.x, y + k as f32 * 1.4 * note],
+                    note,
+                    p.text_muted,
+                    HAlign::Left,
+                    VAlign::Top,
+                );
+            }
+        }
+    }
+}
+
+/// A length for a label: up to three decimals, trailing zeros dropped.
+fn trim(v: f64) -> String {
+    let s = format!("{v:.3}");
+    let s = s.trim_end_matches('0').trim_end_matches('.');
+    if s == "-0" { "0".into() } else { s.into() }
+}
