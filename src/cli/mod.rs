@@ -2,6 +2,7 @@
 
 mod args;
 mod batch;
+mod design_map;
 mod field;
 mod json;
 mod kinematics;
@@ -56,6 +57,8 @@ enum Command {
     Track(track::TrackArgs),
     /// Count real solutions at every pixel of a joint-space grid (the CPU twin of the GPU field).
     Field(field::FieldArgs),
+    /// Which quadruple point can be encircled over the (a1, a2) plane, for fixed b1, b2.
+    DesignMap(design_map::DesignMapArgs),
     /// Simulate the PD-controlled dynamics of a scene.
     Simulate(simulate::SimulateArgs),
     /// Open the interactive window (the default when no command is given).
@@ -80,6 +83,7 @@ pub fn main() -> std::process::ExitCode {
         Command::Singular(a) => kinematics::singular(&design, a),
         Command::Track(a) => track::run(&design, a),
         Command::Field(a) => field::run(&design, a),
+        Command::DesignMap(a) => design_map::run(&design, a),
         Command::Simulate(a) => simulate::run(cli.design.map(|d| d.0), a),
         Command::Render(a) => render::run(cli.design.map(|d| d.0), a),
         Command::Presets => {

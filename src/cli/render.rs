@@ -207,7 +207,7 @@ pub fn run(design: Option<Design>, a: RenderArgs) -> CliResult {
 }
 
 /// Fails early, before any rendering, if the PNG could not be written where asked.
-fn check_output_path(path: &Path) -> Result<(), CliError> {
+pub(super) fn check_output_path(path: &Path) -> Result<(), CliError> {
     if path.is_dir() {
         return Err(CliError(format!(
             "--out {} is a directory; give a file name like frame.png",
