@@ -10,6 +10,9 @@ use crate::render::{Layout, Panel};
 pub fn layout(state: &AppState, width: u32, height: u32) -> Layout {
     let mut layout = Layout::full(width, height, state.show_plots);
     layout.pixels_per_point *= state.ui_scale;
+    if state.show_design_map {
+        layout.replace_panel(Panel::Task, Panel::DesignMap);
+    }
     layout
 }
 

@@ -20,6 +20,8 @@ enum Drag {
     Orbit([f32; 2]),
     /// Moving base joint A1 (0) or A2 (1) along the base.
     Base(usize),
+    /// Moving the design (a1, a2) in the design map.
+    Design,
 }
 
 /// The state of the pointer between events.
@@ -92,7 +94,14 @@ impl Pointer {
                     self.drag = Some(Drag::Base(which));
                 }
             }
-            Panel::Controls | Panel::Plots | Panel::DesignMap => {}
+            Panel::DesignMap => {
+                if let Some(d) = picking::design_in_map(&frame, rect, ppp, pos, true) {
+                    state.checkpoint();
+                    state.set_design(d);
+                    self.drag = Some(Drag::Design);
+                }
+            }
+            Panel::Controls | Panel::Plots => {}
         }
     }
 
@@ -121,6 +130,13 @@ impl Pointer {
                 if let Some(rect) = layout.rect_of(Panel::Robot) {
                     let [x, _] = robot::pixel_to_world(&frame, rect, ppp, pos);
                     state.drag_base_joint(which, x);
+                }
+            }
+            Drag::Design => {
+                if let Some(rect) = layout.rect_of(Panel::DesignMap)
+                    && let Some(d) = picking::design_in_map(&frame, rect, ppp, pos, false)
+                {
+                    state.set_design(d);
                 }
             }
             Drag::Orbit(last) => {

@@ -91,3 +91,23 @@ pub fn nearest_marker(
         .min_by(|a, b| a.1.total_cmp(&b.1))
         .map(|(i, _)| i)
 }
+
+/// The design a pointer at `pos` picks in the design map at `panel`: the frame's `b1, b2` with
+/// `(a1, a2)` under the pointer, clamped into the plot; `None` outside the plot when `start`
+/// (a press must land on the map; a drag may leave it), or where `a1 = a2`.
+pub fn design_in_map(
+    frame: &Frame,
+    panel: Rect,
+    ppp: f32,
+    pos: [f32; 2],
+    start: bool,
+) -> Option<crate::model::Design> {
+    let m = crate::render::design_map::mapping(frame, panel, ppp);
+    if start && !in_plot(&m, pos) {
+        return None;
+    }
+    let r = m.rect;
+    let pos = [pos[0].clamp(r.x, r.right()), pos[1].clamp(r.y, r.bottom())];
+    let [a1, a2] = to_data(&m, pos);
+    crate::model::Design::new(a1, a2, frame.design.b1, frame.design.b2).ok()
+}

@@ -86,6 +86,8 @@ pub struct AppState {
     pub show_plots: bool,
     /// Whether the help overlay is shown (F1).
     pub show_help: bool,
+    /// Whether the design map is shown in the task space's place (View menu).
+    pub show_design_map: bool,
     /// The phi cylinder's camera.
     pub camera: CylinderCamera,
     /// A line shown at the top right of the views.
@@ -128,6 +130,7 @@ impl AppState {
             ui_scale: 1.0,
             show_plots: false,
             show_help: false,
+            show_design_map: false,
             camera: CylinderCamera::default(),
             caption: None,
             scene_name: None,

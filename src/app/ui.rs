@@ -222,6 +222,10 @@ fn menu_row(ui: &mut egui::Ui, state: &mut AppState, requests: &mut Vec<WindowRe
             {
                 state.mark_changed();
             }
+            let label = "Design map (instead of task space)";
+            if ui.checkbox(&mut state.show_design_map, label).changed() {
+                state.mark_changed();
+            }
             let dark = state.theme == Theme::Dark;
             if ui
                 .button(if dark {
