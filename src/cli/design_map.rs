@@ -67,8 +67,7 @@ pub struct RangeArg(pub DesignRect);
 impl FromStr for RangeArg {
     type Err = String;
     fn from_str(s: &str) -> Result<Self, Self::Err> {
-        let [a1_min, a1_max, a2_min, a2_max] =
-            numbers::<4>(s, "--range A1MIN,A1MAX,A2MIN,A2MAX")?;
+        let [a1_min, a1_max, a2_min, a2_max] = numbers::<4>(s, "--range A1MIN,A1MAX,A2MIN,A2MAX")?;
         if !(a1_min < a1_max && a2_min < a2_max) {
             return Err(format!(
                 "--range {s}: the rectangle is empty; needs A1MIN < A1MAX and A2MIN < A2MAX"
@@ -203,7 +202,10 @@ pub fn run(design: &Design, a: DesignMapArgs) -> CliResult {
             marked.a2,
             class.name()
         );
-        println!("wrote {} (classified in {elapsed_ms:.1} ms)", a.out.display());
+        println!(
+            "wrote {} (classified in {elapsed_ms:.1} ms)",
+            a.out.display()
+        );
     }
     Ok(())
 }

@@ -255,7 +255,10 @@ mod tests {
             }
         }
         // Every real class occurs.
-        assert!(seen[0] > 1000 && seen[1] > 1000 && seen[2] > 1000, "{seen:?}");
+        assert!(
+            seen[0] > 1000 && seen[1] > 1000 && seen[2] > 1000,
+            "{seen:?}"
+        );
     }
 
     #[test]

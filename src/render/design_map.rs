@@ -309,7 +309,10 @@ impl DesignMapView {
                 Span::sub("2"),
                 Span::normal(&b2),
             ],
-            [viewport.x + 14.0 * ppp + title_w + 18.0 * ppp, viewport.y + 12.0 * ppp],
+            [
+                viewport.x + 14.0 * ppp + title_w + 18.0 * ppp,
+                viewport.y + 12.0 * ppp,
+            ],
             (axes::size::AXIS_TITLE * ppp).round(),
             p.text_muted,
             HAlign::Left,

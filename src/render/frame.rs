@@ -490,7 +490,10 @@ mod tests {
         assert_eq!(default_design_map_range(&moved), r);
         let far = Design::new(3.0, -0.2, 0.6, 0.5).unwrap();
         let r = default_design_map_range(&far);
-        assert!(r.x_max > 3.5 && r.x_min < -3.5 && r.width() == r.height(), "{r:?}");
+        assert!(
+            r.x_max > 3.5 && r.x_min < -3.5 && r.width() == r.height(),
+            "{r:?}"
+        );
     }
 
     #[test]
