@@ -22,7 +22,7 @@ pub struct RenderArgs {
     #[arg(long, value_name = "FILE.png")]
     out: PathBuf,
     /// What to draw: `all` (the full frame; the default), one panel (robot, joint, task, phi,
-    /// y, plots), or several separated by commas, packed to fill the picture. With --time or
+    /// y, plots, design-map), or several separated by commas, packed to fill the picture. With --time or
     /// --frame, the default is the scene's `[animation] panels`.
     #[arg(long, value_name = "PANEL[,PANEL..]")]
     panel: Option<PanelArg>,
@@ -115,9 +115,10 @@ impl FromStr for PanelArg {
                 "phi" => Panel::Phi,
                 "y" => Panel::YPlane,
                 "plots" => Panel::Plots,
+                "design-map" => Panel::DesignMap,
                 _ => {
                     return Err(format!(
-                        "unknown panel '{name}': use all, robot, joint, task, phi, y or plots \
+                        "unknown panel '{name}': use all, robot, joint, task, phi, y, plots or design-map \
                          (several separated by commas)"
                     ));
                 }
@@ -220,7 +221,7 @@ pub fn run(design: Option<Design>, a: RenderArgs) -> CliResult {
 }
 
 /// Fails early, before any rendering, if the PNG could not be written where asked.
-fn check_output_path(path: &Path) -> Result<(), CliError> {
+pub(super) fn check_output_path(path: &Path) -> Result<(), CliError> {
     if path.is_dir() {
         return Err(CliError(format!(
             "--out {} is a directory; give a file name like frame.png",

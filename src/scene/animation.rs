@@ -49,7 +49,7 @@ pub struct CameraKey {
 }
 
 /// The panels a scene may name in `panels = [...]`.
-pub const PANEL_NAMES: &[&str] = &["robot", "joint", "task", "phi", "y", "plots"];
+pub const PANEL_NAMES: &[&str] = &["robot", "joint", "task", "phi", "y", "plots", "design-map"];
 
 /// The colour themes a scene may name.
 pub const THEME_NAMES: &[&str] = &["dark", "light"];
