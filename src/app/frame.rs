@@ -13,6 +13,9 @@ pub fn layout(state: &AppState, width: u32, height: u32) -> Layout {
     if state.show_design_map {
         layout.replace_panel(Panel::Task, Panel::DesignMap);
     }
+    if state.has_caption() {
+        layout = layout.with_caption_strip();
+    }
     layout
 }
 

@@ -2,11 +2,13 @@
 //! positions to data in each panel ([`picking`]), the controls ([`ui`], egui) and the window
 //! ([`window`], winit). Only `window` knows about winit.
 
+pub mod capture;
 pub mod egui_layer;
 pub mod frame;
 pub mod input;
 pub mod offscreen;
 pub mod picking;
+pub mod screen_recorder;
 pub mod state;
 pub mod ui;
 pub mod window;

@@ -110,9 +110,7 @@ impl AppRenderer {
             PanelChoice::Window => self.render_into(state, width, height, out),
             PanelChoice::Panels(panels) => {
                 // A strip for the caption when the scene has one, the same in every frame.
-                let captioned = state.caption.is_some()
-                    || state.animation().is_some_and(|a| !a.captions.is_empty());
-                let mut layout = Layout::compact(width, height, panels, captioned);
+                let mut layout = Layout::compact(width, height, panels, state.has_caption());
                 let renderer = &self.offscreen.renderer;
                 layout.panels.retain(|(p, _)| renderer.has_view(*p));
                 let frame = state.frame();

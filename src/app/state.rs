@@ -96,6 +96,19 @@ struct Snapshot {
     ranges: ViewRanges,
 }
 
+/// The window's screen recording as the controls show and set it (plain data: the window does
+/// the recording).
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct RecordingStatus {
+    /// Where the next recording goes; its extension picks the format (.gif, .png, .mp4, or a
+    /// folder ending in /). Empty: a new `rprpr-recording-N.gif` in the current directory.
+    pub target: String,
+    /// Seconds recorded so far, while recording.
+    pub active: Option<f64>,
+    /// The last outcome ("saved ...", or what went wrong).
+    pub message: Option<String>,
+}
+
 /// Everything the application shows and every change a user can make.
 #[derive(Debug, Clone)]
 pub struct AppState {
@@ -132,6 +145,8 @@ pub struct AppState {
     pub scene_name: Option<String>,
     /// What the loaded scene scripts (motion, captions, camera, panels), if one is loaded.
     animation: Option<Animation>,
+    /// The window's screen recording, as the controls show it.
+    pub recording: RecordingStatus,
     /// The loaded scene's duration, s.
     scene_duration: Option<f64>,
     undo: Vec<Snapshot>,
@@ -175,6 +190,7 @@ impl AppState {
             caption: None,
             scene_name: None,
             animation: None,
+            recording: RecordingStatus::default(),
             scene_duration: None,
             undo: Vec::new(),
             revision: 0,
@@ -262,6 +278,16 @@ impl AppState {
     /// What the loaded scene scripts, if a scene is loaded.
     pub fn animation(&self) -> Option<&Animation> {
         self.animation.as_ref()
+    }
+
+    /// Whether the picture has a caption, now or at some time of the loaded scene's script
+    /// (the layout then keeps a strip for it, the same in every frame).
+    pub fn has_caption(&self) -> bool {
+        self.caption.is_some()
+            || self
+                .animation
+                .as_ref()
+                .is_some_and(|a| !a.captions.is_empty())
     }
 
     /// The loaded scene's duration, s.

@@ -15,6 +15,8 @@ pub enum WindowRequest {
     ToggleFullscreen,
     /// Close the application.
     Quit,
+    /// Start or stop recording the window (Ctrl R).
+    ToggleRecording,
 }
 
 /// The shortcuts, as shown by the help overlay (F1).
@@ -33,6 +35,10 @@ pub const SHORTCUTS: &[(&str, &str)] = &[
     ("1 … 6", "show solution 1 to 6 in the robot view"),
     ("T", "dark / light theme"),
     ("P", "time plots"),
+    (
+        "Ctrl R",
+        "start / stop recording the window (View menu: where to)",
+    ),
     ("Ctrl Q", "quit"),
     (
         "drag in joint space",
@@ -141,6 +147,9 @@ fn shortcuts(ctx: &egui::Context, state: &mut AppState, requests: &mut Vec<Windo
     }
     if ctrl(Key::Q) {
         requests.push(WindowRequest::Quit);
+    }
+    if ctrl(Key::R) {
+        requests.push(WindowRequest::ToggleRecording);
     }
     if pressed(Key::Space) {
         play_pause(state);
@@ -258,6 +267,8 @@ fn menu_row(ui: &mut egui::Ui, state: &mut AppState, requests: &mut Vec<WindowRe
                 state.camera = Default::default();
                 state.mark_changed();
             }
+            ui.separator();
+            recording_menu(ui, state, requests);
         });
         if ui
             .add_enabled(state.can_undo(), egui::Button::new("Undo"))
@@ -274,7 +285,40 @@ fn menu_row(ui: &mut egui::Ui, state: &mut AppState, requests: &mut Vec<WindowRe
             state.show_help = !state.show_help;
             state.mark_changed();
         }
+        if let Some(seconds) = state.recording.active {
+            let label = RichText::new(format!("● REC {seconds:.0} s"))
+                .color(egui::Color32::from_rgb(230, 60, 60))
+                .strong();
+            if ui
+                .button(label)
+                .on_hover_text("recording the window: click or Ctrl R to stop")
+                .clicked()
+            {
+                requests.push(WindowRequest::ToggleRecording);
+            }
+        }
     });
+    if let Some(message) = &state.recording.message {
+        ui.label(RichText::new(message).small());
+    }
+}
+
+/// The View menu's recording section: where to, and start / stop.
+fn recording_menu(ui: &mut egui::Ui, state: &mut AppState, requests: &mut Vec<WindowRequest>) {
+    ui.label("Record the window to (.gif, .png, .mp4, or folder/):");
+    let edit = egui::TextEdit::singleline(&mut state.recording.target)
+        .hint_text("rprpr-recording-N.gif")
+        .desired_width(260.0);
+    ui.add(edit);
+    let label = if state.recording.active.is_some() {
+        "Stop recording (Ctrl R)"
+    } else {
+        "Start recording (Ctrl R)"
+    };
+    if ui.button(label).clicked() {
+        requests.push(WindowRequest::ToggleRecording);
+        ui.close();
+    }
 }
 
 fn tabs(ui: &mut egui::Ui, state: &mut AppState) {

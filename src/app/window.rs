@@ -2,14 +2,17 @@
 //! something changed or a simulation runs. Survives resizing to zero, minimising, moving
 //! between screens of different scale, and lost or outdated surfaces.
 
+use super::capture::FrameCapture;
 use super::egui_layer::EguiLayer;
 use super::frame;
 use super::input::Pointer;
+use super::screen_recorder::{FinishingRecording, ScreenRecorder};
 use super::state::AppState;
 use super::ui::WindowRequest;
 use crate::render::{BackendPreference, GpuContext, Layout, Renderer};
+use std::path::{Path, PathBuf};
 use std::sync::Arc;
-use std::time::Instant;
+use std::time::{Duration, Instant};
 use winit::application::ApplicationHandler;
 use winit::event::{ElementState, MouseButton, MouseScrollDelta, WindowEvent};
 use winit::event_loop::{ActiveEventLoop, ControlFlow, EventLoop, OwnedDisplayHandle};
@@ -39,6 +42,29 @@ struct Graphics {
     egui_ctx: egui::Context,
     egui_state: egui_winit::State,
     layout: Layout,
+    /// Whether the surface can be copied from (needed to record the window).
+    can_capture: bool,
+    capture: Option<FrameCapture>,
+}
+
+/// A recording asked for on the command line: `rprpr window --record FILE`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RecordRequest {
+    /// Where to.
+    pub path: PathBuf,
+    /// Stop after this many seconds, then close the window once the file is written.
+    pub seconds: Option<f64>,
+}
+
+/// Options of [`run`] beyond the state.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct WindowOptions {
+    /// Initial drawing area in physical pixels (default 1600x900 logical).
+    pub size: Option<[u32; 2]>,
+    /// Say which adapter is used.
+    pub verbose: bool,
+    /// Start recording at once.
+    pub record: Option<RecordRequest>,
 }
 
 struct WindowApp {
@@ -54,16 +80,26 @@ struct WindowApp {
     verbose: bool,
     last_cursor: Option<[f32; 2]>,
     size: Option<[u32; 2]>,
+    recorder: Option<ScreenRecorder>,
+    finishing: Vec<FinishingRecording>,
+    record_request: Option<RecordRequest>,
+    /// Close the window once every recording is written (`--record-seconds`).
+    quit_when_saved: bool,
+    /// The command line's recording has yet to start.
+    record_pending: bool,
 }
 
 /// Opens the window on `state` and runs until it is closed.
-/// `size` is the initial drawing area in physical pixels (default 1600x900 logical).
 pub fn run(
     state: AppState,
     preference: BackendPreference,
-    size: Option<[u32; 2]>,
-    verbose: bool,
+    options: WindowOptions,
 ) -> Result<(), WindowError> {
+    let WindowOptions {
+        size,
+        verbose,
+        record,
+    } = options;
     let has_display = ["DISPLAY", "WAYLAND_DISPLAY"]
         .iter()
         .any(|v| std::env::var_os(v).is_some_and(|s| !s.is_empty()));
@@ -86,11 +122,16 @@ pub fn run(
         verbose,
         last_cursor: None,
         size,
+        recorder: None,
+        finishing: Vec::new(),
+        record_pending: record.is_some(),
+        record_request: record,
+        quit_when_saved: false,
     };
     event_loop
         .run_app(&mut app)
         .map_err(|e| WindowError::Graphics(e.to_string()))?;
-    match app.error {
+    match app.error.take() {
         Some(e) => Err(e),
         None => Ok(()),
     }
@@ -140,6 +181,11 @@ impl WindowApp {
         if caps.usages.contains(wgpu::TextureUsages::COPY_DST) {
             usage |= wgpu::TextureUsages::COPY_DST;
         }
+        let can_capture =
+            caps.usages.contains(wgpu::TextureUsages::COPY_SRC) && FrameCapture::supports(format);
+        if can_capture {
+            usage |= wgpu::TextureUsages::COPY_SRC;
+        }
         let size = window.inner_size();
         let config = wgpu::SurfaceConfiguration {
             usage,
@@ -182,7 +228,85 @@ impl WindowApp {
             egui_ctx,
             egui_state,
             layout,
+            can_capture,
+            capture: None,
         })
+    }
+
+    /// Starts recording to `path` (or a new default file), or says why not.
+    fn start_recording(&mut self, path: Option<PathBuf>) {
+        let Some(g) = &self.graphics else {
+            return;
+        };
+        if !g.can_capture {
+            self.report(Err(
+                "this display's surface cannot be read back, so the window cannot record itself; `rprpr record` makes the same animation offscreen".into(),
+            ));
+            return;
+        }
+        let path = path
+            .or_else(|| {
+                let t = self.state.recording.target.trim();
+                (!t.is_empty()).then(|| PathBuf::from(t))
+            })
+            .unwrap_or_else(default_recording_path);
+        let (w, h) = (g.config.width, g.config.height);
+        match ScreenRecorder::start(&path, w, h) {
+            Ok(r) => {
+                self.state.recording.message =
+                    Some(format!("recording {w}x{h} to {}", path.display()));
+                self.state.recording.active = Some(0.0);
+                self.recorder = Some(r);
+            }
+            Err(e) => self.report(Err(format!("cannot record: {e}"))),
+        }
+        self.state.mark_changed();
+    }
+
+    /// Stops the recording; the file is completed in the background.
+    fn stop_recording(&mut self) {
+        if let Some(r) = self.recorder.take() {
+            self.state.recording.message = Some(format!("saving {} ...", r.path().display()));
+            self.finishing.push(r.stop());
+        }
+        self.state.recording.active = None;
+        self.state.mark_changed();
+    }
+
+    /// Shows an outcome in the controls and on the terminal.
+    fn report(&mut self, outcome: Result<String, String>) {
+        let line = match outcome {
+            Ok(l) | Err(l) => l,
+        };
+        eprintln!("rprpr: {line}");
+        self.state.recording.message = Some(line);
+        self.state.mark_changed();
+    }
+
+    /// Collects finished recordings; closes the window after `--record-seconds` once all are
+    /// written.
+    fn poll_recordings(&mut self, event_loop: &ActiveEventLoop) {
+        let mut outcomes = Vec::new();
+        self.finishing.retain_mut(|f| match f.poll() {
+            Some(outcome) => {
+                outcomes.push(outcome);
+                false
+            }
+            None => true,
+        });
+        for o in outcomes {
+            self.report(o);
+        }
+        if let Some(r) = &self.recorder {
+            let limit = self.record_request.as_ref().and_then(|q| q.seconds);
+            if limit.is_some_and(|s| r.elapsed() >= s) {
+                self.stop_recording();
+                self.quit_when_saved = true;
+            }
+        }
+        if self.quit_when_saved && self.recorder.is_none() && self.finishing.is_empty() {
+            event_loop.exit();
+        }
     }
 
     fn redraw(&mut self, event_loop: &ActiveEventLoop) {
@@ -213,6 +337,7 @@ impl WindowApp {
             .viewport_output
             .get(&egui::ViewportId::ROOT)
             .is_some_and(|v| v.repaint_delay.is_zero());
+        let mut toggle_recording = false;
         for request in requests {
             match request {
                 WindowRequest::ToggleFullscreen => {
@@ -221,6 +346,7 @@ impl WindowApp {
                         .set_fullscreen(self.fullscreen.then_some(Fullscreen::Borderless(None)));
                 }
                 WindowRequest::Quit => event_loop.exit(),
+                WindowRequest::ToggleRecording => toggle_recording = true,
             }
         }
         // The UI may have changed the layout (time plots, UI scale).
@@ -264,7 +390,27 @@ impl WindowApp {
                         output,
                     ),
                 }
+                let (w, h) = (g.config.width, g.config.height);
+                let capturing = self
+                    .recorder
+                    .as_ref()
+                    .is_some_and(|r| r.due() && r.fits(w, h));
+                if capturing {
+                    let format = g.config.format;
+                    if !g.capture.as_ref().is_some_and(|c| c.fits(w, h)) {
+                        g.capture = Some(FrameCapture::new(&g.gpu, w, h, format));
+                    }
+                    if let Some(c) = &g.capture {
+                        c.copy(&mut encoder, &texture.texture);
+                    }
+                }
                 g.gpu.queue.submit([encoder.finish()]);
+                if capturing
+                    && let (Some(c), Some(r)) = (&g.capture, &mut self.recorder)
+                    && let Some(pixels) = c.read(&g.gpu)
+                {
+                    r.offer(pixels);
+                }
                 g.window.pre_present_notify();
                 g.gpu.queue.present(texture);
             }
@@ -275,6 +421,42 @@ impl WindowApp {
         if repaint_soon || self.state.is_animating() {
             g.window.request_redraw();
         }
+        let resized = self
+            .recorder
+            .as_ref()
+            .is_some_and(|r| !r.fits(g.config.width, g.config.height));
+        if resized {
+            self.stop_recording();
+            self.state.recording.message =
+                Some("the window was resized, so the recording ended; saving it".into());
+        }
+        if let Some(r) = &self.recorder {
+            // Whole seconds: the controls are repainted only when the readout changes.
+            let seconds = r.elapsed().floor();
+            if self.state.recording.active != Some(seconds) {
+                self.state.recording.active = Some(seconds);
+                self.state.mark_changed();
+            }
+        }
+        if toggle_recording {
+            if self.recorder.is_some() {
+                self.stop_recording();
+            } else {
+                self.start_recording(None);
+            }
+        }
+        if self.record_pending
+            && let Some(request) = self.record_request.as_ref()
+        {
+            self.record_pending = false;
+            let path = request.path.clone();
+            self.start_recording(Some(path));
+            if self.recorder.is_none() {
+                // It could not start: say so and close, as a script expects.
+                self.quit_when_saved = true;
+            }
+        }
+        self.poll_recordings(event_loop);
     }
 
     fn pointer_position(_g: &Graphics, position: winit::dpi::PhysicalPosition<f64>) -> [f32; 2] {
@@ -354,15 +536,51 @@ impl ApplicationHandler for WindowApp {
     }
 
     fn about_to_wait(&mut self, event_loop: &ActiveEventLoop) {
-        // Idle costs nothing: wait for events unless something animates.
+        // Idle costs nothing: wait for events unless something animates or records.
         let animating = self.state.is_animating();
         event_loop.set_control_flow(ControlFlow::Wait);
+        self.poll_recordings(event_loop);
+        if let Some(r) = &self.recorder {
+            if r.due() {
+                if let Some(g) = &self.graphics {
+                    g.window.request_redraw();
+                }
+            } else {
+                let wait = Duration::from_secs_f64(r.until_due());
+                event_loop.set_control_flow(ControlFlow::WaitUntil(Instant::now() + wait));
+            }
+        } else if !self.finishing.is_empty() {
+            let wait = Duration::from_millis(50);
+            event_loop.set_control_flow(ControlFlow::WaitUntil(Instant::now() + wait));
+        }
         if let Some(g) = &self.graphics
             && (animating || self.drawn_revision != Some(self.state.revision()))
         {
             g.window.request_redraw();
         }
     }
+}
+
+impl Drop for WindowApp {
+    /// Closing the window while recording keeps the recording: it is completed first.
+    fn drop(&mut self) {
+        if let Some(r) = self.recorder.take() {
+            self.finishing.push(r.stop());
+        }
+        for f in self.finishing.drain(..) {
+            match f.wait() {
+                Ok(line) | Err(line) => eprintln!("rprpr: {line}"),
+            }
+        }
+    }
+}
+
+/// `rprpr-recording-N.gif` in the current directory, for the first N not taken.
+fn default_recording_path() -> PathBuf {
+    (1..)
+        .map(|n| PathBuf::from(format!("rprpr-recording-{n}.gif")))
+        .find(|p| !Path::new(p).exists())
+        .unwrap_or_else(|| PathBuf::from("rprpr-recording.gif"))
 }
 
 /// The next surface texture, or `None` when this frame must be skipped (the surface is

@@ -2,6 +2,7 @@
 
 use super::{CliError, CliResult, load_scene};
 use crate::app::AppState;
+use crate::app::window::{RecordRequest, WindowOptions};
 use crate::model::Design;
 use crate::render::BackendPreference;
 use clap::Args;
@@ -20,6 +21,17 @@ pub struct WindowArgs {
     /// logical pixels).
     #[arg(long, value_name = "WxH")]
     size: Option<super::args::SizeArg>,
+    /// Start the scene's motion at once (its path, or its dynamics).
+    #[arg(long)]
+    play: bool,
+    /// Record the window from the start into FILE (.gif, .png, .mp4, or FOLDER/); Ctrl R
+    /// stops and starts recording too.
+    #[arg(long, value_name = "FILE")]
+    record: Option<PathBuf>,
+    /// With --record: stop after this many seconds and close the window once the file is
+    /// written (for scripts).
+    #[arg(long, value_name = "S", requires = "record")]
+    record_seconds: Option<f64>,
     /// Say which GPU adapter is used.
     #[arg(long)]
     verbose: bool,
@@ -44,8 +56,35 @@ pub fn initial_state(
 
 /// Opens the window.
 pub fn run(design: Option<Design>, a: WindowArgs) -> CliResult {
-    let state = initial_state(design, a.scene.as_ref(), a.preset.as_deref())?;
+    let mut state = initial_state(design, a.scene.as_ref(), a.preset.as_deref())?;
+    if a.play && !state.start_scene() {
+        return Err(CliError(
+            "--play starts a scene's motion: give a scene file or --preset NAME".into(),
+        ));
+    }
+    let record = match a.record {
+        None => None,
+        Some(path) => {
+            // Say now, not after the window opened, if the file cannot be made.
+            crate::record::Format::for_path(&path)?;
+            if let Some(s) = a.record_seconds
+                && !(s.is_finite() && s > 0.0 && s <= 3600.0)
+            {
+                return Err(CliError(format!(
+                    "--record-seconds {s} must be a number of seconds in (0, 3600]"
+                )));
+            }
+            Some(RecordRequest {
+                path,
+                seconds: a.record_seconds,
+            })
+        }
+    };
     let preference = BackendPreference::from_env().unwrap_or(BackendPreference::Auto);
-    let size = a.size.map(|s| [s.width, s.height]);
-    crate::app::window::run(state, preference, size, a.verbose).map_err(|e| CliError(e.to_string()))
+    let options = WindowOptions {
+        size: a.size.map(|s| [s.width, s.height]),
+        verbose: a.verbose,
+        record,
+    };
+    crate::app::window::run(state, preference, options).map_err(|e| CliError(e.to_string()))
 }

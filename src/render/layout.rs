@@ -121,6 +121,9 @@ impl Panel {
     }
 }
 
+/// Height of the caption strip, points: one line of large text (`CAPTION_SIZE` in render).
+const CAPTION_STRIP: f32 = 44.0;
+
 /// Where each panel goes on a target of a given size.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Layout {
@@ -185,8 +188,11 @@ impl Layout {
         let ppp = default_pixels_per_point(width, height);
         let (w, full_h) = (width as f32, height as f32);
         let gap = (8.0 * ppp).round();
-        // The caption strip: one line of large text (see `CAPTION_SIZE` in render).
-        let strip_h = if caption { (44.0 * ppp).round() } else { 0.0 };
+        let strip_h = if caption {
+            (CAPTION_STRIP * ppp).round()
+        } else {
+            0.0
+        };
         let h = full_h - strip_h;
         let plots = panels.contains(&Panel::Plots);
         let grid: Vec<Panel> = panels
@@ -236,6 +242,24 @@ impl Layout {
             panels: rects,
             caption_strip: caption.then(|| Rect::new(0.0, 0.0, w, strip_h + gap)),
         }
+    }
+
+    /// Keeps a strip along the top for the caption (see [`Layout::caption_strip`]), moving
+    /// and shrinking every panel into the rest of the height.
+    pub fn with_caption_strip(mut self) -> Layout {
+        if self.caption_strip.is_some() {
+            return self;
+        }
+        let ppp = self.pixels_per_point;
+        let h = self.height as f32;
+        let strip = (CAPTION_STRIP * ppp).round().min(0.25 * h);
+        let scale = (h - strip) / h;
+        for (_, r) in &mut self.panels {
+            *r = Rect::new(r.x, strip + r.y * scale, r.w, r.h * scale).snapped();
+        }
+        let gap = (8.0 * ppp).round();
+        self.caption_strip = Some(Rect::new(0.0, 0.0, self.width as f32, strip + gap));
+        self
     }
 
     /// Puts `to` where `from` is laid out (the window shows the design map in the task space's

@@ -144,23 +144,15 @@ fn scripted(mut scene: Scene) -> Scene {
         "encircle-lambda-pi" => {
             a.panels = panels(&["robot", "joint", "phi"]);
             a.captions = captions(&[
-                (
-                    0.0,
-                    6.75,
-                    "Loop u: a closed path around lambda_pi, inside R4",
-                ),
-                (6.75, 7.75, "lambda_pi encircled: AM1 and AM4 swap"),
+                (0.0, 6.75, "Loop u: a closed path around λπ, inside R4"),
+                (6.75, 7.75, "λπ encircled: AM1 and AM4 swap"),
             ]);
             a.camera = slow_turn(7.75, 0.5);
         }
         "beside-lambda-pi" => {
             a.panels = panels(&["robot", "joint", "phi"]);
             a.captions = captions(&[
-                (
-                    0.0,
-                    6.75,
-                    "Loop v: a closed path beside lambda_pi, inside R4",
-                ),
+                (0.0, 6.75, "Loop v: a closed path beside λπ, inside R4"),
                 (
                     6.75,
                     7.75,
@@ -175,9 +167,9 @@ fn scripted(mut scene: Scene) -> Scene {
                 (
                     0.0,
                     6.75,
-                    "Fig. 7a: a1 > a2, lambda_pi inside R4: the loop circles it",
+                    "Fig. 7a: a₁ > a₂ puts λπ inside R4: the loop circles it",
                 ),
-                (6.75, 7.75, "lambda_pi encircled: AM1 and AM4 swap"),
+                (6.75, 7.75, "λπ encircled: AM1 and AM4 swap"),
             ]);
         }
         "design-a1-lt-a2" => {
@@ -186,9 +178,9 @@ fn scripted(mut scene: Scene) -> Scene {
                 (
                     0.0,
                     6.75,
-                    "Fig. 7b: a1 < a2, lambda_0 inside R4: the loop circles it",
+                    "Fig. 7b: a₁ < a₂ puts λ₀ inside R4: the loop circles it",
                 ),
-                (6.75, 7.75, "lambda_0 encircled: AM2 and AM3 swap"),
+                (6.75, 7.75, "λ₀ encircled: AM2 and AM3 swap"),
             ]);
         }
         "design-a1-near-a2" => {
@@ -197,7 +189,7 @@ fn scripted(mut scene: Scene) -> Scene {
                 (
                     0.0,
                     6.75,
-                    "Fig. 7d: a1 close to a2, both lambda points on the curve",
+                    "Fig. 7d: a₁ close to a₂ puts λ₀ and λπ on the curve",
                 ),
                 (
                     6.75,
