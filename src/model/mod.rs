@@ -9,6 +9,7 @@ pub mod design;
 pub mod dynamics;
 pub mod fk;
 pub mod ik;
+pub mod plan;
 pub mod quadruple;
 pub mod singular;
 pub mod tracking;
