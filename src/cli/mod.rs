@@ -5,6 +5,7 @@ mod batch;
 mod field;
 mod json;
 mod kinematics;
+mod plan;
 mod render;
 mod simulate;
 mod track;
@@ -62,6 +63,8 @@ enum Command {
     Window(window::WindowArgs),
     /// Render the GPU views of one state to a PNG (offscreen), optionally timing frames.
     Render(render::RenderArgs),
+    /// Plan a verified change of assembly mode: a loop around a quadruple point, or a crossing.
+    Plan(plan::PlanArgs),
     /// List the preset scenes.
     Presets,
 }
@@ -82,6 +85,7 @@ pub fn main() -> std::process::ExitCode {
         Command::Field(a) => field::run(&design, a),
         Command::Simulate(a) => simulate::run(cli.design.map(|d| d.0), a),
         Command::Render(a) => render::run(cli.design.map(|d| d.0), a),
+        Command::Plan(a) => plan::run(&design, a),
         Command::Presets => {
             for (name, description) in crate::scene::presets::PRESETS {
                 println!("{name:<22} {description}");

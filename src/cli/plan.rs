@@ -1,0 +1,232 @@
+//! `rprpr plan`: a verified change of assembly mode at a joint point (see `model::plan`).
+
+use super::{CliError, CliResult, json};
+use crate::model::Design;
+use crate::model::plan::{self, Method, PlanError, Via};
+use clap::{Args, ValueEnum};
+use serde_json::json;
+use std::path::PathBuf;
+
+/// How the mode may be changed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum ViaArg {
+    /// By a loop around a quadruple point, never crossing a singularity.
+    Encircle,
+    /// By crossing the singularity curve under PD control (a reflection, paper Fig. 8).
+    Cross,
+    /// A loop when one exists, else a crossing.
+    Any,
+}
+
+impl From<ViaArg> for Via {
+    fn from(v: ViaArg) -> Self {
+        match v {
+            ViaArg::Encircle => Via::Encircle,
+            ViaArg::Cross => Via::Cross,
+            ViaArg::Any => Via::Any,
+        }
+    }
+}
+
+/// Arguments of `rprpr plan`.
+#[derive(Debug, Args)]
+pub struct PlanArgs {
+    /// Start length of actuator 1, m (inside R4).
+    #[arg(long)]
+    l1: f64,
+    /// Start length of actuator 2, m (inside R4).
+    #[arg(long)]
+    l2: f64,
+    /// Start assembly mode, 1 to 4 (real solutions in canonical order, as `[start] mode`).
+    #[arg(long, allow_hyphen_values = true)]
+    from: i64,
+    /// Goal assembly mode, 1 to 4.
+    #[arg(long, allow_hyphen_values = true)]
+    to: i64,
+    /// How the mode may be changed.
+    #[arg(long, value_enum, default_value = "any")]
+    via: ViaArg,
+    /// Write the planned scene here (TOML; `rprpr record` animates it).
+    #[arg(long, value_name = "SCENE.toml")]
+    out: Option<PathBuf>,
+    /// Also write a planned loop as an `l1,l2` CSV for `rprpr track --loop`.
+    #[arg(long = "loop-csv", value_name = "FILE.csv")]
+    loop_csv: Option<PathBuf>,
+    /// Print one JSON document.
+    #[arg(long)]
+    json: bool,
+}
+
+fn mode(which: &str, v: i64) -> Result<usize, CliError> {
+    if (1..=4).contains(&v) {
+        Ok(v as usize)
+    } else {
+        Err(CliError(format!(
+            "--{which} {v} is not an assembly mode: give 1, 2, 3 or 4 (the real solutions at the start, in canonical order)"
+        )))
+    }
+}
+
+fn write(path: &PathBuf, what: &str, text: &str) -> Result<(), CliError> {
+    std::fs::write(path, text).map_err(|e| {
+        CliError(format!(
+            "cannot write the {what} to {}: {e}; give a path in a writable folder",
+            path.display()
+        ))
+    })
+}
+
+/// What to try instead, for a refusal.
+fn hint(e: &PlanError) -> &'static str {
+    match e {
+        PlanError::NoEnclosable { .. } | PlanError::WrongPair { .. } => " — try `--via cross`",
+        PlanError::NoCrossing { .. } => " — try another start point, or `--via encircle`",
+        _ => "",
+    }
+}
+
+/// `rprpr plan`.
+pub fn run(design: &Design, a: PlanArgs) -> CliResult {
+    let (from, to) = (mode("from", a.from)?, mode("to", a.to)?);
+    if !(a.l1.is_finite() && a.l2.is_finite() && a.l1 > 0.0 && a.l2 > 0.0) {
+        return Err(CliError(format!(
+            "--l1 {} --l2 {}: actuator lengths must be positive finite numbers of metres",
+            a.l1, a.l2
+        )));
+    }
+    let start = [a.l1, a.l2];
+    let began = std::time::Instant::now();
+    let planned = plan::plan(design, start, from, to, a.via.into())
+        .map_err(|e| CliError(format!("{e}{}", hint(&e))))?;
+    let elapsed = began.elapsed().as_secs_f64() * 1e3;
+    if let Some(path) = &a.out {
+        write(path, "scene", &crate::scene::to_toml(&planned.scene))?;
+    }
+    if let Some(path) = &a.loop_csv {
+        let Method::Loop(l) = &planned.method else {
+            return Err(CliError(
+                "--loop-csv needs a planned loop, but this plan crosses the singularity; use --via encircle, or drop --loop-csv and confirm with `rprpr simulate`".into(),
+            ));
+        };
+        let mut csv = String::from("l1,l2\n");
+        for p in &l.path {
+            csv.push_str(&format!("{:?},{:?}\n", p[0], p[1]));
+        }
+        write(path, "loop", &csv)?;
+    }
+    let (am_from, am_to) = (plan::mode_name(from), plan::mode_name(to));
+    if a.json {
+        let method = match &planned.method {
+            Method::Loop(l) => json!({
+                "kind": "encircle",
+                "point": plan::point_name(l.point.kind),
+                "centre": [l.point.l1, l.point.l2],
+                "margin": l.point.margin,
+                "radius": l.radius,
+                "largest_radius": l.largest_radius,
+                "approach": l.approach,
+                "path_vertices": l.path.len(),
+                "permutation": l.permutation,
+                "swapped": l.swapped,
+                "forced_steps": l.forced_steps,
+                "steps": l.steps,
+            }),
+            Method::Cross(c) => json!({
+                "kind": "cross",
+                "direction_rad": c.direction,
+                "crossing": c.crossing,
+                "turn": c.turn,
+                "overshoot": c.overshoot,
+                "turn_time": c.turn_time,
+                "duration": c.duration,
+                "params": {"mass": c.params.mass, "gravity": c.params.gravity,
+                           "friction": c.params.friction, "kp": c.params.kp, "kd": c.params.kd},
+                "end_mode": c.end_mode,
+                "end_joint_error": c.end_joint_error,
+                "end_speed": c.end_speed,
+                "candidates": c.candidates,
+                "successes": c.successes,
+            }),
+        };
+        json::print(&json!({
+            "design": json::design(design),
+            "start": start,
+            "from": from,
+            "to": to,
+            "method": method,
+            "loop_refusal": planned.loop_refusal.as_ref().map(|e| e.to_string()),
+            "scene": a.out.as_ref().map(|p| p.display().to_string()),
+            "elapsed_ms": elapsed,
+        }));
+        return Ok(());
+    }
+    println!(
+        "plan {am_from} -> {am_to} at ({}, {}) ({elapsed:.1} ms)",
+        a.l1, a.l2
+    );
+    if let Some(e) = &planned.loop_refusal {
+        println!("no loop: {e}");
+    }
+    match &planned.method {
+        Method::Loop(l) => {
+            let name = plan::point_name(l.point.kind);
+            println!("encircle {name} without crossing a singularity:");
+            println!(
+                "  circle around ({:.6}, {:.6}), radius {:.4e} m (largest with every sample in R4: {:.4e} m; margin {:.4})",
+                l.point.l1, l.point.l2, l.radius, l.largest_radius, l.point.margin
+            );
+            println!(
+                "  approach: {} ({} vertices), then the circle ({} vertices), back the same way",
+                if l.approach.len() == 2 {
+                    "straight"
+                } else {
+                    "searched inside R4"
+                },
+                l.approach.len(),
+                l.circle_vertices
+            );
+            let perm: Vec<usize> = l.permutation.iter().map(|p| p + 1).collect();
+            println!(
+                "verified by the tracker: permutation {perm:?} (solution i ends as solution p_i), {am_from} <-> {am_to} swapped, {} steps, {} forced",
+                l.steps, l.forced_steps
+            );
+        }
+        Method::Cross(c) => {
+            println!("cross the singularity curve (a PD reference reflected at it, paper Fig. 8):");
+            println!(
+                "  towards {:.1} deg: meets the curve at ({:.4}, {:.4}), turns {:.3} m beyond at t = {:.2} s, back at the start at t = {:.2} s",
+                c.direction.to_degrees(),
+                c.crossing[0],
+                c.crossing[1],
+                c.overshoot,
+                c.turn_time,
+                2.0 * c.turn_time
+            );
+            println!(
+                "  kp {} N/m, kd {} N s/m, friction {}, gravity {}; {} s simulated",
+                c.params.kp, c.params.kd, c.params.friction, c.params.gravity, c.duration
+            );
+            println!(
+                "verified by simulation: ends in {} (speed {:.1e} m/s, joints {:.4} m from the start: the PD steady-state error); {} of {} candidates worked",
+                plan::mode_name(c.end_mode),
+                c.end_speed,
+                c.end_joint_error,
+                c.successes,
+                c.candidates
+            );
+        }
+    }
+    if let Some(path) = &a.out {
+        let check = match (&planned.method, &a.loop_csv) {
+            (Method::Loop(_), Some(csv)) => format!("`rprpr track --loop {}`", csv.display()),
+            (Method::Loop(_), None) => "`rprpr track --loop` (with --loop-csv)".to_string(),
+            (Method::Cross(_), _) => format!("`rprpr simulate {}`", path.display()),
+        };
+        println!(
+            "scene written to {}: record it with `rprpr record {} --out plan.gif`, confirm with {check}",
+            path.display(),
+            path.display()
+        );
+    }
+    Ok(())
+}
