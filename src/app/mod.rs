@@ -7,6 +7,7 @@ pub mod frame;
 pub mod input;
 pub mod offscreen;
 pub mod picking;
+pub mod plan_panel;
 pub mod state;
 pub mod ui;
 pub mod window;

@@ -602,6 +602,47 @@ impl AppState {
         self.touch();
     }
 
+    /// Plans a change from the shown assembly mode to real mode `to_mode` (1..=4) at the
+    /// current joints (see [`crate::model::plan`]), opens the verified scene and starts it: a
+    /// loop plays as a path, a crossing runs the dynamics. Returns what was planned, or why
+    /// nothing could be.
+    pub fn plan_to(
+        &mut self,
+        to_mode: usize,
+        via: crate::model::plan::Via,
+    ) -> Result<String, String> {
+        use crate::model::plan::{self, Method};
+        let s = self.solutions()[self.selected];
+        if !s.real {
+            return Err("the shown solution is complex: show a real assembly mode (1 to 4) to plan from".into());
+        }
+        let [l1, l2] = self.joints();
+        let canonical = crate::model::fk::solve(&self.design, l1, l2).solutions;
+        let k = assembly::nearest(&canonical, s.y.re, s.phi.re);
+        let from = plan::real_indices(&canonical)
+            .iter()
+            .position(|&i| i == k)
+            .map(|m| m + 1)
+            .ok_or("the shown solution is not one of the real assembly modes here")?;
+        let planned =
+            plan::plan(&self.design, [l1, l2], from, to_mode, via).map_err(|e| e.to_string())?;
+        self.open_scene(&planned.scene).map_err(|e| e.to_string())?;
+        let (a, b) = (plan::mode_name(from), plan::mode_name(to_mode));
+        Ok(match &planned.method {
+            Method::Loop(l) => {
+                self.play_path();
+                format!(
+                    "{a} -> {b}: encircling {} (loop verified by the tracker)",
+                    plan::point_name(l.point.kind)
+                )
+            }
+            Method::Cross(_) => {
+                self.run();
+                format!("{a} -> {b}: crossing the singularity (verified by simulation)")
+            }
+        })
+    }
+
     /// The picture of this state.
     pub fn frame(&self) -> Frame {
         let mut frame = Frame::with_solutions(self.design, self.joints(), *self.solutions());

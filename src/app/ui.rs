@@ -374,6 +374,7 @@ fn kinematics_tab(ui: &mut egui::Ui, state: &mut AppState) {
             }
         });
     }
+    super::plan_panel::plan_controls(ui, state);
 }
 
 fn geometry_tab(ui: &mut egui::Ui, state: &mut AppState) {
