@@ -55,12 +55,23 @@ fn verify_loop_scene(design: &Design, scene: &Scene, from: usize, to: usize) {
     assert_eq!(mode, from);
     let path = scene.path();
     assert_eq!(path[0], start, "the path starts at the start");
-    assert_eq!(*path.last().unwrap(), start, "the path returns to the start");
+    assert_eq!(
+        *path.last().unwrap(),
+        start,
+        "the path returns to the start"
+    );
     for w in path.windows(2) {
         for k in 0..=64 {
             let u = k as f64 / 64.0;
-            let p = [w[0][0] + (w[1][0] - w[0][0]) * u, w[0][1] + (w[1][1] - w[0][1]) * u];
-            assert_eq!(real_count(design, p[0], p[1]), 4, "sample {p:?} is outside R4");
+            let p = [
+                w[0][0] + (w[1][0] - w[0][0]) * u,
+                w[0][1] + (w[1][1] - w[0][1]) * u,
+            ];
+            assert_eq!(
+                real_count(design, p[0], p[1]),
+                4,
+                "sample {p:?} is outside R4"
+            );
         }
     }
     let result = Tracker::around_loop(*design, &path);
@@ -115,9 +126,15 @@ fn verify_cross_scene(design: &Design, scene: &Scene, from: usize, to: usize) {
             .any(|p| real_count(design, p[0], p[1]) == 0),
         "a crossing's reference goes beyond the singularity curve"
     );
-    assert!(last.y_dot.abs() < 1e-2 && last.phi_dot.abs() < 1e-2, "not at rest: {last:?}");
+    assert!(
+        last.y_dot.abs() < 1e-2 && last.phi_dot.abs() < 1e-2,
+        "not at rest: {last:?}"
+    );
     let error = (last.l1 - start[0]).hypot(last.l2 - start[1]);
-    assert!(error < 0.1 * design.scale(), "ends {error} m from the start");
+    assert!(
+        error < 0.1 * design.scale(),
+        "ends {error} m from the start"
+    );
     assert_eq!(mode_at_start(design, start, [last.y, last.phi]), Some(to));
     let end = State {
         y: last.y,
@@ -154,7 +171,10 @@ fn swapped_pair(design: &Design, start: [f64; 2]) -> [usize; 2] {
     }
     found.dedup();
     assert_eq!(found.len(), 1, "exactly one pair is swapped: {found:?}");
-    assert!(claimed.iter().all(|c| *c == found[0]), "refusals name the pair that swaps");
+    assert!(
+        claimed.iter().all(|c| *c == found[0]),
+        "refusals name the pair that swaps"
+    );
     assert_eq!(claimed.len(), 10);
     found[0]
 }
@@ -173,7 +193,11 @@ fn paper_design_loop_u_swaps_the_same_pair_as_the_preset() {
     let p = plan::plan(&PAPER, start, pair[0], pair[1], Via::Any).unwrap();
     let Method::Loop(l) = &p.method else { panic!() };
     assert_eq!(l.point.kind, singular::QuadrupleKind::LambdaPi);
-    assert!(l.radius > 0.05, "a deep point gets a visible circle: {}", l.radius);
+    assert!(
+        l.radius > 0.05,
+        "a deep point gets a visible circle: {}",
+        l.radius
+    );
 }
 
 #[test]
@@ -201,8 +225,13 @@ fn fig7d_design_cannot_loop_and_says_why() {
     }
     // But a crossing does it, and falls back under Via::Any with the reason kept.
     let p = plan::plan(&FIG7D, start, 1, 2, Via::Any).unwrap();
-    assert!(matches!(p.loop_refusal, Some(PlanError::NoEnclosable { .. })));
-    let Method::Cross(c) = &p.method else { panic!() };
+    assert!(matches!(
+        p.loop_refusal,
+        Some(PlanError::NoEnclosable { .. })
+    ));
+    let Method::Cross(c) = &p.method else {
+        panic!()
+    };
     assert_eq!(c.end_mode, 2);
     verify_cross_scene(&FIG7D, &p.scene, 1, 2);
 }
@@ -211,7 +240,9 @@ fn fig7d_design_cannot_loop_and_says_why() {
 fn paper_design_crossing_from_fig8_start_is_verified_by_simulation() {
     let start = [1.2, 0.5];
     let p = plan::plan(&PAPER, start, 1, 2, Via::Cross).unwrap();
-    let Method::Cross(c) = &p.method else { panic!() };
+    let Method::Cross(c) = &p.method else {
+        panic!()
+    };
     assert!(c.successes >= 1 && c.successes <= c.candidates);
     verify_cross_scene(&PAPER, &p.scene, 1, 2);
 }
@@ -278,18 +309,21 @@ fn design_and_start() -> impl Strategy<Value = (Design, [f64; 2])> {
         -0.8..0.8f64,
         -3.1..3.1f64,
     )
-        .prop_filter_map("valid design, start inside R4", |(a1, a2, b1, b2, y, phi)| {
-            let d = Design::new(a1, a2, b1, b2).ok()?;
-            if (a1 - a2).abs() < 0.05 {
-                return None;
-            }
-            let (l1, l2) = ik::inverse(&d, y * d.scale(), phi);
-            let s = [l1, l2];
-            let far = [singular::lambda_0(&d), singular::lambda_pi(&d)]
-                .iter()
-                .all(|q| (q.l1 - l1).hypot(q.l2 - l2) > 1e-2 * d.scale());
-            (far && l1 > 0.05 && l2 > 0.05 && real_count(&d, l1, l2) == 4).then_some((d, s))
-        })
+        .prop_filter_map(
+            "valid design, start inside R4",
+            |(a1, a2, b1, b2, y, phi)| {
+                let d = Design::new(a1, a2, b1, b2).ok()?;
+                if (a1 - a2).abs() < 0.05 {
+                    return None;
+                }
+                let (l1, l2) = ik::inverse(&d, y * d.scale(), phi);
+                let s = [l1, l2];
+                let far = [singular::lambda_0(&d), singular::lambda_pi(&d)]
+                    .iter()
+                    .all(|q| (q.l1 - l1).hypot(q.l2 - l2) > 1e-2 * d.scale());
+                (far && l1 > 0.05 && l2 > 0.05 && real_count(&d, l1, l2) == 4).then_some((d, s))
+            },
+        )
 }
 
 proptest! {
@@ -356,10 +390,28 @@ fn temp(name: &str) -> std::path::PathBuf {
 fn cli_plans_a_loop_that_track_confirms() {
     let (toml, csv) = (temp("loop.toml"), temp("loop.csv"));
     let out = rprpr(&[
-        "plan", "--l1", "1.0", "--l2", "0.45", "--from", "1", "--to", "4", "--via", "encircle",
-        "--out", toml.to_str().unwrap(), "--loop-csv", csv.to_str().unwrap(), "--json",
+        "plan",
+        "--l1",
+        "1.0",
+        "--l2",
+        "0.45",
+        "--from",
+        "1",
+        "--to",
+        "4",
+        "--via",
+        "encircle",
+        "--out",
+        toml.to_str().unwrap(),
+        "--loop-csv",
+        csv.to_str().unwrap(),
+        "--json",
     ]);
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(v["method"]["kind"], "encircle");
     assert_eq!(v["method"]["forced_steps"], 0);
@@ -379,13 +431,29 @@ fn cli_plans_a_loop_that_track_confirms() {
 fn cli_plans_a_crossing_that_simulate_confirms() {
     let toml = temp("cross.toml");
     let out = rprpr(&[
-        "plan", "--l1", "1.2", "--l2", "0.5", "--from", "1", "--to", "2", "--out",
+        "plan",
+        "--l1",
+        "1.2",
+        "--l2",
+        "0.5",
+        "--from",
+        "1",
+        "--to",
+        "2",
+        "--out",
         toml.to_str().unwrap(),
     ]);
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let text = String::from_utf8_lossy(&out.stdout);
     assert!(text.contains("no loop:"), "{text}");
-    assert!(text.contains("verified by simulation: ends in AM2"), "{text}");
+    assert!(
+        text.contains("verified by simulation: ends in AM2"),
+        "{text}"
+    );
     let out = rprpr(&["simulate", toml.to_str().unwrap(), "--json"]);
     assert!(out.status.success());
     let s: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
@@ -402,22 +470,68 @@ fn cli_errors_are_clear() {
         assert!(err.contains(needle), "{args:?}: {err}");
         assert!(!err.contains("panicked"));
     };
-    fails(&["plan", "--l1", "1.7", "--l2", "0.5", "--from", "1", "--to", "2"], "outside R4");
-    fails(&["plan", "--l1", "1", "--l2", "0.45", "--from", "0", "--to", "2"], "give 1, 2, 3 or 4");
-    fails(&["plan", "--l1", "1", "--l2", "0.45", "--from", "1", "--to", "-3"], "give 1, 2, 3 or 4");
-    fails(&["plan", "--l1", "1", "--l2", "0.45", "--from", "2", "--to", "2"], "nothing to change");
     fails(
-        &["plan", "--l1", "1", "--l2", "0.45", "--from", "1", "--to", "2", "--via", "encircle"],
+        &[
+            "plan", "--l1", "1.7", "--l2", "0.5", "--from", "1", "--to", "2",
+        ],
+        "outside R4",
+    );
+    fails(
+        &[
+            "plan", "--l1", "1", "--l2", "0.45", "--from", "0", "--to", "2",
+        ],
+        "give 1, 2, 3 or 4",
+    );
+    fails(
+        &[
+            "plan", "--l1", "1", "--l2", "0.45", "--from", "1", "--to", "-3",
+        ],
+        "give 1, 2, 3 or 4",
+    );
+    fails(
+        &[
+            "plan", "--l1", "1", "--l2", "0.45", "--from", "2", "--to", "2",
+        ],
+        "nothing to change",
+    );
+    fails(
+        &[
+            "plan", "--l1", "1", "--l2", "0.45", "--from", "1", "--to", "2", "--via", "encircle",
+        ],
         "--via cross",
     );
     fails(
-        &["--design", "-0.18,-0.2,0.6,0.5", "plan", "--l1", "1.2", "--l2", "0.5", "--from", "1",
-          "--to", "2", "--via", "encircle"],
+        &[
+            "--design",
+            "-0.18,-0.2,0.6,0.5",
+            "plan",
+            "--l1",
+            "1.2",
+            "--l2",
+            "0.5",
+            "--from",
+            "1",
+            "--to",
+            "2",
+            "--via",
+            "encircle",
+        ],
         "neither lambda_0 nor lambda_pi",
     );
     fails(
-        &["plan", "--l1", "1", "--l2", "0.45", "--from", "1", "--to", "4", "--out",
-          "/nonexistent-dir/x.toml"],
+        &[
+            "plan",
+            "--l1",
+            "1",
+            "--l2",
+            "0.45",
+            "--from",
+            "1",
+            "--to",
+            "4",
+            "--out",
+            "/nonexistent-dir/x.toml",
+        ],
         "cannot write the scene",
     );
 }
@@ -435,14 +549,20 @@ fn app_plan_to_runs_the_planned_change_to_the_end() {
         let canonical = fk::solve(&design, start[0], start[1]).solutions;
         let r = real(&canonical);
         // Show AM1.
-        let am1 = assembly::nearest(state.solutions(), canonical[r[0]].y.re, canonical[r[0]].phi.re);
+        let am1 = assembly::nearest(
+            state.solutions(),
+            canonical[r[0]].y.re,
+            canonical[r[0]].phi.re,
+        );
         state.select(am1);
         let to = if via == Via::Encircle { 4 } else { 2 };
         let message = state.plan_to(to, via).expect("planned");
         assert!(message.contains(&format!("AM{to}")), "{message}");
         assert!(state.is_animating());
         let mut t = 0.0;
-        while t < 20.0 && (state.is_playing() || (state.is_running() && state.time().unwrap_or(0.0) < 5.0)) {
+        while t < 20.0
+            && (state.is_playing() || (state.is_running() && state.time().unwrap_or(0.0) < 5.0))
+        {
             state.tick(1.0 / 30.0);
             t += 1.0 / 30.0;
         }
@@ -450,7 +570,11 @@ fn app_plan_to_runs_the_planned_change_to_the_end() {
         let s = state.solutions()[state.selected()];
         assert!(s.real);
         let l = state.joints();
-        assert_eq!(mode_at_start(&design, start, [s.y.re, s.phi.re]), Some(to), "at {l:?}");
+        assert_eq!(
+            mode_at_start(&design, start, [s.y.re, s.phi.re]),
+            Some(to),
+            "at {l:?}"
+        );
     }
     // A complex selection is refused with a reason.
     let mut state = AppState::new(PAPER);

@@ -23,7 +23,7 @@ impl Default for PlanUi {
 
 /// "To mode" 1..4, "Encircle" and "Cross the singularity", and the outcome.
 pub fn plan_controls(ui: &mut egui::Ui, state: &mut AppState) {
-    let id = egui::Id::new("rprpr-plan-controls");
+    let id = egui::Id::unique("rprpr-plan-controls");
     let mut memo: PlanUi = ui.data_mut(|d| d.get_temp_mut_or_default::<PlanUi>(id).clone());
     ui.add_space(6.0);
     ui.label(RichText::new("Plan a mode change").strong());

@@ -614,7 +614,10 @@ impl AppState {
         use crate::model::plan::{self, Method};
         let s = self.solutions()[self.selected];
         if !s.real {
-            return Err("the shown solution is complex: show a real assembly mode (1 to 4) to plan from".into());
+            return Err(
+                "the shown solution is complex: show a real assembly mode (1 to 4) to plan from"
+                    .into(),
+            );
         }
         let [l1, l2] = self.joints();
         let canonical = crate::model::fk::solve(&self.design, l1, l2).solutions;

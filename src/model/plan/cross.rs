@@ -114,14 +114,14 @@ pub fn simulate_reflection(
 }
 
 /// Searches reflections from `start` in mode `from` that end settled in mode `to`; the
-/// accepted one has the shortest reference path. `Err` carries the number of candidates and
-/// the end modes they reached.
+/// accepted one has the shortest reference path. `Err` carries the number of candidates, the
+/// modes the settled ones ended in, and how many did not settle back at the start.
 pub fn plan_crossing(
     design: &Design,
     start: [f64; 2],
     from: usize,
     to: usize,
-) -> Result<CrossPlan, (usize, Vec<usize>)> {
+) -> Result<CrossPlan, (usize, Vec<usize>, usize)> {
     let scale = design.scale();
     let directions = 36;
     let overshoots = [0.02, 0.05, 0.1];
@@ -152,9 +152,10 @@ pub fn plan_crossing(
             simulate_reflection(design, start, from, &reference, 2.0 * t1 + SETTLE, params)
         })
         .collect();
-    let ok = |o: &Option<(usize, f64, f64)>| {
-        o.is_some_and(|(m, e, v)| m == to && e < JOINT_TOLERANCE * scale && v < SETTLED_SPEED)
+    let settled = |o: &Option<(usize, f64, f64)>| {
+        o.is_some_and(|(_, e, v)| e < JOINT_TOLERANCE * scale && v < SETTLED_SPEED)
     };
+    let ok = |o: &Option<(usize, f64, f64)>| settled(o) && o.is_some_and(|(m, _, _)| m == to);
     let successes = outcomes.iter().filter(|o| ok(o)).count();
     let best = (0..candidates.len())
         .filter(|&i| ok(&outcomes[i]))
@@ -163,10 +164,16 @@ pub fn plan_crossing(
             length(a).total_cmp(&length(b))
         });
     let Some(i) = best else {
-        let mut reached: Vec<usize> = outcomes.iter().flatten().map(|o| o.0).collect();
+        let mut reached: Vec<usize> = outcomes
+            .iter()
+            .filter(|o| settled(o))
+            .flatten()
+            .map(|o| o.0)
+            .collect();
         reached.sort_unstable();
         reached.dedup();
-        return Err((candidates.len(), reached));
+        let unsettled = outcomes.iter().filter(|o| !settled(o)).count();
+        return Err((candidates.len(), reached, unsettled));
     };
     let (direction, exit, overshoot, turn, t1) = candidates[i];
     let (end_mode, end_joint_error, end_speed) = outcomes[i].unwrap_or_default();

@@ -54,10 +54,7 @@ pub fn loop_around(
     let c = [point.l1, point.l2];
     let scale = design.scale();
     let start_radius = (0.4 * scale).min(0.9 * c[0]).min(0.9 * c[1]);
-    let failed = |why: String| PlanError::LoopFailed {
-        point: name,
-        why,
-    };
+    let failed = |why: String| PlanError::LoopFailed { point: name, why };
     let largest = region::largest_ring(design, c, start_radius).ok_or_else(|| {
         failed(format!(
             "no circle around {name} down to radius {:.1e} m has all its samples inside R4 (margin = {:.3e})",
@@ -78,7 +75,11 @@ pub fn loop_around(
     let mut attach = facing;
     for k in 0..32_usize {
         let step = std::f64::consts::TAU / 32.0 * k.div_ceil(2) as f64;
-        let a = if k % 2 == 0 { facing + step } else { facing - step };
+        let a = if k % 2 == 0 {
+            facing + step
+        } else {
+            facing - step
+        };
         if region::segment_inside(design, start, at(a), &spacing) {
             approach = Some(vec![start, at(a)]);
             attach = a;

@@ -107,13 +107,15 @@ pub enum PlanError {
     },
     /// No simulated reflection ended in the goal mode.
     #[error(
-        "none of the {candidates} simulated reflections at the singularity curve ended settled in AM{to} (they ended in {reached:?}); AM{from} cannot be taken to AM{to} by one crossing from this point: try another start point"
+        "none of the {candidates} simulated reflections at the singularity curve ended settled in AM{to} (those that settled back at the start ended in {reached:?}; {unsettled} did not settle there); AM{from} cannot be taken to AM{to} by one crossing from this point: try another start point"
     )]
     NoCrossing {
         /// Candidates simulated.
         candidates: usize,
-        /// Modes the candidates ended in.
+        /// Modes the settled candidates ended in.
         reached: Vec<usize>,
+        /// Candidates that did not come to rest near the start lengths.
+        unsettled: usize,
         /// Start mode.
         from: usize,
         /// Goal mode.
@@ -192,7 +194,12 @@ pub fn end_mode(design: &Design, start: [f64; 2], end: [f64; 2], pose: [f64; 2])
 }
 
 /// Checks the request: start inside R4, modes in 1..=4 and different.
-pub fn check_request(design: &Design, start: [f64; 2], from: usize, to: usize) -> Result<(), PlanError> {
+pub fn check_request(
+    design: &Design,
+    start: [f64; 2],
+    from: usize,
+    to: usize,
+) -> Result<(), PlanError> {
     let [l1, l2] = start;
     let real = fk::solve(design, l1, l2).real_count;
     if !(l1.is_finite() && l2.is_finite() && l1 > 0.0 && l2 > 0.0)
@@ -223,7 +230,12 @@ pub fn check_request(design: &Design, start: [f64; 2], from: usize, to: usize) -
 
 /// Plans a loop from `start` that takes mode `from` to mode `to` without crossing a
 /// singularity, verified by the tracker.
-pub fn plan_loop(design: &Design, start: [f64; 2], from: usize, to: usize) -> Result<Plan, PlanError> {
+pub fn plan_loop(
+    design: &Design,
+    start: [f64; 2],
+    from: usize,
+    to: usize,
+) -> Result<Plan, PlanError> {
     check_request(design, start, from, to)?;
     let points = encircle::enclosable(design);
     if points.is_empty() {
@@ -267,7 +279,12 @@ pub fn plan_loop(design: &Design, start: [f64; 2], from: usize, to: usize) -> Re
 }
 
 /// Plans a crossing from `start` that takes mode `from` to mode `to`, verified by simulation.
-pub fn plan_cross(design: &Design, start: [f64; 2], from: usize, to: usize) -> Result<Plan, PlanError> {
+pub fn plan_cross(
+    design: &Design,
+    start: [f64; 2],
+    from: usize,
+    to: usize,
+) -> Result<Plan, PlanError> {
     check_request(design, start, from, to)?;
     match cross::plan_crossing(design, start, from, to) {
         Ok(plan) => {
@@ -281,9 +298,10 @@ pub fn plan_cross(design: &Design, start: [f64; 2], from: usize, to: usize) -> R
                 scene,
             })
         }
-        Err((candidates, reached)) => Err(PlanError::NoCrossing {
+        Err((candidates, reached, unsettled)) => Err(PlanError::NoCrossing {
             candidates,
             reached,
+            unsettled,
             from,
             to,
         }),
@@ -291,7 +309,13 @@ pub fn plan_cross(design: &Design, start: [f64; 2], from: usize, to: usize) -> R
 }
 
 /// Plans `from -> to` at `start` as `via` allows; `Via::Any` prefers a loop.
-pub fn plan(design: &Design, start: [f64; 2], from: usize, to: usize, via: Via) -> Result<Plan, PlanError> {
+pub fn plan(
+    design: &Design,
+    start: [f64; 2],
+    from: usize,
+    to: usize,
+    via: Via,
+) -> Result<Plan, PlanError> {
     match via {
         Via::Encircle => plan_loop(design, start, from, to),
         Via::Cross => plan_cross(design, start, from, to),
@@ -416,7 +440,13 @@ fn loop_scene(design: &Design, start: [f64; 2], from: usize, to: usize, plan: &L
     }
 }
 
-fn cross_scene(design: &Design, start: [f64; 2], from: usize, to: usize, plan: &CrossPlan) -> Scene {
+fn cross_scene(
+    design: &Design,
+    start: [f64; 2],
+    from: usize,
+    to: usize,
+    plan: &CrossPlan,
+) -> Scene {
     let (a, b) = (mode_name(from), mode_name(to));
     let t1 = plan.turn_time;
     let mut animation = Animation::plain(Motion::Dynamics);
@@ -429,7 +459,8 @@ fn cross_scene(design: &Design, start: [f64; 2], from: usize, to: usize, plan: &
         Caption {
             from: t1,
             to: 2.0 * t1 + 0.5,
-            text: "Reflected at the curve: inertia carries the robot through the singularity".into(),
+            text: "Reflected at the curve: inertia carries the robot through the singularity"
+                .into(),
         },
         Caption {
             from: 2.0 * t1 + 0.5,

@@ -142,7 +142,10 @@ impl Grid {
                     && c(i + 1, j + 1)
                     && inside(
                         design,
-                        [lo[0] + (i as f64 + 0.5) * cell[0], lo[1] + (j as f64 + 0.5) * cell[1]],
+                        [
+                            lo[0] + (i as f64 + 0.5) * cell[0],
+                            lo[1] + (j as f64 + 0.5) * cell[1],
+                        ],
                     )
             })
             .collect();
@@ -197,8 +200,7 @@ impl Grid {
                     }
                     let q = self.centre(cell);
                     let d = (q[0] - p[0]).hypot(q[1] - p[1]);
-                    if best.is_none_or(|(_, bd)| d < bd) && segment_inside(design, p, q, spacing)
-                    {
+                    if best.is_none_or(|(_, bd)| d < bd) && segment_inside(design, p, q, spacing) {
                         best = Some((cell, d));
                     }
                 }
