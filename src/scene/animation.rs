@@ -170,10 +170,7 @@ impl Animation {
         for (i, k) in self.camera.iter().enumerate() {
             let key = format!("[[animation.camera]] {}", i + 1);
             if ![k.t, k.yaw, k.pitch, k.zoom].iter().all(|v| v.is_finite()) {
-                return Err(bad(
-                    &key,
-                    "t, yaw, pitch and zoom must be finite numbers".into(),
-                ));
+                return Err(bad(&key, "t, yaw, pitch and zoom must be finite numbers".into()));
             }
             if !(k.zoom > 0.0) {
                 return Err(bad(&key, format!("zoom = {} must be positive", k.zoom)));

@@ -271,9 +271,7 @@ fn parse_animation(
         Some(other) => {
             return Err(value_error(
                 "[animation] motion",
-                format!(
-                    "unknown motion '{other}': use \"path\" (the joints follow the reference) or \"dynamics\" (PD control)"
-                ),
+                format!("unknown motion '{other}': use \"path\" (the joints follow the reference) or \"dynamics\" (PD control)"),
             ));
         }
     };
