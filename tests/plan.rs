@@ -351,6 +351,19 @@ proptest! {
                     let p = p.map_err(|e| TestCaseError::fail(format!("claimed pair {pair:?}: {e}")))?;
                     verify_loop_scene(&design, &p.scene, pair[0], pair[1]);
                 }
+                Err(PlanError::LoopFailed { point, why }) => {
+                    // Only for a point barely inside R4, and then truly: no circle around it
+                    // from 1e-2 down to 1e-8 of the design's size has all its samples real.
+                    let q = points.iter().find(|q| plan::point_name(q.kind) == point).unwrap();
+                    prop_assert!(q.margin < 5e-3, "{point} (margin {}): {why}", q.margin);
+                    for k in 0..=36 {
+                        let r = design.scale() * 1e-2 * 0.6f64.powi(k);
+                        let all_real = common::polygon(q.l1, q.l2, r, 4096, 0.0)
+                            .iter()
+                            .all(|p| real_count(&design, p[0], p[1]) == 4);
+                        prop_assert!(!all_real, "a circle of radius {r} around {point} is real");
+                    }
+                }
                 Err(e) => return Err(TestCaseError::fail(format!(
                     "{design:?} at {start:?}, AM1 -> AM{to}: {e}"))),
             }

@@ -57,7 +57,7 @@ pub fn loop_around(
     let failed = |why: String| PlanError::LoopFailed { point: name, why };
     let largest = region::largest_ring(design, c, start_radius).ok_or_else(|| {
         failed(format!(
-            "no circle around {name} down to radius {:.1e} m has all its samples inside R4 (margin = {:.3e})",
+            "no circle around {name} down to radius {:.1e} m has all its samples inside R4: with margin {:.3e} the region of real configurations around it is too thin to verify in double precision, so {name} is practically on the singularity curve",
             1e-8 * scale,
             point.margin
         ))
@@ -67,52 +67,62 @@ pub fn loop_around(
         radius *= 0.8;
     }
     let spacing = region::spacing(design, c, radius / 64.0);
-    // Attach the circle at the point facing the start, or at the next angle whose straight
-    // segment stays inside; else search a path to the facing point.
+    // Attach the circle at the point facing the start, or at the next angles whose straight
+    // segments stay inside; else search a path to the facing point. The first loop the
+    // tracker follows without a forced step is taken (a straight approach can pass where
+    // the complex pair's angle has a branch point, which the tracker cannot step over).
     let facing = (start[1] - c[1]).atan2(start[0] - c[0]);
     let at = |a: f64| [c[0] + radius * a.cos(), c[1] + radius * a.sin()];
-    let mut approach = None;
-    let mut attach = facing;
-    for k in 0..32_usize {
-        let step = std::f64::consts::TAU / 32.0 * k.div_ceil(2) as f64;
-        let a = if k % 2 == 0 {
-            facing + step
-        } else {
-            facing - step
-        };
-        if region::segment_inside(design, start, at(a), &spacing) {
-            approach = Some(vec![start, at(a)]);
-            attach = a;
-            break;
+    let mut approaches: Vec<(f64, Vec<[f64; 2]>)> = (0..32_usize)
+        .map(|k| {
+            let step = std::f64::consts::TAU / 32.0 * k.div_ceil(2) as f64;
+            if k % 2 == 0 {
+                facing + step
+            } else {
+                facing - step
+            }
+        })
+        .filter(|&a| region::segment_inside(design, start, at(a), &spacing))
+        .map(|a| (a, vec![start, at(a)]))
+        .take(8)
+        .collect();
+    if approaches.is_empty() {
+        let searched =
+            region::path_inside(design, start, at(facing), &spacing).ok_or_else(|| {
+                failed(format!(
+                    "no path inside R4 from ({:.4}, {:.4}) to the circle around {name} was found",
+                    start[0], start[1]
+                ))
+            })?;
+        approaches.push((facing, searched));
+    }
+    let mut last_error = None;
+    let mut accepted = None;
+    for (attach, approach) in approaches {
+        let ring = region::circle(c, radius, CIRCLE_VERTICES, attach);
+        let mut path = approach.clone();
+        path.extend(ring.iter().skip(1).copied());
+        path.push(ring[0]);
+        path.extend(approach.iter().rev().skip(1).copied());
+        if !region::polyline_inside(design, &path, &spacing) {
+            last_error = Some("the loop leaves R4 between its vertices".to_string());
+            continue;
         }
+        debug_assert!(path.iter().all(|&p| inside(design, p)));
+        let result = Tracker::around_loop(*design, &path);
+        if result.forced_steps > 0 {
+            last_error = Some(format!(
+                "the tracker forced {} step(s) on every approach tried: the loop passes too close to a point where two solutions meet",
+                result.forced_steps
+            ));
+            continue;
+        }
+        accepted = Some((approach, path, result));
+        break;
     }
-    let approach = match approach {
-        Some(p) => p,
-        None => region::path_inside(design, start, at(facing), &spacing).ok_or_else(|| {
-            failed(format!(
-                "no path inside R4 from ({:.4}, {:.4}) to the circle around {name} was found",
-                start[0], start[1]
-            ))
-        })?,
+    let Some((approach, path, result)) = accepted else {
+        return Err(failed(last_error.unwrap_or_default()));
     };
-    let ring = region::circle(c, radius, CIRCLE_VERTICES, attach);
-    let mut path = approach.clone();
-    path.extend(ring.iter().skip(1).copied());
-    path.push(ring[0]);
-    path.extend(approach.iter().rev().skip(1).copied());
-    if !region::polyline_inside(design, &path, &spacing) {
-        return Err(failed(
-            "the loop leaves R4 somewhere between its dense samples' checks".into(),
-        ));
-    }
-    debug_assert!(path.iter().all(|&p| inside(design, p)));
-    let result = Tracker::around_loop(*design, &path);
-    if result.forced_steps > 0 {
-        return Err(failed(format!(
-            "the tracker forced {} step(s) around the loop: it passes too close to a singularity",
-            result.forced_steps
-        )));
-    }
     let real = real_indices(&result.start);
     let moved: Vec<usize> = (0..real.len())
         .filter(|&m| result.permutation[real[m]] != real[m])
