@@ -43,7 +43,7 @@ fn main() {
             Design::new(-0.153, -0.2, 0.6, 0.5).unwrap(),
             [0.457, 0.69],
             1,
-            2,
+            4,
             Via::Encircle,
         ),
     ];

@@ -172,7 +172,7 @@ pub fn run(design: &Design, a: PlanArgs) -> CliResult {
             let name = plan::point_name(l.point.kind);
             println!("encircle {name} without crossing a singularity:");
             println!(
-                "  circle around ({:.6}, {:.6}), radius {:.4e} m (largest with every sample in R4: {:.4e} m; margin {:.4})",
+                "  circle around ({:.6}, {:.6}), radius {:.4e} m (largest found with every sample in R4, searching up to 0.4 x the design size: {:.4e} m; margin {:.4})",
                 l.point.l1, l.point.l2, l.radius, l.largest_radius, l.point.margin
             );
             println!(
