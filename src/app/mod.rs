@@ -8,6 +8,7 @@ pub mod frame;
 pub mod input;
 pub mod offscreen;
 pub mod picking;
+pub mod plan_panel;
 pub mod screen_recorder;
 pub mod state;
 pub mod ui;

@@ -6,6 +6,7 @@ mod design_map;
 mod field;
 mod json;
 mod kinematics;
+mod plan;
 mod record;
 mod render;
 mod simulate;
@@ -68,6 +69,8 @@ enum Command {
     Render(render::RenderArgs),
     /// Record a scene as an animation: GIF, animated PNG, numbered PNGs or MP4 (offscreen).
     Record(record::RecordArgs),
+    /// Plan a verified change of assembly mode: a loop around a quadruple point, or a crossing.
+    Plan(plan::PlanArgs),
     /// List the preset scenes.
     Presets,
 }
@@ -90,6 +93,7 @@ pub fn main() -> std::process::ExitCode {
         Command::Simulate(a) => simulate::run(cli.design.map(|d| d.0), a),
         Command::Render(a) => render::run(cli.design.map(|d| d.0), a),
         Command::Record(a) => record::run(cli.design.map(|d| d.0), a),
+        Command::Plan(a) => plan::run(&design, a),
         Command::Presets => {
             for (name, description) in crate::scene::presets::PRESETS {
                 println!("{name:<22} {description}");
