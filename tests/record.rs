@@ -267,23 +267,29 @@ fn recordings_are_deterministic_and_decode_to_the_frames() {
     assert_eq!(total, 800, "32 frames at 4 fps last 8 s"); // 32 x 25 cs
     assert!(shown.len() <= 32);
     let last = shown.last().unwrap();
-    let exact = last
-        .chunks_exact(4)
-        .zip(reference[31].chunks_exact(4))
-        .filter(|(a, b)| a[..3] == b[..3])
-        .count();
-    let share = exact as f64 / (w * h) as f64;
-    assert!(
-        share > 0.97,
-        "only {share:.3} of the GIF's last frame is exact"
-    );
-    let worst = last
-        .chunks_exact(4)
-        .zip(reference[31].chunks_exact(4))
-        .map(|(a, b)| (0..3).map(|i| a[i].abs_diff(b[i])).max().unwrap())
-        .max()
-        .unwrap();
-    assert!(worst <= 64, "a GIF pixel is off by {worst}");
+    let truth = &reference[31];
+    // Flat areas (the colours that cover most of the picture: background, the R4 field,
+    // panel fills) are exact, so the field shows no banding or dither noise...
+    let mut counts = std::collections::HashMap::new();
+    for p in truth.chunks_exact(4) {
+        *counts.entry([p[0], p[1], p[2]]).or_insert(0usize) += 1;
+    }
+    let mut common: Vec<([u8; 3], usize)> = counts.into_iter().collect();
+    common.sort_by(|a, b| b.1.cmp(&a.1).then(a.0.cmp(&b.0)));
+    let flat: Vec<[u8; 3]> = common.iter().take(8).map(|c| c.0).collect();
+    let (mut flat_pixels, mut flat_exact, mut error_sum) = (0usize, 0usize, 0u64);
+    for (a, b) in last.chunks_exact(4).zip(truth.chunks_exact(4)) {
+        if flat.contains(&[b[0], b[1], b[2]]) {
+            flat_pixels += 1;
+            flat_exact += usize::from(a[..3] == b[..3]);
+        }
+        error_sum += (0..3).map(|i| a[i].abs_diff(b[i]) as u64).sum::<u64>();
+    }
+    let flat_share = flat_exact as f64 / flat_pixels as f64;
+    assert!(flat_share > 0.999, "only {flat_share:.4} of the flat areas are exact");
+    // ...and the rest (edges, shading) is close: a small mean error per channel.
+    let mean = error_sum as f64 / (3 * w * h) as f64;
+    assert!(mean < 2.0, "mean error {mean:.2} per channel");
 }
 
 #[test]

@@ -285,21 +285,21 @@ fn menu_row(ui: &mut egui::Ui, state: &mut AppState, requests: &mut Vec<WindowRe
             state.show_help = !state.show_help;
             state.mark_changed();
         }
-        if let Some(seconds) = state.recording.active {
-            let label = RichText::new(format!("● REC {seconds:.0} s"))
-                .color(egui::Color32::from_rgb(230, 60, 60))
-                .strong();
-            if ui
-                .button(label)
-                .on_hover_text("recording the window: click or Ctrl R to stop")
-                .clicked()
-            {
-                requests.push(WindowRequest::ToggleRecording);
-            }
-        }
     });
-    if let Some(message) = &state.recording.message {
-        ui.label(RichText::new(message).small());
+    // The recording's own line, under the menus (the row above has no room to spare).
+    if let Some(seconds) = state.recording.active {
+        let label = RichText::new(format!("REC {seconds:.0} s  ·  stop (Ctrl R)"))
+            .color(egui::Color32::from_rgb(235, 70, 70))
+            .strong();
+        if ui
+            .button(label)
+            .on_hover_text(state.recording.message.clone().unwrap_or_default())
+            .clicked()
+        {
+            requests.push(WindowRequest::ToggleRecording);
+        }
+    } else if let Some(message) = &state.recording.message {
+        ui.add(egui::Label::new(RichText::new(message).small()).wrap());
     }
 }
 

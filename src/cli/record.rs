@@ -41,7 +41,7 @@ pub struct RecordArgs {
     #[arg(long, value_name = "PANEL[,PANEL..]")]
     panel: Option<PanelArg>,
     /// Seconds recorded (default: the scene's duration).
-    #[arg(long, value_name = "S")]
+    #[arg(long, value_name = "S", allow_hyphen_values = true)]
     duration: Option<f64>,
     /// Colour theme (default: the scene's `[animation] theme`, or dark).
     #[arg(long, value_enum)]

@@ -246,7 +246,14 @@ pub fn preset(name: &str) -> Result<Scene, SceneError> {
         "beside-lambda-pi" => kinematic(name, FIG7_A, octagon(1.0, 0.3, 0.15, FRAC_PI_2, 0.75)),
         "design-a1-gt-a2" => kinematic(name, FIG7_A, octagon(1.0, 0.7, 0.2, -FRAC_PI_2, 0.75)),
         // Radius 0.15: a larger octagon around lambda_0 = (1.6, 0.3) leaves R4 on its way.
-        "design-a1-lt-a2" => kinematic(name, FIG7_B, octagon(1.6, 0.3, 0.15, FRAC_PI_2, 0.75)),
+        "design-a1-lt-a2" => {
+            let mut scene = kinematic(name, FIG7_B, octagon(1.6, 0.3, 0.15, FRAC_PI_2, 0.75));
+            // Show AM2, one of the two modes that swap around lambda_0.
+            if let Start::Joints { mode, .. } = &mut scene.start {
+                *mode = 2;
+            }
+            scene
+        }
         "design-a1-near-a2" => kinematic(name, FIG7_D, octagon(1.1, 0.7, 0.2, -FRAC_PI_2, 0.75)),
         "singular-transition" => singular_transition(),
         _ => return Err(SceneError::UnknownPreset(name.to_string())),
