@@ -278,3 +278,66 @@ fn clicking_a_sphere_on_the_phi_cylinder_selects_it_and_dragging_orbits() {
     pointer.release();
     assert!((state.camera.yaw - yaw).abs() > 0.1);
 }
+
+/// The state at a scene time does not depend on the steps that reached it: a window's uneven
+/// frames, a recording's even ones and one jump give the same solutions, bit for bit (this is
+/// what makes a recording's frame N equal `rprpr render --frame N`).
+#[test]
+fn the_state_at_a_time_does_not_depend_on_how_it_was_reached() {
+    for name in ["encircle-lambda-pi", "singular-transition"] {
+        let scene = rprpr::scene::presets::preset(name).unwrap();
+        let start = || {
+            let mut s = AppState::default();
+            s.open_scene(&scene).unwrap();
+            assert!(s.start_scene(), "{name} does not start");
+            s
+        };
+        for t in [0.37, 2.5, 5.123] {
+            let mut jump = start();
+            jump.advance_to(t);
+            let mut frames = start();
+            let mut now = 0.0;
+            let mut k = 0u32;
+            while now < t {
+                // Uneven steps, as a busy window makes them.
+                now = (now + [0.013, 0.031, 0.0007, 0.05][(k % 4) as usize]).min(t);
+                frames.advance_to(now);
+                k += 1;
+            }
+            let (a, b) = (jump.solutions(), frames.solutions());
+            for i in 0..6 {
+                assert_eq!(a[i].y, b[i].y, "{name} at {t}: solution {i}");
+                assert_eq!(a[i].phi, b[i].phi, "{name} at {t}: solution {i}");
+            }
+            assert_eq!(jump.selected(), frames.selected(), "{name} at {t}");
+            assert_eq!(jump.caption, frames.caption, "{name} at {t}");
+            assert_eq!(jump.camera, frames.camera, "{name} at {t}");
+            assert_eq!(
+                jump.samples().len(),
+                frames.samples().len(),
+                "{name} at {t}"
+            );
+            for (p, q) in jump.samples().iter().zip(frames.samples()) {
+                assert_eq!(p.y, q.y);
+                assert_eq!(p.phi, q.phi);
+            }
+        }
+    }
+}
+
+/// A scene's script drives the captions and the cylinder's camera in time.
+#[test]
+fn the_scripted_captions_and_camera_follow_the_scene_time() {
+    let scene = rprpr::scene::presets::preset("encircle-lambda-pi").unwrap();
+    let mut s = AppState::default();
+    s.open_scene(&scene).unwrap();
+    s.start_scene();
+    let first = s.caption.clone().unwrap();
+    let yaw0 = s.camera.yaw;
+    s.advance_to(7.0);
+    let last = s.caption.clone().unwrap();
+    assert_ne!(first, last);
+    assert!(last.contains("swap"), "{last}");
+    assert!(s.camera.yaw > yaw0 + 0.3, "the camera did not turn");
+    assert!(s.has_caption());
+}

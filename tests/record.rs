@@ -61,8 +61,11 @@ fn folder_frames(dir: &Path) -> Vec<PathBuf> {
     files
 }
 
+/// An animated PNG's size, composited frames and frame delays (numerator, denominator).
+type Apng = (u32, u32, Vec<Vec<u8>>, Vec<(u16, u16)>);
+
 /// Every frame of an animated PNG, composited as a viewer shows it.
-fn decode_apng(path: &Path) -> (u32, u32, Vec<Vec<u8>>, Vec<(u16, u16)>) {
+fn decode_apng(path: &Path) -> Apng {
     let decoder = png::Decoder::new(std::io::BufReader::new(std::fs::File::open(path).unwrap()));
     let mut reader = decoder.read_info().unwrap();
     let (w, h) = (reader.info().width, reader.info().height);
@@ -286,7 +289,10 @@ fn recordings_are_deterministic_and_decode_to_the_frames() {
         error_sum += (0..3).map(|i| a[i].abs_diff(b[i]) as u64).sum::<u64>();
     }
     let flat_share = flat_exact as f64 / flat_pixels as f64;
-    assert!(flat_share > 0.999, "only {flat_share:.4} of the flat areas are exact");
+    assert!(
+        flat_share > 0.999,
+        "only {flat_share:.4} of the flat areas are exact"
+    );
     // ...and the rest (edges, shading) is close: a small mean error per channel.
     let mean = error_sum as f64 / (3 * w * h) as f64;
     assert!(mean < 2.0, "mean error {mean:.2} per channel");

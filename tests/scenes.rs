@@ -190,3 +190,161 @@ fn bad_scenes_name_the_key() {
         );
     }
 }
+
+/// The real modes (1-based, canonical order at the start) that a closed loop exchanges.
+fn swapped_modes(scene: &rprpr::scene::Scene) -> Vec<usize> {
+    let path = scene.path();
+    let result = Tracker::around_loop(scene.design, &path[..path.len() - 1]);
+    assert_eq!(result.forced_steps, 0, "{}: an ambiguous step", scene.name);
+    let [l1, l2] = path[0];
+    let start = fk::solve(&scene.design, l1, l2);
+    let real: Vec<usize> = (0..6).filter(|&i| start.solutions[i].real).collect();
+    real.iter()
+        .enumerate()
+        .filter(|&(_, &i)| result.permutation[i] != i)
+        .map(|(mode, _)| mode + 1)
+        .collect()
+}
+
+/// Every sample of the closed path, 2000 per edge, is inside R4: the loop crosses no
+/// singularity.
+fn stays_inside_r4(scene: &rprpr::scene::Scene) -> bool {
+    scene.path().windows(2).all(|w| {
+        (0..=2000).all(|k| {
+            let s = k as f64 / 2000.0;
+            let l1 = w[0][0] + s * (w[1][0] - w[0][0]);
+            let l2 = w[0][1] + s * (w[1][1] - w[0][1]);
+            singular::real_count(&scene.design, l1, l2) == 4
+        })
+    })
+}
+
+/// What each preset's last caption claims is what the model does.
+#[test]
+fn preset_captions_tell_the_truth() {
+    let last_caption = |name: &str| {
+        let scene = presets::preset(name).unwrap();
+        let text = scene.animation.captions.last().unwrap().text.clone();
+        (scene, text)
+    };
+    for (name, pair) in [
+        ("encircle-lambda-pi", vec![1, 4]),
+        ("design-a1-gt-a2", vec![1, 4]),
+        ("design-a1-lt-a2", vec![2, 3]),
+    ] {
+        let (scene, text) = last_caption(name);
+        assert!(stays_inside_r4(&scene), "{name} leaves R4");
+        assert_eq!(swapped_modes(&scene), pair, "{name}");
+        let claim = format!("AM{} and AM{} swap", pair[0], pair[1]);
+        assert!(
+            text.contains(&claim),
+            "{name}: '{text}' should say '{claim}'"
+        );
+    }
+    for name in ["beside-lambda-pi", "design-a1-near-a2"] {
+        let (scene, text) = last_caption(name);
+        assert!(swapped_modes(&scene).is_empty(), "{name}");
+        assert!(text.contains("return"), "{name}: {text}");
+    }
+    // Fig. 8: the dynamics end in AM2, having started in AM1.
+    let (scene, text) = last_caption("singular-transition");
+    let start = scene.start_state().unwrap();
+    let dynamics = rprpr::model::dynamics::Dynamics::new(
+        scene.design,
+        scene.dynamics,
+        scene.reference.clone(),
+        &start,
+    );
+    let samples =
+        rprpr::model::dynamics::simulate(dynamics, start, scene.duration, scene.sample_interval);
+    let end = samples.last().unwrap();
+    let [l1, l2] = scene.start_joints().unwrap();
+    let solved = fk::solve(&scene.design, l1, l2);
+    let real: Vec<usize> = (0..6).filter(|&i| solved.solutions[i].real).collect();
+    let mut tracker = Tracker::new(scene.design, end.l1, end.l2);
+    let i = rprpr::model::assembly::nearest(tracker.solutions(), end.y, end.phi);
+    tracker.move_to(l1, l2);
+    let carried = tracker.solutions()[i];
+    let mode = 1 + real
+        .iter()
+        .position(|&k| {
+            k == rprpr::model::assembly::nearest(&solved.solutions, carried.y.re, carried.phi.re)
+        })
+        .unwrap();
+    assert_eq!(mode, 2);
+    assert!(text.contains("AM1 became AM2"), "{text}");
+}
+
+/// A scene written with `to_toml` reads back to the same scene, script included.
+#[test]
+fn scenes_round_trip_through_toml() {
+    for (name, _) in presets::PRESETS {
+        let scene = presets::preset(name).unwrap();
+        let text = rprpr::scene::to_toml(&scene);
+        let back = parse(&text, "x").unwrap_or_else(|e| panic!("{name}: {e}\n{text}"));
+        assert_eq!(back.name, scene.name);
+        assert_eq!(back.design, scene.design);
+        assert_eq!(back.dynamics, scene.dynamics);
+        assert_eq!(back.start, scene.start);
+        assert_eq!(back.reference, scene.reference);
+        assert_eq!(back.duration, scene.duration);
+        assert_eq!(back.animation, scene.animation, "{name}");
+    }
+}
+
+#[test]
+fn bad_animation_tables_name_the_key() {
+    let with = |table: &str| {
+        format!(
+            "[[reference]]\nt = 0.0\nl1 = 1.0\nl2 = 0.45\n[[reference]]\nt = 1.0\nl1 = 1.1\nl2 = 0.5\n{table}"
+        )
+    };
+    let cases = [
+        ("[animation]\nmotion = \"fly\"", "unknown motion 'fly'"),
+        (
+            "[animation]\npanels = [\"robots\"]",
+            "unknown panel 'robots'",
+        ),
+        ("[animation]\npanels = []", "is empty"),
+        ("[animation]\nfps = 0", "1 to 120"),
+        ("[animation]\nsize = \"big\"", "WIDTHxHEIGHT"),
+        ("[animation]\ntheme = \"neon\"", "unknown theme 'neon'"),
+        (
+            "[[animation.caption]]\nfrom = 2.0\nto = 1.0\ntext = \"x\"",
+            "from <= to",
+        ),
+        (
+            "[[animation.caption]]\nfrom = 0.0\nto = 1.0\ntext = \" \"",
+            "text is empty",
+        ),
+        (
+            "[[animation.camera]]\nt = 1.0\nyaw = 0.0\npitch = 0.0\nzoom = 1.0\n[[animation.camera]]\nt = 0.5\nyaw = 0.0\npitch = 0.0\nzoom = 1.0",
+            "increasing time",
+        ),
+        (
+            "[[animation.camera]]\nt = 1.0\nyaw = 0.0\npitch = 0.0\nzoom = 0.0",
+            "zoom = 0 must be positive",
+        ),
+        ("[animation]\nspeed = 2", "unknown field"),
+    ];
+    for (table, needle) in cases {
+        let e = error_of(&with(table));
+        assert!(e.contains(needle), "{table}: {e}");
+    }
+    // A path needs two keyframes to follow.
+    let e = error_of("[start]\nl1 = 1.0\nl2 = 0.45\n[animation]\nmotion = \"path\"");
+    assert!(e.contains("at least two"), "{e}");
+}
+
+#[test]
+fn motion_defaults_follow_what_the_file_gives() {
+    use rprpr::scene::Motion;
+    let two =
+        "[[reference]]\nt = 0.0\nl1 = 1.0\nl2 = 0.45\n[[reference]]\nt = 1.0\nl1 = 1.1\nl2 = 0.5\n";
+    assert_eq!(parse(two, "a").unwrap().animation.motion, Motion::Path);
+    let with_dynamics = format!("{two}[dynamics]\nkp = 300.0\n");
+    assert_eq!(
+        parse(&with_dynamics, "b").unwrap().animation.motion,
+        Motion::Dynamics
+    );
+}

@@ -81,3 +81,122 @@ kill $pid; wait $pid 2>/dev/null; true"#,
         "the window shows a nearly uniform picture"
     );
 }
+
+/// Every frame of an animated PNG, composited (source blend, as `rprpr` writes them).
+fn apng_frames(path: &Path) -> (u32, u32, Vec<Vec<u8>>) {
+    let decoder = png::Decoder::new(std::io::BufReader::new(std::fs::File::open(path).unwrap()));
+    let mut reader = decoder.read_info().unwrap();
+    let (w, h) = (reader.info().width, reader.info().height);
+    let count = reader.info().animation_control.unwrap().num_frames as usize;
+    let mut canvas = vec![0u8; (w * h * 4) as usize];
+    let mut buf = vec![0u8; reader.output_buffer_size().unwrap()];
+    let mut frames = Vec::new();
+    for _ in 0..count {
+        let out = reader.next_frame(&mut buf).unwrap();
+        let fc = reader.info().frame_control.unwrap();
+        for y in 0..fc.height as usize {
+            let src = y * out.line_size;
+            let dst = ((fc.y_offset as usize + y) * w as usize + fc.x_offset as usize) * 4;
+            let n = fc.width as usize * 4;
+            canvas[dst..dst + n].copy_from_slice(&buf[src..src + n]);
+        }
+        frames.push(canvas.clone());
+    }
+    (w, h, frames)
+}
+
+#[test]
+fn the_window_records_itself() {
+    let dir = std::env::temp_dir().join(format!("rprpr-window-rec-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let (still, moving, reference) = (
+        dir.join("still.png"),
+        dir.join("moving.png"),
+        dir.join("reference.png"),
+    );
+    let size = "1280x720";
+    // Recording from the start for 1.5 s, then the window closes by itself; once still,
+    // once playing the loop.
+    let script = format!(
+        r#""{bin}" window --preset encircle-lambda-pi --size {size} --record "{still}" --record-seconds 1.5 &&
+"{bin}" window --preset encircle-lambda-pi --size {size} --play --record "{moving}" --record-seconds 1.5"#,
+        bin = bin(),
+        still = still.display(),
+        moving = moving.display()
+    );
+    let output = Command::new("xvfb-run")
+        .args([
+            "-a",
+            "-s",
+            "-screen 0 1280x720x24",
+            "timeout",
+            "120",
+            "bash",
+            "-c",
+            &script,
+        ])
+        .output()
+        .expect("xvfb-run is installed (./scripts/test installs it)");
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert!(
+        output.status.success(),
+        "the recording windows failed: {stderr}"
+    );
+    assert!(stderr.contains("saved"), "no 'saved' line: {stderr}");
+
+    // 1.5 s at 30 fps: 46 frames (a frame or two more if the window was slow to stop).
+    let (w, h, frames) = apng_frames(&still);
+    assert_eq!((w, h), (1280, 720));
+    assert!((46..=50).contains(&frames.len()), "{} frames", frames.len());
+
+    // The views in the recording are what `render --panel all` draws (the controls differ: they
+    // show the REC button).
+    let status = Command::new(bin())
+        .args(["render", "--panel", "all", "--preset", "encircle-lambda-pi"])
+        .args(["--size", size, "--out"])
+        .arg(&reference)
+        .status()
+        .expect("rprpr runs");
+    assert!(status.success());
+    let reference = load(&reference);
+    let mut state = rprpr::app::AppState::default();
+    state
+        .open_scene(&rprpr::scene::presets::preset("encircle-lambda-pi").unwrap())
+        .unwrap();
+    let layout = rprpr::app::frame::layout(&state, w, h);
+    let controls = layout.rect_of(rprpr::render::Panel::Controls).unwrap();
+    let last = frames.last().unwrap();
+    let (mut compared, mut differing) = (0usize, 0usize);
+    for y in 0..h {
+        for x in 0..w {
+            let (fx, fy) = (x as f32, y as f32);
+            if fx >= controls.x - 2.0
+                && fx <= controls.right() + 2.0
+                && fy >= controls.y - 2.0
+                && fy <= controls.bottom() + 2.0
+            {
+                continue;
+            }
+            compared += 1;
+            let i = ((y * w + x) * 4) as usize;
+            let p = reference.get_pixel(x, y).0;
+            if (0..3).any(|c| last[i + c].abs_diff(p[c]) > 8) {
+                differing += 1;
+            }
+        }
+    }
+    let share = differing as f64 / compared as f64;
+    assert!(
+        share < 0.005,
+        "{:.3} % of the views differ from render",
+        share * 100.0
+    );
+
+    // Playing, the picture moves during the recording.
+    let (_, _, frames) = apng_frames(&moving);
+    assert!(frames.len() >= 46);
+    assert!(
+        frames[0] != *frames.last().unwrap(),
+        "the recording of a playing scene is still"
+    );
+}

@@ -369,6 +369,12 @@ fn timed(points: &[[f64; 2]], t0: f64, seconds: f64, out: &mut Vec<Keyframe>) {
 
 fn loop_scene(design: &Design, start: [f64; 2], from: usize, to: usize, plan: &LoopPlan) -> Scene {
     let name = point_name(plan.point.kind);
+    // Captions are drawn with the views' font (Ubuntu Light): it has the Greek letters and
+    // subscripts, not arrows.
+    let symbol = match plan.point.kind {
+        crate::model::singular::QuadrupleKind::Lambda0 => "λ₀",
+        crate::model::singular::QuadrupleKind::LambdaPi => "λπ",
+    };
     let circumference = std::f64::consts::TAU * plan.radius;
     let speed = circumference / CIRCLE_SECONDS;
     let approach_length = length(&plan.approach);
@@ -405,12 +411,12 @@ fn loop_scene(design: &Design, start: [f64; 2], from: usize, to: usize, plan: &L
         Caption {
             from: 0.0,
             to: circle_from,
-            text: format!("Start in {a}; heading for {name} inside R4"),
+            text: format!("Start in {a}; heading for {symbol} inside R4"),
         },
         Caption {
             from: circle_from,
             to: circle_to,
-            text: format!("Encircling {name}: {a} -> {b}, no singularity crossed"),
+            text: format!("Encircling {symbol}: {a} becomes {b}, no singularity crossed"),
         },
         Caption {
             from: circle_to,
