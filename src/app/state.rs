@@ -515,6 +515,7 @@ impl AppState {
         self.tracker = Tracker::new(self.design, l1, l2);
         self.selected = assembly::nearest(self.tracker.solutions(), start.y, start.phi);
         self.ranges = ViewRanges::for_design(&self.design, self.tracker.solutions());
+        self.ranges.joint.range = containing(self.ranges.joint.range, &scene.path());
         self.trail = vec![[l1, l2]];
         self.reference_path = scene.path();
         self.reference = self.reference_path.first().copied().unwrap_or([l1, l2]);
@@ -843,6 +844,28 @@ impl AppState {
         }
         frame
     }
+}
+
+/// `range` grown, if needed, to hold every point of `path` with a margin of 8 % of the path's
+/// extent (a scene's whole path is then in view from its start).
+fn containing(range: Range2, path: &[[f64; 2]]) -> Range2 {
+    let Some(first) = path.first() else {
+        return range;
+    };
+    let (mut x0, mut x1, mut y0, mut y1) = (first[0], first[0], first[1], first[1]);
+    for p in path {
+        x0 = x0.min(p[0]);
+        x1 = x1.max(p[0]);
+        y0 = y0.min(p[1]);
+        y1 = y1.max(p[1]);
+    }
+    let pad = 0.08 * (x1 - x0).max(y1 - y0).max(1e-3);
+    Range2::new(
+        range.x_min.min(x0 - pad).max(0.0).min(range.x_min),
+        range.x_max.max(x1 + pad),
+        range.y_min.min(y0 - pad).max(0.0).min(range.y_min),
+        range.y_max.max(y1 + pad),
+    )
 }
 
 /// Index of the first real solution, if any.

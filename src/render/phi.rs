@@ -787,19 +787,36 @@ impl PhiView {
         let label = (axes::size::LABEL * ppp).round();
         let visible = |q: [f32; 2]| scene.contains(q);
 
-        // The height map, as a note under the cylinder.
-        o.text.rich(
-            cx.glyphs,
-            &[
-                Span::normal("height = (2/\u{3c0})\u{b7}atan(Im \u{3c6})"),
-                Span::normal("   rims: Im \u{3c6} = \u{b1}\u{221e}"),
-            ],
-            [viewport.x + 14.0 * ppp, viewport.bottom() - 14.0 * ppp],
-            label,
-            p.text_muted,
-            HAlign::Left,
-            VAlign::Baseline,
-        );
+        // The height map, as a note under the cylinder: one line, or two in a narrow panel.
+        let map = Span::normal("height = (2/\u{3c0})\u{b7}atan(Im \u{3c6})");
+        let rims = Span::normal("rims: Im \u{3c6} = \u{b1}\u{221e}");
+        let gap = Span::normal("   ");
+        let x = viewport.x + 14.0 * ppp;
+        let baseline = viewport.bottom() - 14.0 * ppp;
+        let one_line = [map, gap, rims];
+        if cx.glyphs.rich_width(&one_line, label) <= viewport.w - 28.0 * ppp {
+            o.text.rich(
+                cx.glyphs,
+                &one_line,
+                [x, baseline],
+                label,
+                p.text_muted,
+                HAlign::Left,
+                VAlign::Baseline,
+            );
+        } else {
+            for (span, y) in [(map, baseline - 1.3 * label), (rims, baseline)] {
+                o.text.rich(
+                    cx.glyphs,
+                    &[span],
+                    [x, y],
+                    label,
+                    p.text_muted,
+                    HAlign::Left,
+                    VAlign::Baseline,
+                );
+            }
+        }
 
         // The spheres on screen: centres and radii, by solution.
         let placed: Vec<(usize, [f32; 2], f32)> = frame
