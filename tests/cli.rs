@@ -355,7 +355,9 @@ fn without_a_display_the_window_says_so_and_points_to_render() {
     assert!(!out.status.success());
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert!(
-        stderr.contains("no display found") && stderr.contains("rprpr render"),
+        stderr.contains("no display found")
+            && stderr.contains("rprpr render")
+            && stderr.contains("rprpr record"),
         "{stderr}"
     );
     assert!(!stderr.contains("panicked"));

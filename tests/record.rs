@@ -326,6 +326,12 @@ fn mp4_goes_through_ffmpeg_or_says_how_to_get_it() {
         return;
     }
     ok(&args);
+    let first = std::fs::read(&out).unwrap();
+    ok(&args);
+    assert!(
+        std::fs::read(&out).unwrap() == first,
+        "two MP4s of one scene differ"
+    );
     let probe = Command::new("ffprobe")
         .args([
             "-v",

@@ -23,7 +23,7 @@ use winit::window::{Fullscreen, Window, WindowId};
 pub enum WindowError {
     /// No display server to open a window on.
     #[error(
-        "no display found ({0}); the interactive window needs one. Without a display, `rprpr render --out FILE.png` draws the same pictures (see `rprpr render --help`)"
+        "no display found ({0}); the interactive window needs one. Without a display, `rprpr render --out FILE.png` draws the same pictures and `rprpr record --preset NAME --out FILE.gif` records a scene (see `rprpr render --help`, `rprpr record --help`)"
     )]
     NoDisplay(String),
     /// The GPU could not be set up for the window.
