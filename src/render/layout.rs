@@ -203,7 +203,8 @@ impl Layout {
         let strip = match (plots, grid.is_empty()) {
             (false, _) => 0.0,
             (true, true) => h,
-            (true, false) => (0.3 * h).round(),
+            // The plots need about 200 points of height to show their curves.
+            (true, false) => (0.3 * h).max(200.0 * ppp).min(0.5 * h).round(),
         };
         let grid_h = (h - strip).max(0.0);
         let mut rects = Vec::new();
