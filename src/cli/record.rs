@@ -128,24 +128,11 @@ pub(crate) fn scene_state(scene: &Scene, theme: Theme) -> Result<AppState, CliEr
 
 /// Fails before any rendering if the output cannot be written where asked.
 fn check_output(path: &Path, format: Format) -> Result<(), CliError> {
-    if format != Format::PngFolder && path.is_dir() {
-        return Err(CliError(format!(
-            "--out {} is a directory; give a file name like scene.gif, or end the name in / for numbered PNGs",
-            path.display()
-        )));
+    if format != Format::PngFolder {
+        return super::render::check_output_path(path);
     }
-    let parent = path
-        .parent()
-        .filter(|p| !p.as_os_str().is_empty())
-        .unwrap_or(Path::new("."));
-    if !parent.is_dir() {
-        return Err(CliError(format!(
-            "cannot write {}: the directory {} does not exist",
-            path.display(),
-            parent.display()
-        )));
-    }
-    Ok(())
+    // A folder is created if needed, but not its parents.
+    super::render::check_parent_dir(path)
 }
 
 /// The progress bar on the terminal (drawn only when stderr is a terminal).

@@ -228,6 +228,11 @@ pub(super) fn check_output_path(path: &Path) -> Result<(), CliError> {
             path.display()
         )));
     }
+    check_parent_dir(path)
+}
+
+/// Fails if the directory that would hold `path` does not exist.
+pub(super) fn check_parent_dir(path: &Path) -> Result<(), CliError> {
     let parent = path
         .parent()
         .filter(|p| !p.as_os_str().is_empty())

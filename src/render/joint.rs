@@ -135,20 +135,12 @@ impl View for JointView {
         Ok(())
     }
 
-    fn copy_cached(&mut self, encoder: &mut wgpu::CommandEncoder, target: &wgpu::Texture) {
-        self.cache.copy_into(encoder, target);
+    fn caches(&self) -> Vec<&FieldCache> {
+        vec![&self.cache]
     }
 
-    fn has_cached(&self) -> bool {
-        true
-    }
-
-    fn invalidate_cache(&mut self) {
-        self.cache.invalidate();
-    }
-
-    fn cache_redraws(&self) -> usize {
-        self.cache.redraws()
+    fn caches_mut(&mut self) -> Vec<&mut FieldCache> {
+        vec![&mut self.cache]
     }
 
     fn draw(&self, pass: &mut wgpu::RenderPass<'_>) {

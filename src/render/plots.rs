@@ -8,6 +8,7 @@
 //! it, in time order), which draws the same picture as every sample would. Shapes and text
 //! over a cached ground with the grid for each plot ([`PlotGround`]), as the y plane has.
 
+use super::field_cache::FieldCache;
 use super::axes::{self, Axis, Mapping, TickFormat};
 use super::error::RenderError;
 use super::frame::{Frame, Range2};
@@ -473,24 +474,12 @@ impl View for PlotsView {
         Ok(())
     }
 
-    fn copy_cached(&mut self, encoder: &mut wgpu::CommandEncoder, target: &wgpu::Texture) {
-        for ground in &mut self.grounds {
-            ground.cache_mut().copy_into(encoder, target);
-        }
+    fn caches(&self) -> Vec<&FieldCache> {
+        self.grounds.iter().map(|g| g.cache()).collect()
     }
 
-    fn has_cached(&self) -> bool {
-        true
-    }
-
-    fn invalidate_cache(&mut self) {
-        for ground in &mut self.grounds {
-            ground.cache_mut().invalidate();
-        }
-    }
-
-    fn cache_redraws(&self) -> usize {
-        self.grounds.iter().map(|g| g.cache().redraws()).sum()
+    fn caches_mut(&mut self) -> Vec<&mut FieldCache> {
+        self.grounds.iter_mut().map(|g| g.cache_mut()).collect()
     }
 
     fn draw(&self, pass: &mut wgpu::RenderPass<'_>) {

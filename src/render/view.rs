@@ -30,6 +30,7 @@
 //! [`axes::Mapping`]: super::axes::Mapping
 
 use super::error::RenderError;
+use super::field_cache::FieldCache;
 use super::frame::Frame;
 use super::layout::{Panel, Rect};
 use super::overlay::PrepareContext;
@@ -51,25 +52,42 @@ pub trait View {
         viewport: Rect,
     ) -> Result<(), RenderError>;
 
+    /// The cached images this view draws from (each field's texture), if any. A view that
+    /// returns them gets the four cache methods below for free.
+    fn caches(&self) -> Vec<&FieldCache> {
+        Vec::new()
+    }
+
+    /// The same caches, to update.
+    fn caches_mut(&mut self) -> Vec<&mut FieldCache> {
+        Vec::new()
+    }
+
     /// Records, before the frame's render pass, copies of cached images into `target` (the
     /// renderer calls it only when `target` allows `COPY_DST`); whatever is copied here `draw`
-    /// must then skip. Views without cached images keep the default, which does nothing.
+    /// must then skip.
     fn copy_cached(&mut self, encoder: &mut wgpu::CommandEncoder, target: &wgpu::Texture) {
-        let _ = (encoder, target);
+        for cache in self.caches_mut() {
+            cache.copy_into(encoder, target);
+        }
     }
 
     /// Whether [`View::copy_cached`] has anything to copy this frame.
     fn has_cached(&self) -> bool {
-        false
+        !self.caches().is_empty()
     }
 
     /// Forgets cached images, so the next `prepare` draws them again (for timing the cost of
     /// a frame whose field changed, and after device loss).
-    fn invalidate_cache(&mut self) {}
+    fn invalidate_cache(&mut self) {
+        for cache in self.caches_mut() {
+            cache.invalidate();
+        }
+    }
 
     /// How many times this view has redrawn its cached images so far.
     fn cache_redraws(&self) -> usize {
-        0
+        self.caches().iter().map(|c| c.redraws()).sum()
     }
 
     /// Records the draws prepared last into `pass`. The pass's viewport and scissor cover the

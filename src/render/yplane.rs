@@ -2,6 +2,7 @@
 //! in their colours with their numbers, the selected one in a white rounded square (as in the
 //! paper). Shapes and text over a cached ground with the grid ([`PlotGround`]).
 
+use super::field_cache::FieldCache;
 use super::axes::{self, Axis, Mapping, TickFormat};
 use super::error::RenderError;
 use super::frame::{Anchor, Frame};
@@ -156,20 +157,12 @@ impl View for YPlaneView {
         Ok(())
     }
 
-    fn copy_cached(&mut self, encoder: &mut wgpu::CommandEncoder, target: &wgpu::Texture) {
-        self.ground.cache_mut().copy_into(encoder, target);
+    fn caches(&self) -> Vec<&FieldCache> {
+        vec![self.ground.cache()]
     }
 
-    fn has_cached(&self) -> bool {
-        true
-    }
-
-    fn invalidate_cache(&mut self) {
-        self.ground.cache_mut().invalidate();
-    }
-
-    fn cache_redraws(&self) -> usize {
-        self.ground.cache().redraws()
+    fn caches_mut(&mut self) -> Vec<&mut FieldCache> {
+        vec![self.ground.cache_mut()]
     }
 
     fn draw(&self, pass: &mut wgpu::RenderPass<'_>) {
