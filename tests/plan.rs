@@ -90,7 +90,8 @@ fn verify_loop_scene(design: &Design, scene: &Scene, from: usize, to: usize) {
             .animation
             .captions
             .iter()
-            .any(|c| c.text.contains(&format!("AM{from} -> AM{to}")))
+            .any(|c| c.text.contains(&format!("AM{from} → AM{to}"))),
+        "no caption says AM{from} → AM{to}"
     );
 }
 

@@ -36,7 +36,7 @@ pub struct RecordArgs {
     #[arg(long, value_name = "N")]
     fps: Option<u32>,
     /// What to show: `all` (the whole window, controls included) or views separated by commas
-    /// (robot, joint, task, phi, y, plots), packed to fill the picture (default: the scene's
+    /// (robot, joint, task, phi, y, plots, design-map), packed to fill the picture (default: the scene's
     /// `[animation] panels`, or all).
     #[arg(long, value_name = "PANEL[,PANEL..]")]
     panel: Option<PanelArg>,
@@ -144,9 +144,9 @@ fn progress(frames: usize, quiet: bool) -> indicatif::ProgressBar {
         Some(frames as u64),
         indicatif::ProgressDrawTarget::stderr(),
     );
-    if let Ok(style) = indicatif::ProgressStyle::with_template(
-        "{msg} [{bar:40}] {pos}/{len} frames, {elapsed} elapsed, {eta} left",
-    ) {
+    if let Ok(style) =
+        indicatif::ProgressStyle::with_template("{msg} [{wide_bar}] {pos}/{len} frames, {eta} left")
+    {
         bar.set_style(style.progress_chars("=> "));
     }
     bar

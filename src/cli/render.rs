@@ -303,10 +303,11 @@ fn run_scene_time(design: Option<Design>, a: &RenderArgs) -> CliResult {
         )));
     }
     let mut state = super::record::scene_state(&scene, s.theme)?;
+    state.advance_to(t);
+    // Over the scene's own caption at that time.
     if let Some(caption) = &a.caption {
         state.caption = Some(caption.clone());
     }
-    state.advance_to(t);
     let mut r =
         crate::app::offscreen::AppRenderer::new(BackendPreference::from_env().unwrap_or_default())?;
     if a.verbose {

@@ -8,9 +8,9 @@
 //! it, in time order), which draws the same picture as every sample would. Shapes and text
 //! over a cached ground with the grid for each plot ([`PlotGround`]), as the y plane has.
 
-use super::field_cache::FieldCache;
 use super::axes::{self, Axis, Mapping, TickFormat};
 use super::error::RenderError;
+use super::field_cache::FieldCache;
 use super::frame::{Frame, Range2};
 use super::ground::PlotGround;
 use super::layout::{Panel, Rect};

@@ -100,8 +100,10 @@ struct Upload {
 /// rectangles not yet uploaded.
 #[derive(Debug)]
 pub struct Glyphs {
-    font: FontArc,
-    map: HashMap<(GlyphId, u32), AtlasGlyph>,
+    /// Ubuntu Light first; for characters it lacks (arrows, many symbols), Hack.
+    fonts: Vec<FontArc>,
+    /// Keyed by font index, glyph and size in quarter pixels.
+    map: HashMap<(usize, GlyphId, u32), AtlasGlyph>,
     /// Shelf packer: current shelf's left cursor, top and height.
     cursor: [u32; 2],
     shelf_height: u32,
@@ -111,12 +113,17 @@ pub struct Glyphs {
 }
 
 impl Glyphs {
-    /// Loads egui's default proportional font.
+    /// Loads egui's default proportional font and its fallbacks.
     pub fn new() -> Result<Self, RenderError> {
-        let font = FontArc::try_from_slice(epaint_default_fonts::UBUNTU_LIGHT)
-            .map_err(|e| RenderError::Font(e.to_string()))?;
+        let fonts = [
+            epaint_default_fonts::UBUNTU_LIGHT,
+            epaint_default_fonts::HACK_REGULAR,
+        ]
+        .into_iter()
+        .map(|bytes| FontArc::try_from_slice(bytes).map_err(|e| RenderError::Font(e.to_string())))
+        .collect::<Result<Vec<_>, _>>()?;
         Ok(Glyphs {
-            font,
+            fonts,
             map: HashMap::new(),
             cursor: [1, 1],
             shelf_height: 0,
@@ -130,20 +137,47 @@ impl Glyphs {
         self.overflowed
     }
 
+    /// The font that has `c` (the first of [`Glyphs::fonts`] that does, else the first) and
+    /// its glyph there.
+    fn resolve(&self, c: char) -> (usize, GlyphId) {
+        self.fonts
+            .iter()
+            .enumerate()
+            .map(|(i, f)| (i, f.glyph_id(c)))
+            .find(|(_, id)| id.0 != 0)
+            .unwrap_or((0, self.fonts[0].glyph_id(c)))
+    }
+
+    /// Whether some font has a glyph for `c` (otherwise it is drawn as the "missing" box).
+    pub fn has_glyph(&self, c: char) -> bool {
+        self.fonts.iter().any(|f| f.glyph_id(c).0 != 0)
+    }
+
+    /// Lays `text` out at `size` pixels: for each character its font, glyph and the pen's
+    /// offset from the start; and the total width. Kerning applies within one font.
+    fn layout(&self, text: &str, size: f32) -> (Vec<(usize, GlyphId, f32)>, f32) {
+        let scale = PxScale::from(size);
+        let mut pen = 0.0;
+        let mut previous: Option<(usize, GlyphId)> = None;
+        let mut placed = Vec::with_capacity(text.len());
+        for c in text.chars() {
+            let (font, id) = self.resolve(c);
+            let scaled = self.fonts[font].as_scaled(scale);
+            if let Some((pf, pid)) = previous
+                && pf == font
+            {
+                pen += scaled.kern(pid, id);
+            }
+            placed.push((font, id, pen));
+            pen += scaled.h_advance(id);
+            previous = Some((font, id));
+        }
+        (placed, pen)
+    }
+
     /// Width in pixels of `text` at `size` pixels.
     pub fn width(&self, text: &str, size: f32) -> f32 {
-        let scaled = self.font.as_scaled(PxScale::from(size));
-        let mut width = 0.0;
-        let mut previous: Option<GlyphId> = None;
-        for c in text.chars() {
-            let id = scaled.glyph_id(c);
-            if let Some(p) = previous {
-                width += scaled.kern(p, id);
-            }
-            width += scaled.h_advance(id);
-            previous = Some(id);
-        }
-        width
+        self.layout(text, size).1
     }
 
     /// Width in pixels of a row of spans whose normal text is `size` pixels.
@@ -155,13 +189,13 @@ impl Glyphs {
     }
 
     /// The atlas entry of glyph `id` at `size` pixels, rasterising it on first use.
-    fn glyph(&mut self, id: GlyphId, size: f32) -> Option<AtlasGlyph> {
+    fn glyph(&mut self, font: usize, id: GlyphId, size: f32) -> Option<AtlasGlyph> {
         // Sizes are keyed in quarter pixels; the glyph is rasterised at the keyed size.
-        let key = (id, (size * 4.0).round() as u32);
+        let key = (font, id, (size * 4.0).round() as u32);
         if let Some(g) = self.map.get(&key) {
             return Some(*g);
         }
-        let px = key.1 as f32 / 4.0;
+        let px = key.2 as f32 / 4.0;
         let scale = PxScale::from(px);
         // Synthetic bold: the outline is rasterised at four sub-pixel offsets (right and down by
         // `EMBOLDEN` of the size) and the coverages combined by maximum, which thickens every
@@ -170,8 +204,7 @@ impl Glyphs {
         let outlines: Vec<_> = [(0.0, 0.0), (shift, 0.0), (0.0, shift), (shift, shift)]
             .iter()
             .filter_map(|&(dx, dy)| {
-                self.font
-                    .outline_glyph(id.with_scale_and_position(scale, point(dx, dy)))
+                self.fonts[font].outline_glyph(id.with_scale_and_position(scale, point(dx, dy)))
             })
             .collect();
         let entry = if outlines.is_empty() {
@@ -334,22 +367,15 @@ impl TextList {
             } else {
                 baseline
             };
-            let font = glyphs.font.clone();
-            let scaled = font.as_scaled(PxScale::from(s));
-            let mut previous: Option<GlyphId> = None;
-            for c in span.text.chars() {
-                let id = scaled.glyph_id(c);
-                if let Some(p) = previous {
-                    pen += scaled.kern(p, id);
-                }
-                let advance = scaled.h_advance(id);
-                previous = Some(id);
-                if let Some(g) = glyphs.glyph(id, s)
+            let (placed, span_width) = glyphs.layout(span.text, s);
+            for (font, id, x) in placed {
+                let at = pen + x;
+                if let Some(g) = glyphs.glyph(font, id, s)
                     && g.size[0] > 0
                 {
                     self.instances.push(GlyphInstance {
                         pos: [
-                            pen.round() + g.offset[0] as f32,
+                            at.round() + g.offset[0] as f32,
                             base.round() + g.offset[1] as f32,
                         ],
                         size: [g.size[0] as f32, g.size[1] as f32],
@@ -359,8 +385,8 @@ impl TextList {
                         colour: colour.to_array(),
                     });
                 }
-                pen += advance;
             }
+            pen += span_width;
         }
         width
     }
@@ -557,6 +583,19 @@ mod tests {
         assert_eq!(std::mem::size_of::<GlyphInstance>(), 48);
         let offsets: Vec<u64> = GLYPH_ATTRIBUTES.iter().map(|a| a.offset).collect();
         assert_eq!(offsets, [0, 8, 16, 24, 32]);
+    }
+
+    #[test]
+    fn characters_the_main_font_lacks_come_from_the_fallback() {
+        let g = Glyphs::new().unwrap();
+        // Ubuntu Light has Greek and subscripts; the arrow comes from Hack.
+        assert_eq!(g.resolve('λ').0, 0);
+        assert_eq!(g.resolve('₀').0, 0);
+        assert_eq!(g.resolve('→').0, 1);
+        assert!(g.has_glyph('→'));
+        assert!(g.width("→", 20.0) > 5.0);
+        // Kerning and advances within one font are unchanged by the fallback.
+        assert_eq!(g.width("AV", 20.0), g.layout("AV", 20.0).1);
     }
 
     #[test]

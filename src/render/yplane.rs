@@ -2,9 +2,9 @@
 //! in their colours with their numbers, the selected one in a white rounded square (as in the
 //! paper). Shapes and text over a cached ground with the grid ([`PlotGround`]).
 
-use super::field_cache::FieldCache;
 use super::axes::{self, Axis, Mapping, TickFormat};
 use super::error::RenderError;
+use super::field_cache::FieldCache;
 use super::frame::{Anchor, Frame};
 use super::ground::PlotGround;
 use super::layout::{Panel, Rect};

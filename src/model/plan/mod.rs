@@ -369,8 +369,7 @@ fn timed(points: &[[f64; 2]], t0: f64, seconds: f64, out: &mut Vec<Keyframe>) {
 
 fn loop_scene(design: &Design, start: [f64; 2], from: usize, to: usize, plan: &LoopPlan) -> Scene {
     let name = point_name(plan.point.kind);
-    // Captions are drawn with the views' font (Ubuntu Light): it has the Greek letters and
-    // subscripts, not arrows.
+    // Captions are drawn with the views' fonts, which have the Greek letters and arrows.
     let symbol = match plan.point.kind {
         crate::model::singular::QuadrupleKind::Lambda0 => "λ₀",
         crate::model::singular::QuadrupleKind::LambdaPi => "λπ",
@@ -416,7 +415,7 @@ fn loop_scene(design: &Design, start: [f64; 2], from: usize, to: usize, plan: &L
         Caption {
             from: circle_from,
             to: circle_to,
-            text: format!("Encircling {symbol}: {a} becomes {b}, no singularity crossed"),
+            text: format!("Encircling {symbol}: {a} → {b}, no singularity crossed"),
         },
         Caption {
             from: circle_to,
