@@ -61,3 +61,41 @@ fn the_controls_are_drawn_in_their_panel() {
     // The same state renders to the same bytes.
     assert_eq!(rgba, r.render(&mut state, w, h).unwrap());
 }
+
+/// On a 1024 x 768 projector the controls stay inside their panel: every other panel shows
+/// exactly what it shows with no controls drawn at all.
+#[test]
+fn the_controls_stay_in_their_panel_on_a_small_screen() {
+    let mut r = app_renderer();
+    for (w, h) in [(1024, 768), (1280, 720)] {
+        let mut state = AppState::default();
+        state
+            .open_scene(&preset("encircle-lambda-pi").unwrap())
+            .unwrap();
+        let with_controls = r.render(&mut state, w, h).unwrap();
+        let mut layout = r.layout(&state, w, h);
+        let controls = layout.rect_of(rprpr::render::Panel::Controls).unwrap();
+        layout
+            .panels
+            .retain(|(p, _)| *p != rprpr::render::Panel::Controls);
+        let mut views_only = Vec::new();
+        r.offscreen
+            .render_into(&state.frame(), &layout, &mut views_only)
+            .unwrap();
+        let mut differing = 0;
+        for y in 0..h {
+            for x in 0..w {
+                // The panel's rounded, anti-aliased border may touch the next pixel.
+                let inside = x as f32 >= controls.x - 2.0
+                    && x as f32 <= controls.right() + 2.0
+                    && y as f32 >= controls.y - 2.0
+                    && y as f32 <= controls.bottom() + 2.0;
+                let i = ((y * w + x) * 4) as usize;
+                if !inside && with_controls[i..i + 3] != views_only[i..i + 3] {
+                    differing += 1;
+                }
+            }
+        }
+        assert_eq!(differing, 0, "{w}x{h}: the controls spill over {differing} pixels");
+    }
+}

@@ -38,7 +38,7 @@ pub fn plan_controls(ui: &mut egui::Ui, state: &mut AppState) {
     });
     let real = state.selected_is_real();
     let mut via = None;
-    ui.horizontal(|ui| {
+    ui.horizontal_wrapped(|ui| {
         if ui
             .add_enabled(real, egui::Button::new("Encircle"))
             .on_hover_text("A loop inside R4 around the quadruple point that swaps the modes")

@@ -86,6 +86,10 @@ pub fn show(ui: &mut egui::Ui, state: &mut AppState, rect: Rect, ppp: f32) -> Ve
         egui::pos2(rect.x / ppp, rect.y / ppp),
         egui::vec2(rect.w / ppp, rect.h / ppp),
     );
+    // A narrow panel (a 1024-pixel projector) gets shorter sliders, so that a slider row (label,
+    // slider, number box: the slider plus about 112 points) stays inside the panel.
+    let inner = area.width() - 24.0;
+    ctx.all_styles_mut(|style| style.spacing.slider_width = (inner - 112.0).clamp(60.0, 200.0));
     let builder = egui::UiBuilder::new()
         .max_rect(area)
         .layout(Layout::top_down(Align::Min));
@@ -208,7 +212,7 @@ fn play_pause(state: &mut AppState) {
 }
 
 fn menu_row(ui: &mut egui::Ui, state: &mut AppState, requests: &mut Vec<WindowRequest>) {
-    ui.horizontal(|ui| {
+    ui.horizontal_wrapped(|ui| {
         ui.menu_button("Presets", |ui| {
             for (name, description) in PRESETS {
                 let button = ui
@@ -322,7 +326,7 @@ fn recording_menu(ui: &mut egui::Ui, state: &mut AppState, requests: &mut Vec<Wi
 }
 
 fn tabs(ui: &mut egui::Ui, state: &mut AppState) {
-    ui.horizontal(|ui| {
+    ui.horizontal_wrapped(|ui| {
         for (tab, label) in [
             (Tab::Kinematics, "Kinematics"),
             (Tab::Geometry, "Geometry"),
@@ -395,7 +399,7 @@ fn kinematics_tab(ui: &mut egui::Ui, state: &mut AppState) {
         s.y.re,
         s.phi.re
     ));
-    ui.horizontal(|ui| {
+    ui.horizontal_wrapped(|ui| {
         ui.label("Show:");
         for i in 0..6 {
             let label = RichText::new(format!("{}", i + 1)).strong();
@@ -406,7 +410,7 @@ fn kinematics_tab(ui: &mut egui::Ui, state: &mut AppState) {
     });
     if let Some(name) = state.scene_name.clone() {
         ui.add_space(6.0);
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             ui.label(format!("Scene: {name}"));
             let label = if state.is_playing() {
                 "Stop"
