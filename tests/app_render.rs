@@ -96,6 +96,9 @@ fn the_controls_stay_in_their_panel_on_a_small_screen() {
                 }
             }
         }
-        assert_eq!(differing, 0, "{w}x{h}: the controls spill over {differing} pixels");
+        assert_eq!(
+            differing, 0,
+            "{w}x{h}: the controls spill over {differing} pixels"
+        );
     }
 }
