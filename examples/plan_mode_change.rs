@@ -2,7 +2,7 @@
 //! `cargo run --release --example plan_mode_change`.
 
 use rprpr::model::Design;
-use rprpr::model::plan::{self, Method, Via};
+use rprpr::plan::{self, Method, Via};
 
 fn main() {
     let cases = [

@@ -1,7 +1,8 @@
 //! rprpr: a visualizer and simulator of the 2RPR-PR planar parallel robot.
 //!
 //! The [`model`] is the CPU core (kinematics, singularities, tracking, dynamics); [`scene`]
-//! reads scene files and presets; [`render`] draws frames with wgpu; [`record`] writes
+//! reads scene files and presets; [`plan`] plans verified changes of assembly mode as scenes;
+//! [`render`] draws frames with wgpu; [`record`] writes
 //! animations (GIF, animated PNG, PNG folders, MP4); [`app`] is the application (state,
 //! window, offscreen frames); [`cli`] is the command line.
 
@@ -12,6 +13,7 @@
 pub mod app;
 pub mod cli;
 pub mod model;
+pub mod plan;
 pub mod record;
 pub mod render;
 pub mod scene;

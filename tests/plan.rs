@@ -7,10 +7,10 @@ mod common;
 use proptest::prelude::*;
 use rprpr::app::AppState;
 use rprpr::model::dynamics::{Dynamics, State, simulate};
-use rprpr::model::plan::{self, Method, PlanError, Via};
 use rprpr::model::singular::{self, real_count};
 use rprpr::model::tracking::Tracker;
 use rprpr::model::{Design, assembly, fk, ik};
+use rprpr::plan::{self, Method, PlanError, Via};
 use rprpr::scene::{self, Motion, Scene, Start};
 use std::process::Command;
 

@@ -2,7 +2,7 @@
 //! a goal mode and two buttons, with the planner's message or its reason for refusing.
 
 use super::state::AppState;
-use crate::model::plan::Via;
+use crate::plan::Via;
 use egui::RichText;
 
 /// What the controls remember between frames (kept in egui's memory).

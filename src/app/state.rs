@@ -772,15 +772,11 @@ impl AppState {
     }
 
     /// Plans a change from the shown assembly mode to real mode `to_mode` (1..=4) at the
-    /// current joints (see [`crate::model::plan`]), opens the verified scene and starts it: a
+    /// current joints (see [`crate::plan`]), opens the verified scene and starts it: a
     /// loop plays as a path, a crossing runs the dynamics. Returns what was planned, or why
     /// nothing could be.
-    pub fn plan_to(
-        &mut self,
-        to_mode: usize,
-        via: crate::model::plan::Via,
-    ) -> Result<String, String> {
-        use crate::model::plan::{self, Method};
+    pub fn plan_to(&mut self, to_mode: usize, via: crate::plan::Via) -> Result<String, String> {
+        use crate::plan::{self, Method};
         let s = self.solutions()[self.selected];
         if !s.real {
             return Err(

@@ -1,8 +1,8 @@
-//! `rprpr plan`: a verified change of assembly mode at a joint point (see `model::plan`).
+//! `rprpr plan`: a verified change of assembly mode at a joint point (see `plan`).
 
 use super::{CliError, CliResult, json};
 use crate::model::Design;
-use crate::model::plan::{self, Method, PlanError, Via};
+use crate::plan::{self, Method, PlanError, Via};
 use clap::{Args, ValueEnum};
 use serde_json::json;
 use std::path::PathBuf;

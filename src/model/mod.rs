@@ -10,7 +10,6 @@ pub mod design_map;
 pub mod dynamics;
 pub mod fk;
 pub mod ik;
-pub mod plan;
 pub mod quadruple;
 pub mod singular;
 pub mod tracking;
