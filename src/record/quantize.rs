@@ -12,7 +12,7 @@
 
 use quantette::deps::palette::Srgb;
 use quantette::{ImageRef, PaletteSize, Pipeline};
-use std::collections::HashMap;
+use rustc_hash::FxHashMap as HashMap;
 
 /// The palette entries a frame may use (index 255 is kept for "unchanged", transparency).
 pub const MAX_COLOURS: usize = 255;
@@ -38,7 +38,7 @@ fn key(c: [u8; 3]) -> u32 {
 
 /// Reduces `pixels` to at most [`MAX_COLOURS`] colours, deterministically.
 pub fn indexed(pixels: &[[u8; 3]]) -> Indexed {
-    let mut counts: HashMap<u32, u32> = HashMap::new();
+    let mut counts: HashMap<u32, u32> = HashMap::default();
     for &p in pixels {
         *counts.entry(key(p)).or_insert(0) += 1;
     }
