@@ -479,6 +479,25 @@ fn bad_requests_are_explained() {
         &["render", "--time", "1", "--out", out],
         "--time and --frame draw a scene",
     );
+    // A dynamic scene far in the future would take hours to simulate: refused at once.
+    fails_with(
+        &[
+            "render",
+            "--preset",
+            "singular-transition",
+            "--time",
+            "1e9",
+            "--out",
+            out,
+        ],
+        "0 to 3600 seconds",
+    );
+    fails_with(
+        &[
+            "render", "--preset", "crossing", "--time", "nan", "--out", out,
+        ],
+        "0 to 3600 seconds",
+    );
     fails_with(
         &[
             "render", "--preset", "crossing", "--time", "1", "--l1", "1", "--out", out,

@@ -297,9 +297,9 @@ fn run_scene_time(design: Option<Design>, a: &RenderArgs) -> CliResult {
         (None, Some(k)) => crate::record::frame_time(k, s.fps),
         (None, None) => 0.0,
     };
-    if !(t.is_finite() && t >= 0.0) {
+    if !(0.0..=3600.0).contains(&t) {
         return Err(CliError(format!(
-            "--time {t} must be a number of seconds from 0"
+            "--time {t} (or --frame N / fps) must be 0 to 3600 seconds, the longest a scene may last"
         )));
     }
     let mut state = super::record::scene_state(&scene, s.theme)?;
