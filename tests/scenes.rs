@@ -348,3 +348,19 @@ fn motion_defaults_follow_what_the_file_gives() {
         Motion::Dynamics
     );
 }
+
+/// The example scenes in `examples/scenes/` stay valid, script included.
+#[test]
+fn example_scenes_parse() {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/scenes");
+    let mut n = 0;
+    for entry in std::fs::read_dir(&dir).unwrap() {
+        let path = entry.unwrap().path();
+        if path.extension().is_some_and(|e| e == "toml") {
+            let scene = rprpr::scene::read(&path).unwrap_or_else(|e| panic!("{e}"));
+            assert!(scene.start_state().is_ok(), "{}", path.display());
+            n += 1;
+        }
+    }
+    assert!(n >= 1, "no example scenes found in {}", dir.display());
+}
