@@ -341,3 +341,34 @@ fn the_scripted_captions_and_camera_follow_the_scene_time() {
     assert!(s.camera.yaw > yaw0 + 0.3, "the camera did not turn");
     assert!(s.has_caption());
 }
+
+/// Turning the cylinder by hand during a scene with a scripted camera keeps the user's view:
+/// the script no longer moves the camera.
+#[test]
+fn the_user_takes_the_camera_from_the_script() {
+    let mut state = AppState::default();
+    state
+        .open_scene(&rprpr::scene::presets::preset("encircle-lambda-pi").unwrap())
+        .unwrap();
+    state.start_scene();
+    state.advance_to(2.0);
+    let layout = rprpr::app::frame::layout(&state, 1920, 1080);
+    let rect = layout.rect_of(Panel::Phi).unwrap();
+    let scene = rprpr::render::phi::scene_rect(rect, layout.pixels_per_point);
+    let corner = [scene.x + 3.0, scene.y + 3.0];
+    let mut pointer = Pointer::default();
+    pointer.press(&mut state, &layout, corner);
+    pointer.moved(&mut state, &layout, [corner[0] + 80.0, corner[1]]);
+    pointer.release();
+    let turned = state.camera;
+    state.advance_to(5.0);
+    assert_eq!(state.camera, turned, "the script moved the camera back");
+    // A new scene scripts its camera again.
+    state
+        .open_scene(&rprpr::scene::presets::preset("encircle-lambda-pi").unwrap())
+        .unwrap();
+    state.start_scene();
+    let start = state.camera;
+    state.advance_to(5.0);
+    assert_ne!(state.camera, start);
+}

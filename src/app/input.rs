@@ -142,6 +142,7 @@ impl Pointer {
             Drag::Orbit(last) => {
                 let (dx, dy) = (pos[0] - last[0], pos[1] - last[1]);
                 let speed = 0.01 / ppp.max(0.1);
+                state.take_camera();
                 state.camera.orbit(-dx * speed, dy * speed);
                 self.drag = Some(Drag::Orbit(pos));
                 state.mark_changed();
@@ -168,6 +169,7 @@ impl Pointer {
                 }
             }
             Panel::Phi => {
+                state.take_camera();
                 state.camera.zoom_by(1.0 / factor as f32);
                 state.mark_changed();
             }

@@ -147,6 +147,8 @@ pub struct AppState {
     animation: Option<Animation>,
     /// The window's screen recording, as the controls show it.
     pub recording: RecordingStatus,
+    /// Whether the scene's camera keys drive the camera (until the user orbits or zooms).
+    camera_scripted: bool,
     /// The loaded scene's duration, s.
     scene_duration: Option<f64>,
     undo: Vec<Snapshot>,
@@ -191,6 +193,7 @@ impl AppState {
             scene_name: None,
             animation: None,
             recording: RecordingStatus::default(),
+            camera_scripted: false,
             scene_duration: None,
             undo: Vec::new(),
             revision: 0,
@@ -479,6 +482,12 @@ impl AppState {
         }
     }
 
+    /// The user turned or zoomed the cylinder: from now on the camera is theirs, and the
+    /// scene's camera keys no longer move it.
+    pub fn take_camera(&mut self) {
+        self.camera_scripted = false;
+    }
+
     /// What each view shows.
     pub fn ranges(&self) -> ViewRanges {
         self.ranges
@@ -522,6 +531,7 @@ impl AppState {
         self.scene_reference = Some(scene.reference.clone());
         self.scene_name = Some(scene.name.clone());
         self.animation = Some(scene.animation.clone());
+        self.camera_scripted = !scene.animation.camera.is_empty();
         self.scene_duration = Some(scene.duration);
         self.caption = None;
         self.apply_script(0.0);
@@ -567,6 +577,9 @@ impl AppState {
         };
         if !a.captions.is_empty() {
             self.caption = a.caption_at(t);
+        }
+        if !self.camera_scripted {
+            return;
         }
         if let Some([yaw, pitch, zoom]) = a.camera_at(t) {
             self.camera = CylinderCamera {

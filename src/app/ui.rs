@@ -268,6 +268,7 @@ fn menu_row(ui: &mut egui::Ui, state: &mut AppState, requests: &mut Vec<WindowRe
                 state.clear_trail();
             }
             if ui.button("Reset the cylinder view").clicked() {
+                state.take_camera();
                 state.camera = Default::default();
                 state.mark_changed();
             }
