@@ -372,3 +372,22 @@ fn the_user_takes_the_camera_from_the_script() {
     state.advance_to(5.0);
     assert_ne!(state.camera, start);
 }
+
+/// The shown solution's assembly-mode number follows the canonical order at the current
+/// joints, also after a loop has permuted the tracked solutions.
+#[test]
+fn the_shown_mode_is_counted_at_the_current_joints() {
+    let mut state = AppState::default();
+    state
+        .open_scene(&rprpr::scene::presets::preset("encircle-lambda-pi").unwrap())
+        .unwrap();
+    assert_eq!(state.shown_mode(), Some(1));
+    state.select(3);
+    assert_eq!(state.shown_mode(), Some(4));
+    // Around lambda_pi the tracked solution 4 ends as AM1 (loop u swaps AM1 and AM4).
+    state.start_scene();
+    state.advance_to(100.0);
+    assert_eq!(state.shown_mode(), Some(1));
+    state.select(4);
+    assert_eq!(state.shown_mode(), None, "solution 5 is complex");
+}

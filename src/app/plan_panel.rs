@@ -27,8 +27,12 @@ pub fn plan_controls(ui: &mut egui::Ui, state: &mut AppState) {
     let mut memo: PlanUi = ui.data_mut(|d| d.get_temp_mut_or_default::<PlanUi>(id).clone());
     ui.add_space(6.0);
     ui.label(RichText::new("Plan a mode change").strong());
-    ui.horizontal(|ui| {
-        egui::ComboBox::from_label("To mode")
+    ui.horizontal_wrapped(|ui| {
+        match state.shown_mode() {
+            Some(m) => ui.label(format!("From AM{m} (shown)")),
+            None => ui.label("From: (complex)"),
+        };
+        egui::ComboBox::from_label("to")
             .selected_text(format!("AM{}", memo.to))
             .show_ui(ui, |ui| {
                 for m in 1..=4 {

@@ -784,6 +784,23 @@ impl AppState {
         self.touch();
     }
 
+    /// The shown solution's assembly-mode number, 1 to 4 among the real solutions in canonical
+    /// order at the current joints (as a scene's `[start] mode` counts); `None` when it is
+    /// complex.
+    pub fn shown_mode(&self) -> Option<usize> {
+        let s = self.solutions()[self.selected];
+        if !s.real {
+            return None;
+        }
+        let [l1, l2] = self.joints();
+        let canonical = crate::model::fk::solve(&self.design, l1, l2).solutions;
+        let k = assembly::nearest(&canonical, s.y.re, s.phi.re);
+        crate::plan::real_indices(&canonical)
+            .iter()
+            .position(|&i| i == k)
+            .map(|m| m + 1)
+    }
+
     /// Plans a change from the shown assembly mode to real mode `to_mode` (1..=4) at the
     /// current joints (see [`crate::plan`]), opens the verified scene and starts it: a
     /// loop plays as a path, a crossing runs the dynamics. Returns what was planned, or why
@@ -798,12 +815,8 @@ impl AppState {
             );
         }
         let [l1, l2] = self.joints();
-        let canonical = crate::model::fk::solve(&self.design, l1, l2).solutions;
-        let k = assembly::nearest(&canonical, s.y.re, s.phi.re);
-        let from = plan::real_indices(&canonical)
-            .iter()
-            .position(|&i| i == k)
-            .map(|m| m + 1)
+        let from = self
+            .shown_mode()
             .ok_or("the shown solution is not one of the real assembly modes here")?;
         let planned =
             plan::plan(&self.design, [l1, l2], from, to_mode, via).map_err(|e| e.to_string())?;
