@@ -29,10 +29,10 @@ pub fn plan_controls(ui: &mut egui::Ui, state: &mut AppState) {
     ui.label(RichText::new("Plan a mode change").strong());
     ui.horizontal_wrapped(|ui| {
         match state.shown_mode() {
-            Some(m) => ui.label(format!("From AM{m} (shown)")),
-            None => ui.label("From: (complex)"),
+            Some(m) => ui.label(format!("From AM{m} (shown) to")),
+            None => ui.label("From the shown mode to"),
         };
-        egui::ComboBox::from_label("to")
+        egui::ComboBox::from_id_salt("rprpr-plan-to")
             .selected_text(format!("AM{}", memo.to))
             .show_ui(ui, |ui| {
                 for m in 1..=4 {
