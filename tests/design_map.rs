@@ -317,6 +317,31 @@ fn snapshot_design_map_dark() {
     );
 }
 
+/// The light theme (a bright lecture hall): the snapshot, and text darker than its ground.
+#[test]
+fn snapshot_design_map_light() {
+    let (w, h) = (800, 500);
+    let mut frame = paper_map_frame();
+    frame.theme = rprpr::render::Theme::Light;
+    let layout = Layout::single(Panel::DesignMap, w, h);
+    let pixels = renderer().render(&frame, &layout).expect("render");
+    check_snapshot("design_map_paper_light", w, h, &pixels);
+    // The panel's ground is light and the title's glyphs are dark.
+    let ground = pixel(&pixels, w, 4, h - 4);
+    assert!(ground.iter().all(|&v| v > 200), "ground {ground:?}");
+    let darkest = (8..40)
+        .flat_map(|y| (8..200).map(move |x| (x, y)))
+        .map(|(x, y)| {
+            pixel(&pixels, w, x, y)
+                .iter()
+                .map(|&v| v as u32)
+                .sum::<u32>()
+        })
+        .min()
+        .unwrap();
+    assert!(darkest < 200, "no dark title text: darkest sum {darkest}");
+}
+
 #[test]
 fn cli_errors_are_clear() {
     let dir = temp_dir("errors");
