@@ -597,3 +597,23 @@ fn app_plan_to_runs_the_planned_change_to_the_end() {
     state.select(complex);
     assert!(state.plan_to(2, Via::Any).unwrap_err().contains("complex"));
 }
+
+/// The window plans on a thread: a request taken from the state, planned elsewhere, then
+/// applied, starts the same verified motion as `plan_to`.
+#[test]
+fn a_plan_made_on_another_thread_starts_when_applied() {
+    let mut state = AppState::new(PAPER);
+    state.set_joints(1.2, 0.5);
+    let request = state
+        .plan_request(2, Via::Cross)
+        .expect("a real mode is shown");
+    assert_eq!((request.from, request.to), (1, 2));
+    let planned = std::thread::spawn(move || request.plan()).join().unwrap();
+    let message = state.apply_plan(planned).expect("planned");
+    assert!(message.contains("AM2"), "{message}");
+    assert!(state.is_running(), "the crossing's dynamics run");
+    // A refusal comes back as the planner's reason.
+    let request = state.plan_request(1, Via::Encircle).unwrap();
+    let refused = state.apply_plan(request.plan());
+    assert!(refused.is_err());
+}

@@ -1,15 +1,23 @@
-//! Controls that plan a change of assembly mode from the shown one ([`AppState::plan_to`]):
-//! a goal mode and two buttons, with the planner's message or its reason for refusing.
+//! Controls that plan a change of assembly mode from the shown one: a goal mode and two
+//! buttons, with the planner's message or its reason for refusing. The planning runs on a
+//! thread of its own ([`AppState::plan_request`], then [`AppState::apply_plan`]), so the
+//! window never freezes while a crossing is searched for (a few tenths of a second).
 
 use super::state::AppState;
-use crate::plan::Via;
+use crate::plan::{Plan, PlanError, Via};
 use egui::RichText;
+use std::sync::{Arc, Mutex};
+
+/// Where the planning thread leaves its result.
+type Slot = Arc<Mutex<Option<Result<Plan, PlanError>>>>;
 
 /// What the controls remember between frames (kept in egui's memory).
 #[derive(Debug, Clone)]
 struct PlanUi {
     to: usize,
     message: Option<(bool, String)>,
+    /// The plan being computed, if any.
+    pending: Option<Slot>,
 }
 
 impl Default for PlanUi {
@@ -17,13 +25,43 @@ impl Default for PlanUi {
         PlanUi {
             to: 2,
             message: None,
+            pending: None,
         }
     }
 }
 
-/// "To mode" 1..4, "Encircle" and "Cross the singularity", and the outcome.
+/// Where the controls keep their memory.
+fn memory_id() -> egui::Id {
+    egui::Id::unique("rprpr-plan-controls")
+}
+
+/// Starts a plan that has finished on its thread; while one is still being computed, keeps
+/// the window drawing. Called every frame, whichever tab is shown.
+pub fn poll_pending(ctx: &egui::Context, state: &mut AppState) {
+    let id = memory_id();
+    let Some(mut memo) = ctx.data(|d| d.get_temp::<PlanUi>(id)) else {
+        return;
+    };
+    let Some(slot) = memo.pending.clone() else {
+        return;
+    };
+    let done = slot.lock().ok().and_then(|mut r| r.take());
+    match done {
+        Some(result) => {
+            memo.pending = None;
+            memo.message = Some(match state.apply_plan(result) {
+                Ok(m) => (true, m),
+                Err(e) => (false, e),
+            });
+            ctx.data_mut(|d| d.insert_temp(id, memo));
+        }
+        None => ctx.request_repaint(),
+    }
+}
+
+/// "From AMk (shown) to" a goal mode, "Encircle" and "Cross the singularity", and the outcome.
 pub fn plan_controls(ui: &mut egui::Ui, state: &mut AppState) {
-    let id = egui::Id::unique("rprpr-plan-controls");
+    let id = memory_id();
     let mut memo: PlanUi = ui.data_mut(|d| d.get_temp_mut_or_default::<PlanUi>(id).clone());
     ui.add_space(6.0);
     ui.label(RichText::new("Plan a mode change").strong());
@@ -40,7 +78,7 @@ pub fn plan_controls(ui: &mut egui::Ui, state: &mut AppState) {
                 }
             });
     });
-    let real = state.selected_is_real();
+    let real = state.selected_is_real() && memo.pending.is_none();
     let mut via = None;
     ui.horizontal_wrapped(|ui| {
         if ui
@@ -59,10 +97,22 @@ pub fn plan_controls(ui: &mut egui::Ui, state: &mut AppState) {
         }
     });
     if let Some(via) = via {
-        memo.message = Some(match state.plan_to(memo.to, via) {
-            Ok(m) => (true, m),
-            Err(e) => (false, e),
-        });
+        match state.plan_request(memo.to, via) {
+            Ok(request) => {
+                let slot: Slot = Arc::new(Mutex::new(None));
+                let out = slot.clone();
+                std::thread::spawn(move || {
+                    let result = request.plan();
+                    if let Ok(mut r) = out.lock() {
+                        *r = Some(result);
+                    }
+                });
+                memo.pending = Some(slot);
+                memo.message = Some((true, "planning ...".into()));
+                ui.ctx().request_repaint();
+            }
+            Err(e) => memo.message = Some((false, e)),
+        }
     }
     match &memo.message {
         Some((true, m)) => {

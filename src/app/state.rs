@@ -109,6 +109,29 @@ pub struct RecordingStatus {
     pub message: Option<String>,
 }
 
+/// A planning job: everything [`crate::plan::plan`] needs, taken from the state, so that it
+/// can run away from the window's thread.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PlanRequest {
+    /// The robot.
+    pub design: Design,
+    /// The joint point planned from.
+    pub start: [f64; 2],
+    /// The shown mode, 1..=4.
+    pub from: usize,
+    /// The goal mode, 1..=4.
+    pub to: usize,
+    /// A loop, a crossing, or either.
+    pub via: crate::plan::Via,
+}
+
+impl PlanRequest {
+    /// Plans it (a loop takes milliseconds, a crossing a few tenths of a second).
+    pub fn plan(&self) -> Result<crate::plan::Plan, crate::plan::PlanError> {
+        crate::plan::plan(&self.design, self.start, self.from, self.to, self.via)
+    }
+}
+
 /// Everything the application shows and every change a user can make.
 #[derive(Debug, Clone)]
 pub struct AppState {
@@ -801,40 +824,63 @@ impl AppState {
             .map(|m| m + 1)
     }
 
-    /// Plans a change from the shown assembly mode to real mode `to_mode` (1..=4) at the
-    /// current joints (see [`crate::plan`]), opens the verified scene and starts it: a
-    /// loop plays as a path, a crossing runs the dynamics. Returns what was planned, or why
-    /// nothing could be.
-    pub fn plan_to(&mut self, to_mode: usize, via: crate::plan::Via) -> Result<String, String> {
-        use crate::plan::{self, Method};
-        let s = self.solutions()[self.selected];
-        if !s.real {
+    /// What planning from the shown assembly mode to real mode `to_mode` (1..=4) at the
+    /// current joints needs, or why it cannot start (the shown solution is complex). The
+    /// planning itself ([`PlanRequest::plan`]) may run on another thread.
+    pub fn plan_request(
+        &self,
+        to_mode: usize,
+        via: crate::plan::Via,
+    ) -> Result<PlanRequest, String> {
+        if !self.selected_is_real() {
             return Err(
                 "the shown solution is complex: show a real assembly mode (1 to 4) to plan from"
                     .into(),
             );
         }
-        let [l1, l2] = self.joints();
         let from = self
             .shown_mode()
             .ok_or("the shown solution is not one of the real assembly modes here")?;
-        let planned =
-            plan::plan(&self.design, [l1, l2], from, to_mode, via).map_err(|e| e.to_string())?;
+        Ok(PlanRequest {
+            design: self.design,
+            start: self.joints(),
+            from,
+            to: to_mode,
+            via,
+        })
+    }
+
+    /// Opens a verified plan's scene and starts it: a loop plays as a path, a crossing runs
+    /// the dynamics. Returns what was planned, or why nothing could be.
+    pub fn apply_plan(
+        &mut self,
+        planned: Result<crate::plan::Plan, crate::plan::PlanError>,
+    ) -> Result<String, String> {
+        use crate::plan::{self, Method};
+        let planned = planned.map_err(|e| e.to_string())?;
         self.open_scene(&planned.scene).map_err(|e| e.to_string())?;
-        let (a, b) = (plan::mode_name(from), plan::mode_name(to_mode));
+        let (a, b) = (plan::mode_name(planned.from), plan::mode_name(planned.to));
         Ok(match &planned.method {
             Method::Loop(l) => {
                 self.play_path();
                 format!(
-                    "{a} -> {b}: encircling {} (loop verified by the tracker)",
+                    "{a} → {b}: encircling {} (loop verified by the tracker)",
                     plan::point_name(l.point.kind)
                 )
             }
             Method::Cross(_) => {
                 self.run();
-                format!("{a} -> {b}: crossing the singularity (verified by simulation)")
+                format!("{a} → {b}: crossing the singularity (verified by simulation)")
             }
         })
+    }
+
+    /// Plans a change from the shown assembly mode to real mode `to_mode` (1..=4) at the
+    /// current joints (see [`crate::plan`]) and starts it, all at once:
+    /// [`AppState::plan_request`], [`PlanRequest::plan`], [`AppState::apply_plan`].
+    pub fn plan_to(&mut self, to_mode: usize, via: crate::plan::Via) -> Result<String, String> {
+        let request = self.plan_request(to_mode, via)?;
+        self.apply_plan(request.plan())
     }
 
     /// The picture of this state.

@@ -81,6 +81,7 @@ pub fn show(ui: &mut egui::Ui, state: &mut AppState, rect: Rect, ppp: f32) -> Ve
     let ctx = ui.ctx().clone();
     apply_style(&ctx, state.theme);
     let mut requests = Vec::new();
+    super::plan_panel::poll_pending(&ctx, state);
     shortcuts(&ctx, state, &mut requests);
     let area = egui::Rect::from_min_size(
         egui::pos2(rect.x / ppp, rect.y / ppp),
