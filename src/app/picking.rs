@@ -2,7 +2,6 @@
 //! panel's data plane, using the same plot areas and ranges the views draw with.
 
 use crate::render::axes::{self, Mapping};
-use crate::render::frame::Anchor;
 use crate::render::{Frame, Layout, Panel, Range2, Rect, joint};
 use std::f64::consts::PI;
 
@@ -46,14 +45,7 @@ pub fn task_mapping(frame: &Frame, panel: Rect, ppp: f32) -> Mapping {
 
 /// The complex y plane's mapping.
 pub fn y_plane_mapping(frame: &Frame, panel: Rect, ppp: f32) -> Mapping {
-    let plot = axes::plot_area(panel, ppp);
-    let r = frame.ranges.y_plane;
-    let range = if r.equal_aspect {
-        r.range.fit_aspect(plot.w, plot.h, Anchor::Centre)
-    } else {
-        r.range
-    };
-    Mapping { rect: plot, range }
+    crate::render::yplane::mapping(frame, panel, ppp)
 }
 
 /// Whether `pos` lies in the plot area (not the margins) of `mapping`.

@@ -230,23 +230,9 @@ fn render_view(
         equal_aspect: a.range.is_none(),
     };
     let mut r = OffscreenRenderer::new(BackendPreference::from_env().unwrap_or_default())?;
-    let max = r.gpu.max_texture_side();
-    if width > max || height > max {
-        return Err(CliError(format!(
-            "--size {width}x{height}: this device ({}) allows at most {max} pixels a side",
-            r.gpu.adapter_info.name
-        )));
-    }
+    super::render::check_device_size(&r.gpu, width, height)?;
     let pixels = r.render(&frame, &Layout::single(Panel::DesignMap, width, height))?;
-    image::save_buffer_with_format(
-        &a.out,
-        &pixels,
-        width,
-        height,
-        image::ExtendedColorType::Rgba8,
-        image::ImageFormat::Png,
-    )
-    .map_err(|e| CliError(format!("cannot write {}: {e}", a.out.display())))?;
+    super::render::save_png(&a.out, &pixels, width, height)?;
     Ok(())
 }
 

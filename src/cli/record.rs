@@ -166,13 +166,7 @@ pub fn run(design: Option<Design>, a: RecordArgs) -> CliResult {
     if a.verbose {
         eprintln!("adapter: {}", renderer.offscreen.gpu.describe());
     }
-    let max = renderer.offscreen.gpu.max_texture_side();
-    if s.width > max || s.height > max {
-        return Err(CliError(format!(
-            "--size {}x{}: this device allows at most {max} pixels a side",
-            s.width, s.height
-        )));
-    }
+    super::render::check_device_size(&renderer.offscreen.gpu, s.width, s.height)?;
     let frames = record::frame_count(s.duration, s.fps);
     let mut sink = record::open(&a.out, format, s.width, s.height, s.fps, frames)?;
     let bar = progress(frames, a.quiet || a.json);

@@ -6,8 +6,8 @@ use super::{CliError, CliResult, json, load_scene};
 use crate::model::dynamics::{Dynamics, simulate};
 use crate::model::{Design, fk, ik};
 use crate::render::{
-    BackendPreference, BareColours, Frame, Layout, OffscreenRenderer, Panel, Range2, Theme,
-    ViewRange, frame,
+    BackendPreference, BareColours, Frame, GpuContext, Layout, OffscreenRenderer, Panel, Range2,
+    Theme, ViewRange, frame,
 };
 use clap::{Args, ValueEnum};
 use serde_json::json;
@@ -162,24 +162,10 @@ pub fn run(design: Option<Design>, a: RenderArgs) -> CliResult {
     if a.verbose {
         eprintln!("adapter: {}", r.gpu.describe());
     }
-    let max = r.gpu.max_texture_side();
-    if width > max || height > max {
-        return Err(CliError(format!(
-            "--size {width}x{height}: this device ({}) allows at most {max} pixels a side",
-            r.gpu.adapter_info.name
-        )));
-    }
+    check_device_size(&r.gpu, width, height)?;
     let mut pixels = Vec::new();
     r.render_into(&frame, &layout, &mut pixels)?;
-    image::save_buffer_with_format(
-        &a.out,
-        &pixels,
-        width,
-        height,
-        image::ExtendedColorType::Rgba8,
-        image::ImageFormat::Png,
-    )
-    .map_err(|e| CliError(format!("cannot write {}: {e}", a.out.display())))?;
+    save_png(&a.out, &pixels, width, height)?;
 
     let Some(n) = a.frames else {
         if a.verbose {
@@ -313,19 +299,26 @@ fn run_scene_time(design: Option<Design>, a: &RenderArgs) -> CliResult {
     if a.verbose {
         eprintln!("adapter: {}", r.offscreen.gpu.describe());
     }
-    let max = r.offscreen.gpu.max_texture_side();
-    if s.width > max || s.height > max {
-        return Err(CliError(format!(
-            "--size {}x{}: this device allows at most {max} pixels a side",
-            s.width, s.height
-        )));
-    }
+    check_device_size(&r.offscreen.gpu, s.width, s.height)?;
     let mut pixels = Vec::new();
     r.render_choice_into(&mut state, &s.choice, s.width, s.height, &mut pixels)?;
     save_png(&a.out, &pixels, s.width, s.height)
 }
 
-fn save_png(path: &Path, pixels: &[u8], width: u32, height: u32) -> CliResult {
+/// Fails when this device cannot draw a `width` x `height` picture.
+pub(super) fn check_device_size(gpu: &GpuContext, width: u32, height: u32) -> CliResult {
+    let max = gpu.max_texture_side();
+    if width > max || height > max {
+        return Err(CliError(format!(
+            "--size {width}x{height}: this device ({}) allows at most {max} pixels a side",
+            gpu.adapter_info.name
+        )));
+    }
+    Ok(())
+}
+
+/// Writes tightly packed RGBA8 pixels as a PNG file.
+pub(super) fn save_png(path: &Path, pixels: &[u8], width: u32, height: u32) -> CliResult {
     image::save_buffer_with_format(
         path,
         pixels,
@@ -491,23 +484,10 @@ fn run_full_frame(design: Option<Design>, a: &RenderArgs) -> CliResult {
     if a.verbose {
         eprintln!("adapter: {}", r.offscreen.gpu.describe());
     }
-    let max = r.offscreen.gpu.max_texture_side();
-    if width > max || height > max {
-        return Err(CliError(format!(
-            "--size {width}x{height}: this device allows at most {max} pixels a side"
-        )));
-    }
+    check_device_size(&r.offscreen.gpu, width, height)?;
     let mut pixels = Vec::new();
     r.render_into(&mut state, width, height, &mut pixels)?;
-    image::save_buffer_with_format(
-        &a.out,
-        &pixels,
-        width,
-        height,
-        image::ExtendedColorType::Rgba8,
-        image::ImageFormat::Png,
-    )
-    .map_err(|e| CliError(format!("cannot write {}: {e}", a.out.display())))?;
+    save_png(&a.out, &pixels, width, height)?;
     let Some(n) = a.frames else {
         return Ok(());
     };

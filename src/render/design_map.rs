@@ -161,10 +161,10 @@ pub fn mapping(frame: &Frame, viewport: Rect, ppp: f32) -> Mapping {
 /// The part of the `(a1, a2)` plane shown in a plot of the given size.
 pub fn shown_range(frame: &Frame, plot: Rect) -> Range2 {
     let r = frame.ranges.design_map;
-    if r.equal_aspect && frame.bare.is_none() {
-        r.range.fit_aspect(plot.w, plot.h, Anchor::Centre)
-    } else {
-        r.range
+    match frame.bare {
+        // The bare field covers exactly the range, pixel for pixel.
+        Some(_) => r.range,
+        None => r.shown(plot.w, plot.h, Anchor::Centre),
     }
 }
 

@@ -99,6 +99,18 @@ pub struct ViewRange {
     pub equal_aspect: bool,
 }
 
+impl ViewRange {
+    /// The rectangle shown on a `width_px` x `height_px` plot: `range`, grown to equal aspect
+    /// (see [`Range2::fit_aspect`]) when `equal_aspect` asks for it.
+    pub fn shown(&self, width_px: f32, height_px: f32, anchor: Anchor) -> Range2 {
+        if self.equal_aspect {
+            self.range.fit_aspect(width_px, height_px, anchor)
+        } else {
+            self.range
+        }
+    }
+}
+
 /// What each view shows of its plane.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ViewRanges {

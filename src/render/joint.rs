@@ -69,10 +69,10 @@ impl JointView {
 /// The part of the joint plane shown in a plot of the given size.
 pub fn shown_range(frame: &Frame, plot: Rect) -> Range2 {
     let r = frame.ranges.joint;
-    if r.equal_aspect && frame.bare.is_none() {
-        r.range.fit_aspect(plot.w, plot.h, Anchor::Min)
-    } else {
-        r.range
+    match frame.bare {
+        // The bare field covers exactly the range, pixel for pixel.
+        Some(_) => r.range,
+        None => r.shown(plot.w, plot.h, Anchor::Min),
     }
 }
 

@@ -34,6 +34,13 @@ impl YPlaneView {
     }
 }
 
+/// Where the complex y plane is drawn in a panel, and which part of it is shown.
+pub fn mapping(frame: &Frame, panel: Rect, ppp: f32) -> Mapping {
+    let plot = axes::plot_area(panel, ppp);
+    let range = frame.ranges.y_plane.shown(plot.w, plot.h, Anchor::Centre);
+    Mapping { rect: plot, range }
+}
+
 impl View for YPlaneView {
     fn panel(&self) -> Panel {
         Panel::YPlane
@@ -47,14 +54,8 @@ impl View for YPlaneView {
     ) -> Result<(), RenderError> {
         let p = cx.palette;
         let ppp = cx.ppp;
-        let plot = axes::plot_area(viewport, ppp);
-        let r = frame.ranges.y_plane;
-        let range = if r.equal_aspect {
-            r.range.fit_aspect(plot.w, plot.h, Anchor::Centre)
-        } else {
-            r.range
-        };
-        let map = Mapping { rect: plot, range };
+        let map = mapping(frame, viewport, ppp);
+        let (plot, range) = (map.rect, map.range);
         self.ground.prepare(
             cx,
             &map,
