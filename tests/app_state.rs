@@ -310,6 +310,11 @@ fn the_state_at_a_time_does_not_depend_on_how_it_was_reached() {
                 assert_eq!(a[i].phi, b[i].phi, "{name} at {t}: solution {i}");
             }
             assert_eq!(jump.selected(), frames.selected(), "{name} at {t}");
+            assert_eq!(
+                jump.frame().trail,
+                frames.frame().trail,
+                "{name} at {t}: the trail"
+            );
             assert_eq!(jump.caption, frames.caption, "{name} at {t}");
             assert_eq!(jump.camera, frames.camera, "{name} at {t}");
             assert_eq!(

@@ -50,6 +50,8 @@ struct Simulation {
     time: f64,
     /// Pose shown, at `time`.
     pose: State,
+    /// The tracker, moved through the joint lengths of the grid's samples only.
+    base: Tracker,
 }
 
 /// A kinematic scene being played back: the joints follow the scene's reference path in time.
@@ -63,8 +65,6 @@ struct Playback {
     duration: f64,
     base: Tracker,
     grid: u64,
-    /// The trail as it was when playback began; the grid points are added to it.
-    trail: Vec<[f64; 2]>,
 }
 
 /// The largest grid index `k` with `k * SAMPLE_INTERVAL <= t`.
@@ -634,7 +634,6 @@ impl AppState {
             duration,
             base: self.tracker.clone(),
             grid: 0,
-            trail: self.trail.clone(),
         });
         self.apply_script(0.0);
         self.touch();
@@ -719,6 +718,7 @@ impl AppState {
             start,
             time: 0.0,
             pose: start,
+            base: self.tracker.clone(),
         });
         self.apply_script(0.0);
         true
@@ -745,64 +745,65 @@ impl AppState {
         if !t.is_finite() {
             return;
         }
+        // Both motions move a base tracker through grid points only, and the trail gets those
+        // points only; the joints shown at `t` come from a copy moved on from there (the frame
+        // adds them to the trail). So nothing here depends on how `t` was reached.
+        let mut grid_points = Vec::new();
         if let Some(p) = &mut self.playback {
             let t = t.clamp(p.time, p.duration);
             p.time = t;
-            // The base tracker steps along the grid only.
             let target = grid_index(t);
             while p.grid < target {
                 p.grid += 1;
                 if let Some([l1, l2]) = p.reference.at(grid_time(p.grid)) {
                     p.base.move_to(l1, l2);
-                    p.trail.push([l1, l2]);
+                    grid_points.push([l1, l2]);
                 }
-            }
-            if p.trail.len() > TRAIL_LENGTH {
-                p.trail.drain(..TRAIL_LENGTH / 4);
             }
             let mut shown = p.base.clone();
             if let Some([l1, l2]) = p.reference.at(t) {
                 shown.move_to(l1, l2);
             }
-            let done = t >= p.duration;
-            self.tracker = shown;
-            self.trail = p.trail.clone();
-            let joints = self.tracker.joints();
-            self.push_trail(joints);
-            if done {
+            if t >= p.duration {
                 self.playback = None;
             }
-            self.apply_script(t);
-            self.touch();
+            self.tracker = shown;
+        } else if let Some(sim) = &mut self.simulation {
+            if t <= sim.time {
+                return;
+            }
+            sim.integrator.dynamics.params = self.params;
+            // The integrator steps along the sample grid, recording a sample at each point.
+            let target = grid_index(t);
+            while sim.grid < target {
+                sim.grid += 1;
+                sim.integrator.advance_to(grid_time(sim.grid));
+                let sample = sim.integrator.sample();
+                sim.base.move_to(sample.l1, sample.l2);
+                grid_points.push([sample.l1, sample.l2]);
+                sim.samples.push(sample);
+            }
+            if sim.samples.len() > MAX_SAMPLES {
+                sim.samples.drain(..MAX_SAMPLES / 10);
+            }
+            let mut shown = sim.integrator.clone();
+            shown.advance_to(t);
+            let pose = shown.state();
+            sim.time = t;
+            sim.pose = pose;
+            let (l1, l2) = ik::inverse(&self.design, pose.y, pose.phi);
+            let mut tracker = sim.base.clone();
+            tracker.move_to(l1, l2);
+            // Through a singularity the tracker's continuation is arbitrary; the robot's own
+            // pose says which solution it is in.
+            self.selected = assembly::nearest(tracker.solutions(), pose.y, pose.phi);
+            self.tracker = tracker;
+        } else {
             return;
         }
-        let Some(sim) = &mut self.simulation else {
-            return;
-        };
-        if t <= sim.time {
-            return;
+        for point in grid_points {
+            self.push_trail(point);
         }
-        sim.integrator.dynamics.params = self.params;
-        // The integrator steps along the sample grid, recording a sample at each point.
-        let target = grid_index(t);
-        while sim.grid < target {
-            sim.grid += 1;
-            sim.integrator.advance_to(grid_time(sim.grid));
-            sim.samples.push(sim.integrator.sample());
-        }
-        if sim.samples.len() > MAX_SAMPLES {
-            sim.samples.drain(..MAX_SAMPLES / 10);
-        }
-        let mut shown = sim.integrator.clone();
-        shown.advance_to(t);
-        let pose = shown.state();
-        sim.time = t;
-        sim.pose = pose;
-        let (l1, l2) = ik::inverse(&self.design, pose.y, pose.phi);
-        self.move_joints(l1, l2);
-        // Through a singularity the tracker's continuation is arbitrary; the robot's own pose
-        // says which solution it is in.
-        self.selected = assembly::nearest(self.tracker.solutions(), pose.y, pose.phi);
         self.apply_script(t);
         self.touch();
     }
@@ -888,6 +889,12 @@ impl AppState {
         let mut frame = Frame::with_solutions(self.design, self.joints(), *self.solutions());
         frame.selected = self.selected;
         frame.trail = self.trail.clone();
+        // While a scene plays, the trail holds the grid points passed; end it where the joints
+        // are now.
+        let joints = self.joints();
+        if frame.trail.last() != Some(&joints) {
+            frame.trail.push(joints);
+        }
         frame.ranges = self.ranges;
         frame.theme = self.theme;
         frame.camera = self.camera;
