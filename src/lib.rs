@@ -12,6 +12,7 @@
 
 pub mod app;
 pub mod cli;
+pub mod logging;
 pub mod model;
 pub mod plan;
 pub mod record;

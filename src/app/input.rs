@@ -5,6 +5,7 @@
 use super::picking;
 use super::state::{AppState, Tab};
 use crate::render::{Layout, Panel, phi, robot};
+use egui::CursorIcon;
 
 /// Radius, in points, within which a click picks a solution marker.
 const PICK_RADIUS: f32 = 14.0;
@@ -147,6 +148,66 @@ impl Pointer {
                 self.drag = Some(Drag::Orbit(pos));
                 state.mark_changed();
             }
+        }
+    }
+
+    /// The mouse cursor over the views at `pos`: what a press there would do (a hand over the
+    /// draggable joint point and base joints, a crosshair where a click sets joints, a pose or
+    /// a design, a pointing hand over a solution marker, arrows over the orbitable cylinder), or
+    /// what the drag in progress does. `None` where a press does nothing.
+    pub fn cursor(&self, state: &AppState, layout: &Layout, pos: [f32; 2]) -> Option<CursorIcon> {
+        if let Some(drag) = self.drag {
+            return Some(match drag {
+                Drag::Orbit(_) => CursorIcon::AllScroll,
+                Drag::Base(_) => CursorIcon::ResizeHorizontal,
+                Drag::Joints | Drag::Pose | Drag::Design => CursorIcon::Grabbing,
+            });
+        }
+        let (panel, rect) = picking::panel_at(layout, pos)?;
+        let ppp = layout.pixels_per_point;
+        let radius = PICK_RADIUS * ppp;
+        let frame = state.frame();
+        match panel {
+            Panel::Joint => {
+                let m = picking::joint_mapping(&frame, rect, ppp);
+                if !picking::in_plot(&m, pos) {
+                    return None;
+                }
+                let [l1, l2] = state.joints();
+                let near = picking::nearest_marker(pos, radius, std::iter::once(m.to_px(l1, l2)));
+                Some(match (state.tab, near) {
+                    (Tab::Control, _) => CursorIcon::Crosshair,
+                    (_, Some(_)) => CursorIcon::Grab,
+                    (_, None) => CursorIcon::Crosshair,
+                })
+            }
+            Panel::Task => {
+                let m = picking::task_mapping(&frame, rect, ppp);
+                picking::in_plot(&m, pos).then_some(CursorIcon::Crosshair)
+            }
+            Panel::YPlane => {
+                let m = picking::y_plane_mapping(&frame, rect, ppp);
+                picking::solution_in_y_plane(&frame, &m, pos, radius)
+                    .map(|_| CursorIcon::PointingHand)
+            }
+            Panel::Phi => {
+                let scene = phi::scene_rect(rect, ppp);
+                let markers = frame.solutions.iter().map(|s| {
+                    phi::project_solution(&frame.camera, scene, s).unwrap_or([f32::INFINITY; 2])
+                });
+                Some(match picking::nearest_marker(pos, radius, markers) {
+                    Some(_) => CursorIcon::PointingHand,
+                    None => CursorIcon::Move,
+                })
+            }
+            Panel::Robot => {
+                let joints = robot::base_joint_positions(&frame, rect, ppp);
+                picking::nearest_marker(pos, radius, joints.into_iter())
+                    .map(|_| CursorIcon::ResizeHorizontal)
+            }
+            Panel::DesignMap => picking::design_in_map(&frame, rect, ppp, pos, true)
+                .map(|_| CursorIcon::Crosshair),
+            Panel::Controls | Panel::Plots => None,
         }
     }
 

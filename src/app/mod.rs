@@ -9,6 +9,7 @@ pub mod input;
 pub mod offscreen;
 pub mod picking;
 pub mod plan_panel;
+pub mod scene_files;
 pub mod screen_recorder;
 pub mod state;
 pub mod ui;

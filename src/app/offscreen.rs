@@ -61,7 +61,7 @@ impl AppRenderer {
         // egui lays a frame out from what it measured in the previous one: two passes settle.
         let mut output = None;
         for _ in 0..2 {
-            let (o, _) = frame::run_ui(&self.ctx, state, &layout, egui::RawInput::default());
+            let (o, _) = frame::run_ui(&self.ctx, state, &layout, egui::RawInput::default(), 1.0);
             self.egui_layer
                 .update_textures(&self.offscreen.gpu, &o.textures_delta);
             if let Some(previous) = output.replace(o) {

@@ -6,7 +6,7 @@ use crate::model::tracking::Tracker;
 use crate::model::{Design, assembly, ik};
 use crate::render::frame::{CylinderCamera, ViewRanges, default_joint_point, fit_y_plane};
 use crate::render::{Frame, Range2, Theme};
-use crate::scene::{Animation, Motion, Scene};
+use crate::scene::{Animation, CameraKey, Motion, SavedView, Scene, Start};
 
 /// The tabs of the control panel (paper p3).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -17,6 +17,24 @@ pub enum Tab {
     Geometry,
     /// Dynamics and PD control: a click in joint space sets the reference.
     Control,
+}
+
+impl Tab {
+    /// The name used in scene files (`[view] tab`).
+    pub fn name(self) -> &'static str {
+        match self {
+            Tab::Kinematics => "kinematics",
+            Tab::Geometry => "geometry",
+            Tab::Control => "control",
+        }
+    }
+
+    /// The tab of a name from [`Tab::name`].
+    pub fn from_name(name: &str) -> Option<Tab> {
+        [Tab::Kinematics, Tab::Geometry, Tab::Control]
+            .into_iter()
+            .find(|t| t.name() == name)
+    }
 }
 
 /// How many joint points the trail keeps.
@@ -109,6 +127,16 @@ pub struct RecordingStatus {
     pub message: Option<String>,
 }
 
+/// The scene files as the controls show and set them (File menu, Ctrl S, Ctrl O).
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct FilesStatus {
+    /// Where Ctrl S saves; empty: a new `rprpr-scene-N.toml` in the current directory (then
+    /// this path, so the next Ctrl S saves to the same file).
+    pub save_target: String,
+    /// The Open dialog (Ctrl O), while shown: the path typed so far.
+    pub open_dialog: Option<String>,
+}
+
 /// A planning job: everything [`crate::plan::plan`] needs, taken from the state, so that it
 /// can run away from the window's thread.
 #[derive(Debug, Clone, PartialEq)]
@@ -170,11 +198,17 @@ pub struct AppState {
     animation: Option<Animation>,
     /// The window's screen recording, as the controls show it.
     pub recording: RecordingStatus,
+    /// Saving and opening scene files.
+    pub files: FilesStatus,
     /// Whether the scene's camera keys drive the camera (until the user orbits or zooms).
     camera_scripted: bool,
     /// The loaded scene's duration, s.
     scene_duration: Option<f64>,
+    /// The loaded scene's description.
+    scene_description: Option<String>,
     undo: Vec<Snapshot>,
+    /// What Undo took back, for Redo (emptied by every new change).
+    redo: Vec<Snapshot>,
     revision: u64,
 }
 
@@ -216,9 +250,12 @@ impl AppState {
             scene_name: None,
             animation: None,
             recording: RecordingStatus::default(),
+            files: FilesStatus::default(),
             camera_scripted: false,
             scene_duration: None,
+            scene_description: None,
             undo: Vec::new(),
+            redo: Vec::new(),
             revision: 0,
         }
     }
@@ -359,6 +396,7 @@ impl AppState {
             self.undo.remove(0);
         }
         self.undo.push(self.snapshot());
+        self.redo.clear();
     }
 
     /// Whether there is something to undo.
@@ -366,11 +404,35 @@ impl AppState {
         !self.undo.is_empty()
     }
 
+    /// Whether there is something to redo.
+    pub fn can_redo(&self) -> bool {
+        !self.redo.is_empty()
+    }
+
     /// Returns to the state before the last change.
     pub fn undo(&mut self) -> bool {
         let Some(s) = self.undo.pop() else {
             return false;
         };
+        self.redo.push(self.snapshot());
+        self.restore(s);
+        true
+    }
+
+    /// Makes the last undone change again.
+    pub fn redo(&mut self) -> bool {
+        let Some(s) = self.redo.pop() else {
+            return false;
+        };
+        if self.undo.len() == UNDO_DEPTH {
+            self.undo.remove(0);
+        }
+        self.undo.push(self.snapshot());
+        self.restore(s);
+        true
+    }
+
+    fn restore(&mut self, s: Snapshot) {
         self.stop_motion();
         self.design = s.design;
         self.tracker = s.tracker;
@@ -380,7 +442,6 @@ impl AppState {
         self.trail = s.trail;
         self.ranges = s.ranges;
         self.touch();
-        true
     }
 
     fn stop_motion(&mut self) {
@@ -556,10 +617,131 @@ impl AppState {
         self.animation = Some(scene.animation.clone());
         self.camera_scripted = !scene.animation.camera.is_empty();
         self.scene_duration = Some(scene.duration);
+        self.scene_description = Some(scene.description.clone());
         self.caption = None;
+        self.apply_view(&scene.animation.view);
+        if let Some(theme) = scene.animation.theme.as_deref().and_then(Theme::from_name) {
+            self.theme = theme;
+        }
         self.apply_script(0.0);
         self.touch();
         Ok(())
+    }
+
+    /// What a scene's `[view]` table says about the joint view, the shown solution and the
+    /// panels (the tab is the opener's: [`AppState::open_scene`]).
+    fn apply_view(&mut self, view: &SavedView) {
+        if let Some([a, b, c, d]) = view.joint_range {
+            let range = Range2::new(a, b, c, d);
+            if range.is_valid() {
+                self.ranges.joint.range = range;
+            }
+        }
+        if let Some(k) = view.shown
+            && (1..=6).contains(&k)
+        {
+            self.selected = k - 1;
+        }
+        if let Some(on) = view.plots {
+            self.show_plots = on;
+        }
+        if let Some(on) = view.design_map {
+            self.show_design_map = on;
+        }
+    }
+
+    /// The current state as a scene (Ctrl S): the design, the dynamics, the shown assembly mode
+    /// at the current joints (with its velocities while a simulation is under way), the PD
+    /// reference or the loaded scene's path, and the view (joint range, shown solution, tab,
+    /// time plots, design map, theme, cylinder camera). `rprpr window FILE` reopens it as it
+    /// was; `Err` says why a state cannot be saved.
+    pub fn to_scene(&self) -> Result<Scene, String> {
+        let shown = self.solutions()[self.selected];
+        let start = match (&self.simulation, shown.real) {
+            (Some(sim), true) => Start::Pose(sim.pose),
+            (None, true) => Start::Pose(State {
+                y: shown.y.re,
+                phi: shown.phi.re,
+                y_dot: 0.0,
+                phi_dot: 0.0,
+            }),
+            (_, false) if self.real_count() > 0 => {
+                let [l1, l2] = self.joints();
+                Start::Joints { l1, l2, mode: 1 }
+            }
+            (_, false) => {
+                return Err(
+                    "there is no real assembly mode at these joints (outside R4), so no scene can start here: move the joints inside R4 and save again".into(),
+                );
+            }
+        };
+        // The reopened scene solves afresh at its start's joints: number the shown solution as
+        // that solver does (tracking may have permuted this session's numbering).
+        let [l1, l2] = match start {
+            Start::Pose(p) => {
+                let (l1, l2) = ik::inverse(&self.design, p.y, p.phi);
+                [l1, l2]
+            }
+            Start::Joints { l1, l2, .. } => [l1, l2],
+        };
+        let fresh = Tracker::new(self.design, l1, l2);
+        let shown_index = (0..6)
+            .min_by(|&i, &j| {
+                let d = |k: usize| {
+                    let s = fresh.solutions()[k];
+                    (s.y - shown.y).norm() + (s.phi - shown.phi).norm()
+                };
+                d(i).total_cmp(&d(j))
+            })
+            .unwrap_or(0);
+        let reference = match &self.scene_reference {
+            Some(r) if !r.keyframes().is_empty() => r.clone(),
+            _ => Reference::new(vec![Keyframe {
+                t: 0.0,
+                l1: self.reference[0],
+                l2: self.reference[1],
+            }])
+            .map_err(|e| format!("the PD reference cannot be saved: {e}"))?,
+        };
+        let mut animation = self
+            .animation
+            .clone()
+            .unwrap_or_else(|| Animation::plain(Motion::Dynamics));
+        if animation.motion == Motion::Path && reference.keyframes().len() < 2 {
+            animation.motion = Motion::Dynamics;
+        }
+        animation.theme = Some(self.theme.name().to_string());
+        if !self.camera_scripted {
+            let c = self.camera;
+            animation.camera = vec![CameraKey {
+                t: 0.0,
+                yaw: f64::from(c.yaw),
+                pitch: f64::from(c.pitch),
+                zoom: f64::from(c.zoom),
+            }];
+        }
+        let r = self.ranges.joint.range;
+        animation.view = SavedView {
+            shown: Some(shown_index + 1),
+            joint_range: Some([r.x_min, r.x_max, r.y_min, r.y_max]),
+            tab: Some(self.tab.name().to_string()),
+            plots: Some(self.show_plots),
+            design_map: Some(self.show_design_map),
+        };
+        Ok(Scene {
+            name: self
+                .scene_name
+                .clone()
+                .unwrap_or_else(|| "rprpr-scene".to_string()),
+            description: self.scene_description.clone().unwrap_or_default(),
+            design: self.design,
+            dynamics: self.params,
+            start,
+            reference,
+            duration: self.scene_duration.unwrap_or(5.0),
+            sample_interval: SAMPLE_INTERVAL,
+            animation,
+        })
     }
 
     /// Opens a scene as the Presets menu and `rprpr window --preset` do: loads it, captions the
@@ -571,6 +753,9 @@ impl AppState {
             Motion::Dynamics => Tab::Control,
             Motion::Path => Tab::Kinematics,
         };
+        if let Some(tab) = scene.animation.view.tab.as_deref().and_then(Tab::from_name) {
+            self.tab = tab;
+        }
         if scene.animation.captions.is_empty() {
             let caption = scene.description.split(':').next().unwrap_or(&scene.name);
             self.caption = Some(if caption.is_empty() {

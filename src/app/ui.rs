@@ -6,7 +6,7 @@ use super::state::{AppState, Tab};
 use crate::model::{Design, singular};
 use crate::render::{Rect, Theme};
 use crate::scene::presets::{PRESETS, preset};
-use egui::{Align, Key, Layout, Modifiers, RichText};
+use egui::{Key, Modifiers, RichText};
 
 /// What the controls ask of the window that they cannot do themselves.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -17,6 +17,8 @@ pub enum WindowRequest {
     Quit,
     /// Start or stop recording the window (Ctrl R).
     ToggleRecording,
+    /// Write a PNG screenshot of the window (F12 or Ctrl Shift S).
+    Screenshot,
 }
 
 /// The shortcuts, as shown by the help overlay (F1).
@@ -26,6 +28,14 @@ pub const SHORTCUTS: &[(&str, &str)] = &[
     ("Ctrl +  /  Ctrl -", "larger / smaller text and lines"),
     ("Ctrl 0", "default size"),
     ("Ctrl Z", "undo the last change"),
+    ("Ctrl Shift Z  or  Ctrl Y", "redo"),
+    ("Ctrl S", "save the state as a scene file (File menu: where to)"),
+    ("Ctrl O", "open a scene file (or drop a .toml on the window)"),
+    ("F12  or  Ctrl Shift S", "screenshot of the window (PNG)"),
+    (
+        "Page Down / Page Up",
+        "next / previous preset in the paper's order (a presenter's remote)",
+    ),
     (
         "Space",
         "run / pause the dynamics (or play the scene's path)",
@@ -76,13 +86,19 @@ fn apply_style(ctx: &egui::Context, theme: Theme) {
 }
 
 /// Draws the controls into `rect` (target pixels; `ppp` pixels per point) and handles the
-/// keyboard. Returns what the window must do.
-pub fn show(ui: &mut egui::Ui, state: &mut AppState, rect: Rect, ppp: f32) -> Vec<WindowRequest> {
-    let ctx = ui.ctx().clone();
-    apply_style(&ctx, state.theme);
+/// keyboard. `max_scale` bounds the text size on this window ([`super::frame::max_ui_scale`]).
+/// Returns what the window must do.
+pub fn show(
+    ctx: &egui::Context,
+    state: &mut AppState,
+    rect: Rect,
+    ppp: f32,
+    max_scale: f32,
+) -> Vec<WindowRequest> {
+    apply_style(ctx, state.theme);
     let mut requests = Vec::new();
-    super::plan_panel::poll_pending(&ctx, state);
-    shortcuts(&ctx, state, &mut requests);
+    super::plan_panel::poll_pending(ctx, state);
+    shortcuts(ctx, state, max_scale, &mut requests);
     let area = egui::Rect::from_min_size(
         egui::pos2(rect.x / ppp, rect.y / ppp),
         egui::vec2(rect.w / ppp, rect.h / ppp),
@@ -91,38 +107,60 @@ pub fn show(ui: &mut egui::Ui, state: &mut AppState, rect: Rect, ppp: f32) -> Ve
     // slider, number box: the slider plus about 112 points) stays inside the panel.
     let inner = area.width() - 24.0;
     ctx.all_styles_mut(|style| style.spacing.slider_width = (inner - 112.0).clamp(60.0, 200.0));
-    let builder = egui::UiBuilder::new()
-        .max_rect(area)
-        .layout(Layout::top_down(Align::Min));
-    ui.scope_builder(builder, |ui| {
-        egui::Frame::new()
-            .fill(ui.visuals().panel_fill)
-            .stroke(ui.visuals().widgets.noninteractive.bg_stroke)
-            .corner_radius(6.0)
-            .inner_margin(12.0)
-            .show(ui, |ui| {
-                ui.set_min_size(area.size() - egui::vec2(24.0, 24.0));
-                ui.set_max_size(area.size() - egui::vec2(24.0, 24.0));
-                menu_row(ui, state, &mut requests);
-                ui.separator();
-                tabs(ui, state);
-                ui.separator();
-                egui::ScrollArea::vertical()
-                    .auto_shrink([false, false])
-                    .show(ui, |ui| match state.tab {
-                        Tab::Kinematics => kinematics_tab(ui, state),
-                        Tab::Geometry => geometry_tab(ui, state),
-                        Tab::Control => control_tab(ui, state),
-                    });
-            });
-    });
+    // An area of its own, exactly over the controls panel: only there (and over popups) does
+    // egui take the pointer; everywhere else it belongs to the views.
+    egui::Area::new(egui::Id::unique("rprpr-controls"))
+        .fixed_pos(area.min)
+        .constrain(false)
+        .order(egui::Order::Middle)
+        .show(ctx, |ui| {
+            ui.set_clip_rect(area.expand(2.0));
+            egui::Frame::new()
+                .fill(ui.visuals().panel_fill)
+                .stroke(ui.visuals().widgets.noninteractive.bg_stroke)
+                .corner_radius(6.0)
+                .inner_margin(12.0)
+                .show(ui, |ui| {
+                    let content = (area.size() - egui::vec2(24.0, 24.0)).max(egui::Vec2::ZERO);
+                    ui.set_min_size(content);
+                    ui.set_max_size(content);
+                    menu_row(ui, state, max_scale, &mut requests);
+                    ui.separator();
+                    tabs(ui, state);
+                    ui.separator();
+                    egui::ScrollArea::vertical()
+                        .auto_shrink([false, false])
+                        .show(ui, |ui| match state.tab {
+                            Tab::Kinematics => kinematics_tab(ui, state),
+                            Tab::Geometry => geometry_tab(ui, state),
+                            Tab::Control => control_tab(ui, state),
+                        });
+                });
+        });
     if state.show_help {
-        help_overlay(&ctx, state);
+        help_overlay(ctx, state);
     }
+    open_dialog(ctx, state);
     requests
 }
 
-fn shortcuts(ctx: &egui::Context, state: &mut AppState, requests: &mut Vec<WindowRequest>) {
+/// Enlarges (`steps` > 0) or shrinks the text and lines by 10 % a step, within 50 % and
+/// `max_scale`.
+fn zoom_text(state: &mut AppState, steps: i32, max_scale: f32) {
+    let current = state.ui_scale.min(max_scale);
+    let next = (current * 1.1_f32.powi(steps)).clamp(0.5, max_scale.max(0.5));
+    if next != state.ui_scale {
+        state.ui_scale = next;
+        state.mark_changed();
+    }
+}
+
+fn shortcuts(
+    ctx: &egui::Context,
+    state: &mut AppState,
+    max_scale: f32,
+    requests: &mut Vec<WindowRequest>,
+) {
     if ctx.egui_wants_keyboard_input() {
         return;
     }
@@ -136,19 +174,43 @@ fn shortcuts(ctx: &egui::Context, state: &mut AppState, requests: &mut Vec<Windo
         requests.push(WindowRequest::ToggleFullscreen);
     }
     if ctrl(Key::Plus) || ctrl(Key::Equals) {
-        state.ui_scale = (state.ui_scale * 1.1).min(3.0);
-        state.mark_changed();
+        zoom_text(state, 1, max_scale);
     }
     if ctrl(Key::Minus) {
-        state.ui_scale = (state.ui_scale / 1.1).max(0.5);
-        state.mark_changed();
+        zoom_text(state, -1, max_scale);
     }
     if ctrl(Key::Num0) {
         state.ui_scale = 1.0;
         state.mark_changed();
     }
+    let ctrl_shift = |key: Key| {
+        ctx.input_mut(|i| i.consume_key(Modifiers::COMMAND | Modifiers::SHIFT, key))
+    };
+    // Shifted chords first: egui's Ctrl Z would also match Ctrl Shift Z.
+    if ctrl_shift(Key::Z) || ctrl(Key::Y) {
+        state.redo();
+    }
     if ctrl(Key::Z) {
         state.undo();
+    }
+    if ctrl_shift(Key::S) || pressed(Key::F12) {
+        requests.push(WindowRequest::Screenshot);
+    }
+    if ctrl(Key::S) {
+        save_scene(state);
+    }
+    if ctrl(Key::O) {
+        state.files.open_dialog = match state.files.open_dialog {
+            Some(_) => None,
+            None => Some(String::new()),
+        };
+        state.mark_changed();
+    }
+    if pressed(Key::PageDown) {
+        step_preset(state, 1);
+    }
+    if pressed(Key::PageUp) {
+        step_preset(state, -1);
     }
     if ctrl(Key::Q) {
         requests.push(WindowRequest::Quit);
@@ -191,6 +253,149 @@ fn shortcuts(ctx: &egui::Context, state: &mut AppState, requests: &mut Vec<Windo
     }
 }
 
+/// Shows an outcome under the menus (and on the terminal).
+fn tell(state: &mut AppState, outcome: Result<String, String>) {
+    let line = match outcome {
+        Ok(l) | Err(l) => l,
+    };
+    eprintln!("rprpr: {line}");
+    state.recording.message = Some(line);
+    state.mark_changed();
+}
+
+/// Ctrl S: saves to the File menu's path, or to a new `rprpr-scene-N.toml` (which then becomes
+/// the path, so that the next Ctrl S saves to the same file).
+fn save_scene(state: &mut AppState) {
+    let target = state.files.save_target.trim();
+    let path = if target.is_empty() {
+        super::scene_files::default_save_path()
+    } else {
+        std::path::PathBuf::from(target)
+    };
+    let outcome = super::scene_files::save(state, &path);
+    if outcome.is_ok() {
+        state.files.save_target = path.display().to_string();
+    }
+    tell(state, outcome);
+}
+
+/// Page Down / Page Up: the next or previous preset in the paper's order (Fig. 5, 6u, 6v, 7a,
+/// 7b, 7d, 8), wrapping around; from a state that is not a preset, the first or last.
+fn step_preset(state: &mut AppState, step: isize) {
+    let n = PRESETS.len() as isize;
+    let current = state
+        .scene_name
+        .as_deref()
+        .and_then(|name| PRESETS.iter().position(|(p, _)| *p == name));
+    let next = match current {
+        Some(i) => (i as isize + step).rem_euclid(n),
+        None if step > 0 => 0,
+        None => n - 1,
+    } as usize;
+    let name = PRESETS[next].0;
+    let outcome = match preset(name) {
+        Ok(scene) => state
+            .open_scene(&scene)
+            .map(|()| format!("preset {} of {n}: {name}", next + 1))
+            .map_err(|e| e.to_string()),
+        Err(e) => Err(e.to_string()),
+    };
+    match outcome {
+        Ok(line) => {
+            state.recording.message = Some(line);
+            state.mark_changed();
+        }
+        Err(e) => tell(state, Err(e)),
+    }
+}
+
+/// The File menu: open, save (with where to), screenshot.
+fn file_menu(ui: &mut egui::Ui, state: &mut AppState, requests: &mut Vec<WindowRequest>) {
+    if ui.button("Open a scene… (Ctrl O)").clicked() {
+        state.files.open_dialog = Some(String::new());
+        state.mark_changed();
+        ui.close();
+    }
+    ui.separator();
+    ui.label("Save the scene to (.toml):");
+    let edit = egui::TextEdit::singleline(&mut state.files.save_target)
+        .hint_text("rprpr-scene-N.toml")
+        .desired_width(260.0);
+    ui.add(edit);
+    if ui.button("Save (Ctrl S)").clicked() {
+        save_scene(state);
+        ui.close();
+    }
+    ui.separator();
+    if ui.button("Screenshot of the window (F12)").clicked() {
+        requests.push(WindowRequest::Screenshot);
+        ui.close();
+    }
+}
+
+/// The Open dialog (Ctrl O): a path to type, or one of the scene files here to click.
+fn open_dialog(ctx: &egui::Context, state: &mut AppState) {
+    let Some(mut typed) = state.files.open_dialog.take() else {
+        return;
+    };
+    let mut open = true;
+    let mut cancelled = false;
+    let mut chosen: Option<std::path::PathBuf> = None;
+    egui::Window::new(RichText::new("Open a scene").heading())
+        .open(&mut open)
+        .collapsible(false)
+        .resizable(false)
+        .anchor(egui::Align2::CENTER_CENTER, egui::vec2(0.0, 0.0))
+        .show(ctx, |ui| {
+            ui.label("Path of a scene file (.toml), then Enter:");
+            let edit = ui.add(
+                egui::TextEdit::singleline(&mut typed)
+                    .hint_text("scenes/my-scene.toml")
+                    .desired_width(420.0),
+            );
+            if !edit.has_focus() && typed.is_empty() {
+                edit.request_focus();
+            }
+            if edit.lost_focus() && ui.input(|i| i.key_pressed(Key::Enter)) && !typed.is_empty() {
+                chosen = Some(std::path::PathBuf::from(typed.trim()));
+            }
+            let here = super::scene_files::scene_files_in(std::path::Path::new("."), 30);
+            if !here.is_empty() {
+                ui.add_space(6.0);
+                ui.label(RichText::new("In the current folder:").weak());
+                for path in here {
+                    if ui.button(path.display().to_string()).clicked() {
+                        chosen = Some(path);
+                    }
+                }
+            }
+            ui.add_space(6.0);
+            ui.horizontal(|ui| {
+                if ui.button("Open").clicked() && !typed.is_empty() {
+                    chosen = Some(std::path::PathBuf::from(typed.trim()));
+                }
+                if ui.button("Cancel").clicked() {
+                    cancelled = true;
+                }
+            });
+        });
+    if cancelled || ctx.input(|i| i.key_pressed(Key::Escape)) {
+        open = false;
+    }
+    if let Some(path) = chosen {
+        let outcome = super::scene_files::open(state, &path);
+        let failed = outcome.is_err();
+        tell(state, outcome);
+        // A failed open keeps the dialog, so the path can be corrected.
+        open = failed;
+    }
+    if open {
+        state.files.open_dialog = Some(typed);
+    } else {
+        state.mark_changed();
+    }
+}
+
 fn toggle_theme(state: &mut AppState) {
     state.theme = match state.theme {
         Theme::Dark => Theme::Light,
@@ -212,8 +417,14 @@ fn play_pause(state: &mut AppState) {
     }
 }
 
-fn menu_row(ui: &mut egui::Ui, state: &mut AppState, requests: &mut Vec<WindowRequest>) {
+fn menu_row(
+    ui: &mut egui::Ui,
+    state: &mut AppState,
+    max_scale: f32,
+    requests: &mut Vec<WindowRequest>,
+) {
     ui.horizontal_wrapped(|ui| {
+        ui.menu_button("File", |ui| file_menu(ui, state, requests));
         ui.menu_button("Presets", |ui| {
             for (name, description) in PRESETS {
                 let button = ui
@@ -256,13 +467,12 @@ fn menu_row(ui: &mut egui::Ui, state: &mut AppState, requests: &mut Vec<WindowRe
             }
             ui.horizontal(|ui| {
                 if ui.button("A−").clicked() {
-                    state.ui_scale = (state.ui_scale / 1.1).max(0.5);
-                    state.mark_changed();
+                    zoom_text(state, -1, max_scale);
                 }
-                ui.label(format!("size {:.0} %", state.ui_scale * 100.0));
+                let shown = state.ui_scale.min(max_scale);
+                ui.label(format!("size {:.0} %", shown * 100.0));
                 if ui.button("A+").clicked() {
-                    state.ui_scale = (state.ui_scale * 1.1).min(3.0);
-                    state.mark_changed();
+                    zoom_text(state, 1, max_scale);
                 }
             });
             if ui.button("Clear the trail").clicked() {
@@ -282,6 +492,13 @@ fn menu_row(ui: &mut egui::Ui, state: &mut AppState, requests: &mut Vec<WindowRe
             .clicked()
         {
             state.undo();
+        }
+        if ui
+            .add_enabled(state.can_redo(), egui::Button::new("Redo"))
+            .on_hover_text("Ctrl Shift Z or Ctrl Y")
+            .clicked()
+        {
+            state.redo();
         }
         if ui
             .selectable_label(state.show_help, "Help")
@@ -357,7 +574,14 @@ fn length_row(
     let changed = ui
         .horizontal(|ui| {
             ui.label(RichText::new(label).strong());
-            let slider = ui.add(egui::Slider::new(&mut v, range).show_value(false));
+            // Only the user's edits are clamped: a value beyond the slider's range (the joint
+            // point dragged far out) stays as it is, so the number box reads the same as the
+            // views.
+            let slider = ui.add(
+                egui::Slider::new(&mut v, range)
+                    .clamping(egui::SliderClamping::Edits)
+                    .show_value(false),
+            );
             let number = ui.add(
                 egui::DragValue::new(&mut v)
                     .speed(0.002)
@@ -489,6 +713,7 @@ fn control_tab(ui: &mut egui::Ui, state: &mut AppState) {
                             egui::DragValue::new(value)
                                 .speed(speed)
                                 .range(0.0..=1e5)
+                                .clamp_existing_to_range(false)
                                 .suffix(suffix),
                         )
                         .changed();
@@ -520,6 +745,7 @@ fn control_tab(ui: &mut egui::Ui, state: &mut AppState) {
                 egui::DragValue::new(&mut a)
                     .speed(0.002)
                     .range(0.0..=10.0)
+                    .clamp_existing_to_range(false)
                     .suffix(" m"),
             )
             .changed();
@@ -528,6 +754,7 @@ fn control_tab(ui: &mut egui::Ui, state: &mut AppState) {
                 egui::DragValue::new(&mut b)
                     .speed(0.002)
                     .range(0.0..=10.0)
+                    .clamp_existing_to_range(false)
                     .suffix(" m"),
             )
             .changed();

@@ -45,6 +45,9 @@ struct Graphics {
     /// Whether the surface can be copied from (needed to record the window).
     can_capture: bool,
     capture: Option<FrameCapture>,
+    /// The surface must be configured again before the next frame is acquired (it was
+    /// suboptimal: reconfiguring while that frame was held is not allowed).
+    needs_configure: bool,
 }
 
 /// A recording asked for on the command line: `rprpr window --record FILE`.
@@ -87,6 +90,8 @@ struct WindowApp {
     quit_when_saved: bool,
     /// The command line's recording has yet to start.
     record_pending: bool,
+    /// Screenshots being written (F12).
+    screenshots: Vec<std::thread::JoinHandle<Result<String, String>>>,
 }
 
 /// Opens the window on `state` and runs until it is closed.
@@ -127,6 +132,7 @@ pub fn run(
         record_pending: record.is_some(),
         record_request: record,
         quit_when_saved: false,
+        screenshots: Vec::new(),
     };
     event_loop
         .run_app(&mut app)
@@ -186,13 +192,13 @@ impl WindowApp {
         if can_capture {
             usage |= wgpu::TextureUsages::COPY_SRC;
         }
-        let size = window.inner_size();
+        let size = surface_size(window.inner_size(), gpu.max_texture_side());
         let config = wgpu::SurfaceConfiguration {
             usage,
             format,
             color_space: Default::default(),
-            width: size.width.max(1),
-            height: size.height.max(1),
+            width: size[0].max(1),
+            height: size[1].max(1),
             present_mode: wgpu::PresentMode::AutoVsync,
             desired_maximum_frame_latency: 2,
             alpha_mode: caps
@@ -202,7 +208,8 @@ impl WindowApp {
                 .unwrap_or(wgpu::CompositeAlphaMode::Auto),
             view_formats: vec![],
         };
-        if size.width > 0 && size.height > 0 {
+        let configured = size[0] > 0 && size[1] > 0;
+        if configured {
             surface.configure(&gpu.device, &config);
         }
         let renderer =
@@ -217,7 +224,8 @@ impl WindowApp {
             None,
             Some(gpu.max_texture_side() as usize),
         );
-        let layout = frame::layout(&self.state, config.width, config.height);
+        let scale = window.scale_factor() as f32;
+        let layout = frame::layout_scaled(&self.state, config.width, config.height, scale);
         Ok(Graphics {
             window,
             surface,
@@ -230,6 +238,7 @@ impl WindowApp {
             layout,
             can_capture,
             capture: None,
+            needs_configure: !configured,
         })
     }
 
@@ -294,6 +303,17 @@ impl WindowApp {
             }
             None => true,
         });
+        let (done, pending): (Vec<_>, Vec<_>) = std::mem::take(&mut self.screenshots)
+            .into_iter()
+            .partition(|h| h.is_finished());
+        self.screenshots = pending;
+        for handle in done {
+            outcomes.push(
+                handle
+                    .join()
+                    .unwrap_or_else(|_| Err("the screenshot could not be written".into())),
+            );
+        }
         for o in outcomes {
             self.report(o);
         }
@@ -317,18 +337,39 @@ impl WindowApp {
         let Some(g) = &mut self.graphics else {
             return;
         };
-        let size = g.window.inner_size();
-        if size.width == 0 || size.height == 0 {
+        // Order matters to wgpu: configure only while no frame is held, acquire, then lay out
+        // for the size of the texture actually acquired, draw, present.
+        let size = surface_size(g.window.inner_size(), g.gpu.max_texture_side());
+        if size[0] == 0 || size[1] == 0 {
             return; // minimised: nothing to draw into
         }
-        if (g.config.width, g.config.height) != (size.width, size.height) {
-            g.config.width = size.width;
-            g.config.height = size.height;
+        if g.needs_configure || [g.config.width, g.config.height] != size {
+            [g.config.width, g.config.height] = size;
             g.surface.configure(&g.gpu.device, &g.config);
+            g.needs_configure = false;
+            // A readback buffer of the old size is no longer needed.
+            if self.recorder.is_none() {
+                g.capture = None;
+            }
+            release_freed_memory(&g.gpu);
         }
-        g.layout = frame::layout(&self.state, size.width, size.height);
+        let Some(texture) = acquire(g) else {
+            g.window.request_redraw();
+            return;
+        };
+        let (width, height) = (texture.texture.width(), texture.texture.height());
+        let scale = g.window.scale_factor() as f32;
+        g.layout = frame::layout_scaled(&self.state, width, height, scale);
         let input = g.egui_state.take_egui_input(&g.window);
-        let (output, requests) = frame::run_ui(&g.egui_ctx, &mut self.state, &g.layout, input);
+        let (mut output, requests) =
+            frame::run_ui(&g.egui_ctx, &mut self.state, &g.layout, input, scale);
+        // Over the views the pointer shows what a press there would do.
+        if let Some(pos) = self.last_cursor
+            && !over_controls(g, pos)
+            && let Some(icon) = self.pointer.cursor(&self.state, &g.layout, pos)
+        {
+            output.platform_output.cursor_icon = icon;
+        }
         g.egui_layer.update_textures(&g.gpu, &output.textures_delta);
         let textures_delta = output.textures_delta.clone();
         let platform = output.platform_output.clone();
@@ -338,6 +379,7 @@ impl WindowApp {
             .get(&egui::ViewportId::ROOT)
             .is_some_and(|v| v.repaint_delay.is_zero());
         let mut toggle_recording = false;
+        let mut screenshot = false;
         for request in requests {
             match request {
                 WindowRequest::ToggleFullscreen => {
@@ -347,19 +389,15 @@ impl WindowApp {
                 }
                 WindowRequest::Quit => event_loop.exit(),
                 WindowRequest::ToggleRecording => toggle_recording = true,
+                WindowRequest::Screenshot => screenshot = true,
             }
         }
         // The UI may have changed the layout (time plots, UI scale).
-        g.layout = frame::layout(&self.state, size.width, size.height);
+        g.layout = frame::layout_scaled(&self.state, width, height, scale);
         let renderer = &g.renderer;
         g.layout
             .panels
             .retain(|(p, _)| *p == crate::render::Panel::Controls || renderer.has_view(*p));
-        let Some(texture) = acquire(g) else {
-            g.egui_layer.free_textures(&textures_delta);
-            g.window.request_redraw();
-            return;
-        };
         let view = texture
             .texture
             .create_view(&wgpu::TextureViewDescriptor::default());
@@ -386,15 +424,16 @@ impl WindowApp {
                         &g.egui_ctx,
                         &mut encoder,
                         &view,
-                        [size.width, size.height],
+                        [width, height],
                         output,
                     ),
                 }
-                let (w, h) = (g.config.width, g.config.height);
-                let capturing = self
+                let (w, h) = (width, height);
+                let recording_due = self
                     .recorder
                     .as_ref()
                     .is_some_and(|r| r.due() && r.fits(w, h));
+                let capturing = g.can_capture && (recording_due || screenshot);
                 if capturing {
                     let format = g.config.format;
                     if !g.capture.as_ref().is_some_and(|c| c.fits(w, h)) {
@@ -405,16 +444,30 @@ impl WindowApp {
                     }
                 }
                 g.gpu.queue.submit([encoder.finish()]);
-                if capturing
-                    && let (Some(c), Some(r)) = (&g.capture, &mut self.recorder)
-                    && let Some(pixels) = c.read(&g.gpu)
+                let pixels = if capturing {
+                    g.capture.as_ref().and_then(|c| c.read(&g.gpu))
+                } else {
+                    None
+                };
+                if screenshot {
+                    self.screenshots.push(save_screenshot(pixels.clone(), w, h));
+                }
+                if recording_due
+                    && let (Some(r), Some(pixels)) = (&mut self.recorder, pixels)
                 {
                     r.offer(pixels);
+                }
+                if self.recorder.is_none() {
+                    g.capture = None;
                 }
                 g.window.pre_present_notify();
                 g.gpu.queue.present(texture);
             }
-            Err(e) => eprintln!("rprpr: cannot draw the frame: {e}"),
+            Err(e) => {
+                eprintln!("rprpr: cannot draw the frame: {e}");
+                // The frame is not presented: give it back before the surface may change.
+                drop(texture);
+            }
         }
         g.egui_layer.free_textures(&textures_delta);
         self.drawn_revision = Some(self.state.revision());
@@ -464,6 +517,56 @@ impl WindowApp {
     }
 }
 
+/// Whether the pointer at `pos` (target pixels) is egui's: over the controls' area, over one
+/// of egui's popups or windows, or held by an egui widget (a slider being dragged).
+fn over_controls(g: &Graphics, pos: [f32; 2]) -> bool {
+    let ppp = g.layout.pixels_per_point.max(0.01);
+    let at = egui::pos2(pos[0] / ppp, pos[1] / ppp);
+    g.egui_ctx.egui_is_using_pointer()
+        || g
+            .egui_ctx
+            .layer_id_at(at)
+            .is_some_and(|layer| layer.order != egui::Order::Background)
+}
+
+/// The surface size for a window of `size`: at most the largest texture the device accepts
+/// (a window larger than that shows the frame scaled by the presentation engine).
+fn surface_size(size: winit::dpi::PhysicalSize<u32>, max_side: u32) -> [u32; 2] {
+    [size.width.min(max_side), size.height.min(max_side)]
+}
+
+/// Lets wgpu destroy what was dropped (textures of a size no longer shown) and gives the
+/// freed heap back to the system, so that memory returns to its level after a large window.
+fn release_freed_memory(gpu: &crate::render::GpuContext) {
+    let _ = gpu.device.poll(wgpu::PollType::Poll);
+    #[cfg(all(target_os = "linux", target_env = "gnu"))]
+    // SAFETY: malloc_trim only returns free heap pages to the kernel; it has no preconditions.
+    unsafe {
+        libc::malloc_trim(0);
+    }
+}
+
+/// Writes the window's pixels (RGBA8, `w` x `h`) as `rprpr-screenshot-N.png` in the current
+/// directory, on a thread of its own.
+fn save_screenshot(
+    pixels: Option<Vec<u8>>,
+    w: u32,
+    h: u32,
+) -> std::thread::JoinHandle<Result<String, String>> {
+    std::thread::spawn(move || {
+        let pixels = pixels.ok_or_else(|| {
+            "this display's surface cannot be read back, so no screenshot was taken; `rprpr render --panel all --out FILE.png` draws the same window offscreen".to_string()
+        })?;
+        let path = (1..)
+            .map(|n| PathBuf::from(format!("rprpr-screenshot-{n}.png")))
+            .find(|p| !p.exists())
+            .unwrap_or_else(|| PathBuf::from("rprpr-screenshot.png"));
+        image::save_buffer(&path, &pixels, w, h, image::ExtendedColorType::Rgba8)
+            .map_err(|e| format!("cannot write the screenshot {}: {e}", path.display()))?;
+        Ok(format!("screenshot saved to {}", path.display()))
+    })
+}
+
 impl ApplicationHandler for WindowApp {
     fn resumed(&mut self, event_loop: &ActiveEventLoop) {
         if self.graphics.is_some() {
@@ -486,8 +589,6 @@ impl ApplicationHandler for WindowApp {
             return;
         };
         let response = g.egui_state.on_window_event(&g.window, &event);
-        let over_controls =
-            g.egui_ctx.is_pointer_over_egui() || g.egui_ctx.egui_wants_pointer_input();
         let before = self.state.revision();
         match event {
             WindowEvent::CloseRequested => event_loop.exit(),
@@ -500,16 +601,28 @@ impl ApplicationHandler for WindowApp {
             }
             WindowEvent::CursorMoved { position, .. } => {
                 let pos = Self::pointer_position(g, position);
+                let before_icon = self
+                    .last_cursor
+                    .and_then(|p| self.pointer.cursor(&self.state, &g.layout, p));
                 self.pointer.moved(&mut self.state, &g.layout, pos);
                 self.last_cursor = Some(pos);
+                if self.pointer.cursor(&self.state, &g.layout, pos) != before_icon {
+                    g.window.request_redraw();
+                }
             }
+            WindowEvent::CursorLeft { .. } => self.last_cursor = None,
             WindowEvent::MouseInput {
                 state: ElementState::Pressed,
                 button: MouseButton::Left,
                 ..
             } => {
-                if !over_controls && let Some(pos) = self.last_cursor {
+                // Decided at the press's own position (egui's idea of the pointer may be a
+                // frame old): only the controls' area and egui's popups and windows are egui's.
+                if let Some(pos) = self.last_cursor
+                    && !over_controls(g, pos)
+                {
                     self.pointer.press(&mut self.state, &g.layout, pos);
+                    g.window.request_redraw();
                 }
             }
             WindowEvent::MouseInput {
@@ -518,15 +631,27 @@ impl ApplicationHandler for WindowApp {
                 ..
             } => {
                 self.pointer.release();
+                g.window.request_redraw();
             }
             WindowEvent::MouseWheel { delta, .. } => {
-                if !over_controls && let Some(pos) = self.last_cursor {
+                if let Some(pos) = self.last_cursor
+                    && !over_controls(g, pos)
+                {
                     let lines = match delta {
                         MouseScrollDelta::LineDelta(_, y) => y,
                         MouseScrollDelta::PixelDelta(p) => (p.y / 40.0) as f32,
                     };
                     self.pointer.scroll(&mut self.state, &g.layout, pos, lines);
                 }
+            }
+            WindowEvent::DroppedFile(path) => {
+                let outcome = super::scene_files::open(&mut self.state, &path);
+                let line = match outcome {
+                    Ok(l) | Err(l) => l,
+                };
+                eprintln!("rprpr: {line}");
+                self.state.recording.message = Some(line);
+                self.state.mark_changed();
             }
             _ => {}
         }
@@ -572,6 +697,12 @@ impl Drop for WindowApp {
                 Ok(line) | Err(line) => eprintln!("rprpr: {line}"),
             }
         }
+        for handle in self.screenshots.drain(..) {
+            match handle.join() {
+                Ok(Ok(line)) | Ok(Err(line)) => eprintln!("rprpr: {line}"),
+                Err(_) => eprintln!("rprpr: a screenshot could not be written"),
+            }
+        }
     }
 }
 
@@ -589,7 +720,8 @@ fn acquire(g: &mut Graphics) -> Option<wgpu::SurfaceTexture> {
     match g.surface.get_current_texture() {
         wgpu::CurrentSurfaceTexture::Success(t) => Some(t),
         wgpu::CurrentSurfaceTexture::Suboptimal(t) => {
-            g.surface.configure(&g.gpu.device, &g.config);
+            // Usable; reconfigure before the next frame, once this one is presented.
+            g.needs_configure = true;
             Some(t)
         }
         wgpu::CurrentSurfaceTexture::Timeout | wgpu::CurrentSurfaceTexture::Occluded => None,

@@ -469,7 +469,10 @@ fn run_full_frame(design: Option<Design>, a: &RenderArgs) -> CliResult {
         }
         state.select(k - 1);
     }
-    state.theme = a.theme();
+    // The scene's theme (`[animation] theme`, saved by the window) unless --theme says.
+    if a.theme.is_some() {
+        state.theme = a.theme();
+    }
     if a.caption.is_some() {
         state.caption = a.caption.clone();
     }

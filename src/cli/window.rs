@@ -44,12 +44,17 @@ pub fn initial_state(
     preset: Option<&str>,
 ) -> Result<AppState, CliError> {
     let mut state = AppState::new(design.unwrap_or_default());
+    let scene_path = scene;
     if scene.is_some() || preset.is_some() {
         let mut scene = load_scene(scene, preset)?;
         if let Some(d) = design {
             scene.design = d;
         }
         state.open_scene(&scene)?;
+        // Ctrl S saves back to the file the window was opened with, as an editor does.
+        if let Some(path) = scene_path {
+            state.files.save_target = path.display().to_string();
+        }
     }
     Ok(state)
 }

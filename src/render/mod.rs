@@ -127,6 +127,28 @@ impl Renderer {
                 }));
             }
         }
+        // The glyph atlas keeps every glyph at every size it has drawn; once it is full (many
+        // text sizes: Ctrl + and - again and again), it starts afresh with what this frame needs.
+        if self.glyphs.overflowed() {
+            self.glyphs.clear();
+        }
+        self.prepare_views(gpu, frame, layout)?;
+        if self.glyphs.overflowed() {
+            // This frame's own glyphs did not fit beside older ones: lay it out again from an
+            // empty atlas.
+            self.glyphs.clear();
+            self.prepare_views(gpu, frame, layout)?;
+        }
+        Ok(())
+    }
+
+    /// [`Renderer::prepare`] once the layout is known to be drawable.
+    fn prepare_views(
+        &mut self,
+        gpu: &GpuContext,
+        frame: &Frame,
+        layout: &Layout,
+    ) -> Result<(), RenderError> {
         let palette = Palette::of(frame.theme);
         self.clear = palette.background.to_wgpu();
         let target = [layout.width, layout.height];

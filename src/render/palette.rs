@@ -98,6 +98,23 @@ pub enum Theme {
     Light,
 }
 
+impl Theme {
+    /// The name used in scene files and on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            Theme::Dark => "dark",
+            Theme::Light => "light",
+        }
+    }
+
+    /// The theme of a name from [`Theme::name`].
+    pub fn from_name(name: &str) -> Option<Theme> {
+        [Theme::Dark, Theme::Light]
+            .into_iter()
+            .find(|t| t.name() == name)
+    }
+}
+
 /// Every colour the views use, for one theme.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Palette {

@@ -137,6 +137,26 @@ impl Glyphs {
         self.overflowed
     }
 
+    /// Empties the atlas: every glyph is rasterised again when next used (the texture's old
+    /// texels are overwritten as the new glyphs are uploaded).
+    pub fn clear(&mut self) {
+        self.map.clear();
+        self.cursor = [1, 1];
+        self.shelf_height = 0;
+        self.pending.clear();
+        self.overflowed = false;
+    }
+
+    /// How many glyphs (font, glyph, size) the atlas holds.
+    pub fn len(&self) -> usize {
+        self.map.len()
+    }
+
+    /// Whether the atlas holds no glyph.
+    pub fn is_empty(&self) -> bool {
+        self.map.is_empty()
+    }
+
     /// The font that has `c` (the first of [`Glyphs::fonts`] that does, else the first) and
     /// its glyph there.
     fn resolve(&self, c: char) -> (usize, GlyphId) {

@@ -72,6 +72,8 @@ pub struct Animation {
     pub size: Option<[u32; 2]>,
     /// Colour theme, `dark` or `light` (default dark).
     pub theme: Option<String>,
+    /// What the window showed when the scene was saved from it (the `[view]` table).
+    pub view: super::SavedView,
 }
 
 impl Animation {
@@ -85,6 +87,7 @@ impl Animation {
             fps: None,
             size: None,
             theme: None,
+            view: super::SavedView::default(),
         }
     }
 

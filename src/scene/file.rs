@@ -41,6 +41,8 @@
 //! yaw = -0.6
 //! pitch = 0.35
 //! zoom = 1.0
+//! [view]                  # optional: what the window showed when it saved the scene
+//! shown = 2               # see `scene::view`
 //! ```
 
 use super::animation::{Animation, CameraKey, Caption, Motion};
@@ -61,6 +63,17 @@ struct RawScene {
     reference: Vec<RawKeyframe>,
     simulation: Option<RawSimulation>,
     animation: Option<RawAnimation>,
+    view: Option<RawView>,
+}
+
+#[derive(Debug, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+struct RawView {
+    shown: Option<usize>,
+    joint_range: Option<[f64; 4]>,
+    tab: Option<String>,
+    plots: Option<bool>,
+    design_map: Option<bool>,
 }
 
 #[derive(Debug, Deserialize, Serialize)]
@@ -231,7 +244,18 @@ pub fn parse(text: &str, name: &str) -> Result<Scene, SceneError> {
         ));
     }
 
-    let animation = parse_animation(raw.animation, dynamics_given, reference.keyframes().len())?;
+    let mut animation =
+        parse_animation(raw.animation, dynamics_given, reference.keyframes().len())?;
+    if let Some(v) = raw.view {
+        animation.view = super::SavedView {
+            shown: v.shown,
+            joint_range: v.joint_range,
+            tab: v.tab,
+            plots: v.plots,
+            design_map: v.design_map,
+        };
+        animation.view.validate()?;
+    }
 
     let scene = Scene {
         name: raw.name.unwrap_or_else(|| name.to_string()),
@@ -323,6 +347,7 @@ fn parse_animation(
         fps: a.fps,
         size,
         theme: a.theme,
+        view: super::SavedView::default(),
     };
     animation.validate()?;
     Ok(animation)
@@ -410,6 +435,13 @@ pub fn to_toml(scene: &Scene) -> String {
                     zoom: k.zoom,
                 })
                 .collect(),
+        }),
+        view: (!a.view.is_empty()).then(|| RawView {
+            shown: a.view.shown,
+            joint_range: a.view.joint_range,
+            tab: a.view.tab.clone(),
+            plots: a.view.plots,
+            design_map: a.view.design_map,
         }),
     };
     toml::to_string(&raw).unwrap_or_else(|e| format!("# cannot write this scene as TOML: {e}\n"))

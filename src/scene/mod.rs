@@ -4,9 +4,11 @@
 pub mod animation;
 mod file;
 pub mod presets;
+pub mod view;
 
 pub use animation::{Animation, CameraKey, Caption, Motion};
 pub use file::{parse, read, to_toml};
+pub use view::SavedView;
 
 use crate::model::assembly;
 use crate::model::dynamics::{Keyframe, Params, Reference, State};

@@ -1,0 +1,88 @@
+//! Saving the window's state as a scene file (Ctrl S) and opening one (Ctrl O, or a `.toml`
+//! dropped on the window). Plain files and [`AppState`]: no window types, so the window and the
+//! tests share the same code.
+
+use super::state::AppState;
+use std::io::Write;
+use std::path::{Path, PathBuf};
+
+/// `rprpr-scene-N.toml` in the current directory, for the first N not taken.
+pub fn default_save_path() -> PathBuf {
+    (1..10_000)
+        .map(|n| PathBuf::from(format!("rprpr-scene-{n}.toml")))
+        .find(|p| !p.exists())
+        .unwrap_or_else(|| PathBuf::from("rprpr-scene.toml"))
+}
+
+/// Writes the state as a scene to `path` (complete or not at all: a temporary file beside it
+/// is renamed into place). Returns the line the window shows.
+pub fn save(state: &AppState, path: &Path) -> Result<String, String> {
+    let scene = state
+        .to_scene()
+        .map_err(|e| format!("cannot save the scene: {e}"))?;
+    let text = crate::scene::to_toml(&scene);
+    write_atomically(path, text.as_bytes())
+        .map_err(|e| format!("cannot save the scene to {}: {e}", path.display()))?;
+    Ok(format!("scene saved to {}", path.display()))
+}
+
+/// Reads the scene file at `path` and opens it as the Presets menu does.
+pub fn open(state: &mut AppState, path: &Path) -> Result<String, String> {
+    let is_toml = path
+        .extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("toml"));
+    if !is_toml {
+        return Err(format!(
+            "{} is not a scene file: open a .toml scene (see `rprpr presets NAME --toml` or the README's scene format)",
+            path.display()
+        ));
+    }
+    let scene = crate::scene::read(path).map_err(|e| format!("cannot open the scene: {e}"))?;
+    state
+        .open_scene(&scene)
+        .map_err(|e| format!("cannot open the scene: {e}"))?;
+    state.files.save_target = path.display().to_string();
+    Ok(format!("opened {}", path.display()))
+}
+
+/// The scene files (`*.toml`) in `dir`, sorted by name, at most `limit` of them.
+pub fn scene_files_in(dir: &Path, limit: usize) -> Vec<PathBuf> {
+    let Ok(entries) = std::fs::read_dir(dir) else {
+        return Vec::new();
+    };
+    let mut files: Vec<PathBuf> = entries
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| {
+            p.is_file()
+                && p.extension()
+                    .is_some_and(|e| e.eq_ignore_ascii_case("toml"))
+        })
+        .collect();
+    files.sort();
+    files.truncate(limit);
+    files
+}
+
+/// Writes `bytes` to a temporary file beside `path`, flushes it to disk and renames it over
+/// `path`, so that `path` never holds half a file.
+fn write_atomically(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
+    let dir = match path.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
+        _ => PathBuf::from("."),
+    };
+    let name = path
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_else(|| "scene.toml".into());
+    let temp = dir.join(format!(".{name}.{}.tmp", std::process::id()));
+    let result = (|| {
+        let mut file = std::fs::File::create(&temp)?;
+        file.write_all(bytes)?;
+        file.sync_all()?;
+        std::fs::rename(&temp, path)
+    })();
+    if result.is_err() {
+        let _ = std::fs::remove_file(&temp);
+    }
+    result
+}

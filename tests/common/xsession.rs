@@ -1,0 +1,277 @@
+//! The real window under a virtual X server, driven with real X input: `Xvfb` on a free display,
+//! `rprpr window` started as a user starts it, pointer and keys sent with `xdotool` (XTEST, the
+//! same path as a mouse's and a keyboard's events), results read back from outside the
+//! process: files the window writes (Ctrl S, F12) and screenshots (ImageMagick's `import`).
+//! `./scripts/test` installs Xvfb, xdotool and ImageMagick.
+#![allow(dead_code)]
+
+use std::io::{BufRead, BufReader, Read};
+use std::path::{Path, PathBuf};
+use std::process::{Child, Command, Stdio};
+use std::time::{Duration, Instant};
+
+/// The `rprpr` binary under test.
+pub fn bin() -> &'static str {
+    env!("CARGO_BIN_EXE_rprpr")
+}
+
+/// A virtual X server of its own, and a folder for what the window writes.
+pub struct XSession {
+    server: Child,
+    /// `:N`.
+    pub display: String,
+    /// The window's working directory (scene files and screenshots land here).
+    pub dir: PathBuf,
+}
+
+/// A running `rprpr window`.
+pub struct AppWindow {
+    child: Child,
+    /// The X window id (decimal, as xdotool prints it).
+    pub id: String,
+    stderr: Option<std::thread::JoinHandle<String>>,
+}
+
+impl XSession {
+    /// Starts `Xvfb` with a `width` x `height` screen on a display it picks itself.
+    pub fn start(name: &str, width: u32, height: u32) -> XSession {
+        let dir = std::env::temp_dir().join(format!("rprpr-x-{name}-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(&dir).unwrap();
+        let mut server = Command::new("Xvfb")
+            .args(["-displayfd", "1", "-nolisten", "tcp", "-screen", "0"])
+            .arg(format!("{width}x{height}x24"))
+            .stdout(Stdio::piped())
+            .stderr(Stdio::null())
+            .spawn()
+            .expect("Xvfb is installed (./scripts/test installs it)");
+        let mut line = String::new();
+        BufReader::new(server.stdout.take().unwrap())
+            .read_line(&mut line)
+            .unwrap();
+        let number = line.trim();
+        assert!(!number.is_empty(), "Xvfb did not report its display");
+        XSession {
+            server,
+            display: format!(":{number}"),
+            dir,
+        }
+    }
+
+    /// Starts `rprpr window ARGS` on this display and waits until it has drawn its first frame.
+    pub fn open(&self, args: &[&str]) -> AppWindow {
+        self.open_with_env(args, &[])
+    }
+
+    /// [`XSession::open`] with extra environment variables.
+    pub fn open_with_env(&self, args: &[&str], env: &[(&str, &str)]) -> AppWindow {
+        let mut command = Command::new(bin());
+        command
+            .arg("window")
+            .args(args)
+            .current_dir(&self.dir)
+            .env("DISPLAY", &self.display)
+            .env_remove("WAYLAND_DISPLAY")
+            .stdout(Stdio::null())
+            .stderr(Stdio::piped());
+        for (k, v) in env {
+            command.env(k, v);
+        }
+        let mut child = command.spawn().expect("rprpr runs");
+        let mut stderr = child.stderr.take().unwrap();
+        let stderr = std::thread::spawn(move || {
+            let mut text = String::new();
+            let _ = stderr.read_to_string(&mut text);
+            text
+        });
+        let id = self.wait_for(Duration::from_secs(60), "the window to appear", || {
+            let out = self.xdotool_output(&["search", "--name", "rprpr"]);
+            out.lines().next().map(str::to_string)
+        });
+        let window = AppWindow {
+            child,
+            id,
+            stderr: Some(stderr),
+        };
+        // Drawn once the screen is no longer black.
+        let shot = self.dir.join("first-frame.png");
+        self.wait_for(Duration::from_secs(60), "the first frame", || {
+            self.screenshot(&shot).ok()?;
+            let img = image::open(&shot).ok()?.to_rgb8();
+            let lit = img.pixels().filter(|p| p.0.iter().any(|&c| c > 40)).count();
+            (lit * 50 > (img.width() * img.height()) as usize).then_some(())
+        });
+        // Let egui settle its layout (it measures in one frame what it lays out in the next).
+        std::thread::sleep(Duration::from_millis(500));
+        window
+    }
+
+    /// Runs `xdotool ARGS` on this display and checks that it succeeded.
+    pub fn xdotool(&self, args: &[&str]) {
+        let out = Command::new("xdotool")
+            .args(args)
+            .env("DISPLAY", &self.display)
+            .output()
+            .expect("xdotool is installed (./scripts/test installs it)");
+        assert!(
+            out.status.success(),
+            "xdotool {args:?} failed: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+    }
+
+    /// The standard output of `xdotool ARGS` (empty if it failed).
+    pub fn xdotool_output(&self, args: &[&str]) -> String {
+        Command::new("xdotool")
+            .args(args)
+            .env("DISPLAY", &self.display)
+            .output()
+            .map(|o| String::from_utf8_lossy(&o.stdout).into_owned())
+            .unwrap_or_default()
+    }
+
+    /// A screenshot of the whole screen, through ImageMagick's `import`.
+    pub fn screenshot(&self, path: &Path) -> Result<(), String> {
+        let out = Command::new("import")
+            .args(["-window", "root"])
+            .arg(path)
+            .env("DISPLAY", &self.display)
+            .output()
+            .map_err(|e| format!("ImageMagick's import: {e}"))?;
+        if out.status.success() {
+            Ok(())
+        } else {
+            Err(String::from_utf8_lossy(&out.stderr).into_owned())
+        }
+    }
+
+    /// The screenshot cropped to the window's top-left `w` x `h` pixels (the window sits at the
+    /// screen's origin: there is no window manager to move it).
+    pub fn window_pixels(&self, w: u32, h: u32) -> image::RgbImage {
+        let path = self.dir.join("shot.png");
+        self.screenshot(&path).unwrap();
+        let img = image::open(&path).unwrap().to_rgb8();
+        image::imageops::crop_imm(&img, 0, 0, w, h).to_image()
+    }
+
+    /// Polls `check` every 100 ms until it returns something, or panics after `limit`.
+    pub fn wait_for<T>(&self, limit: Duration, what: &str, mut check: impl FnMut() -> Option<T>) -> T {
+        let start = Instant::now();
+        loop {
+            if let Some(v) = check() {
+                return v;
+            }
+            assert!(start.elapsed() < limit, "timed out waiting for {what}");
+            std::thread::sleep(Duration::from_millis(100));
+        }
+    }
+
+    /// Presses Ctrl S in the window and reads back the scene it saves (the first save of a
+    /// window goes to `rprpr-scene-1.toml` in its working directory, later ones to the same
+    /// file).
+    pub fn save_scene(&self, window: &AppWindow) -> rprpr::scene::Scene {
+        let path = self.dir.join("rprpr-scene-1.toml");
+        let before = std::fs::metadata(&path).and_then(|m| m.modified()).ok();
+        self.key(window, "ctrl+s");
+        self.wait_for(Duration::from_secs(20), "the saved scene", || {
+            let modified = std::fs::metadata(&path).and_then(|m| m.modified()).ok()?;
+            if before.is_some_and(|b| b >= modified) {
+                return None;
+            }
+            rprpr::scene::read(&path).ok()
+        })
+    }
+
+    /// Sends the key chord `keys` (xdotool's names: `ctrl+s`, `Next`, `F12`) with the pointer
+    /// over the window, so that the keyboard focus (which follows the pointer without a
+    /// window manager) is the window's.
+    pub fn key(&self, window: &AppWindow, keys: &str) {
+        self.xdotool(&["mousemove", "--window", &window.id, "5", "5"]);
+        self.xdotool(&["key", "--delay", "30", keys]);
+    }
+
+    /// A press at `from`, moves through `path` and a release at its end (window pixels), with
+    /// `pause_ms` between moves.
+    pub fn drag(&self, window: &AppWindow, from: [f32; 2], path: &[[f32; 2]], pause_ms: u32) {
+        let mut args: Vec<String> = Vec::new();
+        let mut move_to = |args: &mut Vec<String>, p: [f32; 2]| {
+            args.extend(
+                [
+                    "mousemove".to_string(),
+                    "--window".into(),
+                    window.id.clone(),
+                    format!("{}", p[0].round()),
+                    format!("{}", p[1].round()),
+                    "sleep".into(),
+                    format!("{}", f64::from(pause_ms) / 1000.0),
+                ]
+                .into_iter(),
+            );
+        };
+        move_to(&mut args, from);
+        args.extend(["mousedown".to_string(), "1".into()]);
+        for &p in path {
+            move_to(&mut args, p);
+        }
+        args.extend(["mouseup".to_string(), "1".into()]);
+        let refs: Vec<&str> = args.iter().map(String::as_str).collect();
+        self.xdotool(&refs);
+    }
+
+    /// A left click at `at` (window pixels).
+    pub fn click(&self, window: &AppWindow, at: [f32; 2]) {
+        let (x, y) = (format!("{}", at[0].round()), format!("{}", at[1].round()));
+        self.xdotool(&["mousemove", "--window", &window.id, &x, &y, "sleep", "0.1"]);
+        self.xdotool(&["click", "1"]);
+    }
+}
+
+impl AppWindow {
+    /// The process id.
+    pub fn pid(&self) -> u32 {
+        self.child.id()
+    }
+
+    /// Whether the process is still running.
+    pub fn alive(&mut self) -> bool {
+        self.child.try_wait().ok().flatten().is_none()
+    }
+
+    /// Resident memory of the process, MB (from /proc).
+    pub fn resident_mb(&self) -> f64 {
+        let status = std::fs::read_to_string(format!("/proc/{}/status", self.pid()))
+            .unwrap_or_default();
+        status
+            .lines()
+            .find_map(|l| l.strip_prefix("VmRSS:"))
+            .and_then(|v| v.trim().trim_end_matches("kB").trim().parse::<f64>().ok())
+            .map(|kb| kb / 1024.0)
+            .unwrap_or(0.0)
+    }
+
+    /// Closes the window (SIGTERM) and returns what it printed on stderr.
+    pub fn close(mut self) -> String {
+        let _ = Command::new("kill")
+            .arg(self.child.id().to_string())
+            .status();
+        let _ = self.child.wait();
+        self.stderr
+            .take()
+            .and_then(|h| h.join().ok())
+            .unwrap_or_default()
+    }
+}
+
+impl Drop for AppWindow {
+    fn drop(&mut self) {
+        let _ = self.child.kill();
+        let _ = self.child.wait();
+    }
+}
+
+impl Drop for XSession {
+    fn drop(&mut self) {
+        let _ = self.server.kill();
+        let _ = self.server.wait();
+    }
+}

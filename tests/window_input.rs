@@ -1,0 +1,479 @@
+//! The real window driven as a person drives it: `rprpr window` under Xvfb, real X pointer and
+//! key events through XTEST (`xdotool`), and the effect read back from outside the process,
+//! from the scene file the window saves on Ctrl S (and, for the screenshot, from its PNG).
+//!
+//! Where to press is computed from the same layout and mappings the window draws with; what
+//! should come out is computed by replaying the same pixels on an [`AppState`] in the test.
+
+#[path = "common/xsession.rs"]
+mod xsession;
+
+use rprpr::app::{AppState, Tab, frame, picking};
+use rprpr::model::ik;
+use rprpr::render::{Layout, Panel, robot};
+use rprpr::scene::{Scene, Start, presets::preset};
+use xsession::{AppWindow, XSession, bin};
+
+const W: u32 = 1280;
+const H: u32 = 720;
+const SIZE: &str = "1280x720";
+
+fn opened(name: &str) -> AppState {
+    let mut state = AppState::default();
+    state.open_scene(&preset(name).unwrap()).unwrap();
+    state
+}
+
+fn layout(state: &AppState) -> Layout {
+    frame::layout(state, W, H)
+}
+
+/// The joint point of `scene` and where the window's joint view draws it.
+fn joint_mapping(state: &AppState) -> rprpr::render::axes::Mapping {
+    let l = layout(state);
+    let rect = l.rect_of(Panel::Joint).unwrap();
+    picking::joint_mapping(&state.frame(), rect, l.pixels_per_point)
+}
+
+/// Pixels as the X server delivers them: whole.
+fn whole(p: [f32; 2]) -> [f32; 2] {
+    [p[0].round(), p[1].round()]
+}
+
+/// The joints a saved scene starts at.
+fn start_joints(scene: &Scene) -> [f64; 2] {
+    match scene.start {
+        Start::Pose(p) => {
+            let (l1, l2) = ik::inverse(&scene.design, p.y, p.phi);
+            [l1, l2]
+        }
+        Start::Joints { l1, l2, .. } => [l1, l2],
+    }
+}
+
+/// The pose `(y, phi)` a saved scene starts in.
+fn start_pose(scene: &Scene) -> [f64; 2] {
+    let p = scene.start_state().unwrap();
+    [p.y, p.phi]
+}
+
+fn open_preset(x: &XSession, name: &str) -> AppWindow {
+    x.open(&["--preset", name, "--size", SIZE])
+}
+
+/// Closes the window and checks that it printed no error on the way.
+fn close_cleanly(window: AppWindow) {
+    let stderr = window.close();
+    for bad in ["wgpu error", "Validation Error", "panicked", "XDG_RUNTIME_DIR"] {
+        assert!(!stderr.contains(bad), "the window printed '{bad}':\n{stderr}");
+    }
+}
+
+/// A loop through `vertices` (data), densified so that no step is longer than 4 pixels, as
+/// whole pixels; the press point first.
+fn pixel_loop(m: &rprpr::render::axes::Mapping, vertices: &[[f64; 2]]) -> Vec<[f32; 2]> {
+    let mut out: Vec<[f32; 2]> = Vec::new();
+    for w in vertices.windows(2) {
+        let (a, b) = (m.to_px(w[0][0], w[0][1]), m.to_px(w[1][0], w[1][1]));
+        let n = ((b[0] - a[0]).hypot(b[1] - a[1]) / 4.0).ceil().max(1.0) as usize;
+        for i in 0..n {
+            let t = i as f32 / n as f32;
+            let p = whole([a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])]);
+            if out.last() != Some(&p) {
+                out.push(p);
+            }
+        }
+    }
+    let end = whole(m.to_px(vertices[vertices.len() - 1][0], vertices[vertices.len() - 1][1]));
+    if out.last() != Some(&end) {
+        out.push(end);
+    }
+    out
+}
+
+#[test]
+fn dragging_the_joint_point_moves_the_joints() {
+    let x = XSession::start("drag", 1600, 900);
+    let window = open_preset(&x, "encircle-lambda-pi");
+    let state = opened("encircle-lambda-pi");
+    let m = joint_mapping(&state);
+    let [l1, l2] = state.joints();
+    let p0 = whole(m.to_px(l1, l2));
+    let path: Vec<[f32; 2]> = (1..=12).map(|i| [p0[0] + 5.0 * i as f32, p0[1]]).collect();
+    x.drag(&window, p0, &path, 15);
+    let saved = x.save_scene(&window);
+    let expected = picking::to_data(&m, *path.last().unwrap());
+    let got = start_joints(&saved);
+    assert!(
+        (got[0] - expected[0]).abs() < 1e-6 && (got[1] - expected[1]).abs() < 1e-6,
+        "joints {got:?}, expected {expected:?} (from {:?})",
+        [l1, l2]
+    );
+    assert!(got[0] - l1 > 0.01, "the drag to the right did not lengthen l1");
+    close_cleanly(window);
+}
+
+/// Drags the joint point around the preset's own loop by hand and returns the saved scene and
+/// the state the test expects (the same pixels replayed on an `AppState`).
+fn drag_preset_loop(name: &str) -> (Scene, AppState, [f64; 2]) {
+    let x = XSession::start(name, 1600, 900);
+    let window = open_preset(&x, name);
+    let mut expected = opened(name);
+    let m = joint_mapping(&expected);
+    let scene = preset(name).unwrap();
+    let vertices = scene.path();
+    let pixels = pixel_loop(&m, &vertices);
+    let start = expected.solutions()[expected.selected()];
+    let start_pose = [start.y.re, start.phi.re];
+    for &p in &pixels {
+        let [l1, l2] = picking::to_data(&m, p);
+        expected.drag_joints(l1, l2);
+    }
+    x.drag(&window, pixels[0], &pixels[1..], 8);
+    let saved = x.save_scene(&window);
+    close_cleanly(window);
+    (saved, expected, start_pose)
+}
+
+#[test]
+fn a_hand_drawn_loop_around_lambda_pi_swaps_the_assembly_mode() {
+    let (saved, expected, start) = drag_preset_loop("encircle-lambda-pi");
+    let shown = expected.solutions()[expected.selected()];
+    let got = start_pose(&saved);
+    assert!(
+        (got[0] - shown.y.re).abs() < 1e-6 && (got[1] - shown.phi.re).abs() < 1e-6,
+        "the window shows (y, phi) = {got:?}; the tracker says {:?}",
+        [shown.y.re, shown.phi.re]
+    );
+    assert!(
+        (got[1] - start[1]).abs() > 0.05,
+        "back at the start the mode is the same ({start:?} -> {got:?}): loop u must swap it"
+    );
+}
+
+#[test]
+fn a_hand_drawn_loop_beside_lambda_pi_keeps_the_assembly_mode() {
+    let (saved, _, start) = drag_preset_loop("beside-lambda-pi");
+    let got = start_pose(&saved);
+    assert!(
+        (got[0] - start[0]).abs() < 2e-3 && (got[1] - start[1]).abs() < 2e-3,
+        "loop v changed the mode: {start:?} -> {got:?}"
+    );
+}
+
+#[test]
+fn a_click_in_the_task_space_sets_the_joints_by_inverse_kinematics() {
+    let x = XSession::start("task", 1600, 900);
+    let window = open_preset(&x, "encircle-lambda-pi");
+    let state = opened("encircle-lambda-pi");
+    let l = layout(&state);
+    let rect = l.rect_of(Panel::Task).unwrap();
+    let m = picking::task_mapping(&state.frame(), rect, l.pixels_per_point);
+    let at = whole([m.rect.x + 0.3 * m.rect.w, m.rect.y + 0.4 * m.rect.h]);
+    let [phi, y] = picking::to_data(&m, at);
+    x.click(&window, at);
+    let saved = x.save_scene(&window);
+    let (l1, l2) = ik::inverse(&saved.design, y, phi);
+    let got = start_joints(&saved);
+    assert!(
+        (got[0] - l1).abs() < 1e-6 && (got[1] - l2).abs() < 1e-6,
+        "joints {got:?}, inverse kinematics of the click {:?}",
+        [l1, l2]
+    );
+    let pose = start_pose(&saved);
+    assert!(
+        (pose[0] - y).abs() < 1e-6 && (pose[1] - phi).abs() < 1e-6,
+        "shown pose {pose:?}, clicked {:?}",
+        [y, phi]
+    );
+    close_cleanly(window);
+}
+
+#[test]
+fn clicking_a_solution_in_the_y_plane_shows_it() {
+    let x = XSession::start("yplane", 1600, 900);
+    let window = open_preset(&x, "encircle-lambda-pi");
+    let state = opened("encircle-lambda-pi");
+    let l = layout(&state);
+    let rect = l.rect_of(Panel::YPlane).unwrap();
+    let frame = state.frame();
+    let m = picking::y_plane_mapping(&frame, rect, l.pixels_per_point);
+    let markers: Vec<[f32; 2]> = frame
+        .solutions
+        .iter()
+        .map(|s| m.to_px(s.y.re, s.y.im))
+        .collect();
+    // A real solution other than the shown one, whose marker stands apart from the others.
+    let k = (0..6)
+        .filter(|&k| k != state.selected() && frame.solutions[k].real)
+        .find(|&k| {
+            (0..6).filter(|&j| j != k).all(|j| {
+                (markers[j][0] - markers[k][0]).hypot(markers[j][1] - markers[k][1]) > 30.0
+            }) && m.rect.contains(markers[k])
+        })
+        .expect("a real solution stands apart in the y plane");
+    x.click(&window, whole(markers[k]));
+    let saved = x.save_scene(&window);
+    let want = frame.solutions[k];
+    let got = start_pose(&saved);
+    assert!(
+        (got[0] - want.y.re).abs() < 1e-6 && (got[1] - want.phi.re).abs() < 1e-6,
+        "shown {got:?}, clicked solution {} at {:?}",
+        k + 1,
+        [want.y.re, want.phi.re]
+    );
+    close_cleanly(window);
+}
+
+#[test]
+fn a_click_in_joint_space_in_the_control_tab_sets_the_reference() {
+    let x = XSession::start("control", 1600, 900);
+    let window = open_preset(&x, "singular-transition");
+    let state = opened("singular-transition");
+    assert_eq!(state.tab, Tab::Control, "the preset opens in the Control tab");
+    let m = joint_mapping(&state);
+    let at = whole([m.rect.x + 0.62 * m.rect.w, m.rect.y + 0.35 * m.rect.h]);
+    let want = picking::to_data(&m, at);
+    x.click(&window, at);
+    let saved = x.save_scene(&window);
+    let keys = saved.reference.keyframes();
+    assert_eq!(keys.len(), 1, "a clicked reference is one keyframe: {keys:?}");
+    assert!(
+        (keys[0].l1 - want[0]).abs() < 1e-6 && (keys[0].l2 - want[1]).abs() < 1e-6,
+        "reference {:?}, clicked {want:?}",
+        [keys[0].l1, keys[0].l2]
+    );
+    // The joints did not move: the click set only the reference.
+    let got = start_joints(&saved);
+    let [l1, l2] = state.joints();
+    assert!((got[0] - l1).abs() < 1e-6 && (got[1] - l2).abs() < 1e-6);
+    close_cleanly(window);
+}
+
+#[test]
+fn dragging_base_joint_a1_changes_a1() {
+    let x = XSession::start("base", 1600, 900);
+    let window = open_preset(&x, "encircle-lambda-pi");
+    let state = opened("encircle-lambda-pi");
+    let l = layout(&state);
+    let rect = l.rect_of(Panel::Robot).unwrap();
+    let frame = state.frame();
+    let ppp = l.pixels_per_point;
+    let [a1, _] = robot::base_joint_positions(&frame, rect, ppp);
+    let from = whole(a1);
+    let path: Vec<[f32; 2]> = (1..=8).map(|i| [from[0] + 4.0 * i as f32, from[1]]).collect();
+    let want = robot::pixel_to_world(&frame, rect, ppp, *path.last().unwrap())[0];
+    x.drag(&window, from, &path, 20);
+    let saved = x.save_scene(&window);
+    assert!(
+        (saved.design.a1 - want).abs() < 1e-6,
+        "a1 = {}, expected {want} (was {})",
+        saved.design.a1,
+        state.design().a1
+    );
+    assert!(saved.design.a1 > state.design().a1 + 1e-3);
+    assert_eq!(saved.design.a2, state.design().a2);
+    close_cleanly(window);
+}
+
+#[test]
+fn scrolling_zooms_the_joint_view_and_dragging_orbits_the_cylinder() {
+    let x = XSession::start("zoom", 1600, 900);
+    let window = open_preset(&x, "encircle-lambda-pi");
+    let mut expected = opened("encircle-lambda-pi");
+    let l = layout(&expected);
+    // Three wheel steps up (zoom in) at a point of the joint view.
+    let m = joint_mapping(&expected);
+    let at = whole([m.rect.x + 0.3 * m.rect.w, m.rect.y + 0.6 * m.rect.h]);
+    for _ in 0..3 {
+        let centre = picking::to_data(&joint_mapping(&expected), at);
+        expected.zoom_joint_view(0.9, centre);
+    }
+    let (px, py) = (format!("{}", at[0]), format!("{}", at[1]));
+    x.xdotool(&["mousemove", "--window", &window.id, &px, &py, "sleep", "0.1"]);
+    for _ in 0..3 {
+        x.xdotool(&["click", "4", "sleep", "0.15"]);
+    }
+    // An orbit: a drag across an empty part of the cylinder's panel.
+    let rect = l.rect_of(Panel::Phi).unwrap();
+    let from = whole([rect.x + 0.12 * rect.w, rect.y + 0.85 * rect.h]);
+    let path: Vec<[f32; 2]> = (1..=10)
+        .map(|i| [from[0] + 6.0 * i as f32, from[1] - 2.0 * i as f32])
+        .collect();
+    let mut camera = expected.camera;
+    let mut last = from;
+    for &p in &path {
+        camera.orbit(-(p[0] - last[0]) * 0.01, (p[1] - last[1]) * 0.01);
+        last = p;
+    }
+    x.drag(&window, from, &path, 20);
+    let saved = x.save_scene(&window);
+    let r = expected.ranges().joint.range;
+    let got = saved.animation.view.joint_range.expect("the view is saved");
+    let want = [r.x_min, r.x_max, r.y_min, r.y_max];
+    for (g, w) in got.iter().zip(want) {
+        assert!((g - w).abs() < 1e-9, "joint range {got:?}, expected {want:?}");
+    }
+    let key = saved.animation.camera.first().expect("the camera is saved");
+    assert!(
+        (key.yaw - f64::from(camera.yaw)).abs() < 1e-4
+            && (key.pitch - f64::from(camera.pitch)).abs() < 1e-4,
+        "camera yaw {} pitch {}, expected {} {}",
+        key.yaw,
+        key.pitch,
+        camera.yaw,
+        camera.pitch
+    );
+    close_cleanly(window);
+}
+
+#[test]
+fn keyboard_shortcuts_work_once_the_window_has_focus() {
+    let x = XSession::start("keys", 1600, 900);
+    let window = open_preset(&x, "encircle-lambda-pi");
+    let state = opened("encircle-lambda-pi");
+    // Theme, time plots, solution 3.
+    for key in ["t", "p", "3"] {
+        x.key(&window, key);
+    }
+    let saved = x.save_scene(&window);
+    assert_eq!(saved.animation.theme.as_deref(), Some("light"));
+    assert_eq!(saved.animation.view.plots, Some(true));
+    let third = state.solutions()[2];
+    if third.real {
+        let got = start_pose(&saved);
+        assert!((got[1] - third.phi.re).abs() < 1e-6, "solution 3 not shown: {got:?}");
+    }
+    // Undo and redo of a drag.
+    let m = joint_mapping(&state);
+    let [l1, l2] = state.joints();
+    let p0 = whole(m.to_px(l1, l2));
+    let path: Vec<[f32; 2]> = (1..=6).map(|i| [p0[0], p0[1] - 5.0 * i as f32]).collect();
+    x.drag(&window, p0, &path, 15);
+    let dragged = start_joints(&x.save_scene(&window));
+    x.key(&window, "ctrl+z");
+    let undone = start_joints(&x.save_scene(&window));
+    assert!(
+        (undone[1] - l2).abs() < 1e-3,
+        "Ctrl Z did not undo the drag: {undone:?}"
+    );
+    x.key(&window, "ctrl+shift+z");
+    let redone = start_joints(&x.save_scene(&window));
+    assert!(
+        (redone[1] - dragged[1]).abs() < 1e-9,
+        "Ctrl Shift Z did not redo: {redone:?} vs {dragged:?}"
+    );
+    // The presenter's remote: Page Down to the next preset in the paper's order, Page Up back.
+    x.key(&window, "Next");
+    assert_eq!(x.save_scene(&window).name, "beside-lambda-pi");
+    x.key(&window, "Prior");
+    x.key(&window, "Prior");
+    assert_eq!(x.save_scene(&window).name, "crossing");
+    close_cleanly(window);
+}
+
+#[test]
+fn a_saved_scene_reopens_as_it_was_and_ctrl_o_opens_one() {
+    let x = XSession::start("reopen", 1600, 900);
+    let window = open_preset(&x, "encircle-lambda-pi");
+    // Change the state by hand: drag the joints, light theme, solution 2.
+    let state = opened("encircle-lambda-pi");
+    let m = joint_mapping(&state);
+    let [l1, l2] = state.joints();
+    let p0 = whole(m.to_px(l1, l2));
+    let path: Vec<[f32; 2]> = (1..=6).map(|i| [p0[0] - 4.0 * i as f32, p0[1]]).collect();
+    x.drag(&window, p0, &path, 15);
+    x.key(&window, "t");
+    let first = x.save_scene(&window);
+    let saved_path = x.dir.join("rprpr-scene-1.toml");
+    let shot_a = x.window_pixels(W, H);
+    close_cleanly(window);
+
+    // `rprpr window FILE` shows the same picture (apart from the trail of the drag).
+    let reopened = x.open(&[saved_path.to_str().unwrap(), "--size", SIZE]);
+    let shot_b = x.window_pixels(W, H);
+    let differing = shot_a
+        .pixels()
+        .zip(shot_b.pixels())
+        .filter(|(p, q)| p.0.iter().zip(q.0.iter()).any(|(a, b)| a.abs_diff(*b) > 8))
+        .count();
+    assert!(
+        differing < (W * H / 100) as usize,
+        "{differing} pixels differ between the saved and the reopened window"
+    );
+    let again = x.save_scene(&reopened);
+    let (a, b) = (start_joints(&again), start_joints(&first));
+    assert!(
+        (a[0] - b[0]).abs() < 1e-9 && (a[1] - b[1]).abs() < 1e-9,
+        "reopened at {a:?}, saved at {b:?}"
+    );
+    assert_eq!(again.animation.view, first.animation.view);
+    assert_eq!(again.animation.theme.as_deref(), Some("light"));
+
+    // Ctrl O, a typed path and Enter open another scene.
+    let other = x.dir.join("other.toml");
+    let mut scene = preset("crossing").unwrap();
+    scene.name = "opened-by-ctrl-o".into();
+    std::fs::write(&other, rprpr::scene::to_toml(&scene)).unwrap();
+    x.key(&reopened, "ctrl+o");
+    std::thread::sleep(std::time::Duration::from_millis(400));
+    x.xdotool(&["type", "--delay", "20", "other.toml"]);
+    x.xdotool(&["key", "Return"]);
+    // Opening a file makes it the save target: Ctrl S now writes other.toml.
+    let before = std::fs::metadata(&other).unwrap().modified().unwrap();
+    x.key(&reopened, "ctrl+s");
+    let written = x.wait_for(
+        std::time::Duration::from_secs(20),
+        "other.toml to be saved",
+        || {
+            let m = std::fs::metadata(&other).ok()?.modified().ok()?;
+            (m > before).then(|| rprpr::scene::read(&other).ok()).flatten()
+        },
+    );
+    assert_eq!(written.name, "opened-by-ctrl-o");
+    assert_eq!(written.design, scene.design);
+    close_cleanly(reopened);
+}
+
+#[test]
+fn f12_writes_a_screenshot_of_the_window() {
+    let x = XSession::start("f12", 1600, 900);
+    let window = open_preset(&x, "encircle-lambda-pi");
+    x.key(&window, "F12");
+    let path = x.dir.join("rprpr-screenshot-1.png");
+    let shot = x.wait_for(std::time::Duration::from_secs(20), "the screenshot", || {
+        image::open(&path).ok().map(|i| i.to_rgb8())
+    });
+    assert_eq!(shot.dimensions(), (W, H));
+    // It is what the screen shows.
+    let screen = x.window_pixels(W, H);
+    let differing = shot
+        .pixels()
+        .zip(screen.pixels())
+        .filter(|(p, q)| p.0.iter().zip(q.0.iter()).any(|(a, b)| a.abs_diff(*b) > 8))
+        .count();
+    assert!(
+        differing < (W * H / 200) as usize,
+        "{differing} pixels differ between the screenshot and the screen"
+    );
+    close_cleanly(window);
+    // And `rprpr render` of the same state agrees with it.
+    let reference = x.dir.join("reference.png");
+    let status = std::process::Command::new(bin())
+        .args(["render", "--panel", "all", "--preset", "encircle-lambda-pi"])
+        .args(["--size", SIZE, "--out"])
+        .arg(&reference)
+        .status()
+        .unwrap();
+    assert!(status.success());
+    let reference = image::open(&reference).unwrap().to_rgb8();
+    let differing = shot
+        .pixels()
+        .zip(reference.pixels())
+        .filter(|(p, q)| p.0.iter().zip(q.0.iter()).any(|(a, b)| a.abs_diff(*b) > 8))
+        .count();
+    assert!(
+        differing < (W * H / 200) as usize,
+        "{differing} pixels differ between the screenshot and render --panel all"
+    );
+}
