@@ -57,6 +57,22 @@ fn start_pose(scene: &Scene) -> [f64; 2] {
     [p.y, p.phi]
 }
 
+/// How many pixels differ (by more than 8 in a channel) between two pictures of the window,
+/// outside its controls panel (which shows messages such as "scene saved to ...").
+fn differing_outside_controls(a: &image::RgbImage, b: &image::RgbImage, layout: &Layout) -> usize {
+    let c = layout.rect_of(Panel::Controls).unwrap();
+    a.enumerate_pixels()
+        .filter(|(x, y, _)| {
+            let (x, y) = (*x as f32, *y as f32);
+            !(x >= c.x - 3.0 && x <= c.right() + 3.0 && y >= c.y - 3.0 && y <= c.bottom() + 3.0)
+        })
+        .filter(|(x, y, p)| {
+            let q = b.get_pixel(*x, *y);
+            p.0.iter().zip(q.0.iter()).any(|(u, v)| u.abs_diff(*v) > 8)
+        })
+        .count()
+}
+
 fn open_preset(x: &XSession, name: &str) -> AppWindow {
     x.open(&["--preset", name, "--size", SIZE])
 }
@@ -153,10 +169,18 @@ fn a_hand_drawn_loop_around_lambda_pi_swaps_the_assembly_mode() {
 
 #[test]
 fn a_hand_drawn_loop_beside_lambda_pi_keeps_the_assembly_mode() {
-    let (saved, _, start) = drag_preset_loop("beside-lambda-pi");
+    let (saved, expected, start) = drag_preset_loop("beside-lambda-pi");
+    let shown = expected.solutions()[expected.selected()];
     let got = start_pose(&saved);
     assert!(
-        (got[0] - start[0]).abs() < 2e-3 && (got[1] - start[1]).abs() < 2e-3,
+        (got[0] - shown.y.re).abs() < 1e-6 && (got[1] - shown.phi.re).abs() < 1e-6,
+        "the window shows (y, phi) = {got:?}; the tracker says {:?}",
+        [shown.y.re, shown.phi.re]
+    );
+    // Back at (within a pixel of) the start, in the same mode: the same pose but for the
+    // pixel the joint point was pressed at.
+    assert!(
+        (got[0] - start[0]).abs() < 0.02 && (got[1] - start[1]).abs() < 0.02,
         "loop v changed the mode: {start:?} -> {got:?}"
     );
 }
@@ -262,7 +286,13 @@ fn dragging_base_joint_a1_changes_a1() {
     let [a1, _] = robot::base_joint_positions(&frame, rect, ppp);
     let from = whole(a1);
     let path: Vec<[f32; 2]> = (1..=8).map(|i| [from[0] + 4.0 * i as f32, from[1]]).collect();
-    let want = robot::pixel_to_world(&frame, rect, ppp, *path.last().unwrap())[0];
+    // Replayed: each move maps the pointer with the robot view as it is drawn then.
+    let mut expected = opened("encircle-lambda-pi");
+    for &p in &path {
+        let [x_world, _] = robot::pixel_to_world(&expected.frame(), rect, ppp, p);
+        expected.drag_base_joint(0, x_world);
+    }
+    let want = expected.design().a1;
     x.drag(&window, from, &path, 20);
     let saved = x.save_scene(&window);
     assert!(
@@ -280,15 +310,23 @@ fn dragging_base_joint_a1_changes_a1() {
 fn scrolling_zooms_the_joint_view_and_dragging_orbits_the_cylinder() {
     let x = XSession::start("zoom", 1600, 900);
     let window = open_preset(&x, "encircle-lambda-pi");
-    let mut expected = opened("encircle-lambda-pi");
+    let expected = opened("encircle-lambda-pi");
     let l = layout(&expected);
-    // Three wheel steps up (zoom in) at a point of the joint view.
+    // Three wheel steps up (zoom in) at a point of the joint view. winit 0.30 reports each
+    // XTEST wheel click twice (the button, and the scroll valuator the server emulates from
+    // it, which winit does not filter; a real mouse's wheel arrives once), so the window zooms
+    // by three or by six steps of 10 %, each about the data point under the pointer.
     let m = joint_mapping(&expected);
     let at = whole([m.rect.x + 0.3 * m.rect.w, m.rect.y + 0.6 * m.rect.h]);
-    for _ in 0..3 {
-        let centre = picking::to_data(&joint_mapping(&expected), at);
-        expected.zoom_joint_view(0.9, centre);
-    }
+    let zoomed = |steps: usize| {
+        let mut s = opened("encircle-lambda-pi");
+        for _ in 0..steps {
+            let centre = picking::to_data(&joint_mapping(&s), at);
+            s.zoom_joint_view(0.9, centre);
+        }
+        let r = s.ranges().joint.range;
+        [r.x_min, r.x_max, r.y_min, r.y_max]
+    };
     let (px, py) = (format!("{}", at[0]), format!("{}", at[1]));
     x.xdotool(&["mousemove", "--window", &window.id, &px, &py, "sleep", "0.1"]);
     for _ in 0..3 {
@@ -308,12 +346,14 @@ fn scrolling_zooms_the_joint_view_and_dragging_orbits_the_cylinder() {
     }
     x.drag(&window, from, &path, 20);
     let saved = x.save_scene(&window);
-    let r = expected.ranges().joint.range;
     let got = saved.animation.view.joint_range.expect("the view is saved");
-    let want = [r.x_min, r.x_max, r.y_min, r.y_max];
-    for (g, w) in got.iter().zip(want) {
-        assert!((g - w).abs() < 1e-9, "joint range {got:?}, expected {want:?}");
-    }
+    let close = |want: [f64; 4]| got.iter().zip(want).all(|(g, w)| (g - w).abs() < 1e-9);
+    assert!(
+        close(zoomed(3)) || close(zoomed(6)),
+        "joint range {got:?}, expected {:?} (or {:?})",
+        zoomed(3),
+        zoomed(6)
+    );
     let key = saved.animation.camera.first().expect("the camera is saved");
     assert!(
         (key.yaw - f64::from(camera.yaw)).abs() < 1e-4
@@ -392,14 +432,12 @@ fn a_saved_scene_reopens_as_it_was_and_ctrl_o_opens_one() {
     // `rprpr window FILE` shows the same picture (apart from the trail of the drag).
     let reopened = x.open(&[saved_path.to_str().unwrap(), "--size", SIZE]);
     let shot_b = x.window_pixels(W, H);
-    let differing = shot_a
-        .pixels()
-        .zip(shot_b.pixels())
-        .filter(|(p, q)| p.0.iter().zip(q.0.iter()).any(|(a, b)| a.abs_diff(*b) > 8))
-        .count();
+    shot_a.save(x.dir.join("saved.png")).unwrap();
+    shot_b.save(x.dir.join("reopened.png")).unwrap();
+    let differing = differing_outside_controls(&shot_a, &shot_b, &layout(&state));
     assert!(
-        differing < (W * H / 100) as usize,
-        "{differing} pixels differ between the saved and the reopened window"
+        differing < (W * H / 200) as usize,
+        "{differing} pixels of the views differ between the saved and the reopened window"
     );
     let again = x.save_scene(&reopened);
     let (a, b) = (start_joints(&again), start_joints(&first));
@@ -446,14 +484,12 @@ fn f12_writes_a_screenshot_of_the_window() {
     });
     assert_eq!(shot.dimensions(), (W, H));
     // It is what the screen shows.
+    // It is what the screen shows (the controls now say where the screenshot went).
     let screen = x.window_pixels(W, H);
-    let differing = shot
-        .pixels()
-        .zip(screen.pixels())
-        .filter(|(p, q)| p.0.iter().zip(q.0.iter()).any(|(a, b)| a.abs_diff(*b) > 8))
-        .count();
+    let l = layout(&opened("encircle-lambda-pi"));
+    let differing = differing_outside_controls(&shot, &screen, &l);
     assert!(
-        differing < (W * H / 200) as usize,
+        differing < (W * H / 500) as usize,
         "{differing} pixels differ between the screenshot and the screen"
     );
     close_cleanly(window);
@@ -475,5 +511,9 @@ fn f12_writes_a_screenshot_of_the_window() {
     assert!(
         differing < (W * H / 200) as usize,
         "{differing} pixels differ between the screenshot and render --panel all"
+    );
+    assert!(
+        shot.pixels().map(|p| p.0).collect::<std::collections::HashSet<_>>().len() > 200,
+        "the screenshot is nearly uniform"
     );
 }

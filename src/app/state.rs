@@ -631,11 +631,26 @@ impl AppState {
     /// What a scene's `[view]` table says about the joint view, the shown solution and the
     /// panels (the tab is the opener's: [`AppState::open_scene`]).
     fn apply_view(&mut self, view: &SavedView) {
-        if let Some([a, b, c, d]) = view.joint_range {
-            let range = Range2::new(a, b, c, d);
-            if range.is_valid() {
-                self.ranges.joint.range = range;
-            }
+        let range = |r: Option<[f64; 4]>| {
+            r.map(|[a, b, c, d]| Range2::new(a, b, c, d))
+                .filter(|r| r.is_valid())
+        };
+        if let Some(r) = range(view.joint_range) {
+            self.ranges.joint.range = r;
+        }
+        if let Some(r) = range(view.y_range) {
+            self.ranges.y_plane.range = r;
+        }
+        if let Some(r) = range(view.robot_range) {
+            self.ranges.robot = r;
+        }
+        if let Some(n) = view.numbering
+            && let Some(t) = self.tracker.reordered(n.map(|k| k.wrapping_sub(1)))
+        {
+            // The solution shown keeps its place under its new number.
+            let canonical = self.selected;
+            self.selected = n.iter().position(|&k| k == canonical + 1).unwrap_or(0);
+            self.tracker = t;
         }
         if let Some(k) = view.shown
             && (1..=6).contains(&k)
@@ -685,15 +700,26 @@ impl AppState {
             Start::Joints { l1, l2, .. } => [l1, l2],
         };
         let fresh = Tracker::new(self.design, l1, l2);
-        let shown_index = (0..6)
-            .min_by(|&i, &j| {
-                let d = |k: usize| {
-                    let s = fresh.solutions()[k];
-                    (s.y - shown.y).norm() + (s.phi - shown.phi).norm()
-                };
-                d(i).total_cmp(&d(j))
-            })
-            .unwrap_or(0);
+        let nearest_fresh = |s: &crate::model::Solution| {
+            (0..6)
+                .min_by(|&i, &j| {
+                    let d = |k: usize| {
+                        let f = fresh.solutions()[k];
+                        (f.y - s.y).norm() + (f.phi - s.phi).norm()
+                    };
+                    d(i).total_cmp(&d(j))
+                })
+                .unwrap_or(0)
+        };
+        // This session's numbering in terms of the solver's (when it is one to one: two
+        // solutions that coincide, on the singularity curve, cannot be told apart).
+        let numbering = self.solutions().each_ref().map(nearest_fresh);
+        let one_to_one = (0..6).all(|k| numbering.contains(&k));
+        let (numbering, shown_index) = if one_to_one {
+            (Some(numbering.map(|k| k + 1)), self.selected)
+        } else {
+            (None, nearest_fresh(&shown))
+        };
         let reference = match &self.scene_reference {
             Some(r) if !r.keyframes().is_empty() => r.clone(),
             _ => Reference::new(vec![Keyframe {
@@ -720,10 +746,13 @@ impl AppState {
                 zoom: f64::from(c.zoom),
             }];
         }
-        let r = self.ranges.joint.range;
+        let corners = |r: Range2| Some([r.x_min, r.x_max, r.y_min, r.y_max]);
         animation.view = SavedView {
             shown: Some(shown_index + 1),
-            joint_range: Some([r.x_min, r.x_max, r.y_min, r.y_max]),
+            joint_range: corners(self.ranges.joint.range),
+            y_range: corners(self.ranges.y_plane.range),
+            robot_range: corners(self.ranges.robot),
+            numbering,
             tab: Some(self.tab.name().to_string()),
             plots: Some(self.show_plots),
             design_map: Some(self.show_design_map),

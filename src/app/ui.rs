@@ -113,6 +113,8 @@ pub fn show(
         .fixed_pos(area.min)
         .constrain(false)
         .order(egui::Order::Middle)
+        // Shown from the first frame at full strength: an offscreen picture has no time to fade.
+        .fade_in(false)
         .show(ctx, |ui| {
             ui.set_clip_rect(area.expand(2.0));
             egui::Frame::new()

@@ -112,6 +112,22 @@ impl Tracker {
         }
     }
 
+    /// The same tracker with its solutions renumbered: solution `i` becomes the current
+    /// solution `order[i]`. `None` unless `order` is a permutation of `0..6`.
+    pub fn reordered(&self, order: [usize; 6]) -> Option<Tracker> {
+        let mut seen = [false; 6];
+        for &k in &order {
+            *seen.get_mut(k)? = true;
+        }
+        if seen.contains(&false) {
+            return None;
+        }
+        let mut t = self.clone();
+        t.current = order.map(|k| self.current[k]);
+        t.current_separation = order.map(|k| self.current_separation[k]);
+        Some(t)
+    }
+
     /// The robot design being tracked.
     pub fn design(&self) -> &Design {
         &self.design

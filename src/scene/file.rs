@@ -71,6 +71,9 @@ struct RawScene {
 struct RawView {
     shown: Option<usize>,
     joint_range: Option<[f64; 4]>,
+    y_range: Option<[f64; 4]>,
+    robot_range: Option<[f64; 4]>,
+    numbering: Option<[usize; 6]>,
     tab: Option<String>,
     plots: Option<bool>,
     design_map: Option<bool>,
@@ -250,6 +253,9 @@ pub fn parse(text: &str, name: &str) -> Result<Scene, SceneError> {
         animation.view = super::SavedView {
             shown: v.shown,
             joint_range: v.joint_range,
+            y_range: v.y_range,
+            robot_range: v.robot_range,
+            numbering: v.numbering,
             tab: v.tab,
             plots: v.plots,
             design_map: v.design_map,
@@ -439,6 +445,9 @@ pub fn to_toml(scene: &Scene) -> String {
         view: (!a.view.is_empty()).then(|| RawView {
             shown: a.view.shown,
             joint_range: a.view.joint_range,
+            y_range: a.view.y_range,
+            robot_range: a.view.robot_range,
+            numbering: a.view.numbering,
             tab: a.view.tab.clone(),
             plots: a.view.plots,
             design_map: a.view.design_map,

@@ -88,6 +88,9 @@ impl XSession {
             let out = self.xdotool_output(&["search", "--name", "rprpr"]);
             out.lines().next().map(str::to_string)
         });
+        // Give it the keyboard focus, as a window manager does when a window is opened or
+        // clicked (with no window manager, winit sees keys only after a focus change).
+        self.xdotool(&["windowfocus", "--sync", &id]);
         let window = AppWindow {
             child,
             id,
@@ -194,7 +197,7 @@ impl XSession {
     /// `pause_ms` between moves.
     pub fn drag(&self, window: &AppWindow, from: [f32; 2], path: &[[f32; 2]], pause_ms: u32) {
         let mut args: Vec<String> = Vec::new();
-        let mut move_to = |args: &mut Vec<String>, p: [f32; 2]| {
+        let move_to = |args: &mut Vec<String>, p: [f32; 2]| {
             args.extend(
                 [
                     "mousemove".to_string(),
