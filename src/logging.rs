@@ -9,9 +9,8 @@ pub fn init() {
     // sRGB surface produce, which are not faults: winit's missing XSETTINGS and 0 mm screen
     // size, egui-wgpu's note that the framebuffer is sRGB (rprpr draws in linear light and
     // lets the sRGB surface encode, as it intends). RUST_LOG replaces the whole filter.
-    let env = env_logger::Env::default().default_filter_or(
-        "warn,winit::platform_impl::linux::x11=error,egui_wgpu::renderer=error",
-    );
+    let env = env_logger::Env::default()
+        .default_filter_or("warn,winit::platform_impl::linux::x11=error,egui_wgpu::renderer=error");
     // Failing only if a logger is already set (a test binary): nothing to do then.
     let _ = env_logger::Builder::from_env(env)
         .format_timestamp(None)

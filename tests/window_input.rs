@@ -12,7 +12,7 @@ use rprpr::app::{AppState, Tab, frame, picking};
 use rprpr::model::ik;
 use rprpr::render::{Layout, Panel, robot};
 use rprpr::scene::{Scene, Start, presets::preset};
-use xsession::{AppWindow, XSession, bin};
+use xsession::{AppWindow, XSession, bin, differing_outside_controls};
 
 const W: u32 = 1280;
 const H: u32 = 720;
@@ -57,22 +57,6 @@ fn start_pose(scene: &Scene) -> [f64; 2] {
     [p.y, p.phi]
 }
 
-/// How many pixels differ (by more than 8 in a channel) between two pictures of the window,
-/// outside its controls panel (which shows messages such as "scene saved to ...").
-fn differing_outside_controls(a: &image::RgbImage, b: &image::RgbImage, layout: &Layout) -> usize {
-    let c = layout.rect_of(Panel::Controls).unwrap();
-    a.enumerate_pixels()
-        .filter(|(x, y, _)| {
-            let (x, y) = (*x as f32, *y as f32);
-            !(x >= c.x - 3.0 && x <= c.right() + 3.0 && y >= c.y - 3.0 && y <= c.bottom() + 3.0)
-        })
-        .filter(|(x, y, p)| {
-            let q = b.get_pixel(*x, *y);
-            p.0.iter().zip(q.0.iter()).any(|(u, v)| u.abs_diff(*v) > 8)
-        })
-        .count()
-}
-
 fn open_preset(x: &XSession, name: &str) -> AppWindow {
     x.open(&["--preset", name, "--size", SIZE])
 }
@@ -80,8 +64,16 @@ fn open_preset(x: &XSession, name: &str) -> AppWindow {
 /// Closes the window and checks that it printed no error on the way.
 fn close_cleanly(window: AppWindow) {
     let stderr = window.close();
-    for bad in ["wgpu error", "Validation Error", "panicked", "XDG_RUNTIME_DIR"] {
-        assert!(!stderr.contains(bad), "the window printed '{bad}':\n{stderr}");
+    for bad in [
+        "wgpu error",
+        "Validation Error",
+        "panicked",
+        "XDG_RUNTIME_DIR",
+    ] {
+        assert!(
+            !stderr.contains(bad),
+            "the window printed '{bad}':\n{stderr}"
+        );
     }
 }
 
@@ -100,7 +92,10 @@ fn pixel_loop(m: &rprpr::render::axes::Mapping, vertices: &[[f64; 2]]) -> Vec<[f
             }
         }
     }
-    let end = whole(m.to_px(vertices[vertices.len() - 1][0], vertices[vertices.len() - 1][1]));
+    let end = whole(m.to_px(
+        vertices[vertices.len() - 1][0],
+        vertices[vertices.len() - 1][1],
+    ));
     if out.last() != Some(&end) {
         out.push(end);
     }
@@ -125,7 +120,10 @@ fn dragging_the_joint_point_moves_the_joints() {
         "joints {got:?}, expected {expected:?} (from {:?})",
         [l1, l2]
     );
-    assert!(got[0] - l1 > 0.01, "the drag to the right did not lengthen l1");
+    assert!(
+        got[0] - l1 > 0.01,
+        "the drag to the right did not lengthen l1"
+    );
     close_cleanly(window);
 }
 
@@ -254,14 +252,22 @@ fn a_click_in_joint_space_in_the_control_tab_sets_the_reference() {
     let x = XSession::start("control", 1600, 900);
     let window = open_preset(&x, "singular-transition");
     let state = opened("singular-transition");
-    assert_eq!(state.tab, Tab::Control, "the preset opens in the Control tab");
+    assert_eq!(
+        state.tab,
+        Tab::Control,
+        "the preset opens in the Control tab"
+    );
     let m = joint_mapping(&state);
     let at = whole([m.rect.x + 0.62 * m.rect.w, m.rect.y + 0.35 * m.rect.h]);
     let want = picking::to_data(&m, at);
     x.click(&window, at);
     let saved = x.save_scene(&window);
     let keys = saved.reference.keyframes();
-    assert_eq!(keys.len(), 1, "a clicked reference is one keyframe: {keys:?}");
+    assert_eq!(
+        keys.len(),
+        1,
+        "a clicked reference is one keyframe: {keys:?}"
+    );
     assert!(
         (keys[0].l1 - want[0]).abs() < 1e-6 && (keys[0].l2 - want[1]).abs() < 1e-6,
         "reference {:?}, clicked {want:?}",
@@ -285,7 +291,9 @@ fn dragging_base_joint_a1_changes_a1() {
     let ppp = l.pixels_per_point;
     let [a1, _] = robot::base_joint_positions(&frame, rect, ppp);
     let from = whole(a1);
-    let path: Vec<[f32; 2]> = (1..=8).map(|i| [from[0] + 4.0 * i as f32, from[1]]).collect();
+    let path: Vec<[f32; 2]> = (1..=8)
+        .map(|i| [from[0] + 4.0 * i as f32, from[1]])
+        .collect();
     // Replayed: each move maps the pointer with the robot view as it is drawn then.
     let mut expected = opened("encircle-lambda-pi");
     for &p in &path {
@@ -328,7 +336,15 @@ fn scrolling_zooms_the_joint_view_and_dragging_orbits_the_cylinder() {
         [r.x_min, r.x_max, r.y_min, r.y_max]
     };
     let (px, py) = (format!("{}", at[0]), format!("{}", at[1]));
-    x.xdotool(&["mousemove", "--window", &window.id, &px, &py, "sleep", "0.1"]);
+    x.xdotool(&[
+        "mousemove",
+        "--window",
+        &window.id,
+        &px,
+        &py,
+        "sleep",
+        "0.1",
+    ]);
     for _ in 0..3 {
         x.xdotool(&["click", "4", "sleep", "0.15"]);
     }
@@ -382,7 +398,10 @@ fn keyboard_shortcuts_work_once_the_window_has_focus() {
     let third = state.solutions()[2];
     if third.real {
         let got = start_pose(&saved);
-        assert!((got[1] - third.phi.re).abs() < 1e-6, "solution 3 not shown: {got:?}");
+        assert!(
+            (got[1] - third.phi.re).abs() < 1e-6,
+            "solution 3 not shown: {got:?}"
+        );
     }
     // Undo and redo of a drag.
     let m = joint_mapping(&state);
@@ -465,7 +484,9 @@ fn a_saved_scene_reopens_as_it_was_and_ctrl_o_opens_one() {
         "other.toml to be saved",
         || {
             let m = std::fs::metadata(&other).ok()?.modified().ok()?;
-            (m > before).then(|| rprpr::scene::read(&other).ok()).flatten()
+            (m > before)
+                .then(|| rprpr::scene::read(&other).ok())
+                .flatten()
         },
     );
     assert_eq!(written.name, "opened-by-ctrl-o");
@@ -513,7 +534,11 @@ fn f12_writes_a_screenshot_of_the_window() {
         "{differing} pixels differ between the screenshot and render --panel all"
     );
     assert!(
-        shot.pixels().map(|p| p.0).collect::<std::collections::HashSet<_>>().len() > 200,
+        shot.pixels()
+            .map(|p| p.0)
+            .collect::<std::collections::HashSet<_>>()
+            .len()
+            > 200,
         "the screenshot is nearly uniform"
     );
 }

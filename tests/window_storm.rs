@@ -9,7 +9,7 @@ mod xsession;
 
 use std::process::Command;
 use std::time::Duration;
-use xsession::{XSession, bin};
+use xsession::{XSession, bin, differing_outside_controls};
 
 /// A small deterministic generator (the storm is the same every run).
 struct Lcg(u64);
@@ -45,7 +45,10 @@ fn the_window_survives_a_lecture_hall_storm() {
         std::thread::sleep(Duration::from_millis(if i % 20 == 0 { 400 } else { 25 }));
         if i % 20 == 0 {
             peak = peak.max(window.resident_mb());
-            assert!(window.alive(), "the window died after resize {i} to {w}x{h}");
+            assert!(
+                window.alive(),
+                "the window died after resize {i} to {w}x{h}"
+            );
         }
     }
     x.xdotool(&["windowsize", &id, "1280", "720"]);
@@ -55,6 +58,8 @@ fn the_window_survives_a_lecture_hall_storm() {
     x.xdotool(&["windowunmap", &id]);
     std::thread::sleep(Duration::from_millis(300));
     x.xdotool(&["windowmap", &id]);
+    // A window manager gives the restored window the focus back.
+    x.xdotool(&["windowfocus", "--sync", &id]);
     std::thread::sleep(Duration::from_millis(300));
     x.key(&window, "F11");
     std::thread::sleep(Duration::from_millis(300));
@@ -80,7 +85,10 @@ fn the_window_survives_a_lecture_hall_storm() {
     // state it saves.
     std::thread::sleep(Duration::from_millis(800));
     let saved = x.save_scene(&window);
-    assert_eq!(saved.name, "encircle-lambda-pi", "seven Page Downs come back to the start");
+    assert_eq!(
+        saved.name, "encircle-lambda-pi",
+        "seven Page Downs come back to the start"
+    );
     std::thread::sleep(Duration::from_millis(500));
     let after = window.resident_mb();
     let shot = x.window_pixels(1280, 720);
@@ -94,11 +102,13 @@ fn the_window_survives_a_lecture_hall_storm() {
         .unwrap();
     assert!(status.success());
     let reference = image::open(&reference).unwrap().to_rgb8();
-    let differing = shot
-        .pixels()
-        .zip(reference.pixels())
-        .filter(|(p, q)| p.0.iter().zip(q.0.iter()).any(|(a, b)| a.abs_diff(*b) > 8))
-        .count();
+    // The controls say "scene saved to ..." now; the views, text and all, are compared.
+    let mut state = rprpr::app::AppState::default();
+    state
+        .open_scene(&rprpr::scene::presets::preset("encircle-lambda-pi").unwrap())
+        .unwrap();
+    let layout = rprpr::app::frame::layout(&state, 1280, 720);
+    let differing = differing_outside_controls(&shot, &reference, &layout);
     let share = differing as f64 / (1280.0 * 720.0);
     eprintln!(
         "resident memory: {before:.0} MB before the storm, {peak:.0} MB at its largest sample, {after:.0} MB after; {:.3} % of the pixels differ from render",
@@ -115,6 +125,9 @@ fn the_window_survives_a_lecture_hall_storm() {
     );
     let stderr = window.close();
     for bad in ["wgpu error", "Validation Error", "panicked"] {
-        assert!(!stderr.contains(bad), "the window printed '{bad}':\n{stderr}");
+        assert!(
+            !stderr.contains(bad),
+            "the window printed '{bad}':\n{stderr}"
+        );
     }
 }

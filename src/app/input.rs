@@ -205,8 +205,9 @@ impl Pointer {
                 picking::nearest_marker(pos, radius, joints.into_iter())
                     .map(|_| CursorIcon::ResizeHorizontal)
             }
-            Panel::DesignMap => picking::design_in_map(&frame, rect, ppp, pos, true)
-                .map(|_| CursorIcon::Crosshair),
+            Panel::DesignMap => {
+                picking::design_in_map(&frame, rect, ppp, pos, true).map(|_| CursorIcon::Crosshair)
+            }
             Panel::Controls | Panel::Plots => None,
         }
     }

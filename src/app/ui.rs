@@ -29,8 +29,14 @@ pub const SHORTCUTS: &[(&str, &str)] = &[
     ("Ctrl 0", "default size"),
     ("Ctrl Z", "undo the last change"),
     ("Ctrl Shift Z  or  Ctrl Y", "redo"),
-    ("Ctrl S", "save the state as a scene file (File menu: where to)"),
-    ("Ctrl O", "open a scene file (or drop a .toml on the window)"),
+    (
+        "Ctrl S",
+        "save the state as a scene file (File menu: where to)",
+    ),
+    (
+        "Ctrl O",
+        "open a scene file (or drop a .toml on the window)",
+    ),
     ("F12  or  Ctrl Shift S", "screenshot of the window (PNG)"),
     (
         "Page Down / Page Up",
@@ -185,9 +191,8 @@ fn shortcuts(
         state.ui_scale = 1.0;
         state.mark_changed();
     }
-    let ctrl_shift = |key: Key| {
-        ctx.input_mut(|i| i.consume_key(Modifiers::COMMAND | Modifiers::SHIFT, key))
-    };
+    let ctrl_shift =
+        |key: Key| ctx.input_mut(|i| i.consume_key(Modifiers::COMMAND | Modifiers::SHIFT, key));
     // Shifted chords first: egui's Ctrl Z would also match Ctrl Shift Z.
     if ctrl_shift(Key::Z) || ctrl(Key::Y) {
         state.redo();

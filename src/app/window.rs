@@ -452,9 +452,7 @@ impl WindowApp {
                 if screenshot {
                     self.screenshots.push(save_screenshot(pixels.clone(), w, h));
                 }
-                if recording_due
-                    && let (Some(r), Some(pixels)) = (&mut self.recorder, pixels)
-                {
+                if recording_due && let (Some(r), Some(pixels)) = (&mut self.recorder, pixels) {
                     r.offer(pixels);
                 }
                 if self.recorder.is_none() {
@@ -523,8 +521,7 @@ fn over_controls(g: &Graphics, pos: [f32; 2]) -> bool {
     let ppp = g.layout.pixels_per_point.max(0.01);
     let at = egui::pos2(pos[0] / ppp, pos[1] / ppp);
     g.egui_ctx.egui_is_using_pointer()
-        || g
-            .egui_ctx
+        || g.egui_ctx
             .layer_id_at(at)
             .is_some_and(|layer| layer.order != egui::Order::Background)
 }

@@ -55,12 +55,23 @@ impl SavedView {
         if let Some(k) = self.shown
             && !(1..=6).contains(&k)
         {
-            return Err(value_error("shown", format!("{k} must be 1, 2, 3, 4, 5 or 6")));
+            return Err(value_error(
+                "shown",
+                format!("{k} must be 1, 2, 3, 4, 5 or 6"),
+            ));
         }
         for (key, range, axes) in [
-            ("joint_range", self.joint_range, "l1_min, l1_max, l2_min, l2_max"),
+            (
+                "joint_range",
+                self.joint_range,
+                "l1_min, l1_max, l2_min, l2_max",
+            ),
             ("y_range", self.y_range, "re_min, re_max, im_min, im_max"),
-            ("robot_range", self.robot_range, "x_min, x_max, y_min, y_max"),
+            (
+                "robot_range",
+                self.robot_range,
+                "x_min, x_max, y_min, y_max",
+            ),
         ] {
             if let Some([a, b, c, d]) = range {
                 let ok = [a, b, c, d].iter().all(|v| v.is_finite() && v.abs() <= 1e3)

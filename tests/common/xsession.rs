@@ -5,7 +5,7 @@
 //! `./scripts/test` installs Xvfb, xdotool and ImageMagick.
 #![allow(dead_code)]
 
-use std::io::{BufRead, BufReader, Read};
+use std::io::Read;
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant};
@@ -13,6 +13,26 @@ use std::time::{Duration, Instant};
 /// The `rprpr` binary under test.
 pub fn bin() -> &'static str {
     env!("CARGO_BIN_EXE_rprpr")
+}
+
+/// How many pixels differ (by more than 8 in a channel) between two pictures of the window,
+/// outside its controls panel (which shows messages such as "scene saved to ...").
+pub fn differing_outside_controls(
+    a: &image::RgbImage,
+    b: &image::RgbImage,
+    layout: &rprpr::render::Layout,
+) -> usize {
+    let c = layout.rect_of(rprpr::render::Panel::Controls).unwrap();
+    a.enumerate_pixels()
+        .filter(|(x, y, _)| {
+            let (x, y) = (*x as f32, *y as f32);
+            !(x >= c.x - 3.0 && x <= c.right() + 3.0 && y >= c.y - 3.0 && y <= c.bottom() + 3.0)
+        })
+        .filter(|(x, y, p)| {
+            let q = b.get_pixel(*x, *y);
+            p.0.iter().zip(q.0.iter()).any(|(u, v)| u.abs_diff(*v) > 8)
+        })
+        .count()
 }
 
 /// A virtual X server of its own, and a folder for what the window writes.
@@ -38,24 +58,60 @@ impl XSession {
         let dir = std::env::temp_dir().join(format!("rprpr-x-{name}-{}", std::process::id()));
         let _ = std::fs::remove_dir_all(&dir);
         std::fs::create_dir_all(&dir).unwrap();
-        let mut server = Command::new("Xvfb")
-            .args(["-displayfd", "1", "-nolisten", "tcp", "-screen", "0"])
-            .arg(format!("{width}x{height}x24"))
-            .stdout(Stdio::piped())
-            .stderr(Stdio::null())
-            .spawn()
-            .expect("Xvfb is installed (./scripts/test installs it)");
-        let mut line = String::new();
-        BufReader::new(server.stdout.take().unwrap())
-            .read_line(&mut line)
-            .unwrap();
-        let number = line.trim();
-        assert!(!number.is_empty(), "Xvfb did not report its display");
-        XSession {
-            server,
-            display: format!(":{number}"),
-            dir,
+        // A display number of this test's own: from a range picked by the process id, one
+        // number per session, skipping numbers another server holds (its lock file exists).
+        static NEXT: std::sync::atomic::AtomicU32 = std::sync::atomic::AtomicU32::new(0);
+        let base = 300 + (std::process::id() % 400) * 16;
+        for _attempt in 0..16 {
+            let n = base + NEXT.fetch_add(1, std::sync::atomic::Ordering::SeqCst) % 16;
+            if Path::new(&format!("/tmp/.X{n}-lock")).exists() {
+                continue;
+            }
+            let display = format!(":{n}");
+            // -noreset: by default the server resets when its last client leaves (the
+            // readiness probe below), and a window connecting during the reset is refused.
+            let mut server = Command::new("Xvfb")
+                .arg(&display)
+                .args(["-nolisten", "tcp", "-noreset", "-screen", "0"])
+                .arg(format!("{width}x{height}x24"))
+                .stdout(Stdio::null())
+                .stderr(
+                    std::fs::File::create(dir.join(format!("xvfb-{n}.log")))
+                        .map(Stdio::from)
+                        .unwrap_or(Stdio::null()),
+                )
+                .spawn()
+                .expect("Xvfb is installed (./scripts/test installs it)");
+            let deadline = Instant::now() + Duration::from_secs(10);
+            let answers = loop {
+                if matches!(server.try_wait(), Ok(Some(_))) {
+                    break false;
+                }
+                let ok = Command::new("xdotool")
+                    .arg("getdisplaygeometry")
+                    .env("DISPLAY", &display)
+                    .output()
+                    .is_ok_and(|o| o.status.success());
+                if ok {
+                    break true;
+                }
+                if Instant::now() > deadline {
+                    break false;
+                }
+                std::thread::sleep(Duration::from_millis(50));
+            };
+            if answers {
+                return XSession {
+                    server,
+                    display,
+                    dir,
+                };
+            }
+            let _ = server.kill();
+            let _ = server.wait();
+            std::thread::sleep(Duration::from_millis(200));
         }
+        panic!("Xvfb did not start a display that answers");
     }
 
     /// Starts `rprpr window ARGS` on this display and waits until it has drawn its first frame.
@@ -84,10 +140,34 @@ impl XSession {
             let _ = stderr.read_to_string(&mut text);
             text
         });
-        let id = self.wait_for(Duration::from_secs(60), "the window to appear", || {
+        let start = Instant::now();
+        let id = loop {
             let out = self.xdotool_output(&["search", "--name", "rprpr"]);
-            out.lines().next().map(str::to_string)
-        });
+            if let Some(id) = out.lines().next() {
+                break id.to_string();
+            }
+            if let Ok(Some(status)) = child.try_wait() {
+                let text = stderr.join().unwrap_or_default();
+                let server = std::fs::read_dir(&self.dir)
+                    .into_iter()
+                    .flatten()
+                    .flatten()
+                    .filter(|e| e.file_name().to_string_lossy().starts_with("xvfb-"))
+                    .map(|e| std::fs::read_to_string(e.path()).unwrap_or_default())
+                    .collect::<Vec<_>>()
+                    .join("\n");
+                panic!(
+                    "rprpr window exited ({status}) before its window appeared on {}:\n{text}\nXvfb said:\n{server}",
+                    self.display
+                );
+            }
+            if start.elapsed() > Duration::from_secs(60) {
+                let _ = child.kill();
+                let text = stderr.join().unwrap_or_default();
+                panic!("timed out waiting for the window to appear; it printed:\n{text}");
+            }
+            std::thread::sleep(Duration::from_millis(100));
+        };
         // Give it the keyboard focus, as a window manager does when a window is opened or
         // clicked (with no window manager, winit sees keys only after a focus change).
         self.xdotool(&["windowfocus", "--sync", &id]);
@@ -158,7 +238,12 @@ impl XSession {
     }
 
     /// Polls `check` every 100 ms until it returns something, or panics after `limit`.
-    pub fn wait_for<T>(&self, limit: Duration, what: &str, mut check: impl FnMut() -> Option<T>) -> T {
+    pub fn wait_for<T>(
+        &self,
+        limit: Duration,
+        what: &str,
+        mut check: impl FnMut() -> Option<T>,
+    ) -> T {
         let start = Instant::now();
         loop {
             if let Some(v) = check() {
@@ -242,8 +327,8 @@ impl AppWindow {
 
     /// Resident memory of the process, MB (from /proc).
     pub fn resident_mb(&self) -> f64 {
-        let status = std::fs::read_to_string(format!("/proc/{}/status", self.pid()))
-            .unwrap_or_default();
+        let status =
+            std::fs::read_to_string(format!("/proc/{}/status", self.pid())).unwrap_or_default();
         status
             .lines()
             .find_map(|l| l.strip_prefix("VmRSS:"))
@@ -273,8 +358,11 @@ impl Drop for AppWindow {
 }
 
 impl Drop for XSession {
+    /// SIGTERM, so that the server removes its socket and lock file.
     fn drop(&mut self) {
-        let _ = self.server.kill();
+        let _ = Command::new("kill")
+            .arg(self.server.id().to_string())
+            .status();
         let _ = self.server.wait();
     }
 }
