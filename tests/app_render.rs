@@ -102,3 +102,68 @@ fn the_controls_stay_in_their_panel_on_a_small_screen() {
         );
     }
 }
+
+#[test]
+fn text_is_drawn_the_same_after_many_text_sizes() {
+    // Ctrl + and Ctrl - again and again fill the glyph atlas with every size; it must start
+    // afresh when full, so that text is still drawn, exactly as a fresh renderer draws it.
+    let mut state = AppState::default();
+    state
+        .load_scene(&preset("encircle-lambda-pi").unwrap())
+        .unwrap();
+    let mut r = app_renderer();
+    for k in 0..60 {
+        state.ui_scale = 0.5 + 0.043 * k as f32;
+        r.render(&mut state, 1920, 1080).unwrap();
+    }
+    state.ui_scale = 1.0;
+    let after = r.render(&mut state, 1280, 720).unwrap();
+    let fresh = app_renderer().render(&mut state, 1280, 720).unwrap();
+    let differing = after
+        .chunks(4)
+        .zip(fresh.chunks(4))
+        .filter(|(a, b)| a.iter().zip(b.iter()).any(|(x, y)| x.abs_diff(*y) > 2))
+        .count();
+    assert!(
+        differing < 50,
+        "{differing} pixels differ from a fresh renderer after 60 text sizes"
+    );
+}
+
+#[test]
+fn the_number_boxes_never_contradict_the_views() {
+    // A joint point dragged far beyond the slider's range (3 scale + 1 = 2.8 m here): the
+    // number box must read the true length, as the robot view does.
+    let mut state = AppState::default();
+    state.drag_joints(1.0, 8.758);
+    let layout = rprpr::app::frame::layout(&state, 1280, 720);
+    let ctx = egui::Context::default();
+    let mut texts = Vec::new();
+    for _ in 0..2 {
+        let (output, _) =
+            rprpr::app::frame::run_ui(&ctx, &mut state, &layout, egui::RawInput::default(), 1.0);
+        texts = output
+            .shapes
+            .iter()
+            .filter_map(|s| match &s.shape {
+                egui::Shape::Text(t) => Some(t.galley.text().to_string()),
+                _ => None,
+            })
+            .collect();
+    }
+    assert!(
+        texts.iter().any(|t| t.contains("8.758")),
+        "no number box reads 8.758: {texts:?}"
+    );
+    assert!(
+        !texts
+            .iter()
+            .any(|t| t.contains("2.8 m") || t.contains("2.800")),
+        "a number box reads the slider's maximum: {texts:?}"
+    );
+    assert_eq!(
+        state.joints(),
+        [1.0, 8.758],
+        "drawing the controls moved the joints"
+    );
+}

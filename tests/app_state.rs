@@ -4,6 +4,7 @@ use rprpr::app::input::Pointer;
 use rprpr::app::{AppState, Tab, picking};
 use rprpr::model::{Design, fk, ik, singular};
 use rprpr::render::{Layout, Panel};
+use rprpr::scene::presets::preset;
 use std::f64::consts::{FRAC_PI_2, PI, TAU};
 
 fn layout() -> Layout {
@@ -395,4 +396,100 @@ fn the_shown_mode_is_counted_at_the_current_joints() {
     assert_eq!(state.shown_mode(), Some(1));
     state.select(4);
     assert_eq!(state.shown_mode(), None, "solution 5 is complex");
+}
+
+#[test]
+fn a_saved_state_reopens_exactly_after_loop_u() {
+    // Loop u permutes the numbering of the solutions; the saved scene keeps it, with the
+    // shown mode, the ranges and the view, and reads back to the same six solutions.
+    let scene = preset("encircle-lambda-pi").unwrap();
+    let mut state = AppState::default();
+    state.open_scene(&scene).unwrap();
+    for [l1, l2] in scene.path() {
+        state.drag_joints(l1, l2);
+    }
+    state.select(2);
+    state.show_plots = true;
+    state.theme = rprpr::render::Theme::Light;
+    state.zoom_joint_view(0.8, [1.0, 0.7]);
+    let saved = state.to_scene().unwrap();
+    let text = rprpr::scene::to_toml(&saved);
+    let read = rprpr::scene::parse(&text, "saved").unwrap();
+    let mut reopened = AppState::default();
+    reopened.open_scene(&read).unwrap();
+    assert_eq!(reopened.selected(), state.selected());
+    for (a, b) in state.solutions().iter().zip(reopened.solutions()) {
+        assert!(
+            (a.y - b.y).norm() < 1e-9 && (a.phi - b.phi).norm() < 1e-9,
+            "{a:?} reopened as {b:?}"
+        );
+    }
+    for (a, b) in state.joints().iter().zip(reopened.joints()) {
+        assert!((a - b).abs() < 1e-9);
+    }
+    assert_eq!(reopened.ranges().joint.range, state.ranges().joint.range);
+    assert_eq!(
+        reopened.ranges().y_plane.range,
+        state.ranges().y_plane.range
+    );
+    assert_eq!(reopened.ranges().robot, state.ranges().robot);
+    assert!(reopened.show_plots);
+    assert_eq!(reopened.theme, rprpr::render::Theme::Light);
+    assert_eq!(reopened.tab, state.tab);
+    // Loop u did permute them: the numbering is not the solver's own.
+    let numbering = read.animation.view.numbering.unwrap();
+    assert_ne!(numbering, [1, 2, 3, 4, 5, 6]);
+}
+
+#[test]
+fn redo_makes_an_undone_change_again_and_a_new_change_drops_it() {
+    let mut state = AppState::default();
+    let start = state.joints();
+    state.checkpoint();
+    state.drag_joints(start[0] + 0.1, start[1]);
+    let moved = state.joints();
+    assert!(state.undo());
+    assert_eq!(state.joints(), start);
+    assert!(state.can_redo());
+    assert!(state.redo());
+    assert_eq!(state.joints(), moved);
+    assert!(state.undo());
+    state.select(3);
+    assert!(!state.can_redo(), "a new change must drop what was undone");
+}
+
+#[test]
+fn text_size_follows_the_scale_factor_and_is_bounded_by_the_window() {
+    use rprpr::app::frame;
+    let mut state = AppState::default();
+    // 1080p at 100 %, and at 200 % (a projector's setting): twice the pixels per point.
+    assert_eq!(
+        frame::layout_scaled(&state, 1920, 1080, 1.0).pixels_per_point,
+        1.0
+    );
+    assert_eq!(
+        frame::layout_scaled(&state, 1920, 1080, 2.0).pixels_per_point,
+        2.0
+    );
+    // A 4K window at 200 % looks like 1080p at 200 %, not four times larger.
+    assert_eq!(
+        frame::layout_scaled(&state, 3840, 2160, 2.0).pixels_per_point,
+        2.0
+    );
+    // Ctrl + as far as it goes: the window keeps at least 960 x 600 points.
+    state.ui_scale = 3.0;
+    for (w, h) in [(1920, 1080), (1280, 720), (1024, 768), (3000, 700)] {
+        let l = frame::layout_scaled(&state, w, h, 1.0);
+        let points = [w as f32 / l.pixels_per_point, h as f32 / l.pixels_per_point];
+        assert!(
+            points[0] >= 959.0 && points[1] >= 599.0 || l.pixels_per_point == 1.0,
+            "{w}x{h}: {points:?} points at {} pixels per point",
+            l.pixels_per_point
+        );
+    }
+    // A small window keeps its default size (never forced below 100 %).
+    assert_eq!(
+        frame::layout_scaled(&state, 800, 500, 1.0).pixels_per_point,
+        1.0
+    );
 }

@@ -362,3 +362,41 @@ fn without_a_display_the_window_says_so_and_points_to_render() {
     );
     assert!(!stderr.contains("panicked"));
 }
+
+#[test]
+fn gpu_commands_print_no_false_alarm_without_a_desktop_session() {
+    // Without XDG_RUNTIME_DIR (CI, a server), Mesa's device-selection layer used to print
+    // "error: XDG_RUNTIME_DIR is invalid or not set" for every adapter probe, although the
+    // picture was fine. rprpr turns that layer off there by itself.
+    let dir = std::env::temp_dir().join(format!("rprpr-xdg-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let out_png = dir.join("field.png");
+    let out = Command::new(env!("CARGO_BIN_EXE_rprpr"))
+        .args(["render", "--panel", "joint", "--size", "320x240", "--out"])
+        .arg(&out_png)
+        .env_remove("NODEVICE_SELECT")
+        .env_remove("XDG_RUNTIME_DIR")
+        .env_remove("MESA_VK_DEVICE_SELECT")
+        .env_remove("RUST_LOG")
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "render failed: {stderr}");
+    assert!(
+        stderr.trim().is_empty(),
+        "a successful render printed on stderr: {stderr}"
+    );
+    assert!(image::open(&out_png).is_ok());
+    // Real warnings stay visible: RUST_LOG reaches the libraries' logs.
+    let out = Command::new(env!("CARGO_BIN_EXE_rprpr"))
+        .args(["render", "--panel", "joint", "--size", "320x240", "--out"])
+        .arg(&out_png)
+        .env("RUST_LOG", "wgpu_core=debug")
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        stderr.contains("wgpu_core"),
+        "RUST_LOG=wgpu_core=debug printed nothing from wgpu_core: {stderr}"
+    );
+}

@@ -340,6 +340,22 @@ fn file_menu(ui: &mut egui::Ui, state: &mut AppState, requests: &mut Vec<WindowR
     }
 }
 
+/// The Edit menu: undo and redo.
+fn edit_menu(ui: &mut egui::Ui, state: &mut AppState) {
+    if ui
+        .add_enabled(state.can_undo(), egui::Button::new("Undo (Ctrl Z)"))
+        .clicked()
+    {
+        state.undo();
+    }
+    if ui
+        .add_enabled(state.can_redo(), egui::Button::new("Redo (Ctrl Shift Z)"))
+        .clicked()
+    {
+        state.redo();
+    }
+}
+
 /// The Open dialog (Ctrl O): a path to type, or one of the scene files here to click.
 fn open_dialog(ctx: &egui::Context, state: &mut AppState) {
     let Some(mut typed) = state.files.open_dialog.take() else {
@@ -432,6 +448,7 @@ fn menu_row(
 ) {
     ui.horizontal_wrapped(|ui| {
         ui.menu_button("File", |ui| file_menu(ui, state, requests));
+        ui.menu_button("Edit", |ui| edit_menu(ui, state));
         ui.menu_button("Presets", |ui| {
             for (name, description) in PRESETS {
                 let button = ui
@@ -493,20 +510,6 @@ fn menu_row(
             ui.separator();
             recording_menu(ui, state, requests);
         });
-        if ui
-            .add_enabled(state.can_undo(), egui::Button::new("Undo"))
-            .on_hover_text("Ctrl Z")
-            .clicked()
-        {
-            state.undo();
-        }
-        if ui
-            .add_enabled(state.can_redo(), egui::Button::new("Redo"))
-            .on_hover_text("Ctrl Shift Z or Ctrl Y")
-            .clicked()
-        {
-            state.redo();
-        }
         if ui
             .selectable_label(state.show_help, "Help")
             .on_hover_text("F1")
