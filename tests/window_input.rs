@@ -391,6 +391,7 @@ fn keyboard_shortcuts_work_once_the_window_has_focus() {
     // Theme, time plots, solution 3.
     for key in ["t", "p", "3"] {
         x.key(&window, key);
+        std::thread::sleep(std::time::Duration::from_millis(150));
     }
     let saved = x.save_scene(&window);
     assert_eq!(saved.animation.theme.as_deref(), Some("light"));

@@ -292,8 +292,7 @@ impl XSession {
                     format!("{}", p[1].round()),
                     "sleep".into(),
                     format!("{}", f64::from(pause_ms) / 1000.0),
-                ]
-                .into_iter(),
+                ],
             );
         };
         move_to(&mut args, from);
