@@ -50,7 +50,7 @@ fn tracking(c: &mut Criterion) {
         })
         .collect();
     c.bench_function("track_loop_10000_vertices", |b| {
-        b.iter(|| black_box(Tracker::around_loop(d, &fine)))
+        b.iter(|| black_box(Tracker::around_loop(d, &fine).unwrap()))
     });
 }
 
@@ -67,7 +67,7 @@ fn dynamics(c: &mut Criterion) {
                     &start,
                 )
             },
-            |dynamics| black_box(simulate(dynamics, start, 10.0, 0.01)),
+            |dynamics| black_box(simulate(dynamics, start, 10.0, 0.01).unwrap()),
             BatchSize::SmallInput,
         )
     });

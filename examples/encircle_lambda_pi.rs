@@ -26,7 +26,13 @@ fn main() {
         ("u", octagon(lpi.l1, lpi.l2, 0.25, -half_pi)),
         ("v", octagon(1.0, 0.3, 0.15, half_pi)),
     ] {
-        let result = Tracker::around_loop(design, &polygon);
+        let result = match Tracker::around_loop(design, &polygon) {
+            Ok(result) => result,
+            Err(e) => {
+                eprintln!("loop {name}: {e}");
+                continue;
+            }
+        };
         println!(
             "loop {name}: permutation {:?}, assembly modes changed: {}",
             result.permutation, result.changed

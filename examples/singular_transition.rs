@@ -15,7 +15,8 @@ fn main() {
         scene.reference.clone(),
         &start,
     );
-    let samples = simulate(dynamics, start, scene.duration, scene.sample_interval);
+    let samples = simulate(dynamics, start, scene.duration, scene.sample_interval)
+        .expect("the preset simulates");
     let last = samples[samples.len() - 1];
     println!("start: y = {:.4}, phi = {:.4}", start.y, start.phi);
     println!(

@@ -4,7 +4,8 @@
 //! reads scene files and presets; [`plan`] plans verified changes of assembly mode as scenes;
 //! [`render`] draws frames with wgpu; [`record`] writes
 //! animations (GIF, animated PNG, PNG folders, MP4); [`app`] is the application (state,
-//! window, offscreen frames); [`cli`] is the command line.
+//! window, offscreen frames); [`cli`] is the command line; [`io`] writes outputs that survive
+//! faults and interruption.
 
 // `!(a < b)` is deliberate throughout the numerics: unlike `a >= b` it is also true when a
 // value is NaN, so a failed computation is rejected rather than accepted.
@@ -12,6 +13,7 @@
 
 pub mod app;
 pub mod cli;
+pub mod io;
 pub mod model;
 pub mod plan;
 pub mod record;

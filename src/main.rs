@@ -1,12 +1,8 @@
 //! The `rprpr` binary: see `rprpr --help`.
 
 fn main() -> std::process::ExitCode {
-    // Like other command-line tools, end quietly when the reader of our output goes away
-    // (`rprpr simulate ... | head`) instead of failing on a broken pipe.
-    #[cfg(unix)]
-    // SAFETY: restoring the default disposition of SIGPIPE before any thread is started.
-    unsafe {
-        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
-    }
+    // SIGPIPE stays ignored (Rust's default), so that a failing `ffmpeg` child is an error we
+    // report, not a silent death; a closed standard output is handled in `rprpr::io::stdout`.
+    rprpr::io::interrupt::install();
     rprpr::cli::main()
 }

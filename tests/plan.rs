@@ -74,7 +74,7 @@ fn verify_loop_scene(design: &Design, scene: &Scene, from: usize, to: usize) {
             );
         }
     }
-    let result = Tracker::around_loop(*design, &path);
+    let result = Tracker::around_loop(*design, &path).unwrap();
     assert_eq!(result.forced_steps, 0);
     let r = real(&result.start);
     assert_eq!(r.len(), 4);
@@ -117,7 +117,7 @@ fn verify_cross_scene(design: &Design, scene: &Scene, from: usize, to: usize) {
     assert_eq!(mode, from);
     let s0 = scene.start_state().unwrap();
     let dynamics = Dynamics::new(scene.design, scene.dynamics, scene.reference.clone(), &s0);
-    let samples = simulate(dynamics, s0, scene.duration, scene.sample_interval);
+    let samples = simulate(dynamics, s0, scene.duration, scene.sample_interval).unwrap();
     let last = *samples.last().unwrap();
     // The reference leaves R4: some reference point is outside.
     assert!(
@@ -187,7 +187,7 @@ fn paper_design_loop_u_swaps_the_same_pair_as_the_preset() {
     let pair = swapped_pair(&PAPER, start);
     // The preset loop u from the same point swaps the same two real modes.
     let preset = scene::presets::preset("encircle-lambda-pi").unwrap();
-    let result = Tracker::around_loop(PAPER, &preset.path());
+    let result = Tracker::around_loop(PAPER, &preset.path()).unwrap();
     let r = real(&result.start);
     assert_eq!(result.permutation[r[pair[0] - 1]], r[pair[1] - 1]);
     assert_eq!(result.permutation[r[pair[1] - 1]], r[pair[0] - 1]);

@@ -268,7 +268,7 @@ fn simulated_frame(preset: &str, time: f64, theme: Theme) -> Frame {
     );
     let [l1, l2] = scene.start_joints().unwrap();
     let mut frame = Frame::at_joints(scene.design, l1, l2);
-    frame.samples = simulate(dynamics, start, scene.duration, scene.sample_interval);
+    frame.samples = simulate(dynamics, start, scene.duration, scene.sample_interval).unwrap();
     frame.time = Some(time);
     frame.theme = theme;
     frame

@@ -30,7 +30,9 @@ fn kinematic_presets_show_what_they_claim() {
     let changed = |name: &str| {
         let scene = presets::preset(name).unwrap();
         let path = scene.path();
-        Tracker::around_loop(scene.design, &path[..path.len() - 1]).changed
+        Tracker::around_loop(scene.design, &path[..path.len() - 1])
+            .unwrap()
+            .changed
     };
     assert!(changed("encircle-lambda-pi"));
     assert!(!changed("beside-lambda-pi"));
@@ -194,7 +196,7 @@ fn bad_scenes_name_the_key() {
 /// The real modes (1-based, canonical order at the start) that a closed loop exchanges.
 fn swapped_modes(scene: &rprpr::scene::Scene) -> Vec<usize> {
     let path = scene.path();
-    let result = Tracker::around_loop(scene.design, &path[..path.len() - 1]);
+    let result = Tracker::around_loop(scene.design, &path[..path.len() - 1]).unwrap();
     assert_eq!(result.forced_steps, 0, "{}: an ambiguous step", scene.name);
     let [l1, l2] = path[0];
     let start = fk::solve(&scene.design, l1, l2);
@@ -256,7 +258,8 @@ fn preset_captions_tell_the_truth() {
         &start,
     );
     let samples =
-        rprpr::model::dynamics::simulate(dynamics, start, scene.duration, scene.sample_interval);
+        rprpr::model::dynamics::simulate(dynamics, start, scene.duration, scene.sample_interval)
+            .unwrap();
     let end = samples.last().unwrap();
     let [l1, l2] = scene.start_joints().unwrap();
     let solved = fk::solve(&scene.design, l1, l2);

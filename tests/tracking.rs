@@ -34,7 +34,7 @@ fn loop_u_around_lambda_pi_swaps_the_two_real_modes_near_pi() {
         all_inside_r4(&d, &u, 200),
         "the loop must stay inside R4 (a nonsingular transition)"
     );
-    let r = Tracker::around_loop(d, &u);
+    let r = Tracker::around_loop(d, &u).unwrap();
     assert!(r.changed);
     assert_eq!(r.forced_steps, 0);
     // The real modes that move are exactly the two whose angle is nearest pi.
@@ -64,7 +64,7 @@ fn loop_v_beside_lambda_pi_changes_nothing() {
     let d = Design::default();
     let v = loop_v();
     assert!(all_inside_r4(&d, &v, 200));
-    let r = Tracker::around_loop(d, &v);
+    let r = Tracker::around_loop(d, &v).unwrap();
     assert!(!r.changed);
     assert_eq!(r.permutation, [0, 1, 2, 3, 4, 5]);
 }
@@ -79,8 +79,8 @@ fn coarse_and_fine_loops_agree() {
             FRAC_PI_2
         };
         let fine = polygon(centre.0, centre.1, radius, 10_000, start);
-        let a = Tracker::around_loop(d, &coarse);
-        let b = Tracker::around_loop(d, &fine);
+        let a = Tracker::around_loop(d, &coarse).unwrap();
+        let b = Tracker::around_loop(d, &fine).unwrap();
         assert_eq!(a.permutation, b.permutation);
     }
 }
@@ -91,7 +91,7 @@ fn loop_around_lambda_0_swaps_modes_near_zero_for_fig7b() {
     let l0 = singular::lambda_0(&d);
     let loop_ = polygon(l0.l1, l0.l2, 0.15, 8, FRAC_PI_2);
     assert!(all_inside_r4(&d, &loop_, 200));
-    let r = Tracker::around_loop(d, &loop_);
+    let r = Tracker::around_loop(d, &loop_).unwrap();
     assert!(r.changed);
     let moved: Vec<usize> = (0..6)
         .filter(|&i| r.permutation[i] != i && r.start[i].real)
@@ -156,7 +156,7 @@ fn crossing_the_curve_turns_a_real_mode_complex() {
 fn ten_thousand_vertex_loop_takes_one_step_per_vertex() {
     let d = Design::default();
     let fine = polygon(1.0, 0.7, 0.25, 10_000, -FRAC_PI_2);
-    let r = Tracker::around_loop(d, &fine);
+    let r = Tracker::around_loop(d, &fine).unwrap();
     assert_eq!(r.steps, 10_000);
     assert!(r.changed);
 }

@@ -3,7 +3,7 @@
 
 use crate::model::dynamics::{Dynamics, Integrator, Keyframe, Params, Reference, Sample, State};
 use crate::model::tracking::Tracker;
-use crate::model::{Design, assembly, ik};
+use crate::model::{Design, assembly, ik, limits};
 use crate::render::frame::{CylinderCamera, ViewRanges, default_joint_point, fit_y_plane};
 use crate::render::{Frame, Range2, Theme};
 use crate::scene::{Animation, Motion, Scene};
@@ -397,7 +397,21 @@ impl AppState {
             return;
         }
         self.stop_motion();
-        self.move_joints(l1.max(0.0), l2.max(0.0));
+        let [l1, l2] = self.clamp_lengths(l1, l2);
+        self.move_joints(l1, l2);
+    }
+
+    /// Lengths clamped into their valid range for the design ([`limits::lengths`], README
+    /// "Valid ranges"), as the number boxes and drags of the window give them.
+    fn clamp_lengths(&self, l1: f64, l2: f64) -> [f64; 2] {
+        let max = limits::lengths(self.design.scale()).max;
+        [l1.clamp(0.0, max), l2.clamp(0.0, max)]
+    }
+
+    /// Why the running simulation stopped (stiffness, divergence, its step limit), if it did.
+    pub fn dynamics_failure(&self) -> Option<String> {
+        let sim = self.simulation.as_ref()?;
+        sim.integrator.failure().map(|e| e.to_string())
     }
 
     fn move_joints(&mut self, l1: f64, l2: f64) {
@@ -455,7 +469,7 @@ impl AppState {
             return;
         }
         self.checkpoint();
-        self.reference = [l1.max(0.0), l2.max(0.0)];
+        self.reference = self.clamp_lengths(l1, l2);
         self.scene_reference = None;
         self.reference_path.clear();
         if let Some(sim) = &mut self.simulation {
@@ -785,6 +799,10 @@ impl AppState {
             }
             if sim.samples.len() > MAX_SAMPLES {
                 sim.samples.drain(..MAX_SAMPLES / 10);
+            }
+            if sim.integrator.failure().is_some() {
+                // Stiff or diverged: the motion stops where it was (`dynamics_failure`).
+                self.running = false;
             }
             let mut shown = sim.integrator.clone();
             shown.advance_to(t);

@@ -29,6 +29,9 @@ pub enum WindowError {
     /// The GPU could not be set up for the window.
     #[error("cannot draw into the window: {0}")]
     Graphics(String),
+    /// The recording asked for with `--record` failed (the window ran, the file is missing).
+    #[error("the recording asked for with --record failed: {0}")]
+    Recording(String),
 }
 
 /// Everything that exists only while the window does.
@@ -87,6 +90,8 @@ struct WindowApp {
     quit_when_saved: bool,
     /// The command line's recording has yet to start.
     record_pending: bool,
+    /// The first recording failure while a `--record` was asked for: the exit status is 1.
+    record_failure: Option<String>,
 }
 
 /// Opens the window on `state` and runs until it is closed.
@@ -127,13 +132,15 @@ pub fn run(
         record_pending: record.is_some(),
         record_request: record,
         quit_when_saved: false,
+        record_failure: None,
     };
     event_loop
         .run_app(&mut app)
         .map_err(|e| WindowError::Graphics(e.to_string()))?;
-    match app.error.take() {
-        Some(e) => Err(e),
-        None => Ok(()),
+    match (app.error.take(), app.record_failure.take()) {
+        (Some(e), _) => Err(e),
+        (None, Some(failure)) => Err(WindowError::Recording(failure)),
+        (None, None) => Ok(()),
     }
 }
 
@@ -275,6 +282,11 @@ impl WindowApp {
 
     /// Shows an outcome in the controls and on the terminal.
     fn report(&mut self, outcome: Result<String, String>) {
+        if let Err(l) = &outcome
+            && self.record_request.is_some()
+        {
+            self.record_failure.get_or_insert_with(|| l.clone());
+        }
         let line = match outcome {
             Ok(l) | Err(l) => l,
         };

@@ -75,6 +75,24 @@ impl FromStr for ViewArg {
     }
 }
 
+impl ViewArg {
+    /// Checks that every edge is within the joint lengths' range for `design`, widened to
+    /// negative values (README "Valid ranges"): beyond it the field would be computed at
+    /// lengths where the forward kinematics has no correct digit left.
+    pub fn check(&self, design: &Design) -> Result<(), String> {
+        let limit = crate::model::limits::lengths(design.scale()).max;
+        let range = crate::model::limits::Range {
+            min: -limit,
+            max: limit,
+            unit: "m",
+        };
+        for v in [self.l1_min, self.l1_max, self.l2_min, self.l2_max] {
+            range.check("--view edge", v).map_err(|e| e.to_string())?;
+        }
+        Ok(())
+    }
+}
+
 /// `--size WxH` in pixels.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct SizeArg {

@@ -27,19 +27,50 @@ fn answer(default: &Design, line: &str) -> Result<serde_json::Value, String> {
         Some([a1, a2, b1, b2]) => Design::new(a1, a2, b1, b2).map_err(|e| e.to_string())?,
         None => *default,
     };
-    fk::check_lengths(r.l1, r.l2).map_err(|e| e.to_string())?;
+    fk::check_lengths(&design, r.l1, r.l2).map_err(|e| e.to_string())?;
     Ok(fk_json(&design, r.l1, r.l2))
 }
 
+/// The most bytes of one input line that are read; a longer line is answered with an error
+/// (and the rest of it skipped), so a file without newlines cannot exhaust memory.
+pub const MAX_LINE: usize = 1 << 20;
+
 /// Reads requests from `input` until it ends, writing one line per input line; never stops
-/// early. Fails at the end (exit status 1) if any line was bad.
-pub fn fk_lines(default: &Design, input: impl BufRead, mut output: impl Write) -> CliResult {
+/// early: a line that is not UTF-8, too long or malformed gets an `"error"` line with its
+/// number. A UTF-8 byte-order mark before line 1 is skipped, and a CR before the LF dropped.
+/// Fails at the end (exit status 1) if any line was bad.
+pub fn fk_lines(default: &Design, mut input: impl BufRead, mut output: impl Write) -> CliResult {
     let mut bad = 0usize;
     let mut total = 0usize;
-    for line in input.lines() {
-        let line = line.map_err(|e| CliError(format!("cannot read standard input: {e}")))?;
+    let mut bytes = Vec::new();
+    loop {
+        bytes.clear();
+        let (ended, too_long) = read_line(&mut input, &mut bytes)
+            .map_err(|e| CliError(format!("cannot read standard input after line {total}: {e}")))?;
+        if ended && bytes.is_empty() {
+            break;
+        }
         total += 1;
-        let out = match answer(default, &line) {
+        let mut text = bytes.as_slice();
+        if total == 1 {
+            text = text.strip_prefix(b"\xEF\xBB\xBF").unwrap_or(text);
+        }
+        let text = text.strip_suffix(b"\n").unwrap_or(text);
+        let text = text.strip_suffix(b"\r").unwrap_or(text);
+        let answered = if too_long {
+            Err(format!(
+                "the line is longer than {MAX_LINE} bytes; one request is a short JSON object"
+            ))
+        } else {
+            match std::str::from_utf8(text) {
+                Ok(line) => answer(default, line),
+                Err(e) => Err(format!(
+                    "not UTF-8 text (invalid byte at column {}); write the request as UTF-8 JSON",
+                    e.valid_up_to() + 1
+                )),
+            }
+        };
+        let out = match answered {
             Ok(v) => v,
             Err(e) => {
                 bad += 1;
@@ -50,17 +81,52 @@ pub fn fk_lines(default: &Design, input: impl BufRead, mut output: impl Write) -
             .map_err(std::io::Error::from)
             .and_then(|_| output.write_all(b"\n"));
         if let Err(e) = written {
-            if e.kind() == std::io::ErrorKind::BrokenPipe {
-                return Ok(());
-            }
-            return Err(CliError(format!("cannot write standard output: {e}")));
+            let message = format!("cannot write standard output: {e}");
+            crate::io::stdout::note(e);
+            return Err(CliError(message));
+        }
+        if ended {
+            break;
         }
     }
-    output.flush().ok();
+    if let Err(e) = output.flush() {
+        let message = format!("cannot write standard output: {e}");
+        crate::io::stdout::note(e);
+        return Err(CliError(message));
+    }
     if bad > 0 {
         return Err(CliError(format!(
             "{bad} of {total} input lines were bad (each answered with an \"error\" line)"
         )));
     }
     Ok(())
+}
+
+/// Reads one line (with its LF) into `out`, keeping at most [`MAX_LINE`] bytes of it; returns
+/// whether the input ended and whether the line was cut.
+fn read_line(input: &mut impl BufRead, out: &mut Vec<u8>) -> std::io::Result<(bool, bool)> {
+    let mut too_long = false;
+    loop {
+        let available = match input.fill_buf() {
+            Ok(b) => b,
+            Err(e) if e.kind() == std::io::ErrorKind::Interrupted => continue,
+            Err(e) => return Err(e),
+        };
+        if available.is_empty() {
+            return Ok((true, too_long));
+        }
+        let (take, done) = match available.iter().position(|&b| b == b'\n') {
+            Some(i) => (i + 1, true),
+            None => (available.len(), false),
+        };
+        let room = MAX_LINE.saturating_sub(out.len());
+        if take > room {
+            too_long = true;
+        }
+        out.extend_from_slice(&available[..take.min(room)]);
+        input.consume(take);
+        if done {
+            return Ok((false, too_long));
+        }
+    }
 }

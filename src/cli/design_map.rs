@@ -73,6 +73,11 @@ impl FromStr for RangeArg {
                 "--range {s}: the rectangle is empty; needs A1MIN < A1MAX and A2MIN < A2MAX"
             ));
         }
+        for v in [a1_min, a1_max, a2_min, a2_max] {
+            crate::model::limits::BASE
+                .check("--range edge", v)
+                .map_err(|e| e.to_string())?;
+        }
         Ok(RangeArg(DesignRect {
             a1_min,
             a1_max,
@@ -92,7 +97,9 @@ fn platform_length(name: &str, value: f64) -> Result<f64, CliError> {
             "--{name} {value}: must be a positive length in metres (the platform's {name})"
         )));
     }
-    Ok(value)
+    crate::model::limits::PLATFORM
+        .check(&format!("--{name}"), value)
+        .map_err(|e| CliError(e.to_string()))
 }
 
 /// `rprpr design-map`.
@@ -129,9 +136,13 @@ pub fn run(design: &Design, a: DesignMapArgs) -> CliResult {
         for (pixel, class) in image.pixels_mut().zip(&grid) {
             pixel.0 = bare_colour(*class);
         }
-        image
-            .save_with_format(&a.out, image::ImageFormat::Png)
-            .map_err(|e| CliError(format!("cannot write {}: {e}", a.out.display())))?;
+        super::render::save_image(
+            &a.out,
+            image.as_raw(),
+            width,
+            height,
+            image::ExtendedColorType::Rgb8,
+        )?;
     } else {
         render_view(&marked, &a, rect, width, height)?;
     }
@@ -167,42 +178,42 @@ pub fn run(design: &Design, a: DesignMapArgs) -> CliResult {
         }));
     } else {
         let pct = |c: DesignClass| 100.0 * summary.share(c);
-        println!(
+        crate::outln!(
             "design map for b1 = {b1} m, b2 = {b2} m over a1 in [{}, {}], a2 in [{}, {}] m, {width}x{height} points:",
             rect.a1_min, rect.a1_max, rect.a2_min, rect.a2_max
         );
-        println!(
+        crate::outln!(
             "  lambda_pi can be encircled: {:6.2} %",
             pct(DesignClass::LambdaPi)
         );
-        println!(
+        crate::outln!(
             "  lambda_0 can be encircled:  {:6.2} %",
             pct(DesignClass::Lambda0)
         );
-        println!(
+        crate::outln!(
             "  neither:                    {:6.2} %",
             pct(DesignClass::Neither)
         );
         if summary.counts[DesignClass::Invalid.index()] > 0 {
-            println!(
+            crate::outln!(
                 "  on the line a1 = a2 (no robot): {} points",
                 summary.counts[DesignClass::Invalid.index()]
             );
         }
         match summary.rule_failure_share() {
-            Some(f) => println!(
+            Some(f) => crate::outln!(
                 "  of the half a1 > a2, lambda_pi can NOT be encircled on {:.2} % (the rule of thumb fails there)",
                 100.0 * f
             ),
-            None => println!("  no point of the rectangle has a1 > a2"),
+            None => crate::outln!("  no point of the rectangle has a1 > a2"),
         }
-        println!(
+        crate::outln!(
             "  the design a1 = {}, a2 = {}: {}",
             marked.a1,
             marked.a2,
             class.name()
         );
-        println!(
+        crate::outln!(
             "wrote {} (classified in {elapsed_ms:.1} ms)",
             a.out.display()
         );

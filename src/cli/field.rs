@@ -55,6 +55,7 @@ pub fn counts(design: &Design, view: &ViewArg, size: &SizeArg) -> Vec<u8> {
 /// `rprpr field`.
 pub fn run(design: &Design, a: FieldArgs) -> CliResult {
     let started = std::time::Instant::now();
+    a.view.check(design).map_err(CliError)?;
     let grid = counts(design, &a.view, &a.size);
     let mut histogram: BTreeMap<String, usize> = BTreeMap::new();
     let mut tally = [0usize; 5];
@@ -72,9 +73,13 @@ pub fn run(design: &Design, a: FieldArgs) -> CliResult {
         for (pixel, &c) in image.pixels_mut().zip(&grid) {
             pixel.0 = if c == 4 { R4_COLOUR } else { OUTSIDE_COLOUR };
         }
-        image
-            .save_with_format(path, image::ImageFormat::Png)
-            .map_err(|e| CliError(format!("cannot write {}: {e}", path.display())))?;
+        super::render::save_image(
+            path,
+            image.as_raw(),
+            a.size.width,
+            a.size.height,
+            image::ExtendedColorType::Rgb8,
+        )?;
     }
     if a.json {
         json::print(
@@ -83,7 +88,7 @@ pub fn run(design: &Design, a: FieldArgs) -> CliResult {
     } else {
         let total = grid.len() as f64;
         for (k, n) in &histogram {
-            println!(
+            crate::outln!(
                 "{k} real solutions: {n} pixels ({:.2} %)",
                 100.0 * *n as f64 / total
             );

@@ -29,9 +29,9 @@ pub fn solutions(s: &[Solution; 6]) -> Value {
     Value::Array(s.iter().map(solution).collect())
 }
 
-/// Prints one JSON document on stdout.
+/// Prints one JSON document on stdout (a write failure is reported when the program ends).
 pub fn print(v: &Value) {
-    println!(
+    crate::outln!(
         "{}",
         serde_json::to_string_pretty(v).unwrap_or_else(|_| "null".into())
     );

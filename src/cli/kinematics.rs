@@ -1,7 +1,7 @@
 //! `rprpr fk`, `rprpr ik` and `rprpr singular`.
 
 use super::{CliError, CliResult, batch, json};
-use crate::model::{Design, fk, ik, singular};
+use crate::model::{Design, fk, ik, limits, singular};
 use clap::Args;
 use serde_json::{Value, json};
 
@@ -43,19 +43,19 @@ pub fn fk(design: &Design, a: FkArgs) -> CliResult {
     let (Some(l1), Some(l2)) = (a.l1, a.l2) else {
         return Err(CliError("give both --l1 and --l2 (or --batch)".into()));
     };
-    fk::check_lengths(l1, l2)?;
+    fk::check_lengths(design, l1, l2)?;
     if a.json {
         json::print(&fk_json(design, l1, l2));
         return Ok(());
     }
     let r = fk::solve(design, l1, l2);
-    println!(
+    crate::outln!(
         "design a1={} a2={} b1={} b2={}   l1={l1} l2={l2}   real solutions: {}",
         design.a1, design.a2, design.b1, design.b2, r.real_count
     );
-    println!("  #  real        y                              phi (rad)");
+    crate::outln!("  #  real        y                              phi (rad)");
     for (i, s) in r.solutions.iter().enumerate() {
-        println!(
+        crate::outln!(
             "  {}  {:<5}  {:>+.9} {:>+.9}j   {:>+.9} {:>+.9}j",
             i + 1,
             if s.real { "yes" } else { "no" },
@@ -66,7 +66,7 @@ pub fn fk(design: &Design, a: FkArgs) -> CliResult {
         );
     }
     if r.real_count == 0 {
-        println!("No real solution: outside R4 the robot cannot be assembled with these lengths.");
+        crate::outln!("No real solution: outside R4 the robot cannot be assembled with these lengths.");
     }
     Ok(())
 }
@@ -92,6 +92,8 @@ pub fn ik(design: &Design, a: IkArgs) -> CliResult {
             return Err(CliError(format!("{name} {v} is not a finite number")));
         }
     }
+    limits::slider(design.scale()).check("--y", a.y)?;
+    limits::ANGLE.check("--phi", a.phi)?;
     let (l1, l2) = ik::inverse(design, a.y, a.phi);
     let j = ik::jacobian(design, a.y, a.phi);
     let det = j[0][0] * j[1][1] - j[0][1] * j[1][0];
@@ -103,7 +105,7 @@ pub fn ik(design: &Design, a: IkArgs) -> CliResult {
             "det_jacobian": json::num(det),
         }));
     } else {
-        println!("l1 = {l1:.12}\nl2 = {l2:.12}\ndet J = {det:.6e}");
+        crate::outln!("l1 = {l1:.12}\nl2 = {l2:.12}\ndet J = {det:.6e}");
     }
     Ok(())
 }
@@ -152,7 +154,7 @@ pub fn singular(design: &Design, a: SingularArgs) -> CliResult {
         return Ok(());
     }
     for (name, q) in [("lambda_0 ", l0), ("lambda_pi", lpi)] {
-        println!(
+        crate::outln!(
             "{name} = ({:.6}, {:.6})  {}",
             q.l1,
             q.l2,

@@ -75,14 +75,50 @@ enum Command {
     Presets,
 }
 
-/// Parses the process arguments and runs the command; returns the exit status.
+/// Parses the process arguments and runs the command; returns the exit status (README "Exit
+/// statuses"): 0 on success, 1 on any failure (bad input, a failed write, an internal error),
+/// 2 for a malformed command line, 130 or 143 when interrupted by SIGINT or SIGTERM, 141 when
+/// the reader of standard output went away.
 pub fn main() -> std::process::ExitCode {
     let cli = Cli::parse();
+    // A panic is a bug, but it must still end as a failure with a message, after the staged
+    // outputs it unwinds through have removed their temporary files.
+    let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| run(cli)))
+        .unwrap_or_else(|_| {
+            Err(CliError(
+                "internal error (a bug in rprpr, reported above); no output was written under its final name"
+                    .into(),
+            ))
+        });
+    let stdout = crate::io::stdout::finish();
+    if let Some(status) = crate::io::interrupt::exit_status() {
+        crate::errln!(
+            "error: interrupted by {}; no partial output was left under its final name",
+            crate::io::interrupt::name()
+        );
+        return std::process::ExitCode::from(status);
+    }
+    match (result, stdout) {
+        (_, Err(crate::io::stdout::Failure::Closed)) => std::process::ExitCode::from(141),
+        (Err(CliError(message)), _) => {
+            crate::errln!("error: {message}");
+            std::process::ExitCode::FAILURE
+        }
+        (Ok(()), Err(crate::io::stdout::Failure::Error(e))) => {
+            crate::errln!("error: cannot write standard output: {e}");
+            std::process::ExitCode::FAILURE
+        }
+        (Ok(()), Ok(())) if crate::io::stdout::stderr_failed() => std::process::ExitCode::FAILURE,
+        (Ok(()), Ok(())) => std::process::ExitCode::SUCCESS,
+    }
+}
+
+fn run(cli: Cli) -> CliResult {
     let design = cli.design.map(|d| d.0).unwrap_or_default();
     let command = cli
         .command
         .unwrap_or(Command::Window(window::WindowArgs::default()));
-    let result = match command {
+    match command {
         Command::Window(a) => window::run(cli.design.map(|d| d.0), a),
         Command::Fk(a) => kinematics::fk(&design, a),
         Command::Ik(a) => kinematics::ik(&design, a),
@@ -96,16 +132,9 @@ pub fn main() -> std::process::ExitCode {
         Command::Plan(a) => plan::run(&design, a),
         Command::Presets => {
             for (name, description) in crate::scene::presets::PRESETS {
-                println!("{name:<22} {description}");
+                crate::outln!("{name:<22} {description}");
             }
             Ok(())
-        }
-    };
-    match result {
-        Ok(()) => std::process::ExitCode::SUCCESS,
-        Err(CliError(message)) => {
-            eprintln!("error: {message}");
-            std::process::ExitCode::FAILURE
         }
     }
 }

@@ -68,12 +68,13 @@ fn mode(which: &str, v: i64) -> Result<usize, CliError> {
 }
 
 fn write(path: &PathBuf, what: &str, text: &str) -> Result<(), CliError> {
-    std::fs::write(path, text).map_err(|e| {
+    crate::io::staged::write(path, text.as_bytes()).map_err(|e| {
         CliError(format!(
             "cannot write the {what} to {}: {e}; give a path in a writable folder",
             path.display()
         ))
-    })
+    })?;
+    Ok(())
 }
 
 /// What to try instead, for a refusal.
@@ -160,22 +161,22 @@ pub fn run(design: &Design, a: PlanArgs) -> CliResult {
         }));
         return Ok(());
     }
-    println!(
+    crate::outln!(
         "plan {am_from} -> {am_to} at ({}, {}) ({elapsed:.1} ms)",
         a.l1, a.l2
     );
     if let Some(e) = &planned.loop_refusal {
-        println!("no loop: {e}");
+        crate::outln!("no loop: {e}");
     }
     match &planned.method {
         Method::Loop(l) => {
             let name = plan::point_name(l.point.kind);
-            println!("encircle {name} without crossing a singularity:");
-            println!(
+            crate::outln!("encircle {name} without crossing a singularity:");
+            crate::outln!(
                 "  circle around ({:.6}, {:.6}), radius {:.4e} m (largest found with every sample in R4, searching up to 0.4 x the design size: {:.4e} m; margin {:.4})",
                 l.point.l1, l.point.l2, l.radius, l.largest_radius, l.point.margin
             );
-            println!(
+            crate::outln!(
                 "  approach: {} ({} vertices), then the circle ({} vertices), back the same way",
                 if l.approach.len() == 2 {
                     "straight"
@@ -186,14 +187,14 @@ pub fn run(design: &Design, a: PlanArgs) -> CliResult {
                 l.circle_vertices
             );
             let perm: Vec<usize> = l.permutation.iter().map(|p| p + 1).collect();
-            println!(
+            crate::outln!(
                 "verified by the tracker: permutation {perm:?} (solution i ends as solution p_i), {am_from} <-> {am_to} swapped, {} steps, {} forced",
                 l.steps, l.forced_steps
             );
         }
         Method::Cross(c) => {
-            println!("cross the singularity curve (a PD reference reflected at it, paper Fig. 8):");
-            println!(
+            crate::outln!("cross the singularity curve (a PD reference reflected at it, paper Fig. 8):");
+            crate::outln!(
                 "  towards {:.1} deg: meets the curve at ({:.4}, {:.4}), turns {:.3} m beyond at t = {:.2} s, back at the start at t = {:.2} s",
                 c.direction.to_degrees(),
                 c.crossing[0],
@@ -202,11 +203,11 @@ pub fn run(design: &Design, a: PlanArgs) -> CliResult {
                 c.turn_time,
                 2.0 * c.turn_time
             );
-            println!(
+            crate::outln!(
                 "  kp {} N/m, kd {} N s/m, friction {}, gravity {}; {} s simulated",
                 c.params.kp, c.params.kd, c.params.friction, c.params.gravity, c.duration
             );
-            println!(
+            crate::outln!(
                 "verified by simulation: ends in {} (speed {:.1e} m/s, joints {:.4} m from the start: the PD steady-state error); {} of {} candidates worked",
                 plan::mode_name(c.end_mode),
                 c.end_speed,
@@ -222,7 +223,7 @@ pub fn run(design: &Design, a: PlanArgs) -> CliResult {
             (Method::Loop(_), None) => "`rprpr track --loop` (with --loop-csv)".to_string(),
             (Method::Cross(_), _) => format!("`rprpr simulate {}`", path.display()),
         };
-        println!(
+        crate::outln!(
             "scene written to {}: record it with `rprpr record {} --out plan.gif`, confirm with {check}",
             path.display(),
             path.display()

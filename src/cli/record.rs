@@ -127,7 +127,7 @@ pub(crate) fn scene_state(scene: &Scene, theme: Theme) -> Result<AppState, CliEr
 }
 
 /// Fails before any rendering if the output cannot be written where asked.
-fn check_output(path: &Path, format: Format) -> Result<(), CliError> {
+pub(crate) fn check_output(path: &Path, format: Format) -> Result<(), CliError> {
     if format != Format::PngFolder {
         return super::render::check_output_path(path);
     }
@@ -164,7 +164,7 @@ pub fn run(design: Option<Design>, a: RecordArgs) -> CliResult {
     let mut state = scene_state(&scene, s.theme)?;
     let mut renderer = AppRenderer::new(BackendPreference::from_env().unwrap_or_default())?;
     if a.verbose {
-        eprintln!("adapter: {}", renderer.offscreen.gpu.describe());
+        crate::errln!("adapter: {}", renderer.offscreen.gpu.describe());
     }
     super::render::check_device_size(&renderer.offscreen.gpu, s.width, s.height)?;
     let frames = record::frame_count(s.duration, s.fps);
@@ -191,8 +191,16 @@ pub fn run(design: Option<Design>, a: RecordArgs) -> CliResult {
         });
         let mut render_error = None;
         for k in 0..frames {
+            if crate::io::interrupt::requested() {
+                render_error = Some(CliError("interrupted".into()));
+                break;
+            }
             let t = Instant::now();
             state.advance_to(record::frame_time(k, s.fps));
+            if let Some(e) = state.dynamics_failure() {
+                render_error = Some(CliError(format!("the scene's dynamics stopped: {e}")));
+                break;
+            }
             let mut pixels = Vec::new();
             if let Err(e) =
                 renderer.render_choice_into(&mut state, &s.choice, s.width, s.height, &mut pixels)
@@ -242,7 +250,7 @@ pub fn run(design: Option<Design>, a: RecordArgs) -> CliResult {
             .filter(|&n| n != summary.frames)
             .map(|n| format!(" ({n} stored; unchanged frames merged)"))
             .unwrap_or_default();
-        println!(
+        crate::outln!(
             "wrote {} ({}): {} frames{stored}, {}x{} at {} fps, {:.2} s, {:.1} KiB in {:.1} s ({:.1} ms/frame rendering, {:.1} ms/frame encoding)",
             summary.path.display(),
             format.name(),

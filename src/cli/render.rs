@@ -4,7 +4,7 @@ use super::args::{SizeArg, ViewArg};
 use super::field::{OUTSIDE_COLOUR, R4_COLOUR};
 use super::{CliError, CliResult, json, load_scene};
 use crate::model::dynamics::{Dynamics, simulate};
-use crate::model::{Design, fk, ik};
+use crate::model::{Design, fk, ik, limits};
 use crate::render::{
     BackendPreference, BareColours, Frame, GpuContext, Layout, OffscreenRenderer, Panel, Range2,
     Theme, ViewRange, frame,
@@ -137,8 +137,17 @@ const WARM_UP: usize = 3;
 /// `rprpr render`.
 pub fn run(design: Option<Design>, a: RenderArgs) -> CliResult {
     check_output_path(&a.out)?;
-    if a.frames == Some(0) {
-        return Err(CliError("--frames must be at least 1".into()));
+    if let Some(n) = a.frames
+        && !(1..=limits::MAX_FRAMES).contains(&n)
+    {
+        return Err(CliError(format!(
+            "--frames {n} is outside its valid range 1 to {}; give fewer frames",
+            limits::MAX_FRAMES
+        )));
+    }
+    if let Some(caption) = &a.caption {
+        crate::scene::animation::check_caption(caption)
+            .map_err(|problem| CliError(format!("--caption {problem}")))?;
     }
     if a.json && a.frames.is_none() {
         return Err(CliError(
@@ -160,7 +169,7 @@ pub fn run(design: Option<Design>, a: RenderArgs) -> CliResult {
 
     let mut r = OffscreenRenderer::new(BackendPreference::from_env().unwrap_or_default())?;
     if a.verbose {
-        eprintln!("adapter: {}", r.gpu.describe());
+        crate::errln!("adapter: {}", r.gpu.describe());
     }
     check_device_size(&r.gpu, width, height)?;
     let mut pixels = Vec::new();
@@ -169,7 +178,7 @@ pub fn run(design: Option<Design>, a: RenderArgs) -> CliResult {
 
     let Some(n) = a.frames else {
         if a.verbose {
-            eprintln!("wrote {}", a.out.display());
+            crate::errln!("wrote {}", a.out.display());
         }
         return Ok(());
     };
@@ -195,7 +204,7 @@ pub fn run(design: Option<Design>, a: RenderArgs) -> CliResult {
             "adapter": r.gpu.describe(),
         }));
     } else {
-        println!(
+        crate::outln!(
             "{width}x{height}, median of {n} frames after {WARM_UP} warm-up (render + readback): \
              frame {frame_ms:.2} ms, with the fields redrawn {uncached_ms:.2} ms, clear-only \
              {clear_ms:.2} ms ({:.2}x) on {}",
@@ -290,6 +299,9 @@ fn run_scene_time(design: Option<Design>, a: &RenderArgs) -> CliResult {
     }
     let mut state = super::record::scene_state(&scene, s.theme)?;
     state.advance_to(t);
+    if let Some(e) = state.dynamics_failure() {
+        return Err(CliError(format!("the scene's dynamics stopped: {e}")));
+    }
     // Over the scene's own caption at that time.
     if let Some(caption) = &a.caption {
         state.caption = Some(caption.clone());
@@ -297,7 +309,7 @@ fn run_scene_time(design: Option<Design>, a: &RenderArgs) -> CliResult {
     let mut r =
         crate::app::offscreen::AppRenderer::new(BackendPreference::from_env().unwrap_or_default())?;
     if a.verbose {
-        eprintln!("adapter: {}", r.offscreen.gpu.describe());
+        crate::errln!("adapter: {}", r.offscreen.gpu.describe());
     }
     check_device_size(&r.offscreen.gpu, s.width, s.height)?;
     let mut pixels = Vec::new();
@@ -317,17 +329,33 @@ pub(super) fn check_device_size(gpu: &GpuContext, width: u32, height: u32) -> Cl
     Ok(())
 }
 
-/// Writes tightly packed RGBA8 pixels as a PNG file.
+/// Writes tightly packed RGBA8 pixels as a PNG file, staged beside it and renamed into place
+/// only when every byte is on disk.
 pub(super) fn save_png(path: &Path, pixels: &[u8], width: u32, height: u32) -> CliResult {
-    image::save_buffer_with_format(
-        path,
+    save_image(path, pixels, width, height, image::ExtendedColorType::Rgba8)
+}
+
+/// Writes pixels of `colour` as a PNG file through a staged file (see [`save_png`]).
+pub(super) fn save_image(
+    path: &Path,
+    pixels: &[u8],
+    width: u32,
+    height: u32,
+    colour: image::ExtendedColorType,
+) -> CliResult {
+    let mut bytes = Vec::new();
+    image::write_buffer_with_format(
+        &mut std::io::Cursor::new(&mut bytes),
         pixels,
         width,
         height,
-        image::ExtendedColorType::Rgba8,
+        colour,
         image::ImageFormat::Png,
     )
-    .map_err(|e| CliError(format!("cannot write {}: {e}", path.display())))
+    .map_err(|e| CliError(format!("cannot encode {}: {e}", path.display())))?;
+    crate::io::staged::write(path, &bytes)
+        .map_err(|e| CliError(format!("cannot write {}: {e}", path.display())))?;
+    Ok(())
 }
 
 fn layout_for(a: &RenderArgs, width: u32, height: u32) -> Result<Layout, CliError> {
@@ -363,7 +391,7 @@ fn frame_for(design: Option<Design>, a: &RenderArgs) -> Result<Frame, CliError> 
     };
     let l1 = a.l1.unwrap_or(start[0]);
     let l2 = a.l2.unwrap_or(start[1]);
-    fk::check_lengths(l1, l2)?;
+    fk::check_lengths(&design, l1, l2)?;
     let mut frame = Frame::at_joints(design, l1, l2);
     frame.selected = match (a.select, start_pose) {
         (Some(k), _) if (1..=6).contains(&k) => k - 1,
@@ -384,6 +412,7 @@ fn frame_for(design: Option<Design>, a: &RenderArgs) -> Result<Frame, CliError> 
     }
     frame.theme = a.theme();
     if let Some(v) = a.view {
+        v.check(&design).map_err(CliError)?;
         frame.ranges.joint = ViewRange {
             range: Range2::new(v.l1_min, v.l1_max, v.l2_min, v.l2_max),
             equal_aspect: false,
@@ -426,7 +455,7 @@ fn simulate_scene(
         start,
         scene.duration,
         scene.sample_interval,
-    ))
+    )?)
 }
 
 /// Median wall time of `n` calls of `f`, after [`WARM_UP`] untimed ones.
@@ -439,6 +468,9 @@ fn median_time(
     }
     let mut times = Vec::with_capacity(n);
     for _ in 0..n {
+        if crate::io::interrupt::requested() {
+            return Err(CliError("interrupted".into()));
+        }
         let t = Instant::now();
         f()?;
         times.push(t.elapsed());
@@ -458,7 +490,7 @@ fn run_full_frame(design: Option<Design>, a: &RenderArgs) -> CliResult {
     if a.l1.is_some() || a.l2.is_some() {
         let [l1, l2] = state.joints();
         let (l1, l2) = (a.l1.unwrap_or(l1), a.l2.unwrap_or(l2));
-        fk::check_lengths(l1, l2)?;
+        fk::check_lengths(&state.design(), l1, l2)?;
         state.set_joints(l1, l2);
     }
     if let Some(k) = a.select {
@@ -482,7 +514,7 @@ fn run_full_frame(design: Option<Design>, a: &RenderArgs) -> CliResult {
     let mut r =
         crate::app::offscreen::AppRenderer::new(BackendPreference::from_env().unwrap_or_default())?;
     if a.verbose {
-        eprintln!("adapter: {}", r.offscreen.gpu.describe());
+        crate::errln!("adapter: {}", r.offscreen.gpu.describe());
     }
     check_device_size(&r.offscreen.gpu, width, height)?;
     let mut pixels = Vec::new();
@@ -509,7 +541,7 @@ fn run_full_frame(design: Option<Design>, a: &RenderArgs) -> CliResult {
             "adapter": r.offscreen.gpu.describe(),
         }));
     } else {
-        println!(
+        crate::outln!(
             "{width}x{height} full frame, median of {n} frames after {WARM_UP} warm-up (render + readback): {frame_ms:.2} ms, clear-only {clear_ms:.2} ms ({:.2}x)",
             frame_ms / clear_ms
         );

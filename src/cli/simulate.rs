@@ -31,7 +31,7 @@ pub fn run(design: Option<Design>, a: SimulateArgs) -> CliResult {
         scene.design = d;
     }
     if let Some(t) = a.duration {
-        if !(t.is_finite() && t > 0.0 && t <= 3600.0) {
+        if !(t.is_finite() && t > 0.0 && t <= crate::model::limits::TIME.max) {
             return Err(super::CliError(format!(
                 "--duration {t} must be a number of seconds in (0, 3600]"
             )));
@@ -46,7 +46,7 @@ pub fn run(design: Option<Design>, a: SimulateArgs) -> CliResult {
         scene.reference.clone(),
         &start,
     );
-    let samples = simulate(dynamics, start, scene.duration, scene.sample_interval);
+    let samples = simulate(dynamics, start, scene.duration, scene.sample_interval)?;
     let elapsed = started.elapsed().as_secs_f64() * 1e3;
     let last = samples[samples.len() - 1];
     let end = crate::model::dynamics::State {
@@ -80,25 +80,25 @@ pub fn run(design: Option<Design>, a: SimulateArgs) -> CliResult {
         }));
         return Ok(());
     }
-    println!(
+    crate::outln!(
         "scene {}: {} s simulated in {elapsed:.2} ms ({} samples)",
         scene.name,
         scene.duration,
         samples.len()
     );
-    println!("      t        y      phi       l1       l2   l1_ref   l2_ref");
+    crate::outln!("      t        y      phi       l1       l2   l1_ref   l2_ref");
     let stride = (samples.len() / 20).max(1);
     let shown = samples
         .iter()
         .enumerate()
         .filter(|(i, _)| i % stride == 0 || *i == samples.len() - 1);
     for (_, s) in shown {
-        println!(
+        crate::outln!(
             "{:7.3} {:8.4} {:8.4} {:8.4} {:8.4} {:8.4} {:8.4}",
             s.t, s.y, s.phi, s.l1, s.l2, s.l1_ref, s.l2_ref
         );
     }
-    println!(
+    crate::outln!(
         "assembly mode changed: {}",
         if changed { "yes" } else { "no" }
     );

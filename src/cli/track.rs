@@ -19,14 +19,14 @@ pub struct TrackArgs {
 }
 
 /// Reads a `l1,l2` CSV polyline, reporting every bad line.
-pub fn read_polyline(path: &Path) -> Result<Vec<[f64; 2]>, CliError> {
+pub fn read_polyline(design: &Design, path: &Path) -> Result<Vec<[f64; 2]>, CliError> {
     let text = std::fs::read_to_string(path)
         .map_err(|e| CliError(format!("cannot read loop file {}: {e}", path.display())))?;
-    parse_polyline(&text).map_err(|e| CliError(format!("{}: {e}", path.display())))
+    parse_polyline(design, &text).map_err(|e| CliError(format!("{}: {e}", path.display())))
 }
 
 /// Parses a `l1,l2` CSV polyline; all bad lines are listed in the error.
-pub fn parse_polyline(text: &str) -> Result<Vec<[f64; 2]>, String> {
+pub fn parse_polyline(design: &Design, text: &str) -> Result<Vec<[f64; 2]>, String> {
     let mut lines = text
         .lines()
         .enumerate()
@@ -44,7 +44,7 @@ pub fn parse_polyline(text: &str) -> Result<Vec<[f64; 2]>, String> {
     let mut errors = Vec::new();
     for (index, line) in lines {
         match super::args::numbers::<2>(line, "a point") {
-            Ok([l1, l2]) => match fk::check_lengths(l1, l2) {
+            Ok([l1, l2]) => match fk::check_lengths(design, l1, l2) {
                 Ok(()) => points.push([l1, l2]),
                 Err(e) => errors.push(format!("line {}: {e}", index + 1)),
             },
@@ -68,9 +68,9 @@ pub fn parse_polyline(text: &str) -> Result<Vec<[f64; 2]>, String> {
 
 /// `rprpr track`.
 pub fn run(design: &Design, a: TrackArgs) -> CliResult {
-    let points = read_polyline(&a.loop_file)?;
+    let points = read_polyline(design, &a.loop_file)?;
     let started = std::time::Instant::now();
-    let result = Tracker::around_loop(*design, &points);
+    let result = Tracker::around_loop(*design, &points)?;
     let elapsed = started.elapsed().as_secs_f64() * 1e3;
     if a.json {
         json::print(&json!({
@@ -86,14 +86,14 @@ pub fn run(design: &Design, a: TrackArgs) -> CliResult {
         }));
         return Ok(());
     }
-    println!(
+    crate::outln!(
         "tracked {} vertices in {} steps ({elapsed:.2} ms)",
         points.len(),
         result.steps
     );
     for (i, p) in result.permutation.iter().enumerate() {
         let s = &result.start[i];
-        println!(
+        crate::outln!(
             "  solution {} (phi = {:+.6}{:+.6}j, {}) -> ends as solution {}",
             i + 1,
             s.phi.re,
@@ -102,7 +102,7 @@ pub fn run(design: &Design, a: TrackArgs) -> CliResult {
             p + 1
         );
     }
-    println!(
+    crate::outln!(
         "{}",
         if result.changed {
             "the loop permutes the solutions: assembly modes changed"
@@ -111,7 +111,7 @@ pub fn run(design: &Design, a: TrackArgs) -> CliResult {
         }
     );
     if result.forced_steps > 0 {
-        println!(
+        crate::outln!(
             "note: the loop passes through a singularity {} time(s), where two solutions meet",
             result.forced_steps
         );

@@ -66,7 +66,8 @@ pub fn run(design: Option<Design>, a: WindowArgs) -> CliResult {
         None => None,
         Some(path) => {
             // Say now, not after the window opened, if the file cannot be made.
-            crate::record::Format::for_path(&path)?;
+            let format = crate::record::Format::for_path(&path)?;
+            super::record::check_output(&path, format)?;
             if let Some(s) = a.record_seconds
                 && !(s.is_finite() && s > 0.0 && s <= 3600.0)
             {

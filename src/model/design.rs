@@ -1,6 +1,7 @@
 //! The robot's geometric design `{a1, a2, b1, b2}` and the quantities of the forward
 //! kinematics that depend only on it and on the joint lengths (GUIDE section 1).
 
+use super::limits;
 use serde::{Deserialize, Serialize};
 
 /// Why a design was rejected.
@@ -26,15 +27,24 @@ pub enum DesignError {
         /// The offending value.
         value: f64,
     },
-    /// `a1` and `a2` coincide (the robot degenerates: both actuators share a base joint).
+    /// A parameter is outside its valid range (README "Valid ranges").
+    #[error("design parameter {0}")]
+    OutOfRange(#[from] super::limits::RangeError),
+    /// `a1` and `a2` are closer than [`limits::BASE_SEPARATION`] times the design's size.
     #[error(
-        "design parameters a1 = {a1} and a2 = {a2} must differ: with both base joints at one point the robot is degenerate"
+        "design parameters a1 = {a1} and a2 = {a2} differ by {gap:e} m, less than the limit of {limit:e} m ({factor:e} times the design's size {size}): so close, the base joints act as one and the forward kinematics is degenerate; move them at least {limit:e} m apart",
+        gap = (.a1 - .a2).abs(),
+        factor = limits::BASE_SEPARATION
     )]
     CoincidentBase {
         /// First base abscissa.
         a1: f64,
         /// Second base abscissa.
         a2: f64,
+        /// The smallest allowed `|a1 - a2|`.
+        limit: f64,
+        /// The design's size `max(|a1|, |a2|, b1, b2)`.
+        size: f64,
     },
 }
 
@@ -69,10 +79,9 @@ impl Default for Design {
 }
 
 impl Design {
-    /// Builds a validated design: all finite, `b1, b2 > 0`, `a1 != a2`.
-    ///
-    /// `a1` and `a2` count as coinciding when they differ by less than `1e-12` times the
-    /// design's size, where the forward kinematics would overflow.
+    /// Builds a validated design: all finite, `b1, b2 > 0`, each within its range
+    /// ([`limits::BASE`], [`limits::PLATFORM`]), and `a1`, `a2` at least
+    /// [`limits::BASE_SEPARATION`] times the design's size apart.
     pub fn new(a1: f64, a2: f64, b1: f64, b2: f64) -> Result<Self, DesignError> {
         for (name, value) in [("a1", a1), ("a2", a2), ("b1", b1), ("b2", b2)] {
             if !value.is_finite() {
@@ -84,9 +93,21 @@ impl Design {
                 return Err(DesignError::NotPositive { name, value });
             }
         }
+        for (name, value) in [("a1", a1), ("a2", a2)] {
+            limits::BASE.check(name, value)?;
+        }
+        for (name, value) in [("b1", b1), ("b2", b2)] {
+            limits::PLATFORM.check(name, value)?;
+        }
         let size = a1.abs().max(a2.abs()).max(b1).max(b2);
-        if (a1 - a2).abs() <= 1e-12 * size {
-            return Err(DesignError::CoincidentBase { a1, a2 });
+        let limit = limits::BASE_SEPARATION * size;
+        if (a1 - a2).abs() < limit {
+            return Err(DesignError::CoincidentBase {
+                a1,
+                a2,
+                limit,
+                size,
+            });
         }
         Ok(Design { a1, a2, b1, b2 })
     }

@@ -17,6 +17,7 @@
 
 use super::design::Design;
 use super::ik;
+use super::limits;
 use nalgebra::{Matrix2, Vector2};
 use serde::{Deserialize, Serialize};
 
@@ -52,53 +53,102 @@ impl Default for Params {
 
 /// Why dynamics parameters were rejected.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
-#[error("dynamics parameter {name} = {value} {requirement}")]
+#[error("dynamics parameter {name} = {shown} {requirement}", shown = limits::show(*.value))]
 pub struct ParamsError {
     /// The parameter's name as in the scene file.
     pub name: &'static str,
     /// The offending value.
     pub value: f64,
-    /// What it should be.
-    pub requirement: &'static str,
+    /// What it should be, with its valid range.
+    pub requirement: String,
 }
 
 impl Params {
-    /// Checks every parameter: finite, `mass > 0`, the others `>= 0`.
+    /// Each parameter's name (as in a scene file), value and valid range.
+    pub fn fields(&self) -> [(&'static str, f64, limits::Range); 6] {
+        [
+            ("mass", self.mass, limits::MASS),
+            ("slider_mass", self.slider_mass, limits::SLIDER_MASS),
+            ("gravity", self.gravity, limits::GRAVITY),
+            ("friction", self.friction, limits::FRICTION),
+            ("kp", self.kp, limits::KP),
+            ("kd", self.kd, limits::KD),
+        ]
+    }
+
+    /// Checks every parameter against its range in [`limits`] (README "Valid ranges"); the
+    /// window's number boxes, the scene format and the command line all go through here.
     pub fn validated(self) -> Result<Self, ParamsError> {
-        let fields = [
-            ("mass", self.mass),
-            ("slider_mass", self.slider_mass),
-            ("gravity", self.gravity),
-            ("friction", self.friction),
-            ("kp", self.kp),
-            ("kd", self.kd),
-        ];
-        for (name, value) in fields {
+        for (name, value, range) in self.fields() {
             if !value.is_finite() {
                 return Err(ParamsError {
                     name,
                     value,
-                    requirement: "is not a finite number",
+                    requirement: "is not a finite number".into(),
                 });
             }
-            if value < 0.0 {
+            if !range.contains(value) {
                 return Err(ParamsError {
                     name,
                     value,
-                    requirement: "must not be negative",
+                    requirement: format!(
+                        "is outside its valid range {} to {} {}; give a value in that range (README, \"Valid ranges\")",
+                        limits::show(range.min),
+                        limits::show(range.max),
+                        range.unit
+                    ),
                 });
             }
-        }
-        if self.mass <= 0.0 {
-            return Err(ParamsError {
-                name: "mass",
-                value: self.mass,
-                requirement: "must be positive (the platform needs mass to be simulated)",
-            });
         }
         Ok(self)
     }
 }
+
+/// Why a simulation stopped before its end.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum DynamicsError {
+    /// The step size the error control asks for fell below [`MIN_STEP`].
+    #[error(
+        "the integrator cannot make progress at t = {t:.6} s: the dynamics are too stiff (it would need steps below {MIN_STEP:e} s); lower kp or kd, or raise mass"
+    )]
+    Stiff {
+        /// Time reached.
+        t: f64,
+    },
+    /// The state became infinite or NaN.
+    #[error(
+        "the motion diverged at t = {t:.6} s (the state is no longer a finite number); lower the gains or the speeds of the start"
+    )]
+    Diverged {
+        /// Time reached.
+        t: f64,
+    },
+    /// More than [`MAX_STEPS`] steps were taken.
+    #[error(
+        "the simulation took more than {MAX_STEPS} integrator steps by t = {t:.6} s; shorten the duration or make the dynamics less stiff"
+    )]
+    StepLimit {
+        /// Time reached.
+        t: f64,
+    },
+    /// Too many samples requested.
+    #[error(
+        "{samples} samples (duration / sample_interval) exceed the limit of {max}; lengthen [simulation] sample_interval or shorten duration",
+        max = limits::MAX_SAMPLES
+    )]
+    TooManySamples {
+        /// Samples requested.
+        samples: f64,
+    },
+    /// The simulation was interrupted (Ctrl C, SIGTERM).
+    #[error("interrupted")]
+    Interrupted,
+}
+
+/// The smallest step the integrator takes before it reports stiffness, s.
+pub const MIN_STEP: f64 = 1e-7;
+/// The most integrator steps of one [`Integrator`] (about ten seconds of computing).
+pub const MAX_STEPS: usize = 50_000_000;
 
 /// Mechanical state: pose and velocities.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
@@ -423,6 +473,7 @@ pub struct Integrator {
     x: [f64; 4],
     h: f64,
     steps: usize,
+    failure: Option<DynamicsError>,
 }
 
 impl Integrator {
@@ -435,7 +486,13 @@ impl Integrator {
             x: start.to_array(),
             h: 1e-3,
             steps: 0,
+            failure: None,
         }
+    }
+
+    /// Why the integrator stopped, if it did: it then stays at the last good state.
+    pub fn failure(&self) -> Option<&DynamicsError> {
+        self.failure.as_ref()
     }
 
     /// Current time.
@@ -459,8 +516,21 @@ impl Integrator {
     }
 
     /// Integrates up to time `t_end`, landing on it exactly and never stepping over a
-    /// reference keyframe.
+    /// reference keyframe. After a failure ([`Integrator::failure`]) it does nothing.
     pub fn advance_to(&mut self, t_end: f64) {
+        let _ = self.try_advance_to(t_end);
+    }
+
+    /// Like [`Integrator::advance_to`], but says why it stopped short: stiffness (the step
+    /// would fall below [`MIN_STEP`]), divergence (a non-finite state) or more than
+    /// [`MAX_STEPS`] steps. The state stays at the last good step.
+    pub fn try_advance_to(&mut self, t_end: f64) -> Result<(), DynamicsError> {
+        if let Some(e) = &self.failure {
+            return Err(e.clone());
+        }
+        if !self.x.iter().all(|v| v.is_finite()) {
+            return Err(self.fail(DynamicsError::Diverged { t: self.t }));
+        }
         while self.t < t_end {
             let next_kink = self
                 .dynamics
@@ -471,15 +541,24 @@ impl Integrator {
                 .find(|&tk| tk > self.t + 1e-12)
                 .unwrap_or(f64::INFINITY);
             let stop = t_end.min(next_kink);
-            self.integrate_until(stop);
+            if let Err(e) = self.integrate_until(stop) {
+                return Err(self.fail(e));
+            }
         }
+        Ok(())
     }
 
-    fn integrate_until(&mut self, stop: f64) {
+    fn fail(&mut self, e: DynamicsError) -> DynamicsError {
+        self.failure = Some(e.clone());
+        e
+    }
+
+    fn integrate_until(&mut self, stop: f64) -> Result<(), DynamicsError> {
         let tol = self.tolerance;
-        let mut guard = 0usize;
-        while self.t < stop && guard < 10_000_000 {
-            guard += 1;
+        while self.t < stop {
+            if self.steps >= MAX_STEPS {
+                return Err(DynamicsError::StepLimit { t: self.t });
+            }
             let remaining = stop - self.t;
             let last = self.h >= remaining;
             let h = if last { remaining } else { self.h };
@@ -491,8 +570,16 @@ impl Integrator {
                 .sum::<f64>()
                 .sqrt()
                 / 2.0;
-            if err <= 1.0 || h < 1e-12 {
-                self.t = if last { stop } else { self.t + h };
+            if err <= 1.0 {
+                if !x_new.iter().all(|v| v.is_finite()) {
+                    return Err(DynamicsError::Diverged { t: self.t });
+                }
+                let t_new = if last { stop } else { self.t + h };
+                if t_new <= self.t {
+                    // The step is below the resolution of the clock: no progress is possible.
+                    return Err(DynamicsError::Stiff { t: self.t });
+                }
+                self.t = t_new;
                 self.x = x_new;
                 self.steps += 1;
                 let grow = if err == 0.0 {
@@ -504,9 +591,21 @@ impl Integrator {
                     self.h = h * grow;
                 }
             } else {
-                self.h = h * (0.9 * err.powf(-0.2)).clamp(0.1, 1.0);
+                // Rejected (a NaN error counts as rejected): shrink, or give up when too small.
+                let shrink = (0.9 * err.powf(-0.2)).clamp(0.1, 1.0);
+                let shrink = if shrink.is_nan() { 0.1 } else { shrink };
+                self.h = h * shrink;
+                if self.h < MIN_STEP && remaining > MIN_STEP {
+                    return Err(if x_new.iter().all(|v| v.is_finite()) {
+                        DynamicsError::Stiff { t: self.t }
+                    } else {
+                        DynamicsError::Diverged { t: self.t }
+                    });
+                }
+                self.steps += 1;
             }
         }
+        Ok(())
     }
 
     /// One Dormand-Prince step of size `h`: the fifth-order solution and the error estimate.
@@ -557,15 +656,30 @@ impl Integrator {
 
 /// Simulates from `start` for `duration` seconds, sampling every `interval` seconds
 /// (the first sample at t = 0, the last at `duration`).
-pub fn simulate(dynamics: Dynamics, start: State, duration: f64, interval: f64) -> Vec<Sample> {
-    let mut integrator = Integrator::new(dynamics, start);
-    let count = (duration / interval).ceil().max(0.0) as usize;
-    let mut samples = Vec::with_capacity(count + 1);
-    samples.push(integrator.sample());
-    for i in 1..=count {
-        let t = (i as f64 * interval).min(duration);
-        integrator.advance_to(t);
-        samples.push(integrator.sample());
+///
+/// Bounded: at most [`limits::MAX_SAMPLES`] samples and [`MAX_STEPS`] integrator steps; stops
+/// early on stiffness, divergence or an interruption (`crate::io::interrupt`).
+pub fn simulate(
+    dynamics: Dynamics,
+    start: State,
+    duration: f64,
+    interval: f64,
+) -> Result<Vec<Sample>, DynamicsError> {
+    let samples = (duration / interval).ceil().max(0.0);
+    if !(samples <= limits::MAX_SAMPLES as f64) {
+        return Err(DynamicsError::TooManySamples { samples });
     }
-    samples
+    let count = samples as usize;
+    let mut integrator = Integrator::new(dynamics, start);
+    let mut out = Vec::with_capacity(count + 1);
+    out.push(integrator.sample());
+    for i in 1..=count {
+        if crate::io::interrupt::requested() {
+            return Err(DynamicsError::Interrupted);
+        }
+        let t = (i as f64 * interval).min(duration);
+        integrator.try_advance_to(t)?;
+        out.push(integrator.sample());
+    }
+    Ok(out)
 }

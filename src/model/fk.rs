@@ -93,10 +93,18 @@ pub enum JointError {
         /// The offending value.
         value: f64,
     },
+    /// A length is beyond [`super::limits::lengths`] for the design.
+    #[error(
+        "actuator length {0}: beyond {factor} times the design's size the forward kinematics loses every correct digit",
+        factor = super::limits::LENGTH_FACTOR
+    )]
+    TooLong(super::limits::RangeError),
 }
 
-/// Checks that `(l1, l2)` are finite and non-negative.
-pub fn check_lengths(l1: f64, l2: f64) -> Result<(), JointError> {
+/// Checks that `(l1, l2)` are finite, non-negative and within [`super::limits::lengths`] of
+/// `design`.
+pub fn check_lengths(design: &Design, l1: f64, l2: f64) -> Result<(), JointError> {
+    let range = super::limits::lengths(design.scale());
     for (name, value) in [("l1", l1), ("l2", l2)] {
         if !value.is_finite() {
             return Err(JointError::NotFinite { name, value });
@@ -104,6 +112,7 @@ pub fn check_lengths(l1: f64, l2: f64) -> Result<(), JointError> {
         if value < 0.0 {
             return Err(JointError::Negative { name, value });
         }
+        range.check(name, value).map_err(JointError::TooLong)?;
     }
     Ok(())
 }

@@ -10,6 +10,7 @@ pub mod design_map;
 pub mod dynamics;
 pub mod fk;
 pub mod ik;
+pub mod limits;
 pub mod quadruple;
 pub mod singular;
 pub mod tracking;

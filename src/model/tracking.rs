@@ -9,6 +9,10 @@
 //! give the same result. Only a step shorter than `1e-10` of the design's size that still fails,
 //! which happens when the path passes through a singularity where two solutions coincide, is
 //! accepted as the closest matching and counted in [`Tracker::forced_steps`].
+//!
+//! Every walk is bounded: one segment takes at most [`MAX_SEGMENT_STEPS`] steps and one loop
+//! at most [`MAX_LOOP_STEPS`]; past that the tracker jumps to the segment's end by the closest
+//! matching and reports it ([`Tracker::exhausted`], [`TrackError::StepLimit`]).
 
 use super::algebraic::tangent;
 use super::design::Design;
@@ -29,7 +33,44 @@ pub struct Tracker {
     current_separation: [f64; 6],
     steps: usize,
     forced_steps: usize,
+    exhausted: bool,
 }
+
+/// The most steps one segment ([`Tracker::move_to`]) takes before it gives up subdividing.
+pub const MAX_SEGMENT_STEPS: usize = 1_000_000;
+/// The most steps one loop ([`Tracker::around_loop`]) takes in all.
+pub const MAX_LOOP_STEPS: usize = 10_000_000;
+
+/// Why tracking around a loop gave no trustworthy permutation.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum TrackError {
+    /// The step budget ran out (the path is too long for its features, or hugs a singularity).
+    #[error(
+        "tracking gave up after {steps} steps (the limit is {MAX_SEGMENT_STEPS} a segment and {MAX_LOOP_STEPS} a loop): the loop is too long or runs along a singularity curve; use a shorter loop farther from the singularities"
+    )]
+    StepLimit {
+        /// Steps taken.
+        steps: usize,
+    },
+    /// Two solutions coincide at the first vertex, so which one is which is undefined.
+    #[error(
+        "solutions {first} and {second} coincide at the loop's first vertex ({l1}, {l2}) (it lies on a singularity curve or at a quadruple point such as lambda_pi), so the permutation is undefined; start the loop at a vertex away from the singularities"
+    )]
+    CoincidentStart {
+        /// One of the coinciding solutions, 1-based.
+        first: usize,
+        /// The other, 1-based.
+        second: usize,
+        /// The vertex.
+        l1: f64,
+        /// The vertex.
+        l2: f64,
+    },
+}
+
+/// Solutions closer than this (relative, in the units of [`distance_sqr`]) at a loop's first
+/// vertex count as coinciding.
+const COINCIDENT: f64 = 1e-5;
 
 /// Result of tracking the solutions around a closed loop.
 #[derive(Debug, Clone)]
@@ -109,7 +150,14 @@ impl Tracker {
             current_separation: separations_sqr(&current.map(|s| s.algebraic()), inv_scale),
             steps: 0,
             forced_steps: 0,
+            exhausted: false,
         }
+    }
+
+    /// Whether a segment ran out of steps ([`MAX_SEGMENT_STEPS`]) and jumped to its end by
+    /// the closest matching: what followed may have swapped solutions.
+    pub fn exhausted(&self) -> bool {
+        self.exhausted
     }
 
     /// The robot design being tracked.
@@ -145,6 +193,7 @@ impl Tracker {
         let min_step = 1e-10 * self.design.scale();
         // Pending sub-segments as (t0, t1) on the segment, walked in order.
         let mut pending = vec![(0.0_f64, 1.0_f64)];
+        let budget = self.steps.saturating_add(MAX_SEGMENT_STEPS);
         let at = |t: f64| {
             if t >= 1.0 {
                 to
@@ -162,7 +211,15 @@ impl Tracker {
             if length == 0.0 {
                 continue;
             }
-            let forced = length <= min_step;
+            if self.steps >= budget {
+                // Bounded: give up subdividing and jump to the end by the closest matching.
+                self.exhausted = true;
+                self.try_step(to, true);
+                self.steps += 1;
+                self.forced_steps += 1;
+                break;
+            }
+            let forced = length <= min_step || !length.is_finite();
             if self.try_step(target, forced) {
                 self.steps += 1;
                 if forced {
@@ -251,36 +308,61 @@ impl Tracker {
     }
 
     /// Tracks all six solutions once around the closed polyline `vertices` (the last vertex may
-    /// repeat the first) and reports the permutation it induces.
-    pub fn around_loop(design: Design, vertices: &[[f64; 2]]) -> LoopResult {
-        let first = vertices[0];
+    /// repeat the first) and reports the permutation it induces, always a bijection.
+    ///
+    /// Fails when two solutions coincide at the first vertex (the permutation is then
+    /// undefined) or when the step budget runs out; an empty `vertices` is a loop of one point.
+    pub fn around_loop(design: Design, vertices: &[[f64; 2]]) -> Result<LoopResult, TrackError> {
+        let Some(&first) = vertices.first() else {
+            let tracker = Tracker::new(design, 0.0, 0.0);
+            return Ok(LoopResult {
+                start: tracker.current,
+                end: tracker.current,
+                permutation: [0, 1, 2, 3, 4, 5],
+                changed: false,
+                steps: 0,
+                forced_steps: 0,
+            });
+        };
         let mut tracker = Tracker::new(design, first[0], first[1]);
         let start = tracker.current;
-        tracker.follow(&vertices[1..]);
-        tracker.move_to(first[0], first[1]);
         let inv_scale = 1.0 / design.scale();
-        // At the same joint point the tracked set is the canonical set permuted, exactly.
-        let mut permutation = [0usize; 6];
-        for (i, s) in tracker.current.iter().enumerate() {
-            let x = s.algebraic();
-            permutation[i] = (0..6)
-                .min_by(|&a, &b| {
-                    distance_sqr(&x, &start[a].algebraic(), inv_scale).total_cmp(&distance_sqr(
-                        &x,
-                        &start[b].algebraic(),
-                        inv_scale,
-                    ))
-                })
-                .unwrap_or(i);
+        let start_points = start.map(|s| s.algebraic());
+        for i in 0..6 {
+            for j in (i + 1)..6 {
+                if distance_sqr(&start_points[i], &start_points[j], inv_scale)
+                    < COINCIDENT * COINCIDENT
+                {
+                    return Err(TrackError::CoincidentStart {
+                        first: i + 1,
+                        second: j + 1,
+                        l1: first[0],
+                        l2: first[1],
+                    });
+                }
+            }
         }
-        LoopResult {
+        for p in vertices[1..].iter().chain(std::iter::once(&first)) {
+            tracker.move_to(p[0], p[1]);
+            if tracker.exhausted || tracker.steps > MAX_LOOP_STEPS {
+                return Err(TrackError::StepLimit {
+                    steps: tracker.steps,
+                });
+            }
+        }
+        // At the same joint point the tracked set is the canonical set permuted; matching by
+        // closest pairs first makes it a bijection even where rounding blurs it.
+        let end_points = tracker.current.map(|s| s.algebraic());
+        let mut permutation = [0usize; 6];
+        greedy_assignment(&end_points, &start_points, inv_scale, &mut permutation);
+        Ok(LoopResult {
             start,
             end: tracker.current,
             permutation,
             changed: permutation.iter().enumerate().any(|(i, &p)| i != p),
             steps: tracker.steps,
             forced_steps: tracker.forced_steps,
-        }
+        })
     }
 }
 

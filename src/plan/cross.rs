@@ -104,7 +104,7 @@ pub fn simulate_reflection(
         phi_dot: 0.0,
     };
     let dynamics = Dynamics::new(*design, params, reference.clone(), &state);
-    let samples = simulate(dynamics, state, duration, 0.01);
+    let samples = simulate(dynamics, state, duration, 0.01).ok()?;
     let last = samples.last()?;
     let scale = design.scale();
     let speed = last.y_dot.hypot(scale * last.phi_dot);

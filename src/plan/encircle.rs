@@ -109,7 +109,13 @@ pub fn loop_around(
             continue;
         }
         debug_assert!(path.iter().all(|&p| inside(design, p)));
-        let result = Tracker::around_loop(*design, &path);
+        let result = match Tracker::around_loop(*design, &path) {
+            Ok(result) => result,
+            Err(e) => {
+                last_error = Some(e.to_string());
+                continue;
+            }
+        };
         if result.forced_steps > 0 {
             last_error = Some(format!(
                 "the tracker forced {} step(s) on every approach tried: the loop passes too close to a point where two solutions meet",

@@ -3,13 +3,14 @@
 //! previous one is a single unchanged pixel.
 
 use super::{FrameSink, RecordError, Summary, changed_rect};
+use crate::io::staged::Staged;
 use std::fs::File;
 use std::io::BufWriter;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 /// Writes an animated PNG whose frame count is known in advance.
 pub struct ApngWriter {
-    path: PathBuf,
+    staged: Staged,
     writer: Option<png::Writer<BufWriter<File>>>,
     width: u32,
     height: u32,
@@ -31,7 +32,7 @@ impl ApngWriter {
         fps: u32,
         frames: usize,
     ) -> Result<Self, RecordError> {
-        let file = File::create(path).map_err(|e| RecordError::io(path, e))?;
+        let (staged, file) = Staged::file(path).map_err(|e| RecordError::io(path, e))?;
         let mut encoder = png::Encoder::new(BufWriter::new(file), width, height);
         encoder.set_color(png::ColorType::Rgba);
         encoder.set_depth(png::BitDepth::Eight);
@@ -44,7 +45,7 @@ impl ApngWriter {
         encoder.set_frame_delay(1, fps).map_err(encode_error)?;
         let writer = encoder.write_header().map_err(encode_error)?;
         Ok(ApngWriter {
-            path: path.to_path_buf(),
+            staged,
             writer: Some(writer),
             width,
             height,
@@ -104,9 +105,16 @@ impl FrameSink for ApngWriter {
                 self.frames, self.expected
             )));
         }
+        // `finish` writes the last chunk and flushes, checked; then the staged file is synced
+        // and renamed into place.
         if let Some(w) = self.writer.take() {
             w.finish().map_err(encode_error)?;
         }
-        Ok(Summary::of_file(&self.path, self.frames, None))
+        let ApngWriter { staged, frames, .. } = *self;
+        let target = staged.target().to_path_buf();
+        let bytes = staged
+            .commit()
+            .map_err(|e| RecordError::io(&target, e))?;
+        Ok(Summary::written(&target, frames, None, bytes))
     }
 }

@@ -4,9 +4,10 @@
 
 use super::quantize::{self, MAX_COLOURS};
 use super::{FrameSink, RecordError, Summary, changed_rect, frame_delay_cs};
+use crate::io::staged::Staged;
 use std::fs::File;
-use std::io::BufWriter;
-use std::path::{Path, PathBuf};
+use std::io::{BufWriter, Write};
+use std::path::Path;
 
 /// Index used for "unchanged since the previous frame".
 const TRANSPARENT: u8 = MAX_COLOURS as u8;
@@ -19,7 +20,7 @@ struct Pending {
 
 /// Writes an animated GIF.
 pub struct GifWriter {
-    path: PathBuf,
+    staged: Staged,
     encoder: gif::Encoder<BufWriter<File>>,
     width: u32,
     height: u32,
@@ -38,14 +39,14 @@ impl GifWriter {
             u16::try_from(width).map_err(|_| RecordError::TooLarge(width, height))?,
             u16::try_from(height).map_err(|_| RecordError::TooLarge(width, height))?,
         );
-        let file = File::create(path).map_err(|e| RecordError::io(path, e))?;
+        let (staged, file) = Staged::file(path).map_err(|e| RecordError::io(path, e))?;
         let mut encoder = gif::Encoder::new(BufWriter::new(file), w, h, &[])
             .map_err(|e| RecordError::Encode(e.to_string()))?;
         encoder
             .set_repeat(gif::Repeat::Infinite)
             .map_err(|e| RecordError::Encode(e.to_string()))?;
         Ok(GifWriter {
-            path: path.to_path_buf(),
+            staged,
             encoder,
             width,
             height,
@@ -162,10 +163,22 @@ impl FrameSink for GifWriter {
 
     fn finish(mut self: Box<Self>) -> Result<Summary, RecordError> {
         self.flush_pending()?;
-        let path = self.path.clone();
-        let frames = self.frames_in;
-        let stored = self.frames_out;
-        drop(self.encoder);
-        Ok(Summary::of_file(&path, frames, Some(stored)))
+        let GifWriter {
+            staged,
+            encoder,
+            frames_in,
+            frames_out,
+            ..
+        } = *self;
+        let target = staged.target().to_path_buf();
+        let io = |e: std::io::Error| RecordError::io(&target, e);
+        // Writes the trailer; then every byte is flushed and checked before the rename.
+        let mut file = encoder
+            .into_inner()
+            .map_err(|e| RecordError::Encode(e.to_string()))?;
+        file.flush().map_err(io)?;
+        drop(file);
+        let bytes = staged.commit().map_err(io)?;
+        Ok(Summary::written(&target, frames_in, Some(frames_out), bytes))
     }
 }

@@ -3,7 +3,9 @@
 //! `rprpr record` (offscreen) or from the window.
 //!
 //! Every writer is deterministic: the same frames give the same bytes (MP4: for the same
-//! `ffmpeg`).
+//! `ffmpeg`). Every writer stages its output beside the target ([`crate::io::staged`]) and
+//! renames it into place only in `finish`, after every write was checked and flushed to disk:
+//! a recording that fails, is interrupted or is dropped leaves nothing under the real name.
 
 mod apng_writer;
 mod gif_writer;
@@ -112,12 +114,12 @@ pub struct Summary {
 }
 
 impl Summary {
-    fn of_file(path: &Path, frames: usize, stored_frames: Option<usize>) -> Self {
+    fn written(path: &Path, frames: usize, stored_frames: Option<usize>, bytes: u64) -> Self {
         Summary {
             path: path.to_path_buf(),
             frames,
             stored_frames,
-            bytes: std::fs::metadata(path).map(|m| m.len()).unwrap_or(0),
+            bytes,
         }
     }
 }

@@ -156,14 +156,8 @@ impl Animation {
                     ),
                 ));
             }
-            if c.text.trim().is_empty() {
-                return Err(bad(&key, "text is empty".into()));
-            }
-            if c.text.chars().count() > 200 {
-                return Err(bad(
-                    &key,
-                    "text is over 200 characters; a caption is one line".into(),
-                ));
+            if let Err(problem) = check_caption(&c.text) {
+                return Err(bad(&key, format!("text {problem}")));
             }
         }
         let mut previous: Option<f64> = None;
@@ -219,6 +213,30 @@ impl Animation {
     }
 }
 
+/// The most characters of a caption.
+pub const MAX_CAPTION: usize = 200;
+
+/// Checks a caption's text: one line of 1 to [`MAX_CAPTION`] printable characters (a control
+/// character such as a newline would be drawn as a box). Used for scene captions and for
+/// `rprpr render --caption`; the error says what is wrong.
+pub fn check_caption(text: &str) -> Result<(), String> {
+    if text.trim().is_empty() {
+        return Err("is empty".into());
+    }
+    if let Some(ch) = text.chars().find(|ch| ch.is_control()) {
+        return Err(format!(
+            "contains the control character {ch:?}; a caption is one line of printable text: for several lines give several [[animation.caption]] entries"
+        ));
+    }
+    let n = text.chars().count();
+    if n > MAX_CAPTION {
+        return Err(format!(
+            "has {n} characters, over the limit of {MAX_CAPTION}; a caption is one line"
+        ));
+    }
+    Ok(())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -267,3 +285,4 @@ mod tests {
         assert_eq!(a.caption_at(3.5), None);
     }
 }
+

@@ -9,7 +9,7 @@
 //! b1 = 0.6
 //! b2 = 0.5
 //! [dynamics]                        # optional, every key optional
-//! mass = 1.0          # kg, platform
+//! mass = 1.0          # kg, platform (every value has a valid range: README "Valid ranges")
 //! slider_mass = 0.0   # kg
 //! gravity = 9.81      # m/s^2, or true / false
 //! friction = 1.0      # N s/m on the slider
@@ -45,7 +45,7 @@
 
 use super::animation::{Animation, CameraKey, Caption, Motion};
 use super::{Scene, SceneError, Start};
-use crate::model::Design;
+use crate::model::{Design, limits};
 use crate::model::dynamics::{Keyframe, Params, Reference, State};
 use serde::{Deserialize, Serialize};
 
@@ -202,8 +202,20 @@ pub fn parse(text: &str, name: &str) -> Result<Scene, SceneError> {
         .collect();
     let reference =
         Reference::new(keyframes).map_err(|e| value_error("[[reference]]", e.to_string()))?;
+    let length_range = limits::lengths(design.scale());
+    for (i, k) in reference.keyframes().iter().enumerate() {
+        let key = |name: &str| format!("[[reference]] {} {name}", i + 1);
+        limits::TIME
+            .check(&key("t"), k.t)
+            .map_err(|e| value_error(&key("t"), e.to_string()))?;
+        for (name, v) in [("l1", k.l1), ("l2", k.l2)] {
+            length_range
+                .check(&key(name), v)
+                .map_err(|e| value_error(&key(name), e.to_string()))?;
+        }
+    }
 
-    let start = parse_start(raw.start, &reference)?;
+    let start = parse_start(raw.start, &reference, &design)?;
 
     let last_time = reference.keyframes().last().map(|k| k.t);
     let (duration, sample_interval) = match raw.simulation {
@@ -224,10 +236,18 @@ pub fn parse(text: &str, name: &str) -> Result<Scene, SceneError> {
         ));
     }
     let sample_interval = sample_interval.unwrap_or(0.01);
-    if !(sample_interval.is_finite() && sample_interval > 0.0 && sample_interval <= 0.01) {
+    let key = "[simulation] sample_interval";
+    limits::SAMPLE_INTERVAL
+        .check(key, sample_interval)
+        .map_err(|e| value_error(key, e.to_string()))?;
+    let samples = (duration / sample_interval).ceil();
+    if samples > limits::MAX_SAMPLES as f64 {
         return Err(value_error(
-            "[simulation] sample_interval",
-            format!("{sample_interval} must be greater than 0 and at most 0.01 s"),
+            key,
+            format!(
+                "{sample_interval} s over a duration of {duration} s makes {samples} samples, over the limit of {}; lengthen sample_interval or shorten [simulation] duration",
+                limits::MAX_SAMPLES
+            ),
         ));
     }
 
@@ -415,7 +435,11 @@ pub fn to_toml(scene: &Scene) -> String {
     toml::to_string(&raw).unwrap_or_else(|e| format!("# cannot write this scene as TOML: {e}\n"))
 }
 
-fn parse_start(raw: Option<RawStart>, reference: &Reference) -> Result<Start, SceneError> {
+fn parse_start(
+    raw: Option<RawStart>,
+    reference: &Reference,
+    design: &Design,
+) -> Result<Start, SceneError> {
     let Some(s) = raw else {
         let first = reference.keyframes().first().ok_or_else(|| {
             value_error("[start]", "missing: give [start] (y, phi or l1, l2, mode) or at least one [[reference]] keyframe")
@@ -436,6 +460,12 @@ fn parse_start(raw: Option<RawStart>, reference: &Reference) -> Result<Start, Sc
             ))
         }
     };
+    let ranged = |key: &str, v: f64, range: limits::Range| {
+        let key = format!("[start] {key}");
+        range
+            .check(&key, finite(&key[8..], v)?)
+            .map_err(|e| value_error(&key, e.to_string()))
+    };
     match (s.y, s.phi, s.l1, s.l2) {
         (Some(y), Some(phi), None, None) => {
             if s.mode.is_some() {
@@ -445,10 +475,10 @@ fn parse_start(raw: Option<RawStart>, reference: &Reference) -> Result<Start, Sc
                 ));
             }
             Ok(Start::Pose(State {
-                y: finite("y", y)?,
-                phi: finite("phi", phi)?,
-                y_dot: finite("y_dot", s.y_dot.unwrap_or(0.0))?,
-                phi_dot: finite("phi_dot", s.phi_dot.unwrap_or(0.0))?,
+                y: ranged("y", y, limits::slider(design.scale()))?,
+                phi: ranged("phi", phi, limits::ANGLE)?,
+                y_dot: ranged("y_dot", s.y_dot.unwrap_or(0.0), limits::SPEED)?,
+                phi_dot: ranged("phi_dot", s.phi_dot.unwrap_or(0.0), limits::ANGULAR_SPEED)?,
             }))
         }
         (None, None, Some(l1), Some(l2)) => {
@@ -465,6 +495,7 @@ fn parse_start(raw: Option<RawStart>, reference: &Reference) -> Result<Start, Sc
                         format!("{v} is negative; lengths must be >= 0"),
                     ));
                 }
+                ranged(key, v, limits::lengths(design.scale()))?;
             }
             let mode = s.mode.unwrap_or(1);
             if !(1..=4).contains(&mode) {

@@ -1,0 +1,8 @@
+//! Input and output that survive faults (README "Output files and exit statuses"): outputs
+//! staged beside their target and renamed into place only when complete ([`staged`]),
+//! interruption by SIGINT or SIGTERM noticed between units of work ([`interrupt`]), and
+//! standard output whose write errors are reported instead of panicking ([`stdout`]).
+
+pub mod interrupt;
+pub mod staged;
+pub mod stdout;

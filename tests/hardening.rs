@@ -1,0 +1,615 @@
+//! Every command against faults, extremes and interruption (issue 10): out-of-range and
+//! absurd values are refused with a message naming the key and its range, loops are bounded,
+//! write errors end in status 1 with a message, `fk --batch` answers every line whatever its
+//! bytes, outputs appear whole or not at all, and no answer is confidently wrong.
+//!
+//! Commands run from outside the process, as a user would run them. Each run has a generous
+//! deadline: a run past it is a hang (a bound missing), never a timing measurement.
+
+mod common;
+
+use proptest::prelude::*;
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::process::{Child, Command, Output, Stdio};
+use std::time::{Duration, Instant};
+
+/// The binary under test (`RPRPR_BIN` may name another build, to reproduce old failures).
+fn bin() -> String {
+    std::env::var("RPRPR_BIN").unwrap_or_else(|_| env!("CARGO_BIN_EXE_rprpr").to_string())
+}
+
+/// A run past this is a hang.
+const DEADLINE: Duration = Duration::from_secs(120);
+
+/// Waits for `child` up to [`DEADLINE`], killing it and failing the test past that.
+fn wait_bounded(mut child: Child, what: &str) -> Output {
+    let started = Instant::now();
+    loop {
+        match child.try_wait().expect("wait works") {
+            Some(_) => return child.wait_with_output().expect("output is readable"),
+            None if started.elapsed() > DEADLINE => {
+                let _ = child.kill();
+                let _ = child.wait();
+                panic!("{what} did not end within {DEADLINE:?}: an unbounded loop");
+            }
+            None => std::thread::sleep(Duration::from_millis(20)),
+        }
+    }
+}
+
+/// Runs `rprpr args` with `stdin` as input and the environment `env`.
+fn run_with(args: &[&str], stdin: &[u8], env: &[(&str, &str)]) -> Output {
+    let mut child = Command::new(bin())
+        .args(args)
+        .envs(env.iter().copied())
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("the binary runs");
+    let mut input = child.stdin.take().unwrap();
+    let bytes = stdin.to_vec();
+    let writer = std::thread::spawn(move || {
+        let _ = input.write_all(&bytes);
+    });
+    let out = wait_bounded(child, &format!("{args:?}"));
+    let _ = writer.join();
+    out
+}
+
+fn run(args: &[&str]) -> Output {
+    run_with(args, b"", &[])
+}
+
+fn stderr(out: &Output) -> String {
+    String::from_utf8_lossy(&out.stderr).into_owned()
+}
+
+/// The run failed cleanly: status 1, no panic, and a message containing every `needle`.
+fn fails_cleanly(out: &Output, what: &str, needles: &[&str]) {
+    let err = stderr(out);
+    assert_eq!(out.status.code(), Some(1), "{what}: status, stderr: {err}");
+    assert!(!err.contains("panicked"), "{what} panicked: {err}");
+    for needle in needles {
+        assert!(
+            err.to_lowercase().contains(&needle.to_lowercase()),
+            "{what}: stderr does not mention '{needle}': {err}"
+        );
+    }
+}
+
+/// Never a panic or a signal: status 0 or 1, or 2 (the command line's own usage errors).
+fn ends_normally(out: &Output, what: &str) {
+    let err = stderr(out);
+    assert!(
+        matches!(out.status.code(), Some(0..=2)),
+        "{what}: status {:?}: {err}",
+        out.status
+    );
+    assert!(!err.contains("panicked"), "{what} panicked: {err}");
+    if out.status.code() != Some(0) {
+        assert!(err.contains("error"), "{what}: failed without a message");
+    }
+}
+
+/// A fresh folder for one test.
+fn folder(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("rprpr-hardening-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+fn write_file(dir: &Path, name: &str, text: &str) -> PathBuf {
+    let path = dir.join(name);
+    std::fs::write(&path, text).unwrap();
+    path
+}
+
+/// Names in `dir`, sorted.
+fn names(dir: &Path) -> Vec<String> {
+    let mut v: Vec<String> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    v.sort();
+    v
+}
+
+/// A scene: the paper's design, starting in mode 1 at (0.9, 0.5), with `extra` TOML tables.
+fn scene(extra: &str) -> String {
+    format!(
+        "[start]\nl1 = 0.9\nl2 = 0.5\nmode = 1\n[[reference]]\nt = 0.0\nl1 = 0.9\nl2 = 0.5\n[[reference]]\nt = 1.0\nl1 = 1.0\nl2 = 0.6\n[simulation]\nduration = 1.0\n{extra}"
+    )
+}
+
+// ---- Crashes, aborts, hangs: every physical input has a range ----
+
+#[test]
+fn absurd_dynamics_values_are_refused_with_their_range() {
+    let dir = folder("absurd");
+    let cases = [
+        ("[dynamics]\ngravity = 1e200\n", "[dynamics] gravity"),
+        ("[dynamics]\nmass = 1e-8\n", "[dynamics] mass"),
+        ("[dynamics]\nkp = 1e12\n", "[dynamics] kp"),
+        ("[dynamics]\nkd = 1e300\n", "[dynamics] kd"),
+        ("[dynamics]\nfriction = 1e30\n", "[dynamics] friction"),
+        ("[dynamics]\nslider_mass = 1e30\n", "[dynamics] slider_mass"),
+    ];
+    for (i, (table, key)) in cases.iter().enumerate() {
+        let path = write_file(&dir, &format!("s{i}.toml"), &scene(table));
+        let out = run(&["simulate", path.to_str().unwrap()]);
+        fails_cleanly(&out, table, &[key, "valid range"]);
+    }
+    // Too fine a sample grid (it used to allocate hundreds of GB).
+    let path = write_file(
+        &dir,
+        "fine.toml",
+        &scene("").replace("duration = 1.0", "duration = 1.0\nsample_interval = 1e-8"),
+    );
+    let out = run(&["simulate", path.to_str().unwrap()]);
+    fails_cleanly(&out, "sample_interval 1e-8", &["sample_interval", "valid range"]);
+    let path = write_file(
+        &dir,
+        "many.toml",
+        &scene("").replace("duration = 1.0", "duration = 3000.0\nsample_interval = 1e-5"),
+    );
+    let out = run(&["simulate", path.to_str().unwrap()]);
+    fails_cleanly(&out, "3e8 samples", &["sample_interval", "limit"]);
+    // Extreme start poses.
+    for (start, key) in [
+        ("[start]\ny = 1e10\nphi = 0.0\n", "[start] y"),
+        ("[start]\ny = 0.3\nphi = 1e300\n", "[start] phi"),
+        ("[start]\ny = 0.3\nphi = 0.0\ny_dot = 1e200\n", "[start] y_dot"),
+        ("[start]\nl1 = 6e5\nl2 = 0.5\n", "[start] l1"),
+    ] {
+        let text = format!("{start}[simulation]\nduration = 1.0\n");
+        let path = write_file(&dir, "start.toml", &text);
+        let out = run(&["simulate", path.to_str().unwrap()]);
+        fails_cleanly(&out, start, &[key, "valid range"]);
+    }
+}
+
+#[test]
+fn stiff_dynamics_within_range_end_with_a_verdict() {
+    // A tiny, light platform with the stiffest allowed gains: either it simulates, or the
+    // integrator says it is too stiff; never a hang.
+    let dir = folder("stiff");
+    let text = "[design]\na1 = 0.004\na2 = -0.002\nb1 = 0.006\nb2 = 0.005\n\
+                [dynamics]\nmass = 0.001\nkp = 1e6\nkd = 0.0\n\
+                [start]\ny = 0.003\nphi = 0.5\nphi_dot = 1000.0\n[simulation]\nduration = 5.0\n";
+    let path = write_file(&dir, "stiff.toml", text);
+    let out = run(&["simulate", path.to_str().unwrap()]);
+    ends_normally(&out, "stiff scene");
+    if !out.status.success() {
+        fails_cleanly(&out, "stiff scene", &["stiff"]);
+    }
+}
+
+#[test]
+fn huge_lengths_are_refused_everywhere() {
+    let dir = folder("huge");
+    for l in ["6e5", "1e30", "1e52", "1e77"] {
+        let out = run(&["fk", "--l1", l, "--l2", "0.5"]);
+        fails_cleanly(&out, &format!("fk --l1 {l}"), &["l1", "valid range", "600 m"]);
+        let out = run(&[
+            "render",
+            "--panel",
+            "joint",
+            &format!("--l1={l}"),
+            "--out",
+            dir.join("x.png").to_str().unwrap(),
+        ]);
+        fails_cleanly(&out, &format!("render --l1={l}"), &["l1", "valid range"]);
+    }
+    // A loop vertex far out used to hang `track`.
+    let path = write_file(&dir, "far.csv", "l1,l2\n0.9,0.5\n6e5,0.5\n1.0,0.6\n");
+    let out = run(&["track", "--loop", path.to_str().unwrap()]);
+    fails_cleanly(&out, "track to 6e5", &["line 3", "valid range"]);
+    let out = run(&["field", "--view", "0,1e300,0,1"]);
+    fails_cleanly(&out, "field --view 1e300", &["--view", "valid range"]);
+    assert!(!dir.join("x.png").exists());
+}
+
+#[test]
+fn frame_counts_are_bounded() {
+    let dir = folder("frames");
+    let out = run(&[
+        "render",
+        "--panel",
+        "joint",
+        "--frames",
+        "1000000000",
+        "--out",
+        dir.join("x.png").to_str().unwrap(),
+    ]);
+    fails_cleanly(&out, "render --frames 1e9", &["--frames", "valid range"]);
+}
+
+// ---- Write errors on standard output ----
+
+#[cfg(unix)]
+#[test]
+fn a_full_standard_output_is_an_error_not_a_panic() {
+    let dir = folder("devfull");
+    let loop_file = write_file(&dir, "loop.csv", "l1,l2\n0.9,0.5\n1.0,0.6\n1.1,0.5\n");
+    let commands: Vec<Vec<&str>> = vec![
+        vec!["fk", "--l1", "0.9", "--l2", "0.5"],
+        vec!["fk", "--l1", "0.9", "--l2", "0.5", "--json"],
+        vec!["ik", "--y", "0.3", "--phi", "0.5"],
+        vec!["singular"],
+        vec!["singular", "--json", "--curves", "100"],
+        vec!["track", "--loop", loop_file.to_str().unwrap()],
+        vec!["simulate", "--preset", "singular-transition"],
+        vec!["presets"],
+        vec!["field"],
+    ];
+    for args in commands {
+        let full = std::fs::File::options()
+            .write(true)
+            .open("/dev/full")
+            .expect("/dev/full exists");
+        let child = Command::new(bin())
+            .args(&args)
+            .stdout(full)
+            .stderr(Stdio::piped())
+            .spawn()
+            .unwrap();
+        let out = wait_bounded(child, &format!("{args:?} > /dev/full"));
+        fails_cleanly(&out, &format!("{args:?} > /dev/full"), &["standard output"]);
+    }
+    // Batch mode too.
+    let full = std::fs::File::options().write(true).open("/dev/full").unwrap();
+    let mut child = Command::new(bin())
+        .args(["fk", "--batch"])
+        .stdin(Stdio::piped())
+        .stdout(full)
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    child
+        .stdin
+        .take()
+        .unwrap()
+        .write_all(b"{\"l1\": 0.9, \"l2\": 0.5}\n")
+        .unwrap();
+    let out = wait_bounded(child, "fk --batch > /dev/full");
+    fails_cleanly(&out, "fk --batch > /dev/full", &["standard output"]);
+}
+
+// ---- fk --batch answers every line whatever its bytes ----
+
+#[test]
+fn batch_answers_every_line_whatever_its_bytes() {
+    let mut input = Vec::new();
+    input.extend_from_slice(b"\xEF\xBB\xBF{\"l1\": 0.9, \"l2\": 0.5}\n"); // BOM on line 1
+    input.extend_from_slice(b"{\"l1\": 0.9, \"l2\": \xFF\xFE}\n"); // not UTF-8
+    input.extend_from_slice(b"{\"l1\": 1.0, \"l2\": 0.7}\r\n"); // CRLF
+    input.extend_from_slice(b"\xC3\x28\n"); // invalid sequence
+    input.extend_from_slice(b"{\"l1\": 1e52, \"l2\": 0.5}\n"); // out of range
+    input.extend_from_slice(b"{\"l1\": 0.9, \"l2\": 0.5}"); // no final newline
+    let out = run_with(&["fk", "--batch"], &input, &[]);
+    assert_eq!(out.status.code(), Some(1), "bad lines make the status 1");
+    let text = String::from_utf8(out.stdout).expect("the answers are UTF-8");
+    let lines: Vec<serde_json::Value> = text
+        .lines()
+        .map(|l| serde_json::from_str(l).expect("each answer is JSON"))
+        .collect();
+    assert_eq!(lines.len(), 6, "one answer per line: {text}");
+    for i in [0, 2, 5] {
+        assert_eq!(lines[i]["real_count"], 4, "line {}: {}", i + 1, lines[i]);
+    }
+    for (i, needle) in [(1, "UTF-8"), (3, "UTF-8"), (4, "valid range")] {
+        let e = lines[i]["error"].as_str().expect("an error line");
+        assert!(e.contains(&format!("line {}", i + 1)), "{e}");
+        assert!(e.contains(needle), "{e}");
+    }
+}
+
+proptest! {
+    #![proptest_config(common::cases(24))]
+
+    #[test]
+    fn batch_survives_random_bytes(lines in prop::collection::vec(prop::collection::vec(any::<u8>(), 0..40), 1..8)) {
+        let mut input = Vec::new();
+        let mut count = 0;
+        for mut l in lines {
+            l.retain(|&b| b != b'\n');
+            input.extend_from_slice(&l);
+            input.push(b'\n');
+            count += 1;
+        }
+        let out = run_with(&["fk", "--batch"], &input, &[]);
+        ends_normally(&out, "fk --batch");
+        let text = String::from_utf8(out.stdout).expect("UTF-8 answers");
+        prop_assert_eq!(text.lines().count(), count);
+    }
+
+    #[test]
+    fn dynamics_values_never_crash_or_hang(
+        key in prop::sample::select(vec!["mass", "slider_mass", "gravity", "friction", "kp", "kd"]),
+        value in prop::sample::select(vec![
+            "0.0", "-1.0", "1e-300", "1e-8", "1e-3", "1.0", "250.0", "1e6", "1e12", "1e200",
+            "1.7e308", "nan", "inf", "-inf", "true",
+        ]),
+    ) {
+        let dir = folder(&format!("prop-{key}"));
+        let path = write_file(&dir, "s.toml", &scene(&format!("[dynamics]\n{key} = {value}\n")));
+        let out = run(&["simulate", path.to_str().unwrap()]);
+        ends_normally(&out, &format!("{key} = {value}"));
+        if !out.status.success() {
+            let err = stderr(&out);
+            prop_assert!(err.contains(key) || err.contains("stiff") || err.contains("diverged"), "{}", err);
+        }
+    }
+
+    #[test]
+    fn numbers_on_the_command_line_never_crash(
+        which in 0usize..6,
+        value in prop::sample::select(vec![
+            "0", "-0", "1e-320", "0.4000000000001", "1e300", "-1e300", "nan", "inf", "1e52",
+            "6e5", "12", "abc", "", "0x10", "1,2", "99999999999999999999",
+        ]),
+    ) {
+        let args: Vec<String> = match which {
+            0 => vec!["fk".into(), "--l1".into(), value.into(), "--l2".into(), "0.5".into()],
+            1 => vec!["ik".into(), "--y".into(), value.into(), "--phi".into(), "0.1".into()],
+            2 => vec!["--design".into(), format!("0.4,{value},0.6,0.5"), "singular".into()],
+            3 => vec!["design-map".into(), "--b1".into(), value.into(), "--bare".into(),
+                      "--size".into(), "8x8".into(), "--out".into(),
+                      folder("dm").join("m.png").to_string_lossy().into_owned()],
+            4 => vec!["field".into(), "--view".into(), format!("0,{value},0,2"), "--size".into(), "8x8".into()],
+            _ => vec!["singular".into(), "--curves".into(), value.into()],
+        };
+        let args: Vec<&str> = args.iter().map(String::as_str).collect();
+        let out = run(&args);
+        ends_normally(&out, &format!("{args:?}"));
+    }
+}
+
+// ---- Outputs: whole or not at all ----
+
+#[cfg(unix)]
+#[test]
+fn pngs_written_to_a_full_disk_fail() {
+    for args in [
+        vec!["field", "--size", "16x16", "--out", "/dev/full"],
+        vec!["design-map", "--bare", "--size", "16x16", "--out", "/dev/full"],
+    ] {
+        let out = run(&args);
+        fails_cleanly(&out, &format!("{args:?}"), &["/dev/full"]);
+    }
+}
+
+#[test]
+fn a_failed_write_leaves_no_file() {
+    let dir = folder("nofile");
+    let out = run(&[
+        "field",
+        "--size",
+        "16x16",
+        "--out",
+        dir.join("missing/x.png").to_str().unwrap(),
+    ]);
+    fails_cleanly(&out, "field --out into a missing folder", &["missing"]);
+    let out = run(&[
+        "field",
+        "--size",
+        "16x16",
+        "--out",
+        dir.join("ok.png").to_str().unwrap(),
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    assert_eq!(names(&dir), vec!["ok.png"], "no temporary file is left");
+    let img = image::open(dir.join("ok.png")).expect("a whole PNG");
+    assert_eq!((img.width(), img.height()), (16, 16));
+}
+
+fn record_args<'a>(out: &'a str, seconds: &'a str) -> Vec<&'a str> {
+    vec![
+        "record",
+        "--preset",
+        "encircle-lambda-pi",
+        "--size",
+        "64x48",
+        "--fps",
+        "10",
+        "--duration",
+        seconds,
+        "--quiet",
+        "--out",
+        out,
+    ]
+}
+
+#[cfg(unix)]
+#[test]
+fn an_interrupted_recording_leaves_nothing() {
+    for (signal, status) in [(libc::SIGTERM, 143), (libc::SIGINT, 130)] {
+        for name in ["x.gif", "x.png", "frames/"] {
+            let dir = folder(&format!("interrupt-{signal}"));
+            let target = dir.join(name);
+            let child = Command::new(bin())
+                .args(record_args(target.to_str().unwrap(), "600"))
+                .stdout(Stdio::piped())
+                .stderr(Stdio::piped())
+                .spawn()
+                .unwrap();
+            // Interrupt once the staged output exists (the recording is under way).
+            let started = Instant::now();
+            while names(&dir).is_empty() && started.elapsed() < Duration::from_secs(60) {
+                std::thread::sleep(Duration::from_millis(20));
+            }
+            std::thread::sleep(Duration::from_millis(300));
+            // SAFETY: signalling our own child process.
+            unsafe { libc::kill(child.id() as i32, signal) };
+            let out = wait_bounded(child, "interrupted record");
+            assert_eq!(out.status.code(), Some(status), "{name}: {}", stderr(&out));
+            assert!(stderr(&out).contains("interrupted"), "{}", stderr(&out));
+            assert!(names(&dir).is_empty(), "{name}: left {:?}", names(&dir));
+        }
+    }
+}
+
+#[test]
+fn two_recordings_to_one_path_give_one_whole_file() {
+    let dir = folder("twice");
+    let target = dir.join("x.gif");
+    let spawn = || {
+        Command::new(bin())
+            .args(record_args(target.to_str().unwrap(), "1"))
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped())
+            .spawn()
+            .unwrap()
+    };
+    let (a, b) = (spawn(), spawn());
+    let (a, b) = (wait_bounded(a, "record a"), wait_bounded(b, "record b"));
+    assert!(a.status.success(), "{}", stderr(&a));
+    assert!(b.status.success(), "{}", stderr(&b));
+    assert_eq!(names(&dir), vec!["x.gif"]);
+    let decoder = gif::DecodeOptions::new()
+        .read_info(std::fs::File::open(&target).unwrap())
+        .expect("a whole GIF");
+    let frames = decoder.into_iter().count();
+    assert!(frames >= 1);
+}
+
+#[test]
+fn a_png_folder_keeps_no_older_frames() {
+    let dir = folder("pngdir");
+    let frames = dir.join("frames");
+    std::fs::create_dir_all(&frames).unwrap();
+    for k in 0..40 {
+        std::fs::write(frames.join(format!("frame_{k:05}.png")), b"old").unwrap();
+    }
+    std::fs::write(frames.join("notes.txt"), b"mine").unwrap();
+    let out = run(&record_args(&format!("{}/", frames.display()), "0.5"));
+    assert!(out.status.success(), "{}", stderr(&out));
+    let expected: Vec<String> = (0..6)
+        .map(|k| format!("frame_{k:05}.png"))
+        .chain(["notes.txt".to_string()])
+        .collect();
+    assert_eq!(names(&frames), expected);
+    assert_eq!(names(&dir), vec!["frames"], "no staged folder is left");
+    for k in 0..6 {
+        image::open(frames.join(format!("frame_{k:05}.png"))).expect("a new, whole frame");
+    }
+}
+
+#[cfg(unix)]
+#[test]
+fn a_failing_ffmpeg_is_reported_with_what_it_said() {
+    use std::os::unix::fs::PermissionsExt;
+    let dir = folder("ffmpeg");
+    let script = |name: &str, body: &str| {
+        let path = dir.join(name);
+        std::fs::write(&path, format!("#!/bin/sh\n{body}\n")).unwrap();
+        std::fs::set_permissions(&path, std::fs::Permissions::from_mode(0o755)).unwrap();
+        path
+    };
+    let no_encoder = script(
+        "no-encoder",
+        "echo \"Unknown encoder 'libx264'\" >&2\nexit 1",
+    );
+    let writes_nothing = script("writes-nothing", "cat > /dev/null\nexit 0");
+    let out_dir = folder("ffmpeg-out");
+    let target = out_dir.join("x.mp4");
+    for (program, needles) in [
+        ("/bin/false", vec!["/bin/false", "failed"]),
+        (no_encoder.to_str().unwrap(), vec!["Unknown encoder 'libx264'"]),
+        (writes_nothing.to_str().unwrap(), vec!["output is missing"]),
+    ] {
+        let out = run_with(
+            &record_args(target.to_str().unwrap(), "2"),
+            b"",
+            &[("RPRPR_FFMPEG", program)],
+        );
+        fails_cleanly(&out, program, &needles);
+        assert!(names(&out_dir).is_empty(), "{program}: left {:?}", names(&out_dir));
+    }
+}
+
+// ---- Confident wrong answers ----
+
+#[test]
+fn a_loop_from_lambda_pi_is_refused_or_a_bijection() {
+    let design = common::PAPER;
+    let q = rprpr::model::singular::lambda_pi(&design);
+    let loop_ = common::polygon(q.l1, q.l2, 0.1, 8, 0.0);
+    let mut vertices = vec![[q.l1, q.l2]];
+    vertices.extend(loop_);
+    match rprpr::model::tracking::Tracker::around_loop(design, &vertices) {
+        Ok(r) => {
+            let mut seen = r.permutation;
+            seen.sort();
+            assert_eq!(seen, [0, 1, 2, 3, 4, 5], "{:?}", r.permutation);
+        }
+        Err(e) => assert!(e.to_string().contains("coincide"), "{e}"),
+    }
+    // The same through the command line.
+    let dir = folder("lambda-pi");
+    let mut csv = String::from("l1,l2\n");
+    for v in &vertices {
+        csv += &format!("{},{}\n", v[0], v[1]);
+    }
+    let path = write_file(&dir, "loop.csv", &csv);
+    let out = run(&["track", "--loop", path.to_str().unwrap(), "--json"]);
+    if out.status.success() {
+        let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        let mut p: Vec<u64> = v["permutation"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x.as_u64().unwrap())
+            .collect();
+        p.sort();
+        assert_eq!(p, vec![0, 1, 2, 3, 4, 5]);
+    } else {
+        fails_cleanly(&out, "track from lambda_pi", &["coincide"]);
+    }
+}
+
+#[test]
+fn messages_state_the_real_limit_and_the_right_key() {
+    let out = run(&["--design", "0.4,0.4000000000001,0.6,0.5", "singular"]);
+    fails_cleanly(&out, "a1 ~ a2", &["differ by", "less than the limit", "apart"]);
+    let out = run(&[
+        "design-map",
+        "--b1",
+        "1e300",
+        "--out",
+        folder("b1").join("m.png").to_str().unwrap(),
+    ]);
+    fails_cleanly(&out, "design-map --b1 1e300", &["--b1", "valid range"]);
+    assert!(!stderr(&out).contains("a1 ="), "{}", stderr(&out));
+}
+
+#[test]
+fn a_caption_is_one_line_of_printable_text() {
+    let dir = folder("caption");
+    let path = write_file(
+        &dir,
+        "c.toml",
+        &scene("[[animation.caption]]\nfrom = 0.0\nto = 1.0\ntext = \"two\\nlines\"\n"),
+    );
+    let out = run(&["simulate", path.to_str().unwrap()]);
+    fails_cleanly(&out, "caption with a newline", &["caption", "control character"]);
+    let out = run(&[
+        "render",
+        "--panel",
+        "joint",
+        "--caption",
+        "two\nlines",
+        "--out",
+        dir.join("x.png").to_str().unwrap(),
+    ]);
+    fails_cleanly(&out, "render --caption", &["--caption", "control character"]);
+}
+
+#[test]
+fn a_window_recording_that_cannot_start_is_a_failure() {
+    let out = run(&["window", "--record", "nope/x.gif", "--record-seconds", "1"]);
+    fails_cleanly(&out, "window --record nope/x.gif", &["nope"]);
+}
