@@ -66,10 +66,15 @@ fn stderr(out: &Output) -> String {
     String::from_utf8_lossy(&out.stderr).into_owned()
 }
 
-/// The run failed cleanly: status 1, no panic, and a message containing every `needle`.
+/// The run failed cleanly: status 1 (2 where the command line's parser refused a value), no
+/// panic, and a message containing every `needle`.
 fn fails_cleanly(out: &Output, what: &str, needles: &[&str]) {
     let err = stderr(out);
-    assert_eq!(out.status.code(), Some(1), "{what}: status, stderr: {err}");
+    assert!(
+        matches!(out.status.code(), Some(1 | 2)),
+        "{what}: status {:?}, stderr: {err}",
+        out.status
+    );
     assert!(!err.contains("panicked"), "{what} panicked: {err}");
     for needle in needles {
         assert!(
@@ -207,7 +212,7 @@ fn huge_lengths_are_refused_everywhere() {
     let path = write_file(&dir, "far.csv", "l1,l2\n0.9,0.5\n6e5,0.5\n1.0,0.6\n");
     let out = run(&["track", "--loop", path.to_str().unwrap()]);
     fails_cleanly(&out, "track to 6e5", &["line 3", "valid range"]);
-    let out = run(&["field", "--view", "0,1e300,0,1"]);
+    let out = run(&["field", "--view", "0,1e300,0,1", "--size", "8x8"]);
     fails_cleanly(&out, "field --view 1e300", &["--view", "valid range"]);
     assert!(!dir.join("x.png").exists());
 }
@@ -243,7 +248,7 @@ fn a_full_standard_output_is_an_error_not_a_panic() {
         vec!["track", "--loop", loop_file.to_str().unwrap()],
         vec!["simulate", "--preset", "singular-transition"],
         vec!["presets"],
-        vec!["field"],
+        vec!["field", "--view", "0,2,0,2", "--size", "8x8"],
     ];
     for args in commands {
         let full = std::fs::File::options()
@@ -374,7 +379,7 @@ proptest! {
 #[test]
 fn pngs_written_to_a_full_disk_fail() {
     for args in [
-        vec!["field", "--size", "16x16", "--out", "/dev/full"],
+        vec!["field", "--view", "0,2,0,2", "--size", "16x16", "--out", "/dev/full"],
         vec!["design-map", "--bare", "--size", "16x16", "--out", "/dev/full"],
     ] {
         let out = run(&args);
@@ -387,6 +392,8 @@ fn a_failed_write_leaves_no_file() {
     let dir = folder("nofile");
     let out = run(&[
         "field",
+        "--view",
+        "0,2,0,2",
         "--size",
         "16x16",
         "--out",
@@ -395,6 +402,8 @@ fn a_failed_write_leaves_no_file() {
     fails_cleanly(&out, "field --out into a missing folder", &["missing"]);
     let out = run(&[
         "field",
+        "--view",
+        "0,2,0,2",
         "--size",
         "16x16",
         "--out",

@@ -175,14 +175,26 @@ pub fn run(design: Option<Design>, a: RecordArgs) -> CliResult {
     let mut render_seconds = 0.0;
 
     // Frames are encoded on a second thread while the next ones render.
-    let (sender, receiver) = std::sync::mpsc::sync_channel::<Vec<u8>>(2);
+    // `None` says that every frame was sent: only then is the file completed. Without it (an
+    // error, an interruption) the sink is dropped and its staged file removed.
+    let (sender, receiver) = std::sync::mpsc::sync_channel::<Option<Vec<u8>>>(2);
     let (result, encode_seconds) = std::thread::scope(|scope| {
         let encoder = scope.spawn(move || {
             let mut seconds = 0.0;
-            for frame in receiver {
+            let mut complete = false;
+            for message in receiver {
+                let Some(frame) = message else {
+                    complete = true;
+                    break;
+                };
                 let t = Instant::now();
                 sink.push(&frame)?;
                 seconds += t.elapsed().as_secs_f64();
+            }
+            if !complete {
+                return Err(record::RecordError::Encode(
+                    "the recording was abandoned".into(),
+                ));
             }
             let t = Instant::now();
             let summary = sink.finish()?;
@@ -209,10 +221,16 @@ pub fn run(design: Option<Design>, a: RecordArgs) -> CliResult {
                 break;
             }
             render_seconds += t.elapsed().as_secs_f64();
-            if sender.send(pixels).is_err() {
+            if sender.send(Some(pixels)).is_err() {
                 break; // the encoder stopped: its error is reported below
             }
             bar.inc(1);
+        }
+        if render_error.is_none() && crate::io::interrupt::requested() {
+            render_error = Some(CliError("interrupted".into()));
+        }
+        if render_error.is_none() {
+            let _ = sender.send(None);
         }
         drop(sender);
         let encoded = encoder
