@@ -67,7 +67,8 @@ fn a_spinning_platform_without_gravity_keeps_its_energy_exactly_in_closed_form()
         start,
         2.0,
         0.01,
-    ).unwrap();
+    )
+    .unwrap();
     let last = s.last().unwrap();
     assert!((last.y - (0.1 + 0.3 * 2.0)).abs() < 1e-9);
     assert!((rprpr::model::fk::wrap_angle(last.phi - (0.2 + 2.0 * 2.0))).abs() < 1e-9);
@@ -118,7 +119,8 @@ fn pd_control_reaches_a_constant_reference_without_gravity() {
         start,
         5.0,
         0.01,
-    ).unwrap();
+    )
+    .unwrap();
     let last = s.last().unwrap();
     assert!(
         (last.l1 - l1).abs() < 1e-6 && (last.l2 - l2).abs() < 1e-6,
@@ -186,7 +188,8 @@ fn the_same_reference_turning_before_the_curve_keeps_the_mode() {
         start,
         scene.duration,
         0.01,
-    ).unwrap();
+    )
+    .unwrap();
     let last = samples.last().unwrap();
     let end = State {
         y: last.y,
@@ -212,7 +215,8 @@ fn following_loop_u_under_pd_is_a_nonsingular_mode_change() {
             start,
             scene.duration,
             0.01,
-        ).unwrap();
+        )
+        .unwrap();
         let last = samples.last().unwrap();
         assert_eq!(
             assembly::changed_between(&scene.design, (start.y, start.phi), (last.y, last.phi)),

@@ -154,11 +154,18 @@ fn absurd_dynamics_values_are_refused_with_their_range() {
         &scene("").replace("duration = 1.0", "duration = 1.0\nsample_interval = 1e-8"),
     );
     let out = run(&["simulate", path.to_str().unwrap()]);
-    fails_cleanly(&out, "sample_interval 1e-8", &["sample_interval", "valid range"]);
+    fails_cleanly(
+        &out,
+        "sample_interval 1e-8",
+        &["sample_interval", "valid range"],
+    );
     let path = write_file(
         &dir,
         "many.toml",
-        &scene("").replace("duration = 1.0", "duration = 3000.0\nsample_interval = 1e-5"),
+        &scene("").replace(
+            "duration = 1.0",
+            "duration = 3000.0\nsample_interval = 1e-5",
+        ),
     );
     let out = run(&["simulate", path.to_str().unwrap()]);
     fails_cleanly(&out, "3e8 samples", &["sample_interval", "limit"]);
@@ -166,7 +173,10 @@ fn absurd_dynamics_values_are_refused_with_their_range() {
     for (start, key) in [
         ("[start]\ny = 1e10\nphi = 0.0\n", "[start] y"),
         ("[start]\ny = 0.3\nphi = 1e300\n", "[start] phi"),
-        ("[start]\ny = 0.3\nphi = 0.0\ny_dot = 1e200\n", "[start] y_dot"),
+        (
+            "[start]\ny = 0.3\nphi = 0.0\ny_dot = 1e200\n",
+            "[start] y_dot",
+        ),
         ("[start]\nl1 = 6e5\nl2 = 0.5\n", "[start] l1"),
     ] {
         let text = format!("{start}[simulation]\nduration = 1.0\n");
@@ -177,19 +187,21 @@ fn absurd_dynamics_values_are_refused_with_their_range() {
 }
 
 #[test]
-fn stiff_dynamics_within_range_end_with_a_verdict() {
-    // A tiny, light platform with the stiffest allowed gains: either it simulates, or the
-    // integrator says it is too stiff; never a hang.
+fn stiff_dynamics_within_range_say_so() {
+    // A tiny, light platform with the stiffest allowed damping: every value is in range, but
+    // the explicit integrator would need steps far below its minimum. It used to run for
+    // minutes; now it says the dynamics are too stiff.
     let dir = folder("stiff");
     let text = "[design]\na1 = 0.004\na2 = -0.002\nb1 = 0.006\nb2 = 0.005\n\
-                [dynamics]\nmass = 0.001\nkp = 1e6\nkd = 0.0\n\
+                [dynamics]\nmass = 0.001\nkp = 1e6\nkd = 1e4\n\
                 [start]\ny = 0.003\nphi = 0.5\nphi_dot = 1000.0\n[simulation]\nduration = 5.0\n";
     let path = write_file(&dir, "stiff.toml", text);
     let out = run(&["simulate", path.to_str().unwrap()]);
-    ends_normally(&out, "stiff scene");
-    if !out.status.success() {
-        fails_cleanly(&out, "stiff scene", &["stiff"]);
-    }
+    fails_cleanly(&out, "stiff scene", &["too stiff", "lower kp or kd"]);
+    // The same scene, less damped, is within reach and simulates.
+    let path = write_file(&dir, "ok.toml", &text.replace("kd = 1e4", "kd = 0.0"));
+    let out = run(&["simulate", path.to_str().unwrap()]);
+    assert!(out.status.success(), "{}", stderr(&out));
 }
 
 #[test]
@@ -197,7 +209,11 @@ fn huge_lengths_are_refused_everywhere() {
     let dir = folder("huge");
     for l in ["6e5", "1e30", "1e52", "1e77"] {
         let out = run(&["fk", "--l1", l, "--l2", "0.5"]);
-        fails_cleanly(&out, &format!("fk --l1 {l}"), &["l1", "valid range", "600 m"]);
+        fails_cleanly(
+            &out,
+            &format!("fk --l1 {l}"),
+            &["l1", "valid range", "600 m"],
+        );
         let out = run(&[
             "render",
             "--panel",
@@ -265,7 +281,10 @@ fn a_full_standard_output_is_an_error_not_a_panic() {
         fails_cleanly(&out, &format!("{args:?} > /dev/full"), &["standard output"]);
     }
     // Batch mode too.
-    let full = std::fs::File::options().write(true).open("/dev/full").unwrap();
+    let full = std::fs::File::options()
+        .write(true)
+        .open("/dev/full")
+        .unwrap();
     let mut child = Command::new(bin())
         .args(["fk", "--batch"])
         .stdin(Stdio::piped())
@@ -379,8 +398,23 @@ proptest! {
 #[test]
 fn pngs_written_to_a_full_disk_fail() {
     for args in [
-        vec!["field", "--view", "0,2,0,2", "--size", "16x16", "--out", "/dev/full"],
-        vec!["design-map", "--bare", "--size", "16x16", "--out", "/dev/full"],
+        vec![
+            "field",
+            "--view",
+            "0,2,0,2",
+            "--size",
+            "16x16",
+            "--out",
+            "/dev/full",
+        ],
+        vec![
+            "design-map",
+            "--bare",
+            "--size",
+            "16x16",
+            "--out",
+            "/dev/full",
+        ],
     ] {
         let out = run(&args);
         fails_cleanly(&out, &format!("{args:?}"), &["/dev/full"]);
@@ -463,17 +497,18 @@ fn an_interrupted_recording_leaves_nothing() {
 
 #[test]
 fn two_recordings_to_one_path_give_one_whole_file() {
+    // Two recordings of different lengths at once: the file is one of them, whole.
     let dir = folder("twice");
     let target = dir.join("x.gif");
-    let spawn = || {
+    let spawn = |seconds: &str| {
         Command::new(bin())
-            .args(record_args(target.to_str().unwrap(), "1"))
+            .args(record_args(target.to_str().unwrap(), seconds))
             .stdout(Stdio::piped())
             .stderr(Stdio::piped())
             .spawn()
             .unwrap()
     };
-    let (a, b) = (spawn(), spawn());
+    let (a, b) = (spawn("3"), spawn("1"));
     let (a, b) = (wait_bounded(a, "record a"), wait_bounded(b, "record b"));
     assert!(a.status.success(), "{}", stderr(&a));
     assert!(b.status.success(), "{}", stderr(&b));
@@ -481,8 +516,14 @@ fn two_recordings_to_one_path_give_one_whole_file() {
     let decoder = gif::DecodeOptions::new()
         .read_info(std::fs::File::open(&target).unwrap())
         .expect("a whole GIF");
-    let frames = decoder.into_iter().count();
-    assert!(frames >= 1);
+    let mut delay_cs = 0u32;
+    for frame in decoder.into_iter() {
+        delay_cs += u32::from(frame.expect("every frame decodes").delay);
+    }
+    assert!(
+        delay_cs == 110 || delay_cs == 310,
+        "the GIF lasts {delay_cs} cs: a mix of the two recordings"
+    );
 }
 
 #[test]
@@ -527,7 +568,10 @@ fn a_failing_ffmpeg_is_reported_with_what_it_said() {
     let target = out_dir.join("x.mp4");
     for (program, needles) in [
         ("/bin/false", vec!["/bin/false", "failed"]),
-        (no_encoder.to_str().unwrap(), vec!["Unknown encoder 'libx264'"]),
+        (
+            no_encoder.to_str().unwrap(),
+            vec!["Unknown encoder 'libx264'"],
+        ),
         (writes_nothing.to_str().unwrap(), vec!["output is missing"]),
     ] {
         let out = run_with(
@@ -536,7 +580,11 @@ fn a_failing_ffmpeg_is_reported_with_what_it_said() {
             &[("RPRPR_FFMPEG", program)],
         );
         fails_cleanly(&out, program, &needles);
-        assert!(names(&out_dir).is_empty(), "{program}: left {:?}", names(&out_dir));
+        assert!(
+            names(&out_dir).is_empty(),
+            "{program}: left {:?}",
+            names(&out_dir)
+        );
     }
 }
 
@@ -583,7 +631,15 @@ fn a_loop_from_lambda_pi_is_refused_or_a_bijection() {
 #[test]
 fn messages_state_the_real_limit_and_the_right_key() {
     let out = run(&["--design", "0.4,0.4000000000001,0.6,0.5", "singular"]);
-    fails_cleanly(&out, "a1 ~ a2", &["differ by", "less than the limit", "apart"]);
+    fails_cleanly(
+        &out,
+        "a1 ~ a2",
+        &[
+            "must differ by at least 6e-10 m",
+            "1e-9 times",
+            "but differ by 9.99",
+        ],
+    );
     let out = run(&[
         "design-map",
         "--b1",
@@ -604,7 +660,11 @@ fn a_caption_is_one_line_of_printable_text() {
         &scene("[[animation.caption]]\nfrom = 0.0\nto = 1.0\ntext = \"two\\nlines\"\n"),
     );
     let out = run(&["simulate", path.to_str().unwrap()]);
-    fails_cleanly(&out, "caption with a newline", &["caption", "control character"]);
+    fails_cleanly(
+        &out,
+        "caption with a newline",
+        &["caption", "control character"],
+    );
     let out = run(&[
         "render",
         "--panel",
@@ -614,11 +674,34 @@ fn a_caption_is_one_line_of_printable_text() {
         "--out",
         dir.join("x.png").to_str().unwrap(),
     ]);
-    fails_cleanly(&out, "render --caption", &["--caption", "control character"]);
+    fails_cleanly(
+        &out,
+        "render --caption",
+        &["--caption", "control character"],
+    );
 }
 
 #[test]
 fn a_window_recording_that_cannot_start_is_a_failure() {
     let out = run(&["window", "--record", "nope/x.gif", "--record-seconds", "1"]);
     fails_cleanly(&out, "window --record nope/x.gif", &["nope"]);
+}
+
+#[test]
+fn answers_at_the_edge_of_the_length_range_are_right() {
+    // The range is where the forward kinematics is still right: at its top the residuals of
+    // all six solutions are small, for the paper's design and for extreme ones.
+    use rprpr::model::{Design, limits};
+    for design in [
+        common::PAPER,
+        Design::new(1000.0, -1000.0, 0.001, 0.001).unwrap(),
+        Design::new(0.001, -0.001, 1000.0, 0.001).unwrap(),
+        Design::new(0.4, 0.4 + 1e-9, 0.6, 0.5).unwrap(),
+    ] {
+        let top = limits::lengths(design.scale()).max;
+        for (l1, l2) in [(top, top), (top, 0.5 * top), (0.999 * top, top), (top, 0.0)] {
+            let r = common::worst_residual(&design, l1, l2);
+            assert!(r < 1e-6, "{design:?} at ({l1}, {l2}): residual {r:e}");
+        }
+    }
 }

@@ -45,8 +45,11 @@ pub fn fk_lines(default: &Design, mut input: impl BufRead, mut output: impl Writ
     let mut bytes = Vec::new();
     loop {
         bytes.clear();
-        let (ended, too_long) = read_line(&mut input, &mut bytes)
-            .map_err(|e| CliError(format!("cannot read standard input after line {total}: {e}")))?;
+        let (ended, too_long) = read_line(&mut input, &mut bytes).map_err(|e| {
+            CliError(format!(
+                "cannot read standard input after line {total}: {e}"
+            ))
+        })?;
         if ended && bytes.is_empty() {
             break;
         }

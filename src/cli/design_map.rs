@@ -180,7 +180,10 @@ pub fn run(design: &Design, a: DesignMapArgs) -> CliResult {
         let pct = |c: DesignClass| 100.0 * summary.share(c);
         crate::outln!(
             "design map for b1 = {b1} m, b2 = {b2} m over a1 in [{}, {}], a2 in [{}, {}] m, {width}x{height} points:",
-            rect.a1_min, rect.a1_max, rect.a2_min, rect.a2_max
+            rect.a1_min,
+            rect.a1_max,
+            rect.a2_min,
+            rect.a2_max
         );
         crate::outln!(
             "  lambda_pi can be encircled: {:6.2} %",

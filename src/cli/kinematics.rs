@@ -51,7 +51,11 @@ pub fn fk(design: &Design, a: FkArgs) -> CliResult {
     let r = fk::solve(design, l1, l2);
     crate::outln!(
         "design a1={} a2={} b1={} b2={}   l1={l1} l2={l2}   real solutions: {}",
-        design.a1, design.a2, design.b1, design.b2, r.real_count
+        design.a1,
+        design.a2,
+        design.b1,
+        design.b2,
+        r.real_count
     );
     crate::outln!("  #  real        y                              phi (rad)");
     for (i, s) in r.solutions.iter().enumerate() {
@@ -66,7 +70,9 @@ pub fn fk(design: &Design, a: FkArgs) -> CliResult {
         );
     }
     if r.real_count == 0 {
-        crate::outln!("No real solution: outside R4 the robot cannot be assembled with these lengths.");
+        crate::outln!(
+            "No real solution: outside R4 the robot cannot be assembled with these lengths."
+        );
     }
     Ok(())
 }

@@ -95,6 +95,7 @@ pub fn run(design: &Design, a: PlanArgs) -> CliResult {
             a.l1, a.l2
         )));
     }
+    crate::model::fk::check_lengths(design, a.l1, a.l2)?;
     let start = [a.l1, a.l2];
     let began = std::time::Instant::now();
     let planned = plan::plan(design, start, from, to, a.via.into())
@@ -163,7 +164,8 @@ pub fn run(design: &Design, a: PlanArgs) -> CliResult {
     }
     crate::outln!(
         "plan {am_from} -> {am_to} at ({}, {}) ({elapsed:.1} ms)",
-        a.l1, a.l2
+        a.l1,
+        a.l2
     );
     if let Some(e) = &planned.loop_refusal {
         crate::outln!("no loop: {e}");
@@ -174,7 +176,11 @@ pub fn run(design: &Design, a: PlanArgs) -> CliResult {
             crate::outln!("encircle {name} without crossing a singularity:");
             crate::outln!(
                 "  circle around ({:.6}, {:.6}), radius {:.4e} m (largest found with every sample in R4, searching up to 0.4 x the design size: {:.4e} m; margin {:.4})",
-                l.point.l1, l.point.l2, l.radius, l.largest_radius, l.point.margin
+                l.point.l1,
+                l.point.l2,
+                l.radius,
+                l.largest_radius,
+                l.point.margin
             );
             crate::outln!(
                 "  approach: {} ({} vertices), then the circle ({} vertices), back the same way",
@@ -189,11 +195,14 @@ pub fn run(design: &Design, a: PlanArgs) -> CliResult {
             let perm: Vec<usize> = l.permutation.iter().map(|p| p + 1).collect();
             crate::outln!(
                 "verified by the tracker: permutation {perm:?} (solution i ends as solution p_i), {am_from} <-> {am_to} swapped, {} steps, {} forced",
-                l.steps, l.forced_steps
+                l.steps,
+                l.forced_steps
             );
         }
         Method::Cross(c) => {
-            crate::outln!("cross the singularity curve (a PD reference reflected at it, paper Fig. 8):");
+            crate::outln!(
+                "cross the singularity curve (a PD reference reflected at it, paper Fig. 8):"
+            );
             crate::outln!(
                 "  towards {:.1} deg: meets the curve at ({:.4}, {:.4}), turns {:.3} m beyond at t = {:.2} s, back at the start at t = {:.2} s",
                 c.direction.to_degrees(),
@@ -205,7 +214,11 @@ pub fn run(design: &Design, a: PlanArgs) -> CliResult {
             );
             crate::outln!(
                 "  kp {} N/m, kd {} N s/m, friction {}, gravity {}; {} s simulated",
-                c.params.kp, c.params.kd, c.params.friction, c.params.gravity, c.duration
+                c.params.kp,
+                c.params.kd,
+                c.params.friction,
+                c.params.gravity,
+                c.duration
             );
             crate::outln!(
                 "verified by simulation: ends in {} (speed {:.1e} m/s, joints {:.4} m from the start: the PD steady-state error); {} of {} candidates worked",

@@ -141,7 +141,7 @@ pub fn run(design: Option<Design>, a: RenderArgs) -> CliResult {
         && !(1..=limits::MAX_FRAMES).contains(&n)
     {
         return Err(CliError(format!(
-            "--frames {n} is outside its valid range 1 to {}; give fewer frames",
+            "--frames {n} is outside its valid range 1 to {}: give at least 1 frame and at most that many",
             limits::MAX_FRAMES
         )));
     }

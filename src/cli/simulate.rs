@@ -95,7 +95,13 @@ pub fn run(design: Option<Design>, a: SimulateArgs) -> CliResult {
     for (_, s) in shown {
         crate::outln!(
             "{:7.3} {:8.4} {:8.4} {:8.4} {:8.4} {:8.4} {:8.4}",
-            s.t, s.y, s.phi, s.l1, s.l2, s.l1_ref, s.l2_ref
+            s.t,
+            s.y,
+            s.phi,
+            s.l1,
+            s.l2,
+            s.l1_ref,
+            s.l2_ref
         );
     }
     crate::outln!(

@@ -32,9 +32,10 @@ pub enum DesignError {
     OutOfRange(#[from] super::limits::RangeError),
     /// `a1` and `a2` are closer than [`limits::BASE_SEPARATION`] times the design's size.
     #[error(
-        "design parameters a1 = {a1} and a2 = {a2} differ by {gap:e} m, less than the limit of {limit:e} m ({factor:e} times the design's size {size}): so close, the base joints act as one and the forward kinematics is degenerate; move them at least {limit:e} m apart",
-        gap = (.a1 - .a2).abs(),
-        factor = limits::BASE_SEPARATION
+        "design parameters a1 = {a1} and a2 = {a2} must differ by at least {limit_shown} m ({factor} times the design's size {size}), but differ by {gap} m: so close, the base joints act as one and the forward kinematics is degenerate; move them at least {limit_shown} m apart",
+        gap = limits::show((.a1 - .a2).abs()),
+        limit_shown = limits::show(*.limit),
+        factor = limits::show(limits::BASE_SEPARATION)
     )]
     CoincidentBase {
         /// First base abscissa.

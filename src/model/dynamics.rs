@@ -263,7 +263,8 @@ impl Reference {
     pub fn at(&self, t: f64) -> Option<[f64; 2]> {
         let k = &self.keyframes;
         let first = k.first()?;
-        if t <= first.t {
+        // `!(t > ..)` also holds for a NaN time, which must not index before the first.
+        if !(t > first.t) {
             return Some([first.l1, first.l2]);
         }
         let i = k.partition_point(|f| f.t <= t);

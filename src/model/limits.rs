@@ -5,7 +5,7 @@
 //! outside its range is refused with a message that names the key and the range.
 //!
 //! Why these ranges: the model is exact algebra in double precision (paper eq. 1-4), so what
-//! limits it is the spread of magnitudes. Design lengths from 1 mm to 100 m and joint lengths
+//! limits it is the spread of magnitudes. Design lengths from 1 mm to 1 km and joint lengths
 //! up to [`LENGTH_FACTOR`] times the design's size keep the cubic's coefficients within about
 //! twelve decimal orders of one another, leaving several correct digits in every solution;
 //! beyond that the answers would be confidently wrong. The dynamics ranges keep the stiffest
@@ -89,14 +89,14 @@ impl Range {
 
 /// Base joint abscissae `a1`, `a2`, m.
 pub const BASE: Range = Range {
-    min: -100.0,
-    max: 100.0,
+    min: -1000.0,
+    max: 1000.0,
     unit: "m",
 };
 /// Platform lengths `b1`, `b2`, m.
 pub const PLATFORM: Range = Range {
     min: 1e-3,
-    max: 100.0,
+    max: 1000.0,
     unit: "m",
 };
 /// `a1` and `a2` must differ by at least this fraction of the design's size

@@ -112,9 +112,7 @@ impl FrameSink for ApngWriter {
         }
         let ApngWriter { staged, frames, .. } = *self;
         let target = staged.target().to_path_buf();
-        let bytes = staged
-            .commit()
-            .map_err(|e| RecordError::io(&target, e))?;
+        let bytes = staged.commit().map_err(|e| RecordError::io(&target, e))?;
         Ok(Summary::written(&target, frames, None, bytes))
     }
 }

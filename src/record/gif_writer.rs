@@ -179,6 +179,11 @@ impl FrameSink for GifWriter {
         file.flush().map_err(io)?;
         drop(file);
         let bytes = staged.commit().map_err(io)?;
-        Ok(Summary::written(&target, frames_in, Some(frames_out), bytes))
+        Ok(Summary::written(
+            &target,
+            frames_in,
+            Some(frames_out),
+            bytes,
+        ))
     }
 }

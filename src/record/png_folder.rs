@@ -108,7 +108,8 @@ impl FrameSink for PngFolder {
                 let to = folder.join(&name);
                 std::fs::rename(staged.path().join(&name), &to).map_err(|e| io(&to, e))?;
             }
-            let keep: std::collections::HashSet<String> = (0..frames).map(Self::file_name).collect();
+            let keep: std::collections::HashSet<String> =
+                (0..frames).map(Self::file_name).collect();
             for entry in std::fs::read_dir(&folder).map_err(|e| io(&folder, e))? {
                 let entry = entry.map_err(|e| io(&folder, e))?;
                 let name = entry.file_name().to_string_lossy().into_owned();

@@ -285,4 +285,3 @@ mod tests {
         assert_eq!(a.caption_at(3.5), None);
     }
 }
-

@@ -45,8 +45,8 @@
 
 use super::animation::{Animation, CameraKey, Caption, Motion};
 use super::{Scene, SceneError, Start};
-use crate::model::{Design, limits};
 use crate::model::dynamics::{Keyframe, Params, Reference, State};
+use crate::model::{Design, limits};
 use serde::{Deserialize, Serialize};
 
 #[derive(Debug, Deserialize, Serialize)]
