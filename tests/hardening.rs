@@ -351,20 +351,39 @@ proptest! {
     }
 
     #[test]
-    fn dynamics_values_never_crash_or_hang(
-        key in prop::sample::select(vec!["mass", "slider_mass", "gravity", "friction", "kp", "kd"]),
+    fn scene_values_never_crash_or_hang(
+        key in prop::sample::select(vec![
+            "mass", "slider_mass", "gravity", "friction", "kp", "kd",
+            "y", "phi", "y_dot", "phi_dot", "t2", "l1_2", "duration", "sample_interval",
+        ]),
         value in prop::sample::select(vec![
-            "0.0", "-1.0", "1e-300", "1e-8", "1e-3", "1.0", "250.0", "1e6", "1e12", "1e200",
-            "1.7e308", "nan", "inf", "-inf", "true",
+            "0.0", "-1.0", "1e-300", "1e-8", "1e-3", "0.5", "1.0", "250.0", "1e6", "1e12",
+            "1e200", "1.7e308", "nan", "inf", "-inf", "true",
         ]),
     ) {
+        let v = |k: &str, default: &str| if k == key { value.to_string() } else { default.to_string() };
+        let text = format!(
+            "[dynamics]\nmass = {}\nslider_mass = {}\ngravity = {}\nfriction = {}\nkp = {}\nkd = {}\n\
+             [start]\ny = {}\nphi = {}\ny_dot = {}\nphi_dot = {}\n\
+             [[reference]]\nt = 0.0\nl1 = 0.9\nl2 = 0.5\n[[reference]]\nt = {}\nl1 = {}\nl2 = 0.6\n\
+             [simulation]\nduration = {}\nsample_interval = {}\n",
+            v("mass", "1.0"), v("slider_mass", "0.0"), v("gravity", "9.81"), v("friction", "1.0"),
+            v("kp", "400.0"), v("kd", "40.0"), v("y", "0.3"), v("phi", "0.4"), v("y_dot", "0.0"),
+            v("phi_dot", "0.0"), v("t2", "1.0"), v("l1_2", "1.0"), v("duration", "1.0"),
+            v("sample_interval", "0.01"),
+        );
         let dir = folder(&format!("prop-{key}"));
-        let path = write_file(&dir, "s.toml", &scene(&format!("[dynamics]\n{key} = {value}\n")));
+        let path = write_file(&dir, "s.toml", &text);
         let out = run(&["simulate", path.to_str().unwrap()]);
         ends_normally(&out, &format!("{key} = {value}"));
         if !out.status.success() {
             let err = stderr(&out);
-            prop_assert!(err.contains(key) || err.contains("stiff") || err.contains("diverged"), "{}", err);
+            let name = key.trim_end_matches("_2").trim_end_matches('2');
+            prop_assert!(
+                err.contains(name) || err.contains("stiff") || err.contains("diverged")
+                    || err.contains("outside R4") || err.contains("TOML") || err.contains("invalid"),
+                "{} = {}: {}", key, value, err
+            );
         }
     }
 
@@ -390,6 +409,28 @@ proptest! {
         let out = run(&args);
         ends_normally(&out, &format!("{args:?}"));
     }
+}
+
+#[test]
+fn the_window_state_keeps_inputs_in_their_ranges() {
+    // The window's number boxes and drags go through the same checks as the scene format.
+    use rprpr::app::state::AppState;
+    use rprpr::model::limits;
+    let mut state = AppState::new(common::PAPER);
+    state.set_joints(1e30, 0.5);
+    let [l1, l2] = state.joints();
+    assert!(l1 <= limits::lengths(common::PAPER.scale()).max, "{l1}");
+    assert!((l2 - 0.5).abs() < 1e-12);
+    let mut p = state.params;
+    p.gravity = 1e200;
+    assert!(
+        p.validated().is_err(),
+        "the control tab applies only validated parameters"
+    );
+    p.gravity = 9.81;
+    p.kp = 1e12;
+    let e = p.validated().unwrap_err().to_string();
+    assert!(e.contains("kp") && e.contains("valid range"), "{e}");
 }
 
 // ---- Outputs: whole or not at all ----

@@ -67,7 +67,7 @@ fn mode(which: &str, v: i64) -> Result<usize, CliError> {
     }
 }
 
-fn write(path: &PathBuf, what: &str, text: &str) -> Result<(), CliError> {
+fn write(path: &std::path::Path, what: &str, text: &str) -> Result<(), CliError> {
     crate::io::staged::write(path, text.as_bytes()).map_err(|e| {
         CliError(format!(
             "cannot write the {what} to {}: {e}; give a path in a writable folder",

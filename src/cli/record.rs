@@ -158,7 +158,7 @@ pub fn run(design: Option<Design>, a: RecordArgs) -> CliResult {
     check_output(&a.out, format)?;
     let mut scene = load_scene(a.scene.as_ref(), a.preset.as_deref())?;
     if let Some(d) = design {
-        scene.design = d;
+        scene = scene.with_design(d)?;
     }
     let s = settings(&scene, a.size, a.fps, a.panel.as_ref(), a.duration, a.theme)?;
     let mut state = scene_state(&scene, s.theme)?;

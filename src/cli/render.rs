@@ -284,7 +284,7 @@ fn run_scene_time(design: Option<Design>, a: &RenderArgs) -> CliResult {
     }
     let mut scene = load_scene(a.scene.as_ref(), a.preset.as_deref())?;
     if let Some(d) = design {
-        scene.design = d;
+        scene = scene.with_design(d)?;
     }
     let s = super::record::settings(&scene, a.size, a.fps, a.panel.as_ref(), None, a.theme)?;
     let t = match (a.time, a.frame) {
@@ -441,7 +441,7 @@ fn simulate_scene(
     }
     let mut scene = load_scene(a.scene.as_ref(), a.preset.as_deref())?;
     if let Some(d) = design {
-        scene.design = d;
+        scene = scene.with_design(d)?;
     }
     let start = scene.start_state()?;
     let dynamics = Dynamics::new(

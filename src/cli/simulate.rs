@@ -28,7 +28,7 @@ pub struct SimulateArgs {
 pub fn run(design: Option<Design>, a: SimulateArgs) -> CliResult {
     let mut scene = load_scene(a.scene.as_ref(), a.preset.as_deref())?;
     if let Some(d) = design {
-        scene.design = d;
+        scene = scene.with_design(d)?;
     }
     if let Some(t) = a.duration {
         if !(t.is_finite() && t > 0.0 && t <= crate::model::limits::TIME.max) {

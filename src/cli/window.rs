@@ -47,7 +47,7 @@ pub fn initial_state(
     if scene.is_some() || preset.is_some() {
         let mut scene = load_scene(scene, preset)?;
         if let Some(d) = design {
-            scene.design = d;
+            scene = scene.with_design(d)?;
         }
         state.open_scene(&scene)?;
     }

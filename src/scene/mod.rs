@@ -112,6 +112,25 @@ impl Scene {
         }
     }
 
+    /// The scene with another design (`--design` over a scene file), validated again as a
+    /// whole by the scene format's own checks, so that its start, keyframes and lengths are
+    /// within their ranges for the new design (README "Valid ranges").
+    pub fn with_design(&self, design: Design) -> Result<Scene, SceneError> {
+        let mut scene = self.clone();
+        scene.design = design;
+        let checked = parse(&to_toml(&scene), &scene.name).map_err(|e| match e {
+            SceneError::Value { key, message } => SceneError::Value {
+                key,
+                message: format!("{message} (with --design {design:?})"),
+            },
+            other => other,
+        })?;
+        Ok(Scene {
+            name: scene.name,
+            ..checked
+        })
+    }
+
     /// The joint lengths the scene starts at.
     pub fn start_joints(&self) -> Result<[f64; 2], SceneError> {
         let s = self.start_state()?;
