@@ -300,6 +300,19 @@ fn a_full_standard_output_is_an_error_not_a_panic() {
         .unwrap();
     let out = wait_bounded(child, "fk --batch > /dev/full");
     fails_cleanly(&out, "fk --batch > /dev/full", &["standard output"]);
+    // A failing standard error has nowhere to report to: status 1, not a panic (101).
+    let full = std::fs::File::options()
+        .write(true)
+        .open("/dev/full")
+        .unwrap();
+    let child = Command::new(bin())
+        .args(["fk", "--l1", "-1", "--l2", "0.5"])
+        .stdout(Stdio::piped())
+        .stderr(full)
+        .spawn()
+        .unwrap();
+    let out = wait_bounded(child, "fk 2> /dev/full");
+    assert_eq!(out.status.code(), Some(1));
 }
 
 // ---- fk --batch answers every line whatever its bytes ----
@@ -312,6 +325,8 @@ fn batch_answers_every_line_whatever_its_bytes() {
     input.extend_from_slice(b"{\"l1\": 1.0, \"l2\": 0.7}\r\n"); // CRLF
     input.extend_from_slice(b"\xC3\x28\n"); // invalid sequence
     input.extend_from_slice(b"{\"l1\": 1e52, \"l2\": 0.5}\n"); // out of range
+    input.extend_from_slice(&vec![b' '; 2 << 20]); // a 2 MiB line
+    input.push(b'\n');
     input.extend_from_slice(b"{\"l1\": 0.9, \"l2\": 0.5}"); // no final newline
     let out = run_with(&["fk", "--batch"], &input, &[]);
     assert_eq!(out.status.code(), Some(1), "bad lines make the status 1");
@@ -320,11 +335,16 @@ fn batch_answers_every_line_whatever_its_bytes() {
         .lines()
         .map(|l| serde_json::from_str(l).expect("each answer is JSON"))
         .collect();
-    assert_eq!(lines.len(), 6, "one answer per line: {text}");
-    for i in [0, 2, 5] {
+    assert_eq!(lines.len(), 7, "one answer per line: {text}");
+    for i in [0, 2, 6] {
         assert_eq!(lines[i]["real_count"], 4, "line {}: {}", i + 1, lines[i]);
     }
-    for (i, needle) in [(1, "UTF-8"), (3, "UTF-8"), (4, "valid range")] {
+    for (i, needle) in [
+        (1, "UTF-8"),
+        (3, "UTF-8"),
+        (4, "valid range"),
+        (5, "longer than"),
+    ] {
         let e = lines[i]["error"].as_str().expect("an error line");
         assert!(e.contains(&format!("line {}", i + 1)), "{e}");
         assert!(e.contains(needle), "{e}");
@@ -460,6 +480,22 @@ fn pngs_written_to_a_full_disk_fail() {
         let out = run(&args);
         fails_cleanly(&out, &format!("{args:?}"), &["/dev/full"]);
     }
+}
+
+#[cfg(unix)]
+#[test]
+fn a_recording_is_never_renamed_over_a_pipe_or_device() {
+    use std::os::unix::fs::FileTypeExt;
+    let dir = folder("fifo");
+    let fifo = dir.join("x.gif");
+    let c = std::ffi::CString::new(fifo.to_str().unwrap()).unwrap();
+    // SAFETY: a valid NUL-terminated path.
+    assert_eq!(unsafe { libc::mkfifo(c.as_ptr(), 0o644) }, 0);
+    let out = run(&record_args(fifo.to_str().unwrap(), "0.2"));
+    fails_cleanly(&out, "record onto a FIFO", &["x.gif", "not a regular file"]);
+    let kind = std::fs::metadata(&fifo).unwrap().file_type();
+    assert!(kind.is_fifo(), "the FIFO was replaced");
+    assert_eq!(names(&dir), vec!["x.gif"], "no temporary file is left");
 }
 
 #[test]

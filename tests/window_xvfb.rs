@@ -200,3 +200,28 @@ fn the_window_records_itself() {
         "the recording of a playing scene is still"
     );
 }
+
+#[test]
+fn a_failing_ffmpeg_in_the_window_is_reported_and_the_status_is_1() {
+    // The window records to MP4 through an ffmpeg that fails at once: it used to die of
+    // SIGPIPE (status 141, no message); now it reports ffmpeg's failure and, as the recording
+    // asked for on the command line failed, ends with status 1.
+    let dir = std::env::temp_dir().join(format!("rprpr-window-ffmpeg-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let target = dir.join("x.mp4");
+    let output = Command::new("xvfb-run")
+        .args(["-a", "-s", "-screen 0 640x480x24", "timeout", "120"])
+        .arg(bin())
+        .args(["window", "--size", "320x240", "--record"])
+        .arg(&target)
+        .args(["--record-seconds", "1"])
+        .env("RPRPR_FFMPEG", "/bin/false")
+        .output()
+        .expect("xvfb-run is installed (./scripts/test installs it)");
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert_eq!(output.status.code(), Some(1), "{stderr}");
+    assert!(stderr.contains("/bin/false"), "{stderr}");
+    assert!(!target.exists());
+    let left: Vec<_> = std::fs::read_dir(&dir).unwrap().collect();
+    assert!(left.is_empty(), "left {left:?}");
+}
