@@ -572,6 +572,34 @@ fn an_interrupted_recording_leaves_nothing() {
     }
 }
 
+#[cfg(unix)]
+#[test]
+fn an_interrupted_computation_ends_at_once() {
+    // Nothing is staged yet while the field is computed: Ctrl C ends the run at once.
+    let dir = folder("interrupt-field");
+    let target = dir.join("big.png");
+    let child = Command::new(bin())
+        .args([
+            "field",
+            "--view",
+            "0,2,0,2",
+            "--size",
+            "16000x16000",
+            "--out",
+        ])
+        .arg(&target)
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    std::thread::sleep(Duration::from_millis(500));
+    // SAFETY: signalling our own child process.
+    unsafe { libc::kill(child.id() as i32, libc::SIGINT) };
+    let out = wait_bounded(child, "interrupted field");
+    assert_eq!(out.status.code(), Some(130), "{}", stderr(&out));
+    assert!(names(&dir).is_empty(), "left {:?}", names(&dir));
+}
+
 #[test]
 fn two_recordings_to_one_path_give_one_whole_file() {
     // Two recordings of different lengths at once: the file is one of them, whole.

@@ -1,30 +1,57 @@
-//! Ctrl C (SIGINT) and SIGTERM: the first one sets a flag that long loops (recording frames,
-//! simulating, timing renders) check between units of work, so that they stop, remove their
-//! staged outputs and exit with status `128 + signal` (130 for SIGINT, 143 for SIGTERM). A
-//! second signal ends the process at once.
+//! Ctrl C (SIGINT) and SIGTERM.
+//!
+//! While nothing is staged ([`super::staged`]) a signal ends the process at once with status
+//! `128 + signal` (130 for SIGINT, 143 for SIGTERM): there is nothing to clean up. While an
+//! output is staged ([`cooperate`]) the first signal only sets a flag that long loops (the
+//! frames of a recording) check between units of work, and that makes every commit refuse, so
+//! the run stops, removes its staged files and exits with the same status. A second signal
+//! ends the process at once.
 
-use std::sync::atomic::{AtomicI32, Ordering};
+use std::sync::atomic::{AtomicI32, AtomicUsize, Ordering};
 
 /// The first signal received, or 0.
 static SIGNAL: AtomicI32 = AtomicI32::new(0);
+/// How many [`Cooperative`] guards are alive.
+static ACTIVE: AtomicUsize = AtomicUsize::new(0);
 
 #[cfg(unix)]
 extern "C" fn on_signal(signal: libc::c_int) {
-    // Only async-signal-safe work here: an atomic swap, and `_exit` on the second signal.
-    if SIGNAL.swap(signal, Ordering::SeqCst) != 0 {
-        // SAFETY: `_exit` is async-signal-safe.
-        unsafe { libc::_exit(128 + signal) };
+    // Only async-signal-safe work here: atomics, `write` and `_exit`.
+    let first = SIGNAL.swap(signal, Ordering::SeqCst) == 0;
+    if !first || ACTIVE.load(Ordering::SeqCst) == 0 {
+        let message = b"rprpr: interrupted\n";
+        // SAFETY: `write` and `_exit` are async-signal-safe; the buffer is valid.
+        unsafe {
+            libc::write(2, message.as_ptr().cast(), message.len());
+            libc::_exit(128 + signal);
+        }
     }
 }
 
 /// Installs the handler for SIGINT and SIGTERM (call once, early in `main`).
 pub fn install() {
     #[cfg(unix)]
-    // SAFETY: the handler only touches an atomic and calls the async-signal-safe `_exit`.
+    // SAFETY: the handler only touches atomics and calls async-signal-safe functions.
     unsafe {
         let handler = on_signal as extern "C" fn(libc::c_int) as libc::sighandler_t;
         libc::signal(libc::SIGINT, handler);
         libc::signal(libc::SIGTERM, handler);
+    }
+}
+
+/// While alive, a signal is noticed ([`requested`]) instead of ending the process at once.
+#[derive(Debug)]
+pub struct Cooperative(());
+
+/// Makes signals cooperative until the guard is dropped (see the module).
+pub fn cooperate() -> Cooperative {
+    ACTIVE.fetch_add(1, Ordering::SeqCst);
+    Cooperative(())
+}
+
+impl Drop for Cooperative {
+    fn drop(&mut self) {
+        ACTIVE.fetch_sub(1, Ordering::SeqCst);
     }
 }
 

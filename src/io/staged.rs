@@ -16,6 +16,8 @@ pub struct Staged {
     temp: PathBuf,
     target: PathBuf,
     committed: bool,
+    /// While staged, SIGINT and SIGTERM let the run clean up (see `interrupt`).
+    _cooperative: super::interrupt::Cooperative,
 }
 
 impl Staged {
@@ -40,6 +42,7 @@ impl Staged {
             temp,
             target: target.to_path_buf(),
             committed: false,
+            _cooperative: super::interrupt::cooperate(),
         }
     }
 
@@ -77,8 +80,12 @@ impl Staged {
     }
 
     /// Flushes the temporary file to disk and renames it onto the target; returns its size in
-    /// bytes. An empty file is refused (no writer of rprpr's produces one on success).
+    /// bytes. An empty file is refused (no writer of rprpr's produces one on success), and so
+    /// is any commit after SIGINT or SIGTERM: an interrupted run leaves nothing behind.
     pub fn commit(mut self) -> io::Result<u64> {
+        if super::interrupt::requested() {
+            return Err(io::Error::new(io::ErrorKind::Interrupted, "interrupted"));
+        }
         let file = File::open(&self.temp)?;
         file.sync_all()?;
         let bytes = file.metadata()?.len();

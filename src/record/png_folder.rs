@@ -99,6 +99,9 @@ impl FrameSink for PngFolder {
             ..
         } = *self;
         let io = |path: &Path, e: std::io::Error| RecordError::io(path, e);
+        if crate::io::interrupt::requested() {
+            return Err(RecordError::Encode("interrupted".into()));
+        }
         if !folder.exists() {
             std::fs::rename(staged.path(), &folder).map_err(|e| io(&folder, e))?;
             staged.into_path();
