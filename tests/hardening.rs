@@ -810,3 +810,27 @@ fn answers_at_the_edge_of_the_length_range_are_right() {
         }
     }
 }
+
+#[test]
+fn the_window_says_when_its_simulation_cannot_go_on() {
+    use rprpr::app::state::AppState;
+    use rprpr::model::Design;
+    use rprpr::model::dynamics::Params;
+    let design = Design::new(0.004, -0.002, 0.006, 0.005).unwrap();
+    let mut state = AppState::new(design);
+    state.params = Params {
+        mass: 0.001,
+        kp: 1e6,
+        kd: 1e4,
+        ..Params::default()
+    }
+    .validated()
+    .expect("every value is within its range");
+    state.run();
+    state.advance_to(0.5);
+    let failure = state.dynamics_failure().expect("the integrator gave up");
+    assert!(failure.contains("too stiff"), "{failure}");
+    assert!(!state.is_running());
+    let shown = state.recording.message.clone().unwrap_or_default();
+    assert!(shown.contains("the simulation stopped"), "{shown}");
+}

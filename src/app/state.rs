@@ -800,9 +800,13 @@ impl AppState {
             if sim.samples.len() > MAX_SAMPLES {
                 sim.samples.drain(..MAX_SAMPLES / 10);
             }
-            if sim.integrator.failure().is_some() {
-                // Stiff or diverged: the motion stops where it was (`dynamics_failure`).
+            if let Some(e) = sim.integrator.failure()
+                && self.running
+            {
+                // Stiff or diverged: the motion stops where it was, and the status line of the
+                // controls says why (`dynamics_failure`).
                 self.running = false;
+                self.recording.message = Some(format!("the simulation stopped: {e}"));
             }
             let mut shown = sim.integrator.clone();
             shown.advance_to(t);
