@@ -3,7 +3,6 @@
 //! tests share the same code.
 
 use super::state::AppState;
-use std::io::Write;
 use std::path::{Path, PathBuf};
 
 /// `rprpr-scene-N.toml` in the current directory, for the first N not taken.
@@ -14,14 +13,13 @@ pub fn default_save_path() -> PathBuf {
         .unwrap_or_else(|| PathBuf::from("rprpr-scene.toml"))
 }
 
-/// Writes the state as a scene to `path` (complete or not at all: a temporary file beside it
-/// is renamed into place). Returns the line the window shows.
+/// Writes the state as a scene to `path` (complete or not at all: [`crate::io::staged`]). Returns the line the window shows.
 pub fn save(state: &AppState, path: &Path) -> Result<String, String> {
     let scene = state
         .to_scene()
         .map_err(|e| format!("cannot save the scene: {e}"))?;
     let text = crate::scene::to_toml(&scene);
-    write_atomically(path, text.as_bytes())
+    crate::io::staged::write(path, text.as_bytes())
         .map_err(|e| format!("cannot save the scene to {}: {e}", path.display()))?;
     Ok(format!("scene saved to {}", path.display()))
 }
@@ -61,28 +59,4 @@ pub fn scene_files_in(dir: &Path, limit: usize) -> Vec<PathBuf> {
     files.sort();
     files.truncate(limit);
     files
-}
-
-/// Writes `bytes` to a temporary file beside `path`, flushes it to disk and renames it over
-/// `path`, so that `path` never holds half a file.
-fn write_atomically(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
-    let dir = match path.parent() {
-        Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
-        _ => PathBuf::from("."),
-    };
-    let name = path
-        .file_name()
-        .map(|n| n.to_string_lossy().into_owned())
-        .unwrap_or_else(|| "scene.toml".into());
-    let temp = dir.join(format!(".{name}.{}.tmp", std::process::id()));
-    let result = (|| {
-        let mut file = std::fs::File::create(&temp)?;
-        file.write_all(bytes)?;
-        file.sync_all()?;
-        std::fs::rename(&temp, path)
-    })();
-    if result.is_err() {
-        let _ = std::fs::remove_file(&temp);
-    }
-    result
 }

@@ -12,6 +12,7 @@ use super::ui::WindowRequest;
 use crate::render::{BackendPreference, GpuContext, Layout, Renderer};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
+use image::ImageEncoder;
 use std::time::{Duration, Instant};
 use winit::application::ApplicationHandler;
 use winit::event::{ElementState, MouseButton, MouseScrollDelta, WindowEvent};
@@ -29,6 +30,9 @@ pub enum WindowError {
     /// The GPU could not be set up for the window.
     #[error("cannot draw into the window: {0}")]
     Graphics(String),
+    /// The recording asked for with `--record` failed (the window ran, the file is missing).
+    #[error("the recording asked for with --record failed: {0}")]
+    Recording(String),
 }
 
 /// Everything that exists only while the window does.
@@ -92,6 +96,8 @@ struct WindowApp {
     record_pending: bool,
     /// Screenshots being written (F12).
     screenshots: Vec<std::thread::JoinHandle<Result<String, String>>>,
+    /// The first recording failure while a `--record` was asked for: the exit status is 1.
+    record_failure: Option<String>,
 }
 
 /// Opens the window on `state` and runs until it is closed.
@@ -133,13 +139,15 @@ pub fn run(
         record_request: record,
         quit_when_saved: false,
         screenshots: Vec::new(),
+        record_failure: None,
     };
     event_loop
         .run_app(&mut app)
         .map_err(|e| WindowError::Graphics(e.to_string()))?;
-    match app.error.take() {
-        Some(e) => Err(e),
-        None => Ok(()),
+    match (app.error.take(), app.record_failure.take()) {
+        (Some(e), _) => Err(e),
+        (None, Some(failure)) => Err(WindowError::Recording(failure)),
+        (None, None) => Ok(()),
     }
 }
 
@@ -284,6 +292,11 @@ impl WindowApp {
 
     /// Shows an outcome in the controls and on the terminal.
     fn report(&mut self, outcome: Result<String, String>) {
+        if let Err(l) = &outcome
+            && self.record_request.is_some()
+        {
+            self.record_failure.get_or_insert_with(|| l.clone());
+        }
         let line = match outcome {
             Ok(l) | Err(l) => l,
         };
@@ -558,7 +571,12 @@ fn save_screenshot(
             .map(|n| PathBuf::from(format!("rprpr-screenshot-{n}.png")))
             .find(|p| !p.exists())
             .unwrap_or_else(|| PathBuf::from("rprpr-screenshot.png"));
-        image::save_buffer(&path, &pixels, w, h, image::ExtendedColorType::Rgba8)
+        let mut png = Vec::new();
+        image::codecs::png::PngEncoder::new(&mut png)
+            .write_image(&pixels, w, h, image::ExtendedColorType::Rgba8)
+            .map_err(|e| format!("cannot encode the screenshot: {e}"))?;
+        // Whole or not at all, as every output of rprpr.
+        crate::io::staged::write(&path, &png)
             .map_err(|e| format!("cannot write the screenshot {}: {e}", path.display()))?;
         Ok(format!("screenshot saved to {}", path.display()))
     })

@@ -127,7 +127,7 @@ pub(crate) fn scene_state(scene: &Scene, theme: Theme) -> Result<AppState, CliEr
 }
 
 /// Fails before any rendering if the output cannot be written where asked.
-fn check_output(path: &Path, format: Format) -> Result<(), CliError> {
+pub(crate) fn check_output(path: &Path, format: Format) -> Result<(), CliError> {
     if format != Format::PngFolder {
         return super::render::check_output_path(path);
     }
@@ -158,13 +158,13 @@ pub fn run(design: Option<Design>, a: RecordArgs) -> CliResult {
     check_output(&a.out, format)?;
     let mut scene = load_scene(a.scene.as_ref(), a.preset.as_deref())?;
     if let Some(d) = design {
-        scene.design = d;
+        scene = scene.with_design(d)?;
     }
     let s = settings(&scene, a.size, a.fps, a.panel.as_ref(), a.duration, a.theme)?;
     let mut state = scene_state(&scene, s.theme)?;
     let mut renderer = AppRenderer::new(BackendPreference::from_env().unwrap_or_default())?;
     if a.verbose {
-        eprintln!("adapter: {}", renderer.offscreen.gpu.describe());
+        crate::errln!("adapter: {}", renderer.offscreen.gpu.describe());
     }
     super::render::check_device_size(&renderer.offscreen.gpu, s.width, s.height)?;
     let frames = record::frame_count(s.duration, s.fps);
@@ -175,14 +175,26 @@ pub fn run(design: Option<Design>, a: RecordArgs) -> CliResult {
     let mut render_seconds = 0.0;
 
     // Frames are encoded on a second thread while the next ones render.
-    let (sender, receiver) = std::sync::mpsc::sync_channel::<Vec<u8>>(2);
+    // `None` says that every frame was sent: only then is the file completed. Without it (an
+    // error, an interruption) the sink is dropped and its staged file removed.
+    let (sender, receiver) = std::sync::mpsc::sync_channel::<Option<Vec<u8>>>(2);
     let (result, encode_seconds) = std::thread::scope(|scope| {
         let encoder = scope.spawn(move || {
             let mut seconds = 0.0;
-            for frame in receiver {
+            let mut complete = false;
+            for message in receiver {
+                let Some(frame) = message else {
+                    complete = true;
+                    break;
+                };
                 let t = Instant::now();
                 sink.push(&frame)?;
                 seconds += t.elapsed().as_secs_f64();
+            }
+            if !complete {
+                return Err(record::RecordError::Encode(
+                    "the recording was abandoned".into(),
+                ));
             }
             let t = Instant::now();
             let summary = sink.finish()?;
@@ -191,8 +203,16 @@ pub fn run(design: Option<Design>, a: RecordArgs) -> CliResult {
         });
         let mut render_error = None;
         for k in 0..frames {
+            if crate::io::interrupt::requested() {
+                render_error = Some(CliError("interrupted".into()));
+                break;
+            }
             let t = Instant::now();
             state.advance_to(record::frame_time(k, s.fps));
+            if let Some(e) = state.dynamics_failure() {
+                render_error = Some(CliError(format!("the scene's dynamics stopped: {e}")));
+                break;
+            }
             let mut pixels = Vec::new();
             if let Err(e) =
                 renderer.render_choice_into(&mut state, &s.choice, s.width, s.height, &mut pixels)
@@ -201,10 +221,16 @@ pub fn run(design: Option<Design>, a: RecordArgs) -> CliResult {
                 break;
             }
             render_seconds += t.elapsed().as_secs_f64();
-            if sender.send(pixels).is_err() {
+            if sender.send(Some(pixels)).is_err() {
                 break; // the encoder stopped: its error is reported below
             }
             bar.inc(1);
+        }
+        if render_error.is_none() && crate::io::interrupt::requested() {
+            render_error = Some(CliError("interrupted".into()));
+        }
+        if render_error.is_none() {
+            let _ = sender.send(None);
         }
         drop(sender);
         let encoded = encoder
@@ -242,7 +268,7 @@ pub fn run(design: Option<Design>, a: RecordArgs) -> CliResult {
             .filter(|&n| n != summary.frames)
             .map(|n| format!(" ({n} stored; unchanged frames merged)"))
             .unwrap_or_default();
-        println!(
+        crate::outln!(
             "wrote {} ({}): {} frames{stored}, {}x{} at {} fps, {:.2} s, {:.1} KiB in {:.1} s ({:.1} ms/frame rendering, {:.1} ms/frame encoding)",
             summary.path.display(),
             format.name(),

@@ -48,7 +48,7 @@ pub fn initial_state(
     if scene.is_some() || preset.is_some() {
         let mut scene = load_scene(scene, preset)?;
         if let Some(d) = design {
-            scene.design = d;
+            scene = scene.with_design(d)?;
         }
         state.open_scene(&scene)?;
         // Ctrl S saves back to the file the window was opened with, as an editor does.
@@ -71,7 +71,8 @@ pub fn run(design: Option<Design>, a: WindowArgs) -> CliResult {
         None => None,
         Some(path) => {
             // Say now, not after the window opened, if the file cannot be made.
-            crate::record::Format::for_path(&path)?;
+            let format = crate::record::Format::for_path(&path)?;
+            super::record::check_output(&path, format)?;
             if let Some(s) = a.record_seconds
                 && !(s.is_finite() && s > 0.0 && s <= 3600.0)
             {
