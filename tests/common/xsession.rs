@@ -283,17 +283,15 @@ impl XSession {
     pub fn drag(&self, window: &AppWindow, from: [f32; 2], path: &[[f32; 2]], pause_ms: u32) {
         let mut args: Vec<String> = Vec::new();
         let move_to = |args: &mut Vec<String>, p: [f32; 2]| {
-            args.extend(
-                [
-                    "mousemove".to_string(),
-                    "--window".into(),
-                    window.id.clone(),
-                    format!("{}", p[0].round()),
-                    format!("{}", p[1].round()),
-                    "sleep".into(),
-                    format!("{}", f64::from(pause_ms) / 1000.0),
-                ],
-            );
+            args.extend([
+                "mousemove".to_string(),
+                "--window".into(),
+                window.id.clone(),
+                format!("{}", p[0].round()),
+                format!("{}", p[1].round()),
+                "sleep".into(),
+                format!("{}", f64::from(pause_ms) / 1000.0),
+            ]);
         };
         move_to(&mut args, from);
         args.extend(["mousedown".to_string(), "1".into()]);
