@@ -3,6 +3,7 @@
 //! `egui::Context`, so the window and the offscreen renderer draw the same controls.
 
 use super::state::{AppState, Tab};
+use crate::model::limits::{self, Range};
 use crate::model::{Design, singular};
 use crate::render::{Rect, Theme};
 use crate::scene::presets::{PRESETS, preset};
@@ -715,25 +716,39 @@ fn control_tab(ui: &mut egui::Ui, state: &mut AppState) {
         .num_columns(2)
         .spacing([12.0, 6.0])
         .show(ui, |ui| {
+            // Each box edits within the valid range of its input (the same ranges as the
+            // scene files', README "Valid ranges"), and says it on hover.
             let mut row =
-                |ui: &mut egui::Ui, label: &str, value: &mut f64, speed: f64, suffix: &str| {
+                |ui: &mut egui::Ui, label: &str, value: &mut f64, speed: f64, r: Range| {
                     ui.label(label);
                     changed |= ui
                         .add(
                             egui::DragValue::new(value)
                                 .speed(speed)
-                                .range(0.0..=1e5)
+                                .range(r.min..=r.max)
                                 .clamp_existing_to_range(false)
-                                .suffix(suffix),
+                                .suffix(format!(" {}", r.unit)),
                         )
+                        .on_hover_text(format!(
+                            "{} to {} {}",
+                            limits::show(r.min),
+                            limits::show(r.max),
+                            r.unit
+                        ))
                         .changed();
                     ui.end_row();
                 };
-            row(ui, "mass", &mut p.mass, 0.01, " kg");
-            row(ui, "slider mass", &mut p.slider_mass, 0.01, " kg");
-            row(ui, "friction", &mut p.friction, 0.05, " N s/m");
-            row(ui, "kp", &mut p.kp, 5.0, " N/m");
-            row(ui, "kd", &mut p.kd, 0.5, " N s/m");
+            row(ui, "mass", &mut p.mass, 0.01, limits::MASS);
+            row(
+                ui,
+                "slider mass",
+                &mut p.slider_mass,
+                0.01,
+                limits::SLIDER_MASS,
+            );
+            row(ui, "friction", &mut p.friction, 0.05, limits::FRICTION);
+            row(ui, "kp", &mut p.kp, 5.0, limits::KP);
+            row(ui, "kd", &mut p.kd, 0.5, limits::KD);
             ui.label("gravity");
             changed |= ui.checkbox(&mut gravity_on, "9.81 m/s²").changed();
             ui.end_row();
@@ -747,6 +762,7 @@ fn control_tab(ui: &mut egui::Ui, state: &mut AppState) {
         }
     }
     let [r1, r2] = state.reference();
+    let lengths = limits::lengths(state.design().scale());
     ui.horizontal(|ui| {
         ui.label("reference");
         let (mut a, mut b) = (r1, r2);
@@ -754,7 +770,7 @@ fn control_tab(ui: &mut egui::Ui, state: &mut AppState) {
             .add(
                 egui::DragValue::new(&mut a)
                     .speed(0.002)
-                    .range(0.0..=10.0)
+                    .range(lengths.min..=lengths.max)
                     .clamp_existing_to_range(false)
                     .suffix(" m"),
             )
@@ -763,7 +779,7 @@ fn control_tab(ui: &mut egui::Ui, state: &mut AppState) {
             .add(
                 egui::DragValue::new(&mut b)
                     .speed(0.002)
-                    .range(0.0..=10.0)
+                    .range(lengths.min..=lengths.max)
                     .clamp_existing_to_range(false)
                     .suffix(" m"),
             )
