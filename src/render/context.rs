@@ -118,7 +118,12 @@ impl GpuContext {
                 // offers (e.g. the largest texture), and GL would fail wgpu's default limits.
                 required_limits: adapter.limits(),
                 experimental_features: wgpu::ExperimentalFeatures::disabled(),
-                memory_hints: wgpu::MemoryHints::Performance,
+                // Few, large resources (the views' field caches, sized by the window): with
+                // wgpu's "performance" hint the allocator keeps blocks of 128 MB and more for
+                // good, so one frame of a huge window left ~70-110 MB resident for the rest of
+                // the session. With this hint large textures get memory of their own, given
+                // back when they are dropped.
+                memory_hints: wgpu::MemoryHints::MemoryUsage,
                 trace: wgpu::Trace::Off,
             })
             .await?;
