@@ -127,9 +127,10 @@ fn dragging_the_joint_point_moves_the_joints() {
     close_cleanly(window);
 }
 
-/// Drags the joint point around the preset's own loop by hand and returns the saved scene and
-/// the state the test expects (the same pixels replayed on an `AppState`).
-fn drag_preset_loop(name: &str) -> (Scene, AppState, [f64; 2]) {
+/// Drags the joint point around the preset's own loop by hand, checks that the window shows
+/// the solution the tracker gives for the same pixels (replayed on an `AppState`), and returns
+/// the shown pose `(y, phi)` at the start and at the end.
+fn drag_preset_loop(name: &str) -> ([f64; 2], [f64; 2]) {
     let x = XSession::start(name, 1600, 900);
     let window = open_preset(&x, name);
     let mut expected = opened(name);
@@ -138,7 +139,7 @@ fn drag_preset_loop(name: &str) -> (Scene, AppState, [f64; 2]) {
     let vertices = scene.path();
     let pixels = pixel_loop(&m, &vertices);
     let start = expected.solutions()[expected.selected()];
-    let start_pose = [start.y.re, start.phi.re];
+    let at_start = [start.y.re, start.phi.re];
     for &p in &pixels {
         let [l1, l2] = picking::to_data(&m, p);
         expected.drag_joints(l1, l2);
@@ -146,12 +147,6 @@ fn drag_preset_loop(name: &str) -> (Scene, AppState, [f64; 2]) {
     x.drag(&window, pixels[0], &pixels[1..], 8);
     let saved = x.save_scene(&window);
     close_cleanly(window);
-    (saved, expected, start_pose)
-}
-
-#[test]
-fn a_hand_drawn_loop_around_lambda_pi_swaps_the_assembly_mode() {
-    let (saved, expected, start) = drag_preset_loop("encircle-lambda-pi");
     let shown = expected.solutions()[expected.selected()];
     let got = start_pose(&saved);
     assert!(
@@ -159,6 +154,12 @@ fn a_hand_drawn_loop_around_lambda_pi_swaps_the_assembly_mode() {
         "the window shows (y, phi) = {got:?}; the tracker says {:?}",
         [shown.y.re, shown.phi.re]
     );
+    (at_start, got)
+}
+
+#[test]
+fn a_hand_drawn_loop_around_lambda_pi_swaps_the_assembly_mode() {
+    let (start, got) = drag_preset_loop("encircle-lambda-pi");
     assert!(
         (got[1] - start[1]).abs() > 0.05,
         "back at the start the mode is the same ({start:?} -> {got:?}): loop u must swap it"
@@ -167,14 +168,7 @@ fn a_hand_drawn_loop_around_lambda_pi_swaps_the_assembly_mode() {
 
 #[test]
 fn a_hand_drawn_loop_beside_lambda_pi_keeps_the_assembly_mode() {
-    let (saved, expected, start) = drag_preset_loop("beside-lambda-pi");
-    let shown = expected.solutions()[expected.selected()];
-    let got = start_pose(&saved);
-    assert!(
-        (got[0] - shown.y.re).abs() < 1e-6 && (got[1] - shown.phi.re).abs() < 1e-6,
-        "the window shows (y, phi) = {got:?}; the tracker says {:?}",
-        [shown.y.re, shown.phi.re]
-    );
+    let (start, got) = drag_preset_loop("beside-lambda-pi");
     // Back at (within a pixel of) the start, in the same mode: the same pose but for the
     // pixel the joint point was pressed at.
     assert!(

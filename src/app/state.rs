@@ -734,15 +734,9 @@ impl AppState {
         } else {
             (None, nearest_fresh(&shown))
         };
-        let reference = match &self.scene_reference {
-            Some(r) if !r.keyframes().is_empty() => r.clone(),
-            _ => Reference::new(vec![Keyframe {
-                t: 0.0,
-                l1: self.reference[0],
-                l2: self.reference[1],
-            }])
-            .map_err(|e| format!("the PD reference cannot be saved: {e}"))?,
-        };
+        let reference = self
+            .dynamics_reference()
+            .map_err(|e| format!("the PD reference cannot be saved: {e}"))?;
         let mut animation = self
             .animation
             .clone()
@@ -916,6 +910,19 @@ impl AppState {
         self.touch();
     }
 
+    /// What the PD controller follows: the loaded scene's reference path, or the reference
+    /// point set by a click (as one keyframe).
+    fn dynamics_reference(&self) -> Result<Reference, crate::model::dynamics::ReferenceError> {
+        match &self.scene_reference {
+            Some(r) if !r.keyframes().is_empty() => Ok(r.clone()),
+            _ => Reference::new(vec![Keyframe {
+                t: 0.0,
+                l1: self.reference[0],
+                l2: self.reference[1],
+            }]),
+        }
+    }
+
     fn start_simulation(&mut self) -> bool {
         let s = self.solutions()[self.selected];
         if !s.real {
@@ -927,15 +934,7 @@ impl AppState {
             y_dot: 0.0,
             phi_dot: 0.0,
         };
-        let reference = match &self.scene_reference {
-            Some(r) if !r.keyframes().is_empty() => r.clone(),
-            _ => Reference::new(vec![Keyframe {
-                t: 0.0,
-                l1: self.reference[0],
-                l2: self.reference[1],
-            }])
-            .unwrap_or_default(),
-        };
+        let reference = self.dynamics_reference().unwrap_or_default();
         let dynamics = Dynamics::new(self.design, self.params, reference, &start);
         let integrator = Integrator::new(dynamics, start);
         let first = integrator.sample();
