@@ -537,3 +537,54 @@ fn f12_writes_a_screenshot_of_the_window() {
         "the screenshot is nearly uniform"
     );
 }
+
+#[test]
+fn the_window_honours_the_display_scale_factor() {
+    // A display set to 200 % (winit's scale factor 2, here from WINIT_X11_SCALE_FACTOR as a
+    // desktop's Xft.dpi would give it): text and lines twice as large, exactly as
+    // `render --scale-factor 2` draws the same window.
+    let x = XSession::start("scale", 1920, 1080);
+    let window = x.open_with_env(
+        &["--preset", "encircle-lambda-pi", "--size", "1920x1080"],
+        &[("WINIT_X11_SCALE_FACTOR", "2")],
+    );
+    let shot = x.window_pixels(1920, 1080);
+    close_cleanly(window);
+    let reference = x.dir.join("reference.png");
+    let status = std::process::Command::new(bin())
+        .args(["render", "--panel", "all", "--preset", "encircle-lambda-pi"])
+        .args(["--size", "1920x1080", "--scale-factor", "2", "--out"])
+        .arg(&reference)
+        .status()
+        .unwrap();
+    assert!(status.success());
+    let reference = image::open(&reference).unwrap().to_rgb8();
+    let differing = shot
+        .pixels()
+        .zip(reference.pixels())
+        .filter(|(p, q)| p.0.iter().zip(q.0.iter()).any(|(a, b)| a.abs_diff(*b) > 8))
+        .count();
+    assert!(
+        differing < (1920 * 1080 / 200) as usize,
+        "{differing} pixels differ between the window at 200 % and render --scale-factor 2"
+    );
+    // And that is not the 100 % picture.
+    let plain = x.dir.join("plain.png");
+    let status = std::process::Command::new(bin())
+        .args(["render", "--panel", "all", "--preset", "encircle-lambda-pi"])
+        .args(["--size", "1920x1080", "--out"])
+        .arg(&plain)
+        .status()
+        .unwrap();
+    assert!(status.success());
+    let plain = image::open(&plain).unwrap().to_rgb8();
+    let differing = shot
+        .pixels()
+        .zip(plain.pixels())
+        .filter(|(p, q)| p.0.iter().zip(q.0.iter()).any(|(a, b)| a.abs_diff(*b) > 8))
+        .count();
+    assert!(
+        differing > (1920 * 1080 / 20) as usize,
+        "the window at 200 % looks like the 100 % picture"
+    );
+}

@@ -23,6 +23,9 @@ pub struct AppRenderer {
     pub offscreen: OffscreenRenderer,
     egui_layer: EguiLayer,
     ctx: egui::Context,
+    /// The display scale factor the whole frame is drawn for (1 by default; 2 draws what a
+    /// window on a 200 % display shows: text and lines twice as large).
+    pub scale_factor: f32,
 }
 
 impl AppRenderer {
@@ -34,13 +37,14 @@ impl AppRenderer {
             offscreen,
             egui_layer,
             ctx: egui::Context::default(),
+            scale_factor: 1.0,
         })
     }
 
     /// The layout of the full frame for `state` at this size, without panels that have no
     /// view yet.
     pub fn layout(&self, state: &AppState, width: u32, height: u32) -> Layout {
-        let mut layout = frame::layout(state, width, height);
+        let mut layout = frame::layout_scaled(state, width, height, self.scale_factor);
         let renderer = &self.offscreen.renderer;
         layout
             .panels
@@ -61,7 +65,13 @@ impl AppRenderer {
         // egui lays a frame out from what it measured in the previous one: two passes settle.
         let mut output = None;
         for _ in 0..2 {
-            let (o, _) = frame::run_ui(&self.ctx, state, &layout, egui::RawInput::default(), 1.0);
+            let (o, _) = frame::run_ui(
+                &self.ctx,
+                state,
+                &layout,
+                egui::RawInput::default(),
+                self.scale_factor,
+            );
             self.egui_layer
                 .update_textures(&self.offscreen.gpu, &o.textures_delta);
             if let Some(previous) = output.replace(o) {

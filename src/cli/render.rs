@@ -73,6 +73,10 @@ pub struct RenderArgs {
     /// A line of text at the top right of the picture.
     #[arg(long)]
     caption: Option<String>,
+    /// With --panel all: draw the window as a display with this scale factor shows it (2: a
+    /// display set to 200 %, text and lines twice as large), 0.5 to 4.
+    #[arg(long, value_name = "F")]
+    scale_factor: Option<f32>,
     /// Also render this many frames after warm-up and report the median frame time (fields
     /// cached, as while the joint point moves), the median with the fields redrawn every frame
     /// (as while the design changes), and the median of a clear-only frame of the same size.
@@ -137,6 +141,18 @@ const WARM_UP: usize = 3;
 /// `rprpr render`.
 pub fn run(design: Option<Design>, a: RenderArgs) -> CliResult {
     check_output_path(&a.out)?;
+    if let Some(f) = a.scale_factor {
+        if !(0.5..=4.0).contains(&f) {
+            return Err(CliError(format!(
+                "--scale-factor {f} is outside its valid range 0.5 to 4 (2 draws what a 200 % display shows)"
+            )));
+        }
+        if a.panel() != PanelArg::All || a.bare || a.time.is_some() || a.frame.is_some() {
+            return Err(CliError(
+                "--scale-factor applies to the whole window (--panel all, without --bare, --time or --frame)".into(),
+            ));
+        }
+    }
     if let Some(n) = a.frames
         && !(1..=limits::MAX_FRAMES).contains(&n)
     {
@@ -517,6 +533,9 @@ fn run_full_frame(design: Option<Design>, a: &RenderArgs) -> CliResult {
     let (width, height) = a.size();
     let mut r =
         crate::app::offscreen::AppRenderer::new(BackendPreference::from_env().unwrap_or_default())?;
+    if let Some(f) = a.scale_factor {
+        r.scale_factor = f;
+    }
     if a.verbose {
         crate::errln!("adapter: {}", r.offscreen.gpu.describe());
     }
