@@ -77,12 +77,59 @@ fn write(path: &std::path::Path, what: &str, text: &str) -> Result<(), CliError>
     Ok(())
 }
 
-/// What to try instead, for a refusal.
-fn hint(e: &PlanError) -> &'static str {
+/// The warning for a loop smaller than the window shows.
+fn tiny_warning(l: &plan::LoopPlan) -> Option<String> {
+    l.too_small_to_see().then(|| {
+        format!(
+            "the circle's radius {:.1e} m is under one pixel of a 1080-pixel joint view ({:.1e} m): the loop is verified but invisible in the window; R4 around {} allows no circle wider than {:.1e} m",
+            l.radius,
+            l.visible_radius,
+            plan::point_name(l.point.kind),
+            l.largest_radius
+        )
+    })
+}
+
+fn via_name(via: Via) -> &'static str {
+    match via {
+        Via::Encircle => "encircle",
+        Via::Cross => "cross",
+        Via::Any => "any",
+    }
+}
+
+/// What a refusal tried, for `--json`: one entry per method, with its search's size.
+fn tried(e: &PlanError) -> serde_json::Value {
     match e {
-        PlanError::NoEnclosable { .. } | PlanError::WrongPair { .. } => " — try `--via cross`",
-        PlanError::NoCrossing { .. } => " — try another start point, or `--via encircle`",
-        _ => "",
+        PlanError::Neither { encircle, cross } => {
+            let mut v = tried(encircle).as_array().cloned().unwrap_or_default();
+            v.extend(tried(cross).as_array().cloned().unwrap_or_default());
+            serde_json::Value::Array(v)
+        }
+        PlanError::NoCrossing {
+            candidates,
+            grid,
+            refined,
+            reached,
+            unsettled,
+            ..
+        } => json!([{"via": "cross", "candidates": candidates, "grid": grid, "refined": refined,
+                     "reached": reached, "unsettled": unsettled, "reason": e.to_string()}]),
+        PlanError::TooThin {
+            point,
+            circles,
+            largest,
+            smallest,
+            ..
+        } => json!([{
+            "via": "encircle", "point": point, "circles": circles,
+            "largest_radius": largest, "smallest_radius": smallest, "reason": e.to_string()}]),
+        PlanError::NoEnclosable { .. }
+        | PlanError::WrongPair { .. }
+        | PlanError::LoopFailed { .. } => {
+            json!([{"via": "encircle", "reason": e.to_string()}])
+        }
+        _ => json!([]),
     }
 }
 
@@ -98,8 +145,32 @@ pub fn run(design: &Design, a: PlanArgs) -> CliResult {
     crate::model::fk::check_lengths(design, a.l1, a.l2)?;
     let start = [a.l1, a.l2];
     let began = std::time::Instant::now();
-    let planned = plan::plan(design, start, from, to, a.via.into())
-        .map_err(|e| CliError(format!("{e}{}", hint(&e))))?;
+    let via: Via = a.via.into();
+    let planned = match plan::plan(design, start, from, to, via) {
+        Ok(p) => p,
+        Err(e) => {
+            // Advice only when it has been planned and verified (see `plan::checked_hint`).
+            let hint = plan::checked_hint(design, start, from, to, via, &e);
+            let message = match &hint {
+                Some(h) => format!("{e} — {h}"),
+                None => e.to_string(),
+            };
+            if a.json {
+                json::print(&json!({
+                    "planned": false,
+                    "design": json::design(design),
+                    "start": start,
+                    "from": from,
+                    "to": to,
+                    "via": via_name(via),
+                    "reason": e.to_string(),
+                    "tried": tried(&e),
+                    "hint": hint,
+                }));
+            }
+            return Err(CliError(message));
+        }
+    };
     let elapsed = began.elapsed().as_secs_f64() * 1e3;
     if let Some(path) = &a.out {
         write(path, "scene", &crate::scene::to_toml(&planned.scene))?;
@@ -128,10 +199,12 @@ pub fn run(design: &Design, a: PlanArgs) -> CliResult {
                 "largest_radius": l.largest_radius,
                 "approach": l.approach,
                 "path_vertices": l.path.len(),
-                "permutation": l.permutation,
+                "permutation": l.permutation.map(|p| p + 1),
                 "swapped": l.swapped,
                 "forced_steps": l.forced_steps,
                 "steps": l.steps,
+                "visible_radius": l.visible_radius,
+                "warning": tiny_warning(l),
             }),
             Method::Cross(c) => json!({
                 "kind": "cross",
@@ -151,6 +224,8 @@ pub fn run(design: &Design, a: PlanArgs) -> CliResult {
             }),
         };
         json::print(&json!({
+            "planned": true,
+            "numbering": "1-based: modes, solutions and permutation entries count from 1",
             "design": json::design(design),
             "start": start,
             "from": from,
@@ -198,6 +273,9 @@ pub fn run(design: &Design, a: PlanArgs) -> CliResult {
                 l.steps,
                 l.forced_steps
             );
+            if let Some(w) = tiny_warning(l) {
+                crate::outln!("warning: {w}");
+            }
         }
         Method::Cross(c) => {
             crate::outln!(

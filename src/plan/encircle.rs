@@ -16,6 +16,9 @@ pub struct LoopPlan {
     pub radius: f64,
     /// Largest radius found with every dense sample real (the circle uses a safety factor).
     pub largest_radius: f64,
+    /// The smallest radius the window shows ([`visible_radius`]); a smaller loop is returned
+    /// verified but with a warning.
+    pub visible_radius: f64,
     /// The closed joint polyline: start, approach, the circle once, back the same way, start.
     pub path: Vec<[f64; 2]>,
     /// Vertices of the approach from the start to the circle (start and circle point included).
@@ -40,6 +43,23 @@ pub fn point_name(kind: QuadrupleKind) -> &'static str {
     }
 }
 
+/// Pixels across the joint view of a 1080p window (its height, the joint view at most that).
+pub const VIEW_PIXELS: f64 = 1080.0;
+
+/// The smallest circle radius the window can show: a circle whose diameter is one pixel when
+/// the default joint view (`render::frame::default_joint_range`) spans [`VIEW_PIXELS`].
+pub fn visible_radius(design: &Design) -> f64 {
+    let r = crate::render::frame::default_joint_range(design);
+    0.5 * (r.x_max - r.x_min).max(r.y_max - r.y_min) / VIEW_PIXELS
+}
+
+impl LoopPlan {
+    /// Whether the circle is smaller than the window can show ([`visible_radius`]).
+    pub fn too_small_to_see(&self) -> bool {
+        self.radius < self.visible_radius
+    }
+}
+
 /// Vertices on the circle: enough that each chord stays within 0.2 % of the radius.
 const CIRCLE_VERTICES: usize = 64;
 
@@ -55,13 +75,15 @@ pub fn loop_around(
     let scale = design.scale();
     let start_radius = (0.4 * scale).min(0.9 * c[0]).min(0.9 * c[1]);
     let failed = |why: String| PlanError::LoopFailed { point: name, why };
-    let largest = region::largest_ring(design, c, start_radius).ok_or_else(|| {
-        failed(format!(
-            "no circle around {name} down to radius {:.1e} m has all its samples inside R4: with margin {:.3e} the region of real configurations around it is too thin to verify in double precision, so {name} is practically on the singularity curve",
-            1e-8 * scale,
-            point.margin
-        ))
-    })?;
+    let largest =
+        region::largest_ring(design, c, start_radius).map_err(|tested| PlanError::TooThin {
+            point: name,
+            margin: point.margin,
+            circles: tested.circles,
+            largest: tested.largest,
+            smallest: tested.smallest,
+            visible: visible_radius(design),
+        })?;
     let mut radius = 0.7 * largest;
     while !region::ring_ok(design, c, radius) {
         radius *= 0.8;
@@ -153,6 +175,7 @@ pub fn loop_around(
         point,
         radius,
         largest_radius: largest,
+        visible_radius: visible_radius(design),
         path,
         approach,
         circle_vertices: CIRCLE_VERTICES,

@@ -105,13 +105,35 @@ pub enum PlanError {
         /// What went wrong.
         why: String,
     },
-    /// No simulated reflection ended in the goal mode.
+    /// No circle around the enclosable point passed the dense test.
     #[error(
-        "none of the {candidates} simulated reflections at the singularity curve ended settled in AM{to} (those that settled back at the start ended in {reached:?}; {unsettled} did not settle there); AM{from} cannot be taken to AM{to} by one crossing from this point: try another start point"
+        "no circle around {point} has all its samples inside R4 among the {circles} tested (radii {largest:.1e} m down to {smallest:.1e} m, 4096 samples each): with margin {margin:.3e}, R4 around {point} is too thin for a loop this planner can verify; a loop the window could show needs a radius of at least {visible:.1e} m"
+    )]
+    TooThin {
+        /// The quadruple point.
+        point: &'static str,
+        /// Its margin.
+        margin: f64,
+        /// Circles tested.
+        circles: usize,
+        /// Largest radius tested, m.
+        largest: f64,
+        /// Smallest radius tested, m.
+        smallest: f64,
+        /// The smallest radius the window shows ([`encircle::visible_radius`]), m.
+        visible: f64,
+    },
+    /// No simulated reflection ended in the goal mode: a finite search, not a proof.
+    #[error(
+        "no crossing found among {candidates} simulated reflections ({grid} on grids of up to 72 directions x 5 overshoots x 4 turn times, {refined} by Nelder-Mead from the grid points closest to AM{to}): none ended settled in AM{to} (those that settled back at the start ended in {reached:?}; {unsettled} did not settle there); this search is finite and does not prove that no crossing from this point exists"
     )]
     NoCrossing {
         /// Candidates simulated.
         candidates: usize,
+        /// Of which on the grids.
+        grid: usize,
+        /// Of which by Nelder–Mead refinement.
+        refined: usize,
         /// Modes the settled candidates ended in.
         reached: Vec<usize>,
         /// Candidates that did not come to rest near the start lengths.
@@ -298,10 +320,12 @@ pub fn plan_cross(
                 scene,
             })
         }
-        Err((candidates, reached, unsettled)) => Err(PlanError::NoCrossing {
-            candidates,
-            reached,
-            unsettled,
+        Err(searched) => Err(PlanError::NoCrossing {
+            candidates: searched.candidates,
+            grid: searched.grid,
+            refined: searched.refined,
+            reached: searched.reached,
+            unsettled: searched.unsettled,
             from,
             to,
         }),
@@ -335,6 +359,48 @@ pub fn plan(
                 },
             }
         }
+    }
+}
+
+/// Advice for a refusal of `via`, checked before it is given: the other way of changing the
+/// mode, actually planned (and so verified) from the same start. `None` when that does not
+/// work, or when nothing else applies (`Via::Any` has tried both).
+pub fn checked_hint(
+    design: &Design,
+    start: [f64; 2],
+    from: usize,
+    to: usize,
+    via: Via,
+    error: &PlanError,
+) -> Option<String> {
+    match (via, error) {
+        (
+            Via::Encircle,
+            PlanError::NoEnclosable { .. }
+            | PlanError::WrongPair { .. }
+            | PlanError::LoopFailed { .. }
+            | PlanError::TooThin { .. },
+        ) => {
+            let p = plan_cross(design, start, from, to).ok()?;
+            let Method::Cross(c) = &p.method else {
+                return None;
+            };
+            Some(format!(
+                "`--via cross` works from this point (checked by simulation: a reflection towards {:.1} deg ends settled in AM{to})",
+                c.direction.to_degrees()
+            ))
+        }
+        (Via::Cross, PlanError::NoCrossing { .. }) => {
+            let p = plan_loop(design, start, from, to).ok()?;
+            let Method::Loop(l) = &p.method else {
+                return None;
+            };
+            Some(format!(
+                "`--via encircle` works from this point (checked by the tracker: a loop around {} swaps AM{from} and AM{to})",
+                point_name(l.point.kind)
+            ))
+        }
+        _ => None,
     }
 }
 

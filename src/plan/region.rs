@@ -70,7 +70,7 @@ pub fn circle(c: [f64; 2], r: f64, n: usize, start: f64) -> Vec<[f64; 2]> {
 }
 
 /// Samples per ring when checking a circle.
-const RING_SAMPLES: usize = 4096;
+pub const RING_SAMPLES: usize = 4096;
 
 /// Whether the circle of radius `r` around `c` lies in R4, densely sampled, with two inner
 /// rings too (those far enough from `c` for the classification to be above rounding), so that
@@ -87,22 +87,66 @@ pub fn ring_ok(design: &Design, c: [f64; 2], r: f64) -> bool {
         })
 }
 
-/// The largest radius (to a few per cent) of a circle around `c` that lies in R4, searched
-/// from `start_radius` down; `None` below `1e-8` of the design's size.
-pub fn largest_ring(design: &Design, c: [f64; 2], start_radius: f64) -> Option<f64> {
+/// What [`largest_ring`] tested when no circle passed.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RingSearch {
+    /// Circles tested.
+    pub circles: usize,
+    /// The largest radius tested, m.
+    pub largest: f64,
+    /// The smallest radius tested, m.
+    pub smallest: f64,
+}
+
+/// Ratio of the radii of the first, coarse ladder of [`largest_ring`].
+pub const LADDER: f64 = 0.8;
+/// Ratio of the radii of the fine scan of [`largest_ring`], from `1e-2` of the design's size.
+pub const FINE: f64 = 0.95;
+
+/// The radii [`largest_ring`] tests, in order, when none passes: a ladder from `start_radius`
+/// down by [`LADDER`], then a finer one from `1e-2` of the design's size (or `start_radius`)
+/// down by [`FINE`], both to `1e-8` of the design's size.
+pub fn ring_radii(design: &Design, start_radius: f64) -> (Vec<f64>, Vec<f64>) {
     let tiny = 1e-8 * design.scale();
-    let mut r = start_radius;
-    while !ring_ok(design, c, r) {
-        r *= 0.8;
-        if r < tiny {
-            return None;
-        }
-    }
+    let ladder = |from: f64, ratio: f64| {
+        std::iter::successors(Some(from), move |r| Some(r * ratio))
+            .take_while(|&r| r >= tiny)
+            .collect::<Vec<f64>>()
+    };
+    (
+        ladder(start_radius, LADDER),
+        ladder(start_radius.min(1e-2 * design.scale()), FINE),
+    )
+}
+
+/// The largest radius (to a few per cent) of a circle around `c` that lies in R4 by
+/// [`ring_ok`], searched from `start_radius` down (see [`ring_radii`]); `Err` says what was
+/// tested when no circle down to `1e-8` of the design's size passed.
+pub fn largest_ring(design: &Design, c: [f64; 2], start_radius: f64) -> Result<f64, RingSearch> {
+    use rayon::prelude::*;
+    let (ladder, fine) = ring_radii(design, start_radius);
+    let (r, ratio) = match ladder.iter().position(|&r| ring_ok(design, c, r)) {
+        Some(i) => (ladder[i], LADDER),
+        None => match fine.par_iter().position_first(|&r| ring_ok(design, c, r)) {
+            Some(i) => (fine[i], FINE),
+            None => {
+                return Err(RingSearch {
+                    circles: ladder.len() + fine.len(),
+                    largest: start_radius,
+                    smallest: ladder
+                        .last()
+                        .copied()
+                        .unwrap_or(start_radius)
+                        .min(fine.last().copied().unwrap_or(start_radius)),
+                });
+            }
+        },
+    };
     if r == start_radius {
-        return Some(r);
+        return Ok(r);
     }
     // Bisect between the last good radius and the first bad one.
-    let (mut good, mut bad) = (r, r / 0.8);
+    let (mut good, mut bad) = (r, r / ratio);
     for _ in 0..6 {
         let mid = 0.5 * (good + bad);
         if ring_ok(design, c, mid) {
@@ -111,7 +155,7 @@ pub fn largest_ring(design: &Design, c: [f64; 2], start_radius: f64) -> Option<f
             bad = mid;
         }
     }
-    Some(good)
+    Ok(good)
 }
 
 /// A rectangular grid over the joint plane with an R4 mask.
