@@ -10,7 +10,7 @@ use rprpr::model::dynamics::{Dynamics, State, simulate};
 use rprpr::model::singular::{self, real_count};
 use rprpr::model::tracking::Tracker;
 use rprpr::model::{Design, assembly, fk, ik};
-use rprpr::plan::{self, Method, PlanError, Via};
+use rprpr::plan::{self, Method, PlanError, Via, region};
 use rprpr::scene::{self, Motion, Scene, Start};
 use std::process::Command;
 
@@ -352,6 +352,15 @@ proptest! {
                     let p = p.map_err(|e| TestCaseError::fail(format!("claimed pair {pair:?}: {e}")))?;
                     verify_loop_scene(&design, &p.scene, pair[0], pair[1]);
                 }
+                Err(PlanError::TooThin { point, circles, largest, .. }) => {
+                    // Truly: none of the circles it says it tested is real at 4096 samples.
+                    let q = points.iter().find(|q| plan::point_name(q.kind) == point).unwrap();
+                    let (ladder, fine) = region::ring_radii(&design, largest);
+                    prop_assert_eq!(ladder.len() + fine.len(), circles);
+                    for r in ladder.into_iter().chain(fine) {
+                        prop_assert!(!region::ring_ok(&design, [q.l1, q.l2], r));
+                    }
+                }
                 Err(PlanError::LoopFailed { point, why }) => {
                     // Only for a point barely inside R4, and then truly: no circle around it
                     // from 1e-2 down to 1e-8 of the design's size has all its samples real.
@@ -375,8 +384,12 @@ proptest! {
     fn random_crossings_are_verified_by_simulation((design, start) in design_and_start(), to in 2..=4usize) {
         match plan::plan(&design, start, 1, to, Via::Cross) {
             Ok(p) => verify_cross_scene(&design, &p.scene, 1, to),
-            Err(PlanError::NoCrossing { candidates, reached, .. }) => {
-                prop_assert!(candidates > 0);
+            Err(e @ PlanError::NoCrossing { .. }) => {
+                let PlanError::NoCrossing { candidates, grid, refined, reached, .. } = &e else {
+                    unreachable!()
+                };
+                prop_assert!(*candidates > 0 && *candidates == grid + refined);
+                prop_assert!(e.to_string().contains("does not prove"), "{}", e);
                 prop_assert!(!reached.contains(&to));
             }
             Err(e) => return Err(TestCaseError::fail(format!("{e}"))),
@@ -434,11 +447,17 @@ fn cli_plans_a_loop_that_track_confirms() {
     let out = rprpr(&["track", "--loop", csv.to_str().unwrap(), "--json"]);
     assert!(out.status.success());
     let t: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
-    assert_eq!(t["permutation"], v["method"]["permutation"]);
     assert_eq!(t["forced_steps"], 0);
-    let perm: Vec<usize> = serde_json::from_value(t["permutation"].clone()).unwrap();
+    // `plan --json` numbers from 1 everywhere (`track --json` gives 0-based indices).
+    let tracked: Vec<usize> = serde_json::from_value(t["permutation"].clone()).unwrap();
+    let perm: Vec<usize> = serde_json::from_value(v["method"]["permutation"].clone()).unwrap();
+    assert_eq!(perm, tracked.iter().map(|p| p + 1).collect::<Vec<_>>());
+    assert!(perm.iter().all(|p| (1..=6).contains(p)), "{perm:?}");
     let r = real(&fk::solve(&PAPER, 1.0, 0.45).solutions);
-    assert_eq!(perm[r[0]], r[3]);
+    assert_eq!(perm[r[0]], r[3] + 1);
+    assert_eq!(v["method"]["swapped"], serde_json::json!([1, 4]));
+    assert_eq!((v["from"].as_u64(), v["to"].as_u64()), (Some(1), Some(4)));
+    assert_eq!(v["planned"], true);
 }
 
 #[test]
@@ -512,7 +531,7 @@ fn cli_errors_are_clear() {
         &[
             "plan", "--l1", "1", "--l2", "0.45", "--from", "1", "--to", "2", "--via", "encircle",
         ],
-        "--via cross",
+        "swaps AM1 and AM4",
     );
     fails(
         &[
@@ -616,4 +635,247 @@ fn a_plan_made_on_another_thread_starts_when_applied() {
     let request = state.plan_request(1, Via::Encircle).unwrap();
     let refused = state.apply_plan(request.plan());
     assert!(refused.is_err());
+}
+
+// ---- issue 14: crossings that exist are found, refusals are true, hints work ----
+
+/// `rprpr [--design D] plan ARGS`, with the design given when not the paper's.
+fn plan_cli(design: Option<&str>, args: &[&str]) -> std::process::Output {
+    let mut all: Vec<&str> = Vec::new();
+    if let Some(d) = design {
+        all.extend(["--design", d]);
+    }
+    all.push("plan");
+    all.extend(args);
+    rprpr(&all)
+}
+
+#[test]
+fn the_issues_crossing_examples_plan_and_simulate_confirms() {
+    for (name, design, spec, l, from, to) in [
+        ("ex1", PAPER, None, ["1.0", "0.45"], 1, 3),
+        (
+            "ex2",
+            FIG7B,
+            Some("-1.0,-0.2,0.6,0.5"),
+            ["1.68", "0.2195"],
+            2,
+            4,
+        ),
+    ] {
+        let toml = temp(&format!("{name}.toml"));
+        let (f, t) = (from.to_string(), to.to_string());
+        let out = plan_cli(
+            spec,
+            &[
+                "--l1",
+                l[0],
+                "--l2",
+                l[1],
+                "--from",
+                &f,
+                "--to",
+                &t,
+                "--via",
+                "cross",
+                "--out",
+                toml.to_str().unwrap(),
+            ],
+        );
+        assert!(
+            out.status.success(),
+            "{name}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let mut args = Vec::new();
+        if let Some(d) = spec {
+            args.extend(["--design", d]);
+        }
+        args.extend(["simulate", toml.to_str().unwrap(), "--json"]);
+        let sim = rprpr(&args);
+        assert!(sim.status.success());
+        let s: serde_json::Value = serde_json::from_slice(&sim.stdout).unwrap();
+        assert_eq!(s["assembly_mode_changed"], true, "{name}");
+        verify_cross_scene(&design, &scene::read(&toml).unwrap(), from, to);
+    }
+}
+
+/// lambda_pi of `Design(a1, -0.2, 0.6, 0.5)` is barely inside R4 for a1 near -0.169.
+fn thin(a1: f64) -> Design {
+    Design::new(a1, -0.2, 0.6, 0.5).unwrap()
+}
+const THIN_START: [f64; 2] = [0.442, 0.698];
+
+/// A direct test: every one of `n` samples of the circle is in R4.
+fn circle_real(design: &Design, c: [f64; 2], r: f64, n: usize, phase: f64) -> bool {
+    common::polygon(c[0], c[1], r, n, phase)
+        .iter()
+        .all(|p| p[0] > 0.0 && p[1] > 0.0 && real_count(design, p[0], p[1]) == 4)
+}
+
+#[test]
+fn the_too_thin_threshold_agrees_with_a_direct_circle_test() {
+    // Margins about 1.6e-3 and 9e-4: tiny verified loops, whose circles pass the direct test,
+    // returned with a warning that the window cannot show them.
+    for a1 in [-0.168, -0.1685] {
+        let design = thin(a1);
+        let lpi = singular::lambda_pi(&design);
+        let p = plan::plan(&design, THIN_START, 1, 4, Via::Encircle).unwrap();
+        let Method::Loop(l) = &p.method else { panic!() };
+        verify_loop_scene(&design, &p.scene, 1, 4);
+        for phase in [0.0, 0.3, 1.1] {
+            assert!(circle_real(
+                &design,
+                [lpi.l1, lpi.l2],
+                l.radius,
+                4096,
+                phase
+            ));
+        }
+        assert!(l.too_small_to_see(), "{} m", l.radius);
+        assert!(l.visible_radius > 1e-4 && l.visible_radius < 1e-2);
+        let spec = format!("{a1},-0.2,0.6,0.5");
+        let out = plan_cli(
+            Some(&spec),
+            &[
+                "--l1", "0.442", "--l2", "0.698", "--from", "1", "--to", "4", "--via", "encircle",
+            ],
+        );
+        assert!(out.status.success());
+        let text = String::from_utf8_lossy(&out.stdout);
+        assert!(
+            text.contains("warning:") && text.contains("invisible"),
+            "{text}"
+        );
+    }
+    // Margin 3e-4: refused, and what the refusal says it tested is what a direct test finds.
+    let design = thin(-0.169);
+    let lpi = singular::lambda_pi(&design);
+    let c = [lpi.l1, lpi.l2];
+    match plan::plan(&design, THIN_START, 1, 4, Via::Encircle) {
+        Err(e @ PlanError::TooThin { .. }) => {
+            let PlanError::TooThin {
+                circles,
+                largest,
+                smallest,
+                visible,
+                ..
+            } = e
+            else {
+                unreachable!()
+            };
+            let (ladder, fine) = region::ring_radii(&design, largest);
+            assert_eq!(ladder.len() + fine.len(), circles);
+            let tiny = 1e-8 * design.scale();
+            assert!(smallest >= tiny && smallest < tiny / region::FINE, "{smallest}");
+            for r in ladder.iter().chain(&fine) {
+                // The outer circle alone (inner rings are only added above 1e-4 m).
+                if *r < 1e-4 * design.scale() {
+                    assert!(
+                        !circle_real(&design, c, *r, 4096, 0.0),
+                        "radius {r} is real"
+                    );
+                }
+                assert!(!region::ring_ok(&design, c, *r));
+            }
+            assert!(visible > 1e-4);
+            let text = e.to_string();
+            assert!(!text.contains("cannot"), "{text}");
+            assert!(text.contains(&format!("{circles} tested")), "{text}");
+        }
+        Ok(p) => {
+            // If a loop is found it must be real and warned about.
+            let Method::Loop(l) = &p.method else { panic!() };
+            verify_loop_scene(&design, &p.scene, 1, 4);
+            assert!(l.too_small_to_see());
+        }
+        Err(e) => panic!("{e}"),
+    }
+}
+
+/// Refusals from the command line, with the hint each gives; every hint is followed and must
+/// succeed, and no refusal claims impossibility without a proof.
+#[test]
+fn refusals_are_true_and_every_hint_printed_works() {
+    let cases: Vec<(Option<&str>, [&str; 2], &str, &str, &str)> = vec![
+        (None, ["1", "0.45"], "1", "2", "encircle"),
+        (None, ["1", "0.45"], "2", "3", "encircle"),
+        (
+            Some("1.0,0.8,0.6,0.5"),
+            ["1.2", "1.0"],
+            "1",
+            "2",
+            "encircle",
+        ),
+        (
+            Some("1.0,0.8,0.6,0.5"),
+            ["1.2", "1.0"],
+            "1",
+            "3",
+            "encircle",
+        ),
+        (Some("1.0,0.8,0.6,0.5"), ["1.2", "1.0"], "1", "3", "cross"),
+        (
+            Some("-0.18,-0.2,0.6,0.5"),
+            ["1.2", "0.5"],
+            "1",
+            "2",
+            "encircle",
+        ),
+        (
+            Some("-0.169,-0.2,0.6,0.5"),
+            ["0.442", "0.698"],
+            "1",
+            "4",
+            "encircle",
+        ),
+    ];
+    let mut hints = 0;
+    for (design, l, from, to, via) in cases {
+        let args = [
+            "--l1", l[0], "--l2", l[1], "--from", from, "--to", to, "--via", via, "--json",
+        ];
+        let out = plan_cli(design, &args);
+        let err = String::from_utf8_lossy(&out.stderr).to_string();
+        if out.status.success() {
+            continue;
+        }
+        assert_eq!(out.status.code(), Some(1), "{args:?}");
+        // The refusal as JSON on stdout, the message on stderr.
+        let v: serde_json::Value = serde_json::from_slice(&out.stdout)
+            .unwrap_or_else(|e| panic!("{args:?}: no JSON ({e}): {err}"));
+        assert_eq!(v["planned"], false);
+        let reason = v["reason"].as_str().unwrap();
+        assert!(err.contains(reason), "{err} / {reason}");
+        assert!(v["tried"].is_array());
+        // Impossibility only where proved (no quadruple point inside R4, or the pair the
+        // tracker found a loop to swap); otherwise the finite search says it is finite.
+        assert!(!err.contains("cannot"), "{args:?}: {err}");
+        assert!(!err.contains("another start point"), "{err}");
+        if err.contains("no crossing found") {
+            assert!(err.contains("does not prove"), "{err}");
+        }
+        // Follow the hint.
+        let other = if err.contains("`--via cross` works") {
+            Some("cross")
+        } else if err.contains("`--via encircle` works") {
+            Some("encircle")
+        } else {
+            assert!(v["hint"].is_null());
+            None
+        };
+        if let Some(other) = other {
+            hints += 1;
+            assert!(v["hint"].as_str().unwrap().contains(other));
+            let mut followed = args;
+            followed[9] = other;
+            let out = plan_cli(design, &followed);
+            assert!(
+                out.status.success(),
+                "hint `--via {other}` for {args:?} failed: {}",
+                String::from_utf8_lossy(&out.stderr)
+            );
+        }
+    }
+    assert!(hints >= 2, "hints exercised: {hints}");
 }
