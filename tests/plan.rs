@@ -767,7 +767,10 @@ fn the_too_thin_threshold_agrees_with_a_direct_circle_test() {
             let (ladder, fine) = region::ring_radii(&design, largest);
             assert_eq!(ladder.len() + fine.len(), circles);
             let tiny = 1e-8 * design.scale();
-            assert!(smallest >= tiny && smallest < tiny / region::FINE, "{smallest}");
+            assert!(
+                smallest >= tiny && smallest < tiny / region::FINE,
+                "{smallest}"
+            );
             for r in ladder.iter().chain(&fine) {
                 // The outer circle alone (inner rings are only added above 1e-4 m).
                 if *r < 1e-4 * design.scale() {
@@ -777,6 +780,10 @@ fn the_too_thin_threshold_agrees_with_a_direct_circle_test() {
                     );
                 }
                 assert!(!region::ring_ok(&design, c, *r));
+            }
+            // The radii the issue reported as real (from another check) are not, here.
+            for r in [1e-6, 7e-7, 1e-7, 7e-8, 4e-8] {
+                assert!(!circle_real(&design, c, r, 4096, 0.0), "radius {r} is real");
             }
             assert!(visible > 1e-4);
             let text = e.to_string();
@@ -797,8 +804,8 @@ fn the_too_thin_threshold_agrees_with_a_direct_circle_test() {
 /// succeed, and no refusal claims impossibility without a proof.
 #[test]
 fn refusals_are_true_and_every_hint_printed_works() {
-    let cases: Vec<(Option<&str>, [&str; 2], &str, &str, &str)> = vec![
-        (None, ["1", "0.45"], "1", "2", "encircle"),
+    let cases = [
+        (None::<&str>, ["1", "0.45"], "1", "2", "encircle"),
         (None, ["1", "0.45"], "2", "3", "encircle"),
         (
             Some("1.0,0.8,0.6,0.5"),
