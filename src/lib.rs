@@ -5,17 +5,21 @@
 //! [`render`] draws frames with wgpu; [`record`] writes
 //! animations (GIF, animated PNG, PNG folders, MP4); [`app`] is the application (state,
 //! window, offscreen frames); [`cli`] is the command line; [`io`] writes outputs that survive
-//! faults and interruption.
+//! faults and interruption; [`camera`] (the phi cylinder's camera) and [`panel`] (the panels and
+//! their names) are plain data shared by scenes, the renderer and the command line.
+//! `docs/ARCHITECTURE.md` describes how they fit together.
 
 // `!(a < b)` is deliberate throughout the numerics: unlike `a >= b` it is also true when a
 // value is NaN, so a failed computation is rejected rather than accepted.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 pub mod app;
+pub mod camera;
 pub mod cli;
 pub mod io;
 pub mod logging;
 pub mod model;
+pub mod panel;
 pub mod plan;
 pub mod record;
 pub mod render;

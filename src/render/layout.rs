@@ -71,55 +71,7 @@ impl Rect {
     }
 }
 
-/// One of the application's panels.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum Panel {
-    /// p1: the robot.
-    Robot,
-    /// p2: the joint space `(l1, l2)`.
-    Joint,
-    /// p3: the controls (drawn by the window's UI, not by the renderer).
-    Controls,
-    /// p4: the task space `(phi, y)`.
-    Task,
-    /// p5: the complex angles on a cylinder.
-    Phi,
-    /// p6: the complex y plane.
-    YPlane,
-    /// The time plots of the dynamics.
-    Plots,
-    /// The design map: which quadruple point can be encircled over the `(a1, a2)` plane (not
-    /// part of the paper's frame; the window shows it instead of the task space on request).
-    DesignMap,
-}
-
-impl Panel {
-    /// Every panel, in the order of the paper's numbering, plots, then the design map last.
-    pub const ALL: [Panel; 8] = [
-        Panel::Robot,
-        Panel::Joint,
-        Panel::Controls,
-        Panel::Task,
-        Panel::Phi,
-        Panel::YPlane,
-        Panel::Plots,
-        Panel::DesignMap,
-    ];
-
-    /// Title shown at the panel's top-left corner.
-    pub fn title(self) -> &'static str {
-        match self {
-            Panel::Robot => "Robot",
-            Panel::Joint => "Joint space",
-            Panel::Controls => "Controls",
-            Panel::Task => "Task space",
-            Panel::Phi => "\u{3c6} cylinder",
-            Panel::YPlane => "Complex position y",
-            Panel::Plots => "Actuator lengths over time",
-            Panel::DesignMap => "Design map",
-        }
-    }
-}
+pub use crate::panel::Panel;
 
 /// Height of the caption strip, points: one line of large text (`CAPTION_SIZE` in render).
 const CAPTION_STRIP: f32 = 44.0;

@@ -2,6 +2,7 @@
 //! the phi cylinder's camera path and timed captions (the `[animation]` table of a scene file).
 
 use super::SceneError;
+use crate::panel::Panel;
 
 /// How a scene moves in time.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -48,9 +49,6 @@ pub struct CameraKey {
     pub zoom: f64,
 }
 
-/// The panels a scene may name in `panels = [...]`.
-pub const PANEL_NAMES: &[&str] = &["robot", "joint", "task", "phi", "y", "plots", "design-map"];
-
 /// The colour themes a scene may name.
 pub const THEME_NAMES: &[&str] = &["dark", "light"];
 
@@ -59,7 +57,7 @@ pub const THEME_NAMES: &[&str] = &["dark", "light"];
 pub struct Animation {
     /// Kinematic or dynamic.
     pub motion: Motion,
-    /// Panels to show, by name (see [`PANEL_NAMES`]); `None` is the whole window, controls
+    /// Panels to show, by name (see [`Panel::names`]); `None` is the whole window, controls
     /// included.
     pub panels: Option<Vec<String>>,
     /// Timed captions.
@@ -137,12 +135,12 @@ impl Animation {
                 ));
             }
             for p in panels {
-                if !PANEL_NAMES.contains(&p.as_str()) {
+                if let Err(unknown) = p.parse::<Panel>() {
                     return Err(bad(
                         "[animation] panels",
                         format!(
-                            "unknown panel '{p}': use {} (or leave panels out for the whole window)",
-                            PANEL_NAMES.join(", ")
+                            "{unknown}: use {} (or leave panels out for the whole window)",
+                            Panel::names().collect::<Vec<_>>().join(", ")
                         ),
                     ));
                 }

@@ -96,7 +96,7 @@ fn captions(list: &[(f64, f64, &str)]) -> Vec<Caption> {
 /// A slow turn of the phi cylinder's camera over `[0, t_end]`, by `turn` radians, so that the
 /// depth of the 3D picture reads on a flat screen.
 fn slow_turn(t_end: f64, turn: f64) -> Vec<CameraKey> {
-    let start = crate::render::frame::CylinderCamera::default();
+    let start = crate::camera::CylinderCamera::default();
     let (yaw, pitch) = (start.yaw as f64, start.pitch as f64);
     vec![
         CameraKey {
