@@ -152,12 +152,7 @@ fn singular_transition_preset_changes_assembly_mode_through_a_singularity() {
     );
     let samples = simulate(dynamics, start, scene.duration, scene.sample_interval).unwrap();
     let last = samples.last().unwrap();
-    let end = State {
-        y: last.y,
-        phi: last.phi,
-        y_dot: last.y_dot,
-        phi_dot: last.phi_dot,
-    };
+    let end = last.state();
     assert!(scene.mode_changed(&end).unwrap());
     // Back at the starting lengths, in another real solution.
     let [s1, s2] = scene.start_joints().unwrap();
@@ -191,12 +186,7 @@ fn the_same_reference_turning_before_the_curve_keeps_the_mode() {
     )
     .unwrap();
     let last = samples.last().unwrap();
-    let end = State {
-        y: last.y,
-        phi: last.phi,
-        y_dot: last.y_dot,
-        phi_dot: last.phi_dot,
-    };
+    let end = last.state();
     assert!(!scene.mode_changed(&end).unwrap());
 }
 

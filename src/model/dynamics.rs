@@ -1,4 +1,4 @@
-//! PD-controlled dynamics of the robot (paper section 5; GUIDE section 1).
+//! PD-controlled dynamics of the robot (paper section 5; README, "The model and its assumptions").
 //!
 //! Generalised coordinates `q = (y, phi)`. The platform is a uniform bar from B2 to B1 of mass
 //! `M` whose centre of mass lies `d = (b1 - b2)/2` from the pivot along the bar, with inertia
@@ -408,6 +408,18 @@ pub struct Tolerance {
     pub relative: f64,
     /// Absolute tolerance per step.
     pub absolute: f64,
+}
+
+impl Sample {
+    /// The state of the robot at this sample: position and velocity, without the lengths.
+    pub fn state(&self) -> State {
+        State {
+            y: self.y,
+            phi: self.phi,
+            y_dot: self.y_dot,
+            phi_dot: self.phi_dot,
+        }
+    }
 }
 
 impl Default for Tolerance {

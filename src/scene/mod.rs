@@ -11,7 +11,9 @@ pub use file::{parse, read, to_toml};
 pub use view::SavedView;
 
 use crate::model::assembly;
-use crate::model::dynamics::{Keyframe, Params, Reference, State};
+use crate::model::dynamics::{
+    Dynamics, DynamicsError, Keyframe, Params, Reference, Sample, State, simulate_until,
+};
 use crate::model::{Design, fk, ik};
 
 /// Where a scene starts.
@@ -83,6 +85,18 @@ pub enum SceneError {
 }
 
 impl Scene {
+    /// The scene's dynamics (design, parameters, PD reference) simulated from `start` (usually
+    /// [`Scene::start_state`]) for its duration, one sample every `sample_interval`; `stop` ends
+    /// it early with [`DynamicsError::Interrupted`] (the command line passes its Ctrl C flag).
+    pub fn simulate_from(
+        &self,
+        start: State,
+        stop: impl Fn() -> bool,
+    ) -> Result<Vec<Sample>, DynamicsError> {
+        let dynamics = Dynamics::new(self.design, self.dynamics, self.reference.clone(), &start);
+        simulate_until(dynamics, start, self.duration, self.sample_interval, stop)
+    }
+
     /// The starting state, resolving `Start::Joints` through the forward kinematics.
     pub fn start_state(&self) -> Result<State, SceneError> {
         match self.start {
