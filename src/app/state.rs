@@ -810,6 +810,19 @@ impl AppState {
         Ok(())
     }
 
+    /// The state at the start of `scene` in `theme`, opened as [`AppState::open_scene`] does and
+    /// its motion started: what `rprpr record` records and `rprpr render --time` advances.
+    pub fn at_scene_start(
+        scene: &Scene,
+        theme: Theme,
+    ) -> Result<AppState, crate::scene::SceneError> {
+        let mut state = AppState::new(scene.design);
+        state.open_scene(scene)?;
+        state.theme = theme;
+        state.start_scene();
+        Ok(state)
+    }
+
     /// Starts the loaded scene's motion from its beginning, as its `[animation] motion` says:
     /// the joints follow the path, or the dynamics run. Returns whether anything started.
     pub fn start_scene(&mut self) -> bool {

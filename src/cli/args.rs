@@ -1,6 +1,9 @@
 //! Parsers for the command line's composite values.
 
 use crate::model::Design;
+use crate::panel::Panel;
+use crate::render::Theme;
+use clap::ValueEnum;
 use std::str::FromStr;
 
 /// `--design A1,A2,B1,B2`.
@@ -121,5 +124,73 @@ impl FromStr for SizeArg {
             return Err(format!("--size {s}: at most {MAX_SIDE} pixels a side"));
         }
         Ok(SizeArg { width, height })
+    }
+}
+
+/// `--theme`.
+#[derive(Debug, Clone, Copy, ValueEnum)]
+pub(crate) enum ThemeArg {
+    Dark,
+    Light,
+}
+
+impl From<ThemeArg> for Theme {
+    fn from(t: ThemeArg) -> Theme {
+        match t {
+            ThemeArg::Dark => Theme::Dark,
+            ThemeArg::Light => Theme::Light,
+        }
+    }
+}
+
+/// `--panel`: the full frame or a list of panels.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) enum PanelArg {
+    All,
+    Some(Vec<Panel>),
+}
+
+impl FromStr for PanelArg {
+    type Err = String;
+    /// `all`, or panel names ([`Panel::names`]) separated by commas; repeats are dropped.
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        if s.trim() == "all" {
+            return Ok(PanelArg::All);
+        }
+        let mut panels = Vec::new();
+        for name in s.split(',').map(str::trim) {
+            let panel = name.parse::<Panel>().map_err(|unknown| {
+                let names: Vec<&str> = Panel::names().collect();
+                let (last, rest) = names.split_last().unwrap_or((&"", &[]));
+                format!(
+                    "{unknown}: use all, {} or {last} (several separated by commas)",
+                    rest.join(", ")
+                )
+            })?;
+            if !panels.contains(&panel) {
+                panels.push(panel);
+            }
+        }
+        Ok(PanelArg::Some(panels))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn panel_lists_parse() {
+        assert_eq!("all".parse::<PanelArg>(), Ok(PanelArg::All));
+        assert_eq!(
+            "joint, y,joint".parse::<PanelArg>(),
+            Ok(PanelArg::Some(vec![Panel::Joint, Panel::YPlane]))
+        );
+        let e = "joints".parse::<PanelArg>().unwrap_err();
+        assert!(e.contains("unknown panel 'joints'"), "{e}");
+        assert!(
+            e.ends_with("use all, robot, joint, task, phi, y, plots or design-map (several separated by commas)"),
+            "{e}"
+        );
     }
 }

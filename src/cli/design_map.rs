@@ -3,17 +3,17 @@
 //! offscreen, or with `--bare` the CPU classification one pixel per grid point; and the shares
 //! of each class, and of the half `a1 > a2` where the paper's rule of thumb fails.
 
-use super::args::{SizeArg, numbers};
-use super::render::check_output_path;
+use super::args::{SizeArg, ThemeArg, numbers};
+use super::output::{check_device_size, check_output_path, save_image, save_png};
 use super::{CliError, CliResult, json};
 use crate::model::Design;
 use crate::model::design_map::{self, DesignClass, DesignRect};
 use crate::render::design_map::bare_colour;
 use crate::render::frame::default_design_map_range;
 use crate::render::{
-    BackendPreference, Frame, Layout, OffscreenRenderer, Panel, Range2, Theme, ViewRange,
+    BackendPreference, Frame, Layout, OffscreenRenderer, Panel, Range2, ViewRange,
 };
-use clap::{Args, ValueEnum};
+use clap::Args;
 use serde_json::json;
 use std::path::PathBuf;
 use std::str::FromStr;
@@ -51,13 +51,6 @@ pub struct DesignMapArgs {
     /// Print the summary as one JSON document.
     #[arg(long)]
     json: bool,
-}
-
-/// `--theme`.
-#[derive(Debug, Clone, Copy, ValueEnum)]
-enum ThemeArg {
-    Dark,
-    Light,
 }
 
 /// `--range A1MIN,A1MAX,A2MIN,A2MAX`.
@@ -136,7 +129,7 @@ pub fn run(design: &Design, a: DesignMapArgs) -> CliResult {
         for (pixel, class) in image.pixels_mut().zip(&grid) {
             pixel.0 = bare_colour(*class);
         }
-        super::render::save_image(
+        save_image(
             &a.out,
             image.as_raw(),
             width,
@@ -234,19 +227,16 @@ fn render_view(
 ) -> CliResult {
     let l = crate::render::frame::default_joint_point(design);
     let mut frame = Frame::at_joints(*design, l[0], l[1]);
-    frame.theme = match a.theme {
-        ThemeArg::Dark => Theme::Dark,
-        ThemeArg::Light => Theme::Light,
-    };
+    frame.theme = a.theme.into();
     frame.ranges.design_map = ViewRange {
         range: Range2::new(rect.a1_min, rect.a1_max, rect.a2_min, rect.a2_max),
         // A --range given is shown exactly; the default square keeps equal aspect.
         equal_aspect: a.range.is_none(),
     };
     let mut r = OffscreenRenderer::new(BackendPreference::from_env().unwrap_or_default())?;
-    super::render::check_device_size(&r.gpu, width, height)?;
+    check_device_size(&r.gpu, width, height)?;
     let pixels = r.render(&frame, &Layout::single(Panel::DesignMap, width, height))?;
-    super::render::save_png(&a.out, &pixels, width, height)?;
+    save_png(&a.out, &pixels, width, height)?;
     Ok(())
 }
 

@@ -73,7 +73,7 @@ pub fn run(design: &Design, a: FieldArgs) -> CliResult {
         for (pixel, &c) in image.pixels_mut().zip(&grid) {
             pixel.0 = if c == 4 { R4_COLOUR } else { OUTSIDE_COLOUR };
         }
-        super::render::save_image(
+        super::output::save_image(
             path,
             image.as_raw(),
             a.size.width,

@@ -1,19 +1,17 @@
 //! `rprpr record`: a scene rendered frame by frame offscreen into an animation (GIF, animated
 //! PNG, a folder of PNGs, or MP4 through ffmpeg).
 
-use super::args::SizeArg;
-use super::render::{PanelArg, ThemeArg};
-use super::{CliError, CliResult, json, load_scene};
+use super::args::{PanelArg, SizeArg, ThemeArg};
+use super::output::{check_device_size, check_output};
+use super::{CliError, CliResult, json, load_scene, playback};
 use crate::app::AppState;
-use crate::app::offscreen::{AppRenderer, PanelChoice};
+use crate::app::offscreen::AppRenderer;
 use crate::model::Design;
 use crate::record::{self, Format};
-use crate::render::{BackendPreference, Theme};
-use crate::scene::Scene;
+use crate::render::BackendPreference;
 use clap::Args;
 use serde_json::json;
-use std::path::{Path, PathBuf};
-use std::str::FromStr;
+use std::path::PathBuf;
 use std::time::Instant;
 
 /// Arguments of `rprpr record`.
@@ -57,84 +55,6 @@ pub struct RecordArgs {
     verbose: bool,
 }
 
-/// How a scene is recorded: the settings after the command line and the scene are combined.
-#[derive(Debug, Clone)]
-pub(crate) struct Settings {
-    pub width: u32,
-    pub height: u32,
-    pub fps: u32,
-    pub duration: f64,
-    pub choice: PanelChoice,
-    pub theme: Theme,
-}
-
-/// Combines the command line's choices with the scene's `[animation]` table.
-pub(crate) fn settings(
-    scene: &Scene,
-    size: Option<SizeArg>,
-    fps: Option<u32>,
-    panel: Option<&PanelArg>,
-    duration: Option<f64>,
-    theme: Option<ThemeArg>,
-) -> Result<Settings, CliError> {
-    let a = &scene.animation;
-    let [width, height] = size
-        .map(|s| [s.width, s.height])
-        .or(a.size)
-        .unwrap_or([1280, 720]);
-    let fps = fps.or(a.fps).unwrap_or(30);
-    if !(1..=120).contains(&fps) {
-        return Err(CliError(format!(
-            "--fps {fps} must be 1 to 120 frames per second"
-        )));
-    }
-    let duration = duration.unwrap_or(scene.duration);
-    if !(0.0..=3600.0).contains(&duration) {
-        return Err(CliError(format!(
-            "--duration {duration} must be 0 to 3600 seconds"
-        )));
-    }
-    let panel = match (panel, &a.panels) {
-        (Some(p), _) => p.clone(),
-        (None, Some(names)) => PanelArg::from_str(&names.join(",")).map_err(CliError)?,
-        (None, None) => PanelArg::All,
-    };
-    let choice = match panel {
-        PanelArg::All => PanelChoice::Window,
-        PanelArg::Some(panels) => PanelChoice::Panels(panels),
-    };
-    let theme = match (theme, a.theme.as_deref()) {
-        (Some(ThemeArg::Light), _) | (None, Some("light")) => Theme::Light,
-        _ => Theme::Dark,
-    };
-    Ok(Settings {
-        width,
-        height,
-        fps,
-        duration,
-        choice,
-        theme,
-    })
-}
-
-/// The application state at the start of `scene`, with its motion started.
-pub(crate) fn scene_state(scene: &Scene, theme: Theme) -> Result<AppState, CliError> {
-    let mut state = AppState::new(scene.design);
-    state.open_scene(scene)?;
-    state.theme = theme;
-    state.start_scene();
-    Ok(state)
-}
-
-/// Fails before any rendering if the output cannot be written where asked.
-pub(crate) fn check_output(path: &Path, format: Format) -> Result<(), CliError> {
-    if format != Format::PngFolder {
-        return super::render::check_output_path(path);
-    }
-    // A folder is created if needed, but not its parents.
-    super::render::check_parent_dir(path)
-}
-
 /// The progress bar on the terminal (drawn only when stderr is a terminal).
 fn progress(frames: usize, quiet: bool) -> indicatif::ProgressBar {
     if quiet {
@@ -160,13 +80,13 @@ pub fn run(design: Option<Design>, a: RecordArgs) -> CliResult {
     if let Some(d) = design {
         scene = scene.with_design(d)?;
     }
-    let s = settings(&scene, a.size, a.fps, a.panel.as_ref(), a.duration, a.theme)?;
-    let mut state = scene_state(&scene, s.theme)?;
+    let s = playback::settings(&scene, a.size, a.fps, a.panel.as_ref(), a.duration, a.theme)?;
+    let mut state = AppState::at_scene_start(&scene, s.theme)?;
     let mut renderer = AppRenderer::new(BackendPreference::from_env().unwrap_or_default())?;
     if a.verbose {
         crate::errln!("adapter: {}", renderer.offscreen.gpu.describe());
     }
-    super::render::check_device_size(&renderer.offscreen.gpu, s.width, s.height)?;
+    check_device_size(&renderer.offscreen.gpu, s.width, s.height)?;
     let frames = record::frame_count(s.duration, s.fps);
     let mut sink = record::open(&a.out, format, s.width, s.height, s.fps, frames)?;
     let bar = progress(frames, a.quiet || a.json);

@@ -1,18 +1,17 @@
 //! `rprpr render`: one frame of the GPU views into a PNG, offscreen, and optionally timings.
 
-use super::args::{SizeArg, ViewArg};
+use super::args::{PanelArg, SizeArg, ThemeArg, ViewArg};
 use super::field::{OUTSIDE_COLOUR, R4_COLOUR};
+use super::output::{check_device_size, check_output_path, save_png};
 use super::{CliError, CliResult, json, load_scene};
-use crate::model::dynamics::{Dynamics, simulate_until};
 use crate::model::{Design, fk, ik, limits};
 use crate::render::{
-    BackendPreference, BareColours, Frame, GpuContext, Layout, OffscreenRenderer, Panel, Range2,
-    Theme, ViewRange, frame,
+    BackendPreference, BareColours, Frame, Layout, OffscreenRenderer, Panel, Range2, Theme,
+    ViewRange, frame,
 };
-use clap::{Args, ValueEnum};
+use clap::Args;
 use serde_json::json;
-use std::path::{Path, PathBuf};
-use std::str::FromStr;
+use std::path::PathBuf;
 use std::time::{Duration, Instant};
 
 /// Arguments of `rprpr render`.
@@ -84,51 +83,6 @@ pub struct RenderArgs {
     /// Say which GPU adapter is used.
     #[arg(long)]
     verbose: bool,
-}
-
-/// `--theme`.
-#[derive(Debug, Clone, Copy, ValueEnum)]
-pub(crate) enum ThemeArg {
-    Dark,
-    Light,
-}
-
-/// `--panel`: the full frame or a list of panels.
-#[derive(Debug, Clone, PartialEq)]
-pub(crate) enum PanelArg {
-    All,
-    Some(Vec<Panel>),
-}
-
-impl FromStr for PanelArg {
-    type Err = String;
-    fn from_str(s: &str) -> Result<Self, Self::Err> {
-        if s.trim() == "all" {
-            return Ok(PanelArg::All);
-        }
-        let mut panels = Vec::new();
-        for name in s.split(',').map(str::trim) {
-            let panel = match name {
-                "robot" => Panel::Robot,
-                "joint" => Panel::Joint,
-                "task" => Panel::Task,
-                "phi" => Panel::Phi,
-                "y" => Panel::YPlane,
-                "plots" => Panel::Plots,
-                "design-map" => Panel::DesignMap,
-                _ => {
-                    return Err(format!(
-                        "unknown panel '{name}': use all, robot, joint, task, phi, y, plots or design-map \
-                         (several separated by commas)"
-                    ));
-                }
-            };
-            if !panels.contains(&panel) {
-                panels.push(panel);
-            }
-        }
-        Ok(PanelArg::Some(panels))
-    }
 }
 
 /// Frames rendered untimed before timing starts (shaders compile at the first draw).
@@ -215,33 +169,6 @@ pub fn run(design: Option<Design>, a: RenderArgs) -> CliResult {
     Ok(())
 }
 
-/// Fails early, before any rendering, if the PNG could not be written where asked.
-pub(super) fn check_output_path(path: &Path) -> Result<(), CliError> {
-    if path.is_dir() {
-        return Err(CliError(format!(
-            "--out {} is a directory; give a file name like frame.png",
-            path.display()
-        )));
-    }
-    check_parent_dir(path)
-}
-
-/// Fails if the directory that would hold `path` does not exist.
-pub(super) fn check_parent_dir(path: &Path) -> Result<(), CliError> {
-    let parent = path
-        .parent()
-        .filter(|p| !p.as_os_str().is_empty())
-        .unwrap_or(Path::new("."));
-    if !parent.is_dir() {
-        return Err(CliError(format!(
-            "cannot write {}: the directory {} does not exist",
-            path.display(),
-            parent.display()
-        )));
-    }
-    Ok(())
-}
-
 impl RenderArgs {
     fn panel(&self) -> PanelArg {
         self.panel.clone().unwrap_or(PanelArg::All)
@@ -254,10 +181,7 @@ impl RenderArgs {
     }
 
     fn theme(&self) -> Theme {
-        match self.theme {
-            Some(ThemeArg::Light) => Theme::Light,
-            _ => Theme::Dark,
-        }
+        self.theme.map_or(Theme::Dark, Theme::from)
     }
 }
 
@@ -286,7 +210,7 @@ fn run_scene_time(design: Option<Design>, a: &RenderArgs) -> CliResult {
     if let Some(d) = design {
         scene = scene.with_design(d)?;
     }
-    let s = super::record::settings(&scene, a.size, a.fps, a.panel.as_ref(), None, a.theme)?;
+    let s = super::playback::settings(&scene, a.size, a.fps, a.panel.as_ref(), None, a.theme)?;
     let t = match (a.time, a.frame) {
         (Some(t), _) => t,
         (None, Some(k)) => crate::record::frame_time(k, s.fps),
@@ -297,7 +221,7 @@ fn run_scene_time(design: Option<Design>, a: &RenderArgs) -> CliResult {
             "--time {t} (or --frame N / fps) must be 0 to 3600 seconds, the longest a scene may last"
         )));
     }
-    let mut state = super::record::scene_state(&scene, s.theme)?;
+    let mut state = crate::app::AppState::at_scene_start(&scene, s.theme)?;
     state.advance_to(t);
     if let Some(e) = state.dynamics_failure() {
         return Err(CliError(format!("the scene's dynamics stopped: {e}")));
@@ -315,47 +239,6 @@ fn run_scene_time(design: Option<Design>, a: &RenderArgs) -> CliResult {
     let mut pixels = Vec::new();
     r.render_choice_into(&mut state, &s.choice, s.width, s.height, &mut pixels)?;
     save_png(&a.out, &pixels, s.width, s.height)
-}
-
-/// Fails when this device cannot draw a `width` x `height` picture.
-pub(super) fn check_device_size(gpu: &GpuContext, width: u32, height: u32) -> CliResult {
-    let max = gpu.max_texture_side();
-    if width > max || height > max {
-        return Err(CliError(format!(
-            "--size {width}x{height}: this device ({}) allows at most {max} pixels a side",
-            gpu.adapter_info.name
-        )));
-    }
-    Ok(())
-}
-
-/// Writes tightly packed RGBA8 pixels as a PNG file, staged beside it and renamed into place
-/// only when every byte is on disk.
-pub(super) fn save_png(path: &Path, pixels: &[u8], width: u32, height: u32) -> CliResult {
-    save_image(path, pixels, width, height, image::ExtendedColorType::Rgba8)
-}
-
-/// Writes pixels of `colour` as a PNG file through a staged file (see [`save_png`]).
-pub(super) fn save_image(
-    path: &Path,
-    pixels: &[u8],
-    width: u32,
-    height: u32,
-    colour: image::ExtendedColorType,
-) -> CliResult {
-    let mut bytes = Vec::new();
-    image::write_buffer_with_format(
-        &mut std::io::Cursor::new(&mut bytes),
-        pixels,
-        width,
-        height,
-        colour,
-        image::ImageFormat::Png,
-    )
-    .map_err(|e| CliError(format!("cannot encode {}: {e}", path.display())))?;
-    crate::io::staged::write(path, &bytes)
-        .map_err(|e| CliError(format!("cannot write {}: {e}", path.display())))?;
-    Ok(())
 }
 
 fn layout_for(a: &RenderArgs, width: u32, height: u32) -> Result<Layout, CliError> {
@@ -444,19 +327,7 @@ fn simulate_scene(
         scene = scene.with_design(d)?;
     }
     let start = scene.start_state()?;
-    let dynamics = Dynamics::new(
-        scene.design,
-        scene.dynamics,
-        scene.reference.clone(),
-        &start,
-    );
-    Ok(simulate_until(
-        dynamics,
-        start,
-        scene.duration,
-        scene.sample_interval,
-        crate::io::interrupt::requested,
-    )?)
+    Ok(scene.simulate_from(start, crate::io::interrupt::requested)?)
 }
 
 /// Median wall time of `n` calls of `f`, after [`WARM_UP`] untimed ones.
@@ -551,20 +422,4 @@ fn run_full_frame(design: Option<Design>, a: &RenderArgs) -> CliResult {
         );
     }
     Ok(())
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn panel_lists_parse() {
-        assert_eq!("all".parse::<PanelArg>(), Ok(PanelArg::All));
-        assert_eq!(
-            "joint, y,joint".parse::<PanelArg>(),
-            Ok(PanelArg::Some(vec![Panel::Joint, Panel::YPlane]))
-        );
-        let e = "joints".parse::<PanelArg>().unwrap_err();
-        assert!(e.contains("unknown panel 'joints'"), "{e}");
-    }
 }

@@ -2,7 +2,6 @@
 
 use super::{CliResult, json, load_scene};
 use crate::model::Design;
-use crate::model::dynamics::{Dynamics, simulate_until};
 use clap::Args;
 use serde_json::json;
 use std::path::PathBuf;
@@ -40,27 +39,10 @@ pub fn run(design: Option<Design>, a: SimulateArgs) -> CliResult {
     }
     let start = scene.start_state()?;
     let started = std::time::Instant::now();
-    let dynamics = Dynamics::new(
-        scene.design,
-        scene.dynamics,
-        scene.reference.clone(),
-        &start,
-    );
-    let samples = simulate_until(
-        dynamics,
-        start,
-        scene.duration,
-        scene.sample_interval,
-        crate::io::interrupt::requested,
-    )?;
+    let samples = scene.simulate_from(start, crate::io::interrupt::requested)?;
     let elapsed = started.elapsed().as_secs_f64() * 1e3;
     let last = samples[samples.len() - 1];
-    let end = crate::model::dynamics::State {
-        y: last.y,
-        phi: last.phi,
-        y_dot: last.y_dot,
-        phi_dot: last.phi_dot,
-    };
+    let end = last.state();
     let changed = scene.mode_changed(&end)?;
     let p = scene.dynamics;
     if a.json {

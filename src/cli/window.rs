@@ -72,7 +72,7 @@ pub fn run(design: Option<Design>, a: WindowArgs) -> CliResult {
         Some(path) => {
             // Say now, not after the window opened, if the file cannot be made.
             let format = crate::record::Format::for_path(&path)?;
-            super::record::check_output(&path, format)?;
+            super::output::check_output(&path, format)?;
             if let Some(s) = a.record_seconds
                 && !(s.is_finite() && s > 0.0 && s <= 3600.0)
             {

@@ -1,0 +1,84 @@
+//! Checks that an output can be written before any work is done, and the PNG writer the image
+//! commands share (`render`, `record`, `field`, `design-map`, `window --record`).
+
+use super::{CliError, CliResult};
+use crate::record::Format;
+use crate::render::GpuContext;
+use std::path::Path;
+
+/// Fails early, before any rendering, if the PNG could not be written where asked.
+pub(crate) fn check_output_path(path: &Path) -> Result<(), CliError> {
+    if path.is_dir() {
+        return Err(CliError(format!(
+            "--out {} is a directory; give a file name like frame.png",
+            path.display()
+        )));
+    }
+    check_parent_dir(path)
+}
+
+/// Fails if the directory that would hold `path` does not exist.
+pub(crate) fn check_parent_dir(path: &Path) -> Result<(), CliError> {
+    let parent = path
+        .parent()
+        .filter(|p| !p.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
+    if !parent.is_dir() {
+        return Err(CliError(format!(
+            "cannot write {}: the directory {} does not exist",
+            path.display(),
+            parent.display()
+        )));
+    }
+    Ok(())
+}
+
+/// Fails when this device cannot draw a `width` x `height` picture.
+pub(crate) fn check_device_size(gpu: &GpuContext, width: u32, height: u32) -> CliResult {
+    let max = gpu.max_texture_side();
+    if width > max || height > max {
+        return Err(CliError(format!(
+            "--size {width}x{height}: this device ({}) allows at most {max} pixels a side",
+            gpu.adapter_info.name
+        )));
+    }
+    Ok(())
+}
+
+/// Writes tightly packed RGBA8 pixels as a PNG file, staged beside it and renamed into place
+/// only when every byte is on disk.
+pub(crate) fn save_png(path: &Path, pixels: &[u8], width: u32, height: u32) -> CliResult {
+    save_image(path, pixels, width, height, image::ExtendedColorType::Rgba8)
+}
+
+/// Writes pixels of `colour` as a PNG file through a staged file (see [`save_png`]).
+pub(crate) fn save_image(
+    path: &Path,
+    pixels: &[u8],
+    width: u32,
+    height: u32,
+    colour: image::ExtendedColorType,
+) -> CliResult {
+    let mut bytes = Vec::new();
+    image::write_buffer_with_format(
+        &mut std::io::Cursor::new(&mut bytes),
+        pixels,
+        width,
+        height,
+        colour,
+        image::ImageFormat::Png,
+    )
+    .map_err(|e| CliError(format!("cannot encode {}: {e}", path.display())))?;
+    crate::io::staged::write(path, &bytes)
+        .map_err(|e| CliError(format!("cannot write {}: {e}", path.display())))?;
+    Ok(())
+}
+
+/// Fails before any rendering if the output cannot be written where asked.
+pub(crate) fn check_output(path: &Path, format: Format) -> Result<(), CliError> {
+    if format != Format::PngFolder {
+        return check_output_path(path);
+    }
+    // A folder is created if needed, but not its parents.
+    check_parent_dir(path)
+}
