@@ -1,9 +1,8 @@
 //! From a pointer position in the window to what it points at: which panel, and where in that
 //! panel's data plane, using the same plot areas and ranges the views draw with.
 
-use crate::render::axes::{self, Mapping};
-use crate::render::{Frame, Layout, Panel, Range2, Rect, joint};
-use std::f64::consts::PI;
+use crate::render::axes::Mapping;
+use crate::render::{Frame, Layout, Panel, Rect, design_map, joint, task, yplane};
 
 /// The panel under `pos` (target pixels) and its rectangle.
 pub fn panel_at(layout: &Layout, pos: [f32; 2]) -> Option<(Panel, Rect)> {
@@ -16,36 +15,27 @@ pub fn panel_at(layout: &Layout, pos: [f32; 2]) -> Option<(Panel, Rect)> {
 
 /// Data coordinates of a pixel under `mapping` (the inverse of [`Mapping::to_px`]).
 pub fn to_data(mapping: &Mapping, pos: [f32; 2]) -> [f64; 2] {
-    let u = f64::from(pos[0] - mapping.rect.x) / f64::from(mapping.rect.w);
-    let v = f64::from(pos[1] - mapping.rect.y) / f64::from(mapping.rect.h);
-    [
-        mapping.range.x_min + u * mapping.range.width(),
-        mapping.range.y_max - v * mapping.range.height(),
-    ]
+    mapping.to_data(pos)
 }
 
-/// The joint view's mapping for a panel rectangle.
+/// The joint view's mapping for a panel rectangle ([`joint::mapping`], the one it draws with).
 pub fn joint_mapping(frame: &Frame, panel: Rect, ppp: f32) -> Mapping {
-    let plot = axes::plot_area(panel, ppp);
-    Mapping {
-        rect: plot,
-        range: joint::shown_range(frame, plot),
-    }
+    joint::mapping(frame, panel, ppp)
 }
 
-/// The task view's mapping (phi horizontal over `[-pi, pi]`, y vertical).
+/// The task view's mapping ([`task::mapping`]: phi horizontal over `[-pi, pi]`, y vertical).
 pub fn task_mapping(frame: &Frame, panel: Rect, ppp: f32) -> Mapping {
-    let plot = axes::plot_area(panel, ppp);
-    let [y_min, y_max] = frame.ranges.task_y;
-    Mapping {
-        rect: plot,
-        range: Range2::new(-PI, PI, y_min, y_max),
-    }
+    task::mapping(frame, panel, ppp)
 }
 
-/// The complex y plane's mapping.
+/// The complex y plane's mapping ([`yplane::mapping`]).
 pub fn y_plane_mapping(frame: &Frame, panel: Rect, ppp: f32) -> Mapping {
-    crate::render::yplane::mapping(frame, panel, ppp)
+    yplane::mapping(frame, panel, ppp)
+}
+
+/// The design map's mapping ([`design_map::mapping`]).
+pub fn design_map_mapping(frame: &Frame, panel: Rect, ppp: f32) -> Mapping {
+    design_map::mapping(frame, panel, ppp)
 }
 
 /// Whether `pos` lies in the plot area (not the margins) of `mapping`.
@@ -94,7 +84,7 @@ pub fn design_in_map(
     pos: [f32; 2],
     start: bool,
 ) -> Option<crate::model::Design> {
-    let m = crate::render::design_map::mapping(frame, panel, ppp);
+    let m = design_map_mapping(frame, panel, ppp);
     if start && !in_plot(&m, pos) {
         return None;
     }

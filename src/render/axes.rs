@@ -3,9 +3,8 @@
 
 use super::frame::Range2;
 use super::layout::Rect;
-use super::palette::Palette;
-use super::shapes::ShapeList;
-use super::text::{Glyphs, HAlign, Span, TextList, VAlign};
+use super::overlay::Painter;
+use super::text::{HAlign, Span, VAlign};
 
 /// A data rectangle shown in a pixel rectangle; `y` grows upwards in data, downwards in pixels.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -24,6 +23,17 @@ impl Mapping {
         [
             self.rect.x + (u * f64::from(self.rect.w)) as f32,
             self.rect.y + (v * f64::from(self.rect.h)) as f32,
+        ]
+    }
+
+    /// Data point at the pixel position `pos` (the inverse of [`Mapping::to_px`]): what a
+    /// pointer there picks.
+    pub fn to_data(&self, pos: [f32; 2]) -> [f64; 2] {
+        let u = f64::from(pos[0] - self.rect.x) / f64::from(self.rect.w);
+        let v = f64::from(pos[1] - self.rect.y) / f64::from(self.rect.h);
+        [
+            self.range.x_min + u * self.range.width(),
+            self.range.y_max - v * self.range.height(),
         ]
     }
 
@@ -247,17 +257,15 @@ pub fn grid_lines(
 
 /// Draws the plot frame, ticks, tick labels and both axis titles around `map`. The grid lines
 /// are the plot shader's (see [`grid_lines`]): drawn here they would cost every tile each frame.
-#[allow(clippy::too_many_arguments)]
-pub fn draw_axes(
-    shapes: &mut ShapeList,
-    text: &mut TextList,
-    glyphs: &mut Glyphs,
-    palette: &Palette,
-    ppp: f32,
-    map: &Mapping,
-    x: Axis<'_>,
-    y: Axis<'_>,
-) {
+pub fn draw_axes(painter: &mut Painter<'_>, map: &Mapping, x: Axis<'_>, y: Axis<'_>) {
+    let Painter {
+        shapes,
+        text,
+        glyphs,
+        palette,
+        ppp,
+    } = painter;
+    let ppp = *ppp;
     let r = map.rect;
     let tick = size::TICK * ppp;
     let label = (size::LABEL * ppp).round();
@@ -323,15 +331,15 @@ pub fn draw_axes(
 }
 
 /// Draws a panel's border and its title at the top-left corner.
-pub fn draw_panel_frame(
-    shapes: &mut ShapeList,
-    text: &mut TextList,
-    glyphs: &mut Glyphs,
-    palette: &Palette,
-    ppp: f32,
-    panel: Rect,
-    title: &str,
-) {
+pub fn draw_panel_frame(painter: &mut Painter<'_>, panel: Rect, title: &str) {
+    let Painter {
+        shapes,
+        text,
+        glyphs,
+        palette,
+        ppp,
+    } = painter;
+    let ppp = *ppp;
     shapes.rect_outline(panel, 1.0 * ppp, palette.panel_border);
     text.text(
         glyphs,

@@ -12,13 +12,13 @@
 use super::axes::{self, Axis, GridUniform, Mapping, TickFormat};
 use super::error::RenderError;
 use super::field_cache::FieldCache;
+use super::field_layer::FieldLayer;
 use super::frame::{Anchor, Frame, Range2};
 use super::layout::{Panel, Rect};
 use super::overlay::{Overlay, Pipelines, PrepareContext};
 use super::palette::{Rgba, Theme};
 use super::shapes::Paint;
 use super::text::{HAlign, Span, VAlign};
-use super::util::GridField;
 use super::view::View;
 use crate::model::design_map::DesignClass;
 
@@ -94,9 +94,8 @@ fn colours(theme: Theme) -> MapColours {
 /// The design map view.
 #[derive(Debug)]
 pub struct DesignMapView {
-    field: GridField,
+    field: FieldLayer,
     overlay: Overlay,
-    cache: FieldCache,
     plot: Rect,
 }
 
@@ -107,16 +106,16 @@ impl DesignMapView {
         format: wgpu::TextureFormat,
         pipelines: &Pipelines,
     ) -> Result<Self, RenderError> {
-        let field = GridField::new::<Uniforms>(
+        let field = FieldLayer::new::<Uniforms>(
             device,
             format,
+            pipelines,
             "design map",
             include_str!("../../shaders/design_map.wgsl"),
         )?;
         Ok(DesignMapView {
             field,
             overlay: Overlay::new(device, pipelines),
-            cache: FieldCache::new(device, &pipelines.blit),
             plot: Rect::new(0.0, 0.0, 0.0, 0.0),
         })
     }
@@ -219,7 +218,7 @@ impl View for DesignMapView {
             flags: if bare { FLAG_BARE } else { 0 },
             grid,
         };
-        self.field.prepare(cx, &mut self.cache, self.plot, &u);
+        self.field.prepare(cx, self.plot, &u);
         if !bare {
             self.overlay_for(cx, frame, viewport, &map, &c);
         }
@@ -228,15 +227,15 @@ impl View for DesignMapView {
     }
 
     fn caches(&self) -> Vec<&FieldCache> {
-        vec![&self.cache]
+        vec![self.field.cache()]
     }
 
     fn caches_mut(&mut self) -> Vec<&mut FieldCache> {
-        vec![&mut self.cache]
+        vec![self.field.cache_mut()]
     }
 
     fn draw(&self, pass: &mut wgpu::RenderPass<'_>) {
-        self.cache.draw(pass);
+        self.field.draw(pass);
         self.overlay.draw(pass);
     }
 }
@@ -260,21 +259,9 @@ impl DesignMapView {
         let ppp = cx.ppp;
         let o = &mut self.overlay;
         let plot = self.plot;
-        axes::draw_panel_frame(
-            &mut o.shapes,
-            &mut o.text,
-            cx.glyphs,
-            p,
-            ppp,
-            viewport,
-            Panel::DesignMap.title(),
-        );
+        axes::draw_panel_frame(&mut o.painter(cx), viewport, Panel::DesignMap.title());
         axes::draw_axes(
-            &mut o.shapes,
-            &mut o.text,
-            cx.glyphs,
-            p,
-            ppp,
+            &mut o.painter(cx),
             map,
             Axis {
                 title: &[Span::normal("a"), Span::sub("1"), Span::normal("  (m)")],

@@ -34,8 +34,6 @@ pub enum RenderError {
     Map(String),
     /// The embedded font could not be parsed.
     Font(String),
-    /// A panel was asked for whose view does not exist yet.
-    NotImplemented(&'static str),
 }
 
 impl fmt::Display for RenderError {
@@ -63,10 +61,6 @@ impl fmt::Display for RenderError {
             Self::Poll(e) => write!(f, "waiting for the GPU failed: {e}"),
             Self::Map(msg) => write!(f, "reading the rendered image back failed: {msg}"),
             Self::Font(msg) => write!(f, "the embedded font could not be loaded: {msg}"),
-            Self::NotImplemented(what) => write!(
-                f,
-                "the {what} is not implemented yet; the panels available are joint, task, phi and y"
-            ),
         }
     }
 }

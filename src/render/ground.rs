@@ -1,13 +1,13 @@
 //! [`PlotGround`]: the ground colour and grid of a plot that has no per-pixel field of its own
-//! (the y plane; later the time plots), drawn once into a [`FieldCache`] by
+//! (the y plane, the time plots), drawn once into a [`FieldCache`] by
 //! `shaders/plot_ground.wgsl` and copied in each frame like the fields.
 
 use super::axes::{self, GridUniform, Mapping, TickFormat};
 use super::error::RenderError;
 use super::field_cache::FieldCache;
+use super::field_layer::FieldLayer;
 use super::overlay::{Pipelines, PrepareContext};
 use super::palette::Rgba;
-use super::util::GridField;
 
 /// Uniform block; layout matches `Uniforms` in `plot_ground.wgsl` (608 bytes).
 #[repr(C)]
@@ -22,8 +22,7 @@ struct Uniforms {
 /// A plot's ground and grid, cached.
 #[derive(Debug)]
 pub struct PlotGround {
-    field: GridField,
-    cache: FieldCache,
+    field: FieldLayer,
 }
 
 impl PlotGround {
@@ -33,16 +32,14 @@ impl PlotGround {
         format: wgpu::TextureFormat,
         pipelines: &Pipelines,
     ) -> Result<Self, RenderError> {
-        let field = GridField::new::<Uniforms>(
+        let field = FieldLayer::new::<Uniforms>(
             device,
             format,
+            pipelines,
             "plot ground",
             include_str!("../../shaders/plot_ground.wgsl"),
         )?;
-        Ok(PlotGround {
-            field,
-            cache: FieldCache::new(device, &pipelines.blit),
-        })
+        Ok(PlotGround { field })
     }
 
     /// Places the ground under `map` with a grid at the ticks of `x` and `y`.
@@ -62,16 +59,16 @@ impl PlotGround {
             ground: ground.to_array(),
             grid: axes::grid_lines(map, x, y, cx.ppp, cx.palette.grid),
         };
-        self.field.prepare(cx, &mut self.cache, plot, &u);
+        self.field.prepare(cx, plot, &u);
     }
 
     /// The cache, for the view's `copy_cached`, `draw` and statistics.
     pub fn cache(&self) -> &FieldCache {
-        &self.cache
+        self.field.cache()
     }
 
     /// The cache, mutably.
     pub fn cache_mut(&mut self) -> &mut FieldCache {
-        &mut self.cache
+        self.field.cache_mut()
     }
 }

@@ -6,13 +6,13 @@
 use super::axes::{self, Axis, GridUniform, Mapping, TickFormat};
 use super::error::RenderError;
 use super::field_cache::FieldCache;
+use super::field_layer::FieldLayer;
 use super::frame::{Anchor, Frame, Range2};
 use super::layout::{Panel, Rect};
 use super::overlay::{Overlay, Pipelines, PrepareContext};
 use super::palette::Rgba;
 use super::shapes::Paint;
 use super::text::{HAlign, Span, VAlign};
-use super::util::GridField;
 use super::view::View;
 use crate::model::singular;
 
@@ -37,9 +37,8 @@ struct Uniforms {
 /// The joint-space view.
 #[derive(Debug)]
 pub struct JointView {
-    field: GridField,
+    field: FieldLayer,
     overlay: Overlay,
-    cache: FieldCache,
     /// Where the field goes this frame, in target pixels.
     plot: Rect,
 }
@@ -51,16 +50,16 @@ impl JointView {
         format: wgpu::TextureFormat,
         pipelines: &Pipelines,
     ) -> Result<Self, RenderError> {
-        let field = GridField::new::<Uniforms>(
+        let field = FieldLayer::new::<Uniforms>(
             device,
             format,
+            pipelines,
             "joint field",
             include_str!("../../shaders/joint_field.wgsl"),
         )?;
         Ok(JointView {
             field,
             overlay: Overlay::new(device, pipelines),
-            cache: FieldCache::new(device, &pipelines.blit),
             plot: Rect::new(0.0, 0.0, 0.0, 0.0),
         })
     }
@@ -73,6 +72,22 @@ pub fn shown_range(frame: &Frame, plot: Rect) -> Range2 {
         // The bare field covers exactly the range, pixel for pixel.
         Some(_) => r.range,
         None => r.shown(plot.w, plot.h, Anchor::Min),
+    }
+}
+
+/// The joint view's data-to-pixel mapping for the panel rectangle `viewport`: its plot area
+/// (the whole panel, snapped to pixels, for a bare field) and the part of the `(l1, l2)` plane
+/// shown there. The view draws with it and the application's picking (`app::picking`)
+/// inverts it, so the two cannot disagree.
+pub fn mapping(frame: &Frame, viewport: Rect, ppp: f32) -> Mapping {
+    let plot = if frame.bare.is_some() {
+        viewport.snapped()
+    } else {
+        axes::plot_area(viewport, ppp)
+    };
+    Mapping {
+        rect: plot,
+        range: shown_range(frame, plot),
     }
 }
 
@@ -90,12 +105,9 @@ impl View for JointView {
         let p = cx.palette;
         let ppp = cx.ppp;
         self.overlay.begin();
-        self.plot = if frame.bare.is_some() {
-            viewport.snapped()
-        } else {
-            axes::plot_area(viewport, ppp)
-        };
-        let range = shown_range(frame, self.plot);
+        let map = mapping(frame, viewport, ppp);
+        self.plot = map.rect;
+        let range = map.range;
         let (r4, outside, flags) = match frame.bare {
             Some(b) => (
                 Rgba::from_srgb8(b.inside),
@@ -107,10 +119,6 @@ impl View for JointView {
         let grid = if frame.bare.is_some() {
             GridUniform::none()
         } else {
-            let map = Mapping {
-                rect: self.plot,
-                range,
-            };
             axes::grid_lines(&map, TickFormat::Decimal, TickFormat::Decimal, ppp, p.grid)
         };
         let d = frame.design;
@@ -127,24 +135,24 @@ impl View for JointView {
             pad: [0.0; 2],
             grid,
         };
-        self.field.prepare(cx, &mut self.cache, self.plot, &u);
+        self.field.prepare(cx, self.plot, &u);
         if frame.bare.is_none() {
-            self.overlay_for(cx, frame, viewport, range);
+            self.overlay_for(cx, frame, viewport, &map);
         }
         self.overlay.upload(cx);
         Ok(())
     }
 
     fn caches(&self) -> Vec<&FieldCache> {
-        vec![&self.cache]
+        vec![self.field.cache()]
     }
 
     fn caches_mut(&mut self) -> Vec<&mut FieldCache> {
-        vec![&mut self.cache]
+        vec![self.field.cache_mut()]
     }
 
     fn draw(&self, pass: &mut wgpu::RenderPass<'_>) {
-        self.cache.draw(pass);
+        self.field.draw(pass);
         self.overlay.draw(pass);
     }
 }
@@ -156,31 +164,15 @@ impl JointView {
         cx: &mut PrepareContext<'_>,
         frame: &Frame,
         viewport: Rect,
-        range: Range2,
+        map: &Mapping,
     ) {
         let p = cx.palette;
         let ppp = cx.ppp;
-        let map = Mapping {
-            rect: self.plot,
-            range,
-        };
         let o = &mut self.overlay;
-        axes::draw_panel_frame(
-            &mut o.shapes,
-            &mut o.text,
-            cx.glyphs,
-            p,
-            ppp,
-            viewport,
-            Panel::Joint.title(),
-        );
+        axes::draw_panel_frame(&mut o.painter(cx), viewport, Panel::Joint.title());
         axes::draw_axes(
-            &mut o.shapes,
-            &mut o.text,
-            cx.glyphs,
-            p,
-            ppp,
-            &map,
+            &mut o.painter(cx),
+            map,
             Axis {
                 title: &[Span::normal("l"), Span::sub("1"), Span::normal("  (m)")],
                 format: TickFormat::Decimal,

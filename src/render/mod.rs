@@ -15,6 +15,7 @@ pub mod context;
 pub mod design_map;
 pub mod error;
 pub mod field_cache;
+pub mod field_layer;
 pub mod frame;
 pub mod ground;
 pub mod instances;
@@ -110,23 +111,14 @@ impl Renderer {
         self.views.iter().any(|v| v.panel() == panel)
     }
 
-    /// Writes everything `frame` needs into the views' buffers. Fails, drawing nothing, if the
-    /// layout names a panel without a view (the controls panel is skipped: the UI draws it).
+    /// Writes everything `frame` needs into the views' buffers (every panel of the layout has a
+    /// view but the controls, which the UI draws).
     pub fn prepare(
         &mut self,
         gpu: &GpuContext,
         frame: &Frame,
         layout: &Layout,
     ) -> Result<(), RenderError> {
-        for (panel, _) in &layout.panels {
-            if *panel != Panel::Controls && !self.has_view(*panel) {
-                return Err(RenderError::NotImplemented(match panel {
-                    Panel::Robot => "robot view",
-                    Panel::Plots => "time-plot view",
-                    _ => "view",
-                }));
-            }
-        }
         // The glyph atlas keeps every glyph at every size it has drawn; once it is full (many
         // text sizes: Ctrl + and - again and again), it starts afresh with what this frame needs.
         if self.glyphs.overflowed() {
@@ -142,7 +134,7 @@ impl Renderer {
         Ok(())
     }
 
-    /// [`Renderer::prepare`] once the layout is known to be drawable.
+    /// [`Renderer::prepare`] with a glyph atlas that has room.
     fn prepare_views(
         &mut self,
         gpu: &GpuContext,

@@ -4,7 +4,7 @@
 use super::layout::Rect;
 use super::palette::Rgba;
 use super::shapes::{Paint, ShapeList};
-use super::text::{Glyphs, HAlign, TextList, VAlign};
+use super::text::{CAP_HEIGHT, Glyphs, HAlign, TextList, VAlign};
 
 /// Splits `text` into lines no wider than `max_width` pixels at `size` pixels, breaking at
 /// spaces and after a colon that ends a clause. A word wider than the line stays whole on a
@@ -80,7 +80,7 @@ impl NoticeLayout {
             .iter()
             .map(|l| glyphs.width(l, size))
             .fold(0.0_f32, f32::max);
-        let body = Self::line_height(size) * (lines.len().max(1) as f32 - 1.0) + 0.63 * size;
+        let body = Self::line_height(size) * (lines.len().max(1) as f32 - 1.0) + CAP_HEIGHT * size;
         NoticeLayout {
             half: [0.5 * widest + pad, 0.5 * body + 0.8 * pad],
             lines,
@@ -141,7 +141,7 @@ impl NoticeLayout {
             Paint::filled_outlined(style.fill, style.border, border_width),
         );
         let line_height = Self::line_height(size);
-        let body = line_height * (self.lines.len().max(1) as f32 - 1.0) + 0.63 * size;
+        let body = line_height * (self.lines.len().max(1) as f32 - 1.0) + CAP_HEIGHT * size;
         let top = centre[1] - 0.5 * body;
         for (k, line) in self.lines.iter().enumerate() {
             text.text(

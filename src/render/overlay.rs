@@ -1,5 +1,6 @@
 //! [`Overlay`]: a view's shapes and text, collected on the CPU each frame and uploaded into the
-//! view's own instance buffers; and [`PrepareContext`], what a view's `prepare` may use.
+//! view's own instance buffers; [`PrepareContext`], what a view's `prepare` may use; and
+//! [`Painter`], the two together as the shared drawing helpers take them.
 
 use super::field_cache::BlitPipeline;
 use super::layout::Rect;
@@ -63,6 +64,19 @@ impl Overlay {
         self.text.clear();
     }
 
+    /// This overlay's shapes and text with the context's glyphs, palette and pixels per point,
+    /// for the shared drawing helpers ([`axes::draw_panel_frame`](super::axes::draw_panel_frame),
+    /// [`axes::draw_axes`](super::axes::draw_axes)).
+    pub fn painter<'p>(&'p mut self, cx: &'p mut PrepareContext<'_>) -> Painter<'p> {
+        Painter {
+            shapes: &mut self.shapes,
+            text: &mut self.text,
+            glyphs: cx.glyphs,
+            palette: cx.palette,
+            ppp: cx.ppp,
+        }
+    }
+
     /// Uploads this frame's shapes and text.
     pub fn upload(&mut self, cx: &PrepareContext<'_>) {
         self.shape_layer.upload(cx.device, cx.queue, &self.shapes);
@@ -74,6 +88,22 @@ impl Overlay {
         self.shape_layer.draw(pass);
         self.text_layer.draw(pass);
     }
+}
+
+/// Where a view draws in 2D this frame, like egui's `Painter`: its shapes and text, the glyphs
+/// the text needs, the theme's colours and the pixels per point (multiply every size in points
+/// by it). Made by [`Overlay::painter`].
+pub struct Painter<'p> {
+    /// The view's primitives.
+    pub shapes: &'p mut ShapeList,
+    /// The view's glyphs.
+    pub text: &'p mut TextList,
+    /// The font and the glyph atlas's CPU side.
+    pub glyphs: &'p mut Glyphs,
+    /// Colours of the frame's theme.
+    pub palette: &'p Palette,
+    /// Pixels per point.
+    pub ppp: f32,
 }
 
 /// Restricts the next draws of `pass` to `rect` (viewport and scissor), so that a per-pixel

@@ -45,7 +45,7 @@ use super::layout::{Panel, Rect};
 use super::overlay::{Overlay, Pipelines, PrepareContext};
 use super::palette::{Palette, Rgba};
 use super::shapes::Paint;
-use super::text::{HAlign, Span, VAlign};
+use super::text::{CAP_HEIGHT, HAlign, Span, VAlign};
 use super::view::View;
 use crate::model::Solution;
 
@@ -775,15 +775,7 @@ impl PhiView {
         let o = &mut self.overlay;
         o.begin();
         self.taken.clear();
-        axes::draw_panel_frame(
-            &mut o.shapes,
-            &mut o.text,
-            cx.glyphs,
-            p,
-            ppp,
-            viewport,
-            Panel::Phi.title(),
-        );
+        axes::draw_panel_frame(&mut o.painter(cx), viewport, Panel::Phi.title());
         let label = (axes::size::LABEL * ppp).round();
         let visible = |q: [f32; 2]| scene.contains(q);
 
@@ -847,7 +839,7 @@ impl PhiView {
         // Angle labels beyond the long ticks, pushed out along the tick's direction on screen
         // until the text clears it, on a veil of the background so they read over the lines.
         let label_size = label + 2.0 * ppp;
-        let cap = 0.63 * label_size;
+        let cap = CAP_HEIGHT * label_size;
         let centre = projection.to_screen(Vec3::ZERO);
         // The left edge of the labels and of the tube, for the ruler.
         let mut leftmost = f32::INFINITY;

@@ -17,7 +17,7 @@ use super::layout::{Panel, Rect};
 use super::notice::{NoticeStyle, draw_notice};
 use super::overlay::{Overlay, Pipelines, PrepareContext};
 use super::shapes::Paint;
-use super::text::{HAlign, Span, VAlign};
+use super::text::{CAP_HEIGHT, HAlign, Span, VAlign};
 use super::view::View;
 use crate::model::dynamics::Sample;
 
@@ -276,15 +276,7 @@ impl View for PlotsView {
         let ppp = cx.ppp;
         let o = &mut self.overlay;
         o.begin();
-        axes::draw_panel_frame(
-            &mut o.shapes,
-            &mut o.text,
-            cx.glyphs,
-            p,
-            ppp,
-            viewport,
-            Panel::Plots.title(),
-        );
+        axes::draw_panel_frame(&mut o.painter(cx), viewport, Panel::Plots.title());
         let samples = &frame.samples;
         let ranges = time_range(samples).and_then(|t| {
             Some((
@@ -356,11 +348,7 @@ impl View for PlotsView {
                 &[Span::normal("t  (s)")]
             };
             axes::draw_axes(
-                &mut o.shapes,
-                &mut o.text,
-                cx.glyphs,
-                p,
-                ppp,
+                &mut o.painter(cx),
                 &map,
                 Axis {
                     title: time_title,
@@ -438,7 +426,7 @@ impl View for PlotsView {
             + 14.0 * ppp
             + cx.glyphs.width(Panel::Plots.title(), title_size)
             + 36.0 * ppp;
-        let y = viewport.y + 12.0 * ppp + 0.5 * 0.63 * title_size;
+        let y = viewport.y + 12.0 * ppp + 0.5 * CAP_HEIGHT * title_size;
         let swatch = 34.0 * ppp;
         let needed = 2.0 * swatch
             + cx.glyphs.width("actual", label)

@@ -16,10 +16,10 @@ use super::error::RenderError;
 use super::frame::{Anchor, Frame, Range2, bounds_of, fit_robot};
 use super::layout::{Panel, Rect};
 use super::notice::{NoticeLayout, NoticeStyle};
-use super::overlay::{Overlay, Pipelines, PrepareContext};
+use super::overlay::{Overlay, Painter, Pipelines, PrepareContext};
 use super::palette::{Palette, Rgba};
-use super::shapes::{Paint, ShapeList};
-use super::text::{Glyphs, HAlign, Span, TextList, VAlign};
+use super::shapes::Paint;
+use super::text::{CAP_HEIGHT, HAlign, Span, VAlign};
 use super::view::View;
 use crate::model::{Design, ik};
 
@@ -391,27 +391,15 @@ impl View for RobotView {
         let ppp = cx.ppp;
         let o = &mut self.overlay;
         o.begin();
-        axes::draw_panel_frame(
-            &mut o.shapes,
-            &mut o.text,
-            cx.glyphs,
-            p,
-            ppp,
-            viewport,
-            Panel::Robot.title(),
-        );
+        axes::draw_panel_frame(&mut o.painter(cx), viewport, Panel::Robot.title());
         let map = mapping(frame, viewport, ppp);
         if map.rect.w >= 8.0 && map.rect.h >= 8.0 {
             let mut d = Drawing {
-                shapes: &mut o.shapes,
-                text: &mut o.text,
-                glyphs: cx.glyphs,
-                palette: p,
+                painter: o.painter(cx),
                 colours: Colours::of(p),
                 frame,
                 map,
                 viewport,
-                ppp,
                 u: part_unit(&map, &frame.design, ppp),
             };
             d.draw();
@@ -426,21 +414,18 @@ impl View for RobotView {
 }
 
 /// One frame's drawing of the robot view.
-struct Drawing<'a, 'g> {
-    shapes: &'a mut ShapeList,
-    text: &'a mut TextList,
-    glyphs: &'g mut Glyphs,
-    palette: &'a Palette,
+struct Drawing<'a> {
+    /// The view's shapes and text, glyphs, palette and pixels per point.
+    painter: Painter<'a>,
     colours: Colours,
     frame: &'a Frame,
     map: Mapping,
     viewport: Rect,
-    ppp: f32,
     /// Pixels per point of the parts ([`part_unit`]).
     u: f32,
 }
 
-impl Drawing<'_, '_> {
+impl Drawing<'_> {
     fn px(&self, q: [f64; 2]) -> [f32; 2] {
         self.map.to_px(q[0], q[1])
     }
@@ -452,7 +437,8 @@ impl Drawing<'_, '_> {
             None => Some(self.place_notice()),
         };
         // Everything of the mechanism stays inside the panel (labels are placed inside).
-        self.shapes
+        self.painter
+            .shapes
             .set_clip(self.viewport.inset(1.0, 1.0, 1.0, 1.0));
         self.ground();
         self.guide();
@@ -467,7 +453,7 @@ impl Drawing<'_, '_> {
             self.robot(y, phi);
         }
         self.base_joints();
-        self.shapes.clear_clip();
+        self.painter.shapes.clear_clip();
         self.labels(pose, notice.as_ref().map(|(layout, c)| layout.rect_at(*c)));
         let readout_end = match pose {
             Some((y, phi)) => self.pose_readout(y, phi),
@@ -476,20 +462,21 @@ impl Drawing<'_, '_> {
         self.scale_bar(readout_end);
         if let Some((layout, centre)) = notice {
             let fill = self
+                .painter
                 .palette
                 .background
-                .mix(self.palette.text, 0.03)
+                .mix(self.painter.palette.text, 0.03)
                 .with_alpha(0.97);
             layout.draw(
-                self.shapes,
-                self.text,
-                self.glyphs,
+                self.painter.shapes,
+                self.painter.text,
+                self.painter.glyphs,
                 centre,
-                3.0 * self.ppp,
+                3.0 * self.painter.ppp,
                 NoticeStyle {
                     fill,
-                    border: self.palette.reference,
-                    text: self.palette.text,
+                    border: self.painter.palette.reference,
+                    text: self.painter.palette.text,
                 },
             );
         }
@@ -499,7 +486,7 @@ impl Drawing<'_, '_> {
     /// ground (whichever has more room), so that it covers neither the base joints nor their
     /// labels; in the middle, smallest, where neither has room.
     fn place_notice(&mut self) -> (NoticeLayout, [f32; 2]) {
-        let (u, ppp, v) = (self.u, self.ppp, self.viewport);
+        let (u, ppp, v) = (self.u, self.painter.ppp, self.viewport);
         let r = self.map.rect;
         let any_real = self.frame.solutions.iter().any(|s| s.real);
         let message = if any_real {
@@ -523,7 +510,7 @@ impl Drawing<'_, '_> {
         let sizes = [30.0, 26.0, 22.0, 19.0].map(|s| (s * ppp).round());
         let max_width = (v.w - 40.0 * ppp).min(36.0 * sizes[0]);
         let layout = NoticeLayout::fitting(
-            self.glyphs,
+            self.painter.glyphs,
             message,
             max_width,
             region[1] - region[0],
@@ -543,16 +530,21 @@ impl Drawing<'_, '_> {
         let u = self.u;
         let v = self.viewport;
         let y0 = self.px([0.0, 0.0])[1];
-        let (x0, x1) = (v.x + 8.0 * self.ppp, v.right() - 8.0 * self.ppp);
+        let (x0, x1) = (
+            v.x + 8.0 * self.painter.ppp,
+            v.right() - 8.0 * self.painter.ppp,
+        );
         let line = size::BASE_LINE * u;
         let depth = size::HATCH * u;
         let spacing = 0.8 * depth;
         let top = y0 + 0.5 * line;
         // Diagonal strokes down to the left, cut to the band [x0, x1].
-        self.shapes.set_clip(Rect::new(x0, top, x1 - x0, depth));
+        self.painter
+            .shapes
+            .set_clip(Rect::new(x0, top, x1 - x0, depth));
         let mut x = x0;
         while x < x1 + depth {
-            self.shapes.segment(
+            self.painter.shapes.segment(
                 [x, top],
                 [x - depth, top + depth],
                 1.6 * u,
@@ -560,9 +552,11 @@ impl Drawing<'_, '_> {
             );
             x += spacing;
         }
-        self.shapes
+        self.painter
+            .shapes
             .set_clip(self.viewport.inset(1.0, 1.0, 1.0, 1.0));
-        self.shapes
+        self.painter
+            .shapes
             .segment([x0, y0], [x1, y0], line, self.colours.ground);
     }
 
@@ -572,8 +566,11 @@ impl Drawing<'_, '_> {
         let v = self.viewport;
         let x = self.px([0.0, 0.0])[0];
         let gap = size::GUIDE_HALF_GAP * u;
-        let (top, bottom) = (v.y + 48.0 * self.ppp, v.bottom() - 54.0 * self.ppp);
-        self.shapes.rounded_rect(
+        let (top, bottom) = (
+            v.y + 48.0 * self.painter.ppp,
+            v.bottom() - 54.0 * self.painter.ppp,
+        );
+        self.painter.shapes.rounded_rect(
             [x, 0.5 * (top + bottom)],
             [gap, 0.5 * (bottom - top)],
             0.0,
@@ -581,7 +578,8 @@ impl Drawing<'_, '_> {
         );
         for side in [-1.0, 1.0] {
             let xr = x + side * gap;
-            self.shapes
+            self.painter
+                .shapes
                 .segment([xr, top], [xr, bottom], 2.5 * u, self.colours.rail);
         }
     }
@@ -590,12 +588,12 @@ impl Drawing<'_, '_> {
     fn ghost(&mut self, i: usize) {
         let s = &self.frame.solutions[i];
         let p = ik::points(&self.frame.design, s.y.re, s.phi.re);
-        let fade = if self.palette.background.r < 0.5 {
+        let fade = if self.painter.palette.background.r < 0.5 {
             0.66
         } else {
             0.4
         };
-        let colour = self.palette.solutions[i].mix(self.palette.background, fade);
+        let colour = self.painter.palette.solutions[i].mix(self.painter.palette.background, fade);
         let u = self.u;
         let (a1, a2, b1, b2, pivot) = (
             self.px(p.a1),
@@ -604,29 +602,29 @@ impl Drawing<'_, '_> {
             self.px(p.b2),
             self.px(p.pivot),
         );
-        self.shapes.segment(a1, b1, 2.5 * u, colour);
-        self.shapes.segment(a2, b2, 2.5 * u, colour);
-        self.shapes.segment(b2, b1, 5.0 * u, colour);
+        self.painter.shapes.segment(a1, b1, 2.5 * u, colour);
+        self.painter.shapes.segment(a2, b2, 2.5 * u, colour);
+        self.painter.shapes.segment(b2, b1, 5.0 * u, colour);
         for q in [b1, b2, pivot] {
-            self.shapes.circle(
+            self.painter.shapes.circle(
                 q,
                 3.5 * u,
-                Paint::filled_outlined(self.palette.background, colour, 2.0 * u),
+                Paint::filled_outlined(self.painter.palette.background, colour, 2.0 * u),
             );
         }
         // The solution's number beside the ghost's B1 end, in its colour.
         let out = unit([b1[0] - pivot[0], b1[1] - pivot[1]], [1.0, 0.0]);
-        let size = (axes::size::LABEL * self.ppp).round();
+        let size = (axes::size::LABEL * self.painter.ppp).round();
         let label = (i + 1).to_string();
-        let w = self.glyphs.width(&label, size);
-        let h = 0.63 * size;
+        let w = self.painter.glyphs.width(&label, size);
+        let h = CAP_HEIGHT * size;
         let c = clamp_into(label_centre(b1, out, 8.0 * u, w, h), w, h, self.viewport);
-        self.text.text(
-            self.glyphs,
+        self.painter.text.text(
+            self.painter.glyphs,
             &label,
             c,
             size,
-            self.palette.solutions[i],
+            self.painter.palette.solutions[i],
             HAlign::Center,
             VAlign::Center,
         );
@@ -637,7 +635,8 @@ impl Drawing<'_, '_> {
     fn robot(&mut self, y: f64, phi: f64) {
         let design = self.frame.design;
         let p = ik::points(&design, y, phi);
-        let PartColours { body: colour, rod } = PartColours::of(self.palette, self.frame.selected);
+        let PartColours { body: colour, rod } =
+            PartColours::of(self.painter.palette, self.frame.selected);
         let ink = self.colours.ink;
         let u = self.u;
         let outline = size::OUTLINE * u;
@@ -649,14 +648,14 @@ impl Drawing<'_, '_> {
             let dir = unit([pb[0] - pa[0], pb[1] - pa[1]], [0.0, -1.0]);
             // The rod starts inside the housing so that no gap shows between them.
             let rod_start = add(pe, dir, -0.5 * size::HOUSING * u);
-            self.shapes.bar(
+            self.painter.shapes.bar(
                 rod_start,
                 pb,
                 size::ROD * u,
                 1.5 * u,
                 Paint::filled_outlined(rod, ink, outline),
             );
-            self.shapes.bar(
+            self.painter.shapes.bar(
                 pa,
                 pe,
                 size::HOUSING * u,
@@ -664,7 +663,7 @@ impl Drawing<'_, '_> {
                 Paint::filled_outlined(colour, ink, outline),
             );
             // The gland at the housing's open end, where the rod comes out.
-            self.shapes.bar(
+            self.painter.shapes.bar(
                 add(pe, dir, -4.0 * u),
                 pe,
                 size::HOUSING * u + 3.0 * u,
@@ -676,7 +675,7 @@ impl Drawing<'_, '_> {
         // The carriage rides on the slider at the pivot.
         let pivot = self.px(p.pivot);
         let [cw, ch] = size::CARRIAGE;
-        self.shapes.rounded_rect(
+        self.painter.shapes.rounded_rect(
             pivot,
             [cw * u, ch * u],
             4.0 * u,
@@ -684,7 +683,7 @@ impl Drawing<'_, '_> {
         );
         // The platform: a link from B2 to B1, its rounded ends around the joints.
         let (b1, b2) = (self.px(p.b1), self.px(p.b2));
-        self.shapes.capsule(
+        self.painter.shapes.capsule(
             b2,
             b1,
             2.0 * size::JOINT * u + 3.0 * u,
@@ -698,12 +697,13 @@ impl Drawing<'_, '_> {
     /// A revolute joint: a light disc with an outline and a pin.
     fn joint(&mut self, centre: [f32; 2], radius: f32) {
         let u = self.u;
-        self.shapes.circle(
+        self.painter.shapes.circle(
             centre,
             radius,
             Paint::filled_outlined(self.colours.joint, self.colours.ink, size::OUTLINE * u),
         );
-        self.shapes
+        self.painter
+            .shapes
             .circle(centre, 0.3 * radius, Paint::fill(self.colours.ink));
     }
 
@@ -719,16 +719,19 @@ impl Drawing<'_, '_> {
     /// `spans` centred on `centre` on a pill of the background colour, so that it reads over
     /// anything drawn below.
     fn label_pill(&mut self, spans: &[Span<'_>], centre: [f32; 2], size: f32, colour: Rgba) {
-        let w = self.glyphs.rich_width(spans, size);
-        let h = 0.63 * size;
-        self.shapes.rounded_rect(
+        let w = self.painter.glyphs.rich_width(spans, size);
+        let h = CAP_HEIGHT * size;
+        self.painter.shapes.rounded_rect(
             centre,
-            [0.5 * w + 5.0 * self.ppp, 0.5 * h + 5.0 * self.ppp],
-            4.0 * self.ppp,
-            Paint::fill(self.palette.background.with_alpha(0.8)),
+            [
+                0.5 * w + 5.0 * self.painter.ppp,
+                0.5 * h + 5.0 * self.painter.ppp,
+            ],
+            4.0 * self.painter.ppp,
+            Paint::fill(self.painter.palette.background.with_alpha(0.8)),
         );
-        self.text.rich(
-            self.glyphs,
+        self.painter.text.rich(
+            self.painter.glyphs,
             spans,
             centre,
             size,
@@ -744,7 +747,7 @@ impl Drawing<'_, '_> {
     fn labels(&mut self, pose: Option<(f64, f64)>, notice: Option<Rect>) {
         let design = self.frame.design;
         let u = self.u;
-        let ppp = self.ppp;
+        let ppp = self.painter.ppp;
         let v = self.viewport;
         let base = self.px([0.0, 0.0]);
         let line = size::BASE_LINE * u;
@@ -783,8 +786,8 @@ impl Drawing<'_, '_> {
             let c = self.px([a, 0.0]);
             let spans = [Span::normal("A"), Span::sub(sub)];
             let half = [
-                0.5 * self.glyphs.rich_width(&spans, small) + pad,
-                0.5 * 0.63 * small + pad,
+                0.5 * self.painter.glyphs.rich_width(&spans, small) + pad,
+                0.5 * CAP_HEIGHT * small + pad,
             ];
             let below = [c[0], c[1] + 0.5 * line + hatch - size::BASE_JOINT * u];
             let diagonal = std::f32::consts::FRAC_1_SQRT_2;
@@ -811,7 +814,7 @@ impl Drawing<'_, '_> {
             if hidden {
                 continue;
             }
-            self.label_pill(&spans, at, small, self.palette.text);
+            self.label_pill(&spans, at, small, self.painter.palette.text);
             obstacles.push(Obstacle::around_box(at, half));
         }
         let Some(p) = points else { return };
@@ -831,8 +834,8 @@ impl Drawing<'_, '_> {
             let value = format!(" = {} m", axes::format_decimal(l, 0.001));
             let spans = [Span::normal("l"), Span::sub(sub), Span::normal(&value)];
             let half = [
-                0.5 * self.glyphs.rich_width(&spans, size) + pad,
-                0.5 * 0.63 * size + pad,
+                0.5 * self.painter.glyphs.rich_width(&spans, size) + pad,
+                0.5 * CAP_HEIGHT * size + pad,
             ];
             let dir = unit([pb[0] - pa[0], pb[1] - pa[1]], [0.0, -1.0]);
             let n = [-dir[1], dir[0]];
@@ -846,7 +849,7 @@ impl Drawing<'_, '_> {
             }
             let gap = 0.5 * size::HOUSING * u + 6.0 * ppp;
             let c = place_label(&candidates, gap, half, &obstacles, bounds);
-            self.label_pill(&spans, c, size, self.palette.text);
+            self.label_pill(&spans, c, size, self.painter.palette.text);
             obstacles.push(Obstacle::around_box(c, half));
         }
         for (pb, pa, sub) in [(b1, a1, "1"), (b2, a2, "2")] {
@@ -868,8 +871,8 @@ impl Drawing<'_, '_> {
                     .collect();
             let spans = [Span::normal("B"), Span::sub(sub)];
             let half = [
-                0.5 * self.glyphs.rich_width(&spans, small) + pad,
-                0.5 * 0.63 * small + pad,
+                0.5 * self.painter.glyphs.rich_width(&spans, small) + pad,
+                0.5 * CAP_HEIGHT * small + pad,
             ];
             let c = place_label(
                 &candidates,
@@ -878,35 +881,35 @@ impl Drawing<'_, '_> {
                 &obstacles,
                 bounds,
             );
-            self.label_pill(&spans, c, small, self.palette.text);
+            self.label_pill(&spans, c, small, self.painter.palette.text);
             obstacles.push(Obstacle::around_box(c, half));
         }
     }
 
     /// The baseline of the readout row at the bottom of the panel.
     fn readout_baseline(&self) -> f32 {
-        (self.viewport.bottom() - 20.0 * self.ppp).round()
+        (self.viewport.bottom() - 20.0 * self.painter.ppp).round()
     }
 
     /// Bottom left: the selected solution (a disc of its colour and its number) and the pose,
     /// shortened where the panel is narrow; returns where the text ends.
     fn pose_readout(&mut self, y: f64, phi: f64) -> f32 {
-        let size = (axes::size::AXIS_TITLE * self.ppp).round();
+        let size = (axes::size::AXIS_TITLE * self.painter.ppp).round();
         let base = self.readout_baseline();
-        let x = self.viewport.x + 16.0 * self.ppp;
-        let colour = self.palette.solutions[self.frame.selected];
+        let x = self.viewport.x + 16.0 * self.painter.ppp;
+        let colour = self.painter.palette.solutions[self.frame.selected];
         let r = 0.42 * size;
-        self.shapes.circle(
+        self.painter.shapes.circle(
             [x + r, base - 0.32 * size],
             r,
-            Paint::filled_outlined(colour, self.colours.ink, 1.5 * self.ppp),
+            Paint::filled_outlined(colour, self.colours.ink, 1.5 * self.painter.ppp),
         );
         let number = self.frame.selected + 1;
         let y = axes::format_decimal(y, 0.001);
         let rad = axes::format_decimal(phi, 0.001);
         let degrees = axes::format_decimal(phi.to_degrees(), 0.1);
-        let x_text = x + 2.0 * r + 8.0 * self.ppp;
-        let room = self.viewport.right() - 16.0 * self.ppp - x_text;
+        let x_text = x + 2.0 * r + 8.0 * self.painter.ppp;
+        let room = self.viewport.right() - 16.0 * self.painter.ppp - x_text;
         let texts = [
             format!("Solution {number}    y = {y} m    \u{3c6} = {rad} rad ({degrees}\u{b0})"),
             format!("Solution {number}   y = {y} m   \u{3c6} = {rad} rad"),
@@ -914,14 +917,14 @@ impl Drawing<'_, '_> {
         ];
         let text = texts
             .iter()
-            .find(|t| self.glyphs.width(t, size) <= room)
+            .find(|t| self.painter.glyphs.width(t, size) <= room)
             .unwrap_or(&texts[2]);
-        let w = self.text.rich(
-            self.glyphs,
+        let w = self.painter.text.rich(
+            self.painter.glyphs,
             &[Span::normal(text)],
             [x_text, base],
             size,
-            self.palette.text,
+            self.painter.palette.text,
             HAlign::Left,
             VAlign::Baseline,
         );
@@ -930,13 +933,13 @@ impl Drawing<'_, '_> {
 
     /// Bottom left, where no pose is drawn: the joint lengths; returns where the text ends.
     fn joint_readout(&mut self) -> f32 {
-        let size = (axes::size::AXIS_TITLE * self.ppp).round();
+        let size = (axes::size::AXIS_TITLE * self.painter.ppp).round();
         let [l1, l2] = self.frame.joints;
         let v1 = format!(" = {} m    ", axes::format_decimal(l1, 0.001));
         let v2 = format!(" = {} m", axes::format_decimal(l2, 0.001));
-        let x = self.viewport.x + 16.0 * self.ppp;
-        let w = self.text.rich(
-            self.glyphs,
+        let x = self.viewport.x + 16.0 * self.painter.ppp;
+        let w = self.painter.text.rich(
+            self.painter.glyphs,
             &[
                 Span::normal("l"),
                 Span::sub("1"),
@@ -947,7 +950,7 @@ impl Drawing<'_, '_> {
             ],
             [x, self.readout_baseline()],
             size,
-            self.palette.text,
+            self.painter.palette.text,
             HAlign::Left,
             VAlign::Baseline,
         );
@@ -966,25 +969,31 @@ impl Drawing<'_, '_> {
         let (_, step) = axes::nice_ticks(0.0, world, 6);
         let len = (step * px_per_m) as f32;
         let base = self.readout_baseline();
-        let x1 = self.viewport.right() - 18.0 * self.ppp;
+        let x1 = self.viewport.right() - 18.0 * self.painter.ppp;
         let x0 = x1 - len;
-        let y = base - 4.0 * self.ppp;
-        let colour = self.palette.text_muted;
-        let w = 2.0 * self.ppp;
+        let y = base - 4.0 * self.painter.ppp;
+        let colour = self.painter.palette.text_muted;
+        let w = 2.0 * self.painter.ppp;
         let label = format!("{} m", axes::format_decimal(step, step));
-        let size = (axes::size::LABEL * self.ppp).round();
-        if x0 - 10.0 * self.ppp - self.glyphs.width(&label, size) < after + 24.0 * self.ppp {
+        let size = (axes::size::LABEL * self.painter.ppp).round();
+        if x0 - 10.0 * self.painter.ppp - self.painter.glyphs.width(&label, size)
+            < after + 24.0 * self.painter.ppp
+        {
             return;
         }
-        self.shapes.segment([x0, y], [x1, y], w, colour);
+        self.painter.shapes.segment([x0, y], [x1, y], w, colour);
         for x in [x0, x1] {
-            self.shapes
-                .segment([x, y - 6.0 * self.ppp], [x, y + 3.0 * self.ppp], w, colour);
+            self.painter.shapes.segment(
+                [x, y - 6.0 * self.painter.ppp],
+                [x, y + 3.0 * self.painter.ppp],
+                w,
+                colour,
+            );
         }
-        self.text.text(
-            self.glyphs,
+        self.painter.text.text(
+            self.painter.glyphs,
             &label,
-            [x0 - 10.0 * self.ppp, base],
+            [x0 - 10.0 * self.painter.ppp, base],
             size,
             colour,
             HAlign::Right,

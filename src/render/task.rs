@@ -8,12 +8,12 @@ use std::f64::consts::PI;
 use super::axes::{self, Axis, GridUniform, Mapping, TickFormat};
 use super::error::RenderError;
 use super::field_cache::FieldCache;
+use super::field_layer::FieldLayer;
 use super::frame::{Frame, Range2};
 use super::layout::{Panel, Rect};
 use super::overlay::{Overlay, Pipelines, PrepareContext};
 use super::shapes::Paint;
 use super::text::{HAlign, Span, VAlign};
-use super::util::GridField;
 use super::view::View;
 use crate::model::singular;
 
@@ -35,9 +35,8 @@ struct Uniforms {
 /// The task-space view.
 #[derive(Debug)]
 pub struct TaskView {
-    field: GridField,
+    field: FieldLayer,
     overlay: Overlay,
-    cache: FieldCache,
     plot: Rect,
 }
 
@@ -48,18 +47,29 @@ impl TaskView {
         format: wgpu::TextureFormat,
         pipelines: &Pipelines,
     ) -> Result<Self, RenderError> {
-        let field = GridField::new::<Uniforms>(
+        let field = FieldLayer::new::<Uniforms>(
             device,
             format,
+            pipelines,
             "task field",
             include_str!("../../shaders/task_field.wgsl"),
         )?;
         Ok(TaskView {
             field,
             overlay: Overlay::new(device, pipelines),
-            cache: FieldCache::new(device, &pipelines.blit),
             plot: Rect::new(0.0, 0.0, 0.0, 0.0),
         })
+    }
+}
+
+/// The task view's data-to-pixel mapping for the panel rectangle `viewport`: its plot area,
+/// `phi` across `[-pi, pi]` and the frame's `y` range up. The view draws with it and the
+/// application's picking (`app::picking`) inverts it, so the two cannot disagree.
+pub fn mapping(frame: &Frame, viewport: Rect, ppp: f32) -> Mapping {
+    let [y_min, y_max] = frame.ranges.task_y;
+    Mapping {
+        rect: axes::plot_area(viewport, ppp),
+        range: Range2::new(-PI, PI, y_min, y_max),
     }
 }
 
@@ -76,18 +86,14 @@ impl View for TaskView {
     ) -> Result<(), RenderError> {
         let p = cx.palette;
         let ppp = cx.ppp;
-        self.plot = axes::plot_area(viewport, ppp);
-        let [y_min, y_max] = frame.ranges.task_y;
-        let range = Range2::new(-PI, PI, y_min, y_max);
+        let map = mapping(frame, viewport, ppp);
+        self.plot = map.rect;
+        let range = map.range;
         let e = frame.design.elimination(0.0, 0.0);
         let q0 = singular::lambda_0(&frame.design);
         let qpi = singular::lambda_pi(&frame.design);
         let marker = 9.0 * ppp;
         let hide = |enclosable: bool| if enclosable { marker } else { 0.0 };
-        let map = Mapping {
-            rect: self.plot,
-            range,
-        };
         let grid = axes::grid_lines(&map, TickFormat::Pi, TickFormat::Decimal, ppp, p.grid);
         let u = Uniforms {
             qs: [
@@ -106,25 +112,13 @@ impl View for TaskView {
             pad: [0.0; 3],
             grid,
         };
-        self.field.prepare(cx, &mut self.cache, self.plot, &u);
+        self.field.prepare(cx, self.plot, &u);
 
         let o = &mut self.overlay;
         o.begin();
-        axes::draw_panel_frame(
-            &mut o.shapes,
-            &mut o.text,
-            cx.glyphs,
-            p,
-            ppp,
-            viewport,
-            Panel::Task.title(),
-        );
+        axes::draw_panel_frame(&mut o.painter(cx), viewport, Panel::Task.title());
         axes::draw_axes(
-            &mut o.shapes,
-            &mut o.text,
-            cx.glyphs,
-            p,
-            ppp,
+            &mut o.painter(cx),
             &map,
             Axis {
                 title: &[Span::normal("\u{3c6}  (rad)")],
@@ -194,15 +188,15 @@ impl View for TaskView {
     }
 
     fn caches(&self) -> Vec<&FieldCache> {
-        vec![&self.cache]
+        vec![self.field.cache()]
     }
 
     fn caches_mut(&mut self) -> Vec<&mut FieldCache> {
-        vec![&mut self.cache]
+        vec![self.field.cache_mut()]
     }
 
     fn draw(&self, pass: &mut wgpu::RenderPass<'_>) {
-        self.cache.draw(pass);
+        self.field.draw(pass);
         self.overlay.draw(pass);
     }
 }

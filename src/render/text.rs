@@ -72,7 +72,7 @@ const SUB_SCALE: f32 = 0.7;
 const SUB_DROP: f32 = 0.22;
 /// Height of capitals as a fraction of the pixel size (Ubuntu: 693/1000 em; the pixel size
 /// ab_glyph uses is ascent - descent, about 1.1 em, so about 0.63 of it).
-const CAP_HEIGHT: f32 = 0.63;
+pub const CAP_HEIGHT: f32 = 0.63;
 
 /// Strokes are thickened by this fraction of the pixel size (0.5 px at 17 px).
 const EMBOLDEN: f32 = 0.03;

@@ -1,18 +1,22 @@
 //! The [`View`] trait: one per panel, each owning its pipelines and buffers.
 //!
-//! # Adding a view (the robot, the phi cylinder, the time plots)
+//! # Adding a view
 //!
 //! 1. Write `shaders/NAME.wgsl` if the view needs a shader of its own (the robot and the time
 //!    plots need none: shapes and text do it all).
-//! 2. Write `src/render/NAME.rs` with a struct holding its pipeline (if any) and an
+//! 2. Write `src/render/NAME.rs` with a struct holding its field or pipeline (if any) and an
 //!    [`Overlay`](super::overlay::Overlay) made with `Overlay::new(device, pipelines)`, and
 //!    implement [`View`] for it:
-//!    - `panel()` returns its [`Panel`] (`Robot`, `Phi` or `Plots`);
+//!    - `panel()` returns its [`Panel`];
 //!    - `prepare()` reads the [`Frame`] only. Use [`axes::plot_area`](super::axes::plot_area)
-//!      for the plot rectangle inside `viewport`, [`axes::draw_panel_frame`] for the border and
-//!      title, [`axes::draw_axes`] for axes and [`axes::Mapping`] for data-to-pixel positions;
-//!      call `overlay.begin()`, add shapes (`overlay.shapes`, pixel positions, sizes times
-//!      `cx.ppp`) and text (`overlay.text`, with `cx.glyphs`), then `overlay.upload(cx)`.
+//!      for the plot rectangle inside `viewport` and expose the view's [`axes::Mapping`] as a
+//!      `pub fn mapping(frame, viewport, ppp)` that `prepare` and the app's picking both use;
+//!      call `overlay.begin()`, then [`axes::draw_panel_frame`] for the border and title and
+//!      [`axes::draw_axes`] for the axes, both on `&mut overlay.painter(cx)`; add shapes
+//!      (`overlay.shapes`, pixel positions, sizes times `cx.ppp`) and text (`overlay.text`,
+//!      with `cx.glyphs`), then `overlay.upload(cx)`. A per-pixel field is a
+//!      [`FieldLayer`](super::field_layer::FieldLayer) (its WGSL starts where
+//!      `shaders/grid.wgsl` ends), returned from `caches`/`caches_mut` and drawn first.
 //!      Colours come from `cx.palette` (solution `i` is always `palette.solutions[i]`). Write
 //!      uniforms with `cx.queue.write_buffer`; create nothing per frame.
 //!    - `draw()` restricts any per-pixel pipeline to its own rectangle with
@@ -20,8 +24,9 @@
 //!      viewport and uses a depth texture it owns, made at the panel's size when that
 //!      changes), then calls `overlay.draw(pass)`.
 //! 3. Add `pub mod NAME;` to `src/render/mod.rs` and push `Box::new(NAME::NameView::new(..)?)`
-//!    onto `views` in [`Renderer::new`](super::Renderer::new). The renderer then stops
-//!    answering "not implemented yet" for that panel; the layout already has its place.
+//!    onto `views` in [`Renderer::new`](super::Renderer::new). A new panel also needs its
+//!    variant in [`Panel`] and a place in [`Layout`](super::layout::Layout) (see
+//!    `docs/ARCHITECTURE.md`, "Recipes").
 //! 4. Add snapshot tests in `tests/render_snapshots.rs` (both designs; `UPDATE_SNAPSHOTS=1`
 //!    writes them; look at them) and a pixel-property test in `tests/render_properties.rs`.
 //!

@@ -65,21 +65,9 @@ impl View for YPlaneView {
         );
         let o = &mut self.overlay;
         o.begin();
-        axes::draw_panel_frame(
-            &mut o.shapes,
-            &mut o.text,
-            cx.glyphs,
-            p,
-            ppp,
-            viewport,
-            Panel::YPlane.title(),
-        );
+        axes::draw_panel_frame(&mut o.painter(cx), viewport, Panel::YPlane.title());
         axes::draw_axes(
-            &mut o.shapes,
-            &mut o.text,
-            cx.glyphs,
-            p,
-            ppp,
+            &mut o.painter(cx),
             &map,
             Axis {
                 title: &[Span::normal("Re y  (m)")],

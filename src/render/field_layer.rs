@@ -1,0 +1,55 @@
+//! [`FieldLayer`]: a per-pixel plot shader ([`GridField`], `shaders/grid.wgsl` in front of its
+//! own source) together with the cached image it draws into ([`FieldCache`]): what the joint
+//! field, the task field, the design map and the plot grounds each hold. The image is redrawn
+//! only when its uniforms or rectangle change and copied into the frame otherwise.
+
+use super::error::RenderError;
+use super::field_cache::FieldCache;
+use super::layout::Rect;
+use super::overlay::{Pipelines, PrepareContext};
+use super::util::GridField;
+
+/// A per-pixel field and its cache.
+#[derive(Debug)]
+pub struct FieldLayer {
+    field: GridField,
+    cache: FieldCache,
+}
+
+impl FieldLayer {
+    /// Compiles `body` (the field's WGSL, after the shared grid code) for targets of `format`,
+    /// with the uniform block `U`; validation errors come back as [`RenderError::Validation`].
+    pub fn new<U: bytemuck::Pod>(
+        device: &wgpu::Device,
+        format: wgpu::TextureFormat,
+        pipelines: &Pipelines,
+        label: &'static str,
+        body: &str,
+    ) -> Result<Self, RenderError> {
+        Ok(FieldLayer {
+            field: GridField::new::<U>(device, format, label, body)?,
+            cache: FieldCache::new(device, &pipelines.blit),
+        })
+    }
+
+    /// Writes `uniforms` and redraws the cached image over `rect` (target pixels) if they or
+    /// the rectangle changed since its last redraw.
+    pub fn prepare<U: bytemuck::Pod>(&mut self, cx: &PrepareContext<'_>, rect: Rect, uniforms: &U) {
+        self.field.prepare(cx, &mut self.cache, rect, uniforms);
+    }
+
+    /// The cached image, for the view's [`View::caches`](super::view::View::caches).
+    pub fn cache(&self) -> &FieldCache {
+        &self.cache
+    }
+
+    /// The cached image, mutably.
+    pub fn cache_mut(&mut self) -> &mut FieldCache {
+        &mut self.cache
+    }
+
+    /// Draws the cached image (unless it was copied in before the pass).
+    pub fn draw(&self, pass: &mut wgpu::RenderPass<'_>) {
+        self.cache.draw(pass);
+    }
+}
