@@ -1,16 +1,12 @@
 //! The command line's contract: JSON shapes, batch behaviour, and a clear error (non-zero
 //! exit, message on stderr, nothing on stdout) for every kind of bad input.
 
+mod common;
+
+use common::rprpr;
 use serde_json::Value;
 use std::io::Write;
-use std::process::{Command, Output, Stdio};
-
-fn rprpr(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_rprpr"))
-        .args(args)
-        .output()
-        .expect("the binary runs")
-}
+use std::process::{Command, Stdio};
 
 fn json_of(args: &[&str]) -> Value {
     let out = rprpr(args);
@@ -35,9 +31,7 @@ fn fails_with(args: &[&str], needle: &str) {
 }
 
 fn temp_file(name: &str, contents: &str) -> std::path::PathBuf {
-    let dir = std::env::temp_dir().join(format!("rprpr-cli-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let path = dir.join(name);
+    let path = common::temp_in("cli", name);
     std::fs::write(&path, contents).unwrap();
     path
 }

@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::{PAPER, channel_distance, check_snapshot, pixel, renderer};
+use common::{PAPER, channel_distance, check_snapshot, pixel, renderer, rprpr};
 use rprpr::app::input::Pointer;
 use rprpr::app::state::AppState;
 use rprpr::model::Design;
@@ -14,14 +14,9 @@ use rprpr::render::frame::default_joint_point;
 use rprpr::render::{BareColours, Frame, Layout, Panel, Range2, Rect, ViewRange};
 use serde_json::Value;
 use std::path::PathBuf;
-use std::process::{Command, Output};
 
-fn rprpr(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_rprpr"))
-        .args(args)
-        .env("NODEVICE_SELECT", "1")
-        .output()
-        .expect("the binary runs")
+fn temp_dir(tag: &str) -> PathBuf {
+    common::temp_dir(&format!("dmap-{tag}"))
 }
 
 fn ok_stdout(args: &[&str]) -> String {
@@ -32,12 +27,6 @@ fn ok_stdout(args: &[&str]) -> String {
         String::from_utf8_lossy(&out.stderr)
     );
     String::from_utf8(out.stdout).expect("utf-8")
-}
-
-fn temp_dir(tag: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("rprpr-dmap-{tag}-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
 }
 
 /// The class `rprpr singular --design A1,A2,B1,B2 --json` reports: lambda_pi if it is

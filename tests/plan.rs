@@ -4,15 +4,15 @@
 
 mod common;
 
+use common::rprpr;
 use proptest::prelude::*;
 use rprpr::app::AppState;
-use rprpr::model::dynamics::{Dynamics, State, simulate};
+use rprpr::model::dynamics::{Dynamics, simulate};
 use rprpr::model::singular::{self, real_count};
 use rprpr::model::tracking::Tracker;
 use rprpr::model::{Design, assembly, fk, ik};
 use rprpr::plan::{self, Method, PlanError, Via};
 use rprpr::scene::{self, Motion, Scene, Start};
-use std::process::Command;
 
 const PAPER: Design = rprpr::model::PAPER_DESIGN;
 const FIG7B: Design = Design {
@@ -137,12 +137,7 @@ fn verify_cross_scene(design: &Design, scene: &Scene, from: usize, to: usize) {
         "ends {error} m from the start"
     );
     assert_eq!(mode_at_start(design, start, [last.y, last.phi]), Some(to));
-    let end = State {
-        y: last.y,
-        phi: last.phi,
-        y_dot: last.y_dot,
-        phi_dot: last.phi_dot,
-    };
+    let end = last.state();
     assert!(scene.mode_changed(&end).unwrap());
 }
 
@@ -386,18 +381,8 @@ proptest! {
 
 // ---- the command line ----
 
-fn rprpr(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_rprpr"))
-        .args(args)
-        .env("NODEVICE_SELECT", "1")
-        .output()
-        .expect("rprpr runs")
-}
-
 fn temp(name: &str) -> std::path::PathBuf {
-    let dir = std::env::temp_dir().join(format!("rprpr-plan-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir.join(name)
+    common::temp_in("plan", name)
 }
 
 #[test]

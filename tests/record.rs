@@ -2,20 +2,14 @@
 //! of a recording equal to `rprpr render --frame N`, every format decoded back, scripted
 //! captions and camera, and clear errors.
 
+mod common;
+
+use common::{fails_with, rprpr, rprpr_env};
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::Command;
 
-fn rprpr(args: &[&str]) -> Output {
-    rprpr_env(args, &[])
-}
-
-fn rprpr_env(args: &[&str], env: &[(&str, &str)]) -> Output {
-    let mut c = Command::new(env!("CARGO_BIN_EXE_rprpr"));
-    c.args(args).env("NODEVICE_SELECT", "1");
-    for (k, v) in env {
-        c.env(k, v);
-    }
-    c.output().expect("run rprpr")
+fn temp(name: &str) -> PathBuf {
+    common::temp_in("record", name)
 }
 
 fn ok(args: &[&str]) -> String {
@@ -26,20 +20,6 @@ fn ok(args: &[&str]) -> String {
         String::from_utf8_lossy(&o.stderr)
     );
     String::from_utf8_lossy(&o.stdout).into_owned()
-}
-
-fn temp(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("rprpr-record-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir.join(name)
-}
-
-fn fails_with(args: &[&str], needle: &str) {
-    let out = rprpr(args);
-    let stderr = String::from_utf8_lossy(&out.stderr);
-    assert!(!out.status.success(), "{args:?} succeeded");
-    assert!(stderr.contains(needle), "{args:?}: stderr was {stderr}");
-    assert!(!stderr.contains("panicked"), "{args:?} panicked: {stderr}");
 }
 
 /// RGBA pixels and size of a PNG file.

@@ -1,30 +1,13 @@
 //! `rprpr render` from the outside: files written, timings printed, clear errors with a
 //! non-zero exit status and no panic for bad input.
 
-use std::path::PathBuf;
-use std::process::{Command, Output};
+mod common;
 
-fn rprpr(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_rprpr"))
-        .args(args)
-        .env("NODEVICE_SELECT", "1")
-        .output()
-        .expect("run rprpr")
-}
+use common::{fails_with, rprpr};
+use std::path::PathBuf;
 
 fn temp(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("rprpr-cli-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir.join(name)
-}
-
-/// Asserts failure with `needle` in stderr and no panic.
-fn fails_with(args: &[&str], needle: &str) {
-    let out = rprpr(args);
-    let stderr = String::from_utf8_lossy(&out.stderr);
-    assert!(!out.status.success(), "{args:?} succeeded");
-    assert!(stderr.contains(needle), "{args:?}: stderr was {stderr}");
-    assert!(!stderr.contains("panicked"), "{args:?} panicked: {stderr}");
+    common::temp_in("cli", name)
 }
 
 #[test]

@@ -3,7 +3,7 @@
 
 mod common;
 
-use common::{FIG7B, PAPER, pixel, renderer};
+use common::{FIG7B, PAPER, pixel, renderer, srgb};
 use rprpr::render::frame::CylinderCamera;
 use rprpr::render::phi::{
     Projection, SPHERE_RADIUS, project_solution, scene_rect, solution_centre,
@@ -49,19 +49,6 @@ fn hue_saturation(rgb: [u8; 3]) -> (f32, f32) {
 fn hue_distance(a: f32, b: f32) -> f32 {
     let d = (a - b).rem_euclid(360.0);
     d.min(360.0 - d)
-}
-
-/// sRGB bytes of a linear palette colour.
-fn srgb(c: rprpr::render::palette::Rgba) -> [u8; 3] {
-    let enc = |v: f32| {
-        let s = if v <= 0.0031308 {
-            12.92 * v
-        } else {
-            1.055 * v.powf(1.0 / 2.4) - 0.055
-        };
-        (s * 255.0).round() as u8
-    };
-    [enc(c.r), enc(c.g), enc(c.b)]
 }
 
 /// Screen centres and radii (pixels) of the spheres of `frame`, by solution index, and

@@ -3,7 +3,7 @@
 
 mod common;
 
-use common::{FIG7B, PAPER, channel_distance, pixel, renderer};
+use common::{FIG7B, PAPER, channel_distance, pixel, renderer, srgb};
 use rprpr::model::{ik, singular};
 use rprpr::render::axes::{Mapping, plot_area};
 use rprpr::render::frame::default_joint_point;
@@ -12,19 +12,6 @@ use rprpr::render::{Frame, Layout, OffscreenTarget, Palette, Panel, Range2, Rect
 
 const W: u32 = 800;
 const H: u32 = 500;
-
-/// sRGB bytes of a palette colour (linear, opaque).
-fn srgb(c: rprpr::render::palette::Rgba) -> [u8; 3] {
-    let enc = |v: f32| {
-        let s = if v <= 0.0031308 {
-            12.92 * v
-        } else {
-            1.055 * v.powf(1.0 / 2.4) - 0.055
-        };
-        (s * 255.0).round() as u8
-    };
-    [enc(c.r), enc(c.g), enc(c.b)]
-}
 
 fn joint_mapping(frame: &Frame) -> Mapping {
     let plot = plot_area(Rect::new(0.0, 0.0, W as f32, H as f32), 1.0);

@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::{FIG7B, PAPER, channel_distance, pixel, renderer};
+use common::{FIG7B, PAPER, channel_distance, pixel, renderer, srgb};
 use rprpr::model::dynamics::{Dynamics, simulate};
 use rprpr::model::{Design, ik};
 use rprpr::render::axes::Mapping;
@@ -15,19 +15,6 @@ use rprpr::render::{Frame, Layout, Palette, Panel, Range2, Rect, Theme};
 
 const W: u32 = 800;
 const H: u32 = 500;
-
-/// sRGB bytes of a palette colour (linear, opaque).
-fn srgb(c: Rgba) -> [u8; 3] {
-    let enc = |v: f32| {
-        let s = if v <= 0.0031308 {
-            12.92 * v
-        } else {
-            1.055 * v.powf(1.0 / 2.4) - 0.055
-        };
-        (s * 255.0).round() as u8
-    };
-    [enc(c.r), enc(c.g), enc(c.b)]
-}
 
 fn viewport() -> Rect {
     Rect::new(0.0, 0.0, W as f32, H as f32)

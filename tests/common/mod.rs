@@ -1,11 +1,13 @@
 //! Shared helpers of the tests: the model tests' residuals, polygons and property-test
-//! configuration; the GPU tests' renderer (failing loudly when there is no adapter) and
-//! snapshot comparison with NVIDIA's FLIP metric.
+//! configuration; running the built binary (`rprpr`, `fails_with`, `temp`); the GPU tests'
+//! renderer (failing loudly when there is no adapter), sRGB colours and snapshot comparison
+//! with NVIDIA's FLIP metric.
 #![allow(dead_code)]
 
 use rprpr::model::{Design, fk, ik};
 use rprpr::render::{BackendPreference, OffscreenRenderer};
 use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
 
 /// The largest relative residual of the six solutions at `(l1, l2)`.
 pub fn worst_residual(design: &Design, l1: f64, l2: f64) -> f64 {
@@ -42,7 +44,59 @@ pub fn cases(n: u32) -> proptest::test_runner::Config {
     config
 }
 
+// ---- the command line ----
+
+/// Runs the built `rprpr` with `args`, Mesa's device-selection layer off (as `./scripts/test`
+/// runs it), and returns what it did.
+pub fn rprpr(args: &[&str]) -> Output {
+    rprpr_env(args, &[])
+}
+
+/// [`rprpr`] with more environment variables.
+pub fn rprpr_env(args: &[&str], env: &[(&str, &str)]) -> Output {
+    let mut c = Command::new(env!("CARGO_BIN_EXE_rprpr"));
+    c.args(args).env("NODEVICE_SELECT", "1");
+    for (k, v) in env {
+        c.env(k, v);
+    }
+    c.output().expect("run rprpr")
+}
+
+/// Asserts that `rprpr args` fails with `needle` in its stderr, and without a panic.
+pub fn fails_with(args: &[&str], needle: &str) {
+    let out = rprpr(args);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success(), "{args:?} succeeded");
+    assert!(stderr.contains(needle), "{args:?}: stderr was {stderr}");
+    assert!(!stderr.contains("panicked"), "{args:?} panicked: {stderr}");
+}
+
+/// A folder of this test process's own under the system's temporary folder (created).
+pub fn temp_dir(tag: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("rprpr-{tag}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+/// A path `name` in this test process's temporary folder `tag` ([`temp_dir`]).
+pub fn temp_in(tag: &str, name: &str) -> PathBuf {
+    temp_dir(tag).join(name)
+}
+
 // ---- GPU tests ----
+
+/// sRGB bytes of a linear, opaque palette colour.
+pub fn srgb(c: rprpr::render::palette::Rgba) -> [u8; 3] {
+    let enc = |v: f32| {
+        let s = if v <= 0.0031308 {
+            12.92 * v
+        } else {
+            1.055 * v.powf(1.0 / 2.4) - 0.055
+        };
+        (s * 255.0).round() as u8
+    };
+    [enc(c.r), enc(c.g), enc(c.b)]
+}
 
 /// The paper's Fig. 7a design (a1 > a2).
 pub const PAPER: Design = rprpr::model::PAPER_DESIGN;
