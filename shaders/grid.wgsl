@@ -1,10 +1,12 @@
-// Grid lines for the per-pixel plot shaders (prepended to joint_field.wgsl, task_field.wgsl
-// and plot_ground.wgsl, each of which declares `var<uniform> u` with a `grid: Grid` member).
+// Grid lines for the per-pixel plot shaders. `GridField` (src/render/util.rs) puts this file in
+// front of each plot shader's own source (joint_field.wgsl, task_field.wgsl, plot_ground.wgsl,
+// design_map.wgsl), each of which declares `var<uniform> u` with a `grid: Grid` member.
 // A grid drawn here lands in the cached image, so it costs nothing per frame; drawn as shapes
 // it would touch every tile of the plot every frame.
 //
 // The CPU sends the lines' pixel positions (relative to the plot's top-left corner, on pixel
-// centres) exactly where it draws the tick marks (src/render/axes.rs, `GridUniform`).
+// centres) exactly where it draws the tick marks (`axes::grid_lines` in src/render/axes.rs,
+// which fills `GridUniform`).
 
 struct Grid {
     // x positions of the vertical lines, in order, in .x (one line per 16-byte element: plain

@@ -1,7 +1,7 @@
 // Task-space singularity curves det J = 0 in the (phi, y) plane, per pixel (src/render/task.rs).
 //
 // l1 l2 det J = -(b1 + b2) f with f(phi, y) = cos(phi) y^2 + S sin(phi) y - (Q/2) sin(phi)^2
-// (GUIDE section 1; model::ik::jacobian_det_numerator). The two sides of the curves are tinted
+// (paper eqs. 2-3; model::ik::jacobian_det_numerator). The two sides of the curves are tinted
 // by the sign of det J (= -sign f, lengths being positive), and the curves are drawn as lines of
 // constant screen width from the distance estimate f / |grad f| in pixels.
 

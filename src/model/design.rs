@@ -1,5 +1,6 @@
 //! The robot's geometric design `{a1, a2, b1, b2}` and the quantities of the forward
-//! kinematics that depend only on it and on the joint lengths (GUIDE section 1).
+//! kinematics that depend only on it and on the joint lengths (paper eqs. 2-3; README, "The
+//! robot and its conventions").
 
 use super::limits;
 use serde::{Deserialize, Serialize};
@@ -129,7 +130,8 @@ impl Design {
     }
 
     /// The coefficients `P, Q, R, S` of `y^2 = P + Q c` and `y s = R + S c` at joint lengths
-    /// `(l1, l2)` (GUIDE section 1).
+    /// `(l1, l2)`: eliminating `y` from paper eqs. 2-3 (README, "The robot and its
+    /// conventions").
     pub fn elimination(self, l1: f64, l2: f64) -> Elimination {
         let Design { a1, a2, b1, b2 } = self;
         let k = b1 + b2;

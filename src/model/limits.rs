@@ -100,8 +100,9 @@ pub const PLATFORM: Range = Range {
     unit: "m",
 };
 /// `a1` and `a2` must differ by at least this fraction of the design's size
-/// (`max(|a1|, |a2|, b1, b2)`): closer, the cubic's leading coefficient `-Q` (GUIDE section 1)
-/// is below rounding and the forward kinematics would divide by it.
+/// (`max(|a1|, |a2|, b1, b2)`): closer, the cubic's leading coefficient `-Q`
+/// ([`Design::elimination`](super::design::Design::elimination)) is below rounding and the
+/// forward kinematics would divide by it.
 pub const BASE_SEPARATION: f64 = 1e-9;
 /// Joint lengths may be at most this many times the design's size.
 pub const LENGTH_FACTOR: f64 = 1e3;
