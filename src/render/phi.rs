@@ -34,12 +34,12 @@
 
 use std::f32::consts::{FRAC_PI_2, FRAC_PI_4, TAU};
 
-use glam::{Mat4, Vec3, Vec4Swizzles};
+use glam::Vec3;
 
 use super::axes;
 use super::error::RenderError;
 use super::field_cache::FieldCache;
-use super::frame::{CylinderCamera, Frame};
+use super::frame::Frame;
 use super::instances::InstanceBuffer;
 use super::layout::{Panel, Rect};
 use super::overlay::{Overlay, Pipelines, PrepareContext};
@@ -47,21 +47,15 @@ use super::palette::{Palette, Rgba};
 use super::shapes::Paint;
 use super::text::{CAP_HEIGHT, HAlign, Span, VAlign};
 use super::view::View;
-use crate::model::Solution;
+mod labels;
+mod projection;
 
-/// Radius of the cylinder, world units.
-pub const RADIUS: f32 = 1.0;
-/// Half the cylinder's height, world units: the rims, `Im(phi) = ±infinity`, are at `±HALF_HEIGHT`.
-pub const HALF_HEIGHT: f32 = 0.9;
-/// The scale `s` of the height map [`height_of`], radians: `Im(phi) = ±s` is drawn at half the
-/// half-height.
-pub const IM_SCALE: f64 = 1.0;
-/// Radius of a solution's sphere, world units.
-pub const SPHERE_RADIUS: f32 = 0.1;
+use projection::RULER_ROOM;
+pub use projection::{
+    HALF_HEIGHT, IM_SCALE, Projection, RADIUS, SPHERE_RADIUS, height_of, point_on_cylinder,
+    project_solution, scene_rect, solution_centre,
+};
 
-/// Distance from the camera to the cylinder's centre, in radii: far enough for a mild
-/// perspective that still says which side is near.
-const EYE_DISTANCE: f32 = 5.5;
 /// Segments of every circle drawn on the tube.
 const SEGMENTS: u32 = 192;
 /// Segments of the tube's walls: their shading is smooth whatever the count, and at 96 the
@@ -69,195 +63,10 @@ const SEGMENTS: u32 = 192;
 const WALL_SEGMENTS: u32 = 96;
 /// The values of `Im(phi)` with a height line.
 const HEIGHT_LINES: [f64; 6] = [2.0, 1.0, 0.5, -0.5, -1.0, -2.0];
-/// Tick labels sit about this far from the axis (radii); the fit leaves room for them.
-const LABEL_RADIUS: f32 = 1.2;
 /// Points between a selected sphere's outline and its ring.
 const RING_GAP: f32 = 5.0;
 /// Length of the ticks at multiples of pi/2 (radii); the others are shorter.
 const MAJOR_TICK: f32 = 0.11;
-
-/// The height at which `Im(phi) = im` is drawn: `(2/pi) atan(im / IM_SCALE)` times
-/// [`HALF_HEIGHT`]. Odd, increasing, 0 at 0, `±HALF_HEIGHT/2` at `±IM_SCALE`, tending to
-/// `±HALF_HEIGHT` (the rims) as `im` tends to `±infinity`, so every complex angle fits.
-pub fn height_of(im: f64) -> f32 {
-    (std::f64::consts::FRAC_2_PI * (im / IM_SCALE).atan()) as f32 * HALF_HEIGHT
-}
-
-/// The world point of the complex angle `re + j im`: angle `re` around the axis (`+y`),
-/// [`height_of`]`(im)` up. Angles grow counter-clockwise seen from above.
-pub fn point_on_cylinder(re: f64, im: f64) -> Vec3 {
-    let re = re as f32;
-    Vec3::new(RADIUS * re.cos(), height_of(im), -RADIUS * re.sin())
-}
-
-/// Where a solution's sphere is centred, or `None` if `Re(phi)` is not finite or `Im(phi)` is
-/// NaN (an infinite `Im(phi)` sits on a rim).
-pub fn solution_centre(solution: &Solution) -> Option<Vec3> {
-    let phi = solution.phi;
-    (phi.re.is_finite() && !phi.im.is_nan()).then(|| point_on_cylinder(phi.re, phi.im))
-}
-
-/// The rectangle of a phi panel the 3D scene is drawn into: below the title, above the note,
-/// right of room for the `Im(phi)` ruler's labels.
-pub fn scene_rect(panel: Rect, ppp: f32) -> Rect {
-    panel
-        .inset(RULER_ROOM * ppp, 44.0 * ppp, 12.0 * ppp, 38.0 * ppp)
-        .snapped()
-}
-
-/// Points left of the scene kept free for the ruler's labels.
-const RULER_ROOM: f32 = 56.0;
-
-/// The camera of one picture: glam matrices from a [`CylinderCamera`] and the scene rectangle
-/// they map onto. Pure CPU; the GPU draws with the same matrix.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Projection {
-    view: Mat4,
-    view_proj: Mat4,
-    eye: Vec3,
-    up: Vec3,
-    /// Tangent of half the vertical field of view.
-    tan_half: f32,
-    viewport: Rect,
-}
-
-impl Projection {
-    /// The camera `camera` (sanitised: never fails) looking at the cylinder's centre, its field
-    /// of view fitted so that the cylinder, its spheres and its labels fill `viewport` at zoom 1
-    /// whatever the orbit.
-    pub fn new(camera: &CylinderCamera, viewport: Rect) -> Projection {
-        let c = camera.sanitized();
-        let (sy, cy) = c.yaw.sin_cos();
-        let (sp, cp) = c.pitch.sin_cos();
-        // Above the real circle's point at angle `yaw`, in the direction of point_on_cylinder.
-        let eye = EYE_DISTANCE * Vec3::new(cp * cy, sp, -cp * sy);
-        let view = Mat4::look_at_rh(eye, Vec3::ZERO, Vec3::Y);
-        let aspect = if viewport.w > 0.0 && viewport.h > 0.0 {
-            viewport.w / viewport.h
-        } else {
-            1.0
-        };
-        // Fit: with a field of view of 90 degrees a view-space point (x, y, z) lands at
-        // (x / aspect, y) / -z in normalised coordinates; narrowing the field by a factor
-        // scales those by it, and shifting the picture adds a constant. So take the box of
-        // the points around everything drawn (the tube with spheres on its rims, the ring of
-        // angle labels) at 90 degrees, then the field that makes the box fill 96 % of the
-        // viewport (divided by the zoom) and the shift that centres it. Seen from above the
-        // near bottom rim is lower than the far top rim is high: centring the box, not the
-        // cylinder's centre, uses the room.
-        let (mut lo, mut hi) = (
-            glam::Vec2::splat(f32::INFINITY),
-            glam::Vec2::splat(-f32::INFINITY),
-        );
-        let mut reach = |p: Vec3| {
-            let p = view.transform_point3(p);
-            let q = glam::Vec2::new(p.x / aspect, p.y) / (-p.z).max(1e-3);
-            lo = lo.min(q);
-            hi = hi.max(q);
-        };
-        let (tube, top, labels) = (
-            RADIUS + SPHERE_RADIUS,
-            HALF_HEIGHT + SPHERE_RADIUS,
-            LABEL_RADIUS + 0.1,
-        );
-        for k in 0..64 {
-            let (s, c) = (TAU * k as f32 / 64.0).sin_cos();
-            reach(Vec3::new(tube * c, top, tube * s));
-            reach(Vec3::new(tube * c, -top, tube * s));
-            reach(Vec3::new(labels * c, 0.0, labels * s));
-        }
-        let half = (0.5 * (hi - lo)).max_element().max(1e-3);
-        let tan_half = half / 0.96 / c.zoom;
-        let centre = 0.5 * (lo + hi) / tan_half;
-        let near = EYE_DISTANCE - 2.5;
-        let far = EYE_DISTANCE + 2.5;
-        let proj = Mat4::from_translation(Vec3::new(-centre.x, -centre.y, 0.0))
-            * Mat4::perspective_rh(2.0 * tan_half.atan(), aspect, near, far);
-        // The camera's up: the world's up made perpendicular to the line of sight.
-        let forward = -eye.normalize();
-        let up = forward.cross(Vec3::Y).cross(forward).normalize();
-        Projection {
-            view,
-            view_proj: proj * view,
-            eye,
-            up,
-            tan_half,
-            viewport,
-        }
-    }
-
-    /// The camera's position.
-    pub fn eye(&self) -> Vec3 {
-        self.eye
-    }
-
-    /// The rectangle the scene is mapped onto.
-    pub fn viewport(&self) -> Rect {
-        self.viewport
-    }
-
-    /// Pixel position (target pixels, `y` down) of the world point `p`, or `None` if it is
-    /// not finite, behind the camera, or the viewport is empty. Points outside the viewport
-    /// are returned too (the caller decides).
-    pub fn to_screen(&self, p: Vec3) -> Option<[f32; 2]> {
-        if !(p.is_finite() && self.viewport.w > 0.0 && self.viewport.h > 0.0) {
-            return None;
-        }
-        let clip = self.view_proj * p.extend(1.0);
-        if clip.w <= 1e-4 {
-            return None;
-        }
-        let ndc = clip.xy() / clip.w;
-        let v = self.viewport;
-        let px = [
-            v.x + (0.5 + 0.5 * ndc.x) * v.w,
-            v.y + (0.5 - 0.5 * ndc.y) * v.h,
-        ];
-        px.iter().all(|c| c.is_finite()).then_some(px)
-    }
-
-    /// How many pixels one world unit spans at the depth of `p` (across the line of sight).
-    pub fn pixels_per_unit(&self, p: Vec3) -> f32 {
-        let depth = -self.view.transform_point3(p).z;
-        0.5 * self.viewport.h / (self.tan_half * depth.max(1e-3))
-    }
-
-    /// Whether the world point `p` of the tube (or just outside it) is on its half that faces
-    /// the camera.
-    pub fn faces_camera(&self, p: Vec3) -> bool {
-        let outward = Vec3::new(p.x, 0.0, p.z);
-        outward.length_squared() < 1e-12 || outward.dot(self.eye - p) > 0.0
-    }
-
-    /// The angle of the point where the tube's outline (the tangent from the eye) is leftmost
-    /// on screen: the ruler reads heights off it.
-    fn left_outline_angle(&self) -> f32 {
-        let eye_xz = Vec3::new(self.eye.x, 0.0, self.eye.z);
-        let yaw = (-eye_xz.z).atan2(eye_xz.x);
-        // The tangent from a point at horizontal distance d to a circle of radius r touches it
-        // acos(r / d) away from the point's own direction.
-        let spread = (RADIUS / eye_xz.length().max(1e-6)).min(1.0).acos();
-        let screen_x = |a: f32| {
-            self.to_screen(Vec3::new(RADIUS * a.cos(), 0.0, -RADIUS * a.sin()))
-                .map_or(f32::INFINITY, |p| p[0])
-        };
-        let (a, b) = (yaw + spread, yaw - spread);
-        if screen_x(a) <= screen_x(b) { a } else { b }
-    }
-}
-
-/// Screen position (target pixels) of the centre of `solution`'s sphere in a phi view whose
-/// scene is drawn into `viewport` (the panel's [`scene_rect`]) with `camera`; `None` if the
-/// solution is not finite or falls outside the viewport. For hit-testing clicks.
-pub fn project_solution(
-    camera: &CylinderCamera,
-    viewport: Rect,
-    solution: &Solution,
-) -> Option<[f32; 2]> {
-    let projection = Projection::new(camera, viewport);
-    let p = projection.to_screen(solution_centre(solution)?)?;
-    viewport.contains(p).then_some(p)
-}
 
 /// Uniform block; layout matches `Uniforms` in `phi_cylinder.wgsl` (192 bytes).
 #[repr(C)]
@@ -760,294 +569,14 @@ impl PhiView {
         self.line_list.sort_by_key(facing);
         self.back_lines = self.line_list.iter().filter(|l| !facing(l)).count() as u32;
     }
-
-    /// Title, note, angle and height labels, sphere numbers and the selected solution's ring.
-    fn overlay_for(
-        &mut self,
-        cx: &mut PrepareContext<'_>,
-        frame: &Frame,
-        viewport: Rect,
-        projection: &Projection,
-    ) {
-        let p = cx.palette;
-        let ppp = cx.ppp;
-        let scene = projection.viewport();
-        let o = &mut self.overlay;
-        o.begin();
-        self.taken.clear();
-        axes::draw_panel_frame(&mut o.painter(cx), viewport, Panel::Phi.title());
-        let label = (axes::size::LABEL * ppp).round();
-        let visible = |q: [f32; 2]| scene.contains(q);
-
-        // The height map, as a note under the cylinder: one line, or two in a narrow panel.
-        let map = Span::normal("height = (2/\u{3c0})\u{b7}atan(Im \u{3c6})");
-        let rims = Span::normal("rims: Im \u{3c6} = \u{b1}\u{221e}");
-        let gap = Span::normal("   ");
-        let x = viewport.x + 14.0 * ppp;
-        let baseline = viewport.bottom() - 14.0 * ppp;
-        let one_line = [map, gap, rims];
-        if cx.glyphs.rich_width(&one_line, label) <= viewport.w - 28.0 * ppp {
-            o.text.rich(
-                cx.glyphs,
-                &one_line,
-                [x, baseline],
-                label,
-                p.text_muted,
-                HAlign::Left,
-                VAlign::Baseline,
-            );
-        } else {
-            for (span, y) in [(map, baseline - 1.3 * label), (rims, baseline)] {
-                o.text.rich(
-                    cx.glyphs,
-                    &[span],
-                    [x, y],
-                    label,
-                    p.text_muted,
-                    HAlign::Left,
-                    VAlign::Baseline,
-                );
-            }
-        }
-
-        // The spheres on screen: centres and radii, by solution.
-        let placed: Vec<(usize, [f32; 2], f32)> = frame
-            .solutions
-            .iter()
-            .enumerate()
-            .filter_map(|(i, s)| {
-                let centre = solution_centre(s)?;
-                let q = projection.to_screen(centre).filter(|q| visible(*q))?;
-                Some((i, q, SPHERE_RADIUS * projection.pixels_per_unit(centre)))
-            })
-            .collect();
-        // Whether a box on screen touches another sphere than `own`'s (or its ring).
-        let hits_sphere = |b: &Rect, own: Option<usize>| {
-            placed.iter().any(|&(j, c, r)| {
-                let r = if j == frame.selected {
-                    r + (RING_GAP + 3.0) * ppp
-                } else {
-                    r
-                };
-                // A disc meets a box where its point nearest the centre lies within r.
-                let nx = c[0].clamp(b.x, b.right());
-                let ny = c[1].clamp(b.y, b.bottom());
-                own != Some(j) && (nx - c[0]).hypot(ny - c[1]) < r
-            })
-        };
-
-        // Angle labels beyond the long ticks, pushed out along the tick's direction on screen
-        // until the text clears it, on a veil of the background so they read over the lines.
-        let label_size = label + 2.0 * ppp;
-        let cap = CAP_HEIGHT * label_size;
-        let centre = projection.to_screen(Vec3::ZERO);
-        // The left edge of the labels and of the tube, for the ruler.
-        let mut leftmost = f32::INFINITY;
-        for k in 0..64 {
-            let (s, c) = (TAU * k as f32 / 64.0).sin_cos();
-            let rim = Vec3::new(RADIUS * c, 0.0, -RADIUS * s);
-            for h in [-HALF_HEIGHT, 0.0, HALF_HEIGHT] {
-                if let Some(q) = projection.to_screen(rim + Vec3::new(0.0, h, 0.0)) {
-                    leftmost = leftmost.min(q[0]);
-                }
-            }
-        }
-        for (k, text) in [
-            (0, "0"),
-            (1, "\u{3c0}/2"),
-            (2, "\u{3c0}"),
-            (3, "\u{2212}\u{3c0}/2"),
-        ] {
-            let (s, c) = (FRAC_PI_2 * k as f32).sin_cos();
-            let dir = Vec3::new(c, 0.0, -s);
-            let (Some(centre), Some(foot), Some(tip)) = (
-                centre,
-                projection.to_screen(dir * RADIUS),
-                projection.to_screen(dir * (RADIUS + MAJOR_TICK)),
-            ) else {
-                continue;
-            };
-            let out = glam::Vec2::from(foot) - glam::Vec2::from(centre);
-            let out = out.try_normalize().unwrap_or(glam::Vec2::X);
-            let half = glam::Vec2::new(0.5 * cx.glyphs.width(text, label_size), 0.5 * cap);
-            // Further out, in steps, while the label would cover a sphere.
-            let clearance = out.x.abs() * half.x + out.y.abs() * half.y + 6.0 * ppp;
-            let at = |k: f32| glam::Vec2::from(tip) + out * (clearance + k * 8.0 * ppp);
-            let boxed = |q: glam::Vec2| {
-                // The veil and a little air.
-                let h = half + glam::Vec2::splat(6.0 * ppp);
-                Rect::new(q.x - h.x, q.y - h.y, 2.0 * h.x, 2.0 * h.y)
-            };
-            let q = (0..6)
-                .map(|k| at(k as f32))
-                .find(|q| !hits_sphere(&boxed(*q), None))
-                .unwrap_or(at(0.0));
-            if !visible(q.into()) {
-                continue;
-            }
-            leftmost = leftmost.min(q.x - half.x);
-            let pad = glam::Vec2::splat(4.0 * ppp);
-            let corner = q - half - pad;
-            let size = 2.0 * (half + pad);
-            self.taken
-                .push(Rect::new(corner.x, corner.y, size.x, size.y));
-            o.shapes.rounded_rect(
-                q.into(),
-                (half + glam::Vec2::splat(4.0 * ppp)).into(),
-                4.0 * ppp,
-                Paint::fill(p.background.with_alpha(0.7)),
-            );
-            o.text.text(
-                cx.glyphs,
-                text,
-                q.into(),
-                label_size,
-                p.text,
-                HAlign::Center,
-                VAlign::Center,
-            );
-        }
-
-        // The Im(phi) ruler, left of everything: its ticks are level with the height lines
-        // where they meet the tube's left outline, so the heights read straight across. Not
-        // drawn when that outline is off the scene (zoomed in): nothing would line up with it.
-        let a = projection.left_outline_angle();
-        let (s, c) = a.sin_cos();
-        let outline = |h: f32| projection.to_screen(Vec3::new(RADIUS * c, h, -RADIUS * s));
-        let x = (leftmost - 18.0 * ppp).max(viewport.x + (RULER_ROOM - 4.0) * ppp);
-        let ends = (outline(-HALF_HEIGHT), outline(HALF_HEIGHT));
-        if let (Some(bottom), Some(top)) = ends
-            && scene.contains(outline(0.0).unwrap_or(bottom))
-        {
-            let (y0, y1) = (bottom[1], top[1]);
-            let tick = axes::size::TICK * ppp;
-            o.shapes
-                .set_clip(scene.inset(-RULER_ROOM * ppp, 0.0, 0.0, 0.0));
-            o.shapes.segment([x, y0], [x, y1], 1.5 * ppp, p.axis);
-            // Most telling first; a label is left out where it would touch one placed already
-            // (seen from high above the ruler is short).
-            let mut ticks: Vec<(String, f32)> = vec![
-                ("0".into(), 0.0),
-                ("\u{221e}".into(), HALF_HEIGHT),
-                ("\u{2212}\u{221e}".into(), -HALF_HEIGHT),
-            ];
-            ticks.extend(HEIGHT_LINES.iter().map(|&v| {
-                let step = if v.fract() == 0.0 { 1.0 } else { 0.1 };
-                (axes::format_decimal(v, step), height_of(v))
-            }));
-            let mut used: Vec<f32> = Vec::with_capacity(ticks.len());
-            for (text, h) in &ticks {
-                let Some(y) = outline(*h)
-                    .map(|q| q[1])
-                    .filter(|y| *y >= scene.y && *y <= scene.bottom())
-                else {
-                    continue;
-                };
-                if used.iter().any(|u| (u - y).abs() < 1.05 * label) {
-                    continue;
-                }
-                used.push(y);
-                o.shapes.segment([x, y], [x + tick, y], 1.5 * ppp, p.axis);
-                o.text.text(
-                    cx.glyphs,
-                    text,
-                    [x - 5.0 * ppp, y],
-                    label,
-                    p.text,
-                    HAlign::Right,
-                    VAlign::Center,
-                );
-            }
-            o.shapes.clear_clip();
-            let title_y = y0.min(y1) - 14.0 * ppp;
-            if title_y - label >= scene.y - 8.0 * ppp {
-                o.text.text(
-                    cx.glyphs,
-                    "Im \u{3c6}",
-                    [x, title_y],
-                    label,
-                    p.text,
-                    HAlign::Center,
-                    VAlign::Baseline,
-                );
-            }
-        }
-
-        // Numbers beside the spheres, and the ring around the selected one (the paper's white
-        // square of the y plane, round here; black on the light theme, where white would
-        // vanish), drawn after every number's veil so that none covers it. A number goes up
-        // and to the right of its sphere unless that covers an angle label, a sphere or an
-        // earlier number; then to the first free one of the other three diagonals.
-        let mut ring = None;
-        for &(i, q, r) in &placed {
-            if i == frame.selected {
-                ring = Some((q, r + RING_GAP * ppp));
-            }
-            let number = (i + 1).to_string();
-            let half = [
-                0.5 * cx.glyphs.width(&number, label) + 3.0 * ppp,
-                0.31 * label + 3.0 * ppp,
-            ];
-            // Off the sphere, or off the selected one's ring.
-            let clear = if i == frame.selected {
-                r + (RING_GAP + 2.5) * ppp
-            } else {
-                r
-            };
-            let offset = clear * std::f32::consts::FRAC_1_SQRT_2 + 3.0 * ppp;
-            let boxed = |sx: f32, sy: f32| {
-                let c = [
-                    q[0] + sx * (offset + half[0]),
-                    q[1] + sy * (offset + half[1]),
-                ];
-                Rect::new(c[0] - half[0], c[1] - half[1], 2.0 * half[0], 2.0 * half[1])
-            };
-            let candidates =
-                [(1.0, -1.0), (-1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)].map(|(x, y)| boxed(x, y));
-            // Kept a little apart too, so that a number does not read as part of a label.
-            let apart = 4.0 * ppp;
-            let free = |b: &Rect| {
-                let b = b.inset(-apart, -apart, -apart, -apart);
-                // (The offset keeps the box off this sphere's own disc.)
-                !self.taken.iter().any(|t| overlaps(t, &b)) && !hits_sphere(&b, Some(i))
-            };
-            let b = candidates
-                .iter()
-                .copied()
-                .find(free)
-                .unwrap_or(candidates[0]);
-            self.taken.push(b);
-            let c = [b.x + 0.5 * b.w, b.y + 0.5 * b.h];
-            o.shapes.rounded_rect(
-                c,
-                half,
-                3.0 * ppp,
-                Paint::fill(p.background.with_alpha(0.55)),
-            );
-            o.text.text(
-                cx.glyphs,
-                &number,
-                c,
-                label,
-                p.text,
-                HAlign::Center,
-                VAlign::Center,
-            );
-        }
-        if let Some((q, radius)) = ring {
-            if p.background.r > 0.5 {
-                o.shapes.ring(q, radius, 2.5 * ppp, p.marker_outline);
-            } else {
-                o.shapes.ring(q, radius, 5.0 * ppp, p.marker_outline);
-                o.shapes.ring(q, radius, 2.5 * ppp, p.marker);
-            }
-        }
-    }
 }
 
 #[cfg(test)]
 mod tests {
+    use super::projection::LABEL_RADIUS;
     use super::*;
+    use crate::camera::CylinderCamera;
+    use crate::model::Solution;
     use num_complex::Complex64;
 
     fn solution(re: f64, im: f64) -> Solution {
