@@ -1,0 +1,594 @@
+//! The robot view's drawing of one frame: the ground and the guide, the mechanism of the
+//! selected solution (and, faintly, the other real ones), the base joints, the labels placed
+//! inside the panel, the pose or joint readout and the scale bar.
+
+use super::*;
+
+/// One frame's drawing of the robot view.
+pub(super) struct Drawing<'a> {
+    /// The view's shapes and text, glyphs, palette and pixels per point.
+    pub(super) painter: Painter<'a>,
+    pub(super) colours: Colours,
+    pub(super) frame: &'a Frame,
+    pub(super) map: Mapping,
+    pub(super) viewport: Rect,
+    /// Pixels per point of the parts ([`part_unit`]).
+    pub(super) u: f32,
+}
+
+impl Drawing<'_> {
+    fn px(&self, q: [f64; 2]) -> [f32; 2] {
+        self.map.to_px(q[0], q[1])
+    }
+
+    pub(super) fn draw(&mut self) {
+        let pose = selected_pose(self.frame);
+        let notice = match pose {
+            Some(_) => None,
+            None => Some(self.place_notice()),
+        };
+        // Everything of the mechanism stays inside the panel (labels are placed inside).
+        self.painter
+            .shapes
+            .set_clip(self.viewport.inset(1.0, 1.0, 1.0, 1.0));
+        self.ground();
+        self.guide();
+        if let Some((y, phi)) = pose {
+            if self.frame.ghosts {
+                for i in drawn_solutions(self.frame) {
+                    if i != self.frame.selected {
+                        self.ghost(i);
+                    }
+                }
+            }
+            self.robot(y, phi);
+        }
+        self.base_joints();
+        self.painter.shapes.clear_clip();
+        self.labels(pose, notice.as_ref().map(|(layout, c)| layout.rect_at(*c)));
+        let readout_end = match pose {
+            Some((y, phi)) => self.pose_readout(y, phi),
+            None => self.joint_readout(),
+        };
+        self.scale_bar(readout_end);
+        if let Some((layout, centre)) = notice {
+            let fill = self
+                .painter
+                .palette
+                .background
+                .mix(self.painter.palette.text, 0.03)
+                .with_alpha(0.97);
+            layout.draw(
+                self.painter.shapes,
+                self.painter.text,
+                self.painter.glyphs,
+                centre,
+                3.0 * self.painter.ppp,
+                NoticeStyle {
+                    fill,
+                    border: self.painter.palette.reference,
+                    text: self.painter.palette.text,
+                },
+            );
+        }
+    }
+
+    /// Where no pose is drawn: the notice saying why, as large as fits above or below the
+    /// ground (whichever has more room), so that it covers neither the base joints nor their
+    /// labels; in the middle, smallest, where neither has room.
+    fn place_notice(&mut self) -> (NoticeLayout, [f32; 2]) {
+        let (u, ppp, v) = (self.u, self.painter.ppp, self.viewport);
+        let r = self.map.rect;
+        let any_real = self.frame.solutions.iter().any(|s| s.real);
+        let message = if any_real {
+            COMPLEX_SELECTED_MESSAGE
+        } else {
+            NO_REAL_MESSAGE
+        };
+        let base = self.px([0.0, 0.0])[1];
+        // The ground's band: the base joints above the line, the hatching and the labels
+        // below it.
+        let band_top = base - size::BASE_JOINT * u - 8.0 * ppp;
+        let band_bottom =
+            base + (size::HATCH + size::BASE_LINE) * u + (axes::size::LABEL + 22.0) * ppp;
+        let above = [v.y + 44.0 * ppp, band_top];
+        let below = [band_bottom, v.bottom() - 50.0 * ppp];
+        let region = if above[1] - above[0] >= below[1] - below[0] {
+            above
+        } else {
+            below
+        };
+        let sizes = [30.0, 26.0, 22.0, 19.0].map(|s| (s * ppp).round());
+        let max_width = (v.w - 40.0 * ppp).min(36.0 * sizes[0]);
+        let layout = NoticeLayout::fitting(
+            self.painter.glyphs,
+            message,
+            max_width,
+            region[1] - region[0],
+            &sizes,
+        );
+        let fits = 2.0 * layout.half[1] <= region[1] - region[0];
+        let centre_y = if fits {
+            0.5 * (region[0] + region[1])
+        } else {
+            r.y + 0.5 * r.h
+        };
+        (layout, [v.x + 0.5 * v.w, centre_y])
+    }
+
+    /// The base line across the drawing with hatching below it: the fixed ground.
+    fn ground(&mut self) {
+        let u = self.u;
+        let v = self.viewport;
+        let y0 = self.px([0.0, 0.0])[1];
+        let (x0, x1) = (
+            v.x + 8.0 * self.painter.ppp,
+            v.right() - 8.0 * self.painter.ppp,
+        );
+        let line = size::BASE_LINE * u;
+        let depth = size::HATCH * u;
+        let spacing = 0.8 * depth;
+        let top = y0 + 0.5 * line;
+        // Diagonal strokes down to the left, cut to the band [x0, x1].
+        self.painter
+            .shapes
+            .set_clip(Rect::new(x0, top, x1 - x0, depth));
+        let mut x = x0;
+        while x < x1 + depth {
+            self.painter.shapes.segment(
+                [x, top],
+                [x - depth, top + depth],
+                1.6 * u,
+                self.colours.hatch,
+            );
+            x += spacing;
+        }
+        self.painter
+            .shapes
+            .set_clip(self.viewport.inset(1.0, 1.0, 1.0, 1.0));
+        self.painter
+            .shapes
+            .segment([x0, y0], [x1, y0], line, self.colours.ground);
+    }
+
+    /// The Y-axis slider: a channel between two rails along x = 0, over the whole drawing.
+    fn guide(&mut self) {
+        let u = self.u;
+        let v = self.viewport;
+        let x = self.px([0.0, 0.0])[0];
+        let gap = size::GUIDE_HALF_GAP * u;
+        let (top, bottom) = (
+            v.y + 48.0 * self.painter.ppp,
+            v.bottom() - 54.0 * self.painter.ppp,
+        );
+        self.painter.shapes.rounded_rect(
+            [x, 0.5 * (top + bottom)],
+            [gap, 0.5 * (bottom - top)],
+            0.0,
+            Paint::fill(self.colours.channel),
+        );
+        for side in [-1.0, 1.0] {
+            let xr = x + side * gap;
+            self.painter
+                .shapes
+                .segment([xr, top], [xr, bottom], 2.5 * u, self.colours.rail);
+        }
+    }
+
+    /// A faint ghost of real assembly mode `i`: actuators and platform as thin lines.
+    fn ghost(&mut self, i: usize) {
+        let s = &self.frame.solutions[i];
+        let p = ik::points(&self.frame.design, s.y.re, s.phi.re);
+        let fade = if self.painter.palette.background.r < 0.5 {
+            0.66
+        } else {
+            0.4
+        };
+        let colour = self.painter.palette.solutions[i].mix(self.painter.palette.background, fade);
+        let u = self.u;
+        let (a1, a2, b1, b2, pivot) = (
+            self.px(p.a1),
+            self.px(p.a2),
+            self.px(p.b1),
+            self.px(p.b2),
+            self.px(p.pivot),
+        );
+        self.painter.shapes.segment(a1, b1, 2.5 * u, colour);
+        self.painter.shapes.segment(a2, b2, 2.5 * u, colour);
+        self.painter.shapes.segment(b2, b1, 5.0 * u, colour);
+        for q in [b1, b2, pivot] {
+            self.painter.shapes.circle(
+                q,
+                3.5 * u,
+                Paint::filled_outlined(self.painter.palette.background, colour, 2.0 * u),
+            );
+        }
+        // The solution's number beside the ghost's B1 end, in its colour.
+        let out = unit([b1[0] - pivot[0], b1[1] - pivot[1]], [1.0, 0.0]);
+        let size = (axes::size::LABEL * self.painter.ppp).round();
+        let label = (i + 1).to_string();
+        let w = self.painter.glyphs.width(&label, size);
+        let h = CAP_HEIGHT * size;
+        let c = clamp_into(label_centre(b1, out, 8.0 * u, w, h), w, h, self.viewport);
+        self.painter.text.text(
+            self.painter.glyphs,
+            &label,
+            c,
+            size,
+            self.painter.palette.solutions[i],
+            HAlign::Center,
+            VAlign::Center,
+        );
+    }
+
+    /// The selected pose: actuators (rod, then housing over it), the carriage, the platform
+    /// and its joints.
+    fn robot(&mut self, y: f64, phi: f64) {
+        let design = self.frame.design;
+        let p = ik::points(&design, y, phi);
+        let PartColours { body: colour, rod } =
+            PartColours::of(self.painter.palette, self.frame.selected);
+        let ink = self.colours.ink;
+        let u = self.u;
+        let outline = size::OUTLINE * u;
+        let housing = housing_length(&design);
+
+        for (a, b) in [(p.a1, p.b1), (p.a2, p.b2)] {
+            let (pa, pb) = (self.px(a), self.px(b));
+            let pe = self.px(housing_end(a, b, housing));
+            let dir = unit([pb[0] - pa[0], pb[1] - pa[1]], [0.0, -1.0]);
+            // The rod starts inside the housing so that no gap shows between them.
+            let rod_start = add(pe, dir, -0.5 * size::HOUSING * u);
+            self.painter.shapes.bar(
+                rod_start,
+                pb,
+                size::ROD * u,
+                1.5 * u,
+                Paint::filled_outlined(rod, ink, outline),
+            );
+            self.painter.shapes.bar(
+                pa,
+                pe,
+                size::HOUSING * u,
+                3.0 * u,
+                Paint::filled_outlined(colour, ink, outline),
+            );
+            // The gland at the housing's open end, where the rod comes out.
+            self.painter.shapes.bar(
+                add(pe, dir, -4.0 * u),
+                pe,
+                size::HOUSING * u + 3.0 * u,
+                1.5 * u,
+                Paint::filled_outlined(colour.mix(ink, 0.45), ink, outline),
+            );
+        }
+
+        // The carriage rides on the slider at the pivot.
+        let pivot = self.px(p.pivot);
+        let [cw, ch] = size::CARRIAGE;
+        self.painter.shapes.rounded_rect(
+            pivot,
+            [cw * u, ch * u],
+            4.0 * u,
+            Paint::filled_outlined(self.colours.carriage, ink, outline),
+        );
+        // The platform: a link from B2 to B1, its rounded ends around the joints.
+        let (b1, b2) = (self.px(p.b1), self.px(p.b2));
+        self.painter.shapes.capsule(
+            b2,
+            b1,
+            2.0 * size::JOINT * u + 3.0 * u,
+            Paint::filled_outlined(colour, ink, outline),
+        );
+        for q in [b1, b2, pivot] {
+            self.joint(q, size::JOINT * u);
+        }
+    }
+
+    /// A revolute joint: a light disc with an outline and a pin.
+    fn joint(&mut self, centre: [f32; 2], radius: f32) {
+        let u = self.u;
+        self.painter.shapes.circle(
+            centre,
+            radius,
+            Paint::filled_outlined(self.colours.joint, self.colours.ink, size::OUTLINE * u),
+        );
+        self.painter
+            .shapes
+            .circle(centre, 0.3 * radius, Paint::fill(self.colours.ink));
+    }
+
+    /// A1 and A2 on the base line.
+    fn base_joints(&mut self) {
+        let d = self.frame.design;
+        for a in [d.a1, d.a2] {
+            let c = self.px([a, 0.0]);
+            self.joint(c, size::BASE_JOINT * self.u);
+        }
+    }
+
+    /// `spans` centred on `centre` on a pill of the background colour, so that it reads over
+    /// anything drawn below.
+    fn label_pill(&mut self, spans: &[Span<'_>], centre: [f32; 2], size: f32, colour: Rgba) {
+        let w = self.painter.glyphs.rich_width(spans, size);
+        let h = CAP_HEIGHT * size;
+        self.painter.shapes.rounded_rect(
+            centre,
+            [
+                0.5 * w + 5.0 * self.painter.ppp,
+                0.5 * h + 5.0 * self.painter.ppp,
+            ],
+            4.0 * self.painter.ppp,
+            Paint::fill(self.painter.palette.background.with_alpha(0.8)),
+        );
+        self.painter.text.rich(
+            self.painter.glyphs,
+            spans,
+            centre,
+            size,
+            colour,
+            HAlign::Center,
+            VAlign::Center,
+        );
+    }
+
+    /// "A1" and "A2" by the base joints (below the ground where there is room); with a pose,
+    /// "l1 = ..." beside each actuator and "B1", "B2" beside the platform's ends. Each goes
+    /// where it covers the least of the mechanism (see [`place_label`]).
+    fn labels(&mut self, pose: Option<(f64, f64)>, notice: Option<Rect>) {
+        let design = self.frame.design;
+        let u = self.u;
+        let ppp = self.painter.ppp;
+        let v = self.viewport;
+        let base = self.px([0.0, 0.0]);
+        let line = size::BASE_LINE * u;
+        let hatch = size::HATCH * u;
+        let bounds = v.inset(0.0, 44.0 * ppp, 0.0, 50.0 * ppp);
+        let pad = 5.0 * ppp;
+        let small = (axes::size::LABEL * ppp).round();
+        let points = pose.map(|(y, phi)| ik::points(&design, y, phi));
+        // What labels should not cover: the base line, the slider and, with a pose, the
+        // actuators, the platform and the carriage (ghosts are faint and may be covered).
+        let mut obstacles = vec![
+            Obstacle::new([v.x, base[1]], [v.right(), base[1]], 0.5 * line),
+            Obstacle::new(
+                [base[0], v.y],
+                [base[0], v.bottom()],
+                size::GUIDE_HALF_GAP * u,
+            ),
+        ];
+        if let Some(p) = &points {
+            let [a1, a2, b1, b2, pivot] = [p.a1, p.a2, p.b1, p.b2, p.pivot].map(|q| self.px(q));
+            let [cw, ch] = size::CARRIAGE;
+            obstacles.extend([
+                Obstacle::new(a1, b1, 0.5 * size::HOUSING * u),
+                Obstacle::new(a2, b2, 0.5 * size::HOUSING * u),
+                Obstacle::new(b2, b1, (size::JOINT + 2.0) * u),
+                Obstacle::new(
+                    [pivot[0], pivot[1] - (ch - cw) * u],
+                    [pivot[0], pivot[1] + (ch - cw) * u],
+                    cw * u,
+                ),
+            ]);
+        }
+
+        // A1, A2: below the hatching first, then beside the joint.
+        for (a, sub) in [(design.a1, "1"), (design.a2, "2")] {
+            let c = self.px([a, 0.0]);
+            let spans = [Span::normal("A"), Span::sub(sub)];
+            let half = [
+                0.5 * self.painter.glyphs.rich_width(&spans, small) + pad,
+                0.5 * CAP_HEIGHT * small + pad,
+            ];
+            let below = [c[0], c[1] + 0.5 * line + hatch - size::BASE_JOINT * u];
+            let diagonal = std::f32::consts::FRAC_1_SQRT_2;
+            let candidates = [
+                (below, [0.0, 1.0]),
+                (below, [-diagonal, diagonal]),
+                (below, [diagonal, diagonal]),
+                (c, [-diagonal, -diagonal]),
+                (c, [diagonal, -diagonal]),
+                (c, [0.0, -1.0]),
+            ];
+            let at = place_label(
+                &candidates,
+                size::BASE_JOINT * u + 3.0 * ppp,
+                half,
+                &obstacles,
+                bounds,
+            );
+            // A label the notice would cover (text is drawn over every shape) is left out.
+            let hidden = notice.is_some_and(|n| {
+                (at[0] - (n.x + 0.5 * n.w)).abs() < half[0] + 0.5 * n.w
+                    && (at[1] - (n.y + 0.5 * n.h)).abs() < half[1] + 0.5 * n.h
+            });
+            if hidden {
+                continue;
+            }
+            self.label_pill(&spans, at, small, self.painter.palette.text);
+            obstacles.push(Obstacle::around_box(at, half));
+        }
+        let Some(p) = points else { return };
+        // The hatching, which the A labels may sit on, is kept clear of the others.
+        obstacles.push(Obstacle::new(
+            [v.x, base[1] + 0.5 * (line + hatch)],
+            [v.right(), base[1] + 0.5 * (line + hatch)],
+            0.5 * (line + hatch),
+        ));
+        let [a1, a2, b1, b2, pivot] = [p.a1, p.a2, p.b1, p.b2, p.pivot].map(|q| self.px(q));
+        let (l1, l2) = (
+            (p.b1[0] - p.a1[0]).hypot(p.b1[1] - p.a1[1]),
+            (p.b2[0] - p.a2[0]).hypot(p.b2[1] - p.a2[1]),
+        );
+        let size = (19.0 * ppp).round();
+        for (pa, pb, l, sub) in [(a1, b1, l1, "1"), (a2, b2, l2, "2")] {
+            let value = format!(" = {} m", axes::format_decimal(l, 0.001));
+            let spans = [Span::normal("l"), Span::sub(sub), Span::normal(&value)];
+            let half = [
+                0.5 * self.painter.glyphs.rich_width(&spans, size) + pad,
+                0.5 * CAP_HEIGHT * size + pad,
+            ];
+            let dir = unit([pb[0] - pa[0], pb[1] - pa[1]], [0.0, -1.0]);
+            let n = [-dir[1], dir[0]];
+            // Beside the actuator at a few points along it, on either side, the middle first.
+            let mut candidates = Vec::new();
+            for t in [0.5, 0.62, 0.38, 0.75, 0.25, 0.86, 0.14] {
+                let at = [pa[0] + (pb[0] - pa[0]) * t, pa[1] + (pb[1] - pa[1]) * t];
+                for side in [1.0, -1.0] {
+                    candidates.push((at, [side * n[0], side * n[1]]));
+                }
+            }
+            let gap = 0.5 * size::HOUSING * u + 6.0 * ppp;
+            let c = place_label(&candidates, gap, half, &obstacles, bounds);
+            self.label_pill(&spans, c, size, self.painter.palette.text);
+            obstacles.push(Obstacle::around_box(c, half));
+        }
+        for (pb, pa, sub) in [(b1, a1, "1"), (b2, a2, "2")] {
+            let out = unit([pb[0] - pivot[0], pb[1] - pivot[1]], [1.0, 0.0]);
+            let on = unit([pb[0] - pa[0], pb[1] - pa[1]], out);
+            // First between "along the platform, outwards" and "on along the actuator", then
+            // turning away from that by steps of 45 degrees.
+            let first = unit([out[0] + on[0], out[1] + on[1]], out);
+            let candidates: Vec<([f32; 2], [f32; 2])> =
+                [0.0_f32, 45.0, -45.0, 90.0, -90.0, 135.0, -135.0]
+                    .iter()
+                    .map(|deg| {
+                        let (s, c) = deg.to_radians().sin_cos();
+                        (
+                            pb,
+                            [c * first[0] - s * first[1], s * first[0] + c * first[1]],
+                        )
+                    })
+                    .collect();
+            let spans = [Span::normal("B"), Span::sub(sub)];
+            let half = [
+                0.5 * self.painter.glyphs.rich_width(&spans, small) + pad,
+                0.5 * CAP_HEIGHT * small + pad,
+            ];
+            let c = place_label(
+                &candidates,
+                (size::JOINT + 1.0) * u,
+                half,
+                &obstacles,
+                bounds,
+            );
+            self.label_pill(&spans, c, small, self.painter.palette.text);
+            obstacles.push(Obstacle::around_box(c, half));
+        }
+    }
+
+    /// The baseline of the readout row at the bottom of the panel.
+    fn readout_baseline(&self) -> f32 {
+        (self.viewport.bottom() - 20.0 * self.painter.ppp).round()
+    }
+
+    /// Bottom left: the selected solution (a disc of its colour and its number) and the pose,
+    /// shortened where the panel is narrow; returns where the text ends.
+    fn pose_readout(&mut self, y: f64, phi: f64) -> f32 {
+        let size = (axes::size::AXIS_TITLE * self.painter.ppp).round();
+        let base = self.readout_baseline();
+        let x = self.viewport.x + 16.0 * self.painter.ppp;
+        let colour = self.painter.palette.solutions[self.frame.selected];
+        let r = 0.42 * size;
+        self.painter.shapes.circle(
+            [x + r, base - 0.32 * size],
+            r,
+            Paint::filled_outlined(colour, self.colours.ink, 1.5 * self.painter.ppp),
+        );
+        let number = self.frame.selected + 1;
+        let y = axes::format_decimal(y, 0.001);
+        let rad = axes::format_decimal(phi, 0.001);
+        let degrees = axes::format_decimal(phi.to_degrees(), 0.1);
+        let x_text = x + 2.0 * r + 8.0 * self.painter.ppp;
+        let room = self.viewport.right() - 16.0 * self.painter.ppp - x_text;
+        let texts = [
+            format!("Solution {number}    y = {y} m    \u{3c6} = {rad} rad ({degrees}\u{b0})"),
+            format!("Solution {number}   y = {y} m   \u{3c6} = {rad} rad"),
+            format!("{number}:  y = {y} m   \u{3c6} = {rad}"),
+        ];
+        let text = texts
+            .iter()
+            .find(|t| self.painter.glyphs.width(t, size) <= room)
+            .unwrap_or(&texts[2]);
+        let w = self.painter.text.rich(
+            self.painter.glyphs,
+            &[Span::normal(text)],
+            [x_text, base],
+            size,
+            self.painter.palette.text,
+            HAlign::Left,
+            VAlign::Baseline,
+        );
+        x_text + w
+    }
+
+    /// Bottom left, where no pose is drawn: the joint lengths; returns where the text ends.
+    fn joint_readout(&mut self) -> f32 {
+        let size = (axes::size::AXIS_TITLE * self.painter.ppp).round();
+        let [l1, l2] = self.frame.joints;
+        let v1 = format!(" = {} m    ", axes::format_decimal(l1, 0.001));
+        let v2 = format!(" = {} m", axes::format_decimal(l2, 0.001));
+        let x = self.viewport.x + 16.0 * self.painter.ppp;
+        let w = self.painter.text.rich(
+            self.painter.glyphs,
+            &[
+                Span::normal("l"),
+                Span::sub("1"),
+                Span::normal(&v1),
+                Span::normal("l"),
+                Span::sub("2"),
+                Span::normal(&v2),
+            ],
+            [x, self.readout_baseline()],
+            size,
+            self.painter.palette.text,
+            HAlign::Left,
+            VAlign::Baseline,
+        );
+        x + w
+    }
+
+    /// Bottom right: a bar of a round length in metres, for the scale.
+    /// Drawn only where it fits right of `after`, the end of the readout.
+    fn scale_bar(&mut self, after: f32) {
+        let px_per_m = self.map.scale()[0];
+        if !(px_per_m.is_finite() && px_per_m > 0.0) {
+            return;
+        }
+        // About a sixth of the drawing's width, rounded to 1, 2 or 5 times a power of ten.
+        let world = f64::from(self.map.rect.w) / px_per_m;
+        let (_, step) = axes::nice_ticks(0.0, world, 6);
+        let len = (step * px_per_m) as f32;
+        let base = self.readout_baseline();
+        let x1 = self.viewport.right() - 18.0 * self.painter.ppp;
+        let x0 = x1 - len;
+        let y = base - 4.0 * self.painter.ppp;
+        let colour = self.painter.palette.text_muted;
+        let w = 2.0 * self.painter.ppp;
+        let label = format!("{} m", axes::format_decimal(step, step));
+        let size = (axes::size::LABEL * self.painter.ppp).round();
+        if x0 - 10.0 * self.painter.ppp - self.painter.glyphs.width(&label, size)
+            < after + 24.0 * self.painter.ppp
+        {
+            return;
+        }
+        self.painter.shapes.segment([x0, y], [x1, y], w, colour);
+        for x in [x0, x1] {
+            self.painter.shapes.segment(
+                [x, y - 6.0 * self.painter.ppp],
+                [x, y + 3.0 * self.painter.ppp],
+                w,
+                colour,
+            );
+        }
+        self.painter.text.text(
+            self.painter.glyphs,
+            &label,
+            [x0 - 10.0 * self.painter.ppp, base],
+            size,
+            colour,
+            HAlign::Right,
+            VAlign::Baseline,
+        );
+    }
+}
