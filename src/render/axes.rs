@@ -332,17 +332,12 @@ pub fn draw_axes(painter: &mut Painter<'_>, map: &Mapping, x: Axis<'_>, y: Axis<
 
 /// Draws a panel's border and its title at the top-left corner.
 pub fn draw_panel_frame(painter: &mut Painter<'_>, panel: Rect, title: &str) {
-    let Painter {
-        shapes,
-        text,
-        glyphs,
-        palette,
-        ppp,
-    } = painter;
-    let ppp = *ppp;
-    shapes.rect_outline(panel, 1.0 * ppp, palette.panel_border);
-    text.text(
-        glyphs,
+    let (ppp, palette) = (painter.ppp, painter.palette);
+    painter
+        .shapes
+        .rect_outline(panel, 1.0 * ppp, palette.panel_border);
+    painter.text.text(
+        painter.glyphs,
         title,
         [panel.x + 14.0 * ppp, panel.y + 12.0 * ppp],
         (size::TITLE * ppp).round(),
