@@ -467,8 +467,23 @@ fn a_saved_scene_reopens_as_it_was_and_ctrl_o_opens_one() {
     let mut scene = preset("crossing").unwrap();
     scene.name = "opened-by-ctrl-o".into();
     std::fs::write(&other, rprpr::scene::to_toml(&scene)).unwrap();
+    let before_dialog = x.window_pixels(W, H);
     x.key(&reopened, "ctrl+o");
-    std::thread::sleep(std::time::Duration::from_millis(400));
+    // Type only once the dialog is on screen (it takes its text field's focus when shown).
+    x.wait_for(
+        std::time::Duration::from_secs(20),
+        "the Open dialog",
+        || {
+            let now = x.window_pixels(W, H);
+            let changed = now
+                .pixels()
+                .zip(before_dialog.pixels())
+                .filter(|(p, q)| p != q)
+                .count();
+            (changed > 5000).then_some(())
+        },
+    );
+    std::thread::sleep(std::time::Duration::from_millis(300));
     x.xdotool(&["type", "--delay", "20", "other.toml"]);
     x.xdotool(&["key", "Return"]);
     // Opening a file makes it the save target: Ctrl S now writes other.toml.
