@@ -57,6 +57,16 @@ fn start_pose(scene: &Scene) -> [f64; 2] {
     [p.y, p.phi]
 }
 
+/// A server of its own named `session`, `rprpr window --preset PRESET` on it, and the same
+/// preset opened on an `AppState` in the test with its layout.
+fn preset_session(session: &str, preset_name: &str) -> (XSession, AppWindow, AppState, Layout) {
+    let x = XSession::start(session, 1600, 900);
+    let window = open_preset(&x, preset_name);
+    let state = opened(preset_name);
+    let l = layout(&state);
+    (x, window, state, l)
+}
+
 fn open_preset(x: &XSession, name: &str) -> AppWindow {
     x.open(&["--preset", name, "--size", SIZE])
 }
@@ -104,9 +114,7 @@ fn pixel_loop(m: &rprpr::render::axes::Mapping, vertices: &[[f64; 2]]) -> Vec<[f
 
 #[test]
 fn dragging_the_joint_point_moves_the_joints() {
-    let x = XSession::start("drag", 1600, 900);
-    let window = open_preset(&x, "encircle-lambda-pi");
-    let state = opened("encircle-lambda-pi");
+    let (x, window, state, _) = preset_session("drag", "encircle-lambda-pi");
     let m = joint_mapping(&state);
     let [l1, l2] = state.joints();
     let p0 = whole(m.to_px(l1, l2));
@@ -179,10 +187,7 @@ fn a_hand_drawn_loop_beside_lambda_pi_keeps_the_assembly_mode() {
 
 #[test]
 fn a_click_in_the_task_space_sets_the_joints_by_inverse_kinematics() {
-    let x = XSession::start("task", 1600, 900);
-    let window = open_preset(&x, "encircle-lambda-pi");
-    let state = opened("encircle-lambda-pi");
-    let l = layout(&state);
+    let (x, window, state, l) = preset_session("task", "encircle-lambda-pi");
     let rect = l.rect_of(Panel::Task).unwrap();
     let m = picking::task_mapping(&state.frame(), rect, l.pixels_per_point);
     let at = whole([m.rect.x + 0.3 * m.rect.w, m.rect.y + 0.4 * m.rect.h]);
@@ -207,10 +212,7 @@ fn a_click_in_the_task_space_sets_the_joints_by_inverse_kinematics() {
 
 #[test]
 fn clicking_a_solution_in_the_y_plane_shows_it() {
-    let x = XSession::start("yplane", 1600, 900);
-    let window = open_preset(&x, "encircle-lambda-pi");
-    let state = opened("encircle-lambda-pi");
-    let l = layout(&state);
+    let (x, window, state, l) = preset_session("yplane", "encircle-lambda-pi");
     let rect = l.rect_of(Panel::YPlane).unwrap();
     let frame = state.frame();
     let m = picking::y_plane_mapping(&frame, rect, l.pixels_per_point);
@@ -243,9 +245,7 @@ fn clicking_a_solution_in_the_y_plane_shows_it() {
 
 #[test]
 fn a_click_in_joint_space_in_the_control_tab_sets_the_reference() {
-    let x = XSession::start("control", 1600, 900);
-    let window = open_preset(&x, "singular-transition");
-    let state = opened("singular-transition");
+    let (x, window, state, _) = preset_session("control", "singular-transition");
     assert_eq!(
         state.tab,
         Tab::Control,
@@ -276,10 +276,7 @@ fn a_click_in_joint_space_in_the_control_tab_sets_the_reference() {
 
 #[test]
 fn dragging_base_joint_a1_changes_a1() {
-    let x = XSession::start("base", 1600, 900);
-    let window = open_preset(&x, "encircle-lambda-pi");
-    let state = opened("encircle-lambda-pi");
-    let l = layout(&state);
+    let (x, window, state, l) = preset_session("base", "encircle-lambda-pi");
     let rect = l.rect_of(Panel::Robot).unwrap();
     let frame = state.frame();
     let ppp = l.pixels_per_point;
@@ -379,9 +376,7 @@ fn scrolling_zooms_the_joint_view_and_dragging_orbits_the_cylinder() {
 
 #[test]
 fn keyboard_shortcuts_work_once_the_window_has_focus() {
-    let x = XSession::start("keys", 1600, 900);
-    let window = open_preset(&x, "encircle-lambda-pi");
-    let state = opened("encircle-lambda-pi");
+    let (x, window, state, _) = preset_session("keys", "encircle-lambda-pi");
     // Theme, time plots, solution 3.
     for key in ["t", "p", "3"] {
         x.key(&window, key);
@@ -468,20 +463,32 @@ fn a_saved_scene_reopens_as_it_was_and_ctrl_o_opens_one() {
     scene.name = "opened-by-ctrl-o".into();
     std::fs::write(&other, rprpr::scene::to_toml(&scene)).unwrap();
     let before_dialog = x.window_pixels(W, H);
+    let changed_pixels = || {
+        x.window_pixels(W, H)
+            .pixels()
+            .zip(before_dialog.pixels())
+            .filter(|(p, q)| p != q)
+            .count()
+    };
+    // Ctrl O shows the dialog; Escape closes it again (although its text field has the focus).
     x.key(&reopened, "ctrl+o");
-    // Type only once the dialog is on screen (it takes its text field's focus when shown).
     x.wait_for(
         std::time::Duration::from_secs(20),
         "the Open dialog",
-        || {
-            let now = x.window_pixels(W, H);
-            let changed = now
-                .pixels()
-                .zip(before_dialog.pixels())
-                .filter(|(p, q)| p != q)
-                .count();
-            (changed > 5000).then_some(())
-        },
+        || (changed_pixels() > 5000).then_some(()),
+    );
+    x.xdotool(&["key", "Escape"]);
+    x.wait_for(
+        std::time::Duration::from_secs(20),
+        "Escape to close the Open dialog",
+        || (changed_pixels() < 500).then_some(()),
+    );
+    // Type only once the dialog is on screen (it takes its text field's focus when shown).
+    x.key(&reopened, "ctrl+o");
+    x.wait_for(
+        std::time::Duration::from_secs(20),
+        "the Open dialog",
+        || (changed_pixels() > 5000).then_some(()),
     );
     std::thread::sleep(std::time::Duration::from_millis(300));
     x.xdotool(&["type", "--delay", "20", "other.toml"]);

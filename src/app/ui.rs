@@ -255,8 +255,13 @@ fn shortcuts(
             state.select(k);
         }
     }
-    if pressed(Key::Escape) && state.show_help {
-        state.show_help = false;
+    // Escape closes what is open on top: the Open dialog, else the help.
+    if (state.files.open_dialog.is_some() || state.show_help) && pressed(Key::Escape) {
+        if state.files.open_dialog.is_some() {
+            state.files.open_dialog = None;
+        } else {
+            state.show_help = false;
+        }
         state.mark_changed();
     }
 }
@@ -363,7 +368,9 @@ fn open_dialog(ctx: &egui::Context, state: &mut AppState) {
         return;
     };
     let mut open = true;
-    let mut cancelled = false;
+    // Escape while the text field has the focus (the shortcuts, which close the dialog on
+    // Escape otherwise, are off while a field is edited).
+    let mut cancelled = ctx.input(|i| i.key_pressed(Key::Escape));
     let mut chosen: Option<std::path::PathBuf> = None;
     egui::Window::new(RichText::new("Open a scene").heading())
         .open(&mut open)
@@ -403,7 +410,7 @@ fn open_dialog(ctx: &egui::Context, state: &mut AppState) {
                 }
             });
         });
-    if cancelled || ctx.input(|i| i.key_pressed(Key::Escape)) {
+    if cancelled {
         open = false;
     }
     if let Some(path) = chosen {
