@@ -394,3 +394,36 @@ fn gpu_commands_print_no_false_alarm_without_a_desktop_session() {
         "RUST_LOG=wgpu_core=debug printed nothing from wgpu_core: {stderr}"
     );
 }
+
+#[test]
+fn a_picture_s_extension_decides_its_format_and_unknown_ones_are_refused() {
+    // `render --out fig.svg` used to write PNG bytes under that name and exit 0.
+    let dir = std::env::temp_dir().join(format!("rprpr-ext-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    for (command, extra) in [
+        ("render", &["--panel", "joint", "--size", "64x48"][..]),
+        ("design-map", &["--size", "64x64"][..]),
+        ("field", &["--view", "0,2,0,2", "--size", "8x8"][..]),
+    ] {
+        for name in ["fig.svg", "fig.jpg", "fig"] {
+            let path = dir.join(name);
+            let out = rprpr(&[&[command], extra, &["--out", path.to_str().unwrap()]].concat());
+            let stderr = String::from_utf8_lossy(&out.stderr);
+            assert_eq!(
+                out.status.code(),
+                Some(1),
+                "{command} --out {name}: {stderr}"
+            );
+            assert!(
+                stderr.contains(".png") && stderr.contains("--out"),
+                "{command} --out {name} does not say which formats it writes: {stderr}"
+            );
+            assert!(!path.exists(), "{command} --out {name} wrote a file");
+        }
+        // Upper-case extensions are the same format.
+        let path = dir.join(format!("{command}.PNG"));
+        let out = rprpr(&[&[command], extra, &["--out", path.to_str().unwrap()]].concat());
+        assert!(out.status.success(), "{command} --out X.PNG: {:?}", out);
+        assert!(image::open(&path).is_ok());
+    }
+}

@@ -414,6 +414,9 @@ zoom = 1.5
 fn bad_requests_are_explained() {
     let out = temp("x.gif");
     let out = out.to_str().unwrap();
+    // `render` writes pictures: its own refusals are checked with a .png target.
+    let png = temp("x.png");
+    let png = png.to_str().unwrap();
     fails_with(
         &["record", "--preset", "crossing", "--out", "clip.avi"],
         "end the name in .gif",
@@ -456,7 +459,7 @@ fn bad_requests_are_explained() {
         "0 to 3600",
     );
     fails_with(
-        &["render", "--time", "1", "--out", out],
+        &["render", "--time", "1", "--out", png],
         "--time and --frame draw a scene",
     );
     // A dynamic scene far in the future would take hours to simulate: refused at once.
@@ -468,19 +471,19 @@ fn bad_requests_are_explained() {
             "--time",
             "1e9",
             "--out",
-            out,
+            png,
         ],
         "0 to 3600 seconds",
     );
     fails_with(
         &[
-            "render", "--preset", "crossing", "--time", "nan", "--out", out,
+            "render", "--preset", "crossing", "--time", "nan", "--out", png,
         ],
         "0 to 3600 seconds",
     );
     fails_with(
         &[
-            "render", "--preset", "crossing", "--time", "1", "--l1", "1", "--out", out,
+            "render", "--preset", "crossing", "--time", "1", "--l1", "1", "--out", png,
         ],
         "does not go with --time",
     );

@@ -4,7 +4,7 @@
 //! of each class, and of the half `a1 > a2` where the paper's rule of thumb fails.
 
 use super::args::{SizeArg, ThemeArg, numbers};
-use super::output::{check_device_size, check_output_path, save_image, save_png};
+use super::output::{check_device_size, check_image_path, save_image, save_png};
 use super::{CliError, CliResult, json};
 use crate::model::Design;
 use crate::model::design_map::{self, DesignClass, DesignRect};
@@ -97,7 +97,7 @@ fn platform_length(name: &str, value: f64) -> Result<f64, CliError> {
 
 /// `rprpr design-map`.
 pub fn run(design: &Design, a: DesignMapArgs) -> CliResult {
-    check_output_path(&a.out)?;
+    check_image_path("design-map", &a.out)?;
     let b1 = platform_length("b1", a.b1.unwrap_or(design.b1))?;
     let b2 = platform_length("b2", a.b2.unwrap_or(design.b2))?;
     // The design marked on the map: the --design's a1, a2 with these b1, b2.

@@ -56,6 +56,9 @@ pub fn counts(design: &Design, view: &ViewArg, size: &SizeArg) -> Vec<u8> {
 pub fn run(design: &Design, a: FieldArgs) -> CliResult {
     let started = std::time::Instant::now();
     a.view.check(design).map_err(CliError)?;
+    if let Some(path) = &a.out {
+        super::output::check_image_path("field", path)?;
+    }
     let grid = counts(design, &a.view, &a.size);
     let mut histogram: BTreeMap<String, usize> = BTreeMap::new();
     let mut tally = [0usize; 5];

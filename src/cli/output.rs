@@ -17,6 +17,41 @@ pub(crate) fn check_output_path(path: &Path) -> Result<(), CliError> {
     check_parent_dir(path)
 }
 
+/// The image formats a still picture is written in, by extension.
+pub(crate) const IMAGE_FORMATS: &[&str] = &["png"];
+
+/// Fails early unless `path` names a picture format rprpr writes (its extension decides: only
+/// `.png` today) or is a device or pipe (`/dev/stdout`), which gets PNG bytes; then as
+/// [`check_output_path`]. `command` names the command in the message.
+pub(crate) fn check_image_path(command: &str, path: &Path) -> Result<(), CliError> {
+    if path.is_dir() {
+        return check_output_path(path); // says it is a directory
+    }
+    let special = std::fs::metadata(path).is_ok_and(|m| !m.is_file() && !m.is_dir());
+    let extension = path
+        .extension()
+        .map(|e| e.to_string_lossy().to_ascii_lowercase());
+    let known = extension
+        .as_deref()
+        .is_some_and(|e| IMAGE_FORMATS.contains(&e));
+    if !special && !known {
+        let named = match extension {
+            Some(e) => format!("'.{e}' is not a format it writes"),
+            None => "it has no extension to choose the format by".to_string(),
+        };
+        return Err(CliError(format!(
+            "--out {}: {named}. `rprpr {command}` writes {} pictures: give --out FILE.png (animations: `rprpr record --out FILE.gif|.png|.mp4|FOLDER/`)",
+            path.display(),
+            IMAGE_FORMATS
+                .iter()
+                .map(|f| format!(".{f}"))
+                .collect::<Vec<_>>()
+                .join(", ")
+        )));
+    }
+    check_output_path(path)
+}
+
 /// Fails if the directory that would hold `path` does not exist.
 pub(crate) fn check_parent_dir(path: &Path) -> Result<(), CliError> {
     let parent = path

@@ -2,7 +2,7 @@
 
 use super::args::{PanelArg, SizeArg, ThemeArg, ViewArg};
 use super::field::{OUTSIDE_COLOUR, R4_COLOUR};
-use super::output::{check_device_size, check_output_path, save_png};
+use super::output::{check_device_size, check_image_path, save_png};
 use super::{CliError, CliResult, json, load_scene};
 use crate::model::{Design, fk, ik, limits};
 use crate::render::{
@@ -94,7 +94,7 @@ const WARM_UP: usize = 3;
 
 /// `rprpr render`.
 pub fn run(design: Option<Design>, a: RenderArgs) -> CliResult {
-    check_output_path(&a.out)?;
+    check_image_path("render", &a.out)?;
     if let Some(f) = a.scale_factor {
         if !(0.5..=4.0).contains(&f) {
             return Err(CliError(format!(
