@@ -6,6 +6,7 @@ pub mod capture;
 pub mod egui_layer;
 pub mod frame;
 pub mod input;
+pub mod numbered;
 pub mod offscreen;
 pub mod picking;
 pub mod plan_panel;

@@ -7,10 +7,7 @@ use std::path::{Path, PathBuf};
 
 /// `rprpr-scene-N.toml` in the current directory, for the first N not taken.
 pub fn default_save_path() -> PathBuf {
-    (1..10_000)
-        .map(|n| PathBuf::from(format!("rprpr-scene-{n}.toml")))
-        .find(|p| !p.exists())
-        .unwrap_or_else(|| PathBuf::from("rprpr-scene.toml"))
+    super::numbered::first_unused("rprpr-scene", "toml")
 }
 
 /// Writes the state as a scene to `path` (complete or not at all: [`crate::io::staged`]). Returns the line the window shows.

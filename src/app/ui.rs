@@ -267,7 +267,7 @@ fn shortcuts(
 }
 
 /// Shows an outcome under the menus (and on the terminal).
-fn tell(state: &mut AppState, outcome: Result<String, String>) {
+pub(super) fn tell(state: &mut AppState, outcome: Result<String, String>) {
     let line = match outcome {
         Ok(l) | Err(l) => l,
     };

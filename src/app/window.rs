@@ -11,7 +11,7 @@ use super::state::AppState;
 use super::ui::WindowRequest;
 use crate::render::{BackendPreference, GpuContext, Layout, Renderer};
 use image::ImageEncoder;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 use winit::application::ApplicationHandler;
@@ -86,6 +86,9 @@ struct WindowApp {
     fullscreen: bool,
     verbose: bool,
     last_cursor: Option<[f32; 2]>,
+    /// What a press at `last_cursor` would do, as a mouse cursor over the views (computed once
+    /// per pointer event, not per frame).
+    hover_icon: Option<egui::CursorIcon>,
     size: Option<[u32; 2]>,
     recorder: Option<ScreenRecorder>,
     finishing: Vec<FinishingRecording>,
@@ -132,6 +135,7 @@ pub fn run(
         fullscreen: false,
         verbose,
         last_cursor: None,
+        hover_icon: None,
         size,
         recorder: None,
         finishing: Vec::new(),
@@ -266,7 +270,7 @@ impl WindowApp {
                 let t = self.state.recording.target.trim();
                 (!t.is_empty()).then(|| PathBuf::from(t))
             })
-            .unwrap_or_else(default_recording_path);
+            .unwrap_or_else(|| super::numbered::first_unused("rprpr-recording", "gif"));
         let (w, h) = (g.config.width, g.config.height);
         match ScreenRecorder::start(&path, w, h) {
             Ok(r) => {
@@ -297,12 +301,7 @@ impl WindowApp {
         {
             self.record_failure.get_or_insert_with(|| l.clone());
         }
-        let line = match outcome {
-            Ok(l) | Err(l) => l,
-        };
-        eprintln!("rprpr: {line}");
-        self.state.recording.message = Some(line);
-        self.state.mark_changed();
+        super::ui::tell(&mut self.state, outcome);
     }
 
     /// Collects finished recordings; closes the window after `--record-seconds` once all are
@@ -377,9 +376,8 @@ impl WindowApp {
         let (mut output, requests) =
             frame::run_ui(&g.egui_ctx, &mut self.state, &g.layout, input, scale);
         // Over the views the pointer shows what a press there would do.
-        if let Some(pos) = self.last_cursor
+        if let (Some(pos), Some(icon)) = (self.last_cursor, self.hover_icon)
             && !over_controls(g, pos)
-            && let Some(icon) = self.pointer.cursor(&self.state, &g.layout, pos)
         {
             output.platform_output.cursor_icon = icon;
         }
@@ -567,10 +565,7 @@ fn save_screenshot(
         let pixels = pixels.ok_or_else(|| {
             "this display's surface cannot be read back, so no screenshot was taken; `rprpr render --panel all --out FILE.png` draws the same window offscreen".to_string()
         })?;
-        let path = (1..)
-            .map(|n| PathBuf::from(format!("rprpr-screenshot-{n}.png")))
-            .find(|p| !p.exists())
-            .unwrap_or_else(|| PathBuf::from("rprpr-screenshot.png"));
+        let path = super::numbered::first_unused("rprpr-screenshot", "png");
         let mut png = Vec::new();
         image::codecs::png::PngEncoder::new(&mut png)
             .write_image(&pixels, w, h, image::ExtendedColorType::Rgba8)
@@ -605,6 +600,13 @@ impl ApplicationHandler for WindowApp {
         };
         let response = g.egui_state.on_window_event(&g.window, &event);
         let before = self.state.revision();
+        let pointer_event = matches!(
+            event,
+            WindowEvent::CursorMoved { .. }
+                | WindowEvent::CursorLeft { .. }
+                | WindowEvent::MouseInput { .. }
+                | WindowEvent::MouseWheel { .. }
+        );
         match event {
             WindowEvent::CloseRequested => event_loop.exit(),
             WindowEvent::RedrawRequested => {
@@ -616,14 +618,8 @@ impl ApplicationHandler for WindowApp {
             }
             WindowEvent::CursorMoved { position, .. } => {
                 let pos = Self::pointer_position(g, position);
-                let before_icon = self
-                    .last_cursor
-                    .and_then(|p| self.pointer.cursor(&self.state, &g.layout, p));
                 self.pointer.moved(&mut self.state, &g.layout, pos);
                 self.last_cursor = Some(pos);
-                if self.pointer.cursor(&self.state, &g.layout, pos) != before_icon {
-                    g.window.request_redraw();
-                }
             }
             WindowEvent::CursorLeft { .. } => self.last_cursor = None,
             WindowEvent::MouseInput {
@@ -661,14 +657,20 @@ impl ApplicationHandler for WindowApp {
             }
             WindowEvent::DroppedFile(path) => {
                 let outcome = super::scene_files::open(&mut self.state, &path);
-                let line = match outcome {
-                    Ok(l) | Err(l) => l,
-                };
-                eprintln!("rprpr: {line}");
-                self.state.recording.message = Some(line);
-                self.state.mark_changed();
+                super::ui::tell(&mut self.state, outcome);
             }
             _ => {}
+        }
+        // Pointer events may change what a press would do (a drag began or ended, the joint
+        // point moved): the cursor follows, with a redraw when it changes.
+        if pointer_event {
+            let icon = self
+                .last_cursor
+                .and_then(|pos| self.pointer.cursor(&self.state, &g.layout, pos));
+            if icon != self.hover_icon {
+                self.hover_icon = icon;
+                g.window.request_redraw();
+            }
         }
         if response.repaint || self.state.revision() != before {
             g.window.request_redraw();
@@ -719,14 +721,6 @@ impl Drop for WindowApp {
             }
         }
     }
-}
-
-/// `rprpr-recording-N.gif` in the current directory, for the first N not taken.
-fn default_recording_path() -> PathBuf {
-    (1..)
-        .map(|n| PathBuf::from(format!("rprpr-recording-{n}.gif")))
-        .find(|p| !Path::new(p).exists())
-        .unwrap_or_else(|| PathBuf::from("rprpr-recording.gif"))
 }
 
 /// The next surface texture, or `None` when this frame must be skipped (the surface is
