@@ -12,7 +12,7 @@ use rprpr::app::{AppState, Tab, frame, picking};
 use rprpr::model::ik;
 use rprpr::render::{Layout, Panel, robot};
 use rprpr::scene::{Scene, Start, presets::preset};
-use xsession::{AppWindow, XSession, bin, differing_outside_controls};
+use xsession::{AppWindow, XSession, differing, differing_outside_controls, render_png};
 
 const W: u32 = 1280;
 const H: u32 = 720;
@@ -525,30 +525,29 @@ fn f12_writes_a_screenshot_of_the_window() {
     // It is what the screen shows (the controls now say where the screenshot went).
     let screen = x.window_pixels(W, H);
     let l = layout(&opened("encircle-lambda-pi"));
-    let differing = differing_outside_controls(&shot, &screen, &l);
+    let from_screen = differing_outside_controls(&shot, &screen, &l);
     assert!(
-        differing < (W * H / 500) as usize,
-        "{differing} pixels differ between the screenshot and the screen"
+        from_screen < (W * H / 500) as usize,
+        "{from_screen} pixels differ between the screenshot and the screen"
     );
     close_cleanly(window);
     // And `rprpr render` of the same state agrees with it.
-    let reference = x.dir.join("reference.png");
-    let status = std::process::Command::new(bin())
-        .args(["render", "--panel", "all", "--preset", "encircle-lambda-pi"])
-        .args(["--size", SIZE, "--out"])
-        .arg(&reference)
-        .status()
-        .unwrap();
-    assert!(status.success());
-    let reference = image::open(&reference).unwrap().to_rgb8();
-    let differing = shot
-        .pixels()
-        .zip(reference.pixels())
-        .filter(|(p, q)| p.0.iter().zip(q.0.iter()).any(|(a, b)| a.abs_diff(*b) > 8))
-        .count();
+    let reference = render_png(
+        &x.dir,
+        "reference.png",
+        &[
+            "--panel",
+            "all",
+            "--preset",
+            "encircle-lambda-pi",
+            "--size",
+            SIZE,
+        ],
+    );
+    let from_render = differing(&shot, &reference);
     assert!(
-        differing < (W * H / 200) as usize,
-        "{differing} pixels differ between the screenshot and render --panel all"
+        from_render < (W * H / 200) as usize,
+        "{from_render} pixels differ between the screenshot and render --panel all"
     );
     assert!(
         shot.pixels()
@@ -572,41 +571,29 @@ fn the_window_honours_the_display_scale_factor() {
     );
     let shot = x.window_pixels(1920, 1080);
     close_cleanly(window);
-    let reference = x.dir.join("reference.png");
-    let status = std::process::Command::new(bin())
-        .args(["render", "--panel", "all", "--preset", "encircle-lambda-pi"])
-        .args(["--size", "1920x1080", "--scale-factor", "2", "--out"])
-        .arg(&reference)
-        .status()
-        .unwrap();
-    assert!(status.success());
-    let reference = image::open(&reference).unwrap().to_rgb8();
-    let differing = shot
-        .pixels()
-        .zip(reference.pixels())
-        .filter(|(p, q)| p.0.iter().zip(q.0.iter()).any(|(a, b)| a.abs_diff(*b) > 8))
-        .count();
+    let whole_window = [
+        "--panel",
+        "all",
+        "--preset",
+        "encircle-lambda-pi",
+        "--size",
+        "1920x1080",
+    ];
+    let reference = render_png(
+        &x.dir,
+        "reference.png",
+        &[&whole_window[..], &["--scale-factor", "2"]].concat(),
+    );
+    let differing_200 = differing(&shot, &reference);
     assert!(
-        differing < (1920 * 1080 / 200) as usize,
-        "{differing} pixels differ between the window at 200 % and render --scale-factor 2"
+        differing_200 < (1920 * 1080 / 200) as usize,
+        "{differing_200} pixels differ between the window at 200 % and render --scale-factor 2"
     );
     // And that is not the 100 % picture.
-    let plain = x.dir.join("plain.png");
-    let status = std::process::Command::new(bin())
-        .args(["render", "--panel", "all", "--preset", "encircle-lambda-pi"])
-        .args(["--size", "1920x1080", "--out"])
-        .arg(&plain)
-        .status()
-        .unwrap();
-    assert!(status.success());
-    let plain = image::open(&plain).unwrap().to_rgb8();
-    let differing = shot
-        .pixels()
-        .zip(plain.pixels())
-        .filter(|(p, q)| p.0.iter().zip(q.0.iter()).any(|(a, b)| a.abs_diff(*b) > 8))
-        .count();
+    let plain = render_png(&x.dir, "plain.png", &whole_window);
+    let from_plain = differing(&shot, &plain);
     assert!(
-        differing > (1920 * 1080 / 20) as usize,
+        from_plain > (1920 * 1080 / 20) as usize,
         "the window at 200 % looks like the 100 % picture"
     );
 }

@@ -7,9 +7,8 @@
 #[path = "common/xsession.rs"]
 mod xsession;
 
-use std::process::Command;
 use std::time::Duration;
-use xsession::{XSession, bin, differing_outside_controls};
+use xsession::{XSession, differing_outside_controls, render_png};
 
 /// A small deterministic generator (the storm is the same every run).
 struct Lcg(u64);
@@ -92,16 +91,19 @@ fn the_window_survives_a_lecture_hall_storm() {
     std::thread::sleep(Duration::from_millis(500));
     let after = window.resident_mb();
     let shot = x.window_pixels(1280, 720);
-    let reference = x.dir.join("reference.png");
-    let status = Command::new(bin())
-        .args(["render", "--panel", "all", "--size", "1280x720", "--out"])
-        .arg(&reference)
-        .arg("--scene")
-        .arg(x.dir.join("rprpr-scene-1.toml"))
-        .status()
-        .unwrap();
-    assert!(status.success());
-    let reference = image::open(&reference).unwrap().to_rgb8();
+    let saved_path = x.dir.join("rprpr-scene-1.toml");
+    let reference = render_png(
+        &x.dir,
+        "reference.png",
+        &[
+            "--panel",
+            "all",
+            "--size",
+            "1280x720",
+            "--scene",
+            saved_path.to_str().unwrap(),
+        ],
+    );
     // The controls say "scene saved to ..." now; the views, text and all, are compared.
     let mut state = rprpr::app::AppState::default();
     state

@@ -17,6 +17,34 @@ pub fn bin() -> &'static str {
 
 /// How many pixels differ (by more than 8 in a channel) between two pictures of the window,
 /// outside its controls panel (which shows messages such as "scene saved to ...").
+/// Whether two pixels differ by more than 8 in a channel (the tolerance of every window test:
+/// screenshots and renders agree within it).
+pub fn differs(p: &image::Rgb<u8>, q: &image::Rgb<u8>) -> bool {
+    p.0.iter().zip(q.0.iter()).any(|(u, v)| u.abs_diff(*v) > 8)
+}
+
+/// How many pixels differ ([`differs`]) between two pictures of the same size.
+pub fn differing(a: &image::RgbImage, b: &image::RgbImage) -> usize {
+    a.pixels()
+        .zip(b.pixels())
+        .filter(|(p, q)| differs(p, q))
+        .count()
+}
+
+/// `rprpr render ARGS --out DIR/NAME` (it must succeed), read back.
+pub fn render_png(dir: &Path, name: &str, args: &[&str]) -> image::RgbImage {
+    let path = dir.join(name);
+    let status = Command::new(bin())
+        .arg("render")
+        .args(args)
+        .arg("--out")
+        .arg(&path)
+        .status()
+        .expect("rprpr runs");
+    assert!(status.success(), "rprpr render {args:?} failed");
+    image::open(&path).unwrap().to_rgb8()
+}
+
 pub fn differing_outside_controls(
     a: &image::RgbImage,
     b: &image::RgbImage,
@@ -28,10 +56,7 @@ pub fn differing_outside_controls(
             let (x, y) = (*x as f32, *y as f32);
             !(x >= c.x - 3.0 && x <= c.right() + 3.0 && y >= c.y - 3.0 && y <= c.bottom() + 3.0)
         })
-        .filter(|(x, y, p)| {
-            let q = b.get_pixel(*x, *y);
-            p.0.iter().zip(q.0.iter()).any(|(u, v)| u.abs_diff(*v) > 8)
-        })
+        .filter(|(x, y, p)| differs(p, b.get_pixel(*x, *y)))
         .count()
 }
 
