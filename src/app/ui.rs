@@ -208,11 +208,12 @@ fn shortcuts(
         save_scene(state);
     }
     if ctrl(Key::O) {
-        state.files.open_dialog = match state.files.open_dialog {
-            Some(_) => None,
-            None => Some(String::new()),
-        };
-        state.mark_changed();
+        if state.files.open_dialog.is_some() {
+            state.files.open_dialog = None;
+            state.mark_changed();
+        } else {
+            show_open_dialog(ctx, state);
+        }
     }
     if pressed(Key::PageDown) {
         step_preset(state, 1);
@@ -322,11 +323,24 @@ fn step_preset(state: &mut AppState, step: isize) {
     }
 }
 
+/// The Open dialog's path field.
+fn open_path_id() -> egui::Id {
+    egui::Id::unique("rprpr-open-path")
+}
+
+/// Shows the Open dialog with its path field focused at once, so that what is typed right
+/// after Ctrl O goes into the field (a focus requested when the field is first drawn would only
+/// take effect a frame later, and keys in between would reach the shortcuts).
+fn show_open_dialog(ctx: &egui::Context, state: &mut AppState) {
+    state.files.open_dialog = Some(String::new());
+    ctx.memory_mut(|m| m.request_focus(open_path_id()));
+    state.mark_changed();
+}
+
 /// The File menu: open, save (with where to), screenshot.
 fn file_menu(ui: &mut egui::Ui, state: &mut AppState, requests: &mut Vec<WindowRequest>) {
     if ui.button("Open a scene… (Ctrl O)").clicked() {
-        state.files.open_dialog = Some(String::new());
-        state.mark_changed();
+        show_open_dialog(ui.ctx(), state);
         ui.close();
     }
     ui.separator();
@@ -381,6 +395,7 @@ fn open_dialog(ctx: &egui::Context, state: &mut AppState) {
             ui.label("Path of a scene file (.toml), then Enter:");
             let edit = ui.add(
                 egui::TextEdit::singleline(&mut typed)
+                    .id(open_path_id())
                     .hint_text("scenes/my-scene.toml")
                     .desired_width(420.0),
             );
