@@ -3,20 +3,13 @@
 //!
 //! `cargo run --release --example singular_transition`
 
-use rprpr::model::dynamics::{Dynamics, State, simulate};
+use rprpr::model::dynamics::State;
 use rprpr::scene::presets::preset;
 
 fn main() {
     let scene = preset("singular-transition").expect("the preset exists");
     let start = scene.start_state().expect("the preset starts inside R4");
-    let dynamics = Dynamics::new(
-        scene.design,
-        scene.dynamics,
-        scene.reference.clone(),
-        &start,
-    );
-    let samples = simulate(dynamics, start, scene.duration, scene.sample_interval)
-        .expect("the preset simulates");
+    let samples = scene.simulate(start).expect("the preset simulates");
     let last = samples[samples.len() - 1];
     println!("start: y = {:.4}, phi = {:.4}", start.y, start.phi);
     println!(

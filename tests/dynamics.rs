@@ -144,13 +144,7 @@ fn pd_control_reaches_a_constant_reference_without_gravity() {
 fn singular_transition_preset_changes_assembly_mode_through_a_singularity() {
     let scene = preset("singular-transition").unwrap();
     let start = scene.start_state().unwrap();
-    let dynamics = Dynamics::new(
-        scene.design,
-        scene.dynamics,
-        scene.reference.clone(),
-        &start,
-    );
-    let samples = simulate(dynamics, start, scene.duration, scene.sample_interval).unwrap();
+    let samples = scene.simulate(start).unwrap();
     let last = samples.last().unwrap();
     let end = last.state();
     assert!(scene.mode_changed(&end).unwrap());
@@ -173,18 +167,7 @@ fn the_same_reference_turning_before_the_curve_keeps_the_mode() {
     let short = vec![k[0], Keyframe { l1: 1.5, ..k[1] }, k[2]];
     scene.reference = Reference::new(short).unwrap();
     let start = scene.start_state().unwrap();
-    let samples = simulate(
-        Dynamics::new(
-            scene.design,
-            scene.dynamics,
-            scene.reference.clone(),
-            &start,
-        ),
-        start,
-        scene.duration,
-        0.01,
-    )
-    .unwrap();
+    let samples = scene.simulate(start).unwrap();
     let last = samples.last().unwrap();
     let end = last.state();
     assert!(!scene.mode_changed(&end).unwrap());
@@ -195,18 +178,7 @@ fn following_loop_u_under_pd_is_a_nonsingular_mode_change() {
     for (name, changed) in [("encircle-lambda-pi", true), ("beside-lambda-pi", false)] {
         let scene = preset(name).unwrap();
         let start = scene.start_state().unwrap();
-        let samples = simulate(
-            Dynamics::new(
-                scene.design,
-                scene.dynamics,
-                scene.reference.clone(),
-                &start,
-            ),
-            start,
-            scene.duration,
-            0.01,
-        )
-        .unwrap();
+        let samples = scene.simulate(start).unwrap();
         let last = samples.last().unwrap();
         assert_eq!(
             assembly::changed_between(&scene.design, (start.y, start.phi), (last.y, last.phi)),

@@ -7,7 +7,6 @@ mod common;
 use common::rprpr;
 use proptest::prelude::*;
 use rprpr::app::AppState;
-use rprpr::model::dynamics::{Dynamics, simulate};
 use rprpr::model::singular::{self, real_count};
 use rprpr::model::tracking::Tracker;
 use rprpr::model::{Design, assembly, fk, ik};
@@ -116,8 +115,7 @@ fn verify_cross_scene(design: &Design, scene: &Scene, from: usize, to: usize) {
     let (start, mode) = start_of(&scene);
     assert_eq!(mode, from);
     let s0 = scene.start_state().unwrap();
-    let dynamics = Dynamics::new(scene.design, scene.dynamics, scene.reference.clone(), &s0);
-    let samples = simulate(dynamics, s0, scene.duration, scene.sample_interval).unwrap();
+    let samples = scene.simulate(s0).unwrap();
     let last = *samples.last().unwrap();
     // The reference leaves R4: some reference point is outside.
     assert!(

@@ -5,7 +5,6 @@
 mod common;
 
 use common::{FIG7B, PAPER, channel_distance, pixel, renderer, srgb};
-use rprpr::model::dynamics::{Dynamics, simulate};
 use rprpr::model::{Design, ik};
 use rprpr::render::axes::Mapping;
 use rprpr::render::palette::Rgba;
@@ -247,15 +246,9 @@ fn ghosts_follow_the_flag() {
 fn simulated_frame(preset: &str, time: f64, theme: Theme) -> Frame {
     let scene = rprpr::scene::presets::preset(preset).unwrap();
     let start = scene.start_state().unwrap();
-    let dynamics = Dynamics::new(
-        scene.design,
-        scene.dynamics,
-        scene.reference.clone(),
-        &start,
-    );
     let [l1, l2] = scene.start_joints().unwrap();
     let mut frame = Frame::at_joints(scene.design, l1, l2);
-    frame.samples = simulate(dynamics, start, scene.duration, scene.sample_interval).unwrap();
+    frame.samples = scene.simulate(start).unwrap();
     frame.time = Some(time);
     frame.theme = theme;
     frame

@@ -4,7 +4,6 @@
 mod common;
 
 use common::{FIG7B, PAPER, check_snapshot, renderer};
-use rprpr::model::dynamics::{Dynamics, simulate};
 use rprpr::model::tracking::Tracker;
 use rprpr::model::{Design, ik};
 use rprpr::render::frame::default_joint_point;
@@ -150,15 +149,9 @@ fn pose_frame(design: Design, y: f64, phi: f64) -> Frame {
 fn simulated_frame(preset: &str, time: f64) -> Frame {
     let scene = rprpr::scene::presets::preset(preset).expect("preset");
     let start = scene.start_state().expect("start");
-    let dynamics = Dynamics::new(
-        scene.design,
-        scene.dynamics,
-        scene.reference.clone(),
-        &start,
-    );
     let [l1, l2] = scene.start_joints().expect("start");
     let mut frame = Frame::at_joints(scene.design, l1, l2);
-    frame.samples = simulate(dynamics, start, scene.duration, scene.sample_interval).unwrap();
+    frame.samples = scene.simulate(start).unwrap();
     frame.time = Some(time);
     frame
 }

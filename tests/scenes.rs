@@ -251,15 +251,7 @@ fn preset_captions_tell_the_truth() {
     // Fig. 8: the dynamics end in AM2, having started in AM1.
     let (scene, text) = last_caption("singular-transition");
     let start = scene.start_state().unwrap();
-    let dynamics = rprpr::model::dynamics::Dynamics::new(
-        scene.design,
-        scene.dynamics,
-        scene.reference.clone(),
-        &start,
-    );
-    let samples =
-        rprpr::model::dynamics::simulate(dynamics, start, scene.duration, scene.sample_interval)
-            .unwrap();
+    let samples = scene.simulate(start).unwrap();
     let end = samples.last().unwrap();
     let [l1, l2] = scene.start_joints().unwrap();
     let solved = fk::solve(&scene.design, l1, l2);

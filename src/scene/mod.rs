@@ -86,6 +86,12 @@ pub enum SceneError {
 
 impl Scene {
     /// The scene's dynamics (design, parameters, PD reference) simulated from `start` (usually
+    /// [`Scene::start_state`]) for its duration, one sample every `sample_interval`.
+    pub fn simulate(&self, start: State) -> Result<Vec<Sample>, DynamicsError> {
+        self.simulate_from(start, || false)
+    }
+
+    /// [`Scene::simulate`] with a stop flag: the scene's dynamics simulated from `start` (usually
     /// [`Scene::start_state`]) for its duration, one sample every `sample_interval`; `stop` ends
     /// it early with [`DynamicsError::Interrupted`] (the command line passes its Ctrl C flag).
     pub fn simulate_from(

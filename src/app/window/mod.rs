@@ -2,22 +2,24 @@
 //! something changed or a simulation runs. Survives resizing to zero, minimising, moving
 //! between screens of different scale, and lost or outdated surfaces.
 
+mod graphics;
+mod recording;
+
 use super::capture::FrameCapture;
-use super::egui_layer::EguiLayer;
 use super::frame;
 use super::input::Pointer;
 use super::screen_recorder::{FinishingRecording, ScreenRecorder};
 use super::state::AppState;
 use super::ui::WindowRequest;
-use crate::render::{BackendPreference, GpuContext, Layout, Renderer};
-use image::ImageEncoder;
+use crate::render::BackendPreference;
+use graphics::{Graphics, acquire, over_controls, release_freed_memory, surface_size};
+use recording::save_screenshot;
 use std::path::PathBuf;
-use std::sync::Arc;
 use std::time::{Duration, Instant};
 use winit::application::ApplicationHandler;
 use winit::event::{ElementState, MouseButton, MouseScrollDelta, WindowEvent};
 use winit::event_loop::{ActiveEventLoop, ControlFlow, EventLoop, OwnedDisplayHandle};
-use winit::window::{Fullscreen, Window, WindowId};
+use winit::window::{Fullscreen, WindowId};
 
 /// Why the window could not run.
 #[derive(Debug, thiserror::Error)]
@@ -33,25 +35,6 @@ pub enum WindowError {
     /// The recording asked for with `--record` failed (the window ran, the file is missing).
     #[error("the recording asked for with --record failed: {0}")]
     Recording(String),
-}
-
-/// Everything that exists only while the window does.
-struct Graphics {
-    window: Arc<Window>,
-    surface: wgpu::Surface<'static>,
-    config: wgpu::SurfaceConfiguration,
-    gpu: GpuContext,
-    renderer: Renderer,
-    egui_layer: EguiLayer,
-    egui_ctx: egui::Context,
-    egui_state: egui_winit::State,
-    layout: Layout,
-    /// Whether the surface can be copied from (needed to record the window).
-    can_capture: bool,
-    capture: Option<FrameCapture>,
-    /// The surface must be configured again before the next frame is acquired (it was
-    /// suboptimal: reconfiguring while that frame was held is not allowed).
-    needs_configure: bool,
 }
 
 /// A recording asked for on the command line: `rprpr window --record FILE`.
@@ -156,191 +139,6 @@ pub fn run(
 }
 
 impl WindowApp {
-    fn create_graphics(&self, event_loop: &ActiveEventLoop) -> Result<Graphics, WindowError> {
-        let mut attributes = Window::default_attributes()
-            .with_title("rprpr — the 2RPR-PR parallel robot")
-            .with_inner_size(winit::dpi::LogicalSize::new(1600.0, 900.0))
-            .with_min_inner_size(winit::dpi::LogicalSize::new(320.0, 200.0));
-        if let Some([w, h]) = self.size {
-            attributes = attributes.with_inner_size(winit::dpi::PhysicalSize::new(w, h));
-        }
-        let window = Arc::new(
-            event_loop
-                .create_window(attributes)
-                .map_err(|e| WindowError::Graphics(e.to_string()))?,
-        );
-        let mut desc =
-            wgpu::InstanceDescriptor::new_with_display_handle(Box::new(self.display.clone()));
-        desc.backends = self.preference.instance_backends();
-        let instance = wgpu::Instance::new(desc);
-        let surface = instance
-            .create_surface(window.clone())
-            .map_err(|e| WindowError::Graphics(e.to_string()))?;
-        let gpu = pollster::block_on(GpuContext::with_instance(
-            instance,
-            self.preference,
-            Some(&surface),
-        ))
-        .map_err(|e| WindowError::Graphics(e.to_string()))?;
-        if self.verbose {
-            eprintln!("rprpr: adapter {}", gpu.describe());
-        }
-        let caps = surface.get_capabilities(&gpu.adapter);
-        let format = caps
-            .formats
-            .iter()
-            .copied()
-            .find(|f| f.is_srgb())
-            .or(caps.formats.first().copied())
-            .ok_or_else(|| {
-                WindowError::Graphics("the adapter cannot present to this window".into())
-            })?;
-        let mut usage = wgpu::TextureUsages::RENDER_ATTACHMENT;
-        if caps.usages.contains(wgpu::TextureUsages::COPY_DST) {
-            usage |= wgpu::TextureUsages::COPY_DST;
-        }
-        let can_capture =
-            caps.usages.contains(wgpu::TextureUsages::COPY_SRC) && FrameCapture::supports(format);
-        if can_capture {
-            usage |= wgpu::TextureUsages::COPY_SRC;
-        }
-        let size = surface_size(window.inner_size(), gpu.max_texture_side());
-        let config = wgpu::SurfaceConfiguration {
-            usage,
-            format,
-            color_space: Default::default(),
-            width: size[0].max(1),
-            height: size[1].max(1),
-            present_mode: wgpu::PresentMode::AutoVsync,
-            desired_maximum_frame_latency: 2,
-            alpha_mode: caps
-                .alpha_modes
-                .first()
-                .copied()
-                .unwrap_or(wgpu::CompositeAlphaMode::Auto),
-            view_formats: vec![],
-        };
-        let configured = size[0] > 0 && size[1] > 0;
-        if configured {
-            surface.configure(&gpu.device, &config);
-        }
-        let renderer =
-            Renderer::new(&gpu, format).map_err(|e| WindowError::Graphics(e.to_string()))?;
-        let egui_layer = EguiLayer::new(&gpu, format);
-        let egui_ctx = egui::Context::default();
-        let egui_state = egui_winit::State::new(
-            egui_ctx.clone(),
-            egui::ViewportId::ROOT,
-            &window,
-            Some(window.scale_factor() as f32),
-            None,
-            Some(gpu.max_texture_side() as usize),
-        );
-        let scale = window.scale_factor() as f32;
-        let layout = frame::layout_scaled(&self.state, config.width, config.height, scale);
-        Ok(Graphics {
-            window,
-            surface,
-            config,
-            gpu,
-            renderer,
-            egui_layer,
-            egui_ctx,
-            egui_state,
-            layout,
-            can_capture,
-            capture: None,
-            needs_configure: !configured,
-        })
-    }
-
-    /// Starts recording to `path` (or a new default file), or says why not.
-    fn start_recording(&mut self, path: Option<PathBuf>) {
-        let Some(g) = &self.graphics else {
-            return;
-        };
-        if !g.can_capture {
-            self.report(Err(
-                "this display's surface cannot be read back, so the window cannot record itself; `rprpr record` makes the same animation offscreen".into(),
-            ));
-            return;
-        }
-        let path = path
-            .or_else(|| {
-                let t = self.state.recording.target.trim();
-                (!t.is_empty()).then(|| PathBuf::from(t))
-            })
-            .unwrap_or_else(|| super::numbered::first_unused("rprpr-recording", "gif"));
-        let (w, h) = (g.config.width, g.config.height);
-        match ScreenRecorder::start(&path, w, h) {
-            Ok(r) => {
-                self.state.recording.message =
-                    Some(format!("recording {w}x{h} to {}", path.display()));
-                self.state.recording.active = Some(0.0);
-                self.recorder = Some(r);
-            }
-            Err(e) => self.report(Err(format!("cannot record: {e}"))),
-        }
-        self.state.mark_changed();
-    }
-
-    /// Stops the recording; the file is completed in the background.
-    fn stop_recording(&mut self) {
-        if let Some(r) = self.recorder.take() {
-            self.state.recording.message = Some(format!("saving {} ...", r.path().display()));
-            self.finishing.push(r.stop());
-        }
-        self.state.recording.active = None;
-        self.state.mark_changed();
-    }
-
-    /// Shows an outcome in the controls and on the terminal.
-    fn report(&mut self, outcome: Result<String, String>) {
-        if let Err(l) = &outcome
-            && self.record_request.is_some()
-        {
-            self.record_failure.get_or_insert_with(|| l.clone());
-        }
-        super::ui::tell(&mut self.state, outcome);
-    }
-
-    /// Collects finished recordings; closes the window after `--record-seconds` once all are
-    /// written.
-    fn poll_recordings(&mut self, event_loop: &ActiveEventLoop) {
-        let mut outcomes = Vec::new();
-        self.finishing.retain_mut(|f| match f.poll() {
-            Some(outcome) => {
-                outcomes.push(outcome);
-                false
-            }
-            None => true,
-        });
-        let (done, pending): (Vec<_>, Vec<_>) = std::mem::take(&mut self.screenshots)
-            .into_iter()
-            .partition(|h| h.is_finished());
-        self.screenshots = pending;
-        for handle in done {
-            outcomes.push(
-                handle
-                    .join()
-                    .unwrap_or_else(|_| Err("the screenshot could not be written".into())),
-            );
-        }
-        for o in outcomes {
-            self.report(o);
-        }
-        if let Some(r) = &self.recorder {
-            let limit = self.record_request.as_ref().and_then(|q| q.seconds);
-            if limit.is_some_and(|s| r.elapsed() >= s) {
-                self.stop_recording();
-                self.quit_when_saved = true;
-            }
-        }
-        if self.quit_when_saved && self.recorder.is_none() && self.finishing.is_empty() {
-            event_loop.exit();
-        }
-    }
-
     fn redraw(&mut self, event_loop: &ActiveEventLoop) {
         let now = Instant::now();
         let dt = (now - self.last_tick).as_secs_f64();
@@ -526,57 +324,6 @@ impl WindowApp {
     }
 }
 
-/// Whether the pointer at `pos` (target pixels) is egui's: over the controls' area, over one
-/// of egui's popups or windows, or held by an egui widget (a slider being dragged).
-fn over_controls(g: &Graphics, pos: [f32; 2]) -> bool {
-    let ppp = g.layout.pixels_per_point.max(0.01);
-    let at = egui::pos2(pos[0] / ppp, pos[1] / ppp);
-    g.egui_ctx.egui_is_using_pointer()
-        || g.egui_ctx
-            .layer_id_at(at)
-            .is_some_and(|layer| layer.order != egui::Order::Background)
-}
-
-/// The surface size for a window of `size`: at most the largest texture the device accepts
-/// (a window larger than that shows the frame scaled by the presentation engine).
-fn surface_size(size: winit::dpi::PhysicalSize<u32>, max_side: u32) -> [u32; 2] {
-    [size.width.min(max_side), size.height.min(max_side)]
-}
-
-/// Lets wgpu destroy what was dropped (textures of a size no longer shown) and gives the
-/// freed heap back to the system, so that memory returns to its level after a large window.
-fn release_freed_memory(gpu: &crate::render::GpuContext) {
-    let _ = gpu.device.poll(wgpu::PollType::Poll);
-    #[cfg(all(target_os = "linux", target_env = "gnu"))]
-    // SAFETY: malloc_trim only returns free heap pages to the kernel; it has no preconditions.
-    unsafe {
-        libc::malloc_trim(0);
-    }
-}
-
-/// Writes the window's pixels (RGBA8, `w` x `h`) as `rprpr-screenshot-N.png` in the current
-/// directory, on a thread of its own.
-fn save_screenshot(
-    pixels: Option<Vec<u8>>,
-    w: u32,
-    h: u32,
-) -> std::thread::JoinHandle<Result<String, String>> {
-    std::thread::spawn(move || {
-        let pixels = pixels.ok_or_else(|| {
-            "this display's surface cannot be read back, so no screenshot was taken; `rprpr render --panel all --out FILE.png` draws the same window offscreen".to_string()
-        })?;
-        let path = super::numbered::first_unused("rprpr-screenshot", "png");
-        let mut png = Vec::new();
-        image::codecs::png::PngEncoder::new(&mut png)
-            .write_image(&pixels, w, h, image::ExtendedColorType::Rgba8)
-            .map_err(|e| format!("cannot encode the screenshot: {e}"))?;
-        // Whole or not at all, as every output of rprpr.
-        crate::io::staged::write(&path, &png)
-            .map_err(|e| format!("cannot write the screenshot {}: {e}", path.display()))?;
-        Ok(format!("screenshot saved to {}", path.display()))
-    })
-}
-
 impl ApplicationHandler for WindowApp {
     fn resumed(&mut self, event_loop: &ActiveEventLoop) {
         if self.graphics.is_some() {
@@ -657,7 +404,7 @@ impl ApplicationHandler for WindowApp {
             }
             WindowEvent::DroppedFile(path) => {
                 let outcome = super::scene_files::open(&mut self.state, &path);
-                super::ui::tell(&mut self.state, outcome);
+                crate::app::ui::tell(&mut self.state, outcome);
             }
             _ => {}
         }
@@ -719,36 +466,6 @@ impl Drop for WindowApp {
                 Ok(Ok(line)) | Ok(Err(line)) => eprintln!("rprpr: {line}"),
                 Err(_) => eprintln!("rprpr: a screenshot could not be written"),
             }
-        }
-    }
-}
-
-/// The next surface texture, or `None` when this frame must be skipped (the surface is
-/// reconfigured or recreated as needed, and the caller asks for another redraw).
-fn acquire(g: &mut Graphics) -> Option<wgpu::SurfaceTexture> {
-    match g.surface.get_current_texture() {
-        wgpu::CurrentSurfaceTexture::Success(t) => Some(t),
-        wgpu::CurrentSurfaceTexture::Suboptimal(t) => {
-            // Usable; reconfigure before the next frame, once this one is presented.
-            g.needs_configure = true;
-            Some(t)
-        }
-        wgpu::CurrentSurfaceTexture::Timeout | wgpu::CurrentSurfaceTexture::Occluded => None,
-        wgpu::CurrentSurfaceTexture::Outdated | wgpu::CurrentSurfaceTexture::Validation => {
-            g.surface.configure(&g.gpu.device, &g.config);
-            None
-        }
-        wgpu::CurrentSurfaceTexture::Lost => {
-            match g.gpu.instance.create_surface(g.window.clone()) {
-                Ok(surface) => {
-                    g.surface = surface;
-                    g.surface.configure(&g.gpu.device, &g.config);
-                }
-                Err(e) => {
-                    eprintln!("rprpr: the window's surface was lost and cannot be recreated: {e}")
-                }
-            }
-            None
         }
     }
 }
