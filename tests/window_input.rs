@@ -493,6 +493,25 @@ fn a_saved_scene_reopens_as_it_was_and_ctrl_o_opens_one() {
     std::thread::sleep(std::time::Duration::from_millis(300));
     x.xdotool(&["type", "--delay", "20", "other.toml"]);
     x.xdotool(&["key", "Return"]);
+    // The window reports the outcome of the open (on screen and on stderr).
+    x.wait_for(
+        std::time::Duration::from_secs(20),
+        "the window to report opening other.toml",
+        || {
+            let printed = reopened.printed();
+            printed
+                .lines()
+                .any(|l| l.contains("other.toml") || l.contains("cannot"))
+                .then_some(())
+        },
+    );
+    let report = reopened.printed();
+    assert!(
+        report
+            .lines()
+            .any(|l| l.starts_with("rprpr: opened") && l.ends_with("other.toml")),
+        "typing other.toml and Return did not open it; the window said:\n{report}"
+    );
     // Opening a file makes it the save target: Ctrl S now writes other.toml.
     let before = std::fs::metadata(&other).unwrap().modified().unwrap();
     x.key(&reopened, "ctrl+s");

@@ -25,6 +25,78 @@ enum Drag {
     Design,
 }
 
+/// What a press at a position would act on: the one answer that both a press and the hover
+/// cursor use, so that the cursor always says what a click there does.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Target {
+    /// A point of the joint space's plot, `at = [l1, l2]`; `on_point` when it is on the joint
+    /// point itself (which a drag then moves).
+    Joints { at: [f64; 2], on_point: bool },
+    /// A pose in the task space's plot.
+    Pose { y: f64, phi: f64 },
+    /// Solution `k`'s marker, in the y plane or on the cylinder.
+    Solution(usize),
+    /// The cylinder away from its spheres (a drag orbits it).
+    Cylinder,
+    /// Base joint A1 (0) or A2 (1) in the robot view.
+    BaseJoint(usize),
+    /// A design in the design map.
+    Design(crate::model::Design),
+}
+
+/// What the view under `pos` offers a press there, if anything.
+fn target_at(state: &AppState, layout: &Layout, pos: [f32; 2]) -> Option<Target> {
+    let (panel, rect) = picking::panel_at(layout, pos)?;
+    let ppp = layout.pixels_per_point;
+    let radius = PICK_RADIUS * ppp;
+    let frame = state.frame();
+    match panel {
+        Panel::Joint => {
+            let m = picking::joint_mapping(&frame, rect, ppp);
+            if !picking::in_plot(&m, pos) {
+                return None;
+            }
+            let [l1, l2] = state.joints();
+            let on_point =
+                picking::nearest_marker(pos, radius, std::iter::once(m.to_px(l1, l2))).is_some();
+            Some(Target::Joints {
+                at: picking::to_data(&m, pos),
+                on_point,
+            })
+        }
+        Panel::Task => {
+            let m = picking::task_mapping(&frame, rect, ppp);
+            picking::in_plot(&m, pos).then(|| {
+                let [phi, y] = picking::to_data(&m, pos);
+                Target::Pose { y, phi }
+            })
+        }
+        Panel::YPlane => {
+            let m = picking::y_plane_mapping(&frame, rect, ppp);
+            picking::solution_in_y_plane(&frame, &m, pos, radius).map(Target::Solution)
+        }
+        Panel::Phi => {
+            // A sphere shows that solution; anywhere else on the cylinder orbits it.
+            let scene = phi::scene_rect(rect, ppp);
+            let markers = frame.solutions.iter().map(|s| {
+                phi::project_solution(&frame.camera, scene, s).unwrap_or([f32::INFINITY; 2])
+            });
+            Some(
+                picking::nearest_marker(pos, radius, markers)
+                    .map_or(Target::Cylinder, Target::Solution),
+            )
+        }
+        Panel::Robot => {
+            let joints = robot::base_joint_positions(&frame, rect, ppp);
+            picking::nearest_marker(pos, radius, joints.into_iter()).map(Target::BaseJoint)
+        }
+        Panel::DesignMap => {
+            picking::design_in_map(&frame, rect, ppp, pos, true).map(Target::Design)
+        }
+        Panel::Controls | Panel::Plots => None,
+    }
+}
+
 /// The state of the pointer between events.
 #[derive(Debug, Default, Clone)]
 pub struct Pointer {
@@ -39,18 +111,11 @@ impl Pointer {
 
     /// A button press at `pos`.
     pub fn press(&mut self, state: &mut AppState, layout: &Layout, pos: [f32; 2]) {
-        let Some((panel, rect)) = picking::panel_at(layout, pos) else {
+        let Some(target) = target_at(state, layout, pos) else {
             return;
         };
-        let ppp = layout.pixels_per_point;
-        let frame = state.frame();
-        match panel {
-            Panel::Joint => {
-                let m = picking::joint_mapping(&frame, rect, ppp);
-                if !picking::in_plot(&m, pos) {
-                    return;
-                }
-                let [l1, l2] = picking::to_data(&m, pos);
+        match target {
+            Target::Joints { at: [l1, l2], .. } => {
                 if state.tab == Tab::Control {
                     state.set_reference(l1, l2);
                 } else {
@@ -59,50 +124,22 @@ impl Pointer {
                     self.drag = Some(Drag::Joints);
                 }
             }
-            Panel::Task => {
-                let m = picking::task_mapping(&frame, rect, ppp);
-                if !picking::in_plot(&m, pos) {
-                    return;
-                }
-                let [phi, y] = picking::to_data(&m, pos);
+            Target::Pose { y, phi } => {
                 state.checkpoint();
                 state.set_pose(y, phi);
                 self.drag = Some(Drag::Pose);
             }
-            Panel::YPlane => {
-                let m = picking::y_plane_mapping(&frame, rect, ppp);
-                if let Some(k) = picking::solution_in_y_plane(&frame, &m, pos, PICK_RADIUS * ppp) {
-                    state.select(k);
-                }
+            Target::Solution(k) => state.select(k),
+            Target::Cylinder => self.drag = Some(Drag::Orbit(pos)),
+            Target::BaseJoint(which) => {
+                state.checkpoint();
+                self.drag = Some(Drag::Base(which));
             }
-            Panel::Phi => {
-                // A click on a sphere shows that solution; anywhere else starts an orbit.
-                let scene = phi::scene_rect(rect, ppp);
-                let markers = frame.solutions.iter().map(|s| {
-                    phi::project_solution(&frame.camera, scene, s).unwrap_or([f32::INFINITY; 2])
-                });
-                match picking::nearest_marker(pos, PICK_RADIUS * ppp, markers) {
-                    Some(k) => state.select(k),
-                    None => self.drag = Some(Drag::Orbit(pos)),
-                }
+            Target::Design(d) => {
+                state.checkpoint();
+                state.set_design(d);
+                self.drag = Some(Drag::Design);
             }
-            Panel::Robot => {
-                let joints = robot::base_joint_positions(&frame, rect, ppp);
-                if let Some(which) =
-                    picking::nearest_marker(pos, PICK_RADIUS * ppp, joints.into_iter())
-                {
-                    state.checkpoint();
-                    self.drag = Some(Drag::Base(which));
-                }
-            }
-            Panel::DesignMap => {
-                if let Some(d) = picking::design_in_map(&frame, rect, ppp, pos, true) {
-                    state.checkpoint();
-                    state.set_design(d);
-                    self.drag = Some(Drag::Design);
-                }
-            }
-            Panel::Controls | Panel::Plots => {}
         }
     }
 
@@ -163,53 +200,16 @@ impl Pointer {
                 Drag::Joints | Drag::Pose | Drag::Design => CursorIcon::Grabbing,
             });
         }
-        let (panel, rect) = picking::panel_at(layout, pos)?;
-        let ppp = layout.pixels_per_point;
-        let radius = PICK_RADIUS * ppp;
-        let frame = state.frame();
-        match panel {
-            Panel::Joint => {
-                let m = picking::joint_mapping(&frame, rect, ppp);
-                if !picking::in_plot(&m, pos) {
-                    return None;
-                }
-                let [l1, l2] = state.joints();
-                let near = picking::nearest_marker(pos, radius, std::iter::once(m.to_px(l1, l2)));
-                Some(match (state.tab, near) {
-                    (Tab::Control, _) => CursorIcon::Crosshair,
-                    (_, Some(_)) => CursorIcon::Grab,
-                    (_, None) => CursorIcon::Crosshair,
-                })
-            }
-            Panel::Task => {
-                let m = picking::task_mapping(&frame, rect, ppp);
-                picking::in_plot(&m, pos).then_some(CursorIcon::Crosshair)
-            }
-            Panel::YPlane => {
-                let m = picking::y_plane_mapping(&frame, rect, ppp);
-                picking::solution_in_y_plane(&frame, &m, pos, radius)
-                    .map(|_| CursorIcon::PointingHand)
-            }
-            Panel::Phi => {
-                let scene = phi::scene_rect(rect, ppp);
-                let markers = frame.solutions.iter().map(|s| {
-                    phi::project_solution(&frame.camera, scene, s).unwrap_or([f32::INFINITY; 2])
-                });
-                Some(match picking::nearest_marker(pos, radius, markers) {
-                    Some(_) => CursorIcon::PointingHand,
-                    None => CursorIcon::Move,
-                })
-            }
-            Panel::Robot => {
-                let joints = robot::base_joint_positions(&frame, rect, ppp);
-                picking::nearest_marker(pos, radius, joints.into_iter())
-                    .map(|_| CursorIcon::ResizeHorizontal)
-            }
-            Panel::DesignMap => {
-                picking::design_in_map(&frame, rect, ppp, pos, true).map(|_| CursorIcon::Crosshair)
-            }
-            Panel::Controls | Panel::Plots => None,
-        }
+        Some(match target_at(state, layout, pos)? {
+            Target::Joints { on_point, .. } => match (state.tab, on_point) {
+                (Tab::Control, _) | (_, false) => CursorIcon::Crosshair,
+                (_, true) => CursorIcon::Grab,
+            },
+            Target::Pose { .. } | Target::Design(_) => CursorIcon::Crosshair,
+            Target::Solution(_) => CursorIcon::PointingHand,
+            Target::Cylinder => CursorIcon::Move,
+            Target::BaseJoint(_) => CursorIcon::ResizeHorizontal,
+        })
     }
 
     /// The button was released.

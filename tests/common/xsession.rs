@@ -5,7 +5,7 @@
 //! `./scripts/test` installs Xvfb, xdotool and ImageMagick.
 #![allow(dead_code)]
 
-use std::io::Read;
+use std::io::BufRead;
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant};
@@ -75,6 +75,8 @@ pub struct AppWindow {
     /// The X window id (decimal, as xdotool prints it).
     pub id: String,
     stderr: Option<std::thread::JoinHandle<String>>,
+    /// What it has printed on stderr so far, line by line as it comes.
+    printed: std::sync::Arc<std::sync::Mutex<String>>,
 }
 
 impl XSession {
@@ -159,11 +161,19 @@ impl XSession {
             command.env(k, v);
         }
         let mut child = command.spawn().expect("rprpr runs");
-        let mut stderr = child.stderr.take().unwrap();
+        let stderr = child.stderr.take().unwrap();
+        let printed = std::sync::Arc::new(std::sync::Mutex::new(String::new()));
+        let sink = printed.clone();
         let stderr = std::thread::spawn(move || {
-            let mut text = String::new();
-            let _ = stderr.read_to_string(&mut text);
-            text
+            for line in std::io::BufReader::new(stderr)
+                .lines()
+                .map_while(Result::ok)
+            {
+                let mut all = sink.lock().unwrap_or_else(|e| e.into_inner());
+                all.push_str(&line);
+                all.push('\n');
+            }
+            sink.lock().unwrap_or_else(|e| e.into_inner()).clone()
         });
         let start = Instant::now();
         let id = loop {
@@ -200,6 +210,7 @@ impl XSession {
             child,
             id,
             stderr: Some(stderr),
+            printed,
         };
         // Drawn once the screen is no longer black.
         let shot = self.dir.join("first-frame.png");
@@ -357,6 +368,15 @@ impl AppWindow {
             .and_then(|v| v.trim().trim_end_matches("kB").trim().parse::<f64>().ok())
             .map(|kb| kb / 1024.0)
             .unwrap_or(0.0)
+    }
+
+    /// What the window has printed on stderr so far (its reports: "opened …", "scene saved
+    /// to …", errors).
+    pub fn printed(&self) -> String {
+        self.printed
+            .lock()
+            .unwrap_or_else(|e| e.into_inner())
+            .clone()
     }
 
     /// Closes the window (SIGTERM) and returns what it printed on stderr.
