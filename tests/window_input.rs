@@ -616,3 +616,37 @@ fn the_window_honours_the_display_scale_factor() {
         "the window at 200 % looks like the 100 % picture"
     );
 }
+
+#[test]
+fn sigterm_closes_a_window_that_is_writing_a_file() {
+    // While a file is being written (here the window's own recording) a signal only sets a
+    // flag, so that the file is finished or removed rather than left half written; the idle
+    // window must still notice it and close.
+    let x = XSession::start("sigterm", 1600, 900);
+    let window = x.open(&[
+        "--preset",
+        "encircle-lambda-pi",
+        "--size",
+        SIZE,
+        "--record",
+        "rec.gif",
+    ]);
+    // The recording starts with the first frames; give it a moment to be under way.
+    std::thread::sleep(std::time::Duration::from_secs(2));
+    let Some((status, printed)) =
+        window.signal_and_wait("TERM", std::time::Duration::from_secs(30))
+    else {
+        panic!("the window did not close within 30 s of SIGTERM while recording");
+    };
+    assert_eq!(status.code(), Some(143), "{printed}");
+    assert!(printed.contains("interrupted"), "{printed}");
+    assert!(!printed.contains("panicked"), "{printed}");
+    // Interrupted outputs are never left under their name, nor as temporary files.
+    let left: Vec<String> = std::fs::read_dir(&x.dir)
+        .unwrap()
+        .flatten()
+        .map(|e| e.file_name().to_string_lossy().into_owned())
+        .filter(|n| n.contains("rec"))
+        .collect();
+    assert!(left.is_empty(), "left behind: {left:?}");
+}

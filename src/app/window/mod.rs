@@ -105,7 +105,10 @@ pub fn run(
             "DISPLAY and WAYLAND_DISPLAY are not set".into(),
         ));
     }
-    let event_loop = EventLoop::new().map_err(|e| WindowError::NoDisplay(e.to_string()))?;
+    let event_loop = EventLoop::<Interrupted>::with_user_event()
+        .build()
+        .map_err(|e| WindowError::NoDisplay(e.to_string()))?;
+    watch_for_interruption(event_loop.create_proxy());
     let mut app = WindowApp {
         state,
         pointer: Pointer::default(),
@@ -136,6 +139,24 @@ pub fn run(
         (None, Some(failure)) => Err(WindowError::Recording(failure)),
         (None, None) => Ok(()),
     }
+}
+
+/// A SIGINT or SIGTERM arrived while a file was being written (see `io::interrupt`), which
+/// only set a flag: the window must close once it sees it.
+#[derive(Debug, Clone, Copy)]
+struct Interrupted;
+
+/// Wakes the event loop when an interruption was requested. The signal handler may only set a
+/// flag, and an idle window sleeps in the event loop, so a thread looks at the flag ten times a
+/// second and sends the loop an event. (While nothing is being written a signal ends the
+/// process at once, as everywhere in rprpr.)
+fn watch_for_interruption(proxy: winit::event_loop::EventLoopProxy<Interrupted>) {
+    std::thread::spawn(move || {
+        while !crate::io::interrupt::requested() {
+            std::thread::sleep(Duration::from_millis(100));
+        }
+        let _ = proxy.send_event(Interrupted);
+    });
 }
 
 impl WindowApp {
@@ -324,7 +345,13 @@ impl WindowApp {
     }
 }
 
-impl ApplicationHandler for WindowApp {
+impl ApplicationHandler<Interrupted> for WindowApp {
+    /// An interruption: close; `Drop` completes (or, interrupted, removes) what is being
+    /// written, and the command exits with 128 + the signal.
+    fn user_event(&mut self, event_loop: &ActiveEventLoop, _event: Interrupted) {
+        event_loop.exit();
+    }
+
     fn resumed(&mut self, event_loop: &ActiveEventLoop) {
         if self.graphics.is_some() {
             return;
