@@ -1,10 +1,89 @@
-//! Parsers for the command line's composite values.
+//! Parsers for the command line's composite values, and the arguments several commands share
+//! (where a scene comes from).
 
+use super::CliError;
 use crate::model::Design;
 use crate::panel::Panel;
 use crate::render::Theme;
+use crate::scene::{Scene, presets::PRESETS};
 use clap::ValueEnum;
+use clap::builder::{PossibleValue, TypedValueParser};
+use std::ffi::OsStr;
+use std::path::PathBuf;
 use std::str::FromStr;
+
+/// Where a scene comes from, the same for every command that takes one (`window`, `render`,
+/// `record`, `simulate`): a file, given as `SCENE.toml` or `--scene SCENE.toml` (the two are
+/// one argument), or `--preset NAME`.
+#[derive(Debug, Clone, Default, clap::Args)]
+pub(crate) struct SceneSource {
+    /// Scene file (TOML); the same as --scene.
+    #[arg(value_name = "SCENE.toml", conflicts_with_all = ["scene", "preset"])]
+    scene_file: Option<PathBuf>,
+    /// Scene file (TOML); the same as the positional SCENE.toml.
+    #[arg(long, value_name = "SCENE.toml", conflicts_with = "preset")]
+    scene: Option<PathBuf>,
+    /// A preset scene instead of a file (`rprpr presets` describes them).
+    #[arg(long, value_name = "NAME", value_parser = PresetName)]
+    preset: Option<String>,
+}
+
+impl SceneSource {
+    /// The scene file given, either way.
+    pub fn file(&self) -> Option<&PathBuf> {
+        self.scene_file.as_ref().or(self.scene.as_ref())
+    }
+
+    /// The preset's name given.
+    pub fn preset(&self) -> Option<&str> {
+        self.preset.as_deref()
+    }
+
+    /// Whether a scene was given at all.
+    pub fn given(&self) -> bool {
+        self.file().is_some() || self.preset.is_some()
+    }
+
+    /// Reads the file or builds the preset; fails, saying how to give one, when neither was
+    /// given.
+    pub fn load(&self) -> Result<Scene, CliError> {
+        super::load_scene(self.file(), self.preset())
+    }
+}
+
+/// The value parser of a preset's name: only the names of [`PRESETS`], which completions and
+/// `--help` list.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct PresetName;
+
+impl TypedValueParser for PresetName {
+    type Value = String;
+
+    fn parse_ref(
+        &self,
+        cmd: &clap::Command,
+        _arg: Option<&clap::Arg>,
+        value: &OsStr,
+    ) -> Result<String, clap::Error> {
+        let name = value.to_string_lossy();
+        if PRESETS.iter().any(|(n, _)| *n == name) {
+            return Ok(name.into_owned());
+        }
+        let names: Vec<&str> = PRESETS.iter().map(|(n, _)| *n).collect();
+        let message = format!(
+            "unknown preset '{name}': use one of {} (`rprpr presets` describes them)",
+            names.join(", ")
+        );
+        let mut cmd = cmd.clone();
+        Err(cmd.error(clap::error::ErrorKind::InvalidValue, message))
+    }
+
+    fn possible_values(&self) -> Option<Box<dyn Iterator<Item = PossibleValue> + '_>> {
+        Some(Box::new(
+            PRESETS.iter().map(|(n, _)| PossibleValue::new(*n)),
+        ))
+    }
+}
 
 /// `--design A1,A2,B1,B2`.
 #[derive(Debug, Clone, Copy)]

@@ -1,7 +1,7 @@
-//! `rprpr fk --batch`: JSON Lines in, one answer line per input line out.
+//! `rprpr fk --batch`: JSON Lines in, one answer line per input line out (or, with `--csv`, a
+//! CSV table with six records per good line).
 
-use super::kinematics::fk_json;
-use super::{CliError, CliResult};
+use super::{CliError, CliResult, csv, json};
 use crate::model::{Design, fk};
 use serde::Deserialize;
 use serde_json::json;
@@ -15,8 +15,18 @@ struct Request {
     l2: f64,
 }
 
-/// Answers one line: the forward-kinematics document, or the reason it cannot be answered.
-fn answer(default: &Design, line: &str) -> Result<serde_json::Value, String> {
+/// How `fk --batch` answers.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Answers {
+    /// One JSON line per input line: the `fk --json` object, or `{"error": "line N: .."}`.
+    JsonLines,
+    /// A CSV table: a header, then the six solutions of each good line as records that start
+    /// with the line's number; a bad line is reported on stderr instead.
+    Csv,
+}
+
+/// Reads one line: the design and lengths asked for, or the reason it cannot be answered.
+fn request(default: &Design, line: &str) -> Result<(Design, f64, f64), String> {
     if line.trim().is_empty() {
         return Err(
             "empty line; expected {\"design\": [a1, a2, b1, b2], \"l1\": .., \"l2\": ..}".into(),
@@ -28,18 +38,48 @@ fn answer(default: &Design, line: &str) -> Result<serde_json::Value, String> {
         None => *default,
     };
     fk::check_lengths(&design, r.l1, r.l2).map_err(|e| e.to_string())?;
-    Ok(fk_json(&design, r.l1, r.l2))
+    Ok((design, r.l1, r.l2))
+}
+
+/// The bytes that answer input line `number`.
+fn answer(answers: Answers, number: usize, asked: Result<(Design, f64, f64), String>) -> Vec<u8> {
+    match (answers, asked) {
+        (Answers::JsonLines, Ok((design, l1, l2))) => json_line(&json::fk(&design, l1, l2)),
+        (Answers::JsonLines, Err(e)) => json_line(&json!({"error": format!("line {number}: {e}")})),
+        (Answers::Csv, Ok((design, l1, l2))) => {
+            csv::fk_records(&[number.to_string()], &design, l1, l2).into_bytes()
+        }
+        (Answers::Csv, Err(e)) => {
+            crate::errln!("error: line {number}: {e}");
+            Vec::new()
+        }
+    }
+}
+
+fn json_line(v: &serde_json::Value) -> Vec<u8> {
+    let mut bytes = serde_json::to_vec(v).unwrap_or_else(|_| b"null".to_vec());
+    bytes.push(b'\n');
+    bytes
 }
 
 /// The most bytes of one input line that are read; a longer line is answered with an error
 /// (and the rest of it skipped), so a file without newlines cannot exhaust memory.
 pub const MAX_LINE: usize = 1 << 20;
 
-/// Reads requests from `input` until it ends, writing one line per input line; never stops
-/// early: a line that is not UTF-8, too long or malformed gets an `"error"` line with its
-/// number. A UTF-8 byte-order mark before line 1 is skipped, and a CR before the LF dropped.
-/// Fails at the end (exit status 1) if any line was bad.
-pub fn fk_lines(default: &Design, mut input: impl BufRead, mut output: impl Write) -> CliResult {
+/// Reads requests from `input` until it ends, answering each line as `answers` says; never
+/// stops early: a line that is not UTF-8, too long or malformed gets an error with its number
+/// (an `"error"` line, or a message on stderr for CSV). A UTF-8 byte-order mark before line 1
+/// is skipped, and a CR before the LF dropped. Fails at the end (exit status 1) if any line was
+/// bad.
+pub fn fk_lines(
+    default: &Design,
+    mut input: impl BufRead,
+    mut output: impl Write,
+    answers: Answers,
+) -> CliResult {
+    if answers == Answers::Csv {
+        write(&mut output, csv::fk_header(&["line"]).as_bytes())?;
+    }
     let mut bad = 0usize;
     let mut total = 0usize;
     let mut bytes = Vec::new();
@@ -66,28 +106,15 @@ pub fn fk_lines(default: &Design, mut input: impl BufRead, mut output: impl Writ
             ))
         } else {
             match std::str::from_utf8(text) {
-                Ok(line) => answer(default, line),
+                Ok(line) => request(default, line),
                 Err(e) => Err(format!(
                     "not UTF-8 text (invalid byte at column {}); write the request as UTF-8 JSON",
                     e.valid_up_to() + 1
                 )),
             }
         };
-        let out = match answered {
-            Ok(v) => v,
-            Err(e) => {
-                bad += 1;
-                json!({"error": format!("line {total}: {e}")})
-            }
-        };
-        let written = serde_json::to_writer(&mut output, &out)
-            .map_err(std::io::Error::from)
-            .and_then(|_| output.write_all(b"\n"));
-        if let Err(e) = written {
-            let message = format!("cannot write standard output: {e}");
-            crate::io::stdout::note(e);
-            return Err(CliError(message));
-        }
+        bad += usize::from(answered.is_err());
+        write(&mut output, &answer(answers, total, answered))?;
         if ended {
             break;
         }
@@ -98,11 +125,24 @@ pub fn fk_lines(default: &Design, mut input: impl BufRead, mut output: impl Writ
         return Err(CliError(message));
     }
     if bad > 0 {
+        let how = match answers {
+            Answers::JsonLines => "each answered with an \"error\" line",
+            Answers::Csv => "each reported above; the table holds the good ones",
+        };
         return Err(CliError(format!(
-            "{bad} of {total} input lines were bad (each answered with an \"error\" line)"
+            "{bad} of {total} input lines were bad ({how})"
         )));
     }
     Ok(())
+}
+
+/// Writes `bytes` to the answers' output; a failure is noted for the exit status.
+fn write(output: &mut impl Write, bytes: &[u8]) -> CliResult {
+    output.write_all(bytes).map_err(|e| {
+        let message = format!("cannot write standard output: {e}");
+        crate::io::stdout::note(e);
+        CliError(message)
+    })
 }
 
 /// Reads one line (with its LF) into `out`, keeping at most [`MAX_LINE`] bytes of it; returns

@@ -22,7 +22,7 @@ use std::str::FromStr;
 #[derive(Debug, Args)]
 pub struct DesignMapArgs {
     /// Where to write the PNG.
-    #[arg(long, value_name = "F.png")]
+    #[arg(short, long, value_name = "F.png")]
     out: PathBuf,
     /// Platform length b1 in metres (default: the --design's).
     #[arg(long, allow_hyphen_values = true)]

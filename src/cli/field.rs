@@ -1,6 +1,7 @@
 //! `rprpr field`: the real-solution count over a joint-space grid, on all cores.
 
 use super::args::{SizeArg, ViewArg};
+use super::output::{OUTSIDE_COLOUR, R4_COLOUR};
 use super::{CliError, CliResult, json};
 use crate::model::{Design, singular};
 use clap::Args;
@@ -23,17 +24,16 @@ pub struct FieldArgs {
     #[arg(long, value_name = "WxH")]
     size: SizeArg,
     /// Print one JSON document.
-    #[arg(long)]
+    #[arg(long, conflicts_with = "csv")]
     json: bool,
+    /// Print the histogram as a CSV table `real_solutions,pixels,share` (README "Data as
+    /// CSV"; the grid itself is --out's picture).
+    #[arg(long)]
+    csv: bool,
     /// Also write the grid as a PNG (R4 in one colour, the rest in another).
-    #[arg(long, value_name = "F.png")]
+    #[arg(short, long, value_name = "F.png")]
     out: Option<PathBuf>,
 }
-
-/// Colour of a pixel with four real solutions in `--out` (and in `render --bare`).
-pub const R4_COLOUR: [u8; 3] = [0x3a, 0x7b, 0xd5];
-/// Colour of a pixel with no real solution.
-pub const OUTSIDE_COLOUR: [u8; 3] = [0x14, 0x18, 0x20];
 
 /// Real-solution counts at the pixel centres, row by row from the top (x = l1 left to right,
 /// y = l2 bottom to top).
@@ -84,7 +84,15 @@ pub fn run(design: &Design, a: FieldArgs) -> CliResult {
             image::ExtendedColorType::Rgb8,
         )?;
     }
-    if a.json {
+    if a.csv {
+        let total = grid.len() as f64;
+        let mut table = super::csv::record(["real_solutions", "pixels", "share"]);
+        for (k, &n) in &histogram {
+            table +=
+                &super::csv::record([k.clone(), n.to_string(), super::csv::num(n as f64 / total)]);
+        }
+        super::csv::print(&table);
+    } else if a.json {
         json::print(
             &json!({"real_count_histogram": histogram, "width": a.size.width, "height": a.size.height, "elapsed_ms": elapsed}),
         );

@@ -29,6 +29,19 @@ pub fn solutions(s: &[Solution; 6]) -> Value {
     Value::Array(s.iter().map(solution).collect())
 }
 
+/// The JSON document of one forward-kinematics solve (`fk --json`, each line of `fk --batch`):
+/// `{"design", "l1", "l2", "solutions", "real_count"}`.
+pub fn fk(design: &Design, l1: f64, l2: f64) -> Value {
+    let r = crate::model::fk::solve(design, l1, l2);
+    json!({
+        "design": self::design(design),
+        "l1": num(l1),
+        "l2": num(l2),
+        "solutions": solutions(&r.solutions),
+        "real_count": r.real_count,
+    })
+}
+
 /// Prints one JSON document on stdout (a write failure is reported when the program ends).
 pub fn print(v: &Value) {
     crate::outln!(

@@ -1,6 +1,6 @@
 //! `rprpr fk`, `rprpr ik` and `rprpr singular`.
 
-use super::{CliError, CliResult, batch, json};
+use super::{CliError, CliResult, batch, csv, json};
 use crate::model::{Design, fk, ik, limits, singular};
 use clap::Args;
 use serde_json::{Value, json};
@@ -15,37 +15,43 @@ pub struct FkArgs {
     #[arg(long, required_unless_present = "batch", allow_hyphen_values = true)]
     l2: Option<f64>,
     /// Print one JSON document.
-    #[arg(long)]
+    #[arg(long, conflicts_with = "csv")]
     json: bool,
+    /// Print a CSV table: the six solutions, one record each (README "Data as CSV").
+    #[arg(long)]
+    csv: bool,
     /// Read JSON Lines `{"design": [a1, a2, b1, b2], "l1": .., "l2": ..}` on stdin and answer
-    /// each with one line (the design is optional; --design is the default).
+    /// each with one line (the design is optional; --design is the default); with --csv, one
+    /// table whose records start with the input line's number.
     #[arg(long, conflicts_with_all = ["l1", "l2"])]
     batch: bool,
-}
-
-/// The JSON document of one forward-kinematics solve.
-pub fn fk_json(design: &Design, l1: f64, l2: f64) -> Value {
-    let r = fk::solve(design, l1, l2);
-    json!({
-        "design": json::design(design),
-        "l1": json::num(l1),
-        "l2": json::num(l2),
-        "solutions": json::solutions(&r.solutions),
-        "real_count": r.real_count,
-    })
 }
 
 /// `rprpr fk`.
 pub fn fk(design: &Design, a: FkArgs) -> CliResult {
     if a.batch {
-        return batch::fk_lines(design, std::io::stdin().lock(), std::io::stdout().lock());
+        let answers = if a.csv {
+            batch::Answers::Csv
+        } else {
+            batch::Answers::JsonLines
+        };
+        return batch::fk_lines(
+            design,
+            std::io::stdin().lock(),
+            std::io::stdout().lock(),
+            answers,
+        );
     }
     let (Some(l1), Some(l2)) = (a.l1, a.l2) else {
         return Err(CliError("give both --l1 and --l2 (or --batch)".into()));
     };
     fk::check_lengths(design, l1, l2)?;
     if a.json {
-        json::print(&fk_json(design, l1, l2));
+        json::print(&json::fk(design, l1, l2));
+        return Ok(());
+    }
+    if a.csv {
+        csv::print(&(csv::fk_header(&[]) + &csv::fk_records(&[], design, l1, l2)));
         return Ok(());
     }
     let r = fk::solve(design, l1, l2);
@@ -120,8 +126,12 @@ pub fn ik(design: &Design, a: IkArgs) -> CliResult {
 #[derive(Debug, Args)]
 pub struct SingularArgs {
     /// Print one JSON document.
-    #[arg(long)]
+    #[arg(long, conflicts_with = "csv")]
     json: bool,
+    /// Print a CSV table: the two quadruple points, or with --curves the curves' points
+    /// (README "Data as CSV").
+    #[arg(long)]
+    csv: bool,
     /// Also output the singularity curves, sampled at this many angles.
     #[arg(long, value_name = "SAMPLES")]
     curves: Option<usize>,
@@ -140,6 +150,13 @@ pub fn singular(design: &Design, a: SingularArgs) -> CliResult {
         return Err(CliError(format!(
             "--curves {n}: give between 8 and 1000000 samples"
         )));
+    }
+    if a.csv {
+        csv::print(&match a.curves {
+            Some(n) => curves_csv(design, n),
+            None => quadruples_csv(&l0, &lpi),
+        });
+        return Ok(());
     }
     if a.json {
         let mut doc = json!({"lambda_0": quadruple_json(&l0), "lambda_pi": quadruple_json(&lpi)});
@@ -172,4 +189,41 @@ pub fn singular(design: &Design, a: SingularArgs) -> CliResult {
         );
     }
     Ok(())
+}
+
+/// `singular --csv`: `point,l1,l2,enclosable,margin`, one record per quadruple point.
+fn quadruples_csv(l0: &singular::QuadruplePoint, lpi: &singular::QuadruplePoint) -> String {
+    let mut table = csv::record(["point", "l1", "l2", "enclosable", "margin"]);
+    for (name, q) in [("lambda_0", l0), ("lambda_pi", lpi)] {
+        table += &csv::record([
+            name.to_string(),
+            csv::num(q.l1),
+            csv::num(q.l2),
+            csv::flag(q.enclosable).to_string(),
+            csv::num(q.margin),
+        ]);
+    }
+    table
+}
+
+/// `singular --curves N --csv`: `curve,point,phi,y,l1,l2`, one record per sample. The joint
+/// curves are the task curves' images under the inverse kinematics, point for point, so each
+/// record holds a pose on `det J = 0` and the joint point it maps to.
+fn curves_csv(design: &Design, n: usize) -> String {
+    let task = singular::task_space_curves(design, n);
+    let joint = singular::joint_space_curves(design, n);
+    let mut table = csv::record(["curve", "point", "phi", "y", "l1", "l2"]);
+    for (c, (t, j)) in task.iter().zip(&joint).enumerate() {
+        for (k, ([phi, y], [l1, l2])) in t.iter().zip(j).enumerate() {
+            table += &csv::record([
+                (c + 1).to_string(),
+                (k + 1).to_string(),
+                csv::num(*phi),
+                csv::num(*y),
+                csv::num(*l1),
+                csv::num(*l2),
+            ]);
+        }
+    }
+    table
 }

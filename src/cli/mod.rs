@@ -2,13 +2,17 @@
 
 mod args;
 mod batch;
+mod csv;
 mod design_map;
+mod examples;
 mod field;
 mod json;
 mod kinematics;
+mod manual;
 mod output;
 mod plan;
 mod playback;
+mod presets;
 mod record;
 mod render;
 mod simulate;
@@ -34,7 +38,13 @@ pub type CliResult = Result<(), CliError>;
 
 /// rprpr: kinematics, singularities and dynamics of the 2RPR-PR planar parallel robot.
 #[derive(Debug, Parser)]
-#[command(name = "rprpr", version, about, allow_negative_numbers = true)]
+#[command(
+    name = "rprpr",
+    version,
+    about,
+    allow_negative_numbers = true,
+    after_help = examples::RPRPR
+)]
 pub struct Cli {
     /// Robot design as A1,A2,B1,B2 in metres (default: the paper's 0.4,-0.2,0.6,0.5).
     #[arg(
@@ -52,29 +62,47 @@ pub struct Cli {
 #[derive(Debug, Subcommand)]
 enum Command {
     /// Forward kinematics: all six complex solutions (y, phi) for actuator lengths (l1, l2).
+    #[command(after_help = examples::FK)]
     Fk(kinematics::FkArgs),
     /// Inverse kinematics: actuator lengths (l1, l2) for a pose (y, phi).
+    #[command(after_help = examples::IK)]
     Ik(kinematics::IkArgs),
     /// The quadruple points lambda_0 and lambda_pi and whether each can be encircled.
+    #[command(after_help = examples::SINGULAR)]
     Singular(kinematics::SingularArgs),
     /// Track the six solutions around a closed joint-space loop and report the permutation.
+    #[command(after_help = examples::TRACK)]
     Track(track::TrackArgs),
     /// Count real solutions at every pixel of a joint-space grid (the CPU twin of the GPU field).
+    #[command(after_help = examples::FIELD)]
     Field(field::FieldArgs),
     /// Which quadruple point can be encircled over the (a1, a2) plane, for fixed b1, b2.
+    #[command(after_help = examples::DESIGN_MAP)]
     DesignMap(design_map::DesignMapArgs),
     /// Simulate the PD-controlled dynamics of a scene.
+    #[command(after_help = examples::SIMULATE)]
     Simulate(simulate::SimulateArgs),
     /// Open the interactive window (the default when no command is given).
+    #[command(after_help = examples::WINDOW)]
     Window(window::WindowArgs),
     /// Render the GPU views of one state to a PNG (offscreen), optionally timing frames.
+    #[command(after_help = examples::RENDER)]
     Render(render::RenderArgs),
     /// Record a scene as an animation: GIF, animated PNG, numbered PNGs or MP4 (offscreen).
+    #[command(after_help = examples::RECORD)]
     Record(record::RecordArgs),
     /// Plan a verified change of assembly mode: a loop around a quadruple point, or a crossing.
+    #[command(after_help = examples::PLAN)]
     Plan(plan::PlanArgs),
-    /// List the preset scenes.
-    Presets,
+    /// List the preset scenes, or print one as a scene file to start from (--toml).
+    #[command(after_help = examples::PRESETS)]
+    Presets(presets::PresetsArgs),
+    /// Print a shell completion script (bash, zsh, fish, elvish, powershell) on stdout.
+    #[command(after_help = examples::COMPLETIONS)]
+    Completions(manual::CompletionsArgs),
+    /// Print the manual page (roff) on stdout, or write every command's page into a folder.
+    #[command(after_help = examples::MAN)]
+    Man(manual::ManArgs),
 }
 
 /// Parses the process arguments and runs the command; returns the exit status (README "Exit
@@ -132,12 +160,9 @@ fn run(cli: Cli) -> CliResult {
         Command::Render(a) => render::run(cli.design.map(|d| d.0), a),
         Command::Record(a) => record::run(cli.design.map(|d| d.0), a),
         Command::Plan(a) => plan::run(&design, a),
-        Command::Presets => {
-            for (name, description) in crate::scene::presets::PRESETS {
-                crate::outln!("{name:<22} {description}");
-            }
-            Ok(())
-        }
+        Command::Presets(a) => presets::run(a),
+        Command::Completions(a) => manual::completions(a),
+        Command::Man(a) => manual::man(a),
     }
 }
 

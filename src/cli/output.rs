@@ -1,10 +1,16 @@
-//! Checks that an output can be written before any work is done, and the PNG writer the image
-//! commands share (`render`, `record`, `field`, `design-map`, `window --record`).
+//! Checks that an output can be written before any work is done, and the PNG writer and the
+//! field colours the image commands share (`render`, `record`, `field`, `design-map`,
+//! `window --record`).
 
 use super::{CliError, CliResult};
 use crate::record::Format;
 use crate::render::GpuContext;
 use std::path::Path;
+
+/// Colour of a pixel with four real solutions in `field --out` and `render --bare`.
+pub const R4_COLOUR: [u8; 3] = [0x3a, 0x7b, 0xd5];
+/// Colour of a pixel with no real solution in `field --out` and `render --bare`.
+pub const OUTSIDE_COLOUR: [u8; 3] = [0x14, 0x18, 0x20];
 
 /// Fails early, before any rendering, if the PNG could not be written where asked.
 pub(crate) fn check_output_path(path: &Path) -> Result<(), CliError> {

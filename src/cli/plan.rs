@@ -47,7 +47,7 @@ pub struct PlanArgs {
     #[arg(long, value_enum, default_value = "any")]
     via: ViaArg,
     /// Write the planned scene here (TOML; `rprpr record` animates it).
-    #[arg(long, value_name = "SCENE.toml")]
+    #[arg(short, long, value_name = "SCENE.toml")]
     out: Option<PathBuf>,
     /// Also write a planned loop as an `l1,l2` CSV for `rprpr track --loop`.
     #[arg(long = "loop-csv", value_name = "FILE.csv")]

@@ -1,10 +1,13 @@
 //! How a scene is played for `rprpr record` and for `rprpr render --time/--frame`: the
 //! command line's choices combined with the scene's `[animation]` table, the same for both so
-//! that `render --frame N` draws frame N of `record`.
+//! that `render --frame N` draws frame N of `record`; and the application's starting state,
+//! the same for `rprpr window` and `rprpr render --panel all`.
 
 use super::CliError;
-use super::args::{PanelArg, SizeArg, ThemeArg};
+use super::args::{PanelArg, SceneSource, SizeArg, ThemeArg};
+use crate::app::AppState;
 use crate::app::offscreen::PanelChoice;
+use crate::model::Design;
 use crate::render::Theme;
 use crate::scene::Scene;
 use std::str::FromStr;
@@ -67,4 +70,25 @@ pub(crate) fn settings(
         choice,
         theme,
     })
+}
+
+/// The application's starting state for these arguments.
+pub(crate) fn initial_state(
+    design: Option<Design>,
+    source: &SceneSource,
+) -> Result<AppState, CliError> {
+    let mut state = AppState::new(design.unwrap_or_default());
+    let scene_path = source.file();
+    if source.given() {
+        let mut scene = source.load()?;
+        if let Some(d) = design {
+            scene = scene.with_design(d)?;
+        }
+        state.open_scene(&scene)?;
+        // Ctrl S saves back to the file the window was opened with, as an editor does.
+        if let Some(path) = scene_path {
+            state.files.save_target = path.display().to_string();
+        }
+    }
+    Ok(state)
 }

@@ -1,9 +1,9 @@
 //! `rprpr record`: a scene rendered frame by frame offscreen into an animation (GIF, animated
 //! PNG, a folder of PNGs, or MP4 through ffmpeg).
 
-use super::args::{PanelArg, SizeArg, ThemeArg};
+use super::args::{PanelArg, SceneSource, SizeArg, ThemeArg};
 use super::output::{check_device_size, check_output};
-use super::{CliError, CliResult, json, load_scene, playback};
+use super::{CliError, CliResult, json, playback};
 use crate::app::AppState;
 use crate::app::offscreen::AppRenderer;
 use crate::model::Design;
@@ -17,15 +17,12 @@ use std::time::Instant;
 /// Arguments of `rprpr record`.
 #[derive(Debug, Args)]
 pub struct RecordArgs {
-    /// Scene file (TOML) to record.
-    #[arg(value_name = "SCENE.toml", conflicts_with = "preset")]
-    scene: Option<PathBuf>,
-    /// Record a preset scene instead (see `rprpr presets`).
-    #[arg(long, value_name = "NAME")]
-    preset: Option<String>,
+    /// The scene to record.
+    #[command(flatten)]
+    scene: SceneSource,
     /// Output: FILE.gif, FILE.png (animated PNG), FILE.mp4 (needs ffmpeg), or FOLDER/ for
     /// numbered PNG files.
-    #[arg(long, value_name = "FILE")]
+    #[arg(short, long, value_name = "FILE")]
     out: PathBuf,
     /// Picture size, WIDTHxHEIGHT (default: the scene's `[animation] size`, or 1280x720).
     #[arg(long, value_name = "WxH")]
@@ -45,13 +42,13 @@ pub struct RecordArgs {
     #[arg(long, value_enum)]
     theme: Option<ThemeArg>,
     /// No progress bar.
-    #[arg(long)]
+    #[arg(short, long)]
     quiet: bool,
     /// Print what was written, with timings, as one JSON document.
     #[arg(long)]
     json: bool,
     /// Say which GPU adapter is used.
-    #[arg(long)]
+    #[arg(short, long)]
     verbose: bool,
 }
 
@@ -76,7 +73,7 @@ fn progress(frames: usize, quiet: bool) -> indicatif::ProgressBar {
 pub fn run(design: Option<Design>, a: RecordArgs) -> CliResult {
     let format = Format::for_path(&a.out)?;
     check_output(&a.out, format)?;
-    let mut scene = load_scene(a.scene.as_ref(), a.preset.as_deref())?;
+    let mut scene = a.scene.load()?;
     if let Some(d) = design {
         scene = scene.with_design(d)?;
     }

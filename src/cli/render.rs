@@ -1,9 +1,8 @@
 //! `rprpr render`: one frame of the GPU views into a PNG, offscreen, and optionally timings.
 
-use super::args::{PanelArg, SizeArg, ThemeArg, ViewArg};
-use super::field::{OUTSIDE_COLOUR, R4_COLOUR};
-use super::output::{check_device_size, check_image_path, save_png};
-use super::{CliError, CliResult, json, load_scene};
+use super::args::{PanelArg, SceneSource, SizeArg, ThemeArg, ViewArg};
+use super::output::{OUTSIDE_COLOUR, R4_COLOUR, check_device_size, check_image_path, save_png};
+use super::{CliError, CliResult, json};
 use crate::model::{Design, fk, ik, limits};
 use crate::render::{
     BackendPreference, BareColours, Frame, Layout, OffscreenRenderer, Panel, Range2, Theme,
@@ -18,7 +17,7 @@ use std::time::{Duration, Instant};
 #[derive(Debug, Args)]
 pub struct RenderArgs {
     /// Where to write the PNG.
-    #[arg(long, value_name = "FILE.png")]
+    #[arg(short, long, value_name = "FILE.png")]
     out: PathBuf,
     /// What to draw: `all` (the full frame; the default), one panel (robot, joint, task, phi,
     /// y, plots, design-map), or several separated by commas, packed to fill the picture. With --time or
@@ -39,12 +38,9 @@ pub struct RenderArgs {
     /// Frames per second used to turn --frame into a time (default: the scene's, or 30).
     #[arg(long, value_name = "N", requires = "frame")]
     fps: Option<u32>,
-    /// Scene file (TOML) whose start is drawn.
-    #[arg(long, value_name = "SCENE.toml", conflicts_with = "preset")]
-    scene: Option<PathBuf>,
-    /// Preset scene whose start is drawn (see `rprpr presets`).
-    #[arg(long, value_name = "NAME")]
-    preset: Option<String>,
+    /// The scene whose start is drawn.
+    #[command(flatten)]
+    scene: SceneSource,
     /// Actuator length l1 of the joint point, metres.
     #[arg(long, allow_hyphen_values = true)]
     l1: Option<f64>,
@@ -85,7 +81,7 @@ pub struct RenderArgs {
     #[arg(long)]
     json: bool,
     /// Say which GPU adapter is used.
-    #[arg(long)]
+    #[arg(short, long)]
     verbose: bool,
 }
 
@@ -203,7 +199,7 @@ impl RenderArgs {
 
 /// `--time` or `--frame`: the scene at that time, exactly as `rprpr record` draws it.
 fn run_scene_time(design: Option<Design>, a: &RenderArgs) -> CliResult {
-    if a.scene.is_none() && a.preset.is_none() {
+    if !a.scene.given() {
         return Err(CliError(
             "--time and --frame draw a scene's motion: give --scene SCENE.toml or --preset NAME"
                 .into(),
@@ -222,7 +218,7 @@ fn run_scene_time(design: Option<Design>, a: &RenderArgs) -> CliResult {
             )));
         }
     }
-    let mut scene = load_scene(a.scene.as_ref(), a.preset.as_deref())?;
+    let mut scene = a.scene.load()?;
     if let Some(d) = design {
         scene = scene.with_design(d)?;
     }
@@ -273,10 +269,7 @@ fn layout_for(a: &RenderArgs, width: u32, height: u32) -> Result<Layout, CliErro
 /// The state to draw: the scene's start (or the design's default point), overridden by the
 /// command line.
 fn frame_for(design: Option<Design>, a: &RenderArgs) -> Result<Frame, CliError> {
-    let scene = match (&a.scene, &a.preset) {
-        (None, None) => None,
-        (file, preset) => Some(load_scene(file.as_ref(), preset.as_deref())?),
-    };
+    let scene = a.scene.given().then(|| a.scene.load()).transpose()?;
     let design = design
         .or(scene.as_ref().map(|s| s.design))
         .unwrap_or_default();
@@ -335,10 +328,10 @@ fn simulate_scene(
     design: Option<Design>,
     a: &RenderArgs,
 ) -> Result<Vec<crate::model::dynamics::Sample>, CliError> {
-    if a.scene.is_none() && a.preset.is_none() {
+    if !a.scene.given() {
         return Ok(Vec::new());
     }
-    let mut scene = load_scene(a.scene.as_ref(), a.preset.as_deref())?;
+    let mut scene = a.scene.load()?;
     if let Some(d) = design {
         scene = scene.with_design(d)?;
     }
@@ -374,7 +367,7 @@ fn ms(d: Duration) -> f64 {
 /// `--panel all`: the whole application frame, controls included, exactly as the window
 /// (`rprpr window` with the same scene or preset) shows it.
 fn run_full_frame(design: Option<Design>, a: &RenderArgs) -> CliResult {
-    let mut state = super::window::initial_state(design, a.scene.as_ref(), a.preset.as_deref())?;
+    let mut state = super::playback::initial_state(design, &a.scene)?;
     if a.l1.is_some() || a.l2.is_some() {
         let [l1, l2] = state.joints();
         let (l1, l2) = (a.l1.unwrap_or(l1), a.l2.unwrap_or(l2));

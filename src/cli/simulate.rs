@@ -1,31 +1,30 @@
 //! `rprpr simulate`: the PD-controlled dynamics of a scene.
 
-use super::{CliResult, json, load_scene};
+use super::args::SceneSource;
+use super::{CliResult, csv, json};
 use crate::model::Design;
 use clap::Args;
 use serde_json::json;
-use std::path::PathBuf;
 
 /// Arguments of `rprpr simulate`.
 #[derive(Debug, Args)]
 pub struct SimulateArgs {
-    /// Scene file (TOML).
-    #[arg(value_name = "SCENE.toml")]
-    scene: Option<PathBuf>,
-    /// Use a preset scene instead (see `rprpr presets`).
-    #[arg(long)]
-    preset: Option<String>,
+    #[command(flatten)]
+    scene: SceneSource,
     /// Override the scene's duration, s.
     #[arg(long)]
     duration: Option<f64>,
     /// Print one JSON document.
-    #[arg(long)]
+    #[arg(long, conflicts_with = "csv")]
     json: bool,
+    /// Print the samples as a CSV table, one record each (README "Data as CSV").
+    #[arg(long)]
+    csv: bool,
 }
 
 /// `rprpr simulate`.
 pub fn run(design: Option<Design>, a: SimulateArgs) -> CliResult {
-    let mut scene = load_scene(a.scene.as_ref(), a.preset.as_deref())?;
+    let mut scene = a.scene.load()?;
     if let Some(d) = design {
         scene = scene.with_design(d)?;
     }
@@ -45,6 +44,20 @@ pub fn run(design: Option<Design>, a: SimulateArgs) -> CliResult {
     let end = last.state();
     let changed = scene.mode_changed(&end)?;
     let p = scene.dynamics;
+    if a.csv {
+        let columns = [
+            "t", "y", "phi", "y_dot", "phi_dot", "l1", "l2", "l1_ref", "l2_ref",
+        ];
+        let mut table = csv::record(columns);
+        for s in &samples {
+            let values = [
+                s.t, s.y, s.phi, s.y_dot, s.phi_dot, s.l1, s.l2, s.l1_ref, s.l2_ref,
+            ];
+            table += &csv::record(values.map(csv::num));
+        }
+        csv::print(&table);
+        return Ok(());
+    }
     if a.json {
         let rows: Vec<_> = samples
             .iter()

@@ -1,6 +1,6 @@
 //! `rprpr track --loop FILE.csv`.
 
-use super::{CliError, CliResult, json};
+use super::{CliError, CliResult, csv, json};
 use crate::model::{Design, fk, tracking::Tracker};
 use clap::Args;
 use serde_json::json;
@@ -13,9 +13,13 @@ pub struct TrackArgs {
     /// point may repeat the first).
     #[arg(long = "loop", value_name = "FILE.csv")]
     loop_file: PathBuf,
-    /// Print one JSON document.
-    #[arg(long)]
+    /// Print one JSON document (solutions and permutation entries numbered from 1).
+    #[arg(long, conflicts_with = "csv")]
     json: bool,
+    /// Print every solution at every vertex along the loop as a CSV table (README "Data as
+    /// CSV").
+    #[arg(long)]
+    csv: bool,
 }
 
 /// Reads a `l1,l2` CSV polyline, reporting every bad line.
@@ -72,12 +76,17 @@ pub fn run(design: &Design, a: TrackArgs) -> CliResult {
     let started = std::time::Instant::now();
     let result = Tracker::around_loop(*design, &points)?;
     let elapsed = started.elapsed().as_secs_f64() * 1e3;
+    if a.csv {
+        csv::print(&along_loop_csv(design, &points));
+        return Ok(());
+    }
     if a.json {
         json::print(&json!({
+            "numbering": "1-based: permutation entries count solutions from 1, as in `rprpr plan --json`",
             "design": json::design(design),
             "start": json::solutions(&result.start),
             "end": json::solutions(&result.end),
-            "permutation": result.permutation,
+            "permutation": result.permutation.map(|p| p + 1),
             "changed": result.changed,
             "vertices": points.len(),
             "steps": result.steps,
@@ -117,4 +126,31 @@ pub fn run(design: &Design, a: TrackArgs) -> CliResult {
         );
     }
     Ok(())
+}
+
+/// `track --csv`: `step,l1,l2,solution,real,y_re,y_im,phi_re,phi_im`. Step 0 is the first
+/// vertex, step k the vertex k + 1, and the last step the first vertex again; `solution` is
+/// the number (from 1) of the solution each tracked branch starts as, so its record at the
+/// last step is where that solution ends (`permutation` of `--json`).
+fn along_loop_csv(design: &Design, points: &[[f64; 2]]) -> String {
+    let header = ["step", "l1", "l2"]
+        .into_iter()
+        .chain(csv::SOLUTION_COLUMNS);
+    let mut table = csv::record(header);
+    let mut records = |step: usize, tracker: &Tracker| {
+        let [l1, l2] = tracker.joints();
+        for (i, s) in tracker.solutions().iter().enumerate() {
+            let at = [step.to_string(), csv::num(l1), csv::num(l2)];
+            table += &csv::record(at.into_iter().chain(csv::solution_fields(i + 1, s)));
+        }
+    };
+    // The same moves as `Tracker::around_loop`: from the first vertex round and back to it.
+    let mut tracker = Tracker::new(*design, points[0][0], points[0][1]);
+    records(0, &tracker);
+    let closing = points.iter().skip(1).chain(std::iter::once(&points[0]));
+    for (k, &[l1, l2]) in closing.enumerate() {
+        tracker.move_to(l1, l2);
+        records(k + 1, &tracker);
+    }
+    table
 }

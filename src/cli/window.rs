@@ -1,7 +1,7 @@
 //! `rprpr` with no command, or `rprpr window`: the interactive application.
 
-use super::{CliError, CliResult, load_scene};
-use crate::app::AppState;
+use super::args::SceneSource;
+use super::{CliError, CliResult};
 use crate::app::window::{RecordRequest, WindowOptions};
 use crate::model::Design;
 use crate::render::BackendPreference;
@@ -11,12 +11,9 @@ use std::path::PathBuf;
 /// Arguments of `rprpr window`.
 #[derive(Debug, Args, Default)]
 pub struct WindowArgs {
-    /// Open with this scene file loaded.
-    #[arg(value_name = "SCENE.toml")]
-    scene: Option<PathBuf>,
-    /// Open with this preset loaded (see `rprpr presets`).
-    #[arg(long, conflicts_with = "scene")]
-    preset: Option<String>,
+    /// The scene to open with (Ctrl S saves back to its file).
+    #[command(flatten)]
+    scene: SceneSource,
     /// Initial size of the window's drawing area in pixels, WIDTHxHEIGHT (default 1600x900
     /// logical pixels).
     #[arg(long, value_name = "WxH")]
@@ -33,35 +30,13 @@ pub struct WindowArgs {
     #[arg(long, value_name = "S", requires = "record")]
     record_seconds: Option<f64>,
     /// Say which GPU adapter is used.
-    #[arg(long)]
+    #[arg(short, long)]
     verbose: bool,
-}
-
-/// The application's starting state for these arguments.
-pub fn initial_state(
-    design: Option<Design>,
-    scene: Option<&PathBuf>,
-    preset: Option<&str>,
-) -> Result<AppState, CliError> {
-    let mut state = AppState::new(design.unwrap_or_default());
-    let scene_path = scene;
-    if scene.is_some() || preset.is_some() {
-        let mut scene = load_scene(scene, preset)?;
-        if let Some(d) = design {
-            scene = scene.with_design(d)?;
-        }
-        state.open_scene(&scene)?;
-        // Ctrl S saves back to the file the window was opened with, as an editor does.
-        if let Some(path) = scene_path {
-            state.files.save_target = path.display().to_string();
-        }
-    }
-    Ok(state)
 }
 
 /// Opens the window.
 pub fn run(design: Option<Design>, a: WindowArgs) -> CliResult {
-    let mut state = initial_state(design, a.scene.as_ref(), a.preset.as_deref())?;
+    let mut state = super::playback::initial_state(design, &a.scene)?;
     if a.play && !state.start_scene() {
         return Err(CliError(
             "--play starts a scene's motion: give a scene file or --preset NAME".into(),
