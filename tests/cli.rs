@@ -177,7 +177,7 @@ fn track_reports_the_permutation_of_loop_u() {
         .as_array()
         .unwrap()
         .iter()
-        .map(|x| x.as_u64().unwrap() as usize)
+        .map(|x| x.as_u64().unwrap() as usize - 1) // `track --json` numbers from 1
         .collect();
     assert_eq!(p.len(), 6);
     let mut sorted = p.clone();

@@ -727,7 +727,7 @@ fn a_loop_from_lambda_pi_is_refused_or_a_bijection() {
             .map(|x| x.as_u64().unwrap())
             .collect();
         p.sort();
-        assert_eq!(p, vec![0, 1, 2, 3, 4, 5]);
+        assert_eq!(p, vec![1, 2, 3, 4, 5, 6]); // numbered from 1
     } else {
         fails_cleanly(&out, "track from lambda_pi", &["coincide"]);
     }

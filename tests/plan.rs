@@ -433,10 +433,10 @@ fn cli_plans_a_loop_that_track_confirms() {
     assert!(out.status.success());
     let t: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(t["forced_steps"], 0);
-    // `plan --json` numbers from 1 everywhere (`track --json` gives 0-based indices).
+    // `plan --json` and `track --json` both number from 1.
     let tracked: Vec<usize> = serde_json::from_value(t["permutation"].clone()).unwrap();
     let perm: Vec<usize> = serde_json::from_value(v["method"]["permutation"].clone()).unwrap();
-    assert_eq!(perm, tracked.iter().map(|p| p + 1).collect::<Vec<_>>());
+    assert_eq!(perm, tracked);
     assert!(perm.iter().all(|p| (1..=6).contains(p)), "{perm:?}");
     let r = real(&fk::solve(&PAPER, 1.0, 0.45).solutions);
     assert_eq!(perm[r[0]], r[3] + 1);
