@@ -86,7 +86,9 @@ fn page(command: &clap::Command) -> Result<Vec<u8>, CliError> {
         roff.control("fi", []);
         roff.to_writer(&mut out).map_err(failed)?;
     }
-    man.render_version_section(&mut out).map_err(failed)?;
+    if command.get_version().is_some() {
+        man.render_version_section(&mut out).map_err(failed)?;
+    }
     Ok(out)
 }
 
