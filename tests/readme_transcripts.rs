@@ -1,5 +1,5 @@
-//! The README's `$ rprpr ...` transcripts are true: every command shown in a ```text block is
-//! run as written (with bash, in a scratch folder holding the repository's examples/), and its
+//! The README's `$ rprpr ...` transcripts are true: every command shown in a ```text block
+//! (with the commands between them, like `$ cat errors.txt`) is run in order, as written (with bash, in a scratch folder holding the repository's examples/), and its
 //! output (stdout and stderr together) must match the lines shown under it.
 //!
 //! In the expected lines, `[..]` stands for any text within a line (timings, which differ from
@@ -104,7 +104,7 @@ fn readme_transcripts_are_true() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
     let readme = std::fs::read_to_string(root.join("README.md")).unwrap();
     let all = transcripts(&readme);
-    assert!(all.len() >= 13, "only {} transcripts found", all.len());
+    assert!(all.len() >= 20, "only {} transcripts found", all.len());
     let dir = common::temp_dir("readme");
     let link = dir.join("examples");
     if !link.exists() {
@@ -118,14 +118,8 @@ fn readme_transcripts_are_true() {
     );
     let mut wrong = Vec::new();
     for t in &all {
-        assert!(
-            t.command.contains("rprpr"),
-            "README line {}: {}",
-            t.line,
-            t.command
-        );
         let out = Command::new("bash")
-            .args(["-c", &format!("{} 2>&1", t.command)])
+            .args(["-c", &format!("{{ {}\n}} 2>&1", t.command)])
             .current_dir(&dir)
             .env("PATH", &path)
             .env("NODEVICE_SELECT", "1")
