@@ -9,15 +9,25 @@ use rprpr::scene::{self, presets::PRESETS};
 use std::path::Path;
 use std::process::Command;
 
-fn ok(args: &[&str]) -> Vec<u8> {
-    let out = rprpr(args);
-    assert!(
-        out.status.success(),
-        "{args:?}: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    out.stdout
-}
+use common::succeeds as ok;
+
+/// Every command, as `rprpr COMMAND` names it.
+const COMMANDS: [&str; 14] = [
+    "fk",
+    "ik",
+    "singular",
+    "track",
+    "field",
+    "design-map",
+    "simulate",
+    "window",
+    "render",
+    "record",
+    "plan",
+    "presets",
+    "completions",
+    "man",
+];
 
 fn text(args: &[&str]) -> String {
     String::from_utf8(ok(args)).unwrap()
@@ -34,14 +44,9 @@ fn presets_print_as_scene_files_that_read_back_identically() {
         let back = scene::read(&path).unwrap_or_else(|e| panic!("{name}: {e}\n{toml}"));
         let original = scene::presets::preset(name).unwrap();
         assert_eq!(back.name, *name, "the name is the preset's, not the file's");
+        common::assert_same_scene(&back, &original);
         assert_eq!(back.description, *description);
-        assert_eq!(back.design, original.design);
-        assert_eq!(back.dynamics, original.dynamics);
-        assert_eq!(back.start, original.start);
-        assert_eq!(back.reference, original.reference);
-        assert_eq!(back.duration, original.duration);
         assert_eq!(back.sample_interval, original.sample_interval);
-        assert_eq!(back.animation, original.animation, "{name}");
         // And the commands read it as they read the preset.
         let from_file = ok(&["simulate", path.to_str().unwrap(), "--csv"]);
         assert_eq!(
@@ -171,23 +176,7 @@ fn manual_pages_render() {
     let dir = temp_dir("conventions-man");
     let said = text(&["man", "-o", dir.to_str().unwrap()]);
     assert!(said.contains("manual pages"), "{said}");
-    let commands = [
-        "fk",
-        "ik",
-        "singular",
-        "track",
-        "field",
-        "design-map",
-        "simulate",
-        "window",
-        "render",
-        "record",
-        "plan",
-        "presets",
-        "completions",
-        "man",
-    ];
-    for c in commands {
+    for c in COMMANDS {
         let sub = std::fs::read_to_string(dir.join(format!("rprpr-{c}.1"))).unwrap();
         assert!(sub.contains(&format!(".TH rprpr-{c} 1")), "rprpr-{c}.1");
         assert!(sub.contains(".SH EXAMPLES"), "rprpr-{c}.1 has no examples");
@@ -305,42 +294,12 @@ fn short_flags_are_the_long_ones() {
 /// as written (in a scratch folder holding the repository's examples/).
 #[test]
 fn every_help_has_examples_that_run() {
-    let dir = temp_dir("conventions-examples");
-    let examples = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples");
-    let link = dir.join("examples");
-    if !link.exists() {
-        std::os::unix::fs::symlink(&examples, &link).unwrap();
-    }
-    let bin = Path::new(env!("CARGO_BIN_EXE_rprpr")).parent().unwrap();
-    let path = format!(
-        "{}:{}",
-        bin.display(),
-        std::env::var("PATH").unwrap_or_default()
-    );
-    let commands = [
-        "",
-        "fk",
-        "ik",
-        "singular",
-        "track",
-        "field",
-        "design-map",
-        "simulate",
-        "window",
-        "render",
-        "record",
-        "plan",
-        "presets",
-        "completions",
-        "man",
-    ];
+    let scratch = common::Scratch::new("conventions-examples");
     let mut ran = 0;
     // The presets example writes my-scene.toml, which later examples read: run it first.
-    let presets_first = {
-        let mut c = commands.to_vec();
-        c.sort_by_key(|c| *c != "presets");
-        c
-    };
+    let presets_first = ["presets", ""]
+        .into_iter()
+        .chain(COMMANDS.into_iter().filter(|c| *c != "presets"));
     for command in presets_first {
         let help = if command.is_empty() {
             text(&["--help"])
@@ -365,13 +324,7 @@ fn every_help_has_examples_that_run() {
             if gpu || elsewhere {
                 continue;
             }
-            let out = Command::new("bash")
-                .args(["-o", "pipefail", "-c", example])
-                .current_dir(&dir)
-                .env("PATH", &path)
-                .env("NODEVICE_SELECT", "1")
-                .output()
-                .unwrap();
+            let out = scratch.run(example);
             assert!(
                 out.status.success(),
                 "`{example}` failed: {}",

@@ -59,15 +59,7 @@ fn same(csv: f64, json: f64) -> bool {
     csv == json || csv.to_bits().abs_diff(json.to_bits()) <= 1
 }
 
-fn ok(args: &[&str]) -> Vec<u8> {
-    let out = rprpr(args);
-    assert!(
-        out.status.success(),
-        "{args:?}: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    out.stdout
-}
+use common::succeeds as ok;
 
 fn json(args: &[&str]) -> Value {
     serde_json::from_slice(&ok(args)).unwrap()

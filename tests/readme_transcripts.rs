@@ -8,7 +8,6 @@
 mod common;
 
 use std::path::Path;
-use std::process::Command;
 
 /// One transcript: the command after `$ ` and the lines shown under it.
 #[derive(Debug)]
@@ -105,27 +104,10 @@ fn readme_transcripts_are_true() {
     let readme = std::fs::read_to_string(root.join("README.md")).unwrap();
     let all = transcripts(&readme);
     assert!(all.len() >= 20, "only {} transcripts found", all.len());
-    let dir = common::temp_dir("readme");
-    let link = dir.join("examples");
-    if !link.exists() {
-        std::os::unix::fs::symlink(root.join("examples"), &link).unwrap();
-    }
-    let bin = Path::new(env!("CARGO_BIN_EXE_rprpr")).parent().unwrap();
-    let path = format!(
-        "{}:{}",
-        bin.display(),
-        std::env::var("PATH").unwrap_or_default()
-    );
+    let scratch = common::Scratch::new("readme");
     let mut wrong = Vec::new();
     for t in &all {
-        let out = Command::new("bash")
-            .args(["-c", &format!("{{ {}\n}} 2>&1", t.command)])
-            .current_dir(&dir)
-            .env("PATH", &path)
-            .env("NODEVICE_SELECT", "1")
-            .env("COLUMNS", "100")
-            .output()
-            .unwrap();
+        let out = scratch.run(&format!("{{ {}\n}} 2>&1", t.command));
         let text = String::from_utf8_lossy(&out.stdout);
         let actual: Vec<&str> = text.trim_end().lines().collect();
         if !lines_match(&t.expected, &actual) {

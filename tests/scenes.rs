@@ -1,6 +1,8 @@
 //! Scene files and presets: every preset is valid and does what it says; every kind of bad
 //! file is an error that names the key.
 
+mod common;
+
 use rprpr::model::{fk, singular, tracking::Tracker};
 use rprpr::scene::{Start, parse, presets};
 
@@ -285,13 +287,7 @@ fn scenes_round_trip_through_toml() {
         let scene = presets::preset(name).unwrap();
         let text = rprpr::scene::to_toml(&scene);
         let back = parse(&text, "x").unwrap_or_else(|e| panic!("{name}: {e}\n{text}"));
-        assert_eq!(back.name, scene.name);
-        assert_eq!(back.design, scene.design);
-        assert_eq!(back.dynamics, scene.dynamics);
-        assert_eq!(back.start, scene.start);
-        assert_eq!(back.reference, scene.reference);
-        assert_eq!(back.duration, scene.duration);
-        assert_eq!(back.animation, scene.animation, "{name}");
+        common::assert_same_scene(&back, &scene);
     }
 }
 

@@ -83,6 +83,71 @@ pub fn temp_in(tag: &str, name: &str) -> PathBuf {
     temp_dir(tag).join(name)
 }
 
+/// Runs `rprpr args`, asserting that it succeeds, and returns its standard output.
+pub fn succeeds(args: &[&str]) -> Vec<u8> {
+    let out = rprpr(args);
+    assert!(
+        out.status.success(),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    out.stdout
+}
+
+/// A scratch folder for running command lines as a user types them (the README's transcripts,
+/// the `--help` examples): it holds a link to the repository's `examples/`, and the built
+/// `rprpr` comes first on `PATH`.
+pub struct Scratch {
+    /// The folder the lines run in.
+    pub dir: PathBuf,
+    path: String,
+}
+
+impl Scratch {
+    /// The scratch folder `tag` ([`temp_dir`]).
+    pub fn new(tag: &str) -> Scratch {
+        let dir = temp_dir(tag);
+        let link = dir.join("examples");
+        if !link.exists() {
+            std::os::unix::fs::symlink(
+                Path::new(env!("CARGO_MANIFEST_DIR")).join("examples"),
+                &link,
+            )
+            .unwrap();
+        }
+        let bin = Path::new(env!("CARGO_BIN_EXE_rprpr")).parent().unwrap();
+        let path = format!(
+            "{}:{}",
+            bin.display(),
+            std::env::var("PATH").unwrap_or_default()
+        );
+        Scratch { dir, path }
+    }
+
+    /// Runs `line` with `bash -o pipefail -c` in the folder.
+    pub fn run(&self, line: &str) -> Output {
+        Command::new("bash")
+            .args(["-o", "pipefail", "-c", line])
+            .current_dir(&self.dir)
+            .env("PATH", &self.path)
+            .env("NODEVICE_SELECT", "1")
+            .output()
+            .expect("run bash")
+    }
+}
+
+/// Asserts that two scenes are the same in every part a scene file holds.
+pub fn assert_same_scene(back: &rprpr::scene::Scene, original: &rprpr::scene::Scene) {
+    let name = &original.name;
+    assert_eq!(back.name, original.name);
+    assert_eq!(back.design, original.design, "{name}");
+    assert_eq!(back.dynamics, original.dynamics, "{name}");
+    assert_eq!(back.start, original.start, "{name}");
+    assert_eq!(back.reference, original.reference, "{name}");
+    assert_eq!(back.duration, original.duration, "{name}");
+    assert_eq!(back.animation, original.animation, "{name}");
+}
+
 // ---- GPU tests ----
 
 /// sRGB bytes of a linear, opaque palette colour.
