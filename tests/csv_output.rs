@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::{PAPER, rprpr};
+use common::PAPER;
 use num_complex::Complex64;
 use rprpr::model::{Design, ik};
 use serde_json::Value;
