@@ -11,15 +11,14 @@
 
 use super::axes::{self, Axis, GridUniform, Mapping, TickFormat};
 use super::error::RenderError;
-use super::field_cache::FieldCache;
 use super::field_layer::FieldLayer;
 use super::frame::{Anchor, Frame, Range2};
 use super::layout::{Panel, Rect};
-use super::overlay::{Overlay, Pipelines, PrepareContext};
+use super::overlay::{Overlay, PrepareContext};
 use super::palette::{Rgba, Theme};
 use super::shapes::Paint;
 use super::text::{HAlign, Span, VAlign};
-use super::view::View;
+use super::view::{Content, Layers, PanelView, Setup};
 use crate::model::design_map::DesignClass;
 
 /// The flat colours of the bare map (sRGB), indexed by [`DesignClass::index`]: lambda_pi
@@ -91,33 +90,19 @@ fn colours(theme: Theme) -> MapColours {
     }
 }
 
-/// The design map view.
+/// The design map view: its one field is the classification's.
 #[derive(Debug)]
-pub struct DesignMapView {
-    field: FieldLayer,
-    overlay: Overlay,
-    plot: Rect,
-}
+pub struct DesignMapView;
 
 impl DesignMapView {
-    /// Compiles the map's shader for targets of `format`.
-    pub fn new(
-        device: &wgpu::Device,
-        format: wgpu::TextureFormat,
-        pipelines: &Pipelines,
-    ) -> Result<Self, RenderError> {
+    /// Compiles the map's shader for the setup's targets.
+    pub fn new(s: &Setup<'_>) -> Result<PanelView<Self>, RenderError> {
         let field = FieldLayer::new::<Uniforms>(
-            device,
-            format,
-            pipelines,
+            s,
             "design map",
             include_str!("../../shaders/design_map.wgsl"),
         )?;
-        Ok(DesignMapView {
-            field,
-            overlay: Overlay::new(device, pipelines),
-            plot: Rect::new(0.0, 0.0, 0.0, 0.0),
-        })
+        Ok(PanelView::new(s, DesignMapView, vec![field]))
     }
 }
 
@@ -167,24 +152,21 @@ pub fn shown_range(frame: &Frame, plot: Rect) -> Range2 {
     }
 }
 
-impl View for DesignMapView {
-    fn panel(&self) -> Panel {
-        Panel::DesignMap
-    }
+impl Content for DesignMapView {
+    const PANEL: Panel = Panel::DesignMap;
 
     fn prepare(
         &mut self,
         cx: &mut PrepareContext<'_>,
+        layers: &mut Layers,
         frame: &Frame,
         viewport: Rect,
     ) -> Result<(), RenderError> {
         let p = cx.palette;
         let ppp = cx.ppp;
         let c = colours(frame.theme);
-        self.overlay.begin();
         let map = mapping(frame, viewport, ppp);
-        self.plot = map.rect;
-        let range = map.range;
+        let (plot, range) = (map.rect, map.range);
         let d = frame.design;
         let scale = d.b1.max(d.b2);
         let bare = frame.bare.is_some();
@@ -205,7 +187,7 @@ impl View for DesignMapView {
         let u = Uniforms {
             b: [d.b1 / scale, d.b2 / scale, 0.0, 0.0].map(|v| v as f32),
             range: [range.x_min, range.x_max, range.y_min, range.y_max].map(|v| (v / scale) as f32),
-            viewport: [0.0, 0.0, self.plot.w, self.plot.h],
+            viewport: [0.0, 0.0, plot.w, plot.h],
             lambda_pi: pi.to_array(),
             lambda_0: zero.to_array(),
             neither: neither.to_array(),
@@ -218,25 +200,11 @@ impl View for DesignMapView {
             flags: if bare { FLAG_BARE } else { 0 },
             grid,
         };
-        self.field.prepare(cx, self.plot, &u);
+        layers.fields[0].prepare(cx, plot, &u);
         if !bare {
-            self.overlay_for(cx, frame, viewport, &map, &c);
+            Self::overlay_for(&mut layers.overlay, cx, frame, viewport, &map, &c);
         }
-        self.overlay.upload(cx);
         Ok(())
-    }
-
-    fn caches(&self) -> Vec<&FieldCache> {
-        vec![self.field.cache()]
-    }
-
-    fn caches_mut(&mut self) -> Vec<&mut FieldCache> {
-        vec![self.field.cache_mut()]
-    }
-
-    fn draw(&self, pass: &mut wgpu::RenderPass<'_>) {
-        self.field.draw(pass);
-        self.overlay.draw(pass);
     }
 }
 
@@ -246,9 +214,9 @@ fn a_sub(i: &str) -> [Span<'_>; 2] {
 }
 
 impl DesignMapView {
-    /// Axes, the diagonal, the design's marker and the legend.
+    /// Axes, the diagonal, the design's marker and the legend, into `o`.
     fn overlay_for(
-        &mut self,
+        o: &mut Overlay,
         cx: &mut PrepareContext<'_>,
         frame: &Frame,
         viewport: Rect,
@@ -257,9 +225,7 @@ impl DesignMapView {
     ) {
         let p = cx.palette;
         let ppp = cx.ppp;
-        let o = &mut self.overlay;
-        let plot = self.plot;
-        axes::draw_panel_frame(&mut o.painter(cx), viewport, Panel::DesignMap.title());
+        let plot = map.rect;
         axes::draw_axes(
             &mut o.painter(cx),
             map,
@@ -361,15 +327,14 @@ impl DesignMapView {
                 VAlign::Baseline,
             );
         }
-        self.legend(cx, viewport, c);
+        Self::legend(o, cx, viewport, c);
     }
 
     /// The legend: one row per mark, swatch then words.
-    fn legend(&mut self, cx: &mut PrepareContext<'_>, viewport: Rect, c: &MapColours) {
+    fn legend(o: &mut Overlay, cx: &mut PrepareContext<'_>, viewport: Rect, c: &MapColours) {
         let p = cx.palette;
         let ppp = cx.ppp;
         let (_, area) = plot_and_legend(viewport, ppp);
-        let o = &mut self.overlay;
         let size = (LEGEND_SIZE * ppp).round();
         let row = 1.75 * size;
         let sw = [30.0 * ppp, 0.95 * size];

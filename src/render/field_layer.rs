@@ -6,8 +6,9 @@
 use super::error::RenderError;
 use super::field_cache::FieldCache;
 use super::layout::Rect;
-use super::overlay::{Pipelines, PrepareContext};
+use super::overlay::PrepareContext;
 use super::util::GridField;
+use super::view::Setup;
 
 /// A per-pixel field and its cache.
 #[derive(Debug)]
@@ -17,18 +18,17 @@ pub struct FieldLayer {
 }
 
 impl FieldLayer {
-    /// Compiles `body` (the field's WGSL, after the shared grid code) for targets of `format`,
-    /// with the uniform block `U`; validation errors come back as [`RenderError::Validation`].
+    /// Compiles `body` (the field's WGSL, after the shared prelude and grid code) for the
+    /// setup's targets, with the uniform block `U`; validation errors come back as
+    /// [`RenderError::Validation`].
     pub fn new<U: bytemuck::Pod>(
-        device: &wgpu::Device,
-        format: wgpu::TextureFormat,
-        pipelines: &Pipelines,
+        s: &Setup<'_>,
         label: &'static str,
         body: &str,
     ) -> Result<Self, RenderError> {
         Ok(FieldLayer {
-            field: GridField::new::<U>(device, format, label, body)?,
-            cache: FieldCache::new(device, &pipelines.blit),
+            field: GridField::new::<U>(s.device, s.format, label, body)?,
+            cache: FieldCache::new(s.device, &s.pipelines.blit),
         })
     }
 

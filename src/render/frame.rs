@@ -21,6 +21,11 @@ pub struct Range2 {
 }
 
 impl Range2 {
+    /// `[x_min, x_max, y_min, y_max]` in `f32`, as the field shaders' `range` uniforms take it.
+    pub fn to_f32(&self) -> [f32; 4] {
+        [self.x_min, self.x_max, self.y_min, self.y_max].map(|v| v as f32)
+    }
+
     /// The rectangle `[x_min, x_max] x [y_min, y_max]`.
     pub const fn new(x_min: f64, x_max: f64, y_min: f64, y_max: f64) -> Self {
         Range2 {

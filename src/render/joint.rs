@@ -5,15 +5,14 @@
 
 use super::axes::{self, Axis, GridUniform, Mapping, TickFormat};
 use super::error::RenderError;
-use super::field_cache::FieldCache;
 use super::field_layer::FieldLayer;
 use super::frame::{Anchor, Frame, Range2};
 use super::layout::{Panel, Rect};
-use super::overlay::{Overlay, Pipelines, PrepareContext};
+use super::overlay::{Overlay, PrepareContext};
 use super::palette::Rgba;
 use super::shapes::Paint;
 use super::text::{HAlign, Span, VAlign};
-use super::view::View;
+use super::view::{Content, Layers, PanelView, Setup};
 use crate::model::singular;
 
 const FLAG_BARE: u32 = 1;
@@ -34,34 +33,19 @@ struct Uniforms {
     grid: GridUniform,
 }
 
-/// The joint-space view.
+/// The joint-space view: its one field is R4's.
 #[derive(Debug)]
-pub struct JointView {
-    field: FieldLayer,
-    overlay: Overlay,
-    /// Where the field goes this frame, in target pixels.
-    plot: Rect,
-}
+pub struct JointView;
 
 impl JointView {
-    /// Compiles the field shader for targets of `format`.
-    pub fn new(
-        device: &wgpu::Device,
-        format: wgpu::TextureFormat,
-        pipelines: &Pipelines,
-    ) -> Result<Self, RenderError> {
+    /// Compiles the field shader for the setup's targets.
+    pub fn new(s: &Setup<'_>) -> Result<PanelView<Self>, RenderError> {
         let field = FieldLayer::new::<Uniforms>(
-            device,
-            format,
-            pipelines,
+            s,
             "joint field",
             include_str!("../../shaders/joint_field.wgsl"),
         )?;
-        Ok(JointView {
-            field,
-            overlay: Overlay::new(device, pipelines),
-            plot: Rect::new(0.0, 0.0, 0.0, 0.0),
-        })
+        Ok(PanelView::new(s, JointView, vec![field]))
     }
 }
 
@@ -91,23 +75,20 @@ pub fn mapping(frame: &Frame, viewport: Rect, ppp: f32) -> Mapping {
     }
 }
 
-impl View for JointView {
-    fn panel(&self) -> Panel {
-        Panel::Joint
-    }
+impl Content for JointView {
+    const PANEL: Panel = Panel::Joint;
 
     fn prepare(
         &mut self,
         cx: &mut PrepareContext<'_>,
+        layers: &mut Layers,
         frame: &Frame,
         viewport: Rect,
     ) -> Result<(), RenderError> {
         let p = cx.palette;
         let ppp = cx.ppp;
-        self.overlay.begin();
         let map = mapping(frame, viewport, ppp);
-        self.plot = map.rect;
-        let range = map.range;
+        let plot = map.rect;
         let (r4, outside, flags) = match frame.bare {
             Some(b) => (
                 Rgba::from_srgb8(b.inside),
@@ -124,9 +105,9 @@ impl View for JointView {
         let d = frame.design;
         let u = Uniforms {
             design: [d.a1, d.a2, d.b1, d.b2].map(|v| v as f32),
-            range: [range.x_min, range.x_max, range.y_min, range.y_max].map(|v| v as f32),
+            range: map.range.to_f32(),
             // The field is drawn into its cache, whose origin is the plot's corner.
-            viewport: [0.0, 0.0, self.plot.w, self.plot.h],
+            viewport: [0.0, 0.0, plot.w, plot.h],
             r4: r4.to_array(),
             outside: outside.to_array(),
             curve: p.curve.to_array(),
@@ -135,120 +116,97 @@ impl View for JointView {
             pad: [0.0; 2],
             grid,
         };
-        self.field.prepare(cx, self.plot, &u);
+        layers.fields[0].prepare(cx, plot, &u);
         if frame.bare.is_none() {
-            self.overlay_for(cx, frame, viewport, &map);
+            overlay_for(&mut layers.overlay, cx, frame, &map);
         }
-        self.overlay.upload(cx);
         Ok(())
-    }
-
-    fn caches(&self) -> Vec<&FieldCache> {
-        vec![self.field.cache()]
-    }
-
-    fn caches_mut(&mut self) -> Vec<&mut FieldCache> {
-        vec![self.field.cache_mut()]
-    }
-
-    fn draw(&self, pass: &mut wgpu::RenderPass<'_>) {
-        self.field.draw(pass);
-        self.overlay.draw(pass);
     }
 }
 
-impl JointView {
-    /// Axes, markers, trail and labels.
-    fn overlay_for(
-        &mut self,
-        cx: &mut PrepareContext<'_>,
-        frame: &Frame,
-        viewport: Rect,
-        map: &Mapping,
-    ) {
-        let p = cx.palette;
-        let ppp = cx.ppp;
-        let o = &mut self.overlay;
-        axes::draw_panel_frame(&mut o.painter(cx), viewport, Panel::Joint.title());
-        axes::draw_axes(
-            &mut o.painter(cx),
-            map,
-            Axis {
-                title: &[Span::normal("l"), Span::sub("1"), Span::normal("  (m)")],
-                format: TickFormat::Decimal,
-            },
-            Axis {
-                title: &[Span::normal("l"), Span::sub("2"), Span::normal("  (m)")],
-                format: TickFormat::Decimal,
-            },
-        );
+/// Axes, markers, trail and labels, into `o`.
+fn overlay_for(o: &mut Overlay, cx: &mut PrepareContext<'_>, frame: &Frame, map: &Mapping) {
+    let plot = map.rect;
+    let p = cx.palette;
+    let ppp = cx.ppp;
+    axes::draw_axes(
+        &mut o.painter(cx),
+        map,
+        Axis {
+            title: &[Span::normal("l"), Span::sub("1"), Span::normal("  (m)")],
+            format: TickFormat::Decimal,
+        },
+        Axis {
+            title: &[Span::normal("l"), Span::sub("2"), Span::normal("  (m)")],
+            format: TickFormat::Decimal,
+        },
+    );
 
-        o.shapes.set_clip(self.plot);
-        let to_px = |q: &[f64; 2]| map.to_px(q[0], q[1]);
-        if frame.reference_path.len() > 1 {
-            let path: Vec<[f32; 2]> = frame.reference_path.iter().map(to_px).collect();
-            let faint = p.reference.mix(p.r4, 0.45).with_alpha(1.0);
-            o.shapes.polyline(&path, 1.5 * ppp, faint);
-        }
-        if frame.trail.len() > 1 {
-            let trail: Vec<[f32; 2]> = frame.trail.iter().map(to_px).collect();
-            o.shapes
-                .polyline(&trail, 2.0 * ppp, p.trail.with_alpha(1.0));
-        }
-
-        // Quadruple points, labelled.
-        let q0 = singular::lambda_0(&frame.design);
-        let qpi = singular::lambda_pi(&frame.design);
-        let c0 = map.to_px(q0.l1, q0.l2);
-        let cpi = map.to_px(qpi.l1, qpi.l2);
-        let halo = Paint::stroke(p.outside, 5.5 * ppp);
-        o.shapes.circle(c0, 9.0 * ppp, halo);
-        o.shapes.ring(c0, 9.0 * ppp, 3.0 * ppp, p.lambda_0);
-        o.shapes.square(cpi, 8.0 * ppp, halo);
+    o.shapes.set_clip(plot);
+    let to_px = |q: &[f64; 2]| map.to_px(q[0], q[1]);
+    if frame.reference_path.len() > 1 {
+        let path: Vec<[f32; 2]> = frame.reference_path.iter().map(to_px).collect();
+        let faint = p.reference.mix(p.r4, 0.45).with_alpha(1.0);
+        o.shapes.polyline(&path, 1.5 * ppp, faint);
+    }
+    if frame.trail.len() > 1 {
+        let trail: Vec<[f32; 2]> = frame.trail.iter().map(to_px).collect();
         o.shapes
-            .square(cpi, 8.0 * ppp, Paint::stroke(p.lambda_pi, 3.0 * ppp));
+            .polyline(&trail, 2.0 * ppp, p.trail.with_alpha(1.0));
+    }
 
-        if let Some(r) = frame.reference {
-            let c = to_px(&r);
-            let arm = 7.0 * ppp;
-            o.shapes.segment(
-                [c[0] - arm, c[1]],
-                [c[0] + arm, c[1]],
-                2.0 * ppp,
-                p.reference,
-            );
-            o.shapes.segment(
-                [c[0], c[1] - arm],
-                [c[0], c[1] + arm],
-                2.0 * ppp,
-                p.reference,
-            );
-            o.shapes.ring(c, 0.6 * arm, 1.5 * ppp, p.reference);
-        }
+    // Quadruple points, labelled.
+    let q0 = singular::lambda_0(&frame.design);
+    let qpi = singular::lambda_pi(&frame.design);
+    let c0 = map.to_px(q0.l1, q0.l2);
+    let cpi = map.to_px(qpi.l1, qpi.l2);
+    let halo = Paint::stroke(p.outside, 5.5 * ppp);
+    o.shapes.circle(c0, 9.0 * ppp, halo);
+    o.shapes.ring(c0, 9.0 * ppp, 3.0 * ppp, p.lambda_0);
+    o.shapes.square(cpi, 8.0 * ppp, halo);
+    o.shapes
+        .square(cpi, 8.0 * ppp, Paint::stroke(p.lambda_pi, 3.0 * ppp));
 
-        // The current joint point: the paper's small white square.
-        let j = to_px(&frame.joints);
-        o.shapes.square(
-            j,
-            6.0 * ppp,
-            Paint::filled_outlined(p.marker, p.marker_outline, 1.5 * ppp),
+    if let Some(r) = frame.reference {
+        let c = to_px(&r);
+        let arm = 7.0 * ppp;
+        o.shapes.segment(
+            [c[0] - arm, c[1]],
+            [c[0] + arm, c[1]],
+            2.0 * ppp,
+            p.reference,
         );
-        o.shapes.clear_clip();
+        o.shapes.segment(
+            [c[0], c[1] - arm],
+            [c[0], c[1] + arm],
+            2.0 * ppp,
+            p.reference,
+        );
+        o.shapes.ring(c, 0.6 * arm, 1.5 * ppp, p.reference);
+    }
 
-        let label = (axes::size::LABEL * ppp).round();
-        let offset = 11.0 * ppp;
-        for (c, sub) in [(c0, "0"), (cpi, "\u{3c0}")] {
-            if self.plot.contains(c) {
-                o.text.rich(
-                    cx.glyphs,
-                    &[Span::normal("\u{3bb}"), Span::sub(sub)],
-                    [c[0] + offset, c[1] - offset],
-                    label + 2.0,
-                    p.text,
-                    HAlign::Left,
-                    VAlign::Baseline,
-                );
-            }
+    // The current joint point: the paper's small white square.
+    let j = to_px(&frame.joints);
+    o.shapes.square(
+        j,
+        6.0 * ppp,
+        Paint::filled_outlined(p.marker, p.marker_outline, 1.5 * ppp),
+    );
+    o.shapes.clear_clip();
+
+    let label = (axes::size::LABEL * ppp).round();
+    let offset = 11.0 * ppp;
+    for (c, sub) in [(c0, "0"), (cpi, "\u{3c0}")] {
+        if plot.contains(c) {
+            o.text.rich(
+                cx.glyphs,
+                &[Span::normal("\u{3bb}"), Span::sub(sub)],
+                [c[0] + offset, c[1] - offset],
+                label + 2.0,
+                p.text,
+                HAlign::Left,
+                VAlign::Baseline,
+            );
         }
     }
 }

@@ -73,14 +73,19 @@ impl Renderer {
             text: TextPipeline::new(device, format)?,
             blit: field_cache::BlitPipeline::new(device, format)?,
         };
+        let s = view::Setup {
+            device,
+            format,
+            pipelines: &pipelines,
+        };
         let views: Vec<Box<dyn View>> = vec![
-            Box::new(joint::JointView::new(device, format, &pipelines)?),
-            Box::new(task::TaskView::new(device, format, &pipelines)?),
-            Box::new(phi::PhiView::new(device, format, &pipelines)?),
-            Box::new(yplane::YPlaneView::new(device, format, &pipelines)?),
-            Box::new(robot::RobotView::new(device, &pipelines)),
-            Box::new(plots::PlotsView::new(device, format, &pipelines)?),
-            Box::new(design_map::DesignMapView::new(device, format, &pipelines)?),
+            Box::new(joint::JointView::new(&s)?),
+            Box::new(task::TaskView::new(&s)?),
+            Box::new(phi::PhiView::new(&s)?),
+            Box::new(yplane::YPlaneView::new(&s)?),
+            Box::new(robot::RobotView::new(&s)),
+            Box::new(plots::PlotsView::new(&s)?),
+            Box::new(design_map::DesignMapView::new(&s)?),
         ];
         Ok(Renderer {
             chrome: Overlay::new(device, &pipelines),

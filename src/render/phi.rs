@@ -42,11 +42,11 @@ use super::field_cache::FieldCache;
 use super::frame::Frame;
 use super::instances::InstanceBuffer;
 use super::layout::{Panel, Rect};
-use super::overlay::{Overlay, Pipelines, PrepareContext};
+use super::overlay::{Overlay, PrepareContext};
 use super::palette::{Palette, Rgba};
 use super::shapes::Paint;
 use super::text::{CAP_HEIGHT, HAlign, Span, VAlign};
-use super::view::View;
+use super::view::{Setup, View};
 mod labels;
 mod projection;
 
@@ -195,11 +195,8 @@ pub struct PhiView {
 
 impl PhiView {
     /// Compiles `phi_cylinder.wgsl` for targets of `format`.
-    pub fn new(
-        device: &wgpu::Device,
-        format: wgpu::TextureFormat,
-        pipelines: &Pipelines,
-    ) -> Result<Self, RenderError> {
+    pub fn new(s: &Setup<'_>) -> Result<Self, RenderError> {
+        let (device, format, pipelines) = (s.device, s.format, s.pipelines);
         let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
         let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
             label: Some("phi_cylinder.wgsl"),

@@ -6,19 +6,18 @@
 //! A simulation records tens of thousands of samples; each line is decimated on the CPU to at
 //! most four vertices per pixel column (the first, lowest, highest and last sample falling in
 //! it, in time order), which draws the same picture as every sample would. Shapes and text
-//! over a cached ground with the grid for each plot ([`PlotGround`]), as the y plane has.
+//! over a cached ground with the grid for each plot ([`ground`]), as the y plane has.
 
 use super::axes::{self, Axis, Mapping, TickFormat};
 use super::error::RenderError;
-use super::field_cache::FieldCache;
 use super::frame::{Frame, Range2};
-use super::ground::PlotGround;
+use super::ground;
 use super::layout::{Panel, Rect};
 use super::notice::{NoticeStyle, draw_notice};
-use super::overlay::{Overlay, Pipelines, PrepareContext};
+use super::overlay::PrepareContext;
 use super::shapes::Paint;
 use super::text::{CAP_HEIGHT, HAlign, Span, VAlign};
-use super::view::View;
+use super::view::{Content, Layers, PanelView, Setup};
 use crate::model::dynamics::Sample;
 
 /// The notice drawn when there are no samples.
@@ -30,31 +29,21 @@ const MIN_LENGTH_SPAN: f64 = 0.05;
 /// Dashes of the reference lines, in points: dash length, gap.
 const DASH: [f32; 2] = [11.0, 7.0];
 
-/// The time-plot view.
+/// The time-plot view; its two fields are the grounds of the `l1` and the `l2` plot.
 #[derive(Debug)]
 pub struct PlotsView {
-    /// The ground and grid of the `l1` and the `l2` plot.
-    grounds: [PlotGround; 2],
-    overlay: Overlay,
     /// Decimated vertices, reused from frame to frame.
     scratch: Vec<[f32; 2]>,
 }
 
 impl PlotsView {
-    /// A view with its own grounds and overlay buffers.
-    pub fn new(
-        device: &wgpu::Device,
-        format: wgpu::TextureFormat,
-        pipelines: &Pipelines,
-    ) -> Result<Self, RenderError> {
-        Ok(PlotsView {
-            grounds: [
-                PlotGround::new(device, format, pipelines)?,
-                PlotGround::new(device, format, pipelines)?,
-            ],
-            overlay: Overlay::new(device, pipelines),
+    /// The view with its own grounds and overlay buffers.
+    pub fn new(s: &Setup<'_>) -> Result<PanelView<Self>, RenderError> {
+        let grounds = vec![ground::layer(s)?, ground::layer(s)?];
+        let content = PlotsView {
             scratch: Vec::new(),
-        })
+        };
+        Ok(PanelView::new(s, content, grounds))
     }
 }
 
@@ -261,22 +250,22 @@ pub fn decimate(
     flush(column, out);
 }
 
-impl View for PlotsView {
-    fn panel(&self) -> Panel {
-        Panel::Plots
-    }
+impl Content for PlotsView {
+    const PANEL: Panel = Panel::Plots;
 
     fn prepare(
         &mut self,
         cx: &mut PrepareContext<'_>,
+        layers: &mut Layers,
         frame: &Frame,
         viewport: Rect,
     ) -> Result<(), RenderError> {
         let p = cx.palette;
         let ppp = cx.ppp;
-        let o = &mut self.overlay;
-        o.begin();
-        axes::draw_panel_frame(&mut o.painter(cx), viewport, Panel::Plots.title());
+        let Layers {
+            fields: grounds,
+            overlay: o,
+        } = layers;
         let samples = &frame.samples;
         let ranges = time_range(samples).and_then(|t| {
             Some((
@@ -294,8 +283,9 @@ impl View for PlotsView {
                 rect: Rect::new(0.0, 0.0, 0.0, 0.0),
                 range: Range2::new(0.0, 1.0, 0.0, 1.0),
             };
-            for ground in &mut self.grounds {
-                ground.prepare(
+            for field in grounds.iter_mut() {
+                ground::prepare(
+                    field,
                     cx,
                     &nowhere,
                     TickFormat::Decimal,
@@ -322,7 +312,6 @@ impl View for PlotsView {
                     text: p.text,
                 },
             );
-            o.upload(cx);
             return Ok(());
         };
 
@@ -334,7 +323,8 @@ impl View for PlotsView {
                 rect: rects[k],
                 range: Range2::new(t[0], t[1], lengths[k][0], lengths[k][1]),
             };
-            self.grounds[k].prepare(
+            ground::prepare(
+                &mut grounds[k],
                 cx,
                 &map,
                 TickFormat::Decimal,
@@ -458,23 +448,7 @@ impl View for PlotsView {
                 x += swatch + w + 24.0 * ppp;
             }
         }
-        o.upload(cx);
         Ok(())
-    }
-
-    fn caches(&self) -> Vec<&FieldCache> {
-        self.grounds.iter().map(|g| g.cache()).collect()
-    }
-
-    fn caches_mut(&mut self) -> Vec<&mut FieldCache> {
-        self.grounds.iter_mut().map(|g| g.cache_mut()).collect()
-    }
-
-    fn draw(&self, pass: &mut wgpu::RenderPass<'_>) {
-        for ground in &self.grounds {
-            ground.cache().draw(pass);
-        }
-        self.overlay.draw(pass);
     }
 }
 

@@ -16,11 +16,11 @@ use super::error::RenderError;
 use super::frame::{Anchor, Frame, Range2, bounds_of, fit_robot};
 use super::layout::{Panel, Rect};
 use super::notice::{NoticeLayout, NoticeStyle};
-use super::overlay::{Overlay, Painter, Pipelines, PrepareContext};
+use super::overlay::{Painter, PrepareContext};
 use super::palette::{Palette, Rgba};
 use super::shapes::Paint;
 use super::text::{CAP_HEIGHT, HAlign, Span, VAlign};
-use super::view::View;
+use super::view::{Content, Layers, PanelView, Setup};
 use crate::model::{Design, ik};
 
 mod drawing;
@@ -60,18 +60,14 @@ pub const NO_REAL_MESSAGE: &str =
 /// The notice where a complex solution is selected and real ones exist.
 pub const COMPLEX_SELECTED_MESSAGE: &str = "The selected solution is complex; pick a real one";
 
-/// The robot view.
+/// The robot view: shapes and text only.
 #[derive(Debug)]
-pub struct RobotView {
-    overlay: Overlay,
-}
+pub struct RobotView;
 
 impl RobotView {
-    /// A view with its own overlay buffers.
-    pub fn new(device: &wgpu::Device, pipelines: &Pipelines) -> Self {
-        RobotView {
-            overlay: Overlay::new(device, pipelines),
-        }
+    /// The view with its own overlay buffers.
+    pub fn new(s: &Setup<'_>) -> PanelView<Self> {
+        PanelView::new(s, RobotView, Vec::new())
     }
 }
 
@@ -380,22 +376,19 @@ fn place_label(
     best.map_or(candidates.first().map_or([0.0; 2], |c| c.0), |(c, _)| c)
 }
 
-impl View for RobotView {
-    fn panel(&self) -> Panel {
-        Panel::Robot
-    }
+impl Content for RobotView {
+    const PANEL: Panel = Panel::Robot;
 
     fn prepare(
         &mut self,
         cx: &mut PrepareContext<'_>,
+        layers: &mut Layers,
         frame: &Frame,
         viewport: Rect,
     ) -> Result<(), RenderError> {
         let p = cx.palette;
         let ppp = cx.ppp;
-        let o = &mut self.overlay;
-        o.begin();
-        axes::draw_panel_frame(&mut o.painter(cx), viewport, Panel::Robot.title());
+        let o = &mut layers.overlay;
         let map = mapping(frame, viewport, ppp);
         if map.rect.w >= 8.0 && map.rect.h >= 8.0 {
             let mut d = Drawing {
@@ -408,12 +401,7 @@ impl View for RobotView {
             };
             d.draw();
         }
-        o.upload(cx);
         Ok(())
-    }
-
-    fn draw(&self, pass: &mut wgpu::RenderPass<'_>) {
-        self.overlay.draw(pass);
     }
 }
 

@@ -7,14 +7,13 @@ use std::f64::consts::PI;
 
 use super::axes::{self, Axis, GridUniform, Mapping, TickFormat};
 use super::error::RenderError;
-use super::field_cache::FieldCache;
 use super::field_layer::FieldLayer;
 use super::frame::{Frame, Range2};
 use super::layout::{Panel, Rect};
-use super::overlay::{Overlay, Pipelines, PrepareContext};
+use super::overlay::PrepareContext;
 use super::shapes::Paint;
 use super::text::{HAlign, Span, VAlign};
-use super::view::View;
+use super::view::{Content, Layers, PanelView, Setup};
 use crate::model::singular;
 
 /// Uniform block; layout matches `Uniforms` in `task_field.wgsl` (672 bytes).
@@ -32,33 +31,19 @@ struct Uniforms {
     grid: GridUniform,
 }
 
-/// The task-space view.
+/// The task-space view: its one field is the curves'.
 #[derive(Debug)]
-pub struct TaskView {
-    field: FieldLayer,
-    overlay: Overlay,
-    plot: Rect,
-}
+pub struct TaskView;
 
 impl TaskView {
-    /// Compiles the field shader for targets of `format`.
-    pub fn new(
-        device: &wgpu::Device,
-        format: wgpu::TextureFormat,
-        pipelines: &Pipelines,
-    ) -> Result<Self, RenderError> {
+    /// Compiles the field shader for the setup's targets.
+    pub fn new(s: &Setup<'_>) -> Result<PanelView<Self>, RenderError> {
         let field = FieldLayer::new::<Uniforms>(
-            device,
-            format,
-            pipelines,
+            s,
             "task field",
             include_str!("../../shaders/task_field.wgsl"),
         )?;
-        Ok(TaskView {
-            field,
-            overlay: Overlay::new(device, pipelines),
-            plot: Rect::new(0.0, 0.0, 0.0, 0.0),
-        })
+        Ok(PanelView::new(s, TaskView, vec![field]))
     }
 }
 
@@ -73,22 +58,20 @@ pub fn mapping(frame: &Frame, viewport: Rect, ppp: f32) -> Mapping {
     }
 }
 
-impl View for TaskView {
-    fn panel(&self) -> Panel {
-        Panel::Task
-    }
+impl Content for TaskView {
+    const PANEL: Panel = Panel::Task;
 
     fn prepare(
         &mut self,
         cx: &mut PrepareContext<'_>,
+        layers: &mut Layers,
         frame: &Frame,
         viewport: Rect,
     ) -> Result<(), RenderError> {
         let p = cx.palette;
         let ppp = cx.ppp;
         let map = mapping(frame, viewport, ppp);
-        self.plot = map.rect;
-        let range = map.range;
+        let plot = map.rect;
         let e = frame.design.elimination(0.0, 0.0);
         let q0 = singular::lambda_0(&frame.design);
         let qpi = singular::lambda_pi(&frame.design);
@@ -102,9 +85,9 @@ impl View for TaskView {
                 hide(q0.enclosable),
                 hide(qpi.enclosable),
             ],
-            range: [range.x_min, range.x_max, range.y_min, range.y_max].map(|v| v as f32),
+            range: map.range.to_f32(),
             // The field is drawn into its cache, whose origin is the plot's corner.
-            viewport: [0.0, 0.0, self.plot.w, self.plot.h],
+            viewport: [0.0, 0.0, plot.w, plot.h],
             positive: p.task_positive.to_array(),
             negative: p.task_negative.to_array(),
             curve: p.curve.to_array(),
@@ -112,11 +95,9 @@ impl View for TaskView {
             pad: [0.0; 3],
             grid,
         };
-        self.field.prepare(cx, self.plot, &u);
+        layers.fields[0].prepare(cx, plot, &u);
 
-        let o = &mut self.overlay;
-        o.begin();
-        axes::draw_panel_frame(&mut o.painter(cx), viewport, Panel::Task.title());
+        let o = &mut layers.overlay;
         axes::draw_axes(
             &mut o.painter(cx),
             &map,
@@ -133,7 +114,7 @@ impl View for TaskView {
         // The quadruple points' images: lambda_0 at (0, 0), lambda_pi at (+-pi, 0), marked as in
         // the joint view (isolated points of the curve where they can be encircled, crossings of
         // two branches where they cannot).
-        o.shapes.set_clip(self.plot);
+        o.shapes.set_clip(plot);
         let halo = Paint::stroke(p.background, 5.0 * ppp);
         let c0 = map.to_px(0.0, 0.0);
         o.shapes.circle(c0, marker - 1.0 * ppp, halo);
@@ -171,7 +152,7 @@ impl View for TaskView {
         }
         o.shapes.clear_clip();
         for (i, c) in labels {
-            if self.plot.contains(c) {
+            if plot.contains(c) {
                 o.text.text(
                     cx.glyphs,
                     &(i + 1).to_string(),
@@ -183,20 +164,6 @@ impl View for TaskView {
                 );
             }
         }
-        o.upload(cx);
         Ok(())
-    }
-
-    fn caches(&self) -> Vec<&FieldCache> {
-        vec![self.field.cache()]
-    }
-
-    fn caches_mut(&mut self) -> Vec<&mut FieldCache> {
-        vec![self.field.cache_mut()]
-    }
-
-    fn draw(&self, pass: &mut wgpu::RenderPass<'_>) {
-        self.field.draw(pass);
-        self.overlay.draw(pass);
     }
 }

@@ -1,44 +1,60 @@
-//! The [`View`] trait: one per panel, each owning its pipelines and buffers.
+//! The [`View`] trait: one per panel, each owning its pipelines and buffers; and
+//! [`PanelView`], the view every 2D panel is: its own [`Content`] over [`Layers`] (per-pixel
+//! fields and an overlay) that the wrapper prepares, caches and draws the same way for all.
 //!
 //! # Adding a view
 //!
-//! 1. Write `shaders/NAME.wgsl` if the view needs a shader of its own (the robot and the time
-//!    plots need none: shapes and text do it all).
-//! 2. Write `src/render/NAME.rs` with a struct holding its field or pipeline (if any) and an
-//!    [`Overlay`](super::overlay::Overlay) made with `Overlay::new(device, pipelines)`, and
-//!    implement [`View`] for it:
-//!    - `panel()` returns its [`Panel`];
+//! 1. Write `shaders/NAME.wgsl` if the view needs a per-pixel field (the robot and the time
+//!    plots need none: shapes and text do it all). Its source follows `shaders/prelude.wgsl`
+//!    and `shaders/grid.wgsl` (see [`FieldLayer`]): it declares `var<uniform> u` with a
+//!    `grid: Grid` member and an `fs_main`; the vertex stage is the prelude's.
+//! 2. Write `src/render/NAME.rs` with a struct of what the view keeps between frames (often
+//!    nothing), a `pub fn new(s: &Setup) -> Result<PanelView<Self>, RenderError>` that makes
+//!    its fields with [`FieldLayer::new`] and wraps it with [`PanelView::new`], and
+//!    `impl Content` for it:
+//!    - `PANEL` is its [`Panel`];
 //!    - `prepare()` reads the [`Frame`] only. Use [`axes::plot_area`](super::axes::plot_area)
 //!      for the plot rectangle inside `viewport` and expose the view's [`axes::Mapping`] as a
-//!      `pub fn mapping(frame, viewport, ppp)` that `prepare` and the app's picking both use;
-//!      call `overlay.begin()`, then [`axes::draw_panel_frame`] for the border and title and
-//!      [`axes::draw_axes`] for the axes, both on `&mut overlay.painter(cx)`; add shapes
-//!      (`overlay.shapes`, pixel positions, sizes times `cx.ppp`) and text (`overlay.text`,
-//!      with `cx.glyphs`), then `overlay.upload(cx)`. A per-pixel field is a
-//!      [`FieldLayer`](super::field_layer::FieldLayer) (its WGSL starts where
-//!      `shaders/grid.wgsl` ends), returned from `caches`/`caches_mut` and drawn first.
-//!      Colours come from `cx.palette` (solution `i` is always `palette.solutions[i]`). Write
-//!      uniforms with `cx.queue.write_buffer`; create nothing per frame.
-//!    - `draw()` restricts any per-pixel pipeline to its own rectangle with
-//!      [`restrict_to`](super::overlay::restrict_to) / `unrestrict` (a 3D view sets its own
-//!      viewport and uses a depth texture it owns, made at the panel's size when that
-//!      changes), then calls `overlay.draw(pass)`.
-//! 3. Add `pub mod NAME;` to `src/render/mod.rs` and push `Box::new(NAME::NameView::new(..)?)`
+//!      `pub fn mapping(frame, viewport, ppp)` that `prepare` and the app's picking both use.
+//!      The overlay comes begun, with the panel's border and title drawn (unless the frame is
+//!      bare); draw the axes with [`axes::draw_axes`] on `&mut layers.overlay.painter(cx)`,
+//!      write each field's uniforms with `layers.fields[k].prepare(cx, rect, &uniforms)`, add
+//!      shapes (`overlay.shapes`, pixel positions, sizes times `cx.ppp`) and text
+//!      (`overlay.text`, with `cx.glyphs`); the wrapper uploads them. Colours come from
+//!      `cx.palette` (solution `i` is always `palette.solutions[i]`). Create nothing per frame.
+//!
+//!    A 3D view (the phi cylinder) implements [`View`] itself instead: its `draw` sets its own
+//!    viewport and uses a depth texture it owns, made at the panel's size when that changes
+//!    (see [`restrict_to`](super::overlay::restrict_to) / `unrestrict`).
+//! 3. Add `pub mod NAME;` to `src/render/mod.rs` and push `Box::new(NAME::NameView::new(&s)?)`
 //!    onto `views` in [`Renderer::new`](super::Renderer::new). A new panel also needs its
 //!    variant in [`Panel`] and a place in [`Layout`](super::layout::Layout) (see
 //!    `docs/ARCHITECTURE.md`, "Recipes").
 //! 4. Add snapshot tests in `tests/render_snapshots.rs` (both designs; `UPDATE_SNAPSHOTS=1`
 //!    writes them; look at them) and a pixel-property test in `tests/render_properties.rs`.
 //!
-//! [`axes::draw_panel_frame`]: super::axes::draw_panel_frame
 //! [`axes::draw_axes`]: super::axes::draw_axes
 //! [`axes::Mapping`]: super::axes::Mapping
 
+use super::axes;
 use super::error::RenderError;
 use super::field_cache::FieldCache;
+use super::field_layer::FieldLayer;
 use super::frame::Frame;
 use super::layout::{Panel, Rect};
-use super::overlay::PrepareContext;
+use super::overlay::{Overlay, Pipelines, PrepareContext};
+
+/// What making a view needs: the device, the format of the targets it will draw into and the
+/// pipelines every view shares.
+#[derive(Clone, Copy, Debug)]
+pub struct Setup<'a> {
+    /// The device everything is made on.
+    pub device: &'a wgpu::Device,
+    /// The colour format of the targets.
+    pub format: wgpu::TextureFormat,
+    /// The shared shape, text and copy pipelines.
+    pub pipelines: &'a Pipelines,
+}
 
 /// A panel's renderer. `prepare` runs before the render pass and writes everything the view
 /// needs into its own buffers (in place: no GPU allocation once warmed up); `draw` records the
@@ -98,4 +114,94 @@ pub trait View {
     /// Records the draws prepared last into `pass`. The pass's viewport and scissor cover the
     /// whole target when this is called and must be left so.
     fn draw(&self, pass: &mut wgpu::RenderPass<'_>);
+}
+
+/// What a 2D view draws with, owned for it by [`PanelView`]: its per-pixel fields (drawn first,
+/// in order, each cached) and its overlay of shapes and text (drawn over them).
+#[derive(Debug)]
+pub struct Layers {
+    /// The fields, in the order the view made them.
+    pub fields: Vec<FieldLayer>,
+    /// This frame's shapes and text.
+    pub overlay: Overlay,
+}
+
+/// What one 2D view draws of its own; [`PanelView`] does the rest (see the module docs).
+pub trait Content {
+    /// The panel this view draws.
+    const PANEL: Panel;
+
+    /// Prepares this frame into `layers` for the panel rectangle `viewport` (target pixels):
+    /// writes each field's uniforms and adds shapes and text. The overlay is begun and holds
+    /// the panel's border and title already, unless the frame is bare; the caller uploads it.
+    fn prepare(
+        &mut self,
+        cx: &mut PrepareContext<'_>,
+        layers: &mut Layers,
+        frame: &Frame,
+        viewport: Rect,
+    ) -> Result<(), RenderError>;
+}
+
+/// A 2D panel's view: its [`Content`] over its [`Layers`].
+#[derive(Debug)]
+pub struct PanelView<C> {
+    content: C,
+    layers: Layers,
+}
+
+impl<C: Content> PanelView<C> {
+    /// `content` over `fields` and an overlay with its own instance buffers.
+    pub fn new(s: &Setup<'_>, content: C, fields: Vec<FieldLayer>) -> Self {
+        PanelView {
+            content,
+            layers: Layers {
+                fields,
+                overlay: Overlay::new(s.device, s.pipelines),
+            },
+        }
+    }
+}
+
+impl<C: Content> View for PanelView<C> {
+    fn panel(&self) -> Panel {
+        C::PANEL
+    }
+
+    fn prepare(
+        &mut self,
+        cx: &mut PrepareContext<'_>,
+        frame: &Frame,
+        viewport: Rect,
+    ) -> Result<(), RenderError> {
+        let o = &mut self.layers.overlay;
+        o.begin();
+        // A bare frame is a field alone, pixel for pixel: no border, no title.
+        if frame.bare.is_none() {
+            axes::draw_panel_frame(&mut o.painter(cx), viewport, C::PANEL.title());
+        }
+        self.content
+            .prepare(cx, &mut self.layers, frame, viewport)?;
+        self.layers.overlay.upload(cx);
+        Ok(())
+    }
+
+    fn caches(&self) -> Vec<&FieldCache> {
+        self.layers.fields.iter().map(FieldLayer::cache).collect()
+    }
+
+    fn caches_mut(&mut self) -> Vec<&mut FieldCache> {
+        self.layers
+            .fields
+            .iter_mut()
+            .map(FieldLayer::cache_mut)
+            .collect()
+    }
+
+    fn draw(&self, pass: &mut wgpu::RenderPass<'_>) {
+        for field in &self.layers.fields {
+            field.draw(pass);
+        }
+        self.layers.overlay.draw(pass);
+    }
 }

@@ -1,36 +1,25 @@
 //! The complex y plane (paper p6): axes `Re y` and `Im y` in metres, the six solutions as discs
 //! in their colours with their numbers, the selected one in a white rounded square (as in the
-//! paper). Shapes and text over a cached ground with the grid ([`PlotGround`]).
+//! paper). Shapes and text over a cached ground with the grid ([`ground`]).
 
 use super::axes::{self, Axis, Mapping, TickFormat};
 use super::error::RenderError;
-use super::field_cache::FieldCache;
 use super::frame::{Anchor, Frame};
-use super::ground::PlotGround;
+use super::ground;
 use super::layout::{Panel, Rect};
-use super::overlay::{Overlay, Pipelines, PrepareContext};
+use super::overlay::PrepareContext;
 use super::shapes::Paint;
 use super::text::{HAlign, Span, VAlign};
-use super::view::View;
+use super::view::{Content, Layers, PanelView, Setup};
 
-/// The y-plane view.
+/// The y-plane view: its ground is its one field.
 #[derive(Debug)]
-pub struct YPlaneView {
-    ground: PlotGround,
-    overlay: Overlay,
-}
+pub struct YPlaneView;
 
 impl YPlaneView {
-    /// A view with its own ground and overlay buffers.
-    pub fn new(
-        device: &wgpu::Device,
-        format: wgpu::TextureFormat,
-        pipelines: &Pipelines,
-    ) -> Result<Self, RenderError> {
-        Ok(YPlaneView {
-            ground: PlotGround::new(device, format, pipelines)?,
-            overlay: Overlay::new(device, pipelines),
-        })
+    /// The view with its own ground and overlay buffers.
+    pub fn new(s: &Setup<'_>) -> Result<PanelView<Self>, RenderError> {
+        Ok(PanelView::new(s, YPlaneView, vec![ground::layer(s)?]))
     }
 }
 
@@ -41,14 +30,13 @@ pub fn mapping(frame: &Frame, panel: Rect, ppp: f32) -> Mapping {
     Mapping { rect: plot, range }
 }
 
-impl View for YPlaneView {
-    fn panel(&self) -> Panel {
-        Panel::YPlane
-    }
+impl Content for YPlaneView {
+    const PANEL: Panel = Panel::YPlane;
 
     fn prepare(
         &mut self,
         cx: &mut PrepareContext<'_>,
+        layers: &mut Layers,
         frame: &Frame,
         viewport: Rect,
     ) -> Result<(), RenderError> {
@@ -56,16 +44,15 @@ impl View for YPlaneView {
         let ppp = cx.ppp;
         let map = mapping(frame, viewport, ppp);
         let (plot, range) = (map.rect, map.range);
-        self.ground.prepare(
+        let o = &mut layers.overlay;
+        ground::prepare(
+            &mut layers.fields[0],
             cx,
             &map,
             TickFormat::Decimal,
             TickFormat::Decimal,
             p.outside,
         );
-        let o = &mut self.overlay;
-        o.begin();
-        axes::draw_panel_frame(&mut o.painter(cx), viewport, Panel::YPlane.title());
         axes::draw_axes(
             &mut o.painter(cx),
             &map,
@@ -142,20 +129,6 @@ impl View for YPlaneView {
                 );
             }
         }
-        o.upload(cx);
         Ok(())
-    }
-
-    fn caches(&self) -> Vec<&FieldCache> {
-        vec![self.ground.cache()]
-    }
-
-    fn caches_mut(&mut self) -> Vec<&mut FieldCache> {
-        vec![self.ground.cache_mut()]
-    }
-
-    fn draw(&self, pass: &mut wgpu::RenderPass<'_>) {
-        self.ground.cache().draw(pass);
-        self.overlay.draw(pass);
     }
 }
