@@ -37,23 +37,6 @@ struct Uniforms {
 
 const FLAG_BARE: u32 = 1u;
 
-@vertex
-fn vs_main(@builtin(vertex_index) index: u32) -> @builtin(position) vec4<f32> {
-    let x = f32((index << 1u) & 2u) * 2.0 - 1.0;
-    let y = f32(index & 2u) * 2.0 - 1.0;
-    return vec4<f32>(x, y, 0.0, 1.0);
-}
-
-// Coverage of the half-plane `d > 0` at signed distance `d` px.
-fn edge_coverage(d: f32) -> f32 {
-    return clamp(d + 0.5, 0.0, 1.0);
-}
-
-// Coverage of a line of `width` px at signed distance `d` px.
-fn line_coverage(d: f32, width: f32) -> f32 {
-    return clamp(0.5 * width + 0.5 - abs(d), 0.0, 1.0);
-}
-
 @fragment
 fn fs_main(@builtin(position) pos: vec4<f32>) -> @location(0) vec4<f32> {
     let uv = (pos.xy - u.viewport.xy) / u.viewport.zw;

@@ -32,14 +32,6 @@ struct Uniforms {
 
 const FLAG_BARE: u32 = 1u;
 
-@vertex
-fn vs_main(@builtin(vertex_index) index: u32) -> @builtin(position) vec4<f32> {
-    // (-1, -1), (3, -1), (-1, 3): one triangle covering the viewport.
-    let x = f32((index << 1u) & 2u) * 2.0 - 1.0;
-    let y = f32(index & 2u) * 2.0 - 1.0;
-    return vec4<f32>(x, y, 0.0, 1.0);
-}
-
 // Discriminant of a x^3 + b x^2 + c x + d, with k = (a, b, c, d).
 fn discriminant(k: vec4<f32>) -> f32 {
     let a = k.x;
@@ -115,16 +107,6 @@ fn field_at(l: vec2<f32>) -> Field {
     f.gate = max(g1, g2);
     f.gate_grad = vec2<f32>(dot(gw, cn_l1), dot(gw, cn_l2));
     return f;
-}
-
-// Coverage of a line of `width` px at signed distance `d` px (box filter of one pixel).
-fn line_coverage(d: f32, width: f32) -> f32 {
-    return clamp(0.5 * width + 0.5 - abs(d), 0.0, 1.0);
-}
-
-// Coverage of the half-plane `d > 0` at signed distance `d` px.
-fn edge_coverage(d: f32) -> f32 {
-    return clamp(d + 0.5, 0.0, 1.0);
 }
 
 @fragment

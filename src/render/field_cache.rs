@@ -18,6 +18,7 @@
 use super::error::RenderError;
 use super::layout::Rect;
 use super::overlay::{PrepareContext, restrict_to, unrestrict};
+use super::pipeline;
 
 /// The copy pipeline, shared by every cache.
 #[derive(Clone, Debug)]
@@ -38,39 +39,21 @@ struct Params {
 impl BlitPipeline {
     /// Compiles `blit.wgsl` for targets of `format`.
     pub fn new(device: &wgpu::Device, format: wgpu::TextureFormat) -> Result<Self, RenderError> {
-        let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
-        let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-            label: Some("blit.wgsl"),
-            source: wgpu::ShaderSource::Wgsl(include_str!("../../shaders/blit.wgsl").into()),
-        });
-        let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("blit bind group layout"),
-            entries: &[
-                super::util::uniform_entry(
-                    0,
-                    wgpu::ShaderStages::FRAGMENT,
-                    std::mem::size_of::<Params>() as u64,
-                ),
-                wgpu::BindGroupLayoutEntry {
-                    binding: 1,
-                    visibility: wgpu::ShaderStages::FRAGMENT,
-                    ty: wgpu::BindingType::Texture {
-                        sample_type: wgpu::TextureSampleType::Float { filterable: false },
-                        view_dimension: wgpu::TextureViewDimension::D2,
-                        multisampled: false,
-                    },
-                    count: None,
-                },
-            ],
-        });
-        let pipeline = super::util::fullscreen_pipeline(device, "blit", &shader, &layout, format);
-        if let Some(error) = pollster::block_on(scope.pop()) {
-            return Err(RenderError::Validation(error.to_string()));
-        }
-        Ok(BlitPipeline {
-            pipeline,
-            layout,
-            format,
+        pipeline::validated(device, || {
+            let source = include_str!("../../shaders/blit.wgsl");
+            let shader =
+                pipeline::shader(device, "blit.wgsl", &[pipeline::FULLSCREEN_PRELUDE, source]);
+            let layout = pipeline::uniform_texture_layout::<Params>(
+                device,
+                "blit bind group layout",
+                wgpu::ShaderStages::FRAGMENT,
+            );
+            let pipeline = pipeline::fullscreen_pipeline(device, "blit", &shader, &layout, format);
+            BlitPipeline {
+                pipeline,
+                layout,
+                format,
+            }
         })
     }
 }
@@ -113,12 +96,7 @@ impl FieldCache {
     pub fn new(device: &wgpu::Device, blit: &BlitPipeline) -> Self {
         FieldCache {
             blit: blit.clone(),
-            params: device.create_buffer(&wgpu::BufferDescriptor {
-                label: Some("blit params"),
-                size: std::mem::size_of::<Params>() as u64,
-                usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-                mapped_at_creation: false,
-            }),
+            params: pipeline::uniform_buffer::<Params>(device, "blit params"),
             image: None,
             depth: false,
             clear: wgpu::Color::TRANSPARENT,

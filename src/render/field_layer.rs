@@ -1,13 +1,14 @@
-//! [`FieldLayer`]: a per-pixel plot shader ([`GridField`], `shaders/grid.wgsl` in front of its
-//! own source) together with the cached image it draws into ([`FieldCache`]): what the joint
-//! field, the task field, the design map and the plot grounds each hold. The image is redrawn
-//! only when its uniforms or rectangle change and copied into the frame otherwise.
+//! [`FieldLayer`]: a per-pixel plot shader ([`GridField`]: `shaders/prelude.wgsl` and
+//! `shaders/grid.wgsl` in front of its own source, on the full-viewport triangle) together with
+//! the cached image it draws into ([`FieldCache`]): what the joint field, the task field, the
+//! design map and the plot grounds each hold. The image is redrawn only when its uniforms or
+//! rectangle change and copied into the frame otherwise.
 
 use super::error::RenderError;
 use super::field_cache::FieldCache;
 use super::layout::Rect;
 use super::overlay::PrepareContext;
-use super::util::GridField;
+use super::pipeline;
 use super::view::Setup;
 
 /// A per-pixel field and its cache.
@@ -51,5 +52,57 @@ impl FieldLayer {
     /// Draws the cached image (unless it was copied in before the pass).
     pub fn draw(&self, pass: &mut wgpu::RenderPass<'_>) {
         self.cache.draw(pass);
+    }
+}
+
+/// A per-pixel plot shader (`shaders/prelude.wgsl`, `shaders/grid.wgsl`, then its own body) on
+/// the full-viewport triangle, with its uniform block: the pipeline every [`FieldLayer`] draws
+/// its cache with.
+#[derive(Debug)]
+struct GridField {
+    pipeline: wgpu::RenderPipeline,
+    uniforms: wgpu::Buffer,
+    bind_group: wgpu::BindGroup,
+}
+
+impl GridField {
+    /// Compiles `body` (after the shared prelude and grid code) for targets of `format`, with
+    /// the uniform block `U`; validation errors come back as [`RenderError::Validation`].
+    fn new<U: bytemuck::Pod>(
+        device: &wgpu::Device,
+        format: wgpu::TextureFormat,
+        label: &'static str,
+        body: &str,
+    ) -> Result<Self, RenderError> {
+        pipeline::validated(device, || {
+            let grid = include_str!("../../shaders/grid.wgsl");
+            let shader =
+                pipeline::shader(device, label, &[pipeline::FULLSCREEN_PRELUDE, grid, body]);
+            let (uniforms, layout, bind_group) =
+                pipeline::uniform_binding::<U>(device, label, wgpu::ShaderStages::FRAGMENT);
+            let pipeline = pipeline::fullscreen_pipeline(device, label, &shader, &layout, format);
+            GridField {
+                pipeline,
+                uniforms,
+                bind_group,
+            }
+        })
+    }
+
+    /// Writes `uniforms` and redraws `cache` over `rect` if they changed since its last redraw.
+    fn prepare<U: bytemuck::Pod>(
+        &self,
+        cx: &PrepareContext<'_>,
+        cache: &mut FieldCache,
+        rect: Rect,
+        uniforms: &U,
+    ) {
+        let bytes = bytemuck::bytes_of(uniforms);
+        cx.queue.write_buffer(&self.uniforms, 0, bytes);
+        cache.prepare(cx, rect, bytes, |pass| {
+            pass.set_pipeline(&self.pipeline);
+            pass.set_bind_group(0, &self.bind_group, &[]);
+            pass.draw(0..3, 0..1);
+        });
     }
 }

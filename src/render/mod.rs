@@ -26,12 +26,12 @@ pub mod offscreen;
 pub mod overlay;
 pub mod palette;
 pub mod phi;
+mod pipeline;
 pub mod plots;
 pub mod robot;
 pub mod shapes;
 pub mod task;
 pub mod text;
-mod util;
 pub mod view;
 pub mod yplane;
 

@@ -44,6 +44,7 @@ use super::instances::InstanceBuffer;
 use super::layout::{Panel, Rect};
 use super::overlay::{Overlay, PrepareContext};
 use super::palette::{Palette, Rgba};
+use super::pipeline::{self, instance_layout};
 use super::shapes::Paint;
 use super::text::{CAP_HEIGHT, HAlign, Span, VAlign};
 use super::view::{Setup, View};
@@ -196,24 +197,20 @@ pub struct PhiView {
 impl PhiView {
     /// Compiles `phi_cylinder.wgsl` for targets of `format`.
     pub fn new(s: &Setup<'_>) -> Result<Self, RenderError> {
+        pipeline::validated(s.device, || Self::make(s))
+    }
+
+    /// The view, made inside [`PhiView::new`]'s error scope.
+    fn make(s: &Setup<'_>) -> Self {
         let (device, format, pipelines) = (s.device, s.format, s.pipelines);
-        let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
-        let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-            label: Some("phi_cylinder.wgsl"),
-            source: wgpu::ShaderSource::Wgsl(
-                include_str!("../../shaders/phi_cylinder.wgsl").into(),
-            ),
-        });
-        let (uniforms, layout, bind_group) = super::util::uniform_binding::<Uniforms>(
+        let source = include_str!("../../shaders/phi_cylinder.wgsl");
+        let shader = pipeline::shader(device, "phi_cylinder.wgsl", &[source]);
+        let (uniforms, layout, bind_group) = pipeline::uniform_binding::<Uniforms>(
             device,
             "phi cylinder uniforms",
             wgpu::ShaderStages::VERTEX_FRAGMENT,
         );
-        let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-            label: Some("phi cylinder"),
-            bind_group_layouts: &[Some(&layout)],
-            immediate_size: 0,
-        });
+        let pipeline_layout = pipeline::pipeline_layout(device, "phi cylinder", &layout);
         let build = |label: &'static str, stage: Stage<'_>| {
             scene_pipeline(device, label, &shader, &pipeline_layout, format, stage)
         };
@@ -225,11 +222,7 @@ impl PhiView {
         };
         let lines = |depth| Stage {
             entry: "line",
-            buffers: Some(wgpu::VertexBufferLayout {
-                array_stride: std::mem::size_of::<LineInstance>() as u64,
-                step_mode: wgpu::VertexStepMode::Instance,
-                attributes: &LINE_ATTRIBUTES,
-            }),
+            buffers: Some(instance_layout::<LineInstance>(&LINE_ATTRIBUTES)),
             cull: None,
             depth,
         };
@@ -241,19 +234,12 @@ impl PhiView {
             "phi spheres",
             Stage {
                 entry: "sphere",
-                buffers: Some(wgpu::VertexBufferLayout {
-                    array_stride: std::mem::size_of::<SphereInstance>() as u64,
-                    step_mode: wgpu::VertexStepMode::Instance,
-                    attributes: &SPHERE_ATTRIBUTES,
-                }),
+                buffers: Some(instance_layout::<SphereInstance>(&SPHERE_ATTRIBUTES)),
                 cull: None,
                 depth: Depth::TestWrite,
             },
         );
-        if let Some(error) = pollster::block_on(scope.pop()) {
-            return Err(RenderError::Validation(error.to_string()));
-        }
-        Ok(PhiView {
+        PhiView {
             wall_back,
             wall_front,
             back_lines_pipeline,
@@ -272,7 +258,7 @@ impl PhiView {
             walls: FieldCache::new(device, &pipelines.blit),
             cache: FieldCache::with_depth(device, &pipelines.blit),
             overlay: Overlay::new(device, pipelines),
-        })
+        }
     }
 }
 
@@ -308,42 +294,27 @@ fn scene_pipeline(
 ) -> wgpu::RenderPipeline {
     let vs = format!("vs_{}", stage.entry);
     let fs = format!("fs_{}", stage.entry);
-    let buffers = [stage.buffers];
-    device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-        label: Some(label),
-        layout: Some(layout),
-        vertex: wgpu::VertexState {
-            module: shader,
-            entry_point: Some(&vs),
-            compilation_options: wgpu::PipelineCompilationOptions::default(),
-            buffers: if buffers[0].is_some() { &buffers } else { &[] },
-        },
-        primitive: wgpu::PrimitiveState {
+    pipeline::render_pipeline(
+        device,
+        pipeline::PipelineSpec {
+            label,
+            shader,
+            layout,
+            entries: [&vs, &fs],
+            instances: stage.buffers,
             topology: wgpu::PrimitiveTopology::TriangleStrip,
-            cull_mode: stage.cull,
-            ..wgpu::PrimitiveState::default()
+            cull: stage.cull,
+            depth: (stage.depth != Depth::None).then(|| wgpu::DepthStencilState {
+                format: FieldCache::DEPTH_FORMAT,
+                depth_write_enabled: Some(stage.depth == Depth::TestWrite),
+                depth_compare: Some(wgpu::CompareFunction::LessEqual),
+                stencil: wgpu::StencilState::default(),
+                bias: wgpu::DepthBiasState::default(),
+            }),
+            blend: Some(wgpu::BlendState::PREMULTIPLIED_ALPHA_BLENDING),
+            format,
         },
-        depth_stencil: (stage.depth != Depth::None).then(|| wgpu::DepthStencilState {
-            format: FieldCache::DEPTH_FORMAT,
-            depth_write_enabled: Some(stage.depth == Depth::TestWrite),
-            depth_compare: Some(wgpu::CompareFunction::LessEqual),
-            stencil: wgpu::StencilState::default(),
-            bias: wgpu::DepthBiasState::default(),
-        }),
-        multisample: wgpu::MultisampleState::default(),
-        fragment: Some(wgpu::FragmentState {
-            module: shader,
-            entry_point: Some(&fs),
-            compilation_options: wgpu::PipelineCompilationOptions::default(),
-            targets: &[Some(wgpu::ColorTargetState {
-                format,
-                blend: Some(wgpu::BlendState::PREMULTIPLIED_ALPHA_BLENDING),
-                write_mask: wgpu::ColorWrites::ALL,
-            })],
-        }),
-        multiview_mask: None,
-        cache: None,
-    })
+    )
 }
 
 /// Whether two rectangles share interior points.

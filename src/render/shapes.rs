@@ -9,6 +9,7 @@ use super::error::RenderError;
 use super::instances::InstanceBuffer;
 use super::layout::Rect;
 use super::palette::Rgba;
+use super::pipeline::{self, instance_layout};
 
 const KIND_SEGMENT: u32 = 0;
 const KIND_CIRCLE: u32 = 1;
@@ -304,35 +305,27 @@ pub struct ShapePipeline {
 impl ShapePipeline {
     /// Compiles `shapes.wgsl` for targets of `format`.
     pub fn new(device: &wgpu::Device, format: wgpu::TextureFormat) -> Result<Self, RenderError> {
-        let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
-        let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-            label: Some("shapes.wgsl"),
-            source: wgpu::ShaderSource::Wgsl(include_str!("../../shaders/shapes.wgsl").into()),
-        });
-        let (globals, layout, bind_group) = super::util::uniform_binding::<Globals>(
-            device,
-            "shape globals",
-            wgpu::ShaderStages::VERTEX,
-        );
-        let pipeline = super::util::overlay_pipeline(
-            device,
-            "shape pipeline",
-            &shader,
-            &layout,
-            wgpu::VertexBufferLayout {
-                array_stride: std::mem::size_of::<ShapeInstance>() as u64,
-                step_mode: wgpu::VertexStepMode::Instance,
-                attributes: &SHAPE_ATTRIBUTES,
-            },
-            format,
-        );
-        if let Some(error) = pollster::block_on(scope.pop()) {
-            return Err(RenderError::Validation(error.to_string()));
-        }
-        Ok(ShapePipeline {
-            pipeline,
-            globals,
-            bind_group,
+        pipeline::validated(device, || {
+            let source = include_str!("../../shaders/shapes.wgsl");
+            let shader = pipeline::shader(device, "shapes.wgsl", &[source]);
+            let (globals, layout, bind_group) = pipeline::uniform_binding::<Globals>(
+                device,
+                "shape globals",
+                wgpu::ShaderStages::VERTEX,
+            );
+            let pipeline = pipeline::overlay_pipeline(
+                device,
+                "shape pipeline",
+                &shader,
+                &layout,
+                instance_layout::<ShapeInstance>(&SHAPE_ATTRIBUTES),
+                format,
+            );
+            ShapePipeline {
+                pipeline,
+                globals,
+                bind_group,
+            }
         })
     }
 

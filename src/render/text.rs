@@ -14,6 +14,7 @@ use ab_glyph::{Font, FontArc, GlyphId, PxScale, ScaleFont, point};
 use super::error::RenderError;
 use super::instances::InstanceBuffer;
 use super::palette::Rgba;
+use super::pipeline::{self, instance_layout};
 
 /// Side of the square atlas texture, in texels.
 const ATLAS_SIDE: u32 = 2048;
@@ -442,11 +443,16 @@ pub struct TextPipeline {
 impl TextPipeline {
     /// Compiles `text.wgsl` for targets of `format` and creates the (empty) atlas.
     pub fn new(device: &wgpu::Device, format: wgpu::TextureFormat) -> Result<Self, RenderError> {
-        let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
-        let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-            label: Some("text.wgsl"),
-            source: wgpu::ShaderSource::Wgsl(include_str!("../../shaders/text.wgsl").into()),
-        });
+        pipeline::validated(device, || Self::make(device, format))
+    }
+
+    /// The pipeline, atlas and bindings, made inside [`TextPipeline::new`]'s error scope.
+    fn make(device: &wgpu::Device, format: wgpu::TextureFormat) -> Self {
+        let shader = pipeline::shader(
+            device,
+            "text.wgsl",
+            &[include_str!("../../shaders/text.wgsl")],
+        );
         let atlas = device.create_texture(&wgpu::TextureDescriptor {
             label: Some("glyph atlas"),
             size: wgpu::Extent3d {
@@ -462,32 +468,12 @@ impl TextPipeline {
             view_formats: &[],
         });
         let atlas_view = atlas.create_view(&wgpu::TextureViewDescriptor::default());
-        let globals = device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("text globals"),
-            size: std::mem::size_of::<Globals>() as u64,
-            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-            mapped_at_creation: false,
-        });
-        let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("text bind group layout"),
-            entries: &[
-                super::util::uniform_entry(
-                    0,
-                    wgpu::ShaderStages::VERTEX,
-                    std::mem::size_of::<Globals>() as u64,
-                ),
-                wgpu::BindGroupLayoutEntry {
-                    binding: 1,
-                    visibility: wgpu::ShaderStages::FRAGMENT,
-                    ty: wgpu::BindingType::Texture {
-                        sample_type: wgpu::TextureSampleType::Float { filterable: false },
-                        view_dimension: wgpu::TextureViewDimension::D2,
-                        multisampled: false,
-                    },
-                    count: None,
-                },
-            ],
-        });
+        let globals = pipeline::uniform_buffer::<Globals>(device, "text globals");
+        let layout = pipeline::uniform_texture_layout::<Globals>(
+            device,
+            "text bind group layout",
+            wgpu::ShaderStages::VERTEX,
+        );
         let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("text bind group"),
             layout: &layout,
@@ -502,27 +488,20 @@ impl TextPipeline {
                 },
             ],
         });
-        let pipeline = super::util::overlay_pipeline(
+        let pipeline = pipeline::overlay_pipeline(
             device,
             "text pipeline",
             &shader,
             &layout,
-            wgpu::VertexBufferLayout {
-                array_stride: std::mem::size_of::<GlyphInstance>() as u64,
-                step_mode: wgpu::VertexStepMode::Instance,
-                attributes: &GLYPH_ATTRIBUTES,
-            },
+            instance_layout::<GlyphInstance>(&GLYPH_ATTRIBUTES),
             format,
         );
-        if let Some(error) = pollster::block_on(scope.pop()) {
-            return Err(RenderError::Validation(error.to_string()));
-        }
-        Ok(TextPipeline {
+        TextPipeline {
             pipeline,
             globals,
             atlas,
             bind_group,
-        })
+        }
     }
 
     /// Sets the target size and writes the glyphs rasterised since the last call into the

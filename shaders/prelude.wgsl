@@ -1,0 +1,23 @@
+// Shared by every shader drawn on the full-viewport triangle: the fields (joint_field.wgsl,
+// task_field.wgsl, design_map.wgsl), the plot grounds (plot_ground.wgsl) and the cache copy
+// (blit.wgsl). `render::pipeline::FULLSCREEN_PRELUDE` puts this file in front of each of them
+// (the fields and grounds with grid.wgsl after it); their pipelines take `vs_fullscreen` as the
+// vertex stage (`render::pipeline::fullscreen_pipeline`).
+
+// (-1, -1), (3, -1), (-1, 3): one triangle covering the viewport.
+@vertex
+fn vs_fullscreen(@builtin(vertex_index) index: u32) -> @builtin(position) vec4<f32> {
+    let x = f32((index << 1u) & 2u) * 2.0 - 1.0;
+    let y = f32(index & 2u) * 2.0 - 1.0;
+    return vec4<f32>(x, y, 0.0, 1.0);
+}
+
+// Coverage of a line of `width` px at signed distance `d` px (box filter of one pixel).
+fn line_coverage(d: f32, width: f32) -> f32 {
+    return clamp(0.5 * width + 0.5 - abs(d), 0.0, 1.0);
+}
+
+// Coverage of the half-plane `d > 0` at signed distance `d` px.
+fn edge_coverage(d: f32) -> f32 {
+    return clamp(d + 0.5, 0.0, 1.0);
+}
