@@ -31,6 +31,9 @@
 //!
 //! [`project_solution`] gives, without the GPU, where a solution's sphere appears, so that the
 //! window can hit-test clicks.
+//!
+//! The parts: `projection` (the camera maths, shared with picking), `pipelines` (the GPU
+//! pipelines), `scene` (the CPU lists of spheres and lines), `labels` (the 2D layer over it).
 
 use std::f32::consts::{FRAC_PI_2, FRAC_PI_4, TAU};
 
@@ -49,13 +52,17 @@ use super::shapes::Paint;
 use super::text::{CAP_HEIGHT, HAlign, Span, VAlign};
 use super::view::{Setup, View};
 mod labels;
+mod pipelines;
 mod projection;
+mod scene;
 
+use pipelines::ScenePipelines;
 use projection::RULER_ROOM;
 pub use projection::{
     HALF_HEIGHT, IM_SCALE, Projection, RADIUS, SPHERE_RADIUS, height_of, point_on_cylinder,
     project_solution, scene_rect, solution_centre,
 };
+use scene::SceneColours;
 
 /// Segments of every circle drawn on the tube.
 const SEGMENTS: u32 = 192;
@@ -113,67 +120,11 @@ const LINE_ATTRIBUTES: [wgpu::VertexAttribute; 5] = wgpu::vertex_attr_array![
     0 => Float32x3, 1 => Float32, 2 => Float32x3, 3 => Uint32, 4 => Float32x4
 ];
 
-/// The colours of the scene for one theme.
-struct SceneColours {
-    wall: Rgba,
-    wall_alpha: f32,
-    wall_grazing: f32,
-    circle: Rgba,
-    faint: Rgba,
-    rim: Rgba,
-    outline: Rgba,
-    specular: f32,
-    /// How far spheres on the far half fade towards the background, and at most how much
-    /// further for the near wall in front of them.
-    haze: f32,
-    haze_wall: f32,
-}
-
-impl SceneColours {
-    fn of(p: &Palette) -> SceneColours {
-        let dark = p.background.r < 0.5;
-        if dark {
-            SceneColours {
-                wall: Rgba::hex(0x8DB8E8).linear(),
-                wall_alpha: 0.06,
-                wall_grazing: 0.36,
-                circle: p.text,
-                faint: p.axis.with_alpha(0.30),
-                rim: p.axis.with_alpha(0.55),
-                outline: p.background,
-                specular: 0.55,
-                haze: 0.22,
-                haze_wall: 0.15,
-            }
-        } else {
-            SceneColours {
-                wall: Rgba::hex(0x2A5A94).linear(),
-                wall_alpha: 0.07,
-                wall_grazing: 0.5,
-                circle: p.text,
-                faint: p.axis.with_alpha(0.32),
-                rim: p.axis.with_alpha(0.55),
-                outline: Rgba::hex(0x1D232B).linear(),
-                specular: 0.45,
-                haze: 0.12,
-                haze_wall: 0.1,
-            }
-        }
-    }
-}
-
 /// The phi cylinder view.
 #[derive(Debug)]
 pub struct PhiView {
-    wall_back: wgpu::RenderPipeline,
-    wall_front: wgpu::RenderPipeline,
-    /// Lines in the walls' layer (no depth attachment there).
-    back_lines_pipeline: wgpu::RenderPipeline,
-    spheres_pipeline: wgpu::RenderPipeline,
-    /// Lines in the spheres' layer, depth-tested against them.
-    lines_pipeline: wgpu::RenderPipeline,
-    uniforms: wgpu::Buffer,
-    bind_group: wgpu::BindGroup,
+    /// The five pipelines and the uniform block.
+    gpu: ScenePipelines,
     spheres: InstanceBuffer<SphereInstance>,
     lines: InstanceBuffer<LineInstance>,
     /// This frame's lines, those on the far half first; reused from frame to frame.
@@ -203,50 +154,8 @@ impl PhiView {
     /// The view, made inside [`PhiView::new`]'s error scope.
     fn make(s: &Setup<'_>) -> Self {
         let (device, format, pipelines) = (s.device, s.format, s.pipelines);
-        let source = include_str!("../../shaders/phi_cylinder.wgsl");
-        let shader = pipeline::shader(device, "phi_cylinder.wgsl", &[source]);
-        let (uniforms, layout, bind_group) = pipeline::uniform_binding::<Uniforms>(
-            device,
-            "phi cylinder uniforms",
-            wgpu::ShaderStages::VERTEX_FRAGMENT,
-        );
-        let pipeline_layout = pipeline::pipeline_layout(device, "phi cylinder", &layout);
-        let build = |label: &'static str, stage: Stage<'_>| {
-            scene_pipeline(device, label, &shader, &pipeline_layout, format, stage)
-        };
-        let wall = |cull| Stage {
-            entry: "wall",
-            buffers: None,
-            cull: Some(cull),
-            depth: Depth::None,
-        };
-        let lines = |depth| Stage {
-            entry: "line",
-            buffers: Some(instance_layout::<LineInstance>(&LINE_ATTRIBUTES)),
-            cull: None,
-            depth,
-        };
-        let wall_back = build("phi far wall", wall(wgpu::Face::Front));
-        let wall_front = build("phi near wall", wall(wgpu::Face::Back));
-        let back_lines_pipeline = build("phi far lines", lines(Depth::None));
-        let lines_pipeline = build("phi near lines", lines(Depth::Test));
-        let spheres_pipeline = build(
-            "phi spheres",
-            Stage {
-                entry: "sphere",
-                buffers: Some(instance_layout::<SphereInstance>(&SPHERE_ATTRIBUTES)),
-                cull: None,
-                depth: Depth::TestWrite,
-            },
-        );
         PhiView {
-            wall_back,
-            wall_front,
-            back_lines_pipeline,
-            spheres_pipeline,
-            lines_pipeline,
-            uniforms,
-            bind_group,
+            gpu: ScenePipelines::new(device, format),
             spheres: InstanceBuffer::new(device, "phi spheres", 8),
             lines: InstanceBuffer::new(device, "phi lines", 2048),
             line_list: Vec::new(),
@@ -262,92 +171,9 @@ impl PhiView {
     }
 }
 
-/// What differs between the scene's pipelines.
-struct Stage<'a> {
-    /// `wall`, `sphere` or `line`: the shader's `vs_`/`fs_` entry points.
-    entry: &'static str,
-    buffers: Option<wgpu::VertexBufferLayout<'a>>,
-    cull: Option<wgpu::Face>,
-    depth: Depth,
-}
-
-/// How a pipeline uses depth.
-#[derive(Clone, Copy, PartialEq, Eq)]
-enum Depth {
-    /// For the walls' layer, which has no depth attachment.
-    None,
-    /// Tested against the spheres, not written.
-    Test,
-    /// Tested and written (the spheres).
-    TestWrite,
-}
-
-/// A pipeline of the 3D scene: triangle strips, premultiplied alpha blending, depth as
-/// `stage.depth` says against the scene cache's depth attachment.
-fn scene_pipeline(
-    device: &wgpu::Device,
-    label: &'static str,
-    shader: &wgpu::ShaderModule,
-    layout: &wgpu::PipelineLayout,
-    format: wgpu::TextureFormat,
-    stage: Stage<'_>,
-) -> wgpu::RenderPipeline {
-    let vs = format!("vs_{}", stage.entry);
-    let fs = format!("fs_{}", stage.entry);
-    pipeline::render_pipeline(
-        device,
-        pipeline::PipelineSpec {
-            label,
-            shader,
-            layout,
-            entries: [&vs, &fs],
-            instances: stage.buffers,
-            topology: wgpu::PrimitiveTopology::TriangleStrip,
-            cull: stage.cull,
-            depth: (stage.depth != Depth::None).then(|| wgpu::DepthStencilState {
-                format: FieldCache::DEPTH_FORMAT,
-                depth_write_enabled: Some(stage.depth == Depth::TestWrite),
-                depth_compare: Some(wgpu::CompareFunction::LessEqual),
-                stencil: wgpu::StencilState::default(),
-                bias: wgpu::DepthBiasState::default(),
-            }),
-            blend: Some(wgpu::BlendState::PREMULTIPLIED_ALPHA_BLENDING),
-            format,
-        },
-    )
-}
-
 /// Whether two rectangles share interior points.
 fn overlaps(a: &Rect, b: &Rect) -> bool {
     a.x < b.right() && b.x < a.right() && a.y < b.bottom() && b.y < a.bottom()
-}
-
-/// Collects the scene's lines on the CPU (world space).
-struct LineBuilder<'a> {
-    out: &'a mut Vec<LineInstance>,
-}
-
-impl LineBuilder<'_> {
-    fn segment(&mut self, a: Vec3, b: Vec3, width: f32, colour: Rgba, caps: u32) {
-        self.out.push(LineInstance {
-            p0: a.to_array(),
-            width,
-            p1: b.to_array(),
-            caps,
-            colour: colour.to_array(),
-        });
-    }
-
-    /// The horizontal circle of `radius` at `height`, as joined segments.
-    fn circle(&mut self, height: f32, radius: f32, width: f32, colour: Rgba) {
-        let at = |k: u32| {
-            let a = TAU * k as f32 / SEGMENTS as f32;
-            Vec3::new(radius * a.cos(), height, -radius * a.sin())
-        };
-        for k in 0..SEGMENTS {
-            self.segment(at(k), at(k + 1), width, colour, 0);
-        }
-    }
 }
 
 impl View for PhiView {
@@ -392,7 +218,7 @@ impl View for PhiView {
             haze: p.background.with_alpha(colours.haze).to_array(),
         };
         cx.queue
-            .write_buffer(&self.uniforms, 0, bytemuck::bytes_of(&u));
+            .write_buffer(&self.gpu.uniforms, 0, bytemuck::bytes_of(&u));
         self.spheres.upload(cx.device, cx.queue, &self.sphere_list);
         self.lines.upload(cx.device, cx.queue, &self.line_list);
 
@@ -418,24 +244,24 @@ impl View for PhiView {
         // The five draws, back to front (see phi_cylinder.wgsl): three into the walls' layer,
         // then two over a copy of it, with depth.
         self.walls.prepare(cx, scene, &self.walls_key, |pass| {
-            pass.set_bind_group(0, &self.bind_group, &[]);
-            pass.set_pipeline(&self.wall_back);
+            pass.set_bind_group(0, &self.gpu.bind_group, &[]);
+            pass.set_pipeline(&self.gpu.wall_back);
             pass.draw(0..2 * (WALL_SEGMENTS + 1), 0..1);
-            pass.set_pipeline(&self.back_lines_pipeline);
+            pass.set_pipeline(&self.gpu.back_lines);
             pass.set_vertex_buffer(0, self.lines.slice());
             pass.draw(0..4, 0..n_back);
-            pass.set_pipeline(&self.wall_front);
+            pass.set_pipeline(&self.gpu.wall_front);
             pass.draw(0..2 * (WALL_SEGMENTS + 1), 0..1);
         });
         self.cache
             .prepare_over(cx, scene, &self.key, &self.walls, |pass| {
-                pass.set_bind_group(0, &self.bind_group, &[]);
+                pass.set_bind_group(0, &self.gpu.bind_group, &[]);
                 if n_spheres > 0 {
-                    pass.set_pipeline(&self.spheres_pipeline);
+                    pass.set_pipeline(&self.gpu.spheres);
                     pass.set_vertex_buffer(0, self.spheres.slice());
                     pass.draw(0..4, 0..n_spheres);
                 }
-                pass.set_pipeline(&self.lines_pipeline);
+                pass.set_pipeline(&self.gpu.lines);
                 pass.set_vertex_buffer(0, self.lines.slice());
                 pass.draw(0..4, n_back..n_lines);
             });
@@ -466,76 +292,6 @@ impl View for PhiView {
     fn draw(&self, pass: &mut wgpu::RenderPass<'_>) {
         self.cache.draw(pass);
         self.overlay.draw(pass);
-    }
-}
-
-impl PhiView {
-    /// This frame's spheres and lines (CPU lists), lines on the far half first.
-    fn build_scene(
-        &mut self,
-        frame: &Frame,
-        projection: &Projection,
-        colours: &SceneColours,
-        p: &Palette,
-        ppp: f32,
-    ) {
-        self.sphere_list.clear();
-        for (i, s) in frame.solutions.iter().enumerate() {
-            if let Some(c) = solution_centre(s) {
-                self.sphere_list.push(SphereInstance {
-                    centre: c.to_array(),
-                    radius: SPHERE_RADIUS,
-                    colour: p.solutions[i].to_array(),
-                });
-            }
-        }
-
-        self.line_list.clear();
-        let mut lines = LineBuilder {
-            out: &mut self.line_list,
-        };
-        for v in HEIGHT_LINES {
-            lines.circle(height_of(v), RADIUS, 1.2 * ppp, colours.faint);
-        }
-        for h in [-HALF_HEIGHT, HALF_HEIGHT] {
-            lines.circle(h, RADIUS, 1.5 * ppp, colours.rim);
-        }
-        // Meridians at the labelled angles: they make the tube read as a tube.
-        for k in 0..4 {
-            let a = FRAC_PI_2 * k as f32;
-            let (s, c) = a.sin_cos();
-            lines.segment(
-                Vec3::new(RADIUS * c, -HALF_HEIGHT, -RADIUS * s),
-                Vec3::new(RADIUS * c, HALF_HEIGHT, -RADIUS * s),
-                1.2 * ppp,
-                colours.faint,
-                CAP_START | CAP_END,
-            );
-        }
-        // The real circle, strong, and its ticks pointing outwards: long ones at multiples of
-        // pi/2, short ones between.
-        lines.circle(0.0, RADIUS, 3.0 * ppp, colours.circle);
-        for k in 0..8 {
-            let a = FRAC_PI_4 * k as f32;
-            let major = k % 2 == 0;
-            let (s, c) = a.sin_cos();
-            let dir = Vec3::new(c, 0.0, -s);
-            let length = if major { MAJOR_TICK } else { 0.6 * MAJOR_TICK };
-            lines.segment(
-                dir * RADIUS,
-                dir * (RADIUS + length),
-                if major { 2.5 } else { 2.0 } * ppp,
-                colours.circle,
-                CAP_START | CAP_END,
-            );
-        }
-        // Far half first: drawn before the near wall, which then veils it.
-        let facing = |l: &LineInstance| {
-            let mid = 0.5 * (Vec3::from(l.p0) + Vec3::from(l.p1));
-            projection.faces_camera(mid)
-        };
-        self.line_list.sort_by_key(facing);
-        self.back_lines = self.line_list.iter().filter(|l| !facing(l)).count() as u32;
     }
 }
 
