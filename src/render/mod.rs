@@ -4,9 +4,13 @@
 //! - [`context`]: the wgpu instance, adapter (Vulkan, then GL) and device.
 //! - [`frame`]: what one picture shows; [`layout`]: where each panel goes.
 //! - [`shapes`], [`text`], [`axes`]: the 2D drawing every view shares.
-//! - one module per view ([`joint`], [`task`], [`phi`], [`yplane`], [`robot`], [`plots`]),
-//!   implementing [`View`]; the field views and the phi cylinder have a WGSL file of their own in
-//!   `shaders/`, the others draw shapes and text only ([`notice`] is their shared large message).
+//! - one module per view ([`joint`], [`task`], [`phi`], [`yplane`], [`robot`], [`plots`],
+//!   [`design_map`]): the 2D views are [`view::PanelView`]s around their own
+//!   [`view::Content`], the phi cylinder implements [`View`] itself; the field views and the phi
+//!   cylinder have a WGSL file of their own in `shaders/`, the others draw shapes and text only
+//!   ([`notice`] is their shared large message).
+//! - `pipeline`: every shader module and render pipeline is made there, inside a validation
+//!   error scope; [`field_layer`]: a per-pixel field and its cache.
 //! - [`Renderer`] owns the views and draws a whole frame; [`OffscreenRenderer`] adds a target
 //!   and reads the pixels back.
 
