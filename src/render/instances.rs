@@ -63,6 +63,24 @@ impl<T: bytemuck::Pod> InstanceBuffer<T> {
         self.capacity
     }
 
+    /// Draws each uploaded instance as a 4-vertex triangle strip with `pipeline` and
+    /// `bind_group` at group 0 (nothing when the last upload was empty): how the shapes and
+    /// the text draw.
+    pub fn draw_quads(
+        &self,
+        pass: &mut wgpu::RenderPass<'_>,
+        pipeline: &wgpu::RenderPipeline,
+        bind_group: &wgpu::BindGroup,
+    ) {
+        if self.is_empty() {
+            return;
+        }
+        pass.set_pipeline(pipeline);
+        pass.set_bind_group(0, bind_group, &[]);
+        pass.set_vertex_buffer(0, self.slice());
+        pass.draw(0..4, 0..self.len as u32);
+    }
+
     /// The part of the buffer holding the uploaded instances.
     pub fn slice(&self) -> wgpu::BufferSlice<'_> {
         self.buffer

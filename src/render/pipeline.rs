@@ -161,6 +161,31 @@ pub struct PipelineSpec<'a> {
     pub format: wgpu::TextureFormat,
 }
 
+impl<'a> PipelineSpec<'a> {
+    /// A triangle list without vertex buffers, culling, depth or blending (the full-viewport
+    /// triangle); the other cases change what differs (`PipelineSpec { .., ..base }`).
+    pub fn new(
+        label: &'static str,
+        shader: &'a wgpu::ShaderModule,
+        layout: &'a wgpu::PipelineLayout,
+        entries: [&'a str; 2],
+        format: wgpu::TextureFormat,
+    ) -> Self {
+        PipelineSpec {
+            label,
+            shader,
+            layout,
+            entries,
+            instances: None,
+            topology: wgpu::PrimitiveTopology::TriangleList,
+            cull: None,
+            depth: None,
+            blend: None,
+            format,
+        }
+    }
+}
+
 /// The render pipeline `spec` describes.
 pub fn render_pipeline(device: &wgpu::Device, spec: PipelineSpec<'_>) -> wgpu::RenderPipeline {
     let buffers = [spec.instances];
@@ -205,19 +230,15 @@ pub fn overlay_pipeline(
     instances: wgpu::VertexBufferLayout<'_>,
     format: wgpu::TextureFormat,
 ) -> wgpu::RenderPipeline {
+    let layout = pipeline_layout(device, label, layout);
+    let base = PipelineSpec::new(label, shader, &layout, ["vs_main", "fs_main"], format);
     render_pipeline(
         device,
         PipelineSpec {
-            label,
-            shader,
-            layout: &pipeline_layout(device, label, layout),
-            entries: ["vs_main", "fs_main"],
             instances: Some(instances),
             topology: wgpu::PrimitiveTopology::TriangleStrip,
-            cull: None,
-            depth: None,
             blend: Some(wgpu::BlendState::PREMULTIPLIED_ALPHA_BLENDING),
-            format,
+            ..base
         },
     )
 }
@@ -232,19 +253,10 @@ pub fn fullscreen_pipeline(
     layout: &wgpu::BindGroupLayout,
     format: wgpu::TextureFormat,
 ) -> wgpu::RenderPipeline {
+    let layout = pipeline_layout(device, label, layout);
+    let entries = ["vs_fullscreen", "fs_main"];
     render_pipeline(
         device,
-        PipelineSpec {
-            label,
-            shader,
-            layout: &pipeline_layout(device, label, layout),
-            entries: ["vs_fullscreen", "fs_main"],
-            instances: None,
-            topology: wgpu::PrimitiveTopology::TriangleList,
-            cull: None,
-            depth: None,
-            blend: None,
-            format,
-        },
+        PipelineSpec::new(label, shader, &layout, entries, format),
     )
 }

@@ -362,13 +362,8 @@ impl ShapeLayer {
 
     /// Draws the uploaded primitives.
     pub fn draw(&self, pass: &mut wgpu::RenderPass<'_>) {
-        if self.buffer.is_empty() {
-            return;
-        }
-        pass.set_pipeline(&self.pipeline.pipeline);
-        pass.set_bind_group(0, &self.pipeline.bind_group, &[]);
-        pass.set_vertex_buffer(0, self.buffer.slice());
-        pass.draw(0..4, 0..self.buffer.len() as u32);
+        self.buffer
+            .draw_quads(pass, &self.pipeline.pipeline, &self.pipeline.bind_group);
     }
 
     /// Instances that fit without reallocation.

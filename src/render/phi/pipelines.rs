@@ -103,10 +103,6 @@ fn scene_pipeline(
     pipeline::render_pipeline(
         device,
         pipeline::PipelineSpec {
-            label,
-            shader,
-            layout,
-            entries: [&vs, &fs],
             instances: stage.buffers,
             topology: wgpu::PrimitiveTopology::TriangleStrip,
             cull: stage.cull,
@@ -118,7 +114,7 @@ fn scene_pipeline(
                 bias: wgpu::DepthBiasState::default(),
             }),
             blend: Some(wgpu::BlendState::PREMULTIPLIED_ALPHA_BLENDING),
-            format,
+            ..pipeline::PipelineSpec::new(label, shader, layout, [&vs, &fs], format)
         },
     )
 }
