@@ -24,6 +24,7 @@ pub mod frame;
 pub mod ground;
 pub mod instances;
 pub mod joint;
+pub mod labels;
 pub mod layout;
 pub mod notice;
 pub mod offscreen;

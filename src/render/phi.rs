@@ -171,11 +171,6 @@ impl PhiView {
     }
 }
 
-/// Whether two rectangles share interior points.
-fn overlaps(a: &Rect, b: &Rect) -> bool {
-    a.x < b.right() && b.x < a.right() && a.y < b.bottom() && b.y < a.bottom()
-}
-
 impl View for PhiView {
     fn panel(&self) -> Panel {
         Panel::Phi

@@ -14,6 +14,7 @@
 use super::axes::{self, Mapping};
 use super::error::RenderError;
 use super::frame::{Anchor, Frame, Range2, bounds_of, fit_robot};
+use super::labels::{Obstacle, clamp_into, label_centre, place_label};
 use super::layout::{Panel, Rect};
 use super::notice::{NoticeLayout, NoticeStyle};
 use super::overlay::{Painter, PrepareContext};
@@ -288,92 +289,6 @@ fn unit(d: [f32; 2], fallback: [f32; 2]) -> [f32; 2] {
 
 fn add(a: [f32; 2], b: [f32; 2], k: f32) -> [f32; 2] {
     [a[0] + k * b[0], a[1] + k * b[1]]
-}
-
-/// Where to centre a label `w` x `h` pixels so that it sits `gap` pixels from `point` in the
-/// direction `dir` (a unit vector).
-fn label_centre(point: [f32; 2], dir: [f32; 2], gap: f32, w: f32, h: f32) -> [f32; 2] {
-    let reach = gap + 0.5 * (dir[0].abs() * w + dir[1].abs() * h);
-    add(point, dir, reach)
-}
-
-/// `c` moved just enough for a label `w` x `h` pixels centred there to lie inside `bounds`
-/// (with 4 pixels to spare).
-fn clamp_into(c: [f32; 2], w: f32, h: f32, bounds: Rect) -> [f32; 2] {
-    let (hw, hh) = (0.5 * w + 4.0, 0.5 * h + 4.0);
-    [
-        c[0].clamp(bounds.x + hw, (bounds.right() - hw).max(bounds.x + hw)),
-        c[1].clamp(bounds.y + hh, (bounds.bottom() - hh).max(bounds.y + hh)),
-    ]
-}
-
-/// A part of the drawing a label should not cover: the pixels within `r` of a segment.
-#[derive(Clone, Copy, Debug, PartialEq)]
-struct Obstacle {
-    a: [f32; 2],
-    b: [f32; 2],
-    r: f32,
-}
-
-impl Obstacle {
-    fn new(a: [f32; 2], b: [f32; 2], r: f32) -> Self {
-        Obstacle { a, b, r }
-    }
-
-    /// A label already placed, centre `c` and half-size `half`.
-    fn around_box(c: [f32; 2], half: [f32; 2]) -> Self {
-        let w = (half[0] - half[1]).max(0.0);
-        Obstacle::new([c[0] - w, c[1]], [c[0] + w, c[1]], half[1])
-    }
-
-    /// How far a box (centre `c`, half-size `half`) reaches into this obstacle, in pixels; 0
-    /// when they are apart. Measured at points along the segment (exact enough for placing
-    /// labels, and cheap).
-    fn overlap(&self, c: [f32; 2], half: [f32; 2]) -> f32 {
-        const STEPS: usize = 24;
-        let mut worst = 0.0_f32;
-        for k in 0..=STEPS {
-            let t = k as f32 / STEPS as f32;
-            let q = [
-                self.a[0] + (self.b[0] - self.a[0]) * t,
-                self.a[1] + (self.b[1] - self.a[1]) * t,
-            ];
-            let dx = ((q[0] - c[0]).abs() - half[0]).max(0.0);
-            let dy = ((q[1] - c[1]).abs() - half[1]).max(0.0);
-            worst = worst.max(self.r - dx.hypot(dy));
-        }
-        worst
-    }
-}
-
-/// The centre of a label with half-size `half` among `candidates` (a point and a unit
-/// direction: the label sits `gap` pixels from the point that way): the first that covers no
-/// obstacle, else the one that covers least, each kept inside `bounds` (moving it there counts
-/// as covering).
-fn place_label(
-    candidates: &[([f32; 2], [f32; 2])],
-    gap: f32,
-    half: [f32; 2],
-    obstacles: &[Obstacle],
-    bounds: Rect,
-) -> [f32; 2] {
-    let mut best: Option<([f32; 2], f32)> = None;
-    for (k, &(point, dir)) in candidates.iter().enumerate() {
-        let (w, h) = (2.0 * half[0], 2.0 * half[1]);
-        let wanted = label_centre(point, dir, gap, w, h);
-        let c = clamp_into(wanted, w, h, bounds);
-        let moved = (c[0] - wanted[0]).hypot(c[1] - wanted[1]);
-        let covered: f32 = obstacles.iter().map(|o| o.overlap(c, half)).sum();
-        // Later candidates are a little less preferred, so ties go to the natural place.
-        let score = covered + moved + 0.25 * k as f32;
-        if covered == 0.0 && moved == 0.0 {
-            return c;
-        }
-        if best.is_none_or(|(_, s)| score < s) {
-            best = Some((c, score));
-        }
-    }
-    best.map_or(candidates.first().map_or([0.0; 2], |c| c.0), |(c, _)| c)
 }
 
 impl Content for RobotView {

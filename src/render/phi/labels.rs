@@ -3,6 +3,7 @@
 //! they do not collide) and the selected solution's ring.
 
 use super::*;
+use crate::render::labels::{boxes_overlap, choose, clash, disc_meets_box};
 
 impl PhiView {
     /// Title, note, angle and height labels, sphere numbers and the selected solution's ring.
@@ -73,10 +74,7 @@ impl PhiView {
                 } else {
                     r
                 };
-                // A disc meets a box where its point nearest the centre lies within r.
-                let nx = c[0].clamp(b.x, b.right());
-                let ny = c[1].clamp(b.y, b.bottom());
-                own != Some(j) && (nx - c[0]).hypot(ny - c[1]) < r
+                own != Some(j) && disc_meets_box(c.into(), r, b)
             })
         };
 
@@ -122,10 +120,9 @@ impl PhiView {
                 let h = half + glam::Vec2::splat(6.0 * ppp);
                 Rect::new(q.x - h.x, q.y - h.y, 2.0 * h.x, 2.0 * h.y)
             };
-            let q = (0..6)
-                .map(|k| at(k as f32))
-                .find(|q| !hits_sphere(&boxed(*q), None))
-                .unwrap_or(at(0.0));
+            let steps = (0..6).map(|k| at(k as f32));
+            let scored = steps.map(|q| (q, clash(hits_sphere(&boxed(q), None))));
+            let q = choose(scored, 0.0).unwrap_or(at(0.0));
             if !visible(q.into()) {
                 continue;
             }
@@ -253,13 +250,10 @@ impl PhiView {
             let free = |b: &Rect| {
                 let b = b.inset(-apart, -apart, -apart, -apart);
                 // (The offset keeps the box off this sphere's own disc.)
-                !self.taken.iter().any(|t| overlaps(t, &b)) && !hits_sphere(&b, Some(i))
+                !self.taken.iter().any(|t| boxes_overlap(t, &b)) && !hits_sphere(&b, Some(i))
             };
-            let b = candidates
-                .iter()
-                .copied()
-                .find(free)
-                .unwrap_or(candidates[0]);
+            let scored = candidates.iter().map(|b| (*b, clash(!free(b))));
+            let b = choose(scored, 0.0).unwrap_or(candidates[0]);
             self.taken.push(b);
             let c = [b.x + 0.5 * b.w, b.y + 0.5 * b.h];
             o.shapes.rounded_rect(

@@ -209,7 +209,8 @@ impl Drawing<'_> {
         let label = (i + 1).to_string();
         let w = self.painter.glyphs.width(&label, size);
         let h = CAP_HEIGHT * size;
-        let c = clamp_into(label_centre(b1, out, 8.0 * u, w, h), w, h, self.viewport);
+        let centre = label_centre(b1.into(), out.into(), 8.0 * u, w, h);
+        let c = clamp_into(centre, w, h, self.viewport).to_array();
         self.painter.text.text(
             self.painter.glyphs,
             &label,
@@ -393,10 +394,11 @@ impl Drawing<'_> {
             let at = place_label(
                 &candidates,
                 size::BASE_JOINT * u + 3.0 * ppp,
-                half,
+                half.into(),
                 &obstacles,
                 bounds,
-            );
+            )
+            .to_array();
             // A label the notice would cover (text is drawn over every shape) is left out.
             let hidden = notice.is_some_and(|n| {
                 (at[0] - (n.x + 0.5 * n.w)).abs() < half[0] + 0.5 * n.w
@@ -439,7 +441,7 @@ impl Drawing<'_> {
                 }
             }
             let gap = 0.5 * size::HOUSING * u + 6.0 * ppp;
-            let c = place_label(&candidates, gap, half, &obstacles, bounds);
+            let c = place_label(&candidates, gap, half.into(), &obstacles, bounds).to_array();
             self.label_pill(&spans, c, size, self.painter.palette.text);
             obstacles.push(Obstacle::around_box(c, half));
         }
@@ -468,10 +470,11 @@ impl Drawing<'_> {
             let c = place_label(
                 &candidates,
                 (size::JOINT + 1.0) * u,
-                half,
+                half.into(),
                 &obstacles,
                 bounds,
-            );
+            )
+            .to_array();
             self.label_pill(&spans, c, small, self.painter.palette.text);
             obstacles.push(Obstacle::around_box(c, half));
         }
