@@ -3,7 +3,8 @@
 //!
 //! - [`context`]: the wgpu instance, adapter (Vulkan, then GL) and device.
 //! - [`frame`]: what one picture shows; [`layout`]: where each panel goes.
-//! - [`shapes`], [`text`], [`axes`]: the 2D drawing every view shares.
+//! - [`shapes`], [`text`], [`axes`]: the 2D drawing every view shares; [`labels`]: placing
+//!   labels where they cover nothing.
 //! - one module per view ([`joint`], [`task`], [`phi`], [`yplane`], [`robot`], [`plots`],
 //!   [`design_map`]): the 2D views are [`view::PanelView`]s around their own
 //!   [`view::Content`], the phi cylinder implements [`View`] itself; the field views and the phi
