@@ -3,10 +3,15 @@
 //!
 //! - [`context`]: the wgpu instance, adapter (Vulkan, then GL) and device.
 //! - [`frame`]: what one picture shows; [`layout`]: where each panel goes.
-//! - [`shapes`], [`text`], [`axes`]: the 2D drawing every view shares.
-//! - one module per view ([`joint`], [`task`], [`phi`], [`yplane`], [`robot`], [`plots`]),
-//!   implementing [`View`]; the field views and the phi cylinder have a WGSL file of their own in
-//!   `shaders/`, the others draw shapes and text only ([`notice`] is their shared large message).
+//! - [`shapes`], [`text`], [`axes`]: the 2D drawing every view shares; [`labels`]: placing
+//!   labels where they cover nothing.
+//! - one module per view ([`joint`], [`task`], [`phi`], [`yplane`], [`robot`], [`plots`],
+//!   [`design_map`]): the 2D views are [`view::PanelView`]s around their own
+//!   [`view::Content`], the phi cylinder implements [`View`] itself; the field views and the phi
+//!   cylinder have a WGSL file of their own in `shaders/`, the others draw shapes and text only
+//!   ([`notice`] is their shared large message).
+//! - `pipeline`: every shader module and render pipeline is made there, inside a validation
+//!   error scope; [`field_layer`]: a per-pixel field and its cache.
 //! - [`Renderer`] owns the views and draws a whole frame; [`OffscreenRenderer`] adds a target
 //!   and reads the pixels back.
 
@@ -20,18 +25,19 @@ pub mod frame;
 pub mod ground;
 pub mod instances;
 pub mod joint;
+pub mod labels;
 pub mod layout;
 pub mod notice;
 pub mod offscreen;
 pub mod overlay;
 pub mod palette;
 pub mod phi;
+mod pipeline;
 pub mod plots;
 pub mod robot;
 pub mod shapes;
 pub mod task;
 pub mod text;
-mod util;
 pub mod view;
 pub mod yplane;
 
@@ -73,14 +79,19 @@ impl Renderer {
             text: TextPipeline::new(device, format)?,
             blit: field_cache::BlitPipeline::new(device, format)?,
         };
+        let s = view::Setup {
+            device,
+            format,
+            pipelines: &pipelines,
+        };
         let views: Vec<Box<dyn View>> = vec![
-            Box::new(joint::JointView::new(device, format, &pipelines)?),
-            Box::new(task::TaskView::new(device, format, &pipelines)?),
-            Box::new(phi::PhiView::new(device, format, &pipelines)?),
-            Box::new(yplane::YPlaneView::new(device, format, &pipelines)?),
-            Box::new(robot::RobotView::new(device, &pipelines)),
-            Box::new(plots::PlotsView::new(device, format, &pipelines)?),
-            Box::new(design_map::DesignMapView::new(device, format, &pipelines)?),
+            Box::new(joint::JointView::new(&s)?),
+            Box::new(task::TaskView::new(&s)?),
+            Box::new(phi::PhiView::new(&s)?),
+            Box::new(yplane::YPlaneView::new(&s)?),
+            Box::new(robot::RobotView::new(&s)),
+            Box::new(plots::PlotsView::new(&s)?),
+            Box::new(design_map::DesignMapView::new(&s)?),
         ];
         Ok(Renderer {
             chrome: Overlay::new(device, &pipelines),
