@@ -15,5 +15,6 @@ pub mod screen_recorder;
 pub mod state;
 pub mod ui;
 pub mod window;
+pub mod workload;
 
 pub use state::{AppState, Tab};

@@ -3,6 +3,7 @@
 use super::args::{PanelArg, SceneSource, SizeArg, ThemeArg, ViewArg};
 use super::output::{OUTSIDE_COLOUR, R4_COLOUR, check_device_size, check_image_path, save_png};
 use super::{CliError, CliResult, json};
+use crate::app::workload::WindowState;
 use crate::model::{Design, fk, ik, limits};
 use crate::render::{
     BackendPreference, BareColours, Frame, Layout, OffscreenRenderer, Panel, Range2, Theme,
@@ -77,12 +78,51 @@ pub struct RenderArgs {
     /// (as while the design changes), and the median of a clear-only frame of the same size.
     #[arg(long, value_name = "N")]
     frames: Option<usize>,
+    /// With --panel all and --frames: time the window in these states instead of one
+    /// unchanging frame, each frame changed as the window changes it between two frames
+    /// (comma-separated; `all` for every one), each reported with its ratio to the
+    /// clear-only frame.
+    #[arg(long, value_name = "STATE", value_delimiter = ',')]
+    state: Vec<StateArg>,
     /// Print the timings as one JSON document.
     #[arg(long)]
     json: bool,
     /// Say which GPU adapter is used.
     #[arg(short, long)]
     verbose: bool,
+}
+
+/// A window state to time, or all of them.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+enum StateArg {
+    /// Nothing changes between frames.
+    Idle,
+    /// The joint point is dragged round a small circle.
+    JointDrag,
+    /// The dynamics run (Control tab).
+    Dynamics,
+    /// The dynamics run with the time plots shown.
+    Plots,
+    /// The phi cylinder orbits.
+    Orbit,
+    /// The design changes, so the fields are redrawn every frame.
+    Design,
+    /// Every state above.
+    All,
+}
+
+impl StateArg {
+    fn states(self) -> Vec<WindowState> {
+        match self {
+            StateArg::Idle => vec![WindowState::Idle],
+            StateArg::JointDrag => vec![WindowState::JointDrag],
+            StateArg::Dynamics => vec![WindowState::Dynamics],
+            StateArg::Plots => vec![WindowState::Plots],
+            StateArg::Orbit => vec![WindowState::Orbit],
+            StateArg::Design => vec![WindowState::Design],
+            StateArg::All => WindowState::ALL.to_vec(),
+        }
+    }
 }
 
 /// Frames rendered untimed before timing starts (shaders compile at the first draw).
@@ -114,6 +154,12 @@ pub fn run(design: Option<Design>, a: RenderArgs) -> CliResult {
     if let Some(caption) = &a.caption {
         crate::scene::animation::check_caption(caption)
             .map_err(|problem| CliError(format!("--caption {problem}")))?;
+    }
+    if !a.state.is_empty() && (a.frames.is_none() || a.panel() != PanelArg::All || a.bare) {
+        return Err(CliError(
+            "--state times the whole window: give --panel all (without --bare) and --frames N"
+                .into(),
+        ));
     }
     if a.json && a.frames.is_none() {
         return Err(CliError(
@@ -410,6 +456,9 @@ fn run_full_frame(design: Option<Design>, a: &RenderArgs) -> CliResult {
     let Some(n) = a.frames else {
         return Ok(());
     };
+    if !a.state.is_empty() {
+        return time_window_states(&mut r, &state, a, n, [width, height]);
+    }
     let frame_time = median_time(n, || r.render_into(&mut state, width, height, &mut pixels))?;
     let clear_time = median_time(n, || {
         r.offscreen.clear_only_into(width, height, &mut pixels)
@@ -432,6 +481,65 @@ fn run_full_frame(design: Option<Design>, a: &RenderArgs) -> CliResult {
             "{width}x{height} full frame, median of {n} frames after {WARM_UP} warm-up (render + readback): {frame_ms:.2} ms, clear-only {clear_ms:.2} ms ({:.2}x)",
             frame_ms / clear_ms
         );
+    }
+    Ok(())
+}
+
+/// `--state`: the median frame time of the whole window in each state asked for, each state
+/// entered afresh from the same `start` and changed before every frame as the window changes
+/// it, against the clear-only frame of the same size.
+fn time_window_states(
+    r: &mut crate::app::offscreen::AppRenderer,
+    start: &crate::app::AppState,
+    a: &RenderArgs,
+    n: usize,
+    [width, height]: [u32; 2],
+) -> CliResult {
+    let mut states: Vec<WindowState> = a.state.iter().flat_map(|s| s.states()).collect();
+    states.dedup();
+    let mut pixels = Vec::new();
+    let clear_ms = ms(median_time(n, || {
+        r.offscreen.clear_only_into(width, height, &mut pixels)
+    })?);
+    let mut rows = Vec::new();
+    for ws in states {
+        let mut state = start.clone();
+        ws.enter(&mut state);
+        let mut k = 0;
+        let frame_ms = ms(median_time(n, || {
+            k += 1;
+            ws.step(&mut state, start, k);
+            r.render_into(&mut state, width, height, &mut pixels)
+        })?);
+        rows.push((ws.name(), frame_ms));
+    }
+    if a.json {
+        let list: Vec<_> = rows
+            .iter()
+            .map(|(name, frame_ms)| {
+                json!({"state": name, "median_frame_ms": frame_ms, "ratio": frame_ms / clear_ms})
+            })
+            .collect();
+        json::print(&json!({
+            "width": width,
+            "height": height,
+            "panels": "all",
+            "frames": n,
+            "warm_up": WARM_UP,
+            "median_clear_ms": clear_ms,
+            "states": list,
+            "adapter": r.offscreen.gpu.describe(),
+        }));
+    } else {
+        crate::outln!(
+            "{width}x{height} full frame, median of {n} frames after {WARM_UP} warm-up (render + readback); clear-only {clear_ms:.2} ms"
+        );
+        for (name, frame_ms) in rows {
+            crate::outln!(
+                "  {name:<10} {frame_ms:7.2} ms  ({:.2}x clear)",
+                frame_ms / clear_ms
+            );
+        }
     }
     Ok(())
 }

@@ -1,0 +1,128 @@
+//! The window's typical states as repeatable workloads, for measuring frame times
+//! (`rprpr render --panel all --frames N --state NAME`, `scripts/gpu-check`): each state is
+//! entered once and then advanced one 1/60 s window frame at a time, exactly as the window
+//! would change between two of its frames.
+
+use super::state::{AppState, Tab};
+use crate::model::Design;
+
+/// A state of the window whose frames are timed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum WindowState {
+    /// Nothing changes between frames (a redraw for a hover or an expose).
+    Idle,
+    /// The joint point is dragged round a small circle (tracked solutions, trail).
+    JointDrag,
+    /// The PD dynamics run in the Control tab.
+    Dynamics,
+    /// The dynamics run with the time plots shown.
+    Plots,
+    /// The phi cylinder is orbited.
+    Orbit,
+    /// The design changes every frame, so every per-pixel field is redrawn.
+    Design,
+}
+
+/// One window frame, s (the window's display rate).
+const FRAME: f64 = 1.0 / 60.0;
+
+impl WindowState {
+    /// Every state, in the order they are reported.
+    pub const ALL: [WindowState; 6] = [
+        WindowState::Idle,
+        WindowState::JointDrag,
+        WindowState::Dynamics,
+        WindowState::Plots,
+        WindowState::Orbit,
+        WindowState::Design,
+    ];
+
+    /// The name on the command line and in the JSON.
+    pub fn name(self) -> &'static str {
+        match self {
+            WindowState::Idle => "idle",
+            WindowState::JointDrag => "joint-drag",
+            WindowState::Dynamics => "dynamics",
+            WindowState::Plots => "plots",
+            WindowState::Orbit => "orbit",
+            WindowState::Design => "design",
+        }
+    }
+
+    /// Puts `state` into this window state (before the first timed frame).
+    pub fn enter(self, state: &mut AppState) {
+        match self {
+            WindowState::Dynamics | WindowState::Plots => {
+                state.tab = Tab::Control;
+                state.show_plots = self == WindowState::Plots;
+                state.run();
+            }
+            WindowState::Orbit => state.take_camera(),
+            WindowState::Idle | WindowState::JointDrag | WindowState::Design => {}
+        }
+        state.mark_changed();
+    }
+
+    /// Advances `state` by window frame `k` of this workload, starting from `start`, the state
+    /// as it was entered.
+    pub fn step(self, state: &mut AppState, start: &AppState, k: usize) {
+        // One turn every two seconds.
+        let angle = k as f64 * FRAME * std::f64::consts::PI;
+        match self {
+            WindowState::Idle => {}
+            WindowState::JointDrag => {
+                let [l1, l2] = start.joints();
+                let r = 0.02 * start.design().scale();
+                state.drag_joints(l1 + r * angle.cos() - r, l2 + r * angle.sin());
+            }
+            WindowState::Dynamics | WindowState::Plots => {
+                state.tick(FRAME);
+                if !state.is_running() {
+                    // The scene's simulation ended: start it again, as a lecturer would.
+                    state.reset();
+                    state.run();
+                }
+            }
+            WindowState::Orbit => {
+                state.camera.orbit(0.02, 0.0);
+                state.mark_changed();
+            }
+            WindowState::Design => {
+                let d = start.design();
+                let wobble = 0.02 * d.scale() * angle.sin();
+                if let Ok(next) = Design::new(d.a1 + wobble, d.a2, d.b1, d.b2) {
+                    state.set_design(next);
+                }
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_state_changes_what_it_claims_to() {
+        let start = AppState::default();
+        for ws in WindowState::ALL {
+            let mut state = start.clone();
+            ws.enter(&mut state);
+            let before = state.frame();
+            for k in 1..=5 {
+                ws.step(&mut state, &start, k);
+            }
+            let after = state.frame();
+            match ws {
+                WindowState::Idle => assert_eq!(before.joints, after.joints),
+                WindowState::JointDrag => assert_ne!(before.joints, after.joints),
+                WindowState::Dynamics | WindowState::Plots => {
+                    assert!(after.time.unwrap_or(0.0) > 0.05, "{}", ws.name());
+                    assert_eq!(state.show_plots, ws == WindowState::Plots);
+                }
+                WindowState::Orbit => assert_ne!(before.camera, after.camera),
+                WindowState::Design => assert_ne!(before.design, after.design),
+            }
+        }
+    }
+}
