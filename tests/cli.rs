@@ -397,7 +397,8 @@ fn gpu_commands_print_no_false_alarm_without_a_desktop_session() {
 
 #[test]
 fn a_picture_s_extension_decides_its_format_and_unknown_ones_are_refused() {
-    // `render --out fig.svg` used to write PNG bytes under that name and exit 0.
+    // `render --out fig.svg` used to write PNG bytes under that name and exit 0; now `render`
+    // writes SVG and PDF as well (tests/vector.rs), the raster-only commands refuse them.
     let dir = std::env::temp_dir().join(format!("rprpr-ext-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     for (command, extra) in [
@@ -405,7 +406,10 @@ fn a_picture_s_extension_decides_its_format_and_unknown_ones_are_refused() {
         ("design-map", &["--size", "64x64"][..]),
         ("field", &["--view", "0,2,0,2", "--size", "8x8"][..]),
     ] {
-        for name in ["fig.svg", "fig.jpg", "fig"] {
+        for name in ["fig.svg", "fig.pdf", "fig.jpg", "fig"] {
+            if command == "render" && (name == "fig.svg" || name == "fig.pdf") {
+                continue;
+            }
             let path = dir.join(name);
             let out = rprpr(&[&[command], extra, &["--out", path.to_str().unwrap()]].concat());
             let stderr = String::from_utf8_lossy(&out.stderr);

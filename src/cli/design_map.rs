@@ -97,7 +97,7 @@ fn platform_length(name: &str, value: f64) -> Result<f64, CliError> {
 
 /// `rprpr design-map`.
 pub fn run(design: &Design, a: DesignMapArgs) -> CliResult {
-    check_image_path("design-map", &a.out)?;
+    check_image_path("design-map", &a.out, super::output::IMAGE_FORMATS)?;
     let b1 = platform_length("b1", a.b1.unwrap_or(design.b1))?;
     let b2 = platform_length("b2", a.b2.unwrap_or(design.b2))?;
     // The design marked on the map: the --design's a1, a2 with these b1, b2.

@@ -57,7 +57,7 @@ pub fn run(design: &Design, a: FieldArgs) -> CliResult {
     let started = std::time::Instant::now();
     a.view.check(design).map_err(CliError)?;
     if let Some(path) = &a.out {
-        super::output::check_image_path("field", path)?;
+        super::output::check_image_path("field", path, super::output::IMAGE_FORMATS)?;
     }
     let grid = counts(design, &a.view, &a.size);
     let mut histogram: BTreeMap<String, usize> = BTreeMap::new();

@@ -4,6 +4,7 @@ mod args;
 mod batch;
 mod design_map;
 mod field;
+mod figure;
 mod json;
 mod kinematics;
 mod output;

@@ -1,5 +1,5 @@
-//! Checks that an output can be written before any work is done, and the PNG writer the image
-//! commands share (`render`, `record`, `field`, `design-map`, `window --record`).
+//! Checks that an output can be written before any work is done (and which picture format its
+//! extension asks for), and the PNG writer the image commands share (`render`, `record`, `field`, `design-map`, `window --record`).
 
 use super::{CliError, CliResult};
 use crate::record::Format;
@@ -17,39 +17,76 @@ pub(crate) fn check_output_path(path: &Path) -> Result<(), CliError> {
     check_parent_dir(path)
 }
 
-/// The image formats a still picture is written in, by extension.
+/// The formats of a raster picture (`design-map`, `field`), by extension.
 pub(crate) const IMAGE_FORMATS: &[&str] = &["png"];
 
-/// Fails early unless `path` names a picture format rprpr writes (its extension decides: only
-/// `.png` today) or is a device or pipe (`/dev/stdout`), which gets PNG bytes; then as
-/// [`check_output_path`]. `command` names the command in the message.
-pub(crate) fn check_image_path(command: &str, path: &Path) -> Result<(), CliError> {
+/// The formats of a figure (`render`): PNG, or the vector formats SVG and PDF.
+pub(crate) const FIGURE_FORMATS: &[&str] = &["png", "svg", "pdf"];
+
+/// What a picture is written as, decided by its extension.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum PictureFormat {
+    /// PNG pixels.
+    Png,
+    /// An SVG document (`render::vector`).
+    Svg,
+    /// A PDF made from the SVG.
+    Pdf,
+}
+
+/// Fails early unless `path` names one of `formats` (its extension decides, in any case) or
+/// is a device or pipe (`/dev/stdout`), which gets PNG bytes; then as [`check_output_path`].
+/// `command` names the command in the message. Returns the format to write.
+pub(crate) fn check_image_path(
+    command: &str,
+    path: &Path,
+    formats: &[&str],
+) -> Result<PictureFormat, CliError> {
     if path.is_dir() {
-        return check_output_path(path); // says it is a directory
+        check_output_path(path)?; // says it is a directory
     }
     let special = std::fs::metadata(path).is_ok_and(|m| !m.is_file() && !m.is_dir());
     let extension = path
         .extension()
         .map(|e| e.to_string_lossy().to_ascii_lowercase());
-    let known = extension
-        .as_deref()
-        .is_some_and(|e| IMAGE_FORMATS.contains(&e));
-    if !special && !known {
-        let named = match extension {
-            Some(e) => format!("'.{e}' is not a format it writes"),
-            None => "it has no extension to choose the format by".to_string(),
-        };
-        return Err(CliError(format!(
-            "--out {}: {named}. `rprpr {command}` writes {} pictures: give --out FILE.png (animations: `rprpr record --out FILE.gif|.png|.mp4|FOLDER/`)",
-            path.display(),
-            IMAGE_FORMATS
-                .iter()
-                .map(|f| format!(".{f}"))
-                .collect::<Vec<_>>()
-                .join(", ")
-        )));
-    }
-    check_output_path(path)
+    let known = extension.as_deref().filter(|e| formats.contains(e));
+    let format = match (known, special) {
+        (Some("svg"), _) => PictureFormat::Svg,
+        (Some("pdf"), _) => PictureFormat::Pdf,
+        (Some(_), _) | (None, true) => PictureFormat::Png,
+        (None, false) => {
+            let named = match &extension {
+                Some(e) => format!("'.{e}' is not a format it writes"),
+                None => "it has no extension to choose the format by".to_string(),
+            };
+            let vector = if formats.contains(&"svg") {
+                ""
+            } else if matches!(extension.as_deref(), Some("svg" | "pdf")) {
+                "; vector figures: `rprpr render --panel PANEL --out FILE.svg|.pdf`"
+            } else {
+                ""
+            };
+            return Err(CliError(format!(
+                "--out {}: {named}. `rprpr {command}` writes {} pictures: give --out FILE.{} (animations: `rprpr record --out FILE.gif|.png|.mp4|FOLDER/`){vector}",
+                path.display(),
+                formats
+                    .iter()
+                    .map(|f| format!(".{f}"))
+                    .collect::<Vec<_>>()
+                    .join(", "),
+                formats.join("|.")
+            )));
+        }
+    };
+    check_output_path(path)?;
+    Ok(format)
+}
+
+/// Writes `bytes` (a finished file: SVG or PDF) through a staged file, like [`save_png`].
+pub(crate) fn save_bytes(path: &Path, bytes: &[u8]) -> CliResult {
+    crate::io::staged::write(path, bytes)
+        .map_err(|e| CliError(format!("cannot write {}: {e}", path.display())))?;
+    Ok(())
 }
 
 /// Fails if the directory that would hold `path` does not exist.

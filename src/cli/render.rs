@@ -2,7 +2,8 @@
 
 use super::args::{PanelArg, SizeArg, ThemeArg, ViewArg};
 use super::field::{OUTSIDE_COLOUR, R4_COLOUR};
-use super::output::{check_device_size, check_image_path, save_png};
+use super::figure;
+use super::output::{FIGURE_FORMATS, PictureFormat, check_device_size, check_image_path, save_png};
 use super::{CliError, CliResult, json, load_scene};
 use crate::model::{Design, fk, ik, limits};
 use crate::render::{
@@ -94,7 +95,8 @@ const WARM_UP: usize = 3;
 
 /// `rprpr render`.
 pub fn run(design: Option<Design>, a: RenderArgs) -> CliResult {
-    check_image_path("render", &a.out)?;
+    let format = check_image_path("render", &a.out, FIGURE_FORMATS)?;
+    let vector = format != PictureFormat::Png;
     if let Some(f) = a.scale_factor {
         if !(0.5..=4.0).contains(&f) {
             return Err(CliError(format!(
@@ -124,14 +126,21 @@ pub fn run(design: Option<Design>, a: RenderArgs) -> CliResult {
             "--json prints timings: give --frames N as well".into(),
         ));
     }
-    if a.time.is_some() || a.frame.is_some() {
-        return run_scene_time(design, &a);
+    if vector && (a.frames.is_some() || a.scale_factor.is_some()) {
+        return Err(CliError(format!(
+            "--frames and --scale-factor time and scale the PNG renderer: leave them out for --out {}",
+            a.out.display()
+        )));
     }
-    if a.panel() == PanelArg::All && !a.bare {
+    if a.time.is_some() || a.frame.is_some() {
+        return run_scene_time(design, &a, format);
+    }
+    if a.panel() == PanelArg::All && !a.bare && !vector {
         return run_full_frame(design, &a);
     }
     let (width, height) = a.size();
-    let layout = layout_for(&a, width, height)?;
+    let plots = a.scene.is_some() || a.preset.is_some();
+    let layout = layout_for(&a, width, height, format, plots)?;
     let mut frame = frame_for(design, &a)?;
     if layout.rect_of(Panel::Plots).is_some() {
         frame.samples = simulate_scene(design, &a)?;
@@ -142,9 +151,8 @@ pub fn run(design: Option<Design>, a: RenderArgs) -> CliResult {
         crate::errln!("adapter: {}", r.gpu.describe());
     }
     check_device_size(&r.gpu, width, height)?;
+    figure::write(&mut r, &frame, &layout, format, &a.out)?;
     let mut pixels = Vec::new();
-    r.render_into(&frame, &layout, &mut pixels)?;
-    save_png(&a.out, &pixels, width, height)?;
 
     let Some(n) = a.frames else {
         if a.verbose {
@@ -202,7 +210,7 @@ impl RenderArgs {
 }
 
 /// `--time` or `--frame`: the scene at that time, exactly as `rprpr record` draws it.
-fn run_scene_time(design: Option<Design>, a: &RenderArgs) -> CliResult {
+fn run_scene_time(design: Option<Design>, a: &RenderArgs, format: PictureFormat) -> CliResult {
     if a.scene.is_none() && a.preset.is_none() {
         return Err(CliError(
             "--time and --frame draw a scene's motion: give --scene SCENE.toml or --preset NAME"
@@ -252,16 +260,43 @@ fn run_scene_time(design: Option<Design>, a: &RenderArgs) -> CliResult {
         crate::errln!("adapter: {}", r.offscreen.gpu.describe());
     }
     check_device_size(&r.offscreen.gpu, s.width, s.height)?;
+    if format != PictureFormat::Png {
+        // The panels the PNG would show, packed the same way (the whole window: its 2D panels).
+        let panels = match &s.choice {
+            crate::app::offscreen::PanelChoice::Window => figure::all_vector_panels(true),
+            crate::app::offscreen::PanelChoice::Panels(p) => p.clone(),
+        };
+        figure::check_vector_panels(&panels, format, a.panel.is_none())?;
+        let layout = Layout::compact(s.width, s.height, &panels, state.has_caption());
+        return figure::write(&mut r.offscreen, &state.frame(), &layout, format, &a.out);
+    }
     let mut pixels = Vec::new();
     r.render_choice_into(&mut state, &s.choice, s.width, s.height, &mut pixels)?;
     save_png(&a.out, &pixels, s.width, s.height)
 }
 
-fn layout_for(a: &RenderArgs, width: u32, height: u32) -> Result<Layout, CliError> {
+fn layout_for(
+    a: &RenderArgs,
+    width: u32,
+    height: u32,
+    format: PictureFormat,
+    plots: bool,
+) -> Result<Layout, CliError> {
     if a.bare && a.panel() != PanelArg::Some(vec![Panel::Joint]) {
         return Err(CliError(
             "--bare draws the joint field only: use it with --panel joint".into(),
         ));
+    }
+    if format != PictureFormat::Png {
+        let panels = match a.panel() {
+            PanelArg::All => figure::all_vector_panels(plots),
+            PanelArg::Some(panels) => panels,
+        };
+        figure::check_vector_panels(&panels, format, false)?;
+        return Ok(match panels.as_slice() {
+            [p] => Layout::single(*p, width, height),
+            _ => Layout::compact(width, height, &panels, false),
+        });
     }
     Ok(match a.panel() {
         PanelArg::All => Layout::full(width, height, false),

@@ -217,6 +217,17 @@ impl GridUniform {
     pub fn none() -> Self {
         bytemuck::Zeroable::zeroed()
     }
+
+    /// The lines as a vector figure draws them: x positions of the vertical lines and y
+    /// positions of the horizontal ones (pixels from the plot's top-left corner), the width in
+    /// pixels and the colour.
+    pub fn lines(&self) -> (Vec<f32>, Vec<f32>, f32, super::palette::Rgba) {
+        let n = |c: f32| (c.max(0.0) as usize).min(16);
+        let xs = self.xs[..n(self.counts[0])].iter().map(|v| v[0]).collect();
+        let ys = self.ys[..n(self.counts[1])].iter().map(|v| v[0]).collect();
+        let [r, g, b, a] = self.colour;
+        (xs, ys, self.counts[2], super::palette::Rgba { r, g, b, a })
+    }
 }
 
 /// The grid at the ticks of `map` (exactly where [`draw_axes`] puts the tick marks), in

@@ -19,6 +19,7 @@ use super::overlay::{Overlay, Pipelines, PrepareContext};
 use super::palette::{Rgba, Theme};
 use super::shapes::Paint;
 use super::text::{HAlign, Span, VAlign};
+use super::vector;
 use super::view::View;
 use crate::model::design_map::DesignClass;
 
@@ -172,6 +173,10 @@ impl View for DesignMapView {
         Panel::DesignMap
     }
 
+    fn overlay(&self) -> Option<&Overlay> {
+        Some(&self.overlay)
+    }
+
     fn prepare(
         &mut self,
         cx: &mut PrepareContext<'_>,
@@ -202,6 +207,7 @@ impl View for DesignMapView {
         } else {
             axes::grid_lines(&map, TickFormat::Decimal, TickFormat::Decimal, ppp, p.grid)
         };
+        let grid = vector::plot_grid(cx, map.rect, grid);
         let u = Uniforms {
             b: [d.b1 / scale, d.b2 / scale, 0.0, 0.0].map(|v| v as f32),
             range: [range.x_min, range.x_max, range.y_min, range.y_max].map(|v| (v / scale) as f32),

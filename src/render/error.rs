@@ -1,6 +1,7 @@
 //! [`RenderError`]: everything that can go wrong between "create a GPU context" and "pixels",
 //! with messages that tell the user what to do.
 
+use super::vector;
 use std::fmt;
 
 /// An error of the renderer.
@@ -34,6 +35,11 @@ pub enum RenderError {
     Map(String),
     /// The embedded font could not be parsed.
     Font(String),
+    /// A vector figure was asked of a panel that has no vector form (the phi cylinder).
+    NotVector {
+        /// The panel's name.
+        panel: &'static str,
+    },
 }
 
 impl fmt::Display for RenderError {
@@ -61,6 +67,11 @@ impl fmt::Display for RenderError {
             Self::Poll(e) => write!(f, "waiting for the GPU failed: {e}"),
             Self::Map(msg) => write!(f, "reading the rendered image back failed: {msg}"),
             Self::Font(msg) => write!(f, "the embedded font could not be loaded: {msg}"),
+            Self::NotVector { panel } => write!(
+                f,
+                "the {panel} panel has no vector form: SVG and PDF figures show {}",
+                vector::VECTOR_PANELS.map(|p| p.name()).join(", ")
+            ),
         }
     }
 }

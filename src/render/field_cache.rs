@@ -155,6 +155,12 @@ impl FieldCache {
         self.key.clear();
     }
 
+    /// Where the image goes this frame, in whole target pixels (for vector figures, which
+    /// place the field's pixels there).
+    pub fn rect(&self) -> Rect {
+        self.rect
+    }
+
     /// How many times the field has been drawn into the cache (for tests and diagnostics).
     pub fn redraws(&self) -> usize {
         self.redraws

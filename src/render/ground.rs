@@ -57,7 +57,11 @@ impl PlotGround {
             range: [r.x_min, r.x_max, r.y_min, r.y_max].map(|v| v as f32),
             viewport: [0.0, 0.0, plot.w, plot.h],
             ground: ground.to_array(),
-            grid: axes::grid_lines(map, x, y, cx.ppp, cx.palette.grid),
+            grid: super::vector::plot_grid(
+                cx,
+                plot,
+                axes::grid_lines(map, x, y, cx.ppp, cx.palette.grid),
+            ),
         };
         self.field.prepare(cx, plot, &u);
     }

@@ -13,6 +13,7 @@ use super::overlay::{Overlay, Pipelines, PrepareContext};
 use super::palette::Rgba;
 use super::shapes::Paint;
 use super::text::{HAlign, Span, VAlign};
+use super::vector;
 use super::view::View;
 use crate::model::singular;
 
@@ -96,6 +97,10 @@ impl View for JointView {
         Panel::Joint
     }
 
+    fn overlay(&self) -> Option<&Overlay> {
+        Some(&self.overlay)
+    }
+
     fn prepare(
         &mut self,
         cx: &mut PrepareContext<'_>,
@@ -121,6 +126,12 @@ impl View for JointView {
         } else {
             axes::grid_lines(&map, TickFormat::Decimal, TickFormat::Decimal, ppp, p.grid)
         };
+        let grid = vector::plot_grid(cx, map.rect, grid);
+        let curve_width =
+            vector::field_curve(cx, 2.5 * ppp, p.curve, map.rect, || match frame.bare {
+                Some(_) => Vec::new(),
+                None => vector::curves::joint(&frame.design, &map),
+            });
         let d = frame.design;
         let u = Uniforms {
             design: [d.a1, d.a2, d.b1, d.b2].map(|v| v as f32),
@@ -130,7 +141,7 @@ impl View for JointView {
             r4: r4.to_array(),
             outside: outside.to_array(),
             curve: p.curve.to_array(),
-            curve_width: 2.5 * ppp,
+            curve_width,
             flags,
             pad: [0.0; 2],
             grid,

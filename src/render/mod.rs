@@ -32,6 +32,7 @@ pub mod shapes;
 pub mod task;
 pub mod text;
 mod util;
+pub mod vector;
 pub mod view;
 pub mod yplane;
 
@@ -59,6 +60,8 @@ pub struct Renderer {
     clear: wgpu::Color,
     /// Indices into `views` of the views prepared for the current frame, in layout order.
     prepared: Vec<usize>,
+    /// While a vector figure is made: what the fields leave for it to draw (see [`vector`]).
+    vector: Option<std::cell::RefCell<vector::VectorLog>>,
 }
 
 /// Size of a caption in its own strip, points.
@@ -90,6 +93,7 @@ impl Renderer {
             format,
             clear: wgpu::Color::BLACK,
             prepared: Vec::new(),
+            vector: None,
         })
     }
 
@@ -151,6 +155,7 @@ impl Renderer {
             palette: &palette,
             ppp: layout.pixels_per_point,
             target,
+            vector: self.vector.as_ref(),
         };
         self.prepared.clear();
         for (panel, rect) in &layout.panels {

@@ -2,11 +2,14 @@
 //! view's own instance buffers; [`PrepareContext`], what a view's `prepare` may use; and
 //! [`Painter`], the two together as the shared drawing helpers take them.
 
+use std::cell::RefCell;
+
 use super::field_cache::BlitPipeline;
 use super::layout::Rect;
 use super::palette::Palette;
 use super::shapes::{ShapeLayer, ShapeList, ShapePipeline};
 use super::text::{Glyphs, TextLayer, TextList, TextPipeline};
+use super::vector::VectorLog;
 
 /// The GPU objects every view shares: the two overlay pipelines and the field-cache copy.
 #[derive(Clone, Debug)]
@@ -34,6 +37,10 @@ pub struct PrepareContext<'a> {
     pub ppp: f32,
     /// Target size in pixels.
     pub target: [u32; 2],
+    /// While a vector figure is made (`render::vector`): where the views note what their
+    /// per-pixel fields would otherwise draw (grid lines, singularity curves), which then
+    /// leave it out; the overlays are then kept on the CPU only, not drawn.
+    pub vector: Option<&'a RefCell<VectorLog>>,
 }
 
 /// Shapes drawn first, then text, both clipped by the caller's choice of clip rectangles.
@@ -77,8 +84,16 @@ impl Overlay {
         }
     }
 
-    /// Uploads this frame's shapes and text.
+    /// Uploads this frame's shapes and text (nothing while a vector figure is made: it writes
+    /// them itself, over the fields' pixels).
     pub fn upload(&mut self, cx: &PrepareContext<'_>) {
+        if cx.vector.is_some() {
+            self.shape_layer
+                .upload(cx.device, cx.queue, &ShapeList::new());
+            self.text_layer
+                .upload(cx.device, cx.queue, &TextList::new());
+            return;
+        }
         self.shape_layer.upload(cx.device, cx.queue, &self.shapes);
         self.text_layer.upload(cx.device, cx.queue, &self.text);
     }

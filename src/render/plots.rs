@@ -266,6 +266,10 @@ impl View for PlotsView {
         Panel::Plots
     }
 
+    fn overlay(&self) -> Option<&Overlay> {
+        Some(&self.overlay)
+    }
+
     fn prepare(
         &mut self,
         cx: &mut PrepareContext<'_>,

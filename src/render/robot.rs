@@ -385,6 +385,10 @@ impl View for RobotView {
         Panel::Robot
     }
 
+    fn overlay(&self) -> Option<&Overlay> {
+        Some(&self.overlay)
+    }
+
     fn prepare(
         &mut self,
         cx: &mut PrepareContext<'_>,

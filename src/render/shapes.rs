@@ -31,6 +31,56 @@ pub struct ShapeInstance {
     clip: [f32; 4],
 }
 
+/// What a [`ShapeInstance`] is, for writers other than the shader (`render::vector`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum ShapeKind {
+    /// A capsule from `p0` to `p1` (round ends), `radius` its half-width.
+    Segment,
+    /// A disc of `radius` around `p0`.
+    Circle,
+    /// A rectangle of half-size `p1` around `p0`, corners rounded by `radius`.
+    Box,
+    /// A rectangle along `p0`-`p1` (flat ends there), `radius` its half-width, corners `corner`.
+    Bar,
+}
+
+impl ShapeInstance {
+    /// The primitive's kind, as the shader reads `kind`.
+    pub fn kind(&self) -> ShapeKind {
+        match self.kind {
+            KIND_SEGMENT => ShapeKind::Segment,
+            KIND_CIRCLE => ShapeKind::Circle,
+            KIND_BOX => ShapeKind::Box,
+            _ => ShapeKind::Bar,
+        }
+    }
+
+    /// `p0`, `p1`, `radius` and `corner` in target pixels (see [`ShapeKind`]).
+    pub fn geometry(&self) -> ([f32; 2], [f32; 2], f32, f32) {
+        (self.p0, self.p1, self.radius, self.corner)
+    }
+
+    /// Fill and outline.
+    pub fn paint(&self) -> Paint {
+        let c = |v: [f32; 4]| Rgba {
+            r: v[0],
+            g: v[1],
+            b: v[2],
+            a: v[3],
+        };
+        Paint {
+            fill: c(self.fill),
+            stroke: c(self.stroke),
+            stroke_width: self.stroke_width,
+        }
+    }
+
+    /// The clip rectangle `[x0, y0, x1, y1]`, or `None` for no clipping.
+    pub fn clip(&self) -> Option<[f32; 4]> {
+        (self.clip != NO_CLIP).then_some(self.clip)
+    }
+}
+
 /// The fill and outline of a closed shape.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Paint {

@@ -14,6 +14,7 @@ use super::layout::{Panel, Rect};
 use super::overlay::{Overlay, Pipelines, PrepareContext};
 use super::shapes::Paint;
 use super::text::{HAlign, Span, VAlign};
+use super::vector;
 use super::view::View;
 use crate::model::singular;
 
@@ -78,6 +79,10 @@ impl View for TaskView {
         Panel::Task
     }
 
+    fn overlay(&self) -> Option<&Overlay> {
+        Some(&self.overlay)
+    }
+
     fn prepare(
         &mut self,
         cx: &mut PrepareContext<'_>,
@@ -95,6 +100,15 @@ impl View for TaskView {
         let marker = 9.0 * ppp;
         let hide = |enclosable: bool| if enclosable { marker } else { 0.0 };
         let grid = axes::grid_lines(&map, TickFormat::Pi, TickFormat::Decimal, ppp, p.grid);
+        let grid = vector::plot_grid(cx, map.rect, grid);
+        let hidden = [
+            (map.to_px(0.0, 0.0), hide(q0.enclosable)),
+            (map.to_px(-PI, 0.0), hide(qpi.enclosable)),
+            (map.to_px(PI, 0.0), hide(qpi.enclosable)),
+        ];
+        let curve_width = vector::field_curve(cx, 2.5 * ppp, p.curve, map.rect, || {
+            vector::curves::task(&frame.design, &map, &hidden)
+        });
         let u = Uniforms {
             qs: [
                 e.q as f32,
@@ -108,7 +122,7 @@ impl View for TaskView {
             positive: p.task_positive.to_array(),
             negative: p.task_negative.to_array(),
             curve: p.curve.to_array(),
-            curve_width: 2.5 * ppp,
+            curve_width,
             pad: [0.0; 3],
             grid,
         };

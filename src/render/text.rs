@@ -75,7 +75,7 @@ const SUB_DROP: f32 = 0.22;
 pub const CAP_HEIGHT: f32 = 0.63;
 
 /// Strokes are thickened by this fraction of the pixel size (0.5 px at 17 px).
-const EMBOLDEN: f32 = 0.03;
+pub const EMBOLDEN: f32 = 0.03;
 
 /// Where a rasterised glyph sits in the atlas.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -314,10 +314,33 @@ pub struct GlyphInstance {
     colour: [f32; 4],
 }
 
-/// Glyph quads collected on the CPU for one layer.
+/// One laid-out run of text as a vector figure writes it (`render::vector`): its characters
+/// (a range of [`TextList::chars`]), where its pen starts on the baseline, its size and colour.
+/// The glyph quads are the GPU's picture of the same run.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TextRun {
+    /// Byte range of the characters in [`TextList::chars`].
+    pub chars: std::ops::Range<usize>,
+    /// Pen position at the run's start, on its baseline, in target pixels.
+    pub origin: [f32; 2],
+    /// Pixel size (ab_glyph's scale: ascent - descent).
+    pub size: f32,
+    /// Colour (linear, straight alpha).
+    pub colour: Rgba,
+    /// Whether the run is a subscript of the runs before it in the same row.
+    pub subscript: bool,
+    /// Runs laid out by one call ([`TextList::rich`]) share this number.
+    pub row: u32,
+}
+
+/// Glyph quads collected on the CPU for one layer, and the runs they came from.
 #[derive(Clone, Debug, Default)]
 pub struct TextList {
     instances: Vec<GlyphInstance>,
+    runs: Vec<TextRun>,
+    /// The characters of every run, one after another (one buffer: no allocation per run).
+    chars: String,
+    rows: u32,
 }
 
 impl TextList {
@@ -329,11 +352,24 @@ impl TextList {
     /// Removes every glyph, keeping the allocation.
     pub fn clear(&mut self) {
         self.instances.clear();
+        self.runs.clear();
+        self.chars.clear();
+        self.rows = 0;
     }
 
     /// The collected glyph quads.
     pub fn instances(&self) -> &[GlyphInstance] {
         &self.instances
+    }
+
+    /// The laid-out runs, in drawing order.
+    pub fn runs(&self) -> &[TextRun] {
+        &self.runs
+    }
+
+    /// The characters of `run`.
+    pub fn run_text(&self, run: &TextRun) -> &str {
+        self.chars.get(run.chars.clone()).unwrap_or("")
     }
 
     /// Lays out `text` at `size` pixels, anchored at `anchor` as `h` and `v` say.
@@ -388,6 +424,16 @@ impl TextList {
                 baseline
             };
             let (placed, span_width) = glyphs.layout(span.text, s);
+            let start = self.chars.len();
+            self.chars.push_str(span.text);
+            self.runs.push(TextRun {
+                chars: start..self.chars.len(),
+                origin: [pen, base],
+                size: s,
+                colour,
+                subscript: span.subscript,
+                row: self.rows,
+            });
             for (font, id, x) in placed {
                 let at = pen + x;
                 if let Some(g) = glyphs.glyph(font, id, s)
@@ -408,6 +454,7 @@ impl TextList {
             }
             pen += span_width;
         }
+        self.rows += 1;
         width
     }
 }

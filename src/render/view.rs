@@ -38,7 +38,7 @@ use super::error::RenderError;
 use super::field_cache::FieldCache;
 use super::frame::Frame;
 use super::layout::{Panel, Rect};
-use super::overlay::PrepareContext;
+use super::overlay::{Overlay, PrepareContext};
 
 /// A panel's renderer. `prepare` runs before the render pass and writes everything the view
 /// needs into its own buffers (in place: no GPU allocation once warmed up); `draw` records the
@@ -56,6 +56,12 @@ pub trait View {
         frame: &Frame,
         viewport: Rect,
     ) -> Result<(), RenderError>;
+
+    /// The view's shapes and text, for vector figures (`render::vector`); `None` for a view
+    /// that draws no overlay.
+    fn overlay(&self) -> Option<&Overlay> {
+        None
+    }
 
     /// The cached images this view draws from (each field's texture), if any. A view that
     /// returns them gets the four cache methods below for free.

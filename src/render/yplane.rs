@@ -46,6 +46,10 @@ impl View for YPlaneView {
         Panel::YPlane
     }
 
+    fn overlay(&self) -> Option<&Overlay> {
+        Some(&self.overlay)
+    }
+
     fn prepare(
         &mut self,
         cx: &mut PrepareContext<'_>,
