@@ -8,6 +8,7 @@ mod common;
 use common::{PAPER, fails_with, rprpr};
 use rprpr::model::singular;
 use rprpr::render::layout::default_pixels_per_point;
+use rprpr::render::vector::curves::distance_to_segment;
 use rprpr::render::{Frame, Rect, frame};
 use std::path::{Path, PathBuf};
 
@@ -186,21 +187,11 @@ fn svg_curves(svg: &str) -> Vec<Vec<[f32; 2]>> {
 }
 
 fn distance_to_polylines(p: [f32; 2], lines: &[Vec<[f32; 2]>]) -> f32 {
-    let mut best = f32::INFINITY;
-    for line in lines {
-        for w in line.windows(2) {
-            let (a, b) = (w[0], w[1]);
-            let d = [b[0] - a[0], b[1] - a[1]];
-            let len2 = d[0] * d[0] + d[1] * d[1];
-            let t = if len2 > 0.0 {
-                (((p[0] - a[0]) * d[0] + (p[1] - a[1]) * d[1]) / len2).clamp(0.0, 1.0)
-            } else {
-                0.0
-            };
-            best = best.min((p[0] - a[0] - t * d[0]).hypot(p[1] - a[1] - t * d[1]));
-        }
-    }
-    best
+    lines
+        .iter()
+        .flat_map(|line| line.windows(2))
+        .map(|w| distance_to_segment(p, w[0], w[1]))
+        .fold(f32::INFINITY, f32::min)
 }
 
 #[test]
@@ -344,31 +335,24 @@ fn the_whole_frame_as_svg_and_pdf_holds_every_2d_panel() {
 fn requests_a_vector_figure_cannot_meet_are_refused_clearly() {
     let out = temp("refused.svg");
     let o = out.to_str().unwrap();
+    let eps = temp("fig.eps");
+    for (args, says) in [
+        (&["--panel", "phi"][..], "no vector form (it is 3D)"),
+        (
+            &["--panel", "joint,phi"],
+            "robot, joint, task, y, plots, design-map",
+        ),
+        // A scene whose own panels include the phi cylinder says so.
+        (
+            &["--preset", "crossing", "--time", "1"],
+            "the scene's panels",
+        ),
+        (&["--panel", "joint", "--frames", "3"], "leave them out"),
+    ] {
+        fails_with(&[&["render"], args, &["--out", o]].concat(), says);
+    }
     fails_with(
-        &["render", "--panel", "phi", "--out", o],
-        "no vector form (it is 3D)",
-    );
-    fails_with(
-        &["render", "--panel", "joint,phi", "--out", o],
-        "robot, joint, task, y, plots, design-map",
-    );
-    // A scene whose own panels include the phi cylinder says so.
-    fails_with(
-        &["render", "--preset", "crossing", "--time", "1", "--out", o],
-        "the scene's panels",
-    );
-    fails_with(
-        &["render", "--panel", "joint", "--frames", "3", "--out", o],
-        "leave them out",
-    );
-    fails_with(
-        &[
-            "render",
-            "--panel",
-            "joint",
-            "--out",
-            temp("fig.eps").to_str().unwrap(),
-        ],
+        &["render", "--panel", "joint", "--out", eps.to_str().unwrap()],
         ".png, .svg, .pdf",
     );
     fails_with(
