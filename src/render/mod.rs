@@ -147,6 +147,10 @@ impl Renderer {
     ) -> Result<(), RenderError> {
         let palette = Palette::of(frame.theme);
         self.clear = palette.background.to_wgpu();
+        if let Some(log) = &self.vector {
+            // A second pass (after the glyph atlas overflowed) notes everything again.
+            *log.borrow_mut() = vector::VectorLog::default();
+        }
         let target = [layout.width, layout.height];
         let mut cx = PrepareContext {
             device: &gpu.device,
