@@ -52,11 +52,10 @@ fn f(row: &HashMap<String, String>, c: &str) -> f64 {
     v
 }
 
-/// The same number as JSON wrote: serde_json's default reader (without its `float_roundtrip`
-/// feature) may round the last bit of a long decimal, so one unit in the last place is allowed
-/// here; the CSV text itself is checked exactly by [`f`].
+/// The same number as JSON wrote, to the bit (serde_json reads decimals exactly with its
+/// `float_roundtrip` feature, which rprpr turns on).
 fn same(csv: f64, json: f64) -> bool {
-    csv == json || csv.to_bits().abs_diff(json.to_bits()) <= 1
+    csv.to_bits() == json.to_bits()
 }
 
 use common::succeeds as ok;

@@ -6,6 +6,7 @@ mod csv;
 mod design_map;
 mod examples;
 mod field;
+mod figure;
 mod json;
 mod kinematics;
 mod manual;

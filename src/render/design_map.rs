@@ -18,6 +18,7 @@ use super::overlay::{Overlay, PrepareContext};
 use super::palette::{Rgba, Theme};
 use super::shapes::Paint;
 use super::text::{HAlign, Span, VAlign};
+use super::vector;
 use super::view::{Content, Layers, PanelView, Setup};
 use crate::model::design_map::DesignClass;
 
@@ -155,6 +156,7 @@ pub fn shown_range(frame: &Frame, plot: Rect) -> Range2 {
 impl Content for DesignMapView {
     const PANEL: Panel = Panel::DesignMap;
 
+
     fn prepare(
         &mut self,
         cx: &mut PrepareContext<'_>,
@@ -184,6 +186,7 @@ impl Content for DesignMapView {
         } else {
             axes::grid_lines(&map, TickFormat::Decimal, TickFormat::Decimal, ppp, p.grid)
         };
+        let grid = vector::plot_grid(cx, map.rect, grid);
         let u = Uniforms {
             b: [d.b1 / scale, d.b2 / scale, 0.0, 0.0].map(|v| v as f32),
             range: [range.x_min, range.x_max, range.y_min, range.y_max].map(|v| (v / scale) as f32),

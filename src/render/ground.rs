@@ -43,7 +43,11 @@ pub fn prepare(
         range: map.range.to_f32(),
         viewport: [0.0, 0.0, plot.w, plot.h],
         ground: ground.to_array(),
-        grid: axes::grid_lines(map, x, y, cx.ppp, cx.palette.grid),
+        grid: super::vector::plot_grid(
+            cx,
+            plot,
+            axes::grid_lines(map, x, y, cx.ppp, cx.palette.grid),
+        ),
     };
     field.prepare(cx, plot, &u);
 }

@@ -12,6 +12,7 @@ use super::overlay::{Overlay, PrepareContext};
 use super::palette::Rgba;
 use super::shapes::Paint;
 use super::text::{HAlign, Span, VAlign};
+use super::vector;
 use super::view::{Content, Layers, PanelView, Setup};
 use crate::model::singular;
 
@@ -78,6 +79,7 @@ pub fn mapping(frame: &Frame, viewport: Rect, ppp: f32) -> Mapping {
 impl Content for JointView {
     const PANEL: Panel = Panel::Joint;
 
+
     fn prepare(
         &mut self,
         cx: &mut PrepareContext<'_>,
@@ -102,6 +104,12 @@ impl Content for JointView {
         } else {
             axes::grid_lines(&map, TickFormat::Decimal, TickFormat::Decimal, ppp, p.grid)
         };
+        let grid = vector::plot_grid(cx, map.rect, grid);
+        let curve_width =
+            vector::field_curve(cx, 2.5 * ppp, p.curve, map.rect, || match frame.bare {
+                Some(_) => Vec::new(),
+                None => vector::curves::joint(&frame.design, &map),
+            });
         let d = frame.design;
         let u = Uniforms {
             design: [d.a1, d.a2, d.b1, d.b2].map(|v| v as f32),
@@ -111,7 +119,7 @@ impl Content for JointView {
             r4: r4.to_array(),
             outside: outside.to_array(),
             curve: p.curve.to_array(),
-            curve_width: 2.5 * ppp,
+            curve_width,
             flags,
             pad: [0.0; 2],
             grid,

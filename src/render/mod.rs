@@ -38,6 +38,7 @@ pub mod robot;
 pub mod shapes;
 pub mod task;
 pub mod text;
+pub mod vector;
 pub mod view;
 pub mod yplane;
 
@@ -65,6 +66,8 @@ pub struct Renderer {
     clear: wgpu::Color,
     /// Indices into `views` of the views prepared for the current frame, in layout order.
     prepared: Vec<usize>,
+    /// While a vector figure is made: what the fields leave for it to draw (see [`vector`]).
+    vector: Option<std::cell::RefCell<vector::VectorLog>>,
 }
 
 /// Size of a caption in its own strip, points.
@@ -101,6 +104,7 @@ impl Renderer {
             format,
             clear: wgpu::Color::BLACK,
             prepared: Vec::new(),
+            vector: None,
         })
     }
 
@@ -154,6 +158,10 @@ impl Renderer {
     ) -> Result<(), RenderError> {
         let palette = Palette::of(frame.theme);
         self.clear = palette.background.to_wgpu();
+        if let Some(log) = &self.vector {
+            // A second pass (after the glyph atlas overflowed) notes everything again.
+            *log.borrow_mut() = vector::VectorLog::default();
+        }
         let target = [layout.width, layout.height];
         let mut cx = PrepareContext {
             device: &gpu.device,
@@ -162,6 +170,7 @@ impl Renderer {
             palette: &palette,
             ppp: layout.pixels_per_point,
             target,
+            vector: self.vector.as_ref(),
         };
         self.prepared.clear();
         for (panel, rect) in &layout.panels {

@@ -253,6 +253,7 @@ pub fn decimate(
 impl Content for PlotsView {
     const PANEL: Panel = Panel::Plots;
 
+
     fn prepare(
         &mut self,
         cx: &mut PrepareContext<'_>,

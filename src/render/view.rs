@@ -73,6 +73,12 @@ pub trait View {
         viewport: Rect,
     ) -> Result<(), RenderError>;
 
+    /// The view's shapes and text, for vector figures (`render::vector`); `None` for a view
+    /// that draws no overlay.
+    fn overlay(&self) -> Option<&Overlay> {
+        None
+    }
+
     /// The cached images this view draws from (each field's texture), if any. A view that
     /// returns them gets the four cache methods below for free.
     fn caches(&self) -> Vec<&FieldCache> {
@@ -166,6 +172,10 @@ impl<C: Content> PanelView<C> {
 impl<C: Content> View for PanelView<C> {
     fn panel(&self) -> Panel {
         C::PANEL
+    }
+
+    fn overlay(&self) -> Option<&Overlay> {
+        Some(&self.layers.overlay)
     }
 
     fn prepare(
