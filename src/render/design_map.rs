@@ -156,7 +156,6 @@ pub fn shown_range(frame: &Frame, plot: Rect) -> Range2 {
 impl Content for DesignMapView {
     const PANEL: Panel = Panel::DesignMap;
 
-
     fn prepare(
         &mut self,
         cx: &mut PrepareContext<'_>,

@@ -79,7 +79,6 @@ pub fn mapping(frame: &Frame, viewport: Rect, ppp: f32) -> Mapping {
 impl Content for JointView {
     const PANEL: Panel = Panel::Joint;
 
-
     fn prepare(
         &mut self,
         cx: &mut PrepareContext<'_>,

@@ -253,7 +253,6 @@ pub fn decimate(
 impl Content for PlotsView {
     const PANEL: Panel = Panel::Plots;
 
-
     fn prepare(
         &mut self,
         cx: &mut PrepareContext<'_>,

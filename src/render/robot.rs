@@ -294,7 +294,6 @@ fn add(a: [f32; 2], b: [f32; 2], k: f32) -> [f32; 2] {
 impl Content for RobotView {
     const PANEL: Panel = Panel::Robot;
 
-
     fn prepare(
         &mut self,
         cx: &mut PrepareContext<'_>,

@@ -62,7 +62,6 @@ pub fn mapping(frame: &Frame, viewport: Rect, ppp: f32) -> Mapping {
 impl Content for TaskView {
     const PANEL: Panel = Panel::Task;
 
-
     fn prepare(
         &mut self,
         cx: &mut PrepareContext<'_>,

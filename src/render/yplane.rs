@@ -33,7 +33,6 @@ pub fn mapping(frame: &Frame, panel: Rect, ppp: f32) -> Mapping {
 impl Content for YPlaneView {
     const PANEL: Panel = Panel::YPlane;
 
-
     fn prepare(
         &mut self,
         cx: &mut PrepareContext<'_>,
