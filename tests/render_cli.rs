@@ -172,3 +172,90 @@ fn robot_and_plots_render_and_the_plots_simulate_the_scene() {
     assert_eq!(a.dimensions(), (640, 480));
     assert!(a != b);
 }
+
+#[test]
+fn state_times_the_window_in_every_state_it_goes_through() {
+    let out = temp("states.png");
+    let o = rprpr(&[
+        "render",
+        "--panel",
+        "all",
+        "--size",
+        "480x300",
+        "--preset",
+        "singular-transition",
+        "--frames",
+        "2",
+        "--state",
+        "all",
+        "--json",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let clear = v["median_clear_ms"].as_f64().unwrap();
+    assert!(clear > 0.0);
+    let states = v["states"].as_array().unwrap();
+    let names: Vec<&str> = states
+        .iter()
+        .map(|s| s["state"].as_str().unwrap())
+        .collect();
+    assert_eq!(
+        names,
+        ["idle", "joint-drag", "dynamics", "plots", "orbit", "design"]
+    );
+    for s in states {
+        let frame = s["median_frame_ms"].as_f64().unwrap();
+        let ratio = s["ratio"].as_f64().unwrap();
+        assert!(frame > 0.0, "{s}");
+        assert!((ratio - frame / clear).abs() < 1e-9 * ratio.max(1.0), "{s}");
+    }
+    // The picture written is the state as it starts, like the plain render.
+    assert!(image::open(&out).is_ok());
+    // Two states by name, in the order given.
+    let o = rprpr(&[
+        "render",
+        "--panel",
+        "all",
+        "--size",
+        "480x300",
+        "--frames",
+        "1",
+        "--state",
+        "orbit,idle",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let text = String::from_utf8_lossy(&o.stdout);
+    let orbit = text.find("orbit").expect("orbit reported");
+    let idle = text.find("idle").expect("idle reported");
+    assert!(orbit < idle, "{text}");
+    // It times the whole window only.
+    for args in [
+        &[
+            "render", "--panel", "joint", "--frames", "2", "--state", "idle",
+        ][..],
+        &["render", "--panel", "all", "--state", "idle"][..],
+    ] {
+        fails_with(
+            &[args, &["--out", out.to_str().unwrap()]].concat(),
+            "--state times the whole window",
+        );
+    }
+    fails_with(
+        &[
+            "render",
+            "--panel",
+            "all",
+            "--frames",
+            "1",
+            "--state",
+            "spinning",
+            "--out",
+            out.to_str().unwrap(),
+        ],
+        "joint-drag",
+    );
+}

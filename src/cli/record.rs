@@ -175,6 +175,7 @@ pub fn run(design: Option<Design>, a: RecordArgs) -> CliResult {
             "duration_s": s.duration,
             "bytes": summary.bytes,
             "seconds": total,
+            "output_fps": summary.frames as f64 / total.max(1e-9),
             "mean_render_ms": per_frame(render_seconds),
             "mean_encode_ms": per_frame(encode_seconds),
             "adapter": renderer.offscreen.gpu.describe(),

@@ -533,8 +533,12 @@ fn time_window_states(
     n: usize,
     [width, height]: [u32; 2],
 ) -> CliResult {
-    let mut states: Vec<WindowState> = a.state.iter().flat_map(|s| s.states()).collect();
-    states.dedup();
+    let mut states: Vec<WindowState> = Vec::new();
+    for ws in a.state.iter().flat_map(|s| s.states()) {
+        if !states.contains(&ws) {
+            states.push(ws);
+        }
+    }
     let mut pixels = Vec::new();
     let clear_ms = ms(median_time(n, || {
         r.offscreen.clear_only_into(width, height, &mut pixels)
