@@ -7,7 +7,7 @@ use super::state::{AppState, Tab};
 use crate::model::Design;
 
 /// A state of the window whose frames are timed.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum WindowState {
     /// Nothing changes between frames (a redraw for a hover or an expose).
     Idle,

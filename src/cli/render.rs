@@ -86,8 +86,8 @@ pub struct RenderArgs {
     /// unchanging frame, each frame changed as the window changes it between two frames
     /// (comma-separated; `all` for every one), each reported with its ratio to the
     /// clear-only frame.
-    #[arg(long, value_name = "STATE", value_delimiter = ',')]
-    state: Vec<StateArg>,
+    #[arg(long, value_name = "STATE", value_delimiter = ',', value_parser = state_names())]
+    state: Vec<String>,
     /// Print the timings as one JSON document.
     #[arg(long)]
     json: bool,
@@ -96,37 +96,11 @@ pub struct RenderArgs {
     verbose: bool,
 }
 
-/// A window state to time, or all of them.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
-enum StateArg {
-    /// Nothing changes between frames.
-    Idle,
-    /// The joint point is dragged round a small circle.
-    JointDrag,
-    /// The dynamics run (Control tab).
-    Dynamics,
-    /// The dynamics run with the time plots shown.
-    Plots,
-    /// The phi cylinder orbits.
-    Orbit,
-    /// The design changes, so the fields are redrawn every frame.
-    Design,
-    /// Every state above.
-    All,
-}
-
-impl StateArg {
-    fn states(self) -> Vec<WindowState> {
-        match self {
-            StateArg::Idle => vec![WindowState::Idle],
-            StateArg::JointDrag => vec![WindowState::JointDrag],
-            StateArg::Dynamics => vec![WindowState::Dynamics],
-            StateArg::Plots => vec![WindowState::Plots],
-            StateArg::Orbit => vec![WindowState::Orbit],
-            StateArg::Design => vec![WindowState::Design],
-            StateArg::All => WindowState::ALL.to_vec(),
-        }
-    }
+/// `--state`'s values: every window state's name, and `all`.
+fn state_names() -> clap::builder::PossibleValuesParser {
+    let mut names: Vec<&'static str> = WindowState::ALL.iter().map(|s| s.name()).collect();
+    names.push("all");
+    clap::builder::PossibleValuesParser::new(names)
 }
 
 /// Frames rendered untimed before timing starts (shaders compile at the first draw).
@@ -534,7 +508,11 @@ fn time_window_states(
     [width, height]: [u32; 2],
 ) -> CliResult {
     let mut states: Vec<WindowState> = Vec::new();
-    for ws in a.state.iter().flat_map(|s| s.states()) {
+    for ws in a.state.iter().flat_map(|name| {
+        WindowState::ALL
+            .into_iter()
+            .filter(move |ws| name == "all" || ws.name() == name)
+    }) {
         if !states.contains(&ws) {
             states.push(ws);
         }
