@@ -1,11 +1,12 @@
 //! `rprpr fk --batch`: JSON Lines in, one answer line per input line out.
 
-use super::kinematics::fk_json;
-use super::{CliError, CliResult};
+use super::{CliError, CliResult, json_line};
 use crate::model::{Design, fk};
+use rayon::prelude::*;
 use serde::Deserialize;
 use serde_json::json;
-use std::io::{BufRead, Write};
+use std::io::{BufRead, BufReader, Read, Write};
+use std::ops::Range;
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -15,8 +16,9 @@ struct Request {
     l2: f64,
 }
 
-/// Answers one line: the forward-kinematics document, or the reason it cannot be answered.
-fn answer(default: &Design, line: &str) -> Result<serde_json::Value, String> {
+/// Parses and checks one request: the design and lengths to solve, or the reason the line
+/// cannot be answered.
+fn answer(default: &Design, line: &str) -> Result<(Design, f64, f64), String> {
     if line.trim().is_empty() {
         return Err(
             "empty line; expected {\"design\": [a1, a2, b1, b2], \"l1\": .., \"l2\": ..}".into(),
@@ -28,74 +30,92 @@ fn answer(default: &Design, line: &str) -> Result<serde_json::Value, String> {
         None => *default,
     };
     fk::check_lengths(&design, r.l1, r.l2).map_err(|e| e.to_string())?;
-    Ok(fk_json(&design, r.l1, r.l2))
+    Ok((design, r.l1, r.l2))
 }
 
 /// The most bytes of one input line that are read; a longer line is answered with an error
 /// (and the rest of it skipped), so a file without newlines cannot exhaust memory.
 pub const MAX_LINE: usize = 1 << 20;
 
+/// Lines read before they are answered together (on every core), at most: enough to keep the
+/// cores busy, few enough to bound the memory.
+const CHUNK_LINES: usize = 16_384;
+/// Bytes of input read before they are answered together, at most (a line may pass it).
+const CHUNK_BYTES: usize = 8 << 20;
+/// Bytes read from the input at a time: a file gives this much at once, a pipe what it holds.
+const INPUT_BUFFER: usize = 1 << 20;
+/// Lines one task answers: a few hundred microseconds of work, so splitting costs little.
+const TASK_LINES: usize = 256;
+
 /// Reads requests from `input` until it ends, writing one line per input line; never stops
 /// early: a line that is not UTF-8, too long or malformed gets an `"error"` line with its
 /// number. A UTF-8 byte-order mark before line 1 is skipped, and a CR before the LF dropped.
 /// Fails at the end (exit status 1) if any line was bad.
-pub fn fk_lines(default: &Design, mut input: impl BufRead, mut output: impl Write) -> CliResult {
+///
+/// The lines already waiting in `input`'s buffer are answered together on all cores and
+/// written (and flushed) in their order; it never waits for more input while it holds
+/// unanswered lines, so a program that writes one request and waits for its answer gets it.
+pub fn fk_lines(default: &Design, input: impl Read, mut output: impl Write) -> CliResult {
+    let mut input = BufReader::with_capacity(INPUT_BUFFER, input);
     let mut bad = 0usize;
     let mut total = 0usize;
-    let mut bytes = Vec::new();
-    loop {
-        bytes.clear();
-        let (ended, too_long) = read_line(&mut input, &mut bytes).map_err(|e| {
-            CliError(format!(
+    let mut text = Vec::new();
+    let mut lines: Vec<(Range<usize>, bool)> = Vec::new();
+    let mut buffers: Vec<Vec<u8>> = Vec::new();
+    let mut ended = false;
+    while !ended {
+        text.clear();
+        lines.clear();
+        let mut failed = None;
+        while lines.len() < CHUNK_LINES && text.len() < CHUNK_BYTES {
+            if !lines.is_empty() && input.buffer().is_empty() {
+                break;
+            }
+            let start = text.len();
+            match read_line(&mut input, &mut text) {
+                Ok((true, _)) if text.len() == start => ended = true,
+                Ok((end, too_long)) => {
+                    lines.push((start..text.len(), too_long));
+                    ended = end;
+                }
+                Err(e) => failed = Some(e),
+            }
+            if ended || failed.is_some() {
+                break;
+            }
+        }
+        let first = total + 1;
+        // One output buffer per task, kept from chunk to chunk (fresh ones would cost a page
+        // fault per 4 KiB written).
+        let tasks = lines.len().div_ceil(TASK_LINES);
+        if buffers.len() < tasks {
+            buffers.resize_with(tasks, Vec::new);
+        }
+        bad += lines
+            .par_chunks(TASK_LINES)
+            .zip(buffers.par_iter_mut())
+            .enumerate()
+            .map(|(k, (task, out))| {
+                out.clear();
+                let mut bad = 0;
+                for (i, (range, too_long)) in task.iter().enumerate() {
+                    let number = first + k * TASK_LINES + i;
+                    let good = answer_line(default, &text[range.clone()], *too_long, number, out);
+                    bad += usize::from(!good);
+                }
+                bad
+            })
+            .sum::<usize>();
+        total += lines.len();
+        for bytes in &buffers[..tasks] {
+            output.write_all(bytes).map_err(write_failed)?;
+        }
+        output.flush().map_err(write_failed)?;
+        if let Some(e) = failed {
+            return Err(CliError(format!(
                 "cannot read standard input after line {total}: {e}"
-            ))
-        })?;
-        if ended && bytes.is_empty() {
-            break;
+            )));
         }
-        total += 1;
-        let mut text = bytes.as_slice();
-        if total == 1 {
-            text = text.strip_prefix(b"\xEF\xBB\xBF").unwrap_or(text);
-        }
-        let text = text.strip_suffix(b"\n").unwrap_or(text);
-        let text = text.strip_suffix(b"\r").unwrap_or(text);
-        let answered = if too_long {
-            Err(format!(
-                "the line is longer than {MAX_LINE} bytes; one request is a short JSON object"
-            ))
-        } else {
-            match std::str::from_utf8(text) {
-                Ok(line) => answer(default, line),
-                Err(e) => Err(format!(
-                    "not UTF-8 text (invalid byte at column {}); write the request as UTF-8 JSON",
-                    e.valid_up_to() + 1
-                )),
-            }
-        };
-        let out = match answered {
-            Ok(v) => v,
-            Err(e) => {
-                bad += 1;
-                json!({"error": format!("line {total}: {e}")})
-            }
-        };
-        let written = serde_json::to_writer(&mut output, &out)
-            .map_err(std::io::Error::from)
-            .and_then(|_| output.write_all(b"\n"));
-        if let Err(e) = written {
-            let message = format!("cannot write standard output: {e}");
-            crate::io::stdout::note(e);
-            return Err(CliError(message));
-        }
-        if ended {
-            break;
-        }
-    }
-    if let Err(e) = output.flush() {
-        let message = format!("cannot write standard output: {e}");
-        crate::io::stdout::note(e);
-        return Err(CliError(message));
     }
     if bad > 0 {
         return Err(CliError(format!(
@@ -105,10 +125,62 @@ pub fn fk_lines(default: &Design, mut input: impl BufRead, mut output: impl Writ
     Ok(())
 }
 
+/// The error of a failed write on standard output, noted for the exit status.
+fn write_failed(e: std::io::Error) -> CliError {
+    let message = format!("cannot write standard output: {e}");
+    crate::io::stdout::note(e);
+    CliError(message)
+}
+
+/// Answers the line with bytes `line` (with its LF, if any) into `out`, with a newline: the
+/// solutions, or an `"error"` line with its `number`. Returns whether the line was good.
+fn answer_line(
+    default: &Design,
+    line: &[u8],
+    too_long: bool,
+    number: usize,
+    out: &mut Vec<u8>,
+) -> bool {
+    let mut text = line;
+    if number == 1 {
+        text = text.strip_prefix(b"\xEF\xBB\xBF").unwrap_or(text);
+    }
+    let text = text.strip_suffix(b"\n").unwrap_or(text);
+    let text = text.strip_suffix(b"\r").unwrap_or(text);
+    let answered = if too_long {
+        Err(format!(
+            "the line is longer than {MAX_LINE} bytes; one request is a short JSON object"
+        ))
+    } else {
+        match std::str::from_utf8(text) {
+            Ok(line) => answer(default, line),
+            Err(e) => Err(format!(
+                "not UTF-8 text (invalid byte at column {}); write the request as UTF-8 JSON",
+                e.valid_up_to() + 1
+            )),
+        }
+    };
+    let good = match answered {
+        Ok((design, l1, l2)) => {
+            json_line::write_fk(out, &design, &fk::solve(&design, l1, l2));
+            true
+        }
+        Err(e) => {
+            let error = json!({"error": format!("line {number}: {e}")});
+            // Serialising a string map into a Vec cannot fail.
+            let _ = serde_json::to_writer(&mut *out, &error);
+            false
+        }
+    };
+    out.push(b'\n');
+    good
+}
+
 /// Reads one line (with its LF) into `out`, keeping at most [`MAX_LINE`] bytes of it; returns
 /// whether the input ended and whether the line was cut.
 fn read_line(input: &mut impl BufRead, out: &mut Vec<u8>) -> std::io::Result<(bool, bool)> {
     let mut too_long = false;
+    let start = out.len();
     loop {
         let available = match input.fill_buf() {
             Ok(b) => b,
@@ -122,7 +194,7 @@ fn read_line(input: &mut impl BufRead, out: &mut Vec<u8>) -> std::io::Result<(bo
             Some(i) => (i + 1, true),
             None => (available.len(), false),
         };
-        let room = MAX_LINE.saturating_sub(out.len());
+        let room = MAX_LINE.saturating_sub(out.len() - start);
         if take > room {
             too_long = true;
         }

@@ -5,6 +5,7 @@ mod batch;
 mod design_map;
 mod field;
 mod json;
+mod json_line;
 mod kinematics;
 mod output;
 mod plan;

@@ -85,9 +85,8 @@ fn polish_complex(c: &[f64; 4], mut x: Complex64, max_step: f64) -> Complex64 {
 
 /// One real root of the cubic, chosen to be well separated from the other two.
 fn isolated_real_root(c: &[f64; 4]) -> f64 {
-    let a = c[1] / c[0];
-    let b = c[2] / c[0];
-    let d = c[3] / c[0];
+    let inv = 1.0 / c[0];
+    let (a, b, d) = (c[1] * inv, c[2] * inv, c[3] * inv);
     let q = (a * a - 3.0 * b) / 9.0;
     let r = (2.0 * a * a * a - 9.0 * a * b + 27.0 * d) / 54.0;
     let shift = a / 3.0;
@@ -122,8 +121,7 @@ pub fn split_real_pair(
     x2: f64,
     x3: f64,
 ) -> (Complex64, Complex64) {
-    let scale = coefficients.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
-    let c = coefficients.map(|v| v / scale);
+    let c = normalized(coefficients);
     let m = 0.5 * (x2 + x3);
     let h = (0.5 * (x2 - x3).abs()).max(1e-8 * (1.0 + m.abs()));
     let limit = 0.5 * (x1 - m).abs();
@@ -147,13 +145,28 @@ pub fn split_real_pair(
     (best, best.conj())
 }
 
+/// The coefficients scaled so that the largest has a modulus in `[1, 2)`: by a power of two,
+/// so exactly, with multiplications instead of divisions.
+#[inline]
+fn normalized(coefficients: [f64; 4]) -> [f64; 4] {
+    let largest = coefficients.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+    // 2^floor(log2 largest): the exponent bits alone.
+    let power = f64::from_bits(largest.to_bits() & 0x7ff0_0000_0000_0000);
+    let inverse = 1.0 / power;
+    if power.is_normal() && inverse.is_normal() {
+        coefficients.map(|v| v * inverse)
+    } else {
+        // Zero, subnormal or huge: divide as before.
+        coefficients.map(|v| v / largest)
+    }
+}
+
 /// All three roots of `c[0] x^3 + c[1] x^2 + c[2] x + c[3]`, with `c[0] != 0`.
 ///
 /// Real roots are returned with an imaginary part of exactly zero, and a complex pair as
 /// exact conjugates. The first root returned is always real.
 pub fn roots(coefficients: [f64; 4]) -> [Complex64; 3] {
-    let scale = coefficients.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
-    let c = coefficients.map(|v| v / scale);
+    let c = normalized(coefficients);
 
     let r = polish_real(&c, isolated_real_root(&c));
 

@@ -171,20 +171,12 @@ pub fn complex_sqrt(z: Complex64) -> Complex64 {
 ///
 /// `y s = R + S psi` ties the two square roots together, so only one is taken: that of
 /// `1 - psi^2` or `P + Q psi`, whichever has lost fewer digits to cancellation.
-fn pair_member(e: &Elimination, psi: Complex64, real: bool) -> [Complex64; 3] {
-    let mut w = 1.0 - psi * psi;
+fn pair_member(e: &Elimination, psi: Complex64) -> [Complex64; 3] {
     debug_assert!(psi.is_finite());
-    let mut t = e.p + psi * e.q;
-    if real {
-        // Both are >= 0 for a real solution; clip rounding so the square roots stay real.
-        w = Complex64::new(w.re.max(0.0), 0.0);
-        t = Complex64::new(t.re.max(0.0), 0.0);
-    }
+    let w = 1.0 - psi * psi;
+    let t = e.p + psi * e.q;
     let u = e.r + psi * e.s;
-    // Compare |w| / (1 + |psi|^2) with |t| / (|P| + |Q psi|), squared to avoid roots.
-    let size_w = 1.0 + psi.norm_sqr();
-    let size_t = e.p.abs() + e.q.abs() * psi.norm_sqr().sqrt();
-    let (y, s) = if w.norm_sqr() * size_t * size_t >= t.norm_sqr() * size_w * size_w {
+    let (y, s) = if sqrt_of_w_first(e, psi.norm_sqr(), w.norm_sqr(), t.norm_sqr()) {
         let s = complex_sqrt(w);
         let y = if s.norm_sqr() > 0.0 {
             u / s
@@ -202,6 +194,31 @@ fn pair_member(e: &Elimination, psi: Complex64, real: bool) -> [Complex64; 3] {
         (y, s)
     };
     [y, psi, s]
+}
+
+/// [`pair_member`] for a root `psi` in `[-1, 1]` that gives a real solution, in real arithmetic.
+fn real_pair_member(e: &Elimination, psi: f64) -> [f64; 3] {
+    // Both are >= 0 for a real solution; clip rounding so the square roots stay real.
+    let w = (1.0 - psi * psi).max(0.0);
+    let t = (e.p + psi * e.q).max(0.0);
+    let u = e.r + psi * e.s;
+    let (y, s) = if sqrt_of_w_first(e, psi * psi, w * w, t * t) {
+        let s = w.sqrt();
+        (if s > 0.0 { u / s } else { t.sqrt() }, s)
+    } else {
+        let y = t.sqrt();
+        (y, if y > 0.0 { u / y } else { w.sqrt() })
+    };
+    [y, psi, s]
+}
+
+/// Whether `1 - psi^2` (squared modulus `w2`) has lost fewer digits than `P + Q psi` (`t2`):
+/// `|w| / (1 + |psi|^2)` against `|t| / (|P| + |Q psi|)`, squared to avoid roots.
+#[inline]
+fn sqrt_of_w_first(e: &Elimination, psi2: f64, w2: f64, t2: f64) -> bool {
+    let size_w = 1.0 + psi2;
+    let size_t = e.p.abs() + e.q.abs() * psi2.sqrt();
+    w2 * size_t * size_t >= t2 * size_w * size_w
 }
 
 /// The six solutions of the forward kinematics at `(l1, l2)`, each polished to rounding level
@@ -241,8 +258,18 @@ pub fn solve(design: &Design, l1: f64, l2: f64) -> ForwardKinematics {
 
     let mut solutions = [PLACEHOLDER; 6];
     for (k, (&psi, &real)) in roots.iter().zip(&real_root).enumerate() {
-        let [first, second] = polished_pair(design, l1, l2, pair_member(&e, psi, real), real);
-        (solutions[2 * k], solutions[2 * k + 1]) = (first, second);
+        let pair = if real {
+            real_polished_pair(design, l1, l2, real_pair_member(&e, psi.re))
+        } else if k == 2 && !real_root[1] && psi.im != 0.0 && psi == roots[1].conj() {
+            // The system has real coefficients, so the conjugate of a solution solves it too,
+            // and Newton's method from conjugated starts takes exactly conjugated steps (IEEE
+            // arithmetic is symmetric in the sign): the pair of the conjugate root is the
+            // conjugate of the pair just polished, with no polish of its own.
+            [conjugate(&solutions[2]), conjugate(&solutions[3])]
+        } else {
+            polished_pair(design, l1, l2, pair_member(&e, psi))
+        };
+        [solutions[2 * k], solutions[2 * k + 1]] = pair;
     }
     sort_solutions(&mut solutions);
     ForwardKinematics {
@@ -262,26 +289,43 @@ const PLACEHOLDER: Solution = Solution {
     real: false,
 };
 
-/// Polishes `x` (in real arithmetic when `real`) and returns it with its partner
-/// `(-y, c, -s)`: the system is invariant under `(y, s) -> (-y, -s)`, so the partner needs no
-/// polish of its own.
-fn polished_pair(d: &Design, l1: f64, l2: f64, x: [Complex64; 3], real: bool) -> [Solution; 2] {
-    let [y, c, s] = if real {
-        let start = x.map(|z| z.re);
-        algebraic::polish(d, l1, l2, start).map(|v| Complex64::new(v, 0.0))
-    } else {
-        algebraic::polish(d, l1, l2, x)
-    };
-    let first = Solution::from_algebraic(y, c, s, real);
+/// Polishes the complex start `x` and returns it with its partner `(-y, c, -s)`: the system
+/// is invariant under `(y, s) -> (-y, -s)`, so the partner needs no polish of its own.
+fn polished_pair(d: &Design, l1: f64, l2: f64, x: [Complex64; 3]) -> [Solution; 2] {
+    let [y, c, s] = algebraic::polish(d, l1, l2, x);
+    with_partner(Solution::from_algebraic(y, c, s, false))
+}
+
+/// [`polished_pair`] for a real solution, polished in real arithmetic.
+fn real_polished_pair(d: &Design, l1: f64, l2: f64, x: [f64; 3]) -> [Solution; 2] {
+    let [y, c, s] = algebraic::polish(d, l1, l2, x);
+    let real = |v: f64| Complex64::new(v, 0.0);
+    with_partner(Solution::from_algebraic(real(y), real(c), real(s), true))
+}
+
+/// `first` and its partner `(-y, c, -s)`.
+fn with_partner(first: Solution) -> [Solution; 2] {
     let second = Solution {
-        y: -y,
+        y: -first.y,
         // e^{j phi} of the partner is c - j s = 1 / (c + j s): its angle is -phi.
         phi: Complex64::new(wrap_angle(-first.phi.re), -first.phi.im + 0.0),
-        cos_phi: c,
-        sin_phi: -s,
-        real,
+        cos_phi: first.cos_phi,
+        sin_phi: -first.sin_phi,
+        real: first.real,
     };
     [first, second]
+}
+
+/// The complex-conjugate solution: `phi` goes to its conjugate, since `cos` and `sin` have
+/// real coefficients.
+fn conjugate(x: &Solution) -> Solution {
+    Solution {
+        y: x.y.conj(),
+        phi: x.phi.conj(),
+        cos_phi: x.cos_phi.conj(),
+        sin_phi: x.sin_phi.conj(),
+        real: x.real,
+    }
 }
 
 /// The six solutions next to a quadruple point.
@@ -303,7 +347,7 @@ fn solve_near_quadruple(
     let polish = |x: [Complex64; 3]| algebraic::polish(design, l1, l2, x);
     let mut candidates: Vec<[Complex64; 3]> = roots
         .iter()
-        .map(|&psi| polish(pair_member(e, psi, false)))
+        .map(|&psi| polish(pair_member(e, psi)))
         .collect();
     let local = quadruple::local_solutions(near, design);
     candidates.extend([polish(local[0]), polish(local[2])]);
@@ -334,7 +378,7 @@ fn solve_near_quadruple(
                 candidates
                     .get(k)
                     .copied()
-                    .unwrap_or_else(|| polish(pair_member(e, psi, false))),
+                    .unwrap_or_else(|| polish(pair_member(e, psi))),
             );
         }
     }
@@ -355,8 +399,11 @@ fn solve_near_quadruple(
     let real_count = 2 * real_pairs as u8;
     let mut solutions = [PLACEHOLDER; 6];
     for (k, x) in chosen.iter().enumerate() {
-        [solutions[2 * k], solutions[2 * k + 1]] =
-            polished_pair(design, l1, l2, *x, k < real_pairs);
+        [solutions[2 * k], solutions[2 * k + 1]] = if k < real_pairs {
+            real_polished_pair(design, l1, l2, x.map(|z| z.re))
+        } else {
+            polished_pair(design, l1, l2, *x)
+        };
     }
     sort_solutions(&mut solutions);
     ForwardKinematics {
