@@ -85,9 +85,11 @@ pub fn solve_jacobian<T: Scalar>(d: &Design, [y, c, s]: [T; 3], rhs: [T; 3]) -> 
         return None;
     }
     let [r0, r1, r2] = rhs;
-    let dy = (r0 * minor0 - r1 * minor1 + r2 * (m01 * m12 - m02 * m11)) / det;
-    let dc = (a * (r1 * s - m12 * r2) - b * (r0 * s - m02 * r2)) / det;
-    let ds = (a * (m11 * r2 - r1 * c) - b * (m01 * r2 - r0 * c)) / det;
+    // One division instead of three (a complex one costs two real divisions and more).
+    let inv = T::real(1.0) / det;
+    let dy = (r0 * minor0 - r1 * minor1 + r2 * (m01 * m12 - m02 * m11)) * inv;
+    let dc = (a * (r1 * s - m12 * r2) - b * (r0 * s - m02 * r2)) * inv;
+    let ds = (a * (m11 * r2 - r1 * c) - b * (m01 * r2 - r0 * c)) * inv;
     Some([dy, dc, ds])
 }
 
@@ -133,7 +135,18 @@ pub fn relative_residual<T: Scalar>(d: &Design, l1: f64, l2: f64, x: [T; 3]) -> 
 
 /// Newton's method on the system; each step is kept only if it lowers the residual relative
 /// to the size of the equations' terms, and it stops at rounding level (about `1e-15`).
-pub fn polish<T: Scalar>(d: &Design, l1: f64, l2: f64, mut x: [T; 3]) -> [T; 3] {
+pub fn polish<T: Scalar>(d: &Design, l1: f64, l2: f64, x: [T; 3]) -> [T; 3] {
+    polish_with_residual(d, l1, l2, x).0
+}
+
+/// [`polish`], also returning the relative residual of the result (weighed by the size of the
+/// terms at the start, which is the same to the digits that matter when it converges).
+pub fn polish_with_residual<T: Scalar>(
+    d: &Design,
+    l1: f64,
+    l2: f64,
+    mut x: [T; 3],
+) -> ([T; 3], f64) {
     let weights = term_weights(d, l1, l2, x);
     let mut g = residual(d, l1, l2, x);
     let mut size = weighted(&g, &weights);
@@ -152,5 +165,5 @@ pub fn polish<T: Scalar>(d: &Design, l1: f64, l2: f64, mut x: [T; 3]) -> [T; 3] 
         }
         (x, g, size) = (next, next_g, next_size);
     }
-    x
+    (x, size.sqrt())
 }

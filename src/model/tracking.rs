@@ -14,10 +14,12 @@
 //! at most [`MAX_LOOP_STEPS`]; past that the tracker jumps to the segment's end by the closest
 //! matching and reports it ([`Tracker::exhausted`], [`TrackError::StepLimit`]).
 
-use super::algebraic::tangent;
+use super::algebraic::{self, tangent};
 use super::design::Design;
 use super::fk::{self, Solution};
+use super::singular;
 use num_complex::Complex64;
+use std::cell::OnceCell;
 
 /// Algebraic coordinates `(y, cos phi, sin phi)` of one solution.
 type Point = [Complex64; 3];
@@ -28,12 +30,19 @@ type Point = [Complex64; 3];
 pub struct Tracker {
     design: Design,
     l: [f64; 2],
-    current: [Solution; 6],
-    /// Squared neighbour distances of `current`, kept from the step that produced it.
+    /// The tracked solutions in algebraic coordinates, and which are real.
+    points: [Point; 6],
+    real: [bool; 6],
+    /// The same as [`Solution`]s, angles included: computed only when asked for, since a
+    /// step needs none of them.
+    current: OnceCell<[Solution; 6]>,
+    /// Squared neighbour distances of `points`, kept from the step that produced them.
     current_separation: [f64; 6],
     steps: usize,
     forced_steps: usize,
     exhausted: bool,
+    /// Scratch: the sub-segments [`Tracker::move_to`] has still to walk.
+    pending: Vec<(f64, f64)>,
 }
 
 /// The most steps one segment ([`Tracker::move_to`]) takes before it gives up subdividing.
@@ -131,6 +140,23 @@ fn predict(x: &Point, dx: Option<Point>) -> Point {
     }
 }
 
+/// The partner `(-y, c, -s)` of a solution: the system is invariant under `(y, s) -> (-y, -s)`.
+#[inline]
+fn partner(x: &Point) -> Point {
+    [-x[0], x[1], -x[2]]
+}
+
+/// The first of `points[..i]` whose partner is exactly `points[i]` (and as real), if any.
+///
+/// Newton's method and the implicit derivative from negated points take exactly negated steps
+/// (IEEE arithmetic is symmetric in the sign), so a partner's prediction and polish are its
+/// partner's, negated, and need no work of their own. Partners stay exact partners all along:
+/// the solver makes them so, and every step keeps it.
+#[inline]
+fn partner_before(points: &[Point; 6], real: &[bool; 6], i: usize) -> Option<usize> {
+    (0..i).find(|&j| real[j] == real[i] && partner(&points[j]) == points[i])
+}
+
 /// How far one step may be trusted: a prediction error must stay below this fraction of the
 /// distance between neighbouring solutions.
 const SAFETY: f64 = 0.25;
@@ -138,19 +164,27 @@ const SAFETY: f64 = 0.25;
 /// Forward predictions this much closer than the neighbour distance need no backward check.
 const CONFIDENT: f64 = SAFETY * SAFETY;
 
+/// A relative residual below this is a solution to rounding level (polishing reaches about
+/// `1e-16`).
+const CONVERGED: f64 = 1e-13;
+
 impl Tracker {
     /// Starts tracking at `(l1, l2)` with the solutions in canonical order.
     pub fn new(design: Design, l1: f64, l2: f64) -> Self {
         let current = fk::solve(&design, l1, l2).solutions;
         let inv_scale = 1.0 / design.scale();
+        let points = current.map(|s| s.algebraic());
         Tracker {
             design,
             l: [l1, l2],
-            current,
-            current_separation: separations_sqr(&current.map(|s| s.algebraic()), inv_scale),
+            points,
+            real: current.map(|s| s.real),
+            current: OnceCell::from(current),
+            current_separation: separations_sqr(&points, inv_scale),
             steps: 0,
             forced_steps: 0,
             exhausted: false,
+            pending: Vec::new(),
         }
     }
 
@@ -165,7 +199,12 @@ impl Tracker {
             return None;
         }
         let mut t = self.clone();
-        t.current = order.map(|k| self.current[k]);
+        t.points = order.map(|k| self.points[k]);
+        t.real = order.map(|k| self.real[k]);
+        t.current = OnceCell::new();
+        if let Some(c) = self.current.get() {
+            t.current = OnceCell::from(order.map(|k| c[k]));
+        }
         t.current_separation = order.map(|k| self.current_separation[k]);
         Some(t)
     }
@@ -188,7 +227,12 @@ impl Tracker {
 
     /// The six tracked solutions at the current joint point.
     pub fn solutions(&self) -> &[Solution; 6] {
-        &self.current
+        self.current.get_or_init(|| {
+            std::array::from_fn(|i| {
+                let [y, c, s] = self.points[i];
+                Solution::from_algebraic(y, c, s, self.real[i])
+            })
+        })
     }
 
     /// Steps taken so far.
@@ -208,7 +252,10 @@ impl Tracker {
         let to = [l1, l2];
         let min_step = 1e-10 * self.design.scale();
         // Pending sub-segments as (t0, t1) on the segment, walked in order.
-        let mut pending = vec![(0.0_f64, 1.0_f64)];
+        // The stack is kept from call to call: one segment per vertex, no allocation each.
+        let mut pending = std::mem::take(&mut self.pending);
+        pending.clear();
+        pending.push((0.0_f64, 1.0_f64));
         let budget = self.steps.saturating_add(MAX_SEGMENT_STEPS);
         let at = |t: f64| {
             if t >= 1.0 {
@@ -248,6 +295,7 @@ impl Tracker {
             }
         }
         self.l = to;
+        self.pending = pending;
     }
 
     /// Follows a polyline of joint points, starting with a segment from the current point to
@@ -264,10 +312,17 @@ impl Tracker {
         let d = self.design;
         let inv_scale = 1.0 / d.scale();
         let h = [target[0] - self.l[0], target[1] - self.l[1]];
+        let now = self.points;
+        let predicted = self.predictions(h);
+        if !force && let Some((there, sep_there)) = self.corrected(target, &predicted) {
+            self.points = there;
+            self.current_separation = sep_there;
+            self.current = OnceCell::new();
+            self.l = target;
+            return true;
+        }
         let next = fk::solve(&d, target[0], target[1]).solutions;
-        let now: [Point; 6] = self.current.map(|s| s.algebraic());
         let there: [Point; 6] = next.map(|s| s.algebraic());
-        let predicted: [Point; 6] = now.map(|x| predict(&x, derivative(&d, self.l, x, h)));
 
         // Nearest exact solution to each prediction; the matching must be a bijection.
         let mut matched = [usize::MAX; 6];
@@ -317,10 +372,79 @@ impl Tracker {
                 }
             }
         }
-        self.current = std::array::from_fn(|i| next[matched[i]]);
+        self.points = std::array::from_fn(|i| there[matched[i]]);
+        self.real = std::array::from_fn(|i| next[matched[i]].real);
+        self.current = OnceCell::new();
         self.current_separation = std::array::from_fn(|i| sep_there[matched[i]]);
         self.l = target;
         true
+    }
+
+    /// Euler predictions of every solution `h` further on; a partner's is its partner's,
+    /// negated (see [`partner_before`]).
+    fn predictions(&self, h: [f64; 2]) -> [Point; 6] {
+        let mut predicted = self.points;
+        for i in 0..6 {
+            predicted[i] = match partner_before(&self.points, &self.real, i) {
+                Some(j) => partner(&predicted[j]),
+                None => {
+                    let x = self.points[i];
+                    predict(&x, derivative(&self.design, self.l, x, h))
+                }
+            };
+        }
+        predicted
+    }
+
+    /// The fast corrector: Newton's method on the system from each prediction, in real
+    /// arithmetic for the real solutions. Accepted only when the real count at `target` is
+    /// unchanged, every prediction converged to rounding level, and each landed within
+    /// `CONFIDENT` of the neighbour distances of its start and of its end: six distinct
+    /// solutions, so the whole set, and each the exact solution nearest its prediction by a wide
+    /// margin. That is exactly when the full step of [`Tracker::try_step`] (a fresh solve and
+    /// matching) would accept the same matching without its backward check; where it is not,
+    /// the full step decides.
+    fn corrected(
+        &self,
+        target: [f64; 2],
+        predicted: &[Point; 6],
+    ) -> Option<([Point; 6], [f64; 6])> {
+        let d = &self.design;
+        let [l1, l2] = target;
+        let real_now = self.real.iter().filter(|&&r| r).count();
+        if usize::from(singular::real_count(d, l1, l2)) != real_now {
+            return None;
+        }
+        let mut there = *predicted;
+        for i in 0..6 {
+            // A partner's polish is its partner's, negated (see `partner_before`).
+            if let Some(j) = partner_before(predicted, &self.real, i) {
+                there[i] = partner(&there[j]);
+                continue;
+            }
+            let (x, real) = (&mut there[i], self.real[i]);
+            let residual = if real {
+                let (v, residual) = algebraic::polish_with_residual(d, l1, l2, x.map(|z| z.re));
+                *x = v.map(|r| Complex64::new(r, 0.0));
+                residual
+            } else {
+                let residual;
+                (*x, residual) = algebraic::polish_with_residual(d, l1, l2, *x);
+                residual
+            };
+            if !(residual < CONVERGED) {
+                return None;
+            }
+        }
+        let inv_scale = 1.0 / d.scale();
+        let sep_there = separations_sqr(&there, inv_scale);
+        for i in 0..6 {
+            let limit = CONFIDENT * CONFIDENT * self.current_separation[i].min(sep_there[i]);
+            if !(distance_sqr(&predicted[i], &there[i], inv_scale) < limit) {
+                return None;
+            }
+        }
+        Some((there, sep_there))
     }
 
     /// Tracks all six solutions once around the closed polyline `vertices` (the last vertex may
@@ -332,8 +456,8 @@ impl Tracker {
         let Some(&first) = vertices.first() else {
             let tracker = Tracker::new(design, 0.0, 0.0);
             return Ok(LoopResult {
-                start: tracker.current,
-                end: tracker.current,
+                start: *tracker.solutions(),
+                end: *tracker.solutions(),
                 permutation: [0, 1, 2, 3, 4, 5],
                 changed: false,
                 steps: 0,
@@ -341,7 +465,7 @@ impl Tracker {
             });
         };
         let mut tracker = Tracker::new(design, first[0], first[1]);
-        let start = tracker.current;
+        let start = *tracker.solutions();
         let inv_scale = 1.0 / design.scale();
         let start_points = start.map(|s| s.algebraic());
         for i in 0..6 {
@@ -368,12 +492,12 @@ impl Tracker {
         }
         // At the same joint point the tracked set is the canonical set permuted; matching by
         // closest pairs first makes it a bijection even where rounding blurs it.
-        let end_points = tracker.current.map(|s| s.algebraic());
+        let end_points = tracker.points;
         let mut permutation = [0usize; 6];
         greedy_assignment(&end_points, &start_points, inv_scale, &mut permutation);
         Ok(LoopResult {
             start,
-            end: tracker.current,
+            end: *tracker.solutions(),
             permutation,
             changed: permutation.iter().enumerate().any(|(i, &p)| i != p),
             steps: tracker.steps,
