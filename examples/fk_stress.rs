@@ -92,7 +92,7 @@ fn main() -> std::io::Result<()> {
             .flatten()
             .collect();
         let (q0, qpi) = (singular::lambda_0(&d), singular::lambda_pi(&d));
-        for kind in 0..4 {
+        for (kind, t) in tallies.iter_mut().enumerate() {
             for _ in 0..100 {
                 let (l1, l2) = match kind {
                     0 => (rng.uniform(0.0, 3.5), rng.uniform(0.0, 3.5)),
@@ -112,9 +112,9 @@ fn main() -> std::io::Result<()> {
                     continue;
                 }
                 let (worst, flagged, count) = check(&d, l1, l2);
-                let t = &mut tallies[kind];
                 t.cases += 1;
-                if !(worst <= t.worst) {
+                // A NaN residual is the worst of all.
+                if worst > t.worst || worst.is_nan() {
                     t.worst = worst;
                     t.worst_at = (l1, l2, d.to_array());
                 }

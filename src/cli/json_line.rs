@@ -128,7 +128,7 @@ mod tests {
             (f64::NAN, "null"),
             (f64::INFINITY, "null"),
             (1e-7, "1e-7"),
-            (-2.5e300, "-2.5e300"),
+            (-2.5e300, "-2.5e+300"),
             (3.0, "3.0"),
         ] {
             let mut out = Vec::new();

@@ -2,6 +2,7 @@
 
 mod args;
 mod batch;
+pub use batch::fk_lines;
 mod design_map;
 mod field;
 mod json;
