@@ -1,11 +1,12 @@
-//! `rprpr fk --batch`: JSON Lines in, one answer line per input line out (or, with `--csv`, a
-//! CSV table with six records per good line).
+//! `rprpr fk --batch`: JSON Lines in, one answer line per input line out.
 
-use super::{CliError, CliResult, csv, json};
+use super::{CliError, CliResult, csv, json_line};
 use crate::model::{Design, fk};
+use rayon::prelude::*;
 use serde::Deserialize;
 use serde_json::json;
-use std::io::{BufRead, Write};
+use std::io::{BufRead, BufReader, Read, Write};
+use std::ops::Range;
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -15,18 +16,9 @@ struct Request {
     l2: f64,
 }
 
-/// How `fk --batch` answers.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Answers {
-    /// One JSON line per input line: the `fk --json` object, or `{"error": "line N: .."}`.
-    JsonLines,
-    /// A CSV table: a header, then the six solutions of each good line as records that start
-    /// with the line's number; a bad line is reported on stderr instead.
-    Csv,
-}
-
-/// Reads one line: the design and lengths asked for, or the reason it cannot be answered.
-fn request(default: &Design, line: &str) -> Result<(Design, f64, f64), String> {
+/// Parses and checks one request: the design and lengths to solve, or the reason the line
+/// cannot be answered.
+fn answer(default: &Design, line: &str) -> Result<(Design, f64, f64), String> {
     if line.trim().is_empty() {
         return Err(
             "empty line; expected {\"design\": [a1, a2, b1, b2], \"l1\": .., \"l2\": ..}".into(),
@@ -41,88 +33,114 @@ fn request(default: &Design, line: &str) -> Result<(Design, f64, f64), String> {
     Ok((design, r.l1, r.l2))
 }
 
-/// The bytes that answer input line `number`.
-fn answer(answers: Answers, number: usize, asked: Result<(Design, f64, f64), String>) -> Vec<u8> {
-    match (answers, asked) {
-        (Answers::JsonLines, Ok((design, l1, l2))) => json_line(&json::fk(&design, l1, l2)),
-        (Answers::JsonLines, Err(e)) => json_line(&json!({"error": format!("line {number}: {e}")})),
-        (Answers::Csv, Ok((design, l1, l2))) => {
-            csv::fk_records(&[number.to_string()], &design, l1, l2).into_bytes()
-        }
-        (Answers::Csv, Err(e)) => {
-            crate::errln!("error: line {number}: {e}");
-            Vec::new()
-        }
-    }
-}
-
-fn json_line(v: &serde_json::Value) -> Vec<u8> {
-    let mut bytes = serde_json::to_vec(v).unwrap_or_else(|_| b"null".to_vec());
-    bytes.push(b'\n');
-    bytes
-}
-
 /// The most bytes of one input line that are read; a longer line is answered with an error
 /// (and the rest of it skipped), so a file without newlines cannot exhaust memory.
 pub const MAX_LINE: usize = 1 << 20;
 
-/// Reads requests from `input` until it ends, answering each line as `answers` says; never
-/// stops early: a line that is not UTF-8, too long or malformed gets an error with its number
-/// (an `"error"` line, or a message on stderr for CSV). A UTF-8 byte-order mark before line 1
-/// is skipped, and a CR before the LF dropped. Fails at the end (exit status 1) if any line was
-/// bad.
+/// How `fk --batch` answers.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Answers {
+    /// One JSON line per input line: the `fk --json` object, or `{"error": "line N: .."}`.
+    JsonLines,
+    /// A CSV table: a header, then the six solutions of each good line as records that start
+    /// with the line's number; a bad line is reported on stderr instead.
+    Csv,
+}
+
+/// Lines read before they are answered together (on every core), at most: enough to keep the
+/// cores busy, few enough to bound the memory.
+const CHUNK_LINES: usize = 16_384;
+/// Bytes of input read before they are answered together, at most (a line may pass it).
+const CHUNK_BYTES: usize = 8 << 20;
+/// Bytes read from the input at a time: a file gives this much at once, a pipe what it holds.
+const INPUT_BUFFER: usize = 1 << 20;
+/// Lines one task answers: a few hundred microseconds of work, so splitting costs little.
+const TASK_LINES: usize = 256;
+
+/// Reads requests from `input` until it ends, writing one line per input line; never stops
+/// early: a line that is not UTF-8, too long or malformed gets an `"error"` line with its
+/// number. A UTF-8 byte-order mark before line 1 is skipped, and a CR before the LF dropped.
+/// Fails at the end (exit status 1) if any line was bad.
+///
+/// The lines already waiting in `input`'s buffer are answered together on all cores and
+/// written (and flushed) in their order; it never waits for more input while it holds
+/// unanswered lines, so a program that writes one request and waits for its answer gets it.
 pub fn fk_lines(
     default: &Design,
-    mut input: impl BufRead,
+    input: impl Read,
     mut output: impl Write,
     answers: Answers,
 ) -> CliResult {
+    let mut input = BufReader::with_capacity(INPUT_BUFFER, input);
     if answers == Answers::Csv {
-        write(&mut output, csv::fk_header(&["line"]).as_bytes())?;
+        output
+            .write_all(csv::fk_header(&["line"]).as_bytes())
+            .map_err(write_failed)?;
     }
     let mut bad = 0usize;
     let mut total = 0usize;
-    let mut bytes = Vec::new();
-    loop {
-        bytes.clear();
-        let (ended, too_long) = read_line(&mut input, &mut bytes).map_err(|e| {
-            CliError(format!(
-                "cannot read standard input after line {total}: {e}"
-            ))
-        })?;
-        if ended && bytes.is_empty() {
-            break;
-        }
-        total += 1;
-        let mut text = bytes.as_slice();
-        if total == 1 {
-            text = text.strip_prefix(b"\xEF\xBB\xBF").unwrap_or(text);
-        }
-        let text = text.strip_suffix(b"\n").unwrap_or(text);
-        let text = text.strip_suffix(b"\r").unwrap_or(text);
-        let answered = if too_long {
-            Err(format!(
-                "the line is longer than {MAX_LINE} bytes; one request is a short JSON object"
-            ))
-        } else {
-            match std::str::from_utf8(text) {
-                Ok(line) => request(default, line),
-                Err(e) => Err(format!(
-                    "not UTF-8 text (invalid byte at column {}); write the request as UTF-8 JSON",
-                    e.valid_up_to() + 1
-                )),
+    let mut text = Vec::new();
+    let mut lines: Vec<(Range<usize>, bool)> = Vec::new();
+    let mut buffers: Vec<(Vec<u8>, Vec<String>)> = Vec::new();
+    let mut ended = false;
+    while !ended {
+        text.clear();
+        lines.clear();
+        let mut failed = None;
+        while lines.len() < CHUNK_LINES && text.len() < CHUNK_BYTES {
+            if !lines.is_empty() && input.buffer().is_empty() {
+                break;
             }
-        };
-        bad += usize::from(answered.is_err());
-        write(&mut output, &answer(answers, total, answered))?;
-        if ended {
-            break;
+            let start = text.len();
+            match read_line(&mut input, &mut text) {
+                Ok((true, _)) if text.len() == start => ended = true,
+                Ok((end, too_long)) => {
+                    lines.push((start..text.len(), too_long));
+                    ended = end;
+                }
+                Err(e) => failed = Some(e),
+            }
+            if ended || failed.is_some() {
+                break;
+            }
         }
-    }
-    if let Err(e) = output.flush() {
-        let message = format!("cannot write standard output: {e}");
-        crate::io::stdout::note(e);
-        return Err(CliError(message));
+        let first = total + 1;
+        // One output buffer per task, kept from chunk to chunk (fresh ones would cost a page
+        // fault per 4 KiB written).
+        let tasks = lines.len().div_ceil(TASK_LINES);
+        if buffers.len() < tasks {
+            buffers.resize_with(tasks, Default::default);
+        }
+        bad += lines
+            .par_chunks(TASK_LINES)
+            .zip(buffers.par_iter_mut())
+            .enumerate()
+            .map(|(k, (task, (out, errors)))| {
+                out.clear();
+                errors.clear();
+                let mut bad = 0;
+                for (i, (range, too_long)) in task.iter().enumerate() {
+                    let number = first + k * TASK_LINES + i;
+                    let line = &text[range.clone()];
+                    let good = answer_line(default, line, *too_long, number, answers, out, errors);
+                    bad += usize::from(!good);
+                }
+                bad
+            })
+            .sum::<usize>();
+        total += lines.len();
+        for (bytes, errors) in &buffers[..tasks] {
+            for e in errors {
+                crate::errln!("{e}");
+            }
+            output.write_all(bytes).map_err(write_failed)?;
+        }
+        output.flush().map_err(write_failed)?;
+        if let Some(e) = failed {
+            return Err(CliError(format!(
+                "cannot read standard input after line {total}: {e}"
+            )));
+        }
     }
     if bad > 0 {
         let how = match answers {
@@ -136,19 +154,79 @@ pub fn fk_lines(
     Ok(())
 }
 
-/// Writes `bytes` to the answers' output; a failure is noted for the exit status.
-fn write(output: &mut impl Write, bytes: &[u8]) -> CliResult {
-    output.write_all(bytes).map_err(|e| {
-        let message = format!("cannot write standard output: {e}");
-        crate::io::stdout::note(e);
-        CliError(message)
-    })
+/// The error of a failed write on standard output, noted for the exit status.
+fn write_failed(e: std::io::Error) -> CliError {
+    let message = format!("cannot write standard output: {e}");
+    crate::io::stdout::note(e);
+    CliError(message)
+}
+
+/// Answers the line with bytes `line` (with its LF, if any) into `out`: as JSON Lines the
+/// solutions or an `"error"` line with its `number`, with a newline; as CSV the six records, or
+/// nothing and the error in `errors`. Returns whether the line was good.
+fn answer_line(
+    default: &Design,
+    line: &[u8],
+    too_long: bool,
+    number: usize,
+    answers: Answers,
+    out: &mut Vec<u8>,
+    errors: &mut Vec<String>,
+) -> bool {
+    let mut text = line;
+    if number == 1 {
+        text = text.strip_prefix(b"\xEF\xBB\xBF").unwrap_or(text);
+    }
+    let text = text.strip_suffix(b"\n").unwrap_or(text);
+    let text = text.strip_suffix(b"\r").unwrap_or(text);
+    let answered = if too_long {
+        Err(format!(
+            "the line is longer than {MAX_LINE} bytes; one request is a short JSON object"
+        ))
+    } else {
+        match std::str::from_utf8(text) {
+            Ok(line) => answer(default, line),
+            Err(e) => Err(format!(
+                "not UTF-8 text (invalid byte at column {}); write the request as UTF-8 JSON",
+                e.valid_up_to() + 1
+            )),
+        }
+    };
+    if answers == Answers::Csv {
+        return match answered {
+            Ok((design, l1, l2)) => {
+                out.extend_from_slice(
+                    csv::fk_records(&[number.to_string()], &design, l1, l2).as_bytes(),
+                );
+                true
+            }
+            Err(e) => {
+                errors.push(format!("error: line {number}: {e}"));
+                false
+            }
+        };
+    }
+    let good = match answered {
+        Ok((design, l1, l2)) => {
+            json_line::write_fk(out, &design, &fk::solve(&design, l1, l2));
+            true
+        }
+        Err(e) => {
+            let error = json!({"error": format!("line {number}: {e}")});
+            // Serialising a string map into a Vec cannot fail.
+            let _ = serde_json::to_writer(&mut *out, &error);
+            false
+        }
+    };
+    out.push(b'\n');
+    good
 }
 
 /// Reads one line (with its LF) into `out`, keeping at most [`MAX_LINE`] bytes of it; returns
 /// whether the input ended and whether the line was cut.
 fn read_line(input: &mut impl BufRead, out: &mut Vec<u8>) -> std::io::Result<(bool, bool)> {
     let mut too_long = false;
+    let start = out.len();
     loop {
         let available = match input.fill_buf() {
             Ok(b) => b,
@@ -162,7 +240,7 @@ fn read_line(input: &mut impl BufRead, out: &mut Vec<u8>) -> std::io::Result<(bo
             Some(i) => (i + 1, true),
             None => (available.len(), false),
         };
-        let room = MAX_LINE.saturating_sub(out.len());
+        let room = MAX_LINE.saturating_sub(out.len() - start);
         if take > room {
             too_long = true;
         }

@@ -3,11 +3,14 @@
 mod args;
 mod batch;
 mod csv;
+/// `fk --batch` on any reader and writer (the benches time it in memory).
+pub use batch::{Answers, fk_lines};
 mod design_map;
 mod examples;
 mod field;
 mod figure;
 mod json;
+mod json_line;
 mod kinematics;
 mod manual;
 mod output;
