@@ -159,8 +159,10 @@ pub fn run(design: Option<Design>, a: RenderArgs) -> CliResult {
     }
     let (width, height) = a.size();
     let plots = a.scene.given();
-    let layout = layout_for(&a, width, height, format, plots)?;
     let mut frame = frame_for(design, &a)?;
+    // A packed list keeps a strip along the top for the caption (the scene's name or
+    // --caption), so that it does not cover a panel's title.
+    let layout = layout_for(&a, width, height, format, plots, frame.caption.is_some())?;
     if layout.rect_of(Panel::Plots).is_some() {
         frame.samples = simulate_scene(design, &a)?;
     }
@@ -300,6 +302,7 @@ fn layout_for(
     height: u32,
     format: PictureFormat,
     plots: bool,
+    caption: bool,
 ) -> Result<Layout, CliError> {
     if a.bare && a.panel() != PanelArg::Some(vec![Panel::Joint]) {
         return Err(CliError(
@@ -314,13 +317,13 @@ fn layout_for(
         figure::check_vector_panels(&panels, format, false)?;
         return Ok(match panels.as_slice() {
             [p] => Layout::single(*p, width, height),
-            _ => Layout::compact(width, height, &panels, false),
+            _ => Layout::compact(width, height, &panels, caption),
         });
     }
     Ok(match a.panel() {
         PanelArg::All => Layout::full(width, height, false),
         PanelArg::Some(panels) if panels.len() == 1 => Layout::single(panels[0], width, height),
-        PanelArg::Some(panels) => Layout::compact(width, height, &panels, false),
+        PanelArg::Some(panels) => Layout::compact(width, height, &panels, caption),
     })
 }
 
