@@ -493,3 +493,37 @@ fn text_size_follows_the_scale_factor_and_is_bounded_by_the_window() {
         1.0
     );
 }
+
+#[test]
+fn the_y_plane_holds_still_while_the_solutions_move_and_always_shows_them() {
+    // Dragging the joint point round a small circle (the window's joint-drag): the y plane
+    // grows in steps when a solution would leave it, so its range (and its cached ground)
+    // changes now and then, not every frame; and every solution stays inside it.
+    use rprpr::app::workload::WindowState;
+    let mut start = AppState::new(rprpr::model::PAPER_DESIGN);
+    start
+        .open_scene(&rprpr::scene::presets::preset("singular-transition").unwrap())
+        .unwrap();
+    let mut state = start.clone();
+    let mut ranges = Vec::new();
+    for k in 1..=120 {
+        WindowState::JointDrag.step(&mut state, &start, k);
+        let frame = state.frame();
+        let r = frame.ranges.y_plane.range;
+        for s in &frame.solutions {
+            assert!(
+                s.y.re.abs() <= r.x_max && s.y.im.abs() <= r.y_max,
+                "solution at {} outside the y plane {r:?}",
+                s.y
+            );
+        }
+        if ranges.last() != Some(&r) {
+            ranges.push(r);
+        }
+    }
+    assert!(
+        ranges.len() <= 4,
+        "the y plane changed {} times in 120 frames",
+        ranges.len()
+    );
+}
