@@ -471,26 +471,24 @@ fn run_full_frame(design: Option<Design>, a: &RenderArgs) -> CliResult {
     let Some(n) = a.frames else {
         return Ok(());
     };
+    let size = [width, height];
     if !a.state.is_empty() {
-        return time_window_states(&mut r, &state, a, n, [width, height]);
+        return time_window_states(&mut r, &state, a, n, size);
     }
-    let frame_time = median_time(n, || r.render_into(&mut state, width, height, &mut pixels))?;
-    let clear_time = median_time(n, || {
-        r.offscreen.clear_only_into(width, height, &mut pixels)
-    })?;
-    let (frame_ms, clear_ms) = (ms(frame_time), ms(clear_time));
+    // Without --state: the frame as it is, redrawn unchanged (the idle window).
+    let (clear_ms, rows) = window_timings(&mut r, &state, &[WindowState::Idle], n, size)?;
+    let frame_ms = rows[0].1;
     if a.json {
-        json::print(&json!({
-            "width": width,
-            "height": height,
-            "panels": "all",
-            "frames": n,
-            "warm_up": WARM_UP,
-            "median_frame_ms": frame_ms,
-            "median_clear_ms": clear_ms,
-            "ratio": frame_ms / clear_ms,
-            "adapter": r.offscreen.gpu.describe(),
-        }));
+        json::print(&timing_document(
+            &r,
+            size,
+            n,
+            json!({
+                "median_frame_ms": frame_ms,
+                "median_clear_ms": clear_ms,
+                "ratio": frame_ms / clear_ms,
+            }),
+        ));
     } else {
         crate::outln!(
             "{width}x{height} full frame, median of {n} frames after {WARM_UP} warm-up (render + readback): {frame_ms:.2} ms, clear-only {clear_ms:.2} ms ({:.2}x)",
@@ -498,6 +496,57 @@ fn run_full_frame(design: Option<Design>, a: &RenderArgs) -> CliResult {
         );
     }
     Ok(())
+}
+
+/// The median clear-only frame time (ms) of a target of `size`, and the median frame time (ms)
+/// of the whole window in each of `states`, each entered afresh from `start` and changed before
+/// every frame as the window changes it.
+fn window_timings(
+    r: &mut crate::app::offscreen::AppRenderer,
+    start: &crate::app::AppState,
+    states: &[WindowState],
+    n: usize,
+    [width, height]: [u32; 2],
+) -> Result<(f64, Vec<(WindowState, f64)>), CliError> {
+    let mut pixels = Vec::new();
+    let clear_ms = ms(median_time(n, || {
+        r.offscreen.clear_only_into(width, height, &mut pixels)
+    })?);
+    let mut rows = Vec::new();
+    for &ws in states {
+        let mut state = start.clone();
+        ws.enter(&mut state);
+        let mut k = 0;
+        let frame_ms = ms(median_time(n, || {
+            k += 1;
+            ws.step(&mut state, start, k);
+            r.render_into(&mut state, width, height, &mut pixels)
+        })?);
+        rows.push((ws, frame_ms));
+    }
+    Ok((clear_ms, rows))
+}
+
+/// The JSON document of a full-frame timing: the size and counts, then `fields` (an object),
+/// then the adapter.
+fn timing_document(
+    r: &crate::app::offscreen::AppRenderer,
+    [width, height]: [u32; 2],
+    n: usize,
+    fields: serde_json::Value,
+) -> serde_json::Value {
+    let mut doc = json!({
+        "width": width,
+        "height": height,
+        "panels": "all",
+        "frames": n,
+        "warm_up": WARM_UP,
+    });
+    if let (Some(doc), serde_json::Value::Object(fields)) = (doc.as_object_mut(), fields) {
+        doc.extend(fields);
+        doc.insert("adapter".into(), json!(r.offscreen.gpu.describe()));
+    }
+    doc
 }
 
 /// `--state`: the median frame time of the whole window in each state asked for, each state
@@ -508,7 +557,7 @@ fn time_window_states(
     start: &crate::app::AppState,
     a: &RenderArgs,
     n: usize,
-    [width, height]: [u32; 2],
+    size: [u32; 2],
 ) -> CliResult {
     let mut states: Vec<WindowState> = Vec::new();
     for ws in a.state.iter().flat_map(|name| {
@@ -520,46 +569,29 @@ fn time_window_states(
             states.push(ws);
         }
     }
-    let mut pixels = Vec::new();
-    let clear_ms = ms(median_time(n, || {
-        r.offscreen.clear_only_into(width, height, &mut pixels)
-    })?);
-    let mut rows = Vec::new();
-    for ws in states {
-        let mut state = start.clone();
-        ws.enter(&mut state);
-        let mut k = 0;
-        let frame_ms = ms(median_time(n, || {
-            k += 1;
-            ws.step(&mut state, start, k);
-            r.render_into(&mut state, width, height, &mut pixels)
-        })?);
-        rows.push((ws.name(), frame_ms));
-    }
+    let (clear_ms, rows) = window_timings(r, start, &states, n, size)?;
     if a.json {
         let list: Vec<_> = rows
             .iter()
-            .map(|(name, frame_ms)| {
-                json!({"state": name, "median_frame_ms": frame_ms, "ratio": frame_ms / clear_ms})
+            .map(|(ws, frame_ms)| {
+                json!({"state": ws.name(), "median_frame_ms": frame_ms, "ratio": frame_ms / clear_ms})
             })
             .collect();
-        json::print(&json!({
-            "width": width,
-            "height": height,
-            "panels": "all",
-            "frames": n,
-            "warm_up": WARM_UP,
-            "median_clear_ms": clear_ms,
-            "states": list,
-            "adapter": r.offscreen.gpu.describe(),
-        }));
+        json::print(&timing_document(
+            r,
+            size,
+            n,
+            json!({"median_clear_ms": clear_ms, "states": list}),
+        ));
     } else {
+        let [width, height] = size;
         crate::outln!(
             "{width}x{height} full frame, median of {n} frames after {WARM_UP} warm-up (render + readback); clear-only {clear_ms:.2} ms"
         );
-        for (name, frame_ms) in rows {
+        for (ws, frame_ms) in rows {
             crate::outln!(
-                "  {name:<10} {frame_ms:7.2} ms  ({:.2}x clear)",
+                "  {:<10} {frame_ms:7.2} ms  ({:.2}x clear)",
+                ws.name(),
                 frame_ms / clear_ms
             );
         }
