@@ -1,6 +1,8 @@
 //! [`InstanceBuffer`]: a GPU vertex buffer of per-instance data, sized with headroom and
 //! rewritten in place each frame with `queue.write_buffer`. It grows (doubling) only when a
-//! frame needs more than it has ever held, so after warm-up no frame allocates.
+//! frame needs more than it has ever held, so after warm-up no frame allocates; and
+//! [`QuadLayer`], such a buffer drawn as quads with a shared pipeline (the shape and text layers
+//! of every view's overlay).
 
 use std::marker::PhantomData;
 
@@ -85,5 +87,42 @@ impl<T: bytemuck::Pod> InstanceBuffer<T> {
     pub fn slice(&self) -> wgpu::BufferSlice<'_> {
         self.buffer
             .slice(..(self.len.max(1) * std::mem::size_of::<T>()) as u64)
+    }
+}
+
+/// A view's instances of one kind on the GPU, each drawn as a quad: the shared pipeline and
+/// bind group of that kind, and the view's own [`InstanceBuffer`] (room for 2048 instances
+/// before it ever grows).
+#[derive(Debug)]
+pub struct QuadLayer<T: bytemuck::Pod> {
+    pipeline: wgpu::RenderPipeline,
+    bind_group: wgpu::BindGroup,
+    buffer: InstanceBuffer<T>,
+}
+
+impl<T: bytemuck::Pod> QuadLayer<T> {
+    /// A layer drawing with `pipeline` and `bind_group` (at group 0).
+    pub fn new(
+        device: &wgpu::Device,
+        label: &'static str,
+        pipeline: &wgpu::RenderPipeline,
+        bind_group: &wgpu::BindGroup,
+    ) -> Self {
+        QuadLayer {
+            pipeline: pipeline.clone(),
+            bind_group: bind_group.clone(),
+            buffer: InstanceBuffer::new(device, label, 2048),
+        }
+    }
+
+    /// Uploads this frame's instances (in place, unless they outgrow every earlier frame).
+    pub fn upload(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, instances: &[T]) {
+        self.buffer.upload(device, queue, instances);
+    }
+
+    /// Draws the uploaded instances.
+    pub fn draw(&self, pass: &mut wgpu::RenderPass<'_>) {
+        self.buffer
+            .draw_quads(pass, &self.pipeline, &self.bind_group);
     }
 }

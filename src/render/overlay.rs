@@ -60,8 +60,8 @@ impl Overlay {
         Overlay {
             shapes: ShapeList::new(),
             text: TextList::new(),
-            shape_layer: ShapeLayer::new(device, &pipelines.shapes),
-            text_layer: TextLayer::new(device, &pipelines.text),
+            shape_layer: pipelines.shapes.layer(device),
+            text_layer: pipelines.text.layer(device),
         }
     }
 
@@ -88,14 +88,14 @@ impl Overlay {
     /// them itself, over the fields' pixels).
     pub fn upload(&mut self, cx: &PrepareContext<'_>) {
         if cx.vector.is_some() {
-            self.shape_layer
-                .upload(cx.device, cx.queue, &ShapeList::new());
-            self.text_layer
-                .upload(cx.device, cx.queue, &TextList::new());
+            self.shape_layer.upload(cx.device, cx.queue, &[]);
+            self.text_layer.upload(cx.device, cx.queue, &[]);
             return;
         }
-        self.shape_layer.upload(cx.device, cx.queue, &self.shapes);
-        self.text_layer.upload(cx.device, cx.queue, &self.text);
+        self.shape_layer
+            .upload(cx.device, cx.queue, self.shapes.instances());
+        self.text_layer
+            .upload(cx.device, cx.queue, self.text.instances());
     }
 
     /// Draws the shapes, then the text.

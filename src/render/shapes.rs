@@ -6,7 +6,7 @@
 //! own [`ShapeLayer`], and draws the layer inside the render pass.
 
 use super::error::RenderError;
-use super::instances::InstanceBuffer;
+use super::instances::QuadLayer;
 use super::layout::Rect;
 use super::palette::Rgba;
 use super::pipeline::{self, instance_layout};
@@ -353,6 +353,11 @@ pub struct ShapePipeline {
 }
 
 impl ShapePipeline {
+    /// A view's own layer of shapes drawn with this pipeline.
+    pub fn layer(&self, device: &wgpu::Device) -> ShapeLayer {
+        QuadLayer::new(device, "shape instances", &self.pipeline, &self.bind_group)
+    }
+
     /// Compiles `shapes.wgsl` for targets of `format`.
     pub fn new(device: &wgpu::Device, format: wgpu::TextureFormat) -> Result<Self, RenderError> {
         pipeline::validated(device, || {
@@ -390,37 +395,7 @@ impl ShapePipeline {
 }
 
 /// A view's shapes on the GPU: the shared pipeline and the view's own instance buffer.
-#[derive(Debug)]
-pub struct ShapeLayer {
-    pipeline: ShapePipeline,
-    buffer: InstanceBuffer<ShapeInstance>,
-}
-
-impl ShapeLayer {
-    /// A layer with room for 2048 primitives before it ever grows.
-    pub fn new(device: &wgpu::Device, pipeline: &ShapePipeline) -> Self {
-        ShapeLayer {
-            pipeline: pipeline.clone(),
-            buffer: InstanceBuffer::new(device, "shape instances", 2048),
-        }
-    }
-
-    /// Uploads `list` (in place, unless it outgrows every earlier frame).
-    pub fn upload(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, list: &ShapeList) {
-        self.buffer.upload(device, queue, list.instances());
-    }
-
-    /// Draws the uploaded primitives.
-    pub fn draw(&self, pass: &mut wgpu::RenderPass<'_>) {
-        self.buffer
-            .draw_quads(pass, &self.pipeline.pipeline, &self.pipeline.bind_group);
-    }
-
-    /// Instances that fit without reallocation.
-    pub fn capacity(&self) -> usize {
-        self.buffer.capacity()
-    }
-}
+pub type ShapeLayer = QuadLayer<ShapeInstance>;
 
 #[cfg(test)]
 mod tests {

@@ -3,7 +3,7 @@
 //! [`TextLayer`], one view's instance buffer of glyphs.
 
 use super::*;
-use crate::render::instances::InstanceBuffer;
+use crate::render::instances::QuadLayer;
 use crate::render::pipeline::{self, instance_layout};
 
 /// Vertex attributes of [`GlyphInstance`]: `pos`, `size`, `uv`, `exponent`, then `colour` after
@@ -34,6 +34,11 @@ pub struct TextPipeline {
 }
 
 impl TextPipeline {
+    /// A view's own layer of glyphs drawn with this pipeline.
+    pub fn layer(&self, device: &wgpu::Device) -> TextLayer {
+        QuadLayer::new(device, "glyph instances", &self.pipeline, &self.bind_group)
+    }
+
     /// Compiles `text.wgsl` for targets of `format` and creates the (empty) atlas.
     pub fn new(device: &wgpu::Device, format: wgpu::TextureFormat) -> Result<Self, RenderError> {
         pipeline::validated(device, || Self::make(device, format))
@@ -134,29 +139,4 @@ impl TextPipeline {
 }
 
 /// A view's text on the GPU: the shared pipeline and the view's own glyph-quad buffer.
-#[derive(Debug)]
-pub struct TextLayer {
-    pipeline: TextPipeline,
-    buffer: InstanceBuffer<GlyphInstance>,
-}
-
-impl TextLayer {
-    /// A layer with room for 2048 glyphs before it ever grows.
-    pub fn new(device: &wgpu::Device, pipeline: &TextPipeline) -> Self {
-        TextLayer {
-            pipeline: pipeline.clone(),
-            buffer: InstanceBuffer::new(device, "glyph instances", 2048),
-        }
-    }
-
-    /// Uploads `list` in place.
-    pub fn upload(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, list: &TextList) {
-        self.buffer.upload(device, queue, list.instances());
-    }
-
-    /// Draws the uploaded glyphs.
-    pub fn draw(&self, pass: &mut wgpu::RenderPass<'_>) {
-        self.buffer
-            .draw_quads(pass, &self.pipeline.pipeline, &self.pipeline.bind_group);
-    }
-}
+pub type TextLayer = QuadLayer<GlyphInstance>;
