@@ -167,3 +167,49 @@ fn the_number_boxes_never_contradict_the_views() {
         "drawing the controls moved the joints"
     );
 }
+
+#[test]
+fn controls_updated_piecewise_are_the_pixels_of_a_whole_repaint() {
+    // While a number in the controls changes every frame, only the rectangles where egui's
+    // meshes changed are redrawn into the cached image of the controls. Every such frame must
+    // be exactly the frame drawn with the controls painted whole.
+    use rprpr::app::workload::WindowState;
+    let mut start = AppState::default();
+    start
+        .load_scene(&preset("singular-transition").unwrap())
+        .unwrap();
+    let mut r = app_renderer();
+    for (ws, tab) in [
+        (WindowState::JointDrag, Tab::Kinematics),
+        (WindowState::Dynamics, Tab::Control),
+        (WindowState::Plots, Tab::Control),
+    ] {
+        let mut begin = start.clone();
+        begin.tab = tab;
+        let mut state = begin.clone();
+        ws.enter(&mut state);
+        let mut compared = 0;
+        for k in 1..=24 {
+            ws.step(&mut state, &begin, k);
+            let piecewise = r.render(&mut state, 1280, 720).unwrap();
+            if k % 6 != 0 {
+                continue;
+            }
+            r.forget_controls_cache();
+            let whole = r.render(&mut state, 1280, 720).unwrap();
+            let differing = piecewise
+                .chunks(4)
+                .zip(whole.chunks(4))
+                .filter(|(a, b)| a != b)
+                .count();
+            assert_eq!(
+                differing,
+                0,
+                "{}, frame {k}: {differing} pixels differ from the whole repaint",
+                ws.name()
+            );
+            compared += 1;
+        }
+        assert_eq!(compared, 4);
+    }
+}

@@ -1,6 +1,7 @@
 //! Paints egui's output over the views, into the same target and encoder: the window's surface
 //! or an offscreen texture alike.
 
+use super::egui_damage::{self, Damage};
 use crate::render::GpuContext;
 
 /// egui's wgpu renderer and the textures it owns.
@@ -8,51 +9,26 @@ pub struct EguiLayer {
     renderer: egui_wgpu::Renderer,
     format: wgpu::TextureFormat,
     cache: Option<RegionCache>,
+    /// egui changed a texture since the cache was last drawn: its pixels may differ where its
+    /// meshes do not, so the cache is redrawn whole.
+    textures_changed: bool,
 }
 
 /// The controls drawn once into a texture of their own, copied into the frame while they do not
 /// change: a copy shades no pixels, which matters on a CPU rasteriser, where drawing egui's many
-/// small triangles costs more than all the views together.
+/// small triangles costs more than all the views together. When they do change, only the
+/// rectangles where the new tessellation differs from the last one are redrawn
+/// ([`egui_damage`]): a number that changes every frame repaints its own few pixels.
 struct RegionCache {
     texture: wgpu::Texture,
     view: wgpu::TextureView,
-    size: [u32; 2],
-    key: u64,
-}
-
-/// What a painted region shows: its meshes, clip rectangles, textures and background.
-fn region_key(
-    primitives: &[egui::ClippedPrimitive],
+    /// The region filled with `background` alone, copied over a rectangle before it is redrawn.
+    blank: wgpu::Texture,
     size: [u32; 2],
     background: wgpu::Color,
-) -> u64 {
-    // FNV-1a over the bytes that determine the pixels.
-    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
-    let mut eat = |bytes: &[u8]| {
-        for b in bytes {
-            h ^= u64::from(*b);
-            h = h.wrapping_mul(0x0100_0000_01b3);
-        }
-    };
-    eat(bytemuck::cast_slice(&size));
-    eat(bytemuck::cast_slice(&[
-        background.r,
-        background.g,
-        background.b,
-        background.a,
-    ]));
-    for p in primitives {
-        let c = p.clip_rect;
-        eat(bytemuck::cast_slice(&[c.min.x, c.min.y, c.max.x, c.max.y]));
-        if let egui::epaint::Primitive::Mesh(mesh) = &p.primitive {
-            eat(format!("{:?}", mesh.texture_id).as_bytes());
-            eat(bytemuck::cast_slice(&mesh.indices));
-            eat(bytemuck::cast_slice(&mesh.vertices));
-        } else {
-            eat(b"callback");
-        }
-    }
-    h
+    pixels_per_point: f32,
+    /// What `texture` shows, in the region's own coordinates.
+    primitives: Vec<egui::ClippedPrimitive>,
 }
 
 impl EguiLayer {
@@ -66,18 +42,31 @@ impl EguiLayer {
             ),
             format,
             cache: None,
+            textures_changed: false,
         }
     }
 
     /// Uploads the textures egui created or changed this frame. Must run for every egui frame,
     /// drawn or not (a skipped frame must not lose the font atlas).
     pub fn update_textures(&mut self, gpu: &GpuContext, delta: &egui::TexturesDelta) {
+        // A delta placed at a position adds to a texture (new glyphs in the font atlas) and
+        // leaves what meshes already sample alone; one without replaces the whole texture.
+        self.textures_changed |= delta
+            .set
+            .iter()
+            .any(|(_, deltas)| deltas.iter().any(|d| d.pos.is_none()));
         for (id, deltas) in &delta.set {
             for d in deltas {
                 self.renderer
                     .update_texture(&gpu.device, &gpu.queue, *id, d);
             }
         }
+    }
+
+    /// Drops the cached image of the controls, so that the next frame draws them whole (to
+    /// compare the piecewise updates with, and to let go of its memory).
+    pub fn forget_cache(&mut self) {
+        self.cache = None;
     }
 
     /// Frees the textures egui no longer needs (after the frame that last used them).
@@ -151,6 +140,52 @@ impl EguiLayer {
             .render(&mut pass.forget_lifetime(), primitives, &screen);
     }
 
+    /// A cache of `size` pixels for a region on `background`, its blank copy cleared in
+    /// `encoder`.
+    fn new_cache(
+        &self,
+        gpu: &GpuContext,
+        encoder: &mut wgpu::CommandEncoder,
+        [w, h]: [u32; 2],
+        background: wgpu::Color,
+        pixels_per_point: f32,
+    ) -> RegionCache {
+        let texture = |label| {
+            gpu.device.create_texture(&wgpu::TextureDescriptor {
+                label: Some(label),
+                size: wgpu::Extent3d {
+                    width: w,
+                    height: h,
+                    depth_or_array_layers: 1,
+                },
+                mip_level_count: 1,
+                sample_count: 1,
+                dimension: wgpu::TextureDimension::D2,
+                format: self.format,
+                usage: wgpu::TextureUsages::RENDER_ATTACHMENT
+                    | wgpu::TextureUsages::COPY_SRC
+                    | wgpu::TextureUsages::COPY_DST,
+                view_formats: &[],
+            })
+        };
+        let (cache, blank) = (texture("controls cache"), texture("controls background"));
+        let blank_view = blank.create_view(&wgpu::TextureViewDescriptor::default());
+        drop(crate::render::begin_clear_pass(
+            encoder,
+            &blank_view,
+            background,
+        ));
+        RegionCache {
+            view: cache.create_view(&wgpu::TextureViewDescriptor::default()),
+            texture: cache,
+            blank,
+            size: [w, h],
+            background,
+            pixels_per_point,
+            primitives: Vec::new(),
+        }
+    }
+
     /// Paints `output`: when everything egui draws lies inside `region` (target pixels; the
     /// controls panel, showing `background` underneath) and `target` accepts copies, from a
     /// cached image of the region that is redrawn only when its content changes; otherwise
@@ -190,67 +225,99 @@ impl EguiLayer {
             egui::vec2(w as f32 / ppp, h as f32 / ppp),
         );
         let mut primitives = ctx.tessellate(output.shapes, ppp);
+        // What a mesh draws lies inside its clip rectangle (a scroll area's content reaches
+        // beyond it) and inside its vertices' bounding box.
         let inside = primitives.iter().all(|p| match &p.primitive {
-            egui::epaint::Primitive::Mesh(mesh) => mesh
-                .vertices
-                .iter()
-                .all(|v| area.expand(0.5).contains(v.pos)),
+            egui::epaint::Primitive::Mesh(mesh) => {
+                let drawn = mesh.calc_bounds().intersect(p.clip_rect);
+                !drawn.is_positive() || area.expand(0.5).contains_rect(drawn)
+            }
             _ => false,
         });
         if !(copyable && inside) {
             self.draw(gpu, encoder, view, size, ppp, &primitives, None);
             return;
         }
-        let key = region_key(&primitives, [w, h], background);
-        let stale = self
-            .cache
-            .as_ref()
-            .is_none_or(|c| c.size != [w, h] || c.key != key);
-        if stale {
-            if self.cache.as_ref().is_none_or(|c| c.size != [w, h]) {
-                let texture = gpu.device.create_texture(&wgpu::TextureDescriptor {
-                    label: Some("controls cache"),
-                    size: wgpu::Extent3d {
-                        width: w,
-                        height: h,
-                        depth_or_array_layers: 1,
-                    },
-                    mip_level_count: 1,
-                    sample_count: 1,
-                    dimension: wgpu::TextureDimension::D2,
-                    format: self.format,
-                    usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
-                    view_formats: &[],
-                });
-                let view = texture.create_view(&wgpu::TextureViewDescriptor::default());
-                self.cache = Some(RegionCache {
-                    texture,
-                    view,
-                    size: [w, h],
-                    key,
-                });
-            }
-            let offset = -area.min.to_vec2();
-            for p in &mut primitives {
-                p.clip_rect = p.clip_rect.translate(offset);
-                if let egui::epaint::Primitive::Mesh(mesh) = &mut p.primitive {
-                    mesh.translate(offset);
-                }
-            }
-            if let Some(cache) = &mut self.cache {
-                cache.key = key;
-                let cache_view = cache.view.clone();
-                self.draw(
-                    gpu,
-                    encoder,
-                    &cache_view,
-                    [w, h],
-                    ppp,
-                    &primitives,
-                    Some(background),
-                );
+        let offset = -area.min.to_vec2();
+        for p in &mut primitives {
+            p.clip_rect = p.clip_rect.translate(offset);
+            if let egui::epaint::Primitive::Mesh(mesh) = &mut p.primitive {
+                mesh.translate(offset);
             }
         }
+        let reusable = self.cache.as_ref().filter(|c| {
+            c.size == [w, h] && c.background == background && c.pixels_per_point == ppp
+        });
+        let reuse = reusable.is_some();
+        let damage = match reusable {
+            Some(c) if !self.textures_changed => {
+                egui_damage::damage(&c.primitives, &primitives, ppp, [w, h])
+            }
+            _ => Damage::All,
+        };
+        self.textures_changed = false;
+        if !reuse {
+            self.cache = Some(self.new_cache(gpu, encoder, [w, h], background, ppp));
+        }
+        let Some(cache) = self.cache.take() else {
+            return;
+        };
+        match &damage {
+            Damage::None => {}
+            Damage::All => self.draw(
+                gpu,
+                encoder,
+                &cache.view,
+                [w, h],
+                ppp,
+                &primitives,
+                Some(background),
+            ),
+            Damage::Rects(rects) => {
+                let mut clipped = Vec::new();
+                for r in rects {
+                    // The background first, then everything that reaches into the rectangle,
+                    // clipped to it, in the original order.
+                    let at = wgpu::Origin3d {
+                        x: r.x0,
+                        y: r.y0,
+                        z: 0,
+                    };
+                    encoder.copy_texture_to_texture(
+                        wgpu::TexelCopyTextureInfo {
+                            texture: &cache.blank,
+                            mip_level: 0,
+                            origin: at,
+                            aspect: wgpu::TextureAspect::All,
+                        },
+                        wgpu::TexelCopyTextureInfo {
+                            texture: &cache.texture,
+                            mip_level: 0,
+                            origin: at,
+                            aspect: wgpu::TextureAspect::All,
+                        },
+                        wgpu::Extent3d {
+                            width: r.width(),
+                            height: r.height(),
+                            depth_or_array_layers: 1,
+                        },
+                    );
+                    let clip = r.to_points(ppp);
+                    clipped.extend(primitives.iter().filter_map(|p| {
+                        let inside = p.clip_rect.intersect(clip);
+                        inside.is_positive().then(|| egui::ClippedPrimitive {
+                            clip_rect: inside,
+                            primitive: p.primitive.clone(),
+                        })
+                    }));
+                }
+                self.draw(gpu, encoder, &cache.view, [w, h], ppp, &clipped, None);
+            }
+        }
+        self.cache = Some(RegionCache {
+            primitives,
+            ..cache
+        });
         if let Some(cache) = &self.cache {
             encoder.copy_texture_to_texture(
                 cache.texture.as_image_copy(),

@@ -3,6 +3,7 @@
 //! ([`window`], winit). Only `window` knows about winit.
 
 pub mod capture;
+pub mod egui_damage;
 pub mod egui_layer;
 pub mod frame;
 pub mod input;

@@ -105,6 +105,12 @@ impl AppRenderer {
         Ok(())
     }
 
+    /// Makes the next frame draw the controls whole instead of updating the rectangles of
+    /// their cached image that changed ([`EguiLayer::forget_cache`]).
+    pub fn forget_controls_cache(&mut self) {
+        self.egui_layer.forget_cache();
+    }
+
     /// Renders `state` as `choice` says: the whole window, or a list of views packed by
     /// [`Layout::compact`] (no controls). Used by `rprpr record` and `rprpr render`, so that a
     /// recording's frame and a rendered picture of the same state are the same pixels.
