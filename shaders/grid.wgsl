@@ -4,54 +4,50 @@
 // A grid drawn here lands in the cached image, so it costs nothing per frame; drawn as shapes
 // it would touch every tile of the plot every frame.
 //
-// The CPU sends the lines' pixel positions (relative to the plot's top-left corner, on pixel
-// centres) exactly where it draws the tick marks (`axes::grid_lines` in src/render/axes.rs,
-// which fills `GridUniform`).
+// The CPU sends where the lines lie (on pixel centres, relative to the plot's top-left corner)
+// as a first line and a spacing, exactly where it draws the tick marks (`axes::grid_lines` in
+// src/render/axes.rs, which fills `GridUniform`).
 
 struct Grid {
-    // x positions of the vertical lines, in order, in .x (one line per 16-byte element: plain
-    // array indexing is cheaper than picking a vector component by a computed index).
-    xs: array<vec4<f32>, 16>,
-    // y positions of the horizontal lines, in order, in .x.
-    ys: array<vec4<f32>, 16>,
+    // Vertical lines: line k (k < count) at floor(first + k spacing) + 0.5 - origin, pixels
+    // from the plot's left edge, with x = (first, spacing, origin, count). `first` and
+    // `spacing` are multiples of 1/256 px, so this is exact in f32, fused or not: the very
+    // positions the CPU puts the tick marks at (`TickPlacement` in src/render/axes.rs).
+    x: vec4<f32>,
+    // Horizontal lines, likewise from the plot's top edge.
+    y: vec4<f32>,
     colour: vec4<f32>,
-    // Number of vertical lines, of horizontal lines, line width in pixels, unused.
-    counts: vec4<f32>,
-    // Mean spacing of the vertical and of the horizontal lines (signed), unused, unused.
-    spacing: vec4<f32>,
+    // Line width in pixels, unused, unused, unused.
+    width: vec4<f32>,
 };
 
-// Position of line `i` of the vertical lines (`axis` 0) or of the horizontal lines (`axis` 1).
-fn grid_line(axis: u32, i: u32) -> f32 {
-    if axis == 0u {
-        return u.grid.xs[i].x;
-    }
-    return u.grid.ys[i].x;
+// Position of line `k` of an axis `a`.
+fn grid_line(a: vec4<f32>, k: f32) -> f32 {
+    return floor(a.x + k * a.y) + 0.5 - a.z;
 }
 
-// Distance from `p` (an x for `axis` 0, a y for `axis` 1) to the nearest line of that axis.
-// The lines are nearly evenly spaced (each is rounded to a pixel centre), so the nearest is the
-// one the mean spacing points at, or a neighbour: three lookups instead of a loop over all of
-// them.
-fn grid_distance(axis: u32, p: f32) -> f32 {
-    let n = u32(select(u.grid.counts.y, u.grid.counts.x, axis == 0u));
-    if n == 0u {
+// Distance from `p` (an x for the vertical lines, a y for the horizontal ones) to the nearest
+// line of axis `a`: the line the spacing points at or one of its neighbours (rounding to pixel
+// centres moves each by up to half a pixel). Arithmetic only: an array indexed per pixel would
+// cost a CPU rasteriser a gather in every lane.
+fn grid_distance(a: vec4<f32>, p: f32) -> f32 {
+    if a.w < 1.0 {
         return 1e9;
     }
-    let spacing = select(u.grid.spacing.y, u.grid.spacing.x, axis == 0u);
-    let k = u32(clamp(round((p - grid_line(axis, 0u)) / spacing), 0.0, f32(n - 1u)));
-    var d = abs(p - grid_line(axis, k));
-    if k > 0u {
-        d = min(d, abs(p - grid_line(axis, k - 1u)));
+    let spacing = select(1.0, a.y, a.y != 0.0);
+    let k = clamp(round((p + a.z - a.x) / spacing), 0.0, a.w - 1.0);
+    var d = abs(p - grid_line(a, k));
+    if k > 0.0 {
+        d = min(d, abs(p - grid_line(a, k - 1.0)));
     }
-    if k + 1u < n {
-        d = min(d, abs(p - grid_line(axis, k + 1u)));
+    if k + 1.0 < a.w {
+        d = min(d, abs(p - grid_line(a, k + 1.0)));
     }
     return d;
 }
 
 // Coverage of the grid at `p`, the pixel centre relative to the plot's top-left corner.
 fn grid_coverage(p: vec2<f32>) -> f32 {
-    let d = min(grid_distance(0u, p.x), grid_distance(1u, p.y));
-    return clamp(0.5 * u.grid.counts.z + 0.5 - d, 0.0, 1.0);
+    let d = min(grid_distance(u.grid.x, p.x), grid_distance(u.grid.y, p.y));
+    return clamp(0.5 * u.grid.width.x + 0.5 - d, 0.0, 1.0);
 }

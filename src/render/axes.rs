@@ -26,6 +26,16 @@ impl Mapping {
         ]
     }
 
+    /// [`Mapping::to_px`] in `f64`.
+    pub fn to_px_f64(&self, x: f64, y: f64) -> [f64; 2] {
+        let u = (x - self.range.x_min) / self.range.width();
+        let v = (self.range.y_max - y) / self.range.height();
+        [
+            f64::from(self.rect.x) + u * f64::from(self.rect.w),
+            f64::from(self.rect.y) + v * f64::from(self.rect.h),
+        ]
+    }
+
     /// Data point at the pixel position `pos` (the inverse of [`Mapping::to_px`]): what a
     /// pointer there picks.
     pub fn to_data(&self, pos: [f32; 2]) -> [f64; 2] {
@@ -189,27 +199,91 @@ fn ticks(
     }
 }
 
-/// Pixel position of the tick (and grid line) at `v` along x, on a pixel centre.
-fn tick_x(map: &Mapping, v: f64) -> f32 {
-    map.to_px(v, map.range.y_min)[0].round() + 0.5
+/// Where the ticks (and grid lines) of one axis lie, in target pixels: on pixel centres, tick
+/// `k` at `floor(first + k spacing) + 0.5`.
+///
+/// That is where rounding each tick's exact position to a pixel centre puts it (the ticks are
+/// evenly spaced in the data, so in pixels). `first` and `spacing` are multiples of 1/256 px,
+/// so the sum is exact in `f32` whether or not it is fused: `shaders/grid.wgsl` computes the
+/// very same positions per pixel with arithmetic alone, which on a CPU rasteriser costs far
+/// less than looking a position up in an array by a per-pixel index.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct TickPlacement {
+    first: f32,
+    spacing: f32,
+    count: usize,
 }
 
-/// Pixel position of the tick (and grid line) at `v` along y, on a pixel centre.
-fn tick_y(map: &Mapping, v: f64) -> f32 {
-    map.to_px(map.range.x_min, v)[1].round() + 0.5
+impl TickPlacement {
+    /// The placement of `count` ticks from pixel `px_first` to pixel `px_last` (exact
+    /// positions).
+    fn new(px_first: f64, px_last: f64, count: usize) -> Self {
+        // 1/256 px; a spacing below 2^12 px then has at most 20 significant bits, so k spacing
+        // (k < 16) is exact too, and every sum stays below 2^15 px.
+        let quantum = |v: f64| ((v * 256.0).round() / 256.0) as f32;
+        let spacing = if count >= 2 {
+            (px_last - px_first) / (count - 1) as f64
+        } else {
+            0.0
+        };
+        TickPlacement {
+            // round(x) + 0.5 = floor(x + 0.5) + 0.5.
+            first: quantum(px_first + 0.5),
+            spacing: quantum(spacing.clamp(-4095.0, 4095.0)),
+            count,
+        }
+    }
+
+    /// Position of tick `k`, on a pixel centre.
+    fn at(&self, k: usize) -> f32 {
+        (self.first + k as f32 * self.spacing).floor() + 0.5
+    }
 }
 
-/// Grid lines as the plot shaders take them (`Grid` in `shaders/grid.wgsl`, 560 bytes): up to
-/// 16 positions per axis in pixels from the plot's top-left corner (one per 16-byte element, in
-/// its first float), colour, counts and width, mean spacings.
+/// The ticks of `format` along x (`vertical` false) or y of `map`, with their placement.
+fn placed_ticks(
+    map: &Mapping,
+    format: TickFormat,
+    ppp: f32,
+    vertical: bool,
+) -> (Vec<(f64, String)>, TickPlacement) {
+    let (r, range) = (map.rect, map.range);
+    let (list, _) = if vertical {
+        ticks(format, range.y_min, range.y_max, r.h, ppp)
+    } else {
+        ticks(format, range.x_min, range.x_max, r.w, ppp)
+    };
+    let list: Vec<_> = list.into_iter().take(MAX_GRID_LINES).collect();
+    let px = |v: f64| {
+        if vertical {
+            map.to_px_f64(range.x_min, v)[1]
+        } else {
+            map.to_px_f64(v, range.y_min)[0]
+        }
+    };
+    let placement = match (list.first(), list.last()) {
+        (Some(a), Some(b)) => TickPlacement::new(px(a.0), px(b.0), list.len()),
+        _ => TickPlacement::new(0.0, 0.0, 0),
+    };
+    (list, placement)
+}
+
+/// The most ticks (and grid lines) along one axis.
+const MAX_GRID_LINES: usize = 16;
+
+/// Grid lines as the plot shaders take them (`Grid` in `shaders/grid.wgsl`, 64 bytes): per
+/// axis the tick placement and the plot's corner, the colour, the width.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
 pub struct GridUniform {
-    xs: [[f32; 4]; 16],
-    ys: [[f32; 4]; 16],
+    /// Vertical lines: first, spacing (px, as [`TickPlacement`]), the plot's left edge
+    /// (positions are relative to it), count.
+    x: [f32; 4],
+    /// Horizontal lines: likewise, from the plot's top edge.
+    y: [f32; 4],
     colour: [f32; 4],
-    counts: [f32; 4],
-    spacing: [f32; 4],
+    /// Line width in pixels, unused, unused, unused.
+    width: [f32; 4],
 }
 
 impl GridUniform {
@@ -220,13 +294,25 @@ impl GridUniform {
 
     /// The lines as a vector figure draws them: x positions of the vertical lines and y
     /// positions of the horizontal ones (pixels from the plot's top-left corner), the width in
-    /// pixels and the colour.
+    /// pixels and the colour: the positions the shader draws them at.
     pub fn lines(&self) -> (Vec<f32>, Vec<f32>, f32, super::palette::Rgba) {
-        let n = |c: f32| (c.max(0.0) as usize).min(16);
-        let xs = self.xs[..n(self.counts[0])].iter().map(|v| v[0]).collect();
-        let ys = self.ys[..n(self.counts[1])].iter().map(|v| v[0]).collect();
+        let axis = |a: [f32; 4]| -> Vec<f32> {
+            let placement = TickPlacement {
+                first: a[0],
+                spacing: a[1],
+                count: (a[3].max(0.0) as usize).min(MAX_GRID_LINES),
+            };
+            (0..placement.count)
+                .map(|k| placement.at(k) - a[2])
+                .collect()
+        };
         let [r, g, b, a] = self.colour;
-        (xs, ys, self.counts[2], super::palette::Rgba { r, g, b, a })
+        (
+            axis(self.x),
+            axis(self.y),
+            self.width[0],
+            super::palette::Rgba { r, g, b, a },
+        )
     }
 }
 
@@ -240,30 +326,14 @@ pub fn grid_lines(
     colour: super::palette::Rgba,
 ) -> GridUniform {
     let r = map.rect;
-    let mut g = GridUniform::none();
-    let (xt, _) = ticks(x, map.range.x_min, map.range.x_max, r.w, ppp);
-    let (yt, _) = ticks(y, map.range.y_min, map.range.y_max, r.h, ppp);
-    let mut nx = 0;
-    for (v, _) in xt.iter().take(16) {
-        g.xs[nx][0] = tick_x(map, *v) - r.x;
-        nx += 1;
+    let (_, px) = placed_ticks(map, x, ppp, false);
+    let (_, py) = placed_ticks(map, y, ppp, true);
+    GridUniform {
+        x: [px.first, px.spacing, r.x, px.count as f32],
+        y: [py.first, py.spacing, r.y, py.count as f32],
+        colour: colour.to_array(),
+        width: [1.0 * ppp, 0.0, 0.0, 0.0],
     }
-    let mut ny = 0;
-    for (v, _) in yt.iter().take(16) {
-        g.ys[ny][0] = tick_y(map, *v) - r.y;
-        ny += 1;
-    }
-    g.colour = colour.to_array();
-    g.counts = [nx as f32, ny as f32, 1.0 * ppp, 0.0];
-    let mean = |v: &[[f32; 4]], n: usize| {
-        if n >= 2 {
-            (v[n - 1][0] - v[0][0]) / (n - 1) as f32
-        } else {
-            1.0
-        }
-    };
-    g.spacing = [mean(&g.xs, nx), mean(&g.ys, ny), 0.0, 0.0];
-    g
 }
 
 /// Draws the plot frame, ticks, tick labels and both axis titles around `map`. The grid lines
@@ -280,11 +350,11 @@ pub fn draw_axes(painter: &mut Painter<'_>, map: &Mapping, x: Axis<'_>, y: Axis<
     let r = map.rect;
     let tick = size::TICK * ppp;
     let label = (size::LABEL * ppp).round();
-    let (x_ticks, _) = ticks(x.format, map.range.x_min, map.range.x_max, r.w, ppp);
-    let (y_ticks, _) = ticks(y.format, map.range.y_min, map.range.y_max, r.h, ppp);
+    let (x_ticks, x_placement) = placed_ticks(map, x.format, ppp, false);
+    let (y_ticks, y_placement) = placed_ticks(map, y.format, ppp, true);
 
-    for (v, s) in &x_ticks {
-        let px = tick_x(map, *v);
+    for (k, (_, s)) in x_ticks.iter().enumerate() {
+        let px = x_placement.at(k);
         shapes.segment(
             [px, r.bottom()],
             [px, r.bottom() + tick],
@@ -301,8 +371,8 @@ pub fn draw_axes(painter: &mut Painter<'_>, map: &Mapping, x: Axis<'_>, y: Axis<
             VAlign::Top,
         );
     }
-    for (v, s) in &y_ticks {
-        let py = tick_y(map, *v);
+    for (k, (_, s)) in y_ticks.iter().enumerate() {
+        let py = y_placement.at(k);
         shapes.segment([r.x - tick, py], [r.x, py], 1.5 * ppp, palette.axis);
         text.text(
             glyphs,
@@ -361,6 +431,91 @@ pub fn draw_panel_frame(painter: &mut Painter<'_>, panel: Rect, title: &str) {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn tick_placement_is_exact_in_f32_and_rounds_each_tick_to_its_pixel_centre() {
+        // SplitMix64, so every run checks the same cases.
+        let mut state = 0x2545_f491_4f6c_dd1du64;
+        let mut next = move || {
+            state = state.wrapping_add(0x9E37_79B9_7F4A_7C15);
+            let mut z = state;
+            z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+            z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+            ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let mut near_ties = 0;
+        for _ in 0..20_000 {
+            let first = -50.0 + 8000.0 * next();
+            let spacing = (20.0 + 900.0 * next()) * if next() < 0.2 { -1.0 } else { 1.0 };
+            let count = 2 + (next() * 14.0) as usize;
+            let p = TickPlacement::new(first, first + spacing * (count - 1) as f64, count);
+            for k in 0..count {
+                // The f32 sum is the exact sum (so the shader's, fused or not, is the same).
+                let exact = f64::from(p.first) + k as f64 * f64::from(p.spacing);
+                assert_eq!(f64::from(p.first + k as f32 * p.spacing), exact);
+                // Each tick where rounding its exact position puts it, but near a tie, where
+                // the 1/256 px steps (off by up to (k + 1)/512 px at tick k) may decide either
+                // way.
+                let x = first + k as f64 * spacing;
+                let rounded = (x.round() + 0.5) as f32;
+                if (x - x.floor() - 0.5).abs() <= (k + 1) as f64 / 512.0 + 1e-9 {
+                    near_ties += 1;
+                    assert!((p.at(k) - rounded).abs() <= 1.0);
+                } else {
+                    assert_eq!(p.at(k), rounded, "tick {k} of {p:?} at {x}");
+                }
+            }
+        }
+        assert!(near_ties < 5_000, "{near_ties}");
+    }
+
+    #[test]
+    fn grid_lines_are_the_tick_marks() {
+        let map = Mapping {
+            rect: Rect::new(37.3, 20.6, 611.0, 402.0),
+            range: Range2::new(-1.3, 2.9, -0.71, 0.44),
+        };
+        let g = grid_lines(
+            &map,
+            TickFormat::Decimal,
+            TickFormat::Decimal,
+            1.0,
+            super::super::palette::Rgba {
+                r: 1.0,
+                g: 1.0,
+                b: 1.0,
+                a: 1.0,
+            },
+        );
+        let (xs, ys, width, _) = g.lines();
+        assert_eq!(width, 1.0);
+        let (xt, px) = placed_ticks(&map, TickFormat::Decimal, 1.0, false);
+        let (yt, py) = placed_ticks(&map, TickFormat::Decimal, 1.0, true);
+        assert!(xt.len() >= 4 && yt.len() >= 2, "{xt:?} {yt:?}");
+        assert_eq!(xs.len(), xt.len());
+        assert_eq!(ys.len(), yt.len());
+        for (k, (v, _)) in xt.iter().enumerate() {
+            assert_eq!(xs[k], px.at(k) - map.rect.x);
+            // On the centre of the pixel that starts at the nearest pixel edge.
+            let exact = map.to_px_f64(*v, 0.0)[0] as f32;
+            assert!(
+                (px.at(k) - 0.5 - exact).abs() <= 0.5 + 1e-3,
+                "{k}: {} {exact}",
+                px.at(k)
+            );
+            assert_eq!(px.at(k).fract(), 0.5);
+        }
+        for (k, (v, _)) in yt.iter().enumerate() {
+            assert_eq!(ys[k], py.at(k) - map.rect.y);
+            let exact = map.to_px_f64(0.0, *v)[1] as f32;
+            assert!(
+                (py.at(k) - 0.5 - exact).abs() <= 0.5 + 1e-3,
+                "{k}: {} {exact}",
+                py.at(k)
+            );
+        }
+        assert_eq!(std::mem::size_of::<GridUniform>(), 64);
+    }
 
     #[test]
     fn nice_ticks_use_1_2_5_steps() {

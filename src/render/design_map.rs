@@ -39,7 +39,7 @@ pub fn bare_colour(class: DesignClass) -> [u8; 3] {
 
 const FLAG_BARE: u32 = 1;
 
-/// Uniform block; layout matches `Uniforms` in `design_map.wgsl` (720 bytes).
+/// Uniform block; layout matches `Uniforms` in `design_map.wgsl` (224 bytes).
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
 struct Uniforms {
@@ -58,6 +58,9 @@ struct Uniforms {
     flags: u32,
     grid: GridUniform,
 }
+
+// The size the shader's block has (WGSL layout rules); a mismatch would draw garbage.
+const _: () = assert!(std::mem::size_of::<Uniforms>() == 224);
 
 /// The map's own colours, for one theme (distinct from the joint field's blues).
 #[derive(Clone, Copy, Debug)]

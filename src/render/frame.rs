@@ -280,15 +280,34 @@ pub fn default_joint_point(design: &Design) -> [f64; 2] {
     [l1, l2]
 }
 
-/// A square about 0 of the complex y plane that holds all six solutions with a margin.
+/// A square about 0 of the complex y plane that holds all six solutions with a margin of at
+/// least a quarter, its half side a round number ([`round_up`]): a small change of the design
+/// or the joints leaves it (and the y plane's cached ground) as it is.
 pub fn fit_y_plane(solutions: &[Solution; 6], scale: f64) -> Range2 {
     let reach = solutions
         .iter()
         .map(|s| s.y.re.abs().max(s.y.im.abs()))
         .filter(|v| v.is_finite())
         .fold(0.5 * scale, f64::max);
-    let half = 1.25 * reach;
+    let half = round_up(1.25 * reach);
     Range2::new(-half, half, -half, half)
+}
+
+/// The smallest of 1, 1.25, 1.5, 2, 2.5, 3, 4, 5, 6, 8 times a power of ten that is at least
+/// `v` (`v` itself where it is not a positive finite number).
+pub fn round_up(v: f64) -> f64 {
+    const STEPS: [f64; 10] = [1.0, 1.25, 1.5, 2.0, 2.5, 3.0, 4.0, 5.0, 6.0, 8.0];
+    if !(v.is_finite() && v > 0.0) {
+        return v;
+    }
+    let decade = 10f64.powf(v.log10().floor());
+    STEPS
+        .iter()
+        .chain(&[10.0])
+        .map(|m| m * decade)
+        // The decade from log10 may be off by a rounding: take the first step that holds v.
+        .find(|&c| c >= v * (1.0 - 1e-12))
+        .unwrap_or(v)
 }
 
 /// Everything one picture shows. Plain data: no GPU types.
@@ -443,6 +462,30 @@ mod tests {
             for (l1, l2) in [(q0.l1, q0.l2), (qpi.l1, qpi.l2)] {
                 assert!(l1 > r.x_min && l1 < r.x_max && l2 > r.y_min && l2 < r.y_max);
             }
+        }
+    }
+
+    #[test]
+    fn y_plane_sizes_are_round_and_hold_the_solutions() {
+        assert_eq!(round_up(0.9), 1.0);
+        assert_eq!(round_up(1.0), 1.0);
+        assert_eq!(round_up(1.01), 1.25);
+        assert_eq!(round_up(0.0071), 0.008);
+        assert_eq!(round_up(8.5), 10.0);
+        assert_eq!(round_up(123.0), 125.0);
+        for k in 0..2000 {
+            let v = 1e-3 * 1.0037f64.powi(k);
+            let r = round_up(v);
+            assert!(r >= v && r <= 4.0 / 3.0 * v * (1.0 + 1e-12), "{v} -> {r}");
+        }
+        // A design that changes a little keeps its y plane.
+        let d = crate::model::design::PAPER_DESIGN;
+        let a = ViewRanges::for_design(&d, &fk::solve(&d, 1.2, 0.5).solutions);
+        let d2 = Design::new(d.a1 * 1.001, d.a2, d.b1, d.b2).unwrap();
+        let b = ViewRanges::for_design(&d2, &fk::solve(&d2, 1.2, 0.5).solutions);
+        assert_eq!(a.y_plane, b.y_plane);
+        for s in fk::solve(&d, 1.2, 0.5).solutions {
+            assert!(s.y.re.abs().max(s.y.im.abs()) * 1.25 <= a.y_plane.range.x_max);
         }
     }
 }

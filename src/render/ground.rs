@@ -9,7 +9,7 @@ use super::overlay::PrepareContext;
 use super::palette::Rgba;
 use super::view::Setup;
 
-/// Uniform block; layout matches `Uniforms` in `plot_ground.wgsl` (608 bytes).
+/// Uniform block; layout matches `Uniforms` in `plot_ground.wgsl` (112 bytes).
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
 struct Uniforms {
@@ -18,6 +18,9 @@ struct Uniforms {
     ground: [f32; 4],
     grid: GridUniform,
 }
+
+// The size the shader's block has (WGSL layout rules); a mismatch would draw garbage.
+const _: () = assert!(std::mem::size_of::<Uniforms>() == 112);
 
 /// A plot ground's field: the ground shader compiled for the setup's targets.
 pub fn layer(s: &Setup<'_>) -> Result<FieldLayer, RenderError> {

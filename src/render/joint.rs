@@ -18,7 +18,7 @@ use crate::model::singular;
 
 const FLAG_BARE: u32 = 1;
 
-/// Uniform block; layout matches `Uniforms` in `joint_field.wgsl` (672 bytes).
+/// Uniform block; layout matches `Uniforms` in `joint_field.wgsl` (176 bytes).
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
 struct Uniforms {
@@ -33,6 +33,9 @@ struct Uniforms {
     pad: [f32; 2],
     grid: GridUniform,
 }
+
+// The size the shader's block has (WGSL layout rules); a mismatch would draw garbage.
+const _: () = assert!(std::mem::size_of::<Uniforms>() == 176);
 
 /// The joint-space view: its one field is R4's.
 #[derive(Debug)]

@@ -17,7 +17,7 @@ use super::vector;
 use super::view::{Content, Layers, PanelView, Setup};
 use crate::model::singular;
 
-/// Uniform block; layout matches `Uniforms` in `task_field.wgsl` (672 bytes).
+/// Uniform block; layout matches `Uniforms` in `task_field.wgsl` (176 bytes).
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
 struct Uniforms {
@@ -31,6 +31,9 @@ struct Uniforms {
     pad: [f32; 3],
     grid: GridUniform,
 }
+
+// The size the shader's block has (WGSL layout rules); a mismatch would draw garbage.
+const _: () = assert!(std::mem::size_of::<Uniforms>() == 176);
 
 /// The task-space view: its one field is the curves'.
 #[derive(Debug)]

@@ -64,14 +64,11 @@ impl AppState {
         frame.samples = self.samples().to_vec();
         frame.time = self.time();
         // Keep the y plane steady while the solutions move; grow it only when one leaves it,
-        // and then in steps of a quarter of the design's size, so that it (and its cached
-        // ground) changes only now and then, not every frame of a motion.
+        // and then to a round size, so that it (and its cached ground) changes only now and
+        // then, not every frame of a motion.
         let y_fit = fit_y_plane(self.solutions(), self.design.scale());
-        let r = frame.ranges.y_plane.range;
-        if y_fit.x_max > r.x_max {
-            let step = 0.25 * self.design.scale();
-            let half = (y_fit.x_max / step).ceil() * step;
-            frame.ranges.y_plane.range = Range2::new(-half, half, -half, half);
+        if y_fit.x_max > frame.ranges.y_plane.range.x_max {
+            frame.ranges.y_plane.range = y_fit;
         }
         frame
     }
