@@ -10,7 +10,7 @@
 
 use super::axes::{self, Axis, Mapping, TickFormat};
 use super::error::RenderError;
-use super::frame::{Frame, Range2};
+use super::frame::{Frame, Range2, round_up};
 use super::ground;
 use super::layout::{Panel, Rect};
 use super::notice::{NoticeStyle, draw_notice};
@@ -129,8 +129,13 @@ fn snap_out([lo, hi]: [f64; 2], parts: usize) -> [f64; 2] {
     }
 }
 
-/// The time span of `samples` (finite times only), snapped to round values; a second about a
-/// lone sample.
+/// The shortest time axis, s: a simulation that has just started fills it from the left, as
+/// on an oscilloscope, instead of rescaling the axis every frame.
+const MIN_TIME_SPAN: f64 = 1.0;
+
+/// The time span of `samples` (finite times only), by [`round_span`] (at least
+/// [`MIN_TIME_SPAN`]), so that while a simulation runs the axis (and the cached grounds drawn
+/// from it) changes only now and then; a second about a lone sample.
 pub fn time_range(samples: &[Sample]) -> Option<[f64; 2]> {
     let (lo, hi) = samples
         .iter()
@@ -142,12 +147,29 @@ pub fn time_range(samples: &[Sample]) -> Option<[f64; 2]> {
     if lo > hi {
         return None;
     }
-    Some(if hi > lo {
-        // Coarsely: the time axis grows all through a simulation.
-        snap_out([lo, hi], 5)
+    if hi == lo {
+        return Some([lo - 0.5, hi + 0.5]);
+    }
+    Some(round_span(lo, hi, MIN_TIME_SPAN))
+}
+
+/// An axis holding `[lo, hi]`: as long as a round number ([`round_up`], at least `min`), from
+/// a multiple of a tenth of that at or before `lo`. As the data grow the axis changes only at
+/// round values, not every frame, and the data fill at least two thirds of it.
+fn round_span(lo: f64, hi: f64, min: f64) -> [f64; 2] {
+    let span = round_up((hi - lo).max(min));
+    let tenth = 0.1 * span;
+    let start = (lo / tenth + 1e-9).floor() * tenth;
+    let span = if start + span >= hi {
+        span
     } else {
-        [lo - 0.5, hi + 0.5]
-    })
+        round_up(hi - start)
+    };
+    if start.is_finite() && span.is_finite() && span > 0.0 {
+        [start, start + span]
+    } else {
+        [lo, hi]
+    }
 }
 
 /// The span of actuator `which`'s actual and reference lengths, padded by 4 %, at least
@@ -558,6 +580,14 @@ mod tests {
             "{lo} {hi}"
         );
         assert!((0.5 - 0.5 * (lo + hi)).abs() < 0.01, "{lo} {hi}");
+        let creeping: Vec<Sample> = (0..50)
+            .map(|k| sample(0.01 * k as f64, 1.0, 0.5 + 0.0001 * k as f64))
+            .collect();
+        // The first second of a simulation keeps one time axis.
+        for n in 2..=100 {
+            let t = time_range(&creeping[..n.min(50)]).unwrap();
+            assert_eq!(t, [0.0, 1.0]);
+        }
         // A growing simulation changes the time axis only at round values.
         let mut grown = samples.to_vec();
         grown.push(sample(2.03, 1.1, 0.5));
