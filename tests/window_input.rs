@@ -135,6 +135,53 @@ fn dragging_the_joint_point_moves_the_joints() {
     close_cleanly(window);
 }
 
+#[test]
+fn the_controls_after_a_drag_are_what_a_fresh_render_draws() {
+    // While the joint point is dragged in the Kinematics tab its number boxes change every
+    // frame, and only the rectangles of the controls' cached image where egui's meshes changed
+    // are redrawn. After the drag the controls on the screen must be the controls that
+    // `rprpr render` draws from scratch for the same state (the scene the window saves).
+    let (x, window, state, l) = preset_session("controls", "encircle-lambda-pi");
+    assert_eq!(state.tab, Tab::Kinematics);
+    let m = joint_mapping(&state);
+    let [l1, l2] = state.joints();
+    let p0 = whole(m.to_px(l1, l2));
+    let path: Vec<[f32; 2]> = (1..=20)
+        .map(|i| [p0[0] + 4.0 * i as f32, p0[1] - 2.0 * i as f32])
+        .collect();
+    x.drag(&window, p0, &path, 30);
+    std::thread::sleep(std::time::Duration::from_millis(800));
+    let screen = x.window_pixels(W, H);
+    let saved = x.save_scene(&window);
+    close_cleanly(window);
+    assert!(
+        (start_joints(&saved)[0] - l1).abs() > 0.01,
+        "the drag did not move the joints"
+    );
+    let scene = x.dir.join("rprpr-scene-1.toml");
+    let reference = render_png(
+        &x.dir,
+        "reference.png",
+        &["--panel", "all", "--size", SIZE, scene.to_str().unwrap()],
+    );
+    let c = l.rect_of(Panel::Controls).unwrap();
+    let (mut inside, mut differ) = (0, 0);
+    for (px, py, p) in screen.enumerate_pixels() {
+        let (fx, fy) = (px as f32, py as f32);
+        if fx >= c.x && fx < c.right() && fy >= c.y && fy < c.bottom() {
+            inside += 1;
+            if xsession::differs(p, reference.get_pixel(px, py)) {
+                differ += 1;
+            }
+        }
+    }
+    assert!(inside > 10_000, "{inside}");
+    assert!(
+        differ < inside / 1000,
+        "{differ} of the controls' {inside} pixels differ from a fresh render of the same state"
+    );
+}
+
 /// Drags the joint point around the preset's own loop by hand, checks that the window shows
 /// the solution the tracker gives for the same pixels (replayed on an `AppState`), and returns
 /// the shown pose `(y, phi)` at the start and at the end.
