@@ -64,8 +64,14 @@ pub use projection::{
 };
 use scene::SceneColours;
 
-/// Segments of every circle drawn on the tube.
-const SEGMENTS: u32 = 192;
+/// Segments of every circle drawn on the tube: at least this many...
+const MIN_SEGMENTS: u32 = 48;
+/// ...at most this many...
+const MAX_SEGMENTS: u32 = 192;
+/// ...and enough that a chord strays from the circle by at most this many pixels (its
+/// sagitta): every segment is a quad the rasteriser sets up, so on a CPU rasteriser the
+/// circles' segments cost more than the walls they are drawn on.
+const MAX_SAGITTA_PX: f32 = 0.15;
 /// Segments of the tube's walls: their shading is smooth whatever the count, and at 96 the
 /// outline strays from the true circle by under a thousandth of the radius.
 const WALL_SEGMENTS: u32 = 96;
@@ -307,6 +313,40 @@ mod tests {
             sin_phi: phi.sin(),
             real: im == 0.0,
         }
+    }
+
+    #[test]
+    fn circles_have_as_many_segments_as_their_size_needs() {
+        let camera = CylinderCamera::default();
+        let segments = |w: f32, h: f32| {
+            scene::circle_segments(&Projection::new(&camera, Rect::new(0.0, 0.0, w, h)))
+        };
+        let mut last = 0;
+        for (w, h) in [
+            (120.0, 80.0),
+            (611.0, 424.0),
+            (1222.0, 848.0),
+            (3000.0, 2000.0),
+        ] {
+            let n = segments(w, h);
+            assert!(
+                n % 8 == 0 && (MIN_SEGMENTS..=MAX_SEGMENTS).contains(&n),
+                "{n}"
+            );
+            assert!(n >= last, "a larger view got fewer segments: {n} < {last}");
+            last = n;
+        }
+        // At the window's 1080p size the chords stay within the bound of the true circle
+        // (the real circle, radius in pixels measured on the image).
+        let p = Projection::new(&camera, Rect::new(0.0, 0.0, 611.0, 424.0));
+        let n = scene::circle_segments(&p);
+        let a = p.to_screen(Vec3::new(RADIUS, 0.0, 0.0)).unwrap();
+        let b = p.to_screen(Vec3::new(-RADIUS, 0.0, 0.0)).unwrap();
+        let r = 0.5 * (a[0] - b[0]).hypot(a[1] - b[1]);
+        assert!(r > 50.0, "{r}");
+        assert!(r * (1.0 - (std::f32::consts::PI / n as f32).cos()) <= MAX_SAGITTA_PX);
+        assert!(n < MAX_SEGMENTS, "{n} segments for a radius of {r} px");
+        assert_eq!(segments(0.0, 0.0), MIN_SEGMENTS);
     }
 
     #[test]

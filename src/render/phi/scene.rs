@@ -55,6 +55,38 @@ impl SceneColours {
 /// Collects the scene's lines on the CPU (world space).
 pub(super) struct LineBuilder<'a> {
     pub(super) out: &'a mut Vec<LineInstance>,
+    /// Segments of each circle (a multiple of 8, so that the ticks at multiples of pi/4 meet
+    /// vertices).
+    pub(super) segments: u32,
+}
+
+/// How many segments the tube's circles need under `projection` ([`MAX_SAGITTA_PX`]): from the
+/// largest radius, in pixels, that the rims and the real circle are drawn with (half the
+/// distance between the images of opposite points).
+pub(super) fn circle_segments(projection: &Projection) -> u32 {
+    let mut radius_px = 0.0f32;
+    for height in [-HALF_HEIGHT, 0.0, HALF_HEIGHT] {
+        for k in 0..8 {
+            let a = FRAC_PI_4 * k as f32 * 0.5;
+            let (s, c) = a.sin_cos();
+            let p = Vec3::new(RADIUS * c, height, -RADIUS * s);
+            let q = Vec3::new(-RADIUS * c, height, RADIUS * s);
+            if let (Some(p), Some(q)) = (projection.to_screen(p), projection.to_screen(q)) {
+                radius_px = radius_px.max(0.5 * (p[0] - q[0]).hypot(p[1] - q[1]));
+            }
+        }
+    }
+    // A chord of angle 2 pi / n strays by r (1 - cos(pi / n)) from the circle.
+    let cosine = 1.0 - MAX_SAGITTA_PX / radius_px.max(1.0);
+    let needed = if cosine > 0.0 {
+        (std::f32::consts::PI / cosine.acos()).ceil() as u32
+    } else {
+        MIN_SEGMENTS
+    };
+    needed
+        .div_ceil(8)
+        .saturating_mul(8)
+        .clamp(MIN_SEGMENTS, MAX_SEGMENTS)
 }
 
 impl LineBuilder<'_> {
@@ -70,11 +102,12 @@ impl LineBuilder<'_> {
 
     /// The horizontal circle of `radius` at `height`, as joined segments.
     fn circle(&mut self, height: f32, radius: f32, width: f32, colour: Rgba) {
+        let n = self.segments;
         let at = |k: u32| {
-            let a = TAU * k as f32 / SEGMENTS as f32;
+            let a = TAU * k as f32 / n as f32;
             Vec3::new(radius * a.cos(), height, -radius * a.sin())
         };
-        for k in 0..SEGMENTS {
+        for k in 0..n {
             self.segment(at(k), at(k + 1), width, colour, 0);
         }
     }
@@ -104,6 +137,7 @@ impl PhiView {
         self.line_list.clear();
         let mut lines = LineBuilder {
             out: &mut self.line_list,
+            segments: circle_segments(projection),
         };
         for v in HEIGHT_LINES {
             lines.circle(height_of(v), RADIUS, 1.2 * ppp, colours.faint);
