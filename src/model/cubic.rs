@@ -83,6 +83,39 @@ fn polish_complex(c: &[f64; 4], mut x: Complex64, max_step: f64) -> Complex64 {
     x
 }
 
+/// Chebyshev fit of `cos(acos(x) / 3)` on `[0, 1]`, highest power first; its error is below
+/// `1.8e-9` there (the function is analytic on a neighbourhood of the interval: its nearest
+/// singularity, where two roots of `4 t^3 - 3 t = x` meet, is at `x = -1`).
+const COS_THIRD: [f64; 9] = [
+    -0.000_302_854_201_450_862_7,
+    0.001_764_856_873_116_898_4,
+    -0.004_929_691_172_429_747_5,
+    0.009_383_330_570_705_109,
+    -0.015_107_275_161_216_753,
+    0.024_604_296_792_329_106,
+    -0.048_104_441_452_933_48,
+    0.166_666_371_144_498_67,
+    0.866_025_405_599_565_2,
+];
+
+/// The root of `4 t^3 - 3 t = x` (`x` in `[-1, 1]`) that the trigonometric solution calls
+/// `cos(theta/3)` for `theta = acos x < pi/2` and `cos((theta + 2 pi)/3)` beyond: the one
+/// farthest from the other two, `sign(x) cos(acos|x| / 3)` (the identity
+/// `cos((pi - a + 2 pi)/3) = -cos(a/3)` gives the second case from the first).
+///
+/// A polynomial start ([`COS_THIRD`], error `< 1.8e-9`) and one Newton step on the cubic
+/// `4 t^3 - 3 t - x`, whose derivative `12 t^2 - 3` is at least 6 on this branch
+/// (`|t| >= cos(pi/6)`), so the step squares the error to below
+/// `1e-17`, under the rounding of `t` itself. Replaces an
+/// `acos` and a `cos`.
+#[inline]
+fn isolated_cosine(x: f64) -> f64 {
+    let m = x.abs();
+    let t = COS_THIRD.iter().fold(0.0, |acc, &c| acc * m + c);
+    let t = t - ((4.0 * t * t - 3.0) * t - m) / (12.0 * t * t - 3.0);
+    t.copysign(x)
+}
+
 /// One real root of the cubic, chosen to be well separated from the other two.
 fn isolated_real_root(c: &[f64; 4]) -> f64 {
     let inv = 1.0 / c[0];
@@ -91,16 +124,12 @@ fn isolated_real_root(c: &[f64; 4]) -> f64 {
     let r = (2.0 * a * a * a - 9.0 * a * b + 27.0 * d) / 54.0;
     let shift = a / 3.0;
     if r * r < q * q * q {
-        // Three real roots x_k = -2 sqrt(q) cos((theta + 2 pi k)/3) - a/3. k = 2 is always the
-        // middle one; k = 0 is the most isolated for theta < pi/2 (at theta = 0 the other two
-        // coincide), k = 1 beyond. Only that one is computed.
-        let theta = (r / (q * q * q).sqrt()).clamp(-1.0, 1.0).acos();
-        let k = if theta < std::f64::consts::FRAC_PI_2 {
-            0.0
-        } else {
-            1.0
-        };
-        -2.0 * q.sqrt() * ((theta + 2.0 * std::f64::consts::PI * k) / 3.0).cos() - shift
+        // Three real roots x_k = -2 sqrt(q) cos((theta + 2 pi k)/3) - a/3 with
+        // cos theta = r / q^(3/2). k = 2 is always the middle one; k = 0 is the most isolated
+        // for theta < pi/2 (at theta = 0 the other two coincide), k = 1 beyond. Only that one
+        // is computed, and without trigonometry: see [`isolated_cosine`].
+        let x = (r / (q * q * q).sqrt()).clamp(-1.0, 1.0);
+        -2.0 * q.sqrt() * isolated_cosine(x) - shift
     } else {
         // One real root (or a multiple one): Cardano, written to avoid cancellation.
         let big = -r.signum() * (r.abs() + (r * r - q * q * q).max(0.0).sqrt()).cbrt();
@@ -228,6 +257,12 @@ mod tests {
     use super::*;
 
     fn check(expected: [f64; 3]) {
+        check_within(expected, 1e-7);
+    }
+
+    /// Roots agree to `tolerance` (relative); a cluster of `k` roots is only determined to
+    /// about `eps^(1/k)`.
+    fn check_within(expected: [f64; 3], tolerance: f64) {
         let [r1, r2, r3] = expected;
         let c = [
             2.0,
@@ -241,7 +276,7 @@ mod tests {
         want.sort_by(f64::total_cmp);
         for (g, w) in got.iter().zip(&want) {
             assert!(
-                (g - w).abs() < 1e-7 * (1.0 + w.abs()),
+                (g - w).abs() < tolerance * (1.0 + w.abs()),
                 "{got:?} vs {want:?}"
             );
         }
@@ -253,6 +288,54 @@ mod tests {
         check([-0.5, 0.25, 1e6]);
         check([0.3, 0.3 + 1e-9, -2.0]);
         check([0.0, 1.0, -1.0]);
+    }
+
+    /// The trigonometric solution that [`isolated_cosine`] replaces.
+    fn cosine_by_trigonometry(x: f64) -> f64 {
+        let theta = x.acos();
+        if theta < std::f64::consts::FRAC_PI_2 {
+            (theta / 3.0).cos()
+        } else {
+            ((theta + 2.0 * std::f64::consts::PI) / 3.0).cos()
+        }
+    }
+
+    #[test]
+    fn isolated_cosine_matches_trigonometry() {
+        let mut xs: Vec<f64> = (0..=20_000).map(|i| -1.0 + i as f64 / 10_000.0).collect();
+        // The ends (the other two roots meet at x = +-1), zero and its neighbours.
+        for k in 1..60 {
+            let e = 0.5_f64.powi(k);
+            xs.extend([1.0 - e, -1.0 + e, e, -e]);
+        }
+        xs.extend([1.0, -1.0, f64::MIN_POSITIVE, -f64::MIN_POSITIVE]);
+        for x in xs {
+            let t = isolated_cosine(x);
+            let residual = (4.0 * t * t - 3.0) * t - x;
+            assert!(residual.abs() <= 1.2e-15, "x = {x:e}: residual {residual:e}");
+            // At |x| ~ 0 both ends of the branch are equally isolated, and acos rounds to pi/2.
+            if x.abs() > 1e-12 {
+                let want = cosine_by_trigonometry(x);
+                assert!((t - want).abs() <= 6e-16, "x = {x:e}: {t} vs {want}");
+            }
+            assert!(t.abs() >= 0.866 && t.abs() <= 1.0, "x = {x:e}: {t}");
+        }
+    }
+
+    #[test]
+    fn multiple_and_nearly_multiple_roots() {
+        check_within([1.0, 1.0, 1.0], 2e-5);
+        check_within([1.0, 1.0, 1.0 + 1e-5], 2e-5);
+        check([-0.7, 0.2, 0.2 + 1e-10]);
+        check([-0.7, -0.7 + 1e-12, 0.2]);
+        check([0.999, 1.0, 1.001]);
+        check([-1.0, -1.0, 0.5]);
+        for i in (0..200).filter(|i| !(120..140).contains(i)) {
+            // a = 0.3 would make a triple root: checked above.
+            let a = -1.0 + i as f64 / 100.0;
+            check([a, 0.3, 0.3 + 1e-9 * i as f64]);
+            check([a, -a, 2.0 * a + 0.5]);
+        }
     }
 
     #[test]
