@@ -31,7 +31,11 @@ fn polish_real(c: &[f64; 4], mut x: f64) -> f64 {
         if f == 0.0 || df == 0.0 {
             break;
         }
-        let next = x - f / df;
+        let step = f / df;
+        if negligible(step, x) {
+            return x - step;
+        }
+        let next = x - step;
         let (nf, ndf) = eval_real(c, next);
         if !(nf.abs() < f.abs()) {
             break;
@@ -39,6 +43,13 @@ fn polish_real(c: &[f64; 4], mut x: f64) -> f64 {
         (x, f, df) = (next, nf, ndf);
     }
     x
+}
+
+/// Whether a Newton step is a few units in the last place of `x`: taken then without checking
+/// that it lowers the residual (the check costs an evaluation and can change `x` by no more).
+#[inline]
+fn negligible(step: f64, x: f64) -> bool {
+    step.abs() <= 4.0 * f64::EPSILON * x.abs()
 }
 
 /// Newton polish of a real root that never moves more than `max_step`.
@@ -51,6 +62,9 @@ fn polish_real_guarded(c: &[f64; 4], mut x: f64, max_step: f64) -> f64 {
         let step = f / df;
         if !(step.abs() < max_step) {
             break;
+        }
+        if negligible(step, x) {
+            return x - step;
         }
         let (nf, ndf) = eval_real(c, x - step);
         if !(nf.abs() < f.abs()) {
@@ -74,6 +88,9 @@ fn polish_complex(c: &[f64; 4], mut x: Complex64, max_step: f64) -> Complex64 {
             break;
         }
         let next = x - step;
+        if step.norm_sqr() <= (4.0 * f64::EPSILON).powi(2) * x.norm_sqr() {
+            return next;
+        }
         let (nf, ndf) = eval_complex(c, next);
         if !(nf.norm_sqr() < f.norm_sqr()) {
             break;
@@ -202,15 +219,12 @@ pub fn roots(coefficients: [f64; 4]) -> [Complex64; 3] {
     // Divide out (x - r). Removing a root larger than the others is stable from the constant
     // term up (backward deflation: errors are divided by r); removing a smaller one is stable
     // from the leading term down (forward deflation). |x2 x3| = |c0 / (c3 r)|.
-    let others = if r != 0.0 {
-        (c[3] / (c[0] * r)).abs().sqrt()
-    } else {
-        f64::INFINITY
-    };
-    let (e2, e1, e0) = if r.abs() > others {
-        let e0 = -c[3] / r;
-        let e1 = (e0 - c[2]) / r;
-        ((e1 - c[1]) / r, e1, e0)
+    // |r| > sqrt|x2 x3| written without the division and the root: |c3 r^3| > |c0|.
+    let (e2, e1, e0) = if (c[0] * r * r * r).abs() > c[3].abs() {
+        let inv = 1.0 / r;
+        let e0 = -c[3] * inv;
+        let e1 = (e0 - c[2]) * inv;
+        ((e1 - c[1]) * inv, e1, e0)
     } else {
         let e1 = c[1] + c[0] * r;
         (c[0], e1, c[2] + e1 * r)
