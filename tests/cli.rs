@@ -65,6 +65,60 @@ fn fk_json_has_the_documented_shape() {
     assert_eq!(v["design"]["a1"], -1.0);
 }
 
+/// A program that writes one request and waits for its answer before the next gets each answer
+/// (the batch answers a chunk while writing the previous one, but never holds answers while it
+/// waits for input), as JSON Lines and as CSV.
+#[test]
+fn fk_batch_answers_each_request_before_the_next_arrives() {
+    use std::io::{BufRead, BufReader};
+    for csv in [false, true] {
+        let mut args = vec!["fk", "--batch"];
+        if csv {
+            args.push("--csv");
+        }
+        let mut child = Command::new(env!("CARGO_BIN_EXE_rprpr"))
+            .args(&args)
+            .stdin(Stdio::piped())
+            .stdout(Stdio::piped())
+            .stderr(Stdio::null())
+            .spawn()
+            .unwrap();
+        let mut stdin = child.stdin.take().unwrap();
+        let mut stdout = BufReader::new(child.stdout.take().unwrap());
+        let mut line = String::new();
+        if csv {
+            stdout.read_line(&mut line).unwrap();
+            assert!(line.starts_with("line,"), "{line}");
+        }
+        // Were an answer held back, read_line would wait for ever: a watchdog ends the test.
+        let (done, finished) = std::sync::mpsc::channel::<()>();
+        std::thread::spawn(move || {
+            if finished.recv_timeout(std::time::Duration::from_secs(60)).is_err() {
+                eprintln!("no answer within 60 s");
+                std::process::exit(1);
+            }
+        });
+        for k in 0..5 {
+            let l1 = 0.8 + 0.1 * k as f64;
+            writeln!(stdin, r#"{{"l1": {l1}, "l2": 0.6}}"#).unwrap();
+            stdin.flush().unwrap();
+            for _ in 0..if csv { 6 } else { 1 } {
+                line.clear();
+                stdout.read_line(&mut line).unwrap();
+                if csv {
+                    assert!(line.starts_with(&format!("{},", k + 1)), "{line}");
+                } else {
+                    let v: Value = serde_json::from_str(&line).unwrap();
+                    assert_eq!(v["l1"], l1, "{line}");
+                }
+            }
+        }
+        drop(stdin);
+        assert!(child.wait().unwrap().success());
+        done.send(()).unwrap();
+    }
+}
+
 #[test]
 fn fk_batch_answers_every_line() {
     let input = [

@@ -65,6 +65,8 @@ const TASK_LINES: usize = 256;
 /// The lines already waiting in `input`'s buffer are answered together on all cores and
 /// written (and flushed) in their order; it never waits for more input while it holds
 /// unanswered lines, so a program that writes one request and waits for its answer gets it.
+/// While one chunk's answers are written, the next chunk (if it is already there) is being
+/// answered on the other cores.
 pub fn fk_lines(
     default: &Design,
     input: impl Read,
@@ -81,9 +83,15 @@ pub fn fk_lines(
     let mut total = 0usize;
     let mut text = Vec::new();
     let mut lines: Vec<(Range<usize>, bool)> = Vec::new();
-    let mut buffers: Vec<(Vec<u8>, Vec<String>)> = Vec::new();
+    // Two sets of output buffers: one being written while the other is filled.
+    let mut filling = Answered::default();
+    let mut written = Answered::default();
     let mut ended = false;
     while !ended {
+        // Answers still unwritten must go out before anything could wait for input.
+        if written.tasks > 0 && !holds_a_line(&input) {
+            written.write(&mut output)?;
+        }
         text.clear();
         lines.clear();
         let mut failed = None;
@@ -105,15 +113,69 @@ pub fn fk_lines(
             }
         }
         let first = total + 1;
-        // One output buffer per task, kept from chunk to chunk (fresh ones would cost a page
-        // fault per 4 KiB written).
-        let tasks = lines.len().div_ceil(TASK_LINES);
-        if buffers.len() < tasks {
-            buffers.resize_with(tasks, Default::default);
+        // Answer this chunk on the pool while this thread writes the previous one.
+        let mut chunk_bad = 0;
+        let mut write_result = Ok(());
+        rayon::in_place_scope(|scope| {
+            scope.spawn(|_| chunk_bad = filling.answer(default, &text, &lines, first, answers));
+            write_result = written.write(&mut output);
+        });
+        write_result?;
+        bad += chunk_bad;
+        total += lines.len();
+        std::mem::swap(&mut filling, &mut written);
+        if let Some(e) = failed {
+            written.write(&mut output)?;
+            return Err(CliError(format!(
+                "cannot read standard input after line {total}: {e}"
+            )));
         }
-        bad += lines
+    }
+    written.write(&mut output)?;
+    if bad > 0 {
+        let how = match answers {
+            Answers::JsonLines => "each answered with an \"error\" line",
+            Answers::Csv => "each reported above; the table holds the good ones",
+        };
+        return Err(CliError(format!(
+            "{bad} of {total} input lines were bad ({how})"
+        )));
+    }
+    Ok(())
+}
+
+/// Whether `input`'s buffer holds a whole line, so that reading it cannot wait for input.
+fn holds_a_line(input: &BufReader<impl Read>) -> bool {
+    input.buffer().contains(&b'\n')
+}
+
+/// The answers of one chunk: an output buffer and the error messages of each task, kept from
+/// chunk to chunk (fresh buffers would cost a page fault per 4 KiB written).
+#[derive(Default)]
+struct Answered {
+    buffers: Vec<(Vec<u8>, Vec<String>)>,
+    /// How many of `buffers` hold answers not yet written.
+    tasks: usize,
+}
+
+impl Answered {
+    /// Answers the `lines` of `text` (the first is line number `first`) on every core;
+    /// returns how many were bad.
+    fn answer(
+        &mut self,
+        default: &Design,
+        text: &[u8],
+        lines: &[(Range<usize>, bool)],
+        first: usize,
+        answers: Answers,
+    ) -> usize {
+        self.tasks = lines.len().div_ceil(TASK_LINES);
+        if self.buffers.len() < self.tasks {
+            self.buffers.resize_with(self.tasks, Default::default);
+        }
+        lines
             .par_chunks(TASK_LINES)
-            .zip(buffers.par_iter_mut())
+            .zip(self.buffers.par_iter_mut())
             .enumerate()
             .map(|(k, (task, (out, errors)))| {
                 out.clear();
@@ -127,31 +189,23 @@ pub fn fk_lines(
                 }
                 bad
             })
-            .sum::<usize>();
-        total += lines.len();
-        for (bytes, errors) in &buffers[..tasks] {
+            .sum::<usize>()
+    }
+
+    /// Writes the answers held (errors on stderr), flushes, and holds none after.
+    fn write(&mut self, output: &mut impl Write) -> CliResult {
+        if self.tasks == 0 {
+            return Ok(());
+        }
+        for (bytes, errors) in &self.buffers[..self.tasks] {
             for e in errors {
                 crate::errln!("{e}");
             }
             output.write_all(bytes).map_err(write_failed)?;
         }
-        output.flush().map_err(write_failed)?;
-        if let Some(e) = failed {
-            return Err(CliError(format!(
-                "cannot read standard input after line {total}: {e}"
-            )));
-        }
+        self.tasks = 0;
+        output.flush().map_err(write_failed)
     }
-    if bad > 0 {
-        let how = match answers {
-            Answers::JsonLines => "each answered with an \"error\" line",
-            Answers::Csv => "each reported above; the table holds the good ones",
-        };
-        return Err(CliError(format!(
-            "{bad} of {total} input lines were bad ({how})"
-        )));
-    }
-    Ok(())
 }
 
 /// The error of a failed write on standard output, noted for the exit status.
@@ -195,9 +249,13 @@ fn answer_line(
     if answers == Answers::Csv {
         return match answered {
             Ok((design, l1, l2)) => {
-                out.extend_from_slice(
-                    csv::fk_records(&[number.to_string()], &design, l1, l2).as_bytes(),
-                );
+                // "NUMBER," without an allocation: at most 20 digits and the comma.
+                let mut start = [0u8; 24];
+                let room = start.len();
+                let mut cursor = &mut start[..];
+                let _ = write!(cursor, "{number},");
+                let used = room - cursor.len();
+                csv::write_fk_records(out, &start[..used], &design, l1, l2);
                 true
             }
             Err(e) => {
