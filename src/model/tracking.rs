@@ -157,6 +157,13 @@ fn partner_before(points: &[Point; 6], real: &[bool; 6], i: usize) -> Option<usi
     (0..i).find(|&j| real[j] == real[i] && partner(&points[j]) == points[i])
 }
 
+/// [`partner_before`] of every solution, found once a step: predictions and polishes keep
+/// exact partners exact, so the same map serves the predictions and the corrector.
+#[inline]
+fn partners_before(points: &[Point; 6], real: &[bool; 6]) -> [Option<usize>; 6] {
+    std::array::from_fn(|i| partner_before(points, real, i))
+}
+
 /// How far one step may be trusted: a prediction error must stay below this fraction of the
 /// distance between neighbouring solutions.
 const SAFETY: f64 = 0.25;
@@ -312,15 +319,17 @@ impl Tracker {
         let d = self.design;
         let inv_scale = 1.0 / d.scale();
         let h = [target[0] - self.l[0], target[1] - self.l[1]];
-        let now = self.points;
-        let predicted = self.predictions(h);
-        if !force && let Some((there, sep_there)) = self.corrected(target, &predicted) {
+        let partners = partners_before(&self.points, &self.real);
+        let predicted = self.predictions(h, &partners);
+        if !force && let Some((there, sep_there)) = self.corrected(target, &predicted, &partners)
+        {
             self.points = there;
             self.current_separation = sep_there;
             self.current = OnceCell::new();
             self.l = target;
             return true;
         }
+        let now = self.points;
         let next = fk::solve(&d, target[0], target[1]).solutions;
         let there: [Point; 6] = next.map(|s| s.algebraic());
 
@@ -382,10 +391,10 @@ impl Tracker {
 
     /// Euler predictions of every solution `h` further on; a partner's is its partner's,
     /// negated (see [`partner_before`]).
-    fn predictions(&self, h: [f64; 2]) -> [Point; 6] {
+    fn predictions(&self, h: [f64; 2], partners: &[Option<usize>; 6]) -> [Point; 6] {
         let mut predicted = self.points;
         for i in 0..6 {
-            predicted[i] = match partner_before(&self.points, &self.real, i) {
+            predicted[i] = match partners[i] {
                 Some(j) => partner(&predicted[j]),
                 None => {
                     let x = self.points[i];
@@ -408,6 +417,7 @@ impl Tracker {
         &self,
         target: [f64; 2],
         predicted: &[Point; 6],
+        partners: &[Option<usize>; 6],
     ) -> Option<([Point; 6], [f64; 6])> {
         let d = &self.design;
         let [l1, l2] = target;
@@ -417,8 +427,9 @@ impl Tracker {
         }
         let mut there = *predicted;
         for i in 0..6 {
-            // A partner's polish is its partner's, negated (see `partner_before`).
-            if let Some(j) = partner_before(predicted, &self.real, i) {
+            // A partner's polish is its partner's, negated (see `partner_before`); predictions
+            // of partners are partners, so `partners` holds for them too.
+            if let Some(j) = partners[i] {
                 there[i] = partner(&there[j]);
                 continue;
             }
