@@ -93,6 +93,39 @@ pub fn solve_jacobian<T: Scalar>(d: &Design, [y, c, s]: [T; 3], rhs: [T; 3]) -> 
     Some([dy, dc, ds])
 }
 
+/// [`solve_jacobian`] for `-g` and for the joint directions `(l1, 0, 0)` and `(0, l2, 0)` at
+/// once, sharing the cofactors and the determinant: the Newton step and the two columns of
+/// `dx/dl` (the implicit function theorem's tangents, scaled by `dl1`, `dl2` to predict).
+#[inline]
+fn solve_jacobian_with_tangents<T: Scalar>(
+    d: &Design,
+    l1: f64,
+    l2: f64,
+    [y, c, s]: [T; 3],
+    g: [T; 3],
+) -> Option<([T; 3], [[T; 3]; 2])> {
+    let (a, b) = (y + s * d.b1, y - s * d.b2);
+    let (m01, m02) = (T::real(-d.a1 * d.b1), y * d.b1);
+    let (m11, m12) = (T::real(d.a2 * d.b2), y * (-d.b2));
+    let minor0 = m11 * s - m12 * c;
+    let minor1 = m01 * s - m02 * c;
+    let det = a * minor0 - b * minor1;
+    let size = det.modulus_sqr();
+    if size == 0.0 || !size.is_finite() {
+        return None;
+    }
+    let inv = T::real(1.0) / det;
+    let [r0, r1, r2] = [-g[0], -g[1], -g[2]];
+    let dy = (r0 * minor0 - r1 * minor1 + r2 * (m01 * m12 - m02 * m11)) * inv;
+    let dc = (a * (r1 * s - m12 * r2) - b * (r0 * s - m02 * r2)) * inv;
+    let ds = (a * (m11 * r2 - r1 * c) - b * (m01 * r2 - r0 * c)) * inv;
+    // The same formulas with rhs (l1, 0, 0) and (0, l2, 0).
+    let (k1, k2) = (inv * l1, inv * l2);
+    let along_l1 = [minor0 * k1, -(b * s) * k1, b * c * k1];
+    let along_l2 = [-minor1 * k2, a * s * k2, -(a * c) * k2];
+    Some(([dy, dc, ds], [along_l1, along_l2]))
+}
+
 /// Derivative `dx/dl` of a solution along a joint-space direction `(dl1, dl2)` (implicit
 /// function theorem: `J dx = (l1 dl1, l2 dl2, 0)`); `None` at a singularity.
 #[inline]
@@ -166,4 +199,71 @@ pub fn polish_with_residual<T: Scalar>(
         (x, g, size) = (next, next_g, next_size);
     }
     (x, size.sqrt())
+}
+
+/// [`polish_with_residual`] that also returns `dx/dl1` and `dx/dl2` (columns of the implicit
+/// function theorem's tangent) from the Jacobian of its last Newton step, which is that of the
+/// result to the accuracy of the step: a predictor's derivative at no extra solve. `None` for
+/// them when no step was taken.
+pub fn polish_with_tangents<T: Scalar>(
+    d: &Design,
+    l1: f64,
+    l2: f64,
+    mut x: [T; 3],
+) -> ([T; 3], f64, Option<[[T; 3]; 2]>) {
+    let weights = term_weights(d, l1, l2, x);
+    let mut g = residual(d, l1, l2, x);
+    let mut size = weighted(&g, &weights);
+    let mut tangents = None;
+    for _ in 0..4 {
+        if size < 1e-30 {
+            break;
+        }
+        let Some((dx, along)) = solve_jacobian_with_tangents(d, l1, l2, x, g) else {
+            break;
+        };
+        let next = [x[0] + dx[0], x[1] + dx[1], x[2] + dx[2]];
+        let next_g = residual(d, l1, l2, next);
+        let next_size = weighted(&next_g, &weights);
+        if !(next_size < size) {
+            break;
+        }
+        (x, g, size, tangents) = (next, next_g, next_size, Some(along));
+    }
+    (x, size.sqrt(), tangents)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use num_complex::Complex64;
+
+    /// The shared solve gives what three separate [`solve_jacobian`] calls give, for real and
+    /// complex points.
+    #[test]
+    fn tangents_match_separate_solves() {
+        let d = Design::new(0.4, -0.2, 0.6, 0.5).unwrap();
+        let (l1, l2) = (1.1, 0.8);
+        for k in 0..200 {
+            let t = k as f64 * 0.137;
+            let real = [0.3 + t.sin(), t.cos(), t.sin()];
+            let complex = real.map(|v| Complex64::new(v, 0.2 * (3.0 * t).cos()));
+            let g = [0.01 * t.cos(), -0.02, 0.003 * t];
+            check(&d, l1, l2, real, g);
+            check(&d, l1, l2, complex, g.map(|v| Complex64::new(v, -0.5 * v)));
+        }
+    }
+
+    fn check<T: Scalar + std::fmt::Debug>(d: &Design, l1: f64, l2: f64, x: [T; 3], g: [T; 3]) {
+        let (step, [t1, t2]) = solve_jacobian_with_tangents(d, l1, l2, x, g).unwrap();
+        let want = solve_jacobian(d, x, [-g[0], -g[1], -g[2]]).unwrap();
+        let want1 = tangent(d, l1, l2, x, [1.0, 0.0]).unwrap();
+        let want2 = tangent(d, l1, l2, x, [0.0, 1.0]).unwrap();
+        for (got, want) in [(step, want), (t1, want1), (t2, want2)] {
+            for (a, b) in got.iter().zip(&want) {
+                let scale = b.modulus_sqr().max(1.0);
+                assert!((*a - *b).modulus_sqr() <= 1e-26 * scale, "{got:?} vs {want:?}");
+            }
+        }
+    }
 }

@@ -38,6 +38,9 @@ pub struct Tracker {
     current: OnceCell<[Solution; 6]>,
     /// Squared neighbour distances of `points`, kept from the step that produced them.
     current_separation: [f64; 6],
+    /// `dx/dl1` and `dx/dl2` of each of `points` where the corrector's Newton step left them
+    /// (see [`algebraic::polish_with_tangents`]); `None` where they must be computed.
+    tangents: [Option<[Point; 2]>; 6],
     steps: usize,
     forced_steps: usize,
     exhausted: bool,
@@ -188,6 +191,7 @@ impl Tracker {
             real: current.map(|s| s.real),
             current: OnceCell::from(current),
             current_separation: separations_sqr(&points, inv_scale),
+            tangents: [None; 6],
             steps: 0,
             forced_steps: 0,
             exhausted: false,
@@ -213,6 +217,7 @@ impl Tracker {
             t.current = OnceCell::from(order.map(|k| c[k]));
         }
         t.current_separation = order.map(|k| self.current_separation[k]);
+        t.tangents = order.map(|k| self.tangents[k]);
         Some(t)
     }
 
@@ -321,10 +326,13 @@ impl Tracker {
         let h = [target[0] - self.l[0], target[1] - self.l[1]];
         let partners = partners_before(&self.points, &self.real);
         let predicted = self.predictions(h, &partners);
-        if !force && let Some((there, sep_there)) = self.corrected(target, &predicted, &partners)
+        if !force
+            && let Some((there, sep_there, tangents)) =
+                self.corrected(target, &predicted, &partners)
         {
             self.points = there;
             self.current_separation = sep_there;
+            self.tangents = tangents;
             self.current = OnceCell::new();
             self.l = target;
             return true;
@@ -385,6 +393,7 @@ impl Tracker {
         self.real = std::array::from_fn(|i| next[matched[i]].real);
         self.current = OnceCell::new();
         self.current_separation = std::array::from_fn(|i| sep_there[matched[i]]);
+        self.tangents = [None; 6];
         self.l = target;
         true
     }
@@ -398,7 +407,11 @@ impl Tracker {
                 Some(j) => partner(&predicted[j]),
                 None => {
                     let x = self.points[i];
-                    predict(&x, derivative(&self.design, self.l, x, h))
+                    match self.tangents[i] {
+                        // Euler's predictor with the corrector's derivative.
+                        Some([t1, t2]) => std::array::from_fn(|k| x[k] + t1[k] * h[0] + t2[k] * h[1]),
+                        None => predict(&x, derivative(&self.design, self.l, x, h)),
+                    }
                 }
             };
         }
@@ -418,7 +431,7 @@ impl Tracker {
         target: [f64; 2],
         predicted: &[Point; 6],
         partners: &[Option<usize>; 6],
-    ) -> Option<([Point; 6], [f64; 6])> {
+    ) -> Option<([Point; 6], [f64; 6], [Option<[Point; 2]>; 6])> {
         let d = &self.design;
         let [l1, l2] = target;
         let real_now = self.real.iter().filter(|&&r| r).count();
@@ -426,6 +439,7 @@ impl Tracker {
             return None;
         }
         let mut there = *predicted;
+        let mut tangents = [None; 6];
         for i in 0..6 {
             // A partner's polish is its partner's, negated (see `partner_before`); predictions
             // of partners are partners, so `partners` holds for them too.
@@ -435,12 +449,15 @@ impl Tracker {
             }
             let (x, real) = (&mut there[i], self.real[i]);
             let residual = if real {
-                let (v, residual) = algebraic::polish_with_residual(d, l1, l2, x.map(|z| z.re));
-                *x = v.map(|r| Complex64::new(r, 0.0));
+                let (v, residual, along) =
+                    algebraic::polish_with_tangents(d, l1, l2, x.map(|z| z.re));
+                let complex = |v: [f64; 3]| v.map(|r| Complex64::new(r, 0.0));
+                *x = complex(v);
+                tangents[i] = along.map(|a| a.map(complex));
                 residual
             } else {
                 let residual;
-                (*x, residual) = algebraic::polish_with_residual(d, l1, l2, *x);
+                (*x, residual, tangents[i]) = algebraic::polish_with_tangents(d, l1, l2, *x);
                 residual
             };
             if !(residual < CONVERGED) {
@@ -455,7 +472,7 @@ impl Tracker {
                 return None;
             }
         }
-        Some((there, sep_there))
+        Some((there, sep_there, tangents))
     }
 
     /// Tracks all six solutions once around the closed polyline `vertices` (the last vertex may
@@ -539,5 +556,38 @@ fn greedy_assignment(
             row_done[i] = true;
             col_done[j] = true;
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The derivatives the corrector leaves for the next prediction are the implicit
+    /// derivatives at the new points, to the accuracy of the Newton step that made them; and
+    /// the steps do use them (a wrong one would only send steps to the slower full path).
+    #[test]
+    fn kept_tangents_are_the_derivatives_there() {
+        let d = Design::default();
+        let mut t = Tracker::new(d, 1.0, 0.45);
+        let mut used = 0;
+        for k in 1..=200 {
+            let a = k as f64 * 0.01;
+            t.move_to(1.0 + 0.25 * a.sin(), 0.7 - 0.25 * a.cos());
+            for i in 0..6 {
+                let Some([t1, t2]) = t.tangents[i] else {
+                    continue;
+                };
+                used += 1;
+                let x = t.points[i];
+                for (got, dl) in [(t1, [1.0, 0.0]), (t2, [0.0, 1.0])] {
+                    let want = derivative(&d, t.l, x, dl).unwrap();
+                    let size: f64 = want.iter().map(|z| z.norm_sqr()).sum();
+                    let error: f64 = (0..3).map(|k| (got[k] - want[k]).norm_sqr()).sum();
+                    assert!(error <= 1e-12 * size, "step {k}, solution {i}: {got:?} vs {want:?}");
+                }
+            }
+        }
+        assert!(used > 400, "{used}");
     }
 }
