@@ -93,7 +93,10 @@ fn fk_batch_answers_each_request_before_the_next_arrives() {
         // Were an answer held back, read_line would wait for ever: a watchdog ends the test.
         let (done, finished) = std::sync::mpsc::channel::<()>();
         std::thread::spawn(move || {
-            if finished.recv_timeout(std::time::Duration::from_secs(60)).is_err() {
+            if finished
+                .recv_timeout(std::time::Duration::from_secs(60))
+                .is_err()
+            {
                 eprintln!("no answer within 60 s");
                 std::process::exit(1);
             }

@@ -191,15 +191,42 @@ mod tests {
         // Every power of ten and its neighbours (the layouts switch at 1e-4 and 1e16).
         for e in -324..=308 {
             let p: f64 = format!("1e{e}").parse().unwrap();
-            for v in [p, p * 1.5, p * 0.999_999_999_999, p * 1.000_000_000_1, -p, 9.99 * p] {
+            for v in [
+                p,
+                p * 1.5,
+                p * 0.999_999_999_999,
+                p * 1.000_000_000_1,
+                -p,
+                9.99 * p,
+            ] {
                 same_as_debug(v);
             }
         }
         for v in [
-            0.0, -0.0, 1.0, -1.0, 0.1, 1e-4, 9.999_999_999_999_999e-5, 1e16, 9_999_999_999_999_998.0,
-            123_456_789.0, 0.000_123, 5e-324, f64::MIN_POSITIVE, f64::MAX, -f64::MAX,
-            std::f64::consts::PI, 1.0 / 3.0, 100.0, 120.5, 1e15, 1e21, f64::INFINITY,
-            f64::NEG_INFINITY, f64::NAN,
+            0.0,
+            -0.0,
+            1.0,
+            -1.0,
+            0.1,
+            1e-4,
+            9.999_999_999_999_999e-5,
+            1e16,
+            9_999_999_999_999_998.0,
+            123_456_789.0,
+            0.000_123,
+            5e-324,
+            f64::MIN_POSITIVE,
+            f64::MAX,
+            -f64::MAX,
+            std::f64::consts::PI,
+            1.0 / 3.0,
+            100.0,
+            120.5,
+            1e15,
+            1e21,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NAN,
         ] {
             same_as_debug(v);
         }
@@ -227,7 +254,12 @@ mod tests {
                 .enumerate()
                 .map(|(i, s)| {
                     let prefix = ["17".to_string()];
-                    record(prefix.iter().chain(&given).chain(&solution_fields(i + 1, s)))
+                    record(
+                        prefix
+                            .iter()
+                            .chain(&given)
+                            .chain(&solution_fields(i + 1, s)),
+                    )
                 })
                 .collect();
             assert_eq!(fk_records(&["17".to_string()], &d, l1, l2), want);

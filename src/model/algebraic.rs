@@ -262,7 +262,10 @@ mod tests {
         for (got, want) in [(step, want), (t1, want1), (t2, want2)] {
             for (a, b) in got.iter().zip(&want) {
                 let scale = b.modulus_sqr().max(1.0);
-                assert!((*a - *b).modulus_sqr() <= 1e-26 * scale, "{got:?} vs {want:?}");
+                assert!(
+                    (*a - *b).modulus_sqr() <= 1e-26 * scale,
+                    "{got:?} vs {want:?}"
+                );
             }
         }
     }

@@ -326,7 +326,10 @@ mod tests {
         for x in xs {
             let t = isolated_cosine(x);
             let residual = (4.0 * t * t - 3.0) * t - x;
-            assert!(residual.abs() <= 1.2e-15, "x = {x:e}: residual {residual:e}");
+            assert!(
+                residual.abs() <= 1.2e-15,
+                "x = {x:e}: residual {residual:e}"
+            );
             // At |x| ~ 0 both ends of the branch are equally isolated, and acos rounds to pi/2.
             if x.abs() > 1e-12 {
                 let want = cosine_by_trigonometry(x);

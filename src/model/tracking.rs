@@ -24,6 +24,9 @@ use std::cell::OnceCell;
 /// Algebraic coordinates `(y, cos phi, sin phi)` of one solution.
 type Point = [Complex64; 3];
 
+/// `dx/dl1` and `dx/dl2` of one solution, where known.
+type Tangents = Option<[Point; 2]>;
+
 /// The six solutions followed continuously as the joints move: index `i` always refers to the
 /// same continuously varying solution.
 #[derive(Debug, Clone)]
@@ -40,7 +43,7 @@ pub struct Tracker {
     current_separation: [f64; 6],
     /// `dx/dl1` and `dx/dl2` of each of `points` where the corrector's Newton step left them
     /// (see [`algebraic::polish_with_tangents`]); `None` where they must be computed.
-    tangents: [Option<[Point; 2]>; 6],
+    tangents: [Tangents; 6],
     steps: usize,
     forced_steps: usize,
     exhausted: bool,
@@ -132,6 +135,12 @@ fn derivative(d: &Design, l: [f64; 2], x: Point, dl: [f64; 2]) -> Option<Point> 
     } else {
         tangent(d, l[0], l[1], x, dl)
     }
+}
+
+/// A real point as a complex one.
+#[inline]
+fn complexified(v: [f64; 3]) -> Point {
+    v.map(|r| Complex64::new(r, 0.0))
 }
 
 /// `x + dx`, or `x` itself where the derivative does not exist (at a singularity).
@@ -409,7 +418,9 @@ impl Tracker {
                     let x = self.points[i];
                     match self.tangents[i] {
                         // Euler's predictor with the corrector's derivative.
-                        Some([t1, t2]) => std::array::from_fn(|k| x[k] + t1[k] * h[0] + t2[k] * h[1]),
+                        Some([t1, t2]) => {
+                            std::array::from_fn(|k| x[k] + t1[k] * h[0] + t2[k] * h[1])
+                        }
                         None => predict(&x, derivative(&self.design, self.l, x, h)),
                     }
                 }
@@ -431,7 +442,7 @@ impl Tracker {
         target: [f64; 2],
         predicted: &[Point; 6],
         partners: &[Option<usize>; 6],
-    ) -> Option<([Point; 6], [f64; 6], [Option<[Point; 2]>; 6])> {
+    ) -> Option<([Point; 6], [f64; 6], [Tangents; 6])> {
         let d = &self.design;
         let [l1, l2] = target;
         let real_now = self.real.iter().filter(|&&r| r).count();
@@ -451,9 +462,8 @@ impl Tracker {
             let residual = if real {
                 let (v, residual, along) =
                     algebraic::polish_with_tangents(d, l1, l2, x.map(|z| z.re));
-                let complex = |v: [f64; 3]| v.map(|r| Complex64::new(r, 0.0));
-                *x = complex(v);
-                tangents[i] = along.map(|a| a.map(complex));
+                *x = complexified(v);
+                tangents[i] = along.map(|a| a.map(complexified));
                 residual
             } else {
                 let residual;
@@ -584,7 +594,10 @@ mod tests {
                     let want = derivative(&d, t.l, x, dl).unwrap();
                     let size: f64 = want.iter().map(|z| z.norm_sqr()).sum();
                     let error: f64 = (0..3).map(|k| (got[k] - want[k]).norm_sqr()).sum();
-                    assert!(error <= 1e-12 * size, "step {k}, solution {i}: {got:?} vs {want:?}");
+                    assert!(
+                        error <= 1e-12 * size,
+                        "step {k}, solution {i}: {got:?} vs {want:?}"
+                    );
                 }
             }
         }
