@@ -43,7 +43,10 @@ pub struct Tracker {
     current_separation: [f64; 6],
     /// `dx/dl1` and `dx/dl2` of each of `points` where the corrector's Newton step left them
     /// (see [`algebraic::polish_with_tangents`]); `None` where they must be computed.
-    tangents: [Tangents; 6],
+    /// Boxed, with its scratch twin `next_tangents` that the corrector fills: accepting a step
+    /// swaps two pointers instead of copying 600 bytes.
+    tangents: Box<[Tangents; 6]>,
+    next_tangents: Box<[Tangents; 6]>,
     steps: usize,
     forced_steps: usize,
     exhausted: bool,
@@ -200,7 +203,8 @@ impl Tracker {
             real: current.map(|s| s.real),
             current: OnceCell::from(current),
             current_separation: separations_sqr(&points, inv_scale),
-            tangents: [None; 6],
+            tangents: Box::new([None; 6]),
+            next_tangents: Box::new([None; 6]),
             steps: 0,
             forced_steps: 0,
             exhausted: false,
@@ -226,7 +230,7 @@ impl Tracker {
             t.current = OnceCell::from(order.map(|k| c[k]));
         }
         t.current_separation = order.map(|k| self.current_separation[k]);
-        t.tangents = order.map(|k| self.tangents[k]);
+        *t.tangents = order.map(|k| self.tangents[k]);
         Some(t)
     }
 
@@ -335,13 +339,10 @@ impl Tracker {
         let h = [target[0] - self.l[0], target[1] - self.l[1]];
         let partners = partners_before(&self.points, &self.real);
         let predicted = self.predictions(h, &partners);
-        if !force
-            && let Some((there, sep_there, tangents)) =
-                self.corrected(target, &predicted, &partners)
-        {
+        if !force && let Some((there, sep_there)) = self.corrected(target, &predicted, &partners) {
             self.points = there;
             self.current_separation = sep_there;
-            self.tangents = tangents;
+            std::mem::swap(&mut self.tangents, &mut self.next_tangents);
             self.current = OnceCell::new();
             self.l = target;
             return true;
@@ -402,7 +403,7 @@ impl Tracker {
         self.real = std::array::from_fn(|i| next[matched[i]].real);
         self.current = OnceCell::new();
         self.current_separation = std::array::from_fn(|i| sep_there[matched[i]]);
-        self.tangents = [None; 6];
+        *self.tangents = [None; 6];
         self.l = target;
         true
     }
@@ -438,11 +439,11 @@ impl Tracker {
     /// matching) would accept the same matching without its backward check; where it is not,
     /// the full step decides.
     fn corrected(
-        &self,
+        &mut self,
         target: [f64; 2],
         predicted: &[Point; 6],
         partners: &[Option<usize>; 6],
-    ) -> Option<([Point; 6], [f64; 6], [Tangents; 6])> {
+    ) -> Option<([Point; 6], [f64; 6])> {
         let d = &self.design;
         let [l1, l2] = target;
         let real_now = self.real.iter().filter(|&&r| r).count();
@@ -450,12 +451,14 @@ impl Tracker {
             return None;
         }
         let mut there = *predicted;
-        let mut tangents = [None; 6];
+        let tangents = &mut *self.next_tangents;
         for i in 0..6 {
             // A partner's polish is its partner's, negated (see `partner_before`); predictions
             // of partners are partners, so `partners` holds for them too.
             if let Some(j) = partners[i] {
                 there[i] = partner(&there[j]);
+                // Never read (a partner's prediction is its partner's): no stale value left.
+                tangents[i] = None;
                 continue;
             }
             let (x, real) = (&mut there[i], self.real[i]);
@@ -482,7 +485,7 @@ impl Tracker {
                 return None;
             }
         }
-        Some((there, sep_there, tangents))
+        Some((there, sep_there))
     }
 
     /// Tracks all six solutions once around the closed polyline `vertices` (the last vertex may
