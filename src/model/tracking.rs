@@ -34,7 +34,9 @@ pub struct Tracker {
     design: Design,
     l: [f64; 2],
     /// The tracked solutions in algebraic coordinates, and which are real.
-    points: [Point; 6],
+    /// Boxed, with the scratch twin `next_points` that the corrector fills (see `tangents`).
+    points: Box<[Point; 6]>,
+    next_points: Box<[Point; 6]>,
     real: [bool; 6],
     /// The same as [`Solution`]s, angles included: computed only when asked for, since a
     /// step needs none of them.
@@ -199,7 +201,8 @@ impl Tracker {
         Tracker {
             design,
             l: [l1, l2],
-            points,
+            points: Box::new(points),
+            next_points: Box::new(points),
             real: current.map(|s| s.real),
             current: OnceCell::from(current),
             current_separation: separations_sqr(&points, inv_scale),
@@ -223,7 +226,7 @@ impl Tracker {
             return None;
         }
         let mut t = self.clone();
-        t.points = order.map(|k| self.points[k]);
+        *t.points = order.map(|k| self.points[k]);
         t.real = order.map(|k| self.real[k]);
         t.current = OnceCell::new();
         if let Some(c) = self.current.get() {
@@ -339,15 +342,15 @@ impl Tracker {
         let h = [target[0] - self.l[0], target[1] - self.l[1]];
         let partners = partners_before(&self.points, &self.real);
         let predicted = self.predictions(h, &partners);
-        if !force && let Some((there, sep_there)) = self.corrected(target, &predicted, &partners) {
-            self.points = there;
+        if !force && let Some(sep_there) = self.corrected(target, &predicted, &partners) {
+            std::mem::swap(&mut self.points, &mut self.next_points);
             self.current_separation = sep_there;
             std::mem::swap(&mut self.tangents, &mut self.next_tangents);
             self.current = OnceCell::new();
             self.l = target;
             return true;
         }
-        let now = self.points;
+        let now = *self.points;
         let next = fk::solve(&d, target[0], target[1]).solutions;
         let there: [Point; 6] = next.map(|s| s.algebraic());
 
@@ -399,7 +402,7 @@ impl Tracker {
                 }
             }
         }
-        self.points = std::array::from_fn(|i| there[matched[i]]);
+        *self.points = std::array::from_fn(|i| there[matched[i]]);
         self.real = std::array::from_fn(|i| next[matched[i]].real);
         self.current = OnceCell::new();
         self.current_separation = std::array::from_fn(|i| sep_there[matched[i]]);
@@ -411,7 +414,7 @@ impl Tracker {
     /// Euler predictions of every solution `h` further on; a partner's is its partner's,
     /// negated (see [`partner_before`]).
     fn predictions(&self, h: [f64; 2], partners: &[Option<usize>; 6]) -> [Point; 6] {
-        let mut predicted = self.points;
+        let mut predicted = *self.points;
         for i in 0..6 {
             predicted[i] = match partners[i] {
                 Some(j) => partner(&predicted[j]),
@@ -443,14 +446,15 @@ impl Tracker {
         target: [f64; 2],
         predicted: &[Point; 6],
         partners: &[Option<usize>; 6],
-    ) -> Option<([Point; 6], [f64; 6])> {
+    ) -> Option<[f64; 6]> {
         let d = &self.design;
         let [l1, l2] = target;
         let real_now = self.real.iter().filter(|&&r| r).count();
         if usize::from(singular::real_count(d, l1, l2)) != real_now {
             return None;
         }
-        let mut there = *predicted;
+        let there = &mut *self.next_points;
+        *there = *predicted;
         let tangents = &mut *self.next_tangents;
         for i in 0..6 {
             // A partner's polish is its partner's, negated (see `partner_before`); predictions
@@ -485,7 +489,7 @@ impl Tracker {
                 return None;
             }
         }
-        Some((there, sep_there))
+        Some(sep_there)
     }
 
     /// Tracks all six solutions once around the closed polyline `vertices` (the last vertex may
@@ -533,7 +537,7 @@ impl Tracker {
         }
         // At the same joint point the tracked set is the canonical set permuted; matching by
         // closest pairs first makes it a bijection even where rounding blurs it.
-        let end_points = tracker.points;
+        let end_points = *tracker.points;
         let mut permutation = [0usize; 6];
         greedy_assignment(&end_points, &start_points, inv_scale, &mut permutation);
         Ok(LoopResult {
