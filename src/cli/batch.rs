@@ -181,10 +181,24 @@ impl Answered {
                 out.clear();
                 errors.clear();
                 let mut bad = 0;
+                let mut prefix = json_line::DesignPrefix::default();
                 for (i, (range, too_long)) in task.iter().enumerate() {
                     let number = first + k * TASK_LINES + i;
                     let line = &text[range.clone()];
-                    let good = answer_line(default, line, *too_long, number, answers, out, errors);
+                    let good = answer_line(
+                        default,
+                        Line {
+                            bytes: line,
+                            too_long: *too_long,
+                            number,
+                        },
+                        answers,
+                        Sinks {
+                            out,
+                            errors,
+                            prefix: &mut prefix,
+                        },
+                    );
                     bad += usize::from(!good);
                 }
                 bad
@@ -215,18 +229,36 @@ fn write_failed(e: std::io::Error) -> CliError {
     CliError(message)
 }
 
-/// Answers the line with bytes `line` (with its LF, if any) into `out`: as JSON Lines the
-/// solutions or an `"error"` line with its `number`, with a newline; as CSV the six records, or
-/// nothing and the error in `errors`. Returns whether the line was good.
-fn answer_line(
-    default: &Design,
-    line: &[u8],
+/// One input line: its bytes (with its LF, if any), whether it was cut at [`MAX_LINE`], and its
+/// number.
+struct Line<'a> {
+    bytes: &'a [u8],
     too_long: bool,
     number: usize,
-    answers: Answers,
-    out: &mut Vec<u8>,
-    errors: &mut Vec<String>,
-) -> bool {
+}
+
+/// Where a task's answers go: its output bytes, its error messages (CSV), and the design prefix
+/// it keeps from line to line (JSON Lines).
+struct Sinks<'a> {
+    out: &'a mut Vec<u8>,
+    errors: &'a mut Vec<String>,
+    prefix: &'a mut json_line::DesignPrefix,
+}
+
+/// Answers `line` into `sinks.out`: as JSON Lines the solutions or an `"error"` line with its
+/// number, with a newline; as CSV the six records, or nothing and the error in `sinks.errors`.
+/// Returns whether the line was good.
+fn answer_line(default: &Design, line: Line, answers: Answers, sinks: Sinks) -> bool {
+    let Line {
+        bytes: line,
+        too_long,
+        number,
+    } = line;
+    let Sinks {
+        out,
+        errors,
+        prefix,
+    } = sinks;
     let mut text = line;
     if number == 1 {
         text = text.strip_prefix(b"\xEF\xBB\xBF").unwrap_or(text);
@@ -266,7 +298,7 @@ fn answer_line(
     }
     let good = match answered {
         Ok((design, l1, l2)) => {
-            json_line::write_fk(out, &design, &fk::solve(&design, l1, l2));
+            json_line::write_fk_with(out, prefix, &design, &fk::solve(&design, l1, l2));
             true
         }
         Err(e) => {

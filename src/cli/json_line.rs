@@ -28,8 +28,37 @@ fn complex(out: &mut Vec<u8>, z: Complex64) {
 }
 
 /// Appends the compact JSON document of one solve (no newline):
-/// `{"design":{..},"l1":..,"l2":..,"solutions":[..],"real_count":n}`.
+/// `{"design":{..},"l1":..,"l2":..,"solutions":[..],"real_count":n}` (the batch keeps its
+/// design prefix with [`write_fk_with`]).
+#[cfg(test)]
 pub fn write_fk(out: &mut Vec<u8>, design: &Design, r: &ForwardKinematics) {
+    write_fk_with(out, &mut DesignPrefix::default(), design, r);
+}
+
+/// The start of a document up to the value of `l1`, `{"design":{..},"l1":`, for the design
+/// last asked for: a run of requests with one design (the usual batch) formats it once.
+#[derive(Debug, Default)]
+pub struct DesignPrefix {
+    /// The design's bits, where `bytes` holds its prefix.
+    design: Option<[u64; 4]>,
+    bytes: Vec<u8>,
+}
+
+impl DesignPrefix {
+    /// The prefix of `design`, formatted unless it is the last one's.
+    fn of(&mut self, design: &Design) -> &[u8] {
+        let key = design.to_array().map(f64::to_bits);
+        if self.design != Some(key) {
+            self.bytes.clear();
+            write_design(&mut self.bytes, design);
+            self.design = Some(key);
+        }
+        &self.bytes
+    }
+}
+
+/// `{"design":{"a1":..,"a2":..,"b1":..,"b2":..},"l1":`.
+fn write_design(out: &mut Vec<u8>, design: &Design) {
     out.extend_from_slice(b"{\"design\":{");
     for (k, (name, v)) in [
         ("a1", design.a1),
@@ -49,6 +78,16 @@ pub fn write_fk(out: &mut Vec<u8>, design: &Design, r: &ForwardKinematics) {
         number(out, v);
     }
     out.extend_from_slice(b"},\"l1\":");
+}
+
+/// [`write_fk`] with the design's part from `prefix`.
+pub fn write_fk_with(
+    out: &mut Vec<u8>,
+    prefix: &mut DesignPrefix,
+    design: &Design,
+    r: &ForwardKinematics,
+) {
+    out.extend_from_slice(prefix.of(design));
     number(out, r.l1);
     out.extend_from_slice(b",\"l2\":");
     number(out, r.l2);
@@ -68,8 +107,12 @@ pub fn write_fk(out: &mut Vec<u8>, design: &Design, r: &ForwardKinematics) {
         });
     }
     out.extend_from_slice(b"],\"real_count\":");
-    // Writing into a Vec cannot fail.
-    let _ = write!(out, "{}}}", r.real_count);
+    if r.real_count < 10 {
+        out.extend_from_slice(&[b'0' + r.real_count, b'}']);
+    } else {
+        // Writing into a Vec cannot fail.
+        let _ = write!(out, "{}}}", r.real_count);
+    }
 }
 
 #[cfg(test)]
@@ -118,6 +161,31 @@ mod tests {
             }
         }
         assert!(checked > 6000, "{checked}");
+    }
+
+    /// One prefix kept across requests whose designs change (and change back, and differ only
+    /// in the sign of a zero) writes what fresh documents do.
+    #[test]
+    fn kept_design_prefix_writes_the_same_bytes() {
+        let designs = [
+            Design::default(),
+            Design::default(),
+            Design::new(0.3, -0.5, 0.7, 0.4).unwrap(),
+            Design::new(0.0, -0.5, 0.7, 0.4).unwrap(),
+            Design::new(-0.0, -0.5, 0.7, 0.4).unwrap(),
+            Design::default(),
+        ];
+        let mut prefix = DesignPrefix::default();
+        for (k, d) in designs.iter().cycle().take(40).enumerate() {
+            let r = fk::solve(d, 0.5 + 0.05 * k as f64, 0.6);
+            let (mut kept, mut fresh) = (Vec::new(), Vec::new());
+            write_fk_with(&mut kept, &mut prefix, d, &r);
+            write_fk(&mut fresh, d, &r);
+            assert_eq!(
+                String::from_utf8(kept).unwrap(),
+                String::from_utf8(fresh).unwrap()
+            );
+        }
     }
 
     #[test]
