@@ -482,7 +482,7 @@ impl Tracker {
             }
         }
         let inv_scale = 1.0 / d.scale();
-        let sep_there = separations_sqr(&there, inv_scale);
+        let sep_there = separations_sqr(there, inv_scale);
         for i in 0..6 {
             let limit = CONFIDENT * CONFIDENT * self.current_separation[i].min(sep_there[i]);
             if !(distance_sqr(&predicted[i], &there[i], inv_scale) < limit) {
