@@ -24,6 +24,9 @@ use std::cell::OnceCell;
 /// Algebraic coordinates `(y, cos phi, sin phi)` of one solution.
 type Point = [Complex64; 3];
 
+/// `dx/dl1` and `dx/dl2` of one solution, where known.
+type Tangents = Option<[Point; 2]>;
+
 /// The six solutions followed continuously as the joints move: index `i` always refers to the
 /// same continuously varying solution.
 #[derive(Debug, Clone)]
@@ -31,13 +34,21 @@ pub struct Tracker {
     design: Design,
     l: [f64; 2],
     /// The tracked solutions in algebraic coordinates, and which are real.
-    points: [Point; 6],
+    /// Boxed, with the scratch twin `next_points` that the corrector fills (see `tangents`).
+    points: Box<[Point; 6]>,
+    next_points: Box<[Point; 6]>,
     real: [bool; 6],
     /// The same as [`Solution`]s, angles included: computed only when asked for, since a
     /// step needs none of them.
     current: OnceCell<[Solution; 6]>,
     /// Squared neighbour distances of `points`, kept from the step that produced them.
     current_separation: [f64; 6],
+    /// `dx/dl1` and `dx/dl2` of each of `points` where the corrector's Newton step left them
+    /// (see [`algebraic::polish_with_tangents`]); `None` where they must be computed.
+    /// Boxed, with its scratch twin `next_tangents` that the corrector fills: accepting a step
+    /// swaps two pointers instead of copying 600 bytes.
+    tangents: Box<[Tangents; 6]>,
+    next_tangents: Box<[Tangents; 6]>,
     steps: usize,
     forced_steps: usize,
     exhausted: bool,
@@ -131,6 +142,12 @@ fn derivative(d: &Design, l: [f64; 2], x: Point, dl: [f64; 2]) -> Option<Point> 
     }
 }
 
+/// A real point as a complex one.
+#[inline]
+fn complexified(v: [f64; 3]) -> Point {
+    v.map(|r| Complex64::new(r, 0.0))
+}
+
 /// `x + dx`, or `x` itself where the derivative does not exist (at a singularity).
 #[inline]
 fn predict(x: &Point, dx: Option<Point>) -> Point {
@@ -157,6 +174,13 @@ fn partner_before(points: &[Point; 6], real: &[bool; 6], i: usize) -> Option<usi
     (0..i).find(|&j| real[j] == real[i] && partner(&points[j]) == points[i])
 }
 
+/// [`partner_before`] of every solution, found once a step: predictions and polishes keep
+/// exact partners exact, so the same map serves the predictions and the corrector.
+#[inline]
+fn partners_before(points: &[Point; 6], real: &[bool; 6]) -> [Option<usize>; 6] {
+    std::array::from_fn(|i| partner_before(points, real, i))
+}
+
 /// How far one step may be trusted: a prediction error must stay below this fraction of the
 /// distance between neighbouring solutions.
 const SAFETY: f64 = 0.25;
@@ -177,10 +201,13 @@ impl Tracker {
         Tracker {
             design,
             l: [l1, l2],
-            points,
+            points: Box::new(points),
+            next_points: Box::new(points),
             real: current.map(|s| s.real),
             current: OnceCell::from(current),
             current_separation: separations_sqr(&points, inv_scale),
+            tangents: Box::new([None; 6]),
+            next_tangents: Box::new([None; 6]),
             steps: 0,
             forced_steps: 0,
             exhausted: false,
@@ -199,13 +226,14 @@ impl Tracker {
             return None;
         }
         let mut t = self.clone();
-        t.points = order.map(|k| self.points[k]);
+        *t.points = order.map(|k| self.points[k]);
         t.real = order.map(|k| self.real[k]);
         t.current = OnceCell::new();
         if let Some(c) = self.current.get() {
             t.current = OnceCell::from(order.map(|k| c[k]));
         }
         t.current_separation = order.map(|k| self.current_separation[k]);
+        *t.tangents = order.map(|k| self.tangents[k]);
         Some(t)
     }
 
@@ -312,15 +340,17 @@ impl Tracker {
         let d = self.design;
         let inv_scale = 1.0 / d.scale();
         let h = [target[0] - self.l[0], target[1] - self.l[1]];
-        let now = self.points;
-        let predicted = self.predictions(h);
-        if !force && let Some((there, sep_there)) = self.corrected(target, &predicted) {
-            self.points = there;
+        let partners = partners_before(&self.points, &self.real);
+        let predicted = self.predictions(h, &partners);
+        if !force && let Some(sep_there) = self.corrected(target, &predicted, &partners) {
+            std::mem::swap(&mut self.points, &mut self.next_points);
             self.current_separation = sep_there;
+            std::mem::swap(&mut self.tangents, &mut self.next_tangents);
             self.current = OnceCell::new();
             self.l = target;
             return true;
         }
+        let now = *self.points;
         let next = fk::solve(&d, target[0], target[1]).solutions;
         let there: [Point; 6] = next.map(|s| s.algebraic());
 
@@ -372,24 +402,31 @@ impl Tracker {
                 }
             }
         }
-        self.points = std::array::from_fn(|i| there[matched[i]]);
+        *self.points = std::array::from_fn(|i| there[matched[i]]);
         self.real = std::array::from_fn(|i| next[matched[i]].real);
         self.current = OnceCell::new();
         self.current_separation = std::array::from_fn(|i| sep_there[matched[i]]);
+        *self.tangents = [None; 6];
         self.l = target;
         true
     }
 
     /// Euler predictions of every solution `h` further on; a partner's is its partner's,
     /// negated (see [`partner_before`]).
-    fn predictions(&self, h: [f64; 2]) -> [Point; 6] {
-        let mut predicted = self.points;
+    fn predictions(&self, h: [f64; 2], partners: &[Option<usize>; 6]) -> [Point; 6] {
+        let mut predicted = *self.points;
         for i in 0..6 {
-            predicted[i] = match partner_before(&self.points, &self.real, i) {
+            predicted[i] = match partners[i] {
                 Some(j) => partner(&predicted[j]),
                 None => {
                     let x = self.points[i];
-                    predict(&x, derivative(&self.design, self.l, x, h))
+                    match self.tangents[i] {
+                        // Euler's predictor with the corrector's derivative.
+                        Some([t1, t2]) => {
+                            std::array::from_fn(|k| x[k] + t1[k] * h[0] + t2[k] * h[1])
+                        }
+                        None => predict(&x, derivative(&self.design, self.l, x, h)),
+                    }
                 }
             };
         }
@@ -405,31 +442,39 @@ impl Tracker {
     /// matching) would accept the same matching without its backward check; where it is not,
     /// the full step decides.
     fn corrected(
-        &self,
+        &mut self,
         target: [f64; 2],
         predicted: &[Point; 6],
-    ) -> Option<([Point; 6], [f64; 6])> {
+        partners: &[Option<usize>; 6],
+    ) -> Option<[f64; 6]> {
         let d = &self.design;
         let [l1, l2] = target;
         let real_now = self.real.iter().filter(|&&r| r).count();
         if usize::from(singular::real_count(d, l1, l2)) != real_now {
             return None;
         }
-        let mut there = *predicted;
+        let there = &mut *self.next_points;
+        *there = *predicted;
+        let tangents = &mut *self.next_tangents;
         for i in 0..6 {
-            // A partner's polish is its partner's, negated (see `partner_before`).
-            if let Some(j) = partner_before(predicted, &self.real, i) {
+            // A partner's polish is its partner's, negated (see `partner_before`); predictions
+            // of partners are partners, so `partners` holds for them too.
+            if let Some(j) = partners[i] {
                 there[i] = partner(&there[j]);
+                // Never read (a partner's prediction is its partner's): no stale value left.
+                tangents[i] = None;
                 continue;
             }
             let (x, real) = (&mut there[i], self.real[i]);
             let residual = if real {
-                let (v, residual) = algebraic::polish_with_residual(d, l1, l2, x.map(|z| z.re));
-                *x = v.map(|r| Complex64::new(r, 0.0));
+                let (v, residual, along) =
+                    algebraic::polish_with_tangents(d, l1, l2, x.map(|z| z.re));
+                *x = complexified(v);
+                tangents[i] = along.map(|a| a.map(complexified));
                 residual
             } else {
                 let residual;
-                (*x, residual) = algebraic::polish_with_residual(d, l1, l2, *x);
+                (*x, residual, tangents[i]) = algebraic::polish_with_tangents(d, l1, l2, *x);
                 residual
             };
             if !(residual < CONVERGED) {
@@ -437,14 +482,14 @@ impl Tracker {
             }
         }
         let inv_scale = 1.0 / d.scale();
-        let sep_there = separations_sqr(&there, inv_scale);
+        let sep_there = separations_sqr(there, inv_scale);
         for i in 0..6 {
             let limit = CONFIDENT * CONFIDENT * self.current_separation[i].min(sep_there[i]);
             if !(distance_sqr(&predicted[i], &there[i], inv_scale) < limit) {
                 return None;
             }
         }
-        Some((there, sep_there))
+        Some(sep_there)
     }
 
     /// Tracks all six solutions once around the closed polyline `vertices` (the last vertex may
@@ -492,7 +537,7 @@ impl Tracker {
         }
         // At the same joint point the tracked set is the canonical set permuted; matching by
         // closest pairs first makes it a bijection even where rounding blurs it.
-        let end_points = tracker.points;
+        let end_points = *tracker.points;
         let mut permutation = [0usize; 6];
         greedy_assignment(&end_points, &start_points, inv_scale, &mut permutation);
         Ok(LoopResult {
@@ -528,5 +573,41 @@ fn greedy_assignment(
             row_done[i] = true;
             col_done[j] = true;
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The derivatives the corrector leaves for the next prediction are the implicit
+    /// derivatives at the new points, to the accuracy of the Newton step that made them; and
+    /// the steps do use them (a wrong one would only send steps to the slower full path).
+    #[test]
+    fn kept_tangents_are_the_derivatives_there() {
+        let d = Design::default();
+        let mut t = Tracker::new(d, 1.0, 0.45);
+        let mut used = 0;
+        for k in 1..=200 {
+            let a = k as f64 * 0.01;
+            t.move_to(1.0 + 0.25 * a.sin(), 0.7 - 0.25 * a.cos());
+            for i in 0..6 {
+                let Some([t1, t2]) = t.tangents[i] else {
+                    continue;
+                };
+                used += 1;
+                let x = t.points[i];
+                for (got, dl) in [(t1, [1.0, 0.0]), (t2, [0.0, 1.0])] {
+                    let want = derivative(&d, t.l, x, dl).unwrap();
+                    let size: f64 = want.iter().map(|z| z.norm_sqr()).sum();
+                    let error: f64 = (0..3).map(|k| (got[k] - want[k]).norm_sqr()).sum();
+                    assert!(
+                        error <= 1e-12 * size,
+                        "step {k}, solution {i}: {got:?} vs {want:?}"
+                    );
+                }
+            }
+        }
+        assert!(used > 400, "{used}");
     }
 }
