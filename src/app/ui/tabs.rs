@@ -160,6 +160,10 @@ pub(super) fn geometry_tab(ui: &mut egui::Ui, state: &mut AppState) {
 
 pub(super) fn control_tab(ui: &mut egui::Ui, state: &mut AppState) {
     ui.label(RichText::new("Click in joint space to set the PD reference.").weak());
+    // Run, Step, Reset and the running time with the assembly mode first: on a small window
+    // (or a large UI scale) the parameters below scroll, and these must stay in view.
+    run_controls(ui, state);
+    ui.separator();
     let mut p = state.params;
     let mut gravity_on = p.gravity > 0.0;
     let mut changed = false;
@@ -239,6 +243,11 @@ pub(super) fn control_tab(ui: &mut egui::Ui, state: &mut AppState) {
             state.set_reference(a, b);
         }
     });
+}
+
+/// The Run (Pause), Step and Reset buttons and the simulation's status line: its time and
+/// whether the assembly mode has changed.
+fn run_controls(ui: &mut egui::Ui, state: &mut AppState) {
     ui.horizontal(|ui| {
         let run_label = if state.is_running() { "Pause" } else { "Run" };
         if ui
@@ -261,10 +270,16 @@ pub(super) fn control_tab(ui: &mut egui::Ui, state: &mut AppState) {
     });
     match (state.time(), state.mode_changed()) {
         (Some(t), Some(changed)) => {
-            ui.label(format!(
+            let status = format!(
                 "t = {t:.2} s   assembly mode {}",
                 if changed { "CHANGED" } else { "unchanged" }
-            ));
+            );
+            // The moment the demonstration is about: made to stand out from the back row.
+            ui.label(if changed {
+                RichText::new(status).strong()
+            } else {
+                RichText::new(status)
+            });
         }
         _ if !state.selected_is_real() => {
             ui.colored_label(
