@@ -67,30 +67,105 @@ pub fn residual<T: Scalar>(d: &Design, l1: f64, l2: f64, [y, c, s]: [T; 3]) -> [
     ]
 }
 
+/// The Jacobian of [`residual`] at `x = (y, c, s)`, factored for Cramer's rule:
+/// `J = [[y + b1 s, -a1 b1, b1 y], [y - b2 s, a2 b2, -b2 y], [0, c, s]]`, its cofactors along
+/// the first column (the third row starts with 0) and the reciprocal of its determinant.
+struct Cramer<T> {
+    /// `J[0][0] = y + b1 s`, `J[1][0] = y - b2 s`.
+    a: T,
+    b: T,
+    m01: T,
+    m02: T,
+    m11: T,
+    m12: T,
+    minor0: T,
+    minor1: T,
+    c: T,
+    s: T,
+    inv: T,
+}
+
+impl<T: Scalar> Cramer<T> {
+    /// `None` where `J` is singular.
+    #[inline]
+    fn new(d: &Design, [y, c, s]: [T; 3]) -> Option<Self> {
+        let (a, b) = (y + s * d.b1, y - s * d.b2);
+        let (m01, m02) = (T::real(-d.a1 * d.b1), y * d.b1);
+        let (m11, m12) = (T::real(d.a2 * d.b2), y * (-d.b2));
+        let minor0 = m11 * s - m12 * c;
+        let minor1 = m01 * s - m02 * c;
+        let det = a * minor0 - b * minor1;
+        let size = det.modulus_sqr();
+        if size == 0.0 || !size.is_finite() {
+            return None;
+        }
+        Some(Cramer {
+            a,
+            b,
+            m01,
+            m02,
+            m11,
+            m12,
+            minor0,
+            minor1,
+            c,
+            s,
+            // One division instead of three (a complex one costs two real divisions and more).
+            inv: T::real(1.0) / det,
+        })
+    }
+
+    /// `J^-1 rhs`.
+    #[inline]
+    fn solve(&self, [r0, r1, r2]: [T; 3]) -> [T; 3] {
+        let Cramer {
+            a,
+            b,
+            m01,
+            m02,
+            m11,
+            m12,
+            minor0,
+            minor1,
+            c,
+            s,
+            inv,
+        } = *self;
+        let dy = (r0 * minor0 - r1 * minor1 + r2 * (m01 * m12 - m02 * m11)) * inv;
+        let dc = (a * (r1 * s - m12 * r2) - b * (r0 * s - m02 * r2)) * inv;
+        let ds = (a * (m11 * r2 - r1 * c) - b * (m01 * r2 - r0 * c)) * inv;
+        [dy, dc, ds]
+    }
+
+    /// `J^-1 (l1, 0, 0)` and `J^-1 (0, l2, 0)`: [`Cramer::solve`]'s formulas with those right
+    /// sides, most terms zero.
+    #[inline]
+    fn joint_columns(&self, l1: f64, l2: f64) -> [[T; 3]; 2] {
+        let Cramer {
+            a,
+            b,
+            minor0,
+            minor1,
+            c,
+            s,
+            inv,
+            ..
+        } = *self;
+        let (k1, k2) = (inv * l1, inv * l2);
+        [
+            [minor0 * k1, -(b * s) * k1, b * c * k1],
+            [-minor1 * k2, a * s * k2, -(a * c) * k2],
+        ]
+    }
+}
+
 /// Solves `J dx = rhs` for the Jacobian of [`residual`] at `x` by Cramer's rule; `None` where
 /// `J` is singular.
 ///
 /// `J = [[y + b1 s, -a1 b1, b1 y], [y - b2 s, a2 b2, -b2 y], [0, c, s]]`.
 #[inline]
-pub fn solve_jacobian<T: Scalar>(d: &Design, [y, c, s]: [T; 3], rhs: [T; 3]) -> Option<[T; 3]> {
-    let (a, b) = (y + s * d.b1, y - s * d.b2);
-    let (m01, m02) = (T::real(-d.a1 * d.b1), y * d.b1);
-    let (m11, m12) = (T::real(d.a2 * d.b2), y * (-d.b2));
-    // Cofactors along the first column (the third row starts with 0).
-    let minor0 = m11 * s - m12 * c;
-    let minor1 = m01 * s - m02 * c;
-    let det = a * minor0 - b * minor1;
-    let size = det.modulus_sqr();
-    if size == 0.0 || !size.is_finite() {
-        return None;
-    }
-    let [r0, r1, r2] = rhs;
-    // One division instead of three (a complex one costs two real divisions and more).
-    let inv = T::real(1.0) / det;
-    let dy = (r0 * minor0 - r1 * minor1 + r2 * (m01 * m12 - m02 * m11)) * inv;
-    let dc = (a * (r1 * s - m12 * r2) - b * (r0 * s - m02 * r2)) * inv;
-    let ds = (a * (m11 * r2 - r1 * c) - b * (m01 * r2 - r0 * c)) * inv;
-    Some([dy, dc, ds])
+pub fn solve_jacobian<T: Scalar>(d: &Design, x: [T; 3], rhs: [T; 3]) -> Option<[T; 3]> {
+    Cramer::new(d, x).map(|j| j.solve(rhs))
 }
 
 /// [`solve_jacobian`] for `-g` and for the joint directions `(l1, 0, 0)` and `(0, l2, 0)` at
@@ -101,29 +176,11 @@ fn solve_jacobian_with_tangents<T: Scalar>(
     d: &Design,
     l1: f64,
     l2: f64,
-    [y, c, s]: [T; 3],
+    x: [T; 3],
     g: [T; 3],
 ) -> Option<([T; 3], [[T; 3]; 2])> {
-    let (a, b) = (y + s * d.b1, y - s * d.b2);
-    let (m01, m02) = (T::real(-d.a1 * d.b1), y * d.b1);
-    let (m11, m12) = (T::real(d.a2 * d.b2), y * (-d.b2));
-    let minor0 = m11 * s - m12 * c;
-    let minor1 = m01 * s - m02 * c;
-    let det = a * minor0 - b * minor1;
-    let size = det.modulus_sqr();
-    if size == 0.0 || !size.is_finite() {
-        return None;
-    }
-    let inv = T::real(1.0) / det;
-    let [r0, r1, r2] = [-g[0], -g[1], -g[2]];
-    let dy = (r0 * minor0 - r1 * minor1 + r2 * (m01 * m12 - m02 * m11)) * inv;
-    let dc = (a * (r1 * s - m12 * r2) - b * (r0 * s - m02 * r2)) * inv;
-    let ds = (a * (m11 * r2 - r1 * c) - b * (m01 * r2 - r0 * c)) * inv;
-    // The same formulas with rhs (l1, 0, 0) and (0, l2, 0).
-    let (k1, k2) = (inv * l1, inv * l2);
-    let along_l1 = [minor0 * k1, -(b * s) * k1, b * c * k1];
-    let along_l2 = [-minor1 * k2, a * s * k2, -(a * c) * k2];
-    Some(([dy, dc, ds], [along_l1, along_l2]))
+    let j = Cramer::new(d, x)?;
+    Some((j.solve([-g[0], -g[1], -g[2]]), j.joint_columns(l1, l2)))
 }
 
 /// Derivative `dx/dl` of a solution along a joint-space direction `(dl1, dl2)` (implicit
