@@ -266,6 +266,21 @@ mod tests {
 
     const SIZE: [u32; 2] = [400, 400];
 
+    /// The damage between one mesh of the quads `a` and one of the quads `b`.
+    fn quads_damage(
+        a: &[(f32, f32, Color32)],
+        b: &[(f32, f32, Color32)],
+        pixels_per_point: f32,
+        size: [u32; 2],
+    ) -> Damage {
+        damage(
+            &[primitive(mesh_of(a))],
+            &[primitive(mesh_of(b))],
+            pixels_per_point,
+            size,
+        )
+    }
+
     #[test]
     fn equal_meshes_need_nothing() {
         let a = vec![primitive(mesh_of(&[(0.0, 0.0, Color32::RED)]))];
@@ -277,12 +292,7 @@ mod tests {
         let a = [(0.0, 0.0, Color32::RED), (100.0, 100.0, Color32::RED)];
         let mut b = a;
         b[1].2 = Color32::BLUE;
-        let d = damage(
-            &[primitive(mesh_of(&a))],
-            &[primitive(mesh_of(&b))],
-            1.0,
-            SIZE,
-        );
+        let d = quads_damage(&a, &b, 1.0, SIZE);
         let want = PixelRect {
             x0: 99,
             y0: 99,
@@ -291,12 +301,7 @@ mod tests {
         };
         assert_eq!(d, Damage::Rects(vec![want]));
         // At 2 pixels per point the same quad covers twice the pixels.
-        let d2 = damage(
-            &[primitive(mesh_of(&a))],
-            &[primitive(mesh_of(&b))],
-            2.0,
-            [800, 800],
-        );
+        let d2 = quads_damage(&a, &b, 2.0, [800, 800]);
         assert_eq!(
             d2,
             Damage::Rects(vec![PixelRect {
@@ -313,12 +318,7 @@ mod tests {
         let a = [(0.0, 0.0, Color32::RED), (100.0, 100.0, Color32::RED)];
         let mut b = a;
         b[1].0 = 200.0;
-        let Damage::Rects(rects) = damage(
-            &[primitive(mesh_of(&a))],
-            &[primitive(mesh_of(&b))],
-            1.0,
-            SIZE,
-        ) else {
+        let Damage::Rects(rects) = quads_damage(&a, &b, 1.0, SIZE) else {
             panic!("expected rectangles");
         };
         let covers = |x: u32, y: u32| {
@@ -343,12 +343,7 @@ mod tests {
         let mut b = a;
         b[0].2 = Color32::GREEN;
         b[2].2 = Color32::GREEN;
-        let Damage::Rects(rects) = damage(
-            &[primitive(mesh_of(&a))],
-            &[primitive(mesh_of(&b))],
-            1.0,
-            SIZE,
-        ) else {
+        let Damage::Rects(rects) = quads_damage(&a, &b, 1.0, SIZE) else {
             panic!("expected rectangles");
         };
         assert_eq!(rects.len(), 2, "{rects:?}");
@@ -362,12 +357,7 @@ mod tests {
             (150.0, 150.0, Color32::GREEN),
             (300.0, 300.0, Color32::RED),
         ];
-        let d = damage(
-            &[primitive(mesh_of(&a))],
-            &[primitive(mesh_of(&b))],
-            1.0,
-            SIZE,
-        );
+        let d = quads_damage(&a, &b, 1.0, SIZE);
         let Damage::Rects(rects) = d else {
             panic!("expected rectangles, got {d:?}");
         };
