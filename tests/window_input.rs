@@ -12,7 +12,9 @@ use rprpr::app::{AppState, Tab, frame, picking};
 use rprpr::model::ik;
 use rprpr::render::{Layout, Panel, robot};
 use rprpr::scene::{Scene, Start, presets::preset};
-use xsession::{AppWindow, XSession, differing, differing_outside_controls, render_png};
+use xsession::{
+    AppWindow, XSession, differing, differing_in_controls, differing_outside_controls, render_png,
+};
 
 const W: u32 = 1280;
 const H: u32 = 720;
@@ -164,17 +166,7 @@ fn the_controls_after_a_drag_are_what_a_fresh_render_draws() {
         "reference.png",
         &["--panel", "all", "--size", SIZE, scene.to_str().unwrap()],
     );
-    let c = l.rect_of(Panel::Controls).unwrap();
-    let (mut inside, mut differ) = (0, 0);
-    for (px, py, p) in screen.enumerate_pixels() {
-        let (fx, fy) = (px as f32, py as f32);
-        if fx >= c.x && fx < c.right() && fy >= c.y && fy < c.bottom() {
-            inside += 1;
-            if xsession::differs(p, reference.get_pixel(px, py)) {
-                differ += 1;
-            }
-        }
-    }
+    let (inside, differ) = differing_in_controls(&screen, &reference, &l);
     assert!(inside > 10_000, "{inside}");
     assert!(
         differ < inside / 1000,

@@ -60,6 +60,28 @@ pub fn differing_outside_controls(
         .count()
 }
 
+/// How many pixels lie in the controls' panel of `layout`, and how many of them differ
+/// ([`differs`]) between `a` and `b`: the other side of [`differing_outside_controls`].
+pub fn differing_in_controls(
+    a: &image::RgbImage,
+    b: &image::RgbImage,
+    layout: &rprpr::render::Layout,
+) -> (usize, usize) {
+    let c = layout.rect_of(rprpr::render::Panel::Controls).unwrap();
+    let inside: Vec<_> = a
+        .enumerate_pixels()
+        .filter(|(x, y, _)| {
+            let (x, y) = (*x as f32, *y as f32);
+            x >= c.x && x < c.right() && y >= c.y && y < c.bottom()
+        })
+        .collect();
+    let differing = inside
+        .iter()
+        .filter(|(x, y, p)| differs(p, b.get_pixel(*x, *y)))
+        .count();
+    (inside.len(), differing)
+}
+
 /// A virtual X server of its own, and a folder for what the window writes.
 pub struct XSession {
     server: Child,
