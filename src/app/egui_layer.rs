@@ -140,6 +140,56 @@ impl EguiLayer {
             .render(&mut pass.forget_lifetime(), primitives, &screen);
     }
 
+    /// Brings `cache` up to date with `primitives` (the region's own coordinates) where it
+    /// differs from them: inside `rects`, each refilled with the background and then drawn
+    /// with everything that reaches into it, clipped to it, in the original order.
+    fn redraw_rects(
+        &mut self,
+        gpu: &GpuContext,
+        encoder: &mut wgpu::CommandEncoder,
+        cache: &RegionCache,
+        rects: &[egui_damage::PixelRect],
+        primitives: &[egui::ClippedPrimitive],
+        ppp: f32,
+    ) {
+        let mut clipped = Vec::new();
+        for r in rects {
+            let at = wgpu::Origin3d {
+                x: r.x0,
+                y: r.y0,
+                z: 0,
+            };
+            encoder.copy_texture_to_texture(
+                wgpu::TexelCopyTextureInfo {
+                    texture: &cache.blank,
+                    mip_level: 0,
+                    origin: at,
+                    aspect: wgpu::TextureAspect::All,
+                },
+                wgpu::TexelCopyTextureInfo {
+                    texture: &cache.texture,
+                    mip_level: 0,
+                    origin: at,
+                    aspect: wgpu::TextureAspect::All,
+                },
+                wgpu::Extent3d {
+                    width: r.width(),
+                    height: r.height(),
+                    depth_or_array_layers: 1,
+                },
+            );
+            let clip = r.to_points(ppp);
+            clipped.extend(primitives.iter().filter_map(|p| {
+                let inside = p.clip_rect.intersect(clip);
+                inside.is_positive().then(|| egui::ClippedPrimitive {
+                    clip_rect: inside,
+                    primitive: p.primitive.clone(),
+                })
+            }));
+        }
+        self.draw(gpu, encoder, &cache.view, cache.size, ppp, &clipped, None);
+    }
+
     /// A cache of `size` pixels for a region on `background`, its blank copy cleared in
     /// `encoder`.
     fn new_cache(
@@ -274,44 +324,7 @@ impl EguiLayer {
                 Some(background),
             ),
             Damage::Rects(rects) => {
-                let mut clipped = Vec::new();
-                for r in rects {
-                    // The background first, then everything that reaches into the rectangle,
-                    // clipped to it, in the original order.
-                    let at = wgpu::Origin3d {
-                        x: r.x0,
-                        y: r.y0,
-                        z: 0,
-                    };
-                    encoder.copy_texture_to_texture(
-                        wgpu::TexelCopyTextureInfo {
-                            texture: &cache.blank,
-                            mip_level: 0,
-                            origin: at,
-                            aspect: wgpu::TextureAspect::All,
-                        },
-                        wgpu::TexelCopyTextureInfo {
-                            texture: &cache.texture,
-                            mip_level: 0,
-                            origin: at,
-                            aspect: wgpu::TextureAspect::All,
-                        },
-                        wgpu::Extent3d {
-                            width: r.width(),
-                            height: r.height(),
-                            depth_or_array_layers: 1,
-                        },
-                    );
-                    let clip = r.to_points(ppp);
-                    clipped.extend(primitives.iter().filter_map(|p| {
-                        let inside = p.clip_rect.intersect(clip);
-                        inside.is_positive().then(|| egui::ClippedPrimitive {
-                            clip_rect: inside,
-                            primitive: p.primitive.clone(),
-                        })
-                    }));
-                }
-                self.draw(gpu, encoder, &cache.view, [w, h], ppp, &clipped, None);
+                self.redraw_rects(gpu, encoder, &cache, rects, &primitives, ppp)
             }
         }
         self.cache = Some(RegionCache {
