@@ -1,12 +1,23 @@
 // Grid lines for the per-pixel plot shaders. `GridField` (src/render/field_layer.rs) puts this
 // file, after prelude.wgsl, in front of each plot shader's own source (joint_field.wgsl, task_field.wgsl, plot_ground.wgsl,
-// design_map.wgsl), each of which declares `var<uniform> u` with a `grid: Grid` member.
+// design_map.wgsl), each of which declares `var<uniform> u` with a `viewport` (its cache's size
+// in .zw, starting at the cache's corner) and a `grid: Grid` member, and calls `grid_coverage`.
 // A grid drawn here lands in the cached image, so it costs nothing per frame; drawn as shapes
 // it would touch every tile of the plot every frame.
 //
 // The CPU sends where the lines lie (on pixel centres, relative to the plot's top-left corner)
 // as a first line and a spacing, exactly where it draws the tick marks (`axes::grid_lines` in
 // src/render/axes.rs, which fills `GridUniform`).
+//
+// The grid costs a CPU rasteriser (which runs every instruction for every pixel) a third of a
+// field's time if every pixel looks for its nearest line. So a field is drawn in two passes:
+// the whole viewport with `WITH_GRID` false, where `grid_coverage` is 0, then, with it true,
+// only narrow bands around the lines (`vs_grid_band`), which the same fragment shader draws
+// again, grid and all. Outside the bands the coverage is 0 and mixing by 0 changes nothing, so
+// the image is, pixel for pixel, that of one pass with the grid everywhere.
+
+// Whether `grid_coverage` looks for the lines (the band pass) or is 0 (the full pass).
+override WITH_GRID: bool = true;
 
 struct Grid {
     // Vertical lines: line k (k < count) at floor(first + k spacing) + 0.5 - origin, pixels
@@ -17,7 +28,8 @@ struct Grid {
     // Horizontal lines, likewise from the plot's top edge.
     y: vec4<f32>,
     colour: vec4<f32>,
-    // Line width in pixels, unused, unused, unused.
+    // Line width in pixels, 1 / spacing of the vertical lines, 1 / spacing of the horizontal
+    // ones (0 for fewer than two lines), unused.
     width: vec4<f32>,
 };
 
@@ -26,28 +38,54 @@ fn grid_line(a: vec4<f32>, k: f32) -> f32 {
     return floor(a.x + k * a.y) + 0.5 - a.z;
 }
 
-// Distance from `p` (an x for the vertical lines, a y for the horizontal ones) to the nearest
-// line of axis `a`: the line the spacing points at or one of its neighbours (rounding to pixel
-// centres moves each by up to half a pixel). Arithmetic only: an array indexed per pixel would
-// cost a CPU rasteriser a gather in every lane.
-fn grid_distance(a: vec4<f32>, p: f32) -> f32 {
-    if a.w < 1.0 {
-        return 1e9;
-    }
-    let spacing = select(1.0, a.y, a.y != 0.0);
-    let k = clamp(round((p + a.z - a.x) / spacing), 0.0, a.w - 1.0);
-    var d = abs(p - grid_line(a, k));
-    if k > 0.0 {
-        d = min(d, abs(p - grid_line(a, k - 1.0)));
-    }
-    if k + 1.0 < a.w {
-        d = min(d, abs(p - grid_line(a, k + 1.0)));
-    }
-    return d;
+// Distance from `p` (an x for the vertical lines, a y for the horizontal ones) to the line of
+// axis `a` that the spacing points at, whose inverse is `inv_spacing`. Rounding to pixel
+// centres moves each line by less than a pixel, so a neighbour can be nearer only within about
+// a pixel of the midpoint between two lines; there both lie at least spacing/2 - 1/2 px away,
+// which for a spacing of at least width + 3 px (`GridUniform` sends no lines closer than that)
+// is beyond the line's reach: the coverage is that of the nearest line, exactly. Arithmetic
+// only, with no branch: an array indexed per pixel would cost a CPU rasteriser a gather in
+// every lane, and a CPU rasteriser runs both sides of a branch.
+fn grid_distance(a: vec4<f32>, inv_spacing: f32, p: f32) -> f32 {
+    let k = clamp(round((p + a.z - a.x) * inv_spacing), 0.0, max(a.w - 1.0, 0.0));
+    return select(abs(p - grid_line(a, k)), 1e9, a.w < 1.0);
 }
 
 // Coverage of the grid at `p`, the pixel centre relative to the plot's top-left corner.
 fn grid_coverage(p: vec2<f32>) -> f32 {
-    let d = min(grid_distance(u.grid.x, p.x), grid_distance(u.grid.y, p.y));
-    return clamp(0.5 * u.grid.width.x + 0.5 - d, 0.0, 1.0);
+    if !WITH_GRID {
+        return 0.0;
+    }
+    let g = u.grid;
+    let d = min(grid_distance(g.x, g.width.y, p.x), grid_distance(g.y, g.width.z, p.y));
+    return clamp(0.5 * g.width.x + 0.5 - d, 0.0, 1.0);
+}
+
+// The band pass's vertex stage: a triangle strip per grid line (`instance` below the count of
+// vertical lines: vertical line `instance`; beyond: the horizontal ones), over every pixel the
+// line covers. Coverage vanishes at width/2 + 1/2 px from the line; the band reaches half a
+// pixel further, so no covered pixel's centre lies near the band's edge.
+@vertex
+fn vs_grid_band(
+    @builtin(vertex_index) corner: u32,
+    @builtin(instance_index) instance: u32,
+) -> @builtin(position) vec4<f32> {
+    let g = u.grid;
+    let size = u.viewport.zw;
+    let reach = 0.5 * g.width.x + 1.0;
+    let vertical_lines = u32(max(g.x.w, 0.0));
+    var lo: vec2<f32>;
+    var hi: vec2<f32>;
+    if instance < vertical_lines {
+        let x = grid_line(g.x, f32(instance));
+        lo = vec2<f32>(x - reach, 0.0);
+        hi = vec2<f32>(x + reach, size.y);
+    } else {
+        let y = grid_line(g.y, f32(instance - vertical_lines));
+        lo = vec2<f32>(0.0, y - reach);
+        hi = vec2<f32>(size.x, y + reach);
+    }
+    // Corners (0, 0), (1, 0), (0, 1), (1, 1) of the strip; pixels to clip space (y down).
+    let p = mix(lo, hi, vec2<f32>(f32(corner & 1u), f32(corner >> 1u)));
+    return vec4<f32>(2.0 * p.x / size.x - 1.0, 1.0 - 2.0 * p.y / size.y, 0.0, 1.0);
 }

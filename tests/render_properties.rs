@@ -209,6 +209,46 @@ fn the_single_pass_path_gives_the_same_pixels() {
 }
 
 #[test]
+fn grid_lines_drawn_in_their_own_bands_are_the_pixels_of_one_pass() {
+    // Each per-pixel field (joint, task, the y plane's and the plots' grounds, the design
+    // map) draws its grid in a second pass over bands around the lines: the same pixels as
+    // one pass in which every pixel looks for its line. Fractional scales give fractional
+    // line widths, whose coverage reaches furthest from the line.
+    let mut state = rprpr::app::AppState::default();
+    state
+        .load_scene(&rprpr::scene::presets::preset("singular-transition").unwrap())
+        .unwrap();
+    state.run();
+    for _ in 0..90 {
+        state.tick(1.0 / 60.0);
+    }
+    let frame = state.frame();
+    assert!(!frame.samples.is_empty());
+    let panels = [
+        Panel::Joint,
+        Panel::Task,
+        Panel::YPlane,
+        Panel::Plots,
+        Panel::DesignMap,
+    ];
+    let mut r = renderer();
+    for (width, height, ppp) in [(1600, 900, 1.0), (1400, 1000, 1.25), (2200, 1400, 1.75)] {
+        let mut layout = Layout::subset(width, height, true, &panels);
+        layout.pixels_per_point = ppp;
+        r.renderer.set_grid_in_one_pass(false);
+        let bands = r.render(&frame, &layout).unwrap();
+        r.renderer.set_grid_in_one_pass(true);
+        let one_pass = r.render(&frame, &layout).unwrap();
+        let differing = bands
+            .chunks(4)
+            .zip(one_pass.chunks(4))
+            .filter(|(a, b)| a != b)
+            .count();
+        assert_eq!(differing, 0, "{width}x{height} at {ppp} px/pt");
+    }
+}
+
+#[test]
 fn render_rgba_covers_the_requested_size() {
     let frame = Frame::at_joints(PAPER, 1.0, 0.5);
     let pixels = rprpr::render::render_rgba(&frame, 321, 123, Some(Panel::YPlane)).unwrap();

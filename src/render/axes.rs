@@ -234,6 +234,27 @@ impl TickPlacement {
         }
     }
 
+    /// The placement as grid lines `width` px wide: none when they would lie closer than
+    /// `width + 3` px (on an axis a few tens of pixels long), where they would merge into a
+    /// smear and where `shaders/grid.wgsl`, which only measures the distance to the line the
+    /// spacing points at, would no longer be exact.
+    fn for_grid(self, width: f32) -> Self {
+        if self.count >= 2 && self.spacing.abs() < width + 3.0 {
+            TickPlacement { count: 0, ..self }
+        } else {
+            self
+        }
+    }
+
+    /// `1 / spacing`, or 0 for fewer than two ticks.
+    fn inverse_spacing(&self) -> f32 {
+        if self.count >= 2 && self.spacing != 0.0 {
+            1.0 / self.spacing
+        } else {
+            0.0
+        }
+    }
+
     /// Position of tick `k`, on a pixel centre.
     fn at(&self, k: usize) -> f32 {
         (self.first + k as f32 * self.spacing).floor() + 0.5
@@ -282,7 +303,8 @@ pub struct GridUniform {
     /// Horizontal lines: likewise, from the plot's top edge.
     y: [f32; 4],
     colour: [f32; 4],
-    /// Line width in pixels, unused, unused, unused.
+    /// Line width in pixels, `1 / spacing` of the vertical lines and of the horizontal ones (0
+    /// for fewer than two), unused.
     width: [f32; 4],
 }
 
@@ -290,6 +312,14 @@ impl GridUniform {
     /// No grid.
     pub fn none() -> Self {
         bytemuck::Zeroable::zeroed()
+    }
+
+    /// How many lines there are, vertical and horizontal together.
+    pub fn line_count(&self) -> u32 {
+        [self.x[3], self.y[3]]
+            .map(|count| count.max(0.0) as u32)
+            .iter()
+            .sum()
     }
 
     /// The lines as a vector figure draws them: x positions of the vertical lines and y
@@ -326,13 +356,15 @@ pub fn grid_lines(
     colour: super::palette::Rgba,
 ) -> GridUniform {
     let r = map.rect;
+    let width = 1.0 * ppp;
     let (_, px) = placed_ticks(map, x, ppp, false);
     let (_, py) = placed_ticks(map, y, ppp, true);
+    let (px, py) = (px.for_grid(width), py.for_grid(width));
     GridUniform {
         x: [px.first, px.spacing, r.x, px.count as f32],
         y: [py.first, py.spacing, r.y, py.count as f32],
         colour: colour.to_array(),
-        width: [1.0 * ppp, 0.0, 0.0, 0.0],
+        width: [width, px.inverse_spacing(), py.inverse_spacing(), 0.0],
     }
 }
 

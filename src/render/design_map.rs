@@ -11,7 +11,7 @@
 
 use super::axes::{self, Axis, GridUniform, Mapping, TickFormat};
 use super::error::RenderError;
-use super::field_layer::FieldLayer;
+use super::field_layer::{FieldLayer, GridFieldUniforms};
 use super::frame::{Anchor, Frame, Range2};
 use super::layout::{Panel, Rect};
 use super::overlay::{Overlay, PrepareContext};
@@ -57,6 +57,12 @@ struct Uniforms {
     hatch_width: f32,
     flags: u32,
     grid: GridUniform,
+}
+
+impl GridFieldUniforms for Uniforms {
+    fn grid(&self) -> &GridUniform {
+        &self.grid
+    }
 }
 
 // The size the shader's block has (WGSL layout rules); a mismatch would draw garbage.

@@ -81,6 +81,8 @@ pub struct FieldCache {
     depth: bool,
     /// What the image is cleared to before each redraw.
     clear: wgpu::Color,
+    /// Whether each redraw writes every pixel, so that the image is not cleared first.
+    covering: bool,
     /// What the cached image was drawn from (the field's uniform bytes); empty when stale.
     key: Vec<u8>,
     /// Where the image goes this frame, in whole target pixels.
@@ -100,6 +102,7 @@ impl FieldCache {
             image: None,
             depth: false,
             clear: wgpu::Color::TRANSPARENT,
+            covering: false,
             key: Vec::new(),
             rect: Rect::new(0.0, 0.0, 0.0, 0.0),
             target: [1, 1],
@@ -114,6 +117,16 @@ impl FieldCache {
     pub fn with_depth(device: &wgpu::Device, blit: &BlitPipeline) -> Self {
         FieldCache {
             depth: true,
+            ..FieldCache::new(device, blit)
+        }
+    }
+
+    /// An empty cache whose redraws write every pixel of the image (a field on the
+    /// full-viewport triangle, drawn without blending), so the image is not cleared before
+    /// them: on a CPU rasteriser a clear is one more pass over every pixel.
+    pub fn covering(device: &wgpu::Device, blit: &BlitPipeline) -> Self {
+        FieldCache {
+            covering: true,
             ..FieldCache::new(device, blit)
         }
     }
@@ -223,9 +236,10 @@ impl FieldCache {
                 },
             );
         }
-        let load = match base {
-            Some(_) => wgpu::LoadOp::Load,
-            None => wgpu::LoadOp::Clear(self.clear),
+        let load = if base.is_some() || self.covering {
+            wgpu::LoadOp::Load
+        } else {
+            wgpu::LoadOp::Clear(self.clear)
         };
         {
             let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {

@@ -3,7 +3,12 @@
 //! the cached image it draws into ([`FieldCache`]): what the joint field, the task field, the
 //! design map and the plot grounds each hold. The image is redrawn only when its uniforms or
 //! rectangle change and copied into the frame otherwise.
+//!
+//! A redraw is two draws of the same fragment shader: over the whole viewport without the grid,
+//! then over narrow bands around the grid lines with it (`shaders/grid.wgsl` says why, and why
+//! the pixels are those of one pass).
 
+use super::axes::GridUniform;
 use super::error::RenderError;
 use super::field_cache::FieldCache;
 use super::layout::Rect;
@@ -22,20 +27,25 @@ impl FieldLayer {
     /// Compiles `body` (the field's WGSL, after the shared prelude and grid code) for the
     /// setup's targets, with the uniform block `U`; validation errors come back as
     /// [`RenderError::Validation`].
-    pub fn new<U: bytemuck::Pod>(
+    pub fn new<U: GridFieldUniforms>(
         s: &Setup<'_>,
         label: &'static str,
         body: &str,
     ) -> Result<Self, RenderError> {
         Ok(FieldLayer {
             field: GridField::new::<U>(s.device, s.format, label, body)?,
-            cache: FieldCache::new(s.device, &s.pipelines.blit),
+            cache: FieldCache::covering(s.device, &s.pipelines.blit),
         })
     }
 
     /// Writes `uniforms` and redraws the cached image over `rect` (target pixels) if they or
     /// the rectangle changed since its last redraw.
-    pub fn prepare<U: bytemuck::Pod>(&mut self, cx: &PrepareContext<'_>, rect: Rect, uniforms: &U) {
+    pub fn prepare<U: GridFieldUniforms>(
+        &mut self,
+        cx: &PrepareContext<'_>,
+        rect: Rect,
+        uniforms: &U,
+    ) {
         self.field.prepare(cx, &mut self.cache, rect, uniforms);
     }
 
@@ -55,12 +65,24 @@ impl FieldLayer {
     }
 }
 
+/// The uniform block of a plot shader: plain bytes holding, among the rest, the grid
+/// (`grid: Grid` in `shaders/grid.wgsl`).
+pub trait GridFieldUniforms: bytemuck::Pod {
+    /// The grid lines the shader draws.
+    fn grid(&self) -> &GridUniform;
+}
+
 /// A per-pixel plot shader (`shaders/prelude.wgsl`, `shaders/grid.wgsl`, then its own body) on
-/// the full-viewport triangle, with its uniform block: the pipeline every [`FieldLayer`] draws
+/// the full-viewport triangle, with its uniform block: the pipelines every [`FieldLayer`] draws
 /// its cache with.
 #[derive(Debug)]
 struct GridField {
+    /// The whole viewport, without the grid (`WITH_GRID` false).
     pipeline: wgpu::RenderPipeline,
+    /// The bands around the grid lines, with the grid (`vs_grid_band`).
+    bands: wgpu::RenderPipeline,
+    /// The whole viewport with the grid, in one pass (for [`PrepareContext::grid_in_one_pass`]).
+    one_pass: wgpu::RenderPipeline,
     uniforms: wgpu::Buffer,
     bind_group: wgpu::BindGroup,
 }
@@ -68,7 +90,7 @@ struct GridField {
 impl GridField {
     /// Compiles `body` (after the shared prelude and grid code) for targets of `format`, with
     /// the uniform block `U`; validation errors come back as [`RenderError::Validation`].
-    fn new<U: bytemuck::Pod>(
+    fn new<U: GridFieldUniforms>(
         device: &wgpu::Device,
         format: wgpu::TextureFormat,
         label: &'static str,
@@ -79,10 +101,23 @@ impl GridField {
             let shader =
                 pipeline::shader(device, label, &[pipeline::FULLSCREEN_PRELUDE, grid, body]);
             let (uniforms, layout, bind_group) =
-                pipeline::uniform_binding::<U>(device, label, wgpu::ShaderStages::FRAGMENT);
-            let pipeline = pipeline::fullscreen_pipeline(device, label, &shader, &layout, format);
+                pipeline::uniform_binding::<U>(device, label, wgpu::ShaderStages::VERTEX_FRAGMENT);
+            let layout = pipeline::pipeline_layout(device, label, &layout);
+            let entries = ["vs_fullscreen", "fs_main"];
+            let whole = pipeline::PipelineSpec {
+                constants: &[("WITH_GRID", 0.0)],
+                ..pipeline::PipelineSpec::new(label, &shader, &layout, entries, format)
+            };
+            let one_pass = pipeline::PipelineSpec::new(label, &shader, &layout, entries, format);
+            let entries = ["vs_grid_band", "fs_main"];
+            let bands = pipeline::PipelineSpec {
+                topology: wgpu::PrimitiveTopology::TriangleStrip,
+                ..pipeline::PipelineSpec::new(label, &shader, &layout, entries, format)
+            };
             GridField {
-                pipeline,
+                pipeline: pipeline::render_pipeline(device, whole),
+                bands: pipeline::render_pipeline(device, bands),
+                one_pass: pipeline::render_pipeline(device, one_pass),
                 uniforms,
                 bind_group,
             }
@@ -90,7 +125,7 @@ impl GridField {
     }
 
     /// Writes `uniforms` and redraws `cache` over `rect` if they changed since its last redraw.
-    fn prepare<U: bytemuck::Pod>(
+    fn prepare<U: GridFieldUniforms>(
         &self,
         cx: &PrepareContext<'_>,
         cache: &mut FieldCache,
@@ -98,11 +133,22 @@ impl GridField {
         uniforms: &U,
     ) {
         let bytes = bytemuck::bytes_of(uniforms);
+        let bands = uniforms.grid().line_count();
+        let one_pass = cx.grid_in_one_pass;
         cx.queue.write_buffer(&self.uniforms, 0, bytes);
         cache.prepare(cx, rect, bytes, |pass| {
-            pass.set_pipeline(&self.pipeline);
             pass.set_bind_group(0, &self.bind_group, &[]);
+            if one_pass {
+                pass.set_pipeline(&self.one_pass);
+                pass.draw(0..3, 0..1);
+                return;
+            }
+            pass.set_pipeline(&self.pipeline);
             pass.draw(0..3, 0..1);
+            if bands > 0 {
+                pass.set_pipeline(&self.bands);
+                pass.draw(0..4, 0..bands);
+            }
         });
     }
 }

@@ -4,7 +4,7 @@
 
 use super::axes::{self, GridUniform, Mapping, TickFormat};
 use super::error::RenderError;
-use super::field_layer::FieldLayer;
+use super::field_layer::{FieldLayer, GridFieldUniforms};
 use super::overlay::PrepareContext;
 use super::palette::Rgba;
 use super::view::Setup;
@@ -17,6 +17,12 @@ struct Uniforms {
     viewport: [f32; 4],
     ground: [f32; 4],
     grid: GridUniform,
+}
+
+impl GridFieldUniforms for Uniforms {
+    fn grid(&self) -> &GridUniform {
+        &self.grid
+    }
 }
 
 // The size the shader's block has (WGSL layout rules); a mismatch would draw garbage.

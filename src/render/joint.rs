@@ -5,7 +5,7 @@
 
 use super::axes::{self, Axis, GridUniform, Mapping, TickFormat};
 use super::error::RenderError;
-use super::field_layer::FieldLayer;
+use super::field_layer::{FieldLayer, GridFieldUniforms};
 use super::frame::{Anchor, Frame, Range2};
 use super::layout::{Panel, Rect};
 use super::overlay::{Overlay, PrepareContext};
@@ -32,6 +32,12 @@ struct Uniforms {
     flags: u32,
     pad: [f32; 2],
     grid: GridUniform,
+}
+
+impl GridFieldUniforms for Uniforms {
+    fn grid(&self) -> &GridUniform {
+        &self.grid
+    }
 }
 
 // The size the shader's block has (WGSL layout rules); a mismatch would draw garbage.

@@ -68,6 +68,8 @@ pub struct Renderer {
     prepared: Vec<usize>,
     /// While a vector figure is made: what the fields leave for it to draw (see [`vector`]).
     vector: Option<std::cell::RefCell<vector::VectorLog>>,
+    /// See [`Renderer::set_grid_in_one_pass`].
+    grid_in_one_pass: bool,
 }
 
 /// Size of a caption in its own strip, points.
@@ -105,6 +107,7 @@ impl Renderer {
             clear: wgpu::Color::BLACK,
             prepared: Vec::new(),
             vector: None,
+            grid_in_one_pass: false,
         })
     }
 
@@ -112,6 +115,17 @@ impl Renderer {
     pub fn invalidate_caches(&mut self) {
         for v in &mut self.views {
             v.invalidate_cache();
+        }
+    }
+
+    /// Makes the per-pixel fields draw their grid lines in the same pass as the rest, every
+    /// pixel looking for its nearest line, instead of in a second pass over narrow bands
+    /// around the lines (the default; `shaders/grid.wgsl`). The pixels are the same, only
+    /// slower on a CPU rasteriser: this is how the tests check that.
+    pub fn set_grid_in_one_pass(&mut self, one_pass: bool) {
+        if one_pass != self.grid_in_one_pass {
+            self.grid_in_one_pass = one_pass;
+            self.invalidate_caches();
         }
     }
 
@@ -171,6 +185,7 @@ impl Renderer {
             ppp: layout.pixels_per_point,
             target,
             vector: self.vector.as_ref(),
+            grid_in_one_pass: self.grid_in_one_pass,
         };
         self.prepared.clear();
         for (panel, rect) in &layout.panels {

@@ -41,6 +41,10 @@ pub struct PrepareContext<'a> {
     /// per-pixel fields would otherwise draw (grid lines, singularity curves), which then
     /// leave it out; the overlays are then kept on the CPU only, not drawn.
     pub vector: Option<&'a RefCell<VectorLog>>,
+    /// Whether a per-pixel field draws its grid in the same pass as the rest (every pixel
+    /// looking for its line) rather than in a second pass over the lines' bands
+    /// (`shaders/grid.wgsl`): slower, the same pixels; for tests of that claim.
+    pub grid_in_one_pass: bool,
 }
 
 /// Shapes drawn first, then text, both clipped by the caller's choice of clip rectangles.

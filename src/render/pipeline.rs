@@ -159,6 +159,8 @@ pub struct PipelineSpec<'a> {
     pub blend: Option<wgpu::BlendState>,
     /// The colour target's format.
     pub format: wgpu::TextureFormat,
+    /// Values of the shader's pipeline-overridable constants (`override` in WGSL), by name.
+    pub constants: &'a [(&'a str, f64)],
 }
 
 impl<'a> PipelineSpec<'a> {
@@ -182,6 +184,7 @@ impl<'a> PipelineSpec<'a> {
             depth: None,
             blend: None,
             format,
+            constants: &[],
         }
     }
 }
@@ -195,7 +198,10 @@ pub fn render_pipeline(device: &wgpu::Device, spec: PipelineSpec<'_>) -> wgpu::R
         vertex: wgpu::VertexState {
             module: spec.shader,
             entry_point: Some(spec.entries[0]),
-            compilation_options: wgpu::PipelineCompilationOptions::default(),
+            compilation_options: wgpu::PipelineCompilationOptions {
+                constants: spec.constants,
+                ..Default::default()
+            },
             buffers: if buffers[0].is_some() { &buffers } else { &[] },
         },
         primitive: wgpu::PrimitiveState {
@@ -208,7 +214,10 @@ pub fn render_pipeline(device: &wgpu::Device, spec: PipelineSpec<'_>) -> wgpu::R
         fragment: Some(wgpu::FragmentState {
             module: spec.shader,
             entry_point: Some(spec.entries[1]),
-            compilation_options: wgpu::PipelineCompilationOptions::default(),
+            compilation_options: wgpu::PipelineCompilationOptions {
+                constants: spec.constants,
+                ..Default::default()
+            },
             targets: &[Some(wgpu::ColorTargetState {
                 format: spec.format,
                 blend: spec.blend,

@@ -7,7 +7,7 @@ use std::f64::consts::PI;
 
 use super::axes::{self, Axis, GridUniform, Mapping, TickFormat};
 use super::error::RenderError;
-use super::field_layer::FieldLayer;
+use super::field_layer::{FieldLayer, GridFieldUniforms};
 use super::frame::{Frame, Range2};
 use super::layout::{Panel, Rect};
 use super::overlay::PrepareContext;
@@ -30,6 +30,12 @@ struct Uniforms {
     curve_width: f32,
     pad: [f32; 3],
     grid: GridUniform,
+}
+
+impl GridFieldUniforms for Uniforms {
+    fn grid(&self) -> &GridUniform {
+        &self.grid
+    }
 }
 
 // The size the shader's block has (WGSL layout rules); a mismatch would draw garbage.
