@@ -85,7 +85,7 @@ fn fs_main(@builtin(position) pos: vec4<f32>) -> @location(0) vec4<f32> {
     col = mix(col, u.hatch.rgb, u.hatch.a * stripe * fails);
     col = mix(col, u.lambda_pi.rgb, cov_pi);
     col = mix(col, u.lambda_0.rgb, cov_0);
-    col = mix(col, u.grid.colour.rgb, u.grid.colour.a * grid_coverage(p));
+    col = with_grid(col, p);
     let edge = max(line_coverage(d_pi, u.boundary_width), line_coverage(d_0, u.boundary_width));
     col = mix(col, u.boundary.rgb, u.boundary.a * edge);
     return vec4<f32>(col, 1.0);

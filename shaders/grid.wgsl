@@ -1,7 +1,7 @@
 // Grid lines for the per-pixel plot shaders. `GridField` (src/render/field_layer.rs) puts this
 // file, after prelude.wgsl, in front of each plot shader's own source (joint_field.wgsl, task_field.wgsl, plot_ground.wgsl,
 // design_map.wgsl), each of which declares `var<uniform> u` with a `viewport` (its cache's size
-// in .zw, starting at the cache's corner) and a `grid: Grid` member, and calls `grid_coverage`.
+// in .zw, starting at the cache's corner) and a `grid: Grid` member, and calls `with_grid`.
 // A grid drawn here lands in the cached image, so it costs nothing per frame; drawn as shapes
 // it would touch every tile of the plot every frame.
 //
@@ -11,12 +11,12 @@
 //
 // The grid costs a CPU rasteriser (which runs every instruction for every pixel) a third of a
 // field's time if every pixel looks for its nearest line. So a field is drawn in two passes:
-// the whole viewport with `WITH_GRID` false, where `grid_coverage` is 0, then, with it true,
+// the whole viewport with `WITH_GRID` false, where `with_grid` adds nothing, then, with it true,
 // only narrow bands around the lines (`vs_grid_band`), which the same fragment shader draws
 // again, grid and all. Outside the bands the coverage is 0 and mixing by 0 changes nothing, so
 // the image is, pixel for pixel, that of one pass with the grid everywhere.
 
-// Whether `grid_coverage` looks for the lines (the band pass) or is 0 (the full pass).
+// Whether `with_grid` draws the lines (the band pass) or adds nothing (the full pass).
 override WITH_GRID: bool = true;
 
 struct Grid {
@@ -51,11 +51,18 @@ fn grid_distance(a: vec4<f32>, inv_spacing: f32, p: f32) -> f32 {
     return select(abs(p - grid_line(a, k)), 1e9, a.w < 1.0);
 }
 
+// `col` with the grid over it at `p`, the pixel centre relative to the plot's top-left corner:
+// `col` itself in the full pass (mixing by a coverage of 0 would change nothing, yet a CPU
+// rasteriser would still spend the arithmetic on every pixel).
+fn with_grid(col: vec3<f32>, p: vec2<f32>) -> vec3<f32> {
+    if !WITH_GRID {
+        return col;
+    }
+    return mix(col, u.grid.colour.rgb, u.grid.colour.a * grid_coverage(p));
+}
+
 // Coverage of the grid at `p`, the pixel centre relative to the plot's top-left corner.
 fn grid_coverage(p: vec2<f32>) -> f32 {
-    if !WITH_GRID {
-        return 0.0;
-    }
     let g = u.grid;
     let d = min(grid_distance(g.x, g.width.y, p.x), grid_distance(g.y, g.width.z, p.y));
     return clamp(0.5 * g.width.x + 0.5 - d, 0.0, 1.0);

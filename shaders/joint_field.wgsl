@@ -10,10 +10,15 @@
 // linear; the sRGB target encodes on store.
 
 struct Uniforms {
-    // a1, a2, b1, b2 in metres.
-    design: vec4<f32>,
-    // l1_min, l1_max, l2_min, l2_max in metres.
-    range: vec4<f32>,
+    // The design's elimination, worked out on the CPU (src/render/joint.rs) with K = b1 + b2:
+    // P = p.x l1^2 + p.y l2^2 - p.z and Q = p.w; R = r.x (l1^2 - l2^2) + r.y, S = r.z, and
+    // r.w = 1 / K.
+    p: vec4<f32>,
+    r: vec4<f32>,
+    // The joint point at pixel position p: (l1, l2) = (map.x + map.y p.x, map.z + map.w p.y).
+    map: vec4<f32>,
+    // Metres per pixel along l1 and l2, then pixels per metre.
+    scale: vec4<f32>,
     // The viewport in target pixels: x, y, width, height.
     viewport: vec4<f32>,
     r4: vec4<f32>,
@@ -31,16 +36,6 @@ struct Uniforms {
 @group(0) @binding(0) var<uniform> u: Uniforms;
 
 const FLAG_BARE: u32 = 1u;
-
-// Discriminant of a x^3 + b x^2 + c x + d, with k = (a, b, c, d).
-fn discriminant(k: vec4<f32>) -> f32 {
-    let a = k.x;
-    let b = k.y;
-    let c = k.z;
-    let d = k.w;
-    return 18.0 * a * b * c * d - 4.0 * b * b * b * d + b * b * c * c - 4.0 * a * c * c * c
-        - 27.0 * a * a * d * d;
-}
 
 // Gradient of the discriminant with respect to (a, b, c, d).
 fn discriminant_gradient(k: vec4<f32>) -> vec4<f32> {
@@ -70,17 +65,13 @@ struct Field {
 };
 
 fn field_at(l: vec2<f32>) -> Field {
-    let a1 = u.design.x;
-    let a2 = u.design.y;
-    let b1 = u.design.z;
-    let b2 = u.design.w;
-    let k = b1 + b2;
-    let p = (b2 * l.x * l.x + b1 * l.y * l.y - b2 * (b1 * b1 + a1 * a1) - b1 * (b2 * b2 + a2 * a2)) / k;
-    let q = 2.0 * b1 * b2 * (a1 - a2) / k;
-    let r = (l.x * l.x - l.y * l.y - b1 * b1 + b2 * b2 - a1 * a1 + a2 * a2) / (2.0 * k);
-    let s = (a1 * b1 + a2 * b2) / k;
-    let dp = vec2<f32>(2.0 * b2 * l.x, 2.0 * b1 * l.y) / k;
-    let dr = vec2<f32>(l.x, -l.y) / k;
+    let sq = l * l;
+    let p = u.p.x * sq.x + u.p.y * sq.y - u.p.z;
+    let q = u.p.w;
+    let r = u.r.x * (sq.x - sq.y) + u.r.y;
+    let s = u.r.z;
+    let dp = 2.0 * u.p.xy * l;
+    let dr = vec2<f32>(l.x, -l.y) * u.r.w;
 
     // (c3, c2, c1, c0) and their derivatives along l1 and l2.
     let c = vec4<f32>(-q, -(p + s * s), q - 2.0 * r * s, p - r * r);
@@ -90,11 +81,10 @@ fn field_at(l: vec2<f32>) -> Field {
     // Scale the cubic to unit coefficient norm (c3 = -Q != 0, so never zero). The signs of disc
     // (degree 4) and g (degree 1) are unchanged, magnitudes stay O(1) for any design scale (f32
     // would overflow otherwise), and on the zero sets, where the distance estimate matters, the
-    // derivative of the scale factor multiplies disc (or g) and vanishes.
-    let n = 1.0 / length(c);
+    // derivative of the scale factor multiplies disc (or g) and vanishes: the gradients are
+    // those of the unscaled coefficients times n.
+    let n = inverseSqrt(dot(c, c));
     let cn = c * n;
-    let cn_l1 = c_l1 * n;
-    let cn_l2 = c_l2 * n;
 
     let dd = discriminant_gradient(cn);
     let g1 = dot(G1, cn);
@@ -102,19 +92,19 @@ fn field_at(l: vec2<f32>) -> Field {
     let gw = select(G2, G1, g1 >= g2);
 
     var f: Field;
-    f.disc = discriminant(cn);
-    f.disc_grad = vec2<f32>(dot(dd, cn_l1), dot(dd, cn_l2));
+    // Euler's identity for a form of degree 4: k . grad disc(k) = 4 disc(k).
+    f.disc = 0.25 * dot(dd, cn);
+    f.disc_grad = n * vec2<f32>(dot(dd, c_l1), dot(dd, c_l2));
     f.gate = max(g1, g2);
-    f.gate_grad = vec2<f32>(dot(gw, cn_l1), dot(gw, cn_l2));
+    f.gate_grad = n * vec2<f32>(dot(gw, c_l1), dot(gw, c_l2));
     return f;
 }
 
 @fragment
 fn fs_main(@builtin(position) pos: vec4<f32>) -> @location(0) vec4<f32> {
     // Pixel centre -> joint coordinates; l2 grows upwards. `pos` is in target pixels.
-    let uv = (pos.xy - u.viewport.xy) / u.viewport.zw;
-    let l = vec2<f32>(mix(u.range.x, u.range.y, uv.x), mix(u.range.w, u.range.z, uv.y));
-    let px_per_m = u.viewport.zw / vec2<f32>(u.range.y - u.range.x, u.range.w - u.range.z);
+    let at = pos.xy - u.viewport.xy;
+    let l = u.map.xz + u.map.yw * at;
 
     let f = field_at(l);
     let inside = f.disc > 0.0 && f.gate > 0.0;
@@ -123,17 +113,17 @@ fn fs_main(@builtin(position) pos: vec4<f32>) -> @location(0) vec4<f32> {
     }
 
     // Signed distances in pixels: to the curve (positive where disc > 0) and to the gate's zero.
-    let d_curve = f.disc / max(length(f.disc_grad / px_per_m), 1e-30);
-    let d_gate = f.gate / max(length(f.gate_grad / px_per_m), 1e-30);
+    let d_curve = f.disc / max(length(f.disc_grad * u.scale.xy), 1e-30);
+    let d_gate = f.gate / max(length(f.gate_grad * u.scale.xy), 1e-30);
     let gate = edge_coverage(d_gate);
 
     let fill = edge_coverage(d_curve) * gate;
     var col = mix(u.outside.rgb, u.r4.rgb, fill);
-    col = mix(col, u.grid.colour.rgb, u.grid.colour.a * grid_coverage(pos.xy - u.viewport.xy));
+    col = with_grid(col, at);
     col = mix(col, u.curve.rgb, line_coverage(d_curve, u.curve_width) * gate);
 
     // Negative lengths are only the algebra's mirror image: fade them towards the ground.
-    let physical = edge_coverage(min(l.x * px_per_m.x, l.y * px_per_m.y));
+    let physical = edge_coverage(min(l.x * u.scale.z, l.y * u.scale.w));
     col = mix(mix(col, u.outside.rgb, 0.6), col, physical);
     return vec4<f32>(col, 1.0);
 }

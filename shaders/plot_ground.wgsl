@@ -15,7 +15,5 @@ struct Uniforms {
 
 @fragment
 fn fs_main(@builtin(position) pos: vec4<f32>) -> @location(0) vec4<f32> {
-    let p = pos.xy - u.viewport.xy;
-    let g = grid_coverage(p);
-    return vec4<f32>(mix(u.ground.rgb, u.grid.colour.rgb, u.grid.colour.a * g), 1.0);
+    return vec4<f32>(with_grid(u.ground.rgb, pos.xy - u.viewport.xy), 1.0);
 }

@@ -49,7 +49,7 @@ fn fs_main(@builtin(position) pos: vec4<f32>) -> @location(0) vec4<f32> {
     // det J > 0 where f < 0; blend across the curve over one pixel.
     let t = clamp(0.5 - d, 0.0, 1.0);
     var col = mix(u.negative.rgb, u.positive.rgb, t);
-    col = mix(col, u.grid.colour.rgb, u.grid.colour.a * grid_coverage(pos.xy - u.viewport.xy));
+    col = with_grid(col, pos.xy - u.viewport.xy);
     let to_zero = length(vec2<f32>(phi, y) * px_per_unit);
     let to_pi = length(vec2<f32>(3.14159265 - abs(phi), y) * px_per_unit);
     let hidden = to_zero < u.qs.z || to_pi < u.qs.w;

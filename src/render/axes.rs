@@ -47,6 +47,20 @@ impl Mapping {
         ]
     }
 
+    /// The data point at each pixel of the plot as a per-pixel shader computes it: `(a, b, c,
+    /// d)` such that the point at `p` (pixels from the plot's top-left corner) is
+    /// `(a + b p.x, c + d p.y)`. Worked out here in `f64`, so that a shader spends one
+    /// multiply-add per coordinate instead of a division and an interpolation.
+    pub fn affine(&self) -> [f32; 4] {
+        let [sx, sy] = self.scale();
+        [
+            self.range.x_min as f32,
+            (1.0 / sx) as f32,
+            self.range.y_max as f32,
+            (-1.0 / sy) as f32,
+        ]
+    }
+
     /// Pixels per data unit along x and y.
     pub fn scale(&self) -> [f64; 2] {
         [

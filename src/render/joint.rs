@@ -18,12 +18,14 @@ use crate::model::singular;
 
 const FLAG_BARE: u32 = 1;
 
-/// Uniform block; layout matches `Uniforms` in `joint_field.wgsl` (176 bytes).
+/// Uniform block; layout matches `Uniforms` in `joint_field.wgsl` (208 bytes).
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
 struct Uniforms {
-    design: [f32; 4],
-    range: [f32; 4],
+    p: [f32; 4],
+    r: [f32; 4],
+    map: [f32; 4],
+    scale: [f32; 4],
     viewport: [f32; 4],
     r4: [f32; 4],
     outside: [f32; 4],
@@ -41,7 +43,32 @@ impl GridFieldUniforms for Uniforms {
 }
 
 // The size the shader's block has (WGSL layout rules); a mismatch would draw garbage.
-const _: () = assert!(std::mem::size_of::<Uniforms>() == 176);
+const _: () = assert!(std::mem::size_of::<Uniforms>() == 208);
+
+/// The elimination of `design` ([`Design::elimination`](crate::model::Design::elimination))
+/// as `joint_field.wgsl` takes it: `P` and `R` are affine in `(l1^2, l2^2)`, so they go as
+/// their coefficients and constants, worked out in `f64` from the model's own formulas; `Q`,
+/// `S` and `1 / (b1 + b2)` are constants.
+fn elimination_coefficients(d: &crate::model::Design) -> [[f32; 4]; 2] {
+    let at_zero = d.elimination(0.0, 0.0);
+    let along_l1 = d.elimination(1.0, 0.0);
+    let along_l2 = d.elimination(0.0, 1.0);
+    [
+        [
+            along_l1.p - at_zero.p,
+            along_l2.p - at_zero.p,
+            -at_zero.p,
+            at_zero.q,
+        ],
+        [
+            along_l1.r - at_zero.r,
+            at_zero.r,
+            at_zero.s,
+            1.0 / (d.b1 + d.b2),
+        ],
+    ]
+    .map(|row| row.map(|v| v as f32))
+}
 
 /// The joint-space view: its one field is R4's.
 #[derive(Debug)]
@@ -118,10 +145,13 @@ impl Content for JointView {
                 Some(_) => Vec::new(),
                 None => vector::curves::joint(&frame.design, &map),
             });
-        let d = frame.design;
+        let [p_coefficients, r_coefficients] = elimination_coefficients(&frame.design);
+        let [px_per_l1, px_per_l2] = map.scale();
         let u = Uniforms {
-            design: [d.a1, d.a2, d.b1, d.b2].map(|v| v as f32),
-            range: map.range.to_f32(),
+            p: p_coefficients,
+            r: r_coefficients,
+            map: map.affine(),
+            scale: [1.0 / px_per_l1, 1.0 / px_per_l2, px_per_l1, px_per_l2].map(|v| v as f32),
             // The field is drawn into its cache, whose origin is the plot's corner.
             viewport: [0.0, 0.0, plot.w, plot.h],
             r4: r4.to_array(),

@@ -16,6 +16,7 @@
 //!   and reads the pixels back.
 
 pub mod axes;
+pub mod background;
 pub mod context;
 pub mod design_map;
 pub mod error;
@@ -70,6 +71,8 @@ pub struct Renderer {
     vector: Option<std::cell::RefCell<vector::VectorLog>>,
     /// See [`Renderer::set_grid_in_one_pass`].
     grid_in_one_pass: bool,
+    /// What a target that allows copies gets instead of a clear.
+    background: background::Background,
 }
 
 /// Size of a caption in its own strip, points.
@@ -108,6 +111,7 @@ impl Renderer {
             prepared: Vec::new(),
             vector: None,
             grid_in_one_pass: false,
+            background: background::Background::new(),
         })
     }
 
@@ -252,8 +256,9 @@ impl Renderer {
     /// offscreen texture) through `view`, a view of it; the caller submits the encoder (after
     /// adding, say, a readback copy).
     ///
-    /// Where `target` allows `COPY_DST`, the cached fields are copied in between a clearing
-    /// pass and the pass that draws the rest (a copy shades no pixels: on a CPU rasteriser this
+    /// Where `target` allows `COPY_DST`, it is filled by a copy of a [`background::Background`]
+    /// (submitted at once, before the frame is prepared) and the cached fields are copied in
+    /// before the pass that draws the rest (a copy shades no pixels: on a CPU rasteriser this
     /// is the cheap way); otherwise one pass clears and draws everything.
     pub fn render(
         &mut self,
@@ -263,17 +268,20 @@ impl Renderer {
         frame: &Frame,
         layout: &Layout,
     ) -> Result<wgpu::CommandEncoder, RenderError> {
+        let copy = target.usage().contains(wgpu::TextureUsages::COPY_DST)
+            && target.format() == self.format;
+        if copy {
+            let colour = Palette::of(frame.theme).background.to_wgpu();
+            self.background
+                .fill(&gpu.device, &gpu.queue, target, colour);
+        }
         self.prepare(gpu, frame, layout)?;
         let mut encoder = gpu
             .device
             .create_command_encoder(&wgpu::CommandEncoderDescriptor {
                 label: Some("rprpr frame"),
             });
-        let copy = target.usage().contains(wgpu::TextureUsages::COPY_DST)
-            && target.format() == self.format
-            && self.prepared.iter().any(|&i| self.views[i].has_cached());
         if copy {
-            drop(begin_pass(&mut encoder, view, Some(self.clear)));
             for &i in &self.prepared {
                 self.views[i].copy_cached(&mut encoder, target);
             }
