@@ -107,10 +107,6 @@ fn fs_main(@builtin(position) pos: vec4<f32>) -> @location(0) vec4<f32> {
     let l = u.map.xz + u.map.yw * at;
 
     let f = field_at(l);
-    let inside = f.disc > 0.0 && f.gate > 0.0;
-    if (u.flags & FLAG_BARE) != 0u {
-        return select(u.outside, u.r4, inside);
-    }
 
     // Signed distances in pixels: to the curve (positive where disc > 0) and to the gate's zero.
     let d_curve = f.disc / max(length(f.disc_grad * u.scale.xy), 1e-30);
@@ -122,8 +118,13 @@ fn fs_main(@builtin(position) pos: vec4<f32>) -> @location(0) vec4<f32> {
     col = with_grid(col, at);
     col = mix(col, u.curve.rgb, line_coverage(d_curve, u.curve_width) * gate);
 
-    // Negative lengths are only the algebra's mirror image: fade them towards the ground.
+    // Negative lengths are only the algebra's mirror image: fade them 60 % towards the ground.
     let physical = edge_coverage(min(l.x * u.scale.z, l.y * u.scale.w));
-    col = mix(mix(col, u.outside.rgb, 0.6), col, physical);
-    return vec4<f32>(col, 1.0);
+    col = mix(col, u.outside.rgb, 0.6 - 0.6 * physical);
+
+    // The bare classification is chosen last rather than returned early: a CPU rasteriser
+    // would run the rest under a mask, which costs more than computing it.
+    let inside = f.disc > 0.0 && f.gate > 0.0;
+    let bare = select(u.outside, u.r4, inside);
+    return select(vec4<f32>(col, 1.0), bare, (u.flags & FLAG_BARE) != 0u);
 }

@@ -6,13 +6,16 @@
 // constant screen width from the distance estimate f / |grad f| in pixels.
 
 struct Uniforms {
-    // Q, S of the design; then, in pixels, the radius around (0, 0) and around (+-pi, 0) within
-    // which no curve is drawn (0 for none): there the images of lambda_0 and lambda_pi are
-    // isolated points of det J = 0 when they can be encircled, drawn as markers instead (the
-    // distance estimate would draw a smudge there, elongated by the axes' different scales).
+    // Q, S of the design; then, in pixels squared, the square of the radius around (0, 0) and
+    // around (+-pi, 0) within which no curve is drawn (0 for none): there the images of lambda_0
+    // and lambda_pi are isolated points of det J = 0 when they can be encircled, drawn as
+    // markers instead (the distance estimate would draw a smudge there, elongated by the axes'
+    // different scales).
     qs: vec4<f32>,
-    // phi_min, phi_max (radians), y_min, y_max (metres).
-    range: vec4<f32>,
+    // The task point at pixel position p: (phi, y) = (map.x + map.y p.x, map.z + map.w p.y).
+    map: vec4<f32>,
+    // Radians and metres per pixel, then pixels per radian and per metre.
+    scale: vec4<f32>,
     // The viewport in target pixels: x, y, width, height.
     viewport: vec4<f32>,
     positive: vec4<f32>,
@@ -30,10 +33,9 @@ struct Uniforms {
 
 @fragment
 fn fs_main(@builtin(position) pos: vec4<f32>) -> @location(0) vec4<f32> {
-    let uv = (pos.xy - u.viewport.xy) / u.viewport.zw;
-    let phi = mix(u.range.x, u.range.y, uv.x);
-    let y = mix(u.range.w, u.range.z, uv.y);
-    let px_per_unit = u.viewport.zw / vec2<f32>(u.range.y - u.range.x, u.range.w - u.range.z);
+    let at = pos.xy - u.viewport.xy;
+    let phi = u.map.x + u.map.y * at.x;
+    let y = u.map.z + u.map.w * at.y;
 
     let q = u.qs.x;
     let s_coef = u.qs.y;
@@ -43,16 +45,16 @@ fn fs_main(@builtin(position) pos: vec4<f32>) -> @location(0) vec4<f32> {
     // Partial derivatives along phi and y, then per pixel.
     let df_dphi = -s * y * y + s_coef * c * y - q * s * c;
     let df_dy = 2.0 * c * y + s_coef * s;
-    let grad_px = vec2<f32>(df_dphi, df_dy) / px_per_unit;
+    let grad_px = vec2<f32>(df_dphi, df_dy) * u.scale.xy;
     let d = f / max(length(grad_px), 1e-30);
 
     // det J > 0 where f < 0; blend across the curve over one pixel.
     let t = clamp(0.5 - d, 0.0, 1.0);
     var col = mix(u.negative.rgb, u.positive.rgb, t);
-    col = with_grid(col, pos.xy - u.viewport.xy);
-    let to_zero = length(vec2<f32>(phi, y) * px_per_unit);
-    let to_pi = length(vec2<f32>(3.14159265 - abs(phi), y) * px_per_unit);
-    let hidden = to_zero < u.qs.z || to_pi < u.qs.w;
+    col = with_grid(col, at);
+    let to_zero = vec2<f32>(phi, y) * u.scale.zw;
+    let to_pi = vec2<f32>(3.14159265 - abs(phi), y) * u.scale.zw;
+    let hidden = dot(to_zero, to_zero) < u.qs.z || dot(to_pi, to_pi) < u.qs.w;
     col = mix(col, u.curve.rgb, select(line_coverage(d, u.curve_width), 0.0, hidden));
     return vec4<f32>(col, 1.0);
 }

@@ -206,11 +206,23 @@ fn state_times_the_window_in_every_state_it_goes_through() {
         ["idle", "joint-drag", "dynamics", "plots", "orbit", "design"]
     );
     for s in states {
+        // Each state against the clear-only frames timed in turn with it.
         let frame = s["median_frame_ms"].as_f64().unwrap();
+        let own_clear = s["median_clear_ms"].as_f64().unwrap();
         let ratio = s["ratio"].as_f64().unwrap();
-        assert!(frame > 0.0, "{s}");
-        assert!((ratio - frame / clear).abs() < 1e-9 * ratio.max(1.0), "{s}");
+        assert!(frame > 0.0 && own_clear > 0.0, "{s}");
+        assert!(
+            (ratio - frame / own_clear).abs() < 1e-9 * ratio.max(1.0),
+            "{s}"
+        );
     }
+    // The overall clear-only time is the median of the states' own.
+    let mut clears: Vec<f64> = states
+        .iter()
+        .map(|s| s["median_clear_ms"].as_f64().unwrap())
+        .collect();
+    clears.sort_by(f64::total_cmp);
+    assert_eq!(clear, clears[clears.len() / 2]);
     // The picture written is the state as it starts, like the plain render.
     assert!(image::open(&out).is_ok());
     // Two states by name, in the order given.

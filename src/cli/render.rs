@@ -417,8 +417,13 @@ fn median_time(
         f()?;
         times.push(t.elapsed());
     }
+    Ok(median(&mut times))
+}
+
+/// The median of `times` (not empty), the upper one of an even count.
+fn median(times: &mut [Duration]) -> Duration {
     times.sort();
-    Ok(times[times.len() / 2])
+    times[times.len() / 2]
 }
 
 fn ms(d: Duration) -> f64 {
@@ -476,8 +481,13 @@ fn run_full_frame(design: Option<Design>, a: &RenderArgs) -> CliResult {
         return time_window_states(&mut r, &state, a, n, size);
     }
     // Without --state: the frame as it is, redrawn unchanged (the idle window).
-    let (clear_ms, rows) = window_timings(&mut r, &state, &[WindowState::Idle], n, size)?;
-    let frame_ms = rows[0].1;
+    let rows = window_timings(&mut r, &state, &[WindowState::Idle], n, size)?;
+    let Some(&StateTiming {
+        frame_ms, clear_ms, ..
+    }) = rows.first()
+    else {
+        return Ok(());
+    };
     if a.json {
         json::print(&timing_document(
             &r,
@@ -498,33 +508,57 @@ fn run_full_frame(design: Option<Design>, a: &RenderArgs) -> CliResult {
     Ok(())
 }
 
-/// The median clear-only frame time (ms) of a target of `size`, and the median frame time (ms)
-/// of the whole window in each of `states`, each entered afresh from `start` and changed before
-/// every frame as the window changes it.
+/// One window state's timing: the median frame time (ms) and the median clear-only frame time
+/// (ms) measured alongside it.
+struct StateTiming {
+    state: WindowState,
+    frame_ms: f64,
+    clear_ms: f64,
+}
+
+/// The median frame time of the whole window in each of `states` at `size`, each entered
+/// afresh from `start` and changed before every frame as the window changes it, with the
+/// median clear-only frame of the same size measured alongside: the two kinds of frame take
+/// turns, so both see the machine as it is at that moment (a virtual machine's speed drifts
+/// by tens of per cent from one second to the next), and the ratio compares like with like.
 fn window_timings(
     r: &mut crate::app::offscreen::AppRenderer,
     start: &crate::app::AppState,
     states: &[WindowState],
     n: usize,
     [width, height]: [u32; 2],
-) -> Result<(f64, Vec<(WindowState, f64)>), CliError> {
+) -> Result<Vec<StateTiming>, CliError> {
     let mut pixels = Vec::new();
-    let clear_ms = ms(median_time(n, || {
-        r.offscreen.clear_only_into(width, height, &mut pixels)
-    })?);
     let mut rows = Vec::new();
     for &ws in states {
         let mut state = start.clone();
         ws.enter(&mut state);
         let mut k = 0;
-        let frame_ms = ms(median_time(n, || {
+        let mut clear = Vec::with_capacity(n);
+        let mut frames = Vec::with_capacity(n);
+        for i in 0..WARM_UP + n {
+            if crate::io::interrupt::requested() {
+                return Err(CliError("interrupted".into()));
+            }
+            let t = Instant::now();
+            r.offscreen.clear_only_into(width, height, &mut pixels)?;
+            let clear_time = t.elapsed();
             k += 1;
             ws.step(&mut state, start, k);
-            r.render_into(&mut state, width, height, &mut pixels)
-        })?);
-        rows.push((ws, frame_ms));
+            let t = Instant::now();
+            r.render_into(&mut state, width, height, &mut pixels)?;
+            if i >= WARM_UP {
+                clear.push(clear_time);
+                frames.push(t.elapsed());
+            }
+        }
+        rows.push(StateTiming {
+            state: ws,
+            frame_ms: ms(median(&mut frames)),
+            clear_ms: ms(median(&mut clear)),
+        });
     }
-    Ok((clear_ms, rows))
+    Ok(rows)
 }
 
 /// The JSON document of a full-frame timing: the size and counts, then `fields` (an object),
@@ -569,12 +603,20 @@ fn time_window_states(
             states.push(ws);
         }
     }
-    let (clear_ms, rows) = window_timings(r, start, &states, n, size)?;
+    let rows = window_timings(r, start, &states, n, size)?;
+    let mut clears: Vec<f64> = rows.iter().map(|t| t.clear_ms).collect();
+    clears.sort_by(f64::total_cmp);
+    let clear_ms = clears.get(clears.len() / 2).copied().unwrap_or(0.0);
     if a.json {
         let list: Vec<_> = rows
             .iter()
-            .map(|(ws, frame_ms)| {
-                json!({"state": ws.name(), "median_frame_ms": frame_ms, "ratio": frame_ms / clear_ms})
+            .map(|t| {
+                json!({
+                    "state": t.state.name(),
+                    "median_frame_ms": t.frame_ms,
+                    "median_clear_ms": t.clear_ms,
+                    "ratio": t.frame_ms / t.clear_ms,
+                })
             })
             .collect();
         json::print(&timing_document(
@@ -586,13 +628,15 @@ fn time_window_states(
     } else {
         let [width, height] = size;
         crate::outln!(
-            "{width}x{height} full frame, median of {n} frames after {WARM_UP} warm-up (render + readback); clear-only {clear_ms:.2} ms"
+            "{width}x{height} full frame, median of {n} frames after {WARM_UP} warm-up (render + readback), each state against the clear-only frames timed in turn with it (median {clear_ms:.2} ms)"
         );
-        for (ws, frame_ms) in rows {
+        for t in rows {
             crate::outln!(
-                "  {:<10} {frame_ms:7.2} ms  ({:.2}x clear)",
-                ws.name(),
-                frame_ms / clear_ms
+                "  {:<10} {:7.2} ms  ({:.2}x clear, {:.2} ms)",
+                t.state.name(),
+                t.frame_ms,
+                t.frame_ms / t.clear_ms,
+                t.clear_ms
             );
         }
     }

@@ -217,11 +217,6 @@ impl FieldCache {
         let Some(image) = &self.image else {
             return;
         };
-        let xp = std::env::var("XP").is_ok();
-        if xp {
-            let _ = cx.device.poll(wgpu::PollType::wait_indefinitely());
-        }
-        let t0 = std::time::Instant::now();
         let mut encoder = cx
             .device
             .create_command_encoder(&wgpu::CommandEncoderDescriptor {
@@ -276,16 +271,6 @@ impl FieldCache {
             draw_field(&mut pass);
         }
         cx.queue.submit([encoder.finish()]);
-        if xp {
-            let _ = cx.device.poll(wgpu::PollType::wait_indefinitely());
-            eprintln!(
-                "XP {:?} {} {} {:.3}",
-                size,
-                self.depth,
-                key.len(),
-                t0.elapsed().as_secs_f64() * 1e3
-            );
-        }
         self.key.clear();
         self.key.extend_from_slice(key);
         self.redraws += 1;

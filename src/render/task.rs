@@ -17,12 +17,13 @@ use super::vector;
 use super::view::{Content, Layers, PanelView, Setup};
 use crate::model::singular;
 
-/// Uniform block; layout matches `Uniforms` in `task_field.wgsl` (176 bytes).
+/// Uniform block; layout matches `Uniforms` in `task_field.wgsl` (192 bytes).
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
 struct Uniforms {
     qs: [f32; 4],
-    range: [f32; 4],
+    map: [f32; 4],
+    scale: [f32; 4],
     viewport: [f32; 4],
     positive: [f32; 4],
     negative: [f32; 4],
@@ -39,7 +40,7 @@ impl GridFieldUniforms for Uniforms {
 }
 
 // The size the shader's block has (WGSL layout rules); a mismatch would draw garbage.
-const _: () = assert!(std::mem::size_of::<Uniforms>() == 176);
+const _: () = assert!(std::mem::size_of::<Uniforms>() == 192);
 
 /// The task-space view: its one field is the curves'.
 #[derive(Debug)]
@@ -97,14 +98,16 @@ impl Content for TaskView {
         let curve_width = vector::field_curve(cx, 2.5 * ppp, p.curve, map.rect, || {
             vector::curves::task(&frame.design, &map, &hidden)
         });
+        let [px_per_phi, px_per_y] = map.scale();
         let u = Uniforms {
             qs: [
                 e.q as f32,
                 e.s as f32,
-                hide(q0.enclosable),
-                hide(qpi.enclosable),
+                hide(q0.enclosable).powi(2),
+                hide(qpi.enclosable).powi(2),
             ],
-            range: map.range.to_f32(),
+            map: map.affine(),
+            scale: [1.0 / px_per_phi, 1.0 / px_per_y, px_per_phi, px_per_y].map(|v| v as f32),
             // The field is drawn into its cache, whose origin is the plot's corner.
             viewport: [0.0, 0.0, plot.w, plot.h],
             positive: p.task_positive.to_array(),
