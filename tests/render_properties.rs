@@ -145,6 +145,35 @@ fn frames_are_deterministic_and_independent() {
 }
 
 #[test]
+fn a_changed_layout_leaves_nothing_of_the_previous_frame() {
+    // The background is copied only outside the rectangles the cached fields covered in the
+    // previous frame; when the layout moves them, the pixels must still be those of a fresh
+    // renderer drawing the new layout alone.
+    let frame = Frame::at_joints(PAPER, 1.0, 0.5);
+    let mut light = frame.clone();
+    light.theme = Theme::Light;
+    let layouts = [
+        Layout::subset(960, 540, false, &[Panel::Joint, Panel::Task, Panel::YPlane]),
+        Layout::subset(960, 540, false, &[Panel::Robot, Panel::Phi]),
+        Layout::subset(960, 540, false, &[Panel::Task, Panel::Joint]),
+        Layout::single(Panel::Robot, 960, 540),
+        Layout::subset(700, 500, false, &[Panel::YPlane, Panel::Joint]),
+    ];
+    let mut r = renderer();
+    for (k, layout) in layouts.iter().chain(layouts.iter().rev()).enumerate() {
+        let frame = if k % 3 == 2 { &light } else { &frame };
+        let used = r.render(frame, layout).unwrap();
+        let fresh = renderer().render(frame, layout).unwrap();
+        let differing = used
+            .chunks(4)
+            .zip(fresh.chunks(4))
+            .filter(|(a, b)| a != b)
+            .count();
+        assert_eq!(differing, 0, "frame {k} of the sequence");
+    }
+}
+
+#[test]
 fn missing_views_and_bad_targets_are_clear_errors() {
     let mut r = renderer();
     let frame = Frame::at_joints(PAPER, 1.0, 0.5);

@@ -15,6 +15,7 @@
 //! starts a redraw from a copy of another cache's image, so a view can cache a layer that
 //! changes seldom apart from one drawn over it that changes often.
 
+use super::background::PixelRect;
 use super::error::RenderError;
 use super::layout::Rect;
 use super::overlay::{PrepareContext, restrict_to, unrestrict};
@@ -331,6 +332,14 @@ impl FieldCache {
             bind_group,
             size,
         }
+    }
+
+    /// The rectangle of a `width` x `height` target that [`Self::copy_into`] fills this frame,
+    /// if any.
+    pub fn copy_region(&self, width: u32, height: u32) -> Option<PixelRect> {
+        self.image.as_ref()?;
+        let (x, y, w, h) = self.rect.scissor(width, height)?;
+        Some(PixelRect { x, y, w, h })
     }
 
     /// Records a texture-to-texture copy of the cached field into its rectangle of `target`

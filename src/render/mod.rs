@@ -73,6 +73,9 @@ pub struct Renderer {
     grid_in_one_pass: bool,
     /// What a target that allows copies gets instead of a clear.
     background: background::Background,
+    /// The target size and the rectangles the views' cached images covered in the last frame
+    /// drawn with copies: where this frame's background is left out.
+    covered: ([u32; 2], Vec<background::PixelRect>),
 }
 
 /// Size of a caption in its own strip, points.
@@ -112,6 +115,7 @@ impl Renderer {
             vector: None,
             grid_in_one_pass: false,
             background: background::Background::new(),
+            covered: ([0, 0], Vec::new()),
         })
     }
 
@@ -270,10 +274,16 @@ impl Renderer {
     ) -> Result<wgpu::CommandEncoder, RenderError> {
         let copy = target.usage().contains(wgpu::TextureUsages::COPY_DST)
             && target.format() == self.format;
+        let size = [target.width(), target.height()];
+        if self.covered.0 != size || !copy {
+            self.covered = (size, Vec::new());
+        }
         if copy {
+            // The background outside what the caches covered last frame (layouts seldom
+            // change); checked below against what they cover in this one.
             let colour = Palette::of(frame.theme).background.to_wgpu();
             self.background
-                .fill(&gpu.device, &gpu.queue, target, colour);
+                .fill(&gpu.device, &gpu.queue, target, colour, &self.covered.1);
         }
         self.prepare(gpu, frame, layout)?;
         let mut encoder = gpu
@@ -282,6 +292,17 @@ impl Renderer {
                 label: Some("rprpr frame"),
             });
         if copy {
+            let mut covered = Vec::new();
+            for &i in &self.prepared {
+                self.views[i].copy_regions(size[0], size[1], &mut covered);
+            }
+            if covered != self.covered.1 {
+                // Not what was assumed: the background goes where the caches were instead,
+                // before this frame's caches are copied over it.
+                self.background
+                    .restore(&mut encoder, target, &self.covered.1);
+                self.covered.1 = covered;
+            }
             for &i in &self.prepared {
                 self.views[i].copy_cached(&mut encoder, target);
             }

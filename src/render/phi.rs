@@ -40,6 +40,7 @@ use std::f32::consts::{FRAC_PI_2, FRAC_PI_4, TAU};
 use glam::Vec3;
 
 use super::axes;
+use super::background::PixelRect;
 use super::error::RenderError;
 use super::field_cache::FieldCache;
 use super::frame::Frame;
@@ -274,6 +275,10 @@ impl View for PhiView {
 
     fn copy_cached(&mut self, encoder: &mut wgpu::CommandEncoder, target: &wgpu::Texture) {
         self.cache.copy_into(encoder, target);
+    }
+
+    fn copy_regions(&self, width: u32, height: u32, regions: &mut Vec<PixelRect>) {
+        regions.extend(self.cache.copy_region(width, height));
     }
 
     fn has_cached(&self) -> bool {

@@ -37,6 +37,7 @@
 //! [`axes::Mapping`]: super::axes::Mapping
 
 use super::axes;
+use super::background::PixelRect;
 use super::error::RenderError;
 use super::field_cache::FieldCache;
 use super::field_layer::FieldLayer;
@@ -97,6 +98,16 @@ pub trait View {
         for cache in self.caches_mut() {
             cache.copy_into(encoder, target);
         }
+    }
+
+    /// Adds to `regions` the rectangles of a `width` x `height` target that
+    /// [`View::copy_cached`] fills this frame (the frame's background need not go there).
+    fn copy_regions(&self, width: u32, height: u32, regions: &mut Vec<PixelRect>) {
+        regions.extend(
+            self.caches()
+                .iter()
+                .filter_map(|c| c.copy_region(width, height)),
+        );
     }
 
     /// Whether [`View::copy_cached`] has anything to copy this frame.
