@@ -10,14 +10,14 @@
 // linear; the sRGB target encodes on store.
 
 struct Uniforms {
-    // The design's elimination, worked out on the CPU (src/render/joint.rs) with K = b1 + b2:
-    // P = p.x l1^2 + p.y l2^2 - p.z and Q = p.w; R = r.x (l1^2 - l2^2) + r.y, S = r.z, and
-    // r.w = 1 / K.
+    // Every length below is in units of the design's size L. The design's elimination, worked
+    // out on the CPU (src/render/joint.rs): P = p.x l1^2 + p.y l2^2 - p.z and Q = p.w;
+    // R = r.x (l1^2 - l2^2) + r.y, S = r.z, and r.w = 2 r.x, the factor of dR/dl.
     p: vec4<f32>,
     r: vec4<f32>,
     // The joint point at pixel position p: (l1, l2) = (map.x + map.y p.x, map.z + map.w p.y).
     map: vec4<f32>,
-    // Metres per pixel along l1 and l2, then pixels per metre.
+    // Lengths per pixel along l1 and l2, then pixels per length.
     scale: vec4<f32>,
     // The viewport in target pixels: x, y, width, height.
     viewport: vec4<f32>,
@@ -55,7 +55,7 @@ fn discriminant_gradient(k: vec4<f32>) -> vec4<f32> {
 const G1: vec4<f32> = vec4<f32>(3.0, -1.0, -1.0, 3.0);
 const G2: vec4<f32> = vec4<f32>(-3.0, -1.0, 1.0, 3.0);
 
-// The classification quantities at one joint point, with gradients per metre.
+// The classification quantities at one joint point, with gradients per unit length L.
 struct Field {
     disc: f32,
     disc_grad: vec2<f32>,
@@ -70,33 +70,41 @@ fn field_at(l: vec2<f32>) -> Field {
     let q = u.p.w;
     let r = u.r.x * (sq.x - sq.y) + u.r.y;
     let s = u.r.z;
+    // The gradients of P and R along (l1, l2): the coefficients depend on l through them only.
     let dp = 2.0 * u.p.xy * l;
-    let dr = vec2<f32>(l.x, -l.y) * u.r.w;
+    let dr = u.r.w * vec2<f32>(l.x, -l.y);
 
-    // (c3, c2, c1, c0) and their derivatives along l1 and l2.
+    // (c3, c2, c1, c0).
     let c = vec4<f32>(-q, -(p + s * s), q - 2.0 * r * s, p - r * r);
-    let c_l1 = vec4<f32>(0.0, -dp.x, -2.0 * s * dr.x, dp.x - 2.0 * r * dr.x);
-    let c_l2 = vec4<f32>(0.0, -dp.y, -2.0 * s * dr.y, dp.y - 2.0 * r * dr.y);
 
-    // Scale the cubic to unit coefficient norm (c3 = -Q != 0, so never zero). The signs of disc
-    // (degree 4) and g (degree 1) are unchanged, magnitudes stay O(1) for any design scale (f32
-    // would overflow otherwise), and on the zero sets, where the distance estimate matters, the
-    // derivative of the scale factor multiplies disc (or g) and vanishes: the gradients are
-    // those of the unscaled coefficients times n.
-    let n = inverseSqrt(dot(c, c));
+    // Scale the cubic by n > 0: c3 and c2 grow like |l|^2, c1 and c0 like |l|^4 (in units of L,
+    // with O(1) factors), so n = 1 / (1 + |l|^2)^2 keeps the coefficients O(1) out to the
+    // longest lengths allowed, where disc (degree 4 in them) would overflow f32 otherwise. The
+    // signs of disc and g (degree 1) are unchanged, and on the zero sets, where the distance
+    // estimate matters, the derivative of n multiplies disc (or g) and vanishes: the gradients
+    // are those of the unscaled coefficients times n. (A norm would cost a square root, a
+    // large part of this shader on a CPU rasteriser.)
+    let t = 1.0 / (1.0 + sq.x + sq.y);
+    let n = t * t;
     let cn = c * n;
 
     let dd = discriminant_gradient(cn);
     let g1 = dot(G1, cn);
     let g2 = dot(G2, cn);
-    let gw = select(G2, G1, g1 >= g2);
+
+    // Chain rule through P and R: dc/dP = (0, -1, 0, 1) and dc/dR = (0, 0, -2S, -2R), so
+    // disc changes by dd.w - dd.y along P and by -2 (S dd.z + R dd.w) along R; both gates
+    // change by 4 along P, and along R by 2S - 6R (G1) or -2S - 6R (G2).
+    let disc_p = dd.w - dd.y;
+    let disc_r = -2.0 * (s * dd.z + r * dd.w);
+    let gate_r = select(-2.0 * s - 6.0 * r, 2.0 * s - 6.0 * r, g1 >= g2);
 
     var f: Field;
     // Euler's identity for a form of degree 4: k . grad disc(k) = 4 disc(k).
     f.disc = 0.25 * dot(dd, cn);
-    f.disc_grad = n * vec2<f32>(dot(dd, c_l1), dot(dd, c_l2));
+    f.disc_grad = n * (disc_p * dp + disc_r * dr);
     f.gate = max(g1, g2);
-    f.gate_grad = n * vec2<f32>(dot(gw, c_l1), dot(gw, c_l2));
+    f.gate_grad = n * (4.0 * dp + gate_r * dr);
     return f;
 }
 

@@ -46,25 +46,31 @@ impl GridFieldUniforms for Uniforms {
 const _: () = assert!(std::mem::size_of::<Uniforms>() == 208);
 
 /// The elimination of `design` ([`Design::elimination`](crate::model::Design::elimination))
-/// as `joint_field.wgsl` takes it: `P` and `R` are affine in `(l1^2, l2^2)`, so they go as
-/// their coefficients and constants, worked out in `f64` from the model's own formulas; `Q`,
-/// `S` and `1 / (b1 + b2)` are constants.
+/// as `joint_field.wgsl` takes it, with every length in units of the design's size `L`
+/// ([`Design::scale`](crate::model::Design::scale)): `P / L^2` and `R / L` are affine in
+/// `((l1 / L)^2, (l2 / L)^2)`, so they go as their coefficients and constants, worked out in
+/// `f64` from the model's own formulas; then `Q / L^2`, `S / L` and the derivative factor of
+/// `R / L`. In these units the cubic's coefficients are `O(1)` near the robot for any size.
 fn elimination_coefficients(d: &crate::model::Design) -> [[f32; 4]; 2] {
+    let size = d.scale();
     let at_zero = d.elimination(0.0, 0.0);
     let along_l1 = d.elimination(1.0, 0.0);
     let along_l2 = d.elimination(0.0, 1.0);
+    // P = a l1^2 + b l2^2 + P(0), R = k (l1^2 - l2^2) + R(0), in metres.
+    let (a, b) = (along_l1.p - at_zero.p, along_l2.p - at_zero.p);
+    let k = along_l1.r - at_zero.r;
     [
         [
-            along_l1.p - at_zero.p,
-            along_l2.p - at_zero.p,
-            -at_zero.p,
-            at_zero.q,
+            a,
+            b,
+            -at_zero.p / (size * size),
+            at_zero.q / (size * size),
         ],
         [
-            along_l1.r - at_zero.r,
-            at_zero.r,
-            at_zero.s,
-            1.0 / (d.b1 + d.b2),
+            k * size,
+            at_zero.r / size,
+            at_zero.s / size,
+            2.0 * k * size,
         ],
     ]
     .map(|row| row.map(|v| v as f32))
@@ -146,11 +152,13 @@ impl Content for JointView {
                 None => vector::curves::joint(&frame.design, &map),
             });
         let [p_coefficients, r_coefficients] = elimination_coefficients(&frame.design);
-        let [px_per_l1, px_per_l2] = map.scale();
+        // Lengths in units of the design's size (see `elimination_coefficients`).
+        let size = frame.design.scale();
+        let [px_per_l1, px_per_l2] = map.scale().map(|v| v * size);
         let u = Uniforms {
             p: p_coefficients,
             r: r_coefficients,
-            map: map.affine(),
+            map: map.affine().map(|v| (f64::from(v) / size) as f32),
             scale: [1.0 / px_per_l1, 1.0 / px_per_l2, px_per_l1, px_per_l2].map(|v| v as f32),
             // The field is drawn into its cache, whose origin is the plot's corner.
             viewport: [0.0, 0.0, plot.w, plot.h],
