@@ -345,14 +345,19 @@ fn solve_near_quadruple(
     real_count: u8,
 ) -> ForwardKinematics {
     let polish = |x: [Complex64; 3]| algebraic::polish(design, l1, l2, x);
-    let mut candidates: Vec<[Complex64; 3]> = roots
-        .iter()
-        .map(|&psi| polish(pair_member(e, psi)))
-        .collect();
     let local = quadruple::local_solutions(near, design);
-    candidates.extend([polish(local[0]), polish(local[2])]);
-    let residual = |x: &[Complex64; 3]| algebraic::relative_residual(design, l1, l2, *x);
-    candidates.sort_by(|a, b| residual(a).total_cmp(&residual(b)));
+    let polished = [
+        polish(pair_member(e, roots[0])),
+        polish(pair_member(e, roots[1])),
+        polish(pair_member(e, roots[2])),
+        polish(local[0]),
+        polish(local[2]),
+    ];
+    // By residual, best first (each computed once, not at every comparison of the sort).
+    let residuals = polished.map(|x| algebraic::relative_residual(design, l1, l2, x));
+    let mut order = [0, 1, 2, 3, 4];
+    order.sort_by(|&a, &b| residuals[a].total_cmp(&residuals[b]));
+    let candidates = order.map(|k| polished[k]);
 
     let inv_scale = 1.0 / design.scale();
     let distance = |a: &[Complex64; 3], b: &[Complex64; 3]| {
@@ -371,15 +376,10 @@ fn solve_near_quadruple(
             chosen.push(*x);
         }
     }
-    // Should rounding have merged two candidates, fall back to the cubic's own pairs.
-    for (k, &psi) in roots.iter().enumerate() {
+    // Should rounding have merged two candidates, fall back to the best ones in order.
+    for x in &candidates[..3] {
         if chosen.len() < 3 {
-            chosen.push(
-                candidates
-                    .get(k)
-                    .copied()
-                    .unwrap_or_else(|| polish(pair_member(e, psi))),
-            );
+            chosen.push(*x);
         }
     }
     // How far from real a pair is, relative to its own (small) size.
@@ -387,10 +387,12 @@ fn solve_near_quadruple(
         (x[0].im.abs() * inv_scale + x[2].im.abs())
             / (x[0].norm() * inv_scale + x[2].norm()).max(f64::MIN_POSITIVE)
     };
-    chosen.sort_by(|a, b| imaginary(a).total_cmp(&imaginary(b)));
+    let mut chosen: Vec<([Complex64; 3], f64)> =
+        chosen.iter().map(|x| (*x, imaginary(x))).collect();
+    chosen.sort_by(|a, b| a.1.total_cmp(&b.1));
     // This close to the point the discriminant is below rounding (it vanishes to second
     // order there), so the solutions themselves say which are real when they clearly can.
-    let clearly_real = chosen.iter().filter(|x| imaginary(x) < 1e-6).count().min(2);
+    let clearly_real = chosen.iter().filter(|x| x.1 < 1e-6).count().min(2);
     let real_pairs = if clearly_real == 1 {
         real_count as usize / 2
     } else {
@@ -398,7 +400,7 @@ fn solve_near_quadruple(
     };
     let real_count = 2 * real_pairs as u8;
     let mut solutions = [PLACEHOLDER; 6];
-    for (k, x) in chosen.iter().enumerate() {
+    for (k, (x, _)) in chosen.iter().enumerate() {
         [solutions[2 * k], solutions[2 * k + 1]] = if k < real_pairs {
             real_polished_pair(design, l1, l2, x.map(|z| z.re))
         } else {

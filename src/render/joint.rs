@@ -60,18 +60,8 @@ fn elimination_coefficients(d: &crate::model::Design) -> [[f32; 4]; 2] {
     let (a, b) = (along_l1.p - at_zero.p, along_l2.p - at_zero.p);
     let k = along_l1.r - at_zero.r;
     [
-        [
-            a,
-            b,
-            -at_zero.p / (size * size),
-            at_zero.q / (size * size),
-        ],
-        [
-            k * size,
-            at_zero.r / size,
-            at_zero.s / size,
-            2.0 * k * size,
-        ],
+        [a, b, -at_zero.p / (size * size), at_zero.q / (size * size)],
+        [k * size, at_zero.r / size, at_zero.s / size, 2.0 * k * size],
     ]
     .map(|row| row.map(|v| v as f32))
 }
