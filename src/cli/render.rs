@@ -84,8 +84,8 @@ pub struct RenderArgs {
     frames: Option<usize>,
     /// With --panel all and --frames: time the window in these states instead of one
     /// unchanging frame, each frame changed as the window changes it between two frames
-    /// (comma-separated; `all` for every one), each reported with its ratio to the
-    /// clear-only frame.
+    /// (comma-separated; `all` for every one), each reported with its ratio to clear-only
+    /// frames of the same size timed in turn with it.
     #[arg(long, value_name = "STATE", value_delimiter = ',', value_parser = state_names())]
     state: Vec<String>,
     /// Print the timings as one JSON document.
@@ -585,7 +585,7 @@ fn timing_document(
 
 /// `--state`: the median frame time of the whole window in each state asked for, each state
 /// entered afresh from the same `start` and changed before every frame as the window changes
-/// it, against the clear-only frame of the same size.
+/// it, against clear-only frames of the same size timed in turn with it.
 fn time_window_states(
     r: &mut crate::app::offscreen::AppRenderer,
     start: &crate::app::AppState,
