@@ -3,7 +3,7 @@
 
 mod common;
 
-use common::{FIG7B, PAPER, channel_distance, pixel, renderer, srgb};
+use common::{FIG7B, PAPER, channel_distance, differing_pixels, pixel, renderer, srgb};
 use rprpr::model::{ik, singular};
 use rprpr::render::axes::{Mapping, plot_area};
 use rprpr::render::frame::default_joint_point;
@@ -164,12 +164,11 @@ fn a_changed_layout_leaves_nothing_of_the_previous_frame() {
         let frame = if k % 3 == 2 { &light } else { &frame };
         let used = r.render(frame, layout).unwrap();
         let fresh = renderer().render(frame, layout).unwrap();
-        let differing = used
-            .chunks(4)
-            .zip(fresh.chunks(4))
-            .filter(|(a, b)| a != b)
-            .count();
-        assert_eq!(differing, 0, "frame {k} of the sequence");
+        assert_eq!(
+            differing_pixels(&used, &fresh),
+            0,
+            "frame {k} of the sequence"
+        );
     }
 }
 
@@ -268,12 +267,11 @@ fn grid_lines_drawn_in_their_own_bands_are_the_pixels_of_one_pass() {
         let bands = r.render(&frame, &layout).unwrap();
         r.renderer.set_grid_in_one_pass(true);
         let one_pass = r.render(&frame, &layout).unwrap();
-        let differing = bands
-            .chunks(4)
-            .zip(one_pass.chunks(4))
-            .filter(|(a, b)| a != b)
-            .count();
-        assert_eq!(differing, 0, "{width}x{height} at {ppp} px/pt");
+        assert_eq!(
+            differing_pixels(&bands, &one_pass),
+            0,
+            "{width}x{height} at {ppp} px/pt"
+        );
     }
 }
 

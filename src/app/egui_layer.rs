@@ -154,29 +154,11 @@ impl EguiLayer {
     ) {
         let mut clipped = Vec::new();
         for r in rects {
-            let at = wgpu::Origin3d {
-                x: r.x0,
-                y: r.y0,
-                z: 0,
-            };
-            encoder.copy_texture_to_texture(
-                wgpu::TexelCopyTextureInfo {
-                    texture: &cache.blank,
-                    mip_level: 0,
-                    origin: at,
-                    aspect: wgpu::TextureAspect::All,
-                },
-                wgpu::TexelCopyTextureInfo {
-                    texture: &cache.texture,
-                    mip_level: 0,
-                    origin: at,
-                    aspect: wgpu::TextureAspect::All,
-                },
-                wgpu::Extent3d {
-                    width: r.width(),
-                    height: r.height(),
-                    depth_or_array_layers: 1,
-                },
+            crate::render::copy_same_rect(
+                encoder,
+                &cache.blank,
+                &cache.texture,
+                [r.x0, r.y0, r.width(), r.height()],
             );
             let clip = r.to_points(ppp);
             clipped.extend(primitives.iter().filter_map(|p| {

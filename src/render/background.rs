@@ -88,26 +88,7 @@ impl Background {
             return;
         }
         for r in rects {
-            let origin = wgpu::Origin3d {
-                x: r.x,
-                y: r.y,
-                z: 0,
-            };
-            encoder.copy_texture_to_texture(
-                wgpu::TexelCopyTextureInfo {
-                    origin,
-                    ..image.as_image_copy()
-                },
-                wgpu::TexelCopyTextureInfo {
-                    origin,
-                    ..target.as_image_copy()
-                },
-                wgpu::Extent3d {
-                    width: r.w,
-                    height: r.h,
-                    depth_or_array_layers: 1,
-                },
-            );
+            super::copy_same_rect(encoder, image, target, [r.x, r.y, r.w, r.h]);
         }
     }
 }

@@ -324,6 +324,32 @@ pub fn begin_clear_pass<'e>(
     begin_pass(encoder, view, Some(clear))
 }
 
+/// Records a copy of the rectangle at `(x, y)`, `width` x `height` pixels, of `from` into the
+/// same rectangle of `to` (same format, `COPY_SRC` and `COPY_DST`).
+pub fn copy_same_rect(
+    encoder: &mut wgpu::CommandEncoder,
+    from: &wgpu::Texture,
+    to: &wgpu::Texture,
+    [x, y, width, height]: [u32; 4],
+) {
+    let origin = wgpu::Origin3d { x, y, z: 0 };
+    encoder.copy_texture_to_texture(
+        wgpu::TexelCopyTextureInfo {
+            origin,
+            ..from.as_image_copy()
+        },
+        wgpu::TexelCopyTextureInfo {
+            origin,
+            ..to.as_image_copy()
+        },
+        wgpu::Extent3d {
+            width,
+            height,
+            depth_or_array_layers: 1,
+        },
+    );
+}
+
 /// A render pass over `view` that clears it to `clear`, or keeps its contents with `None`.
 fn begin_pass<'e>(
     encoder: &'e mut wgpu::CommandEncoder,

@@ -182,6 +182,12 @@ pub fn renderer() -> OffscreenRenderer {
     }
 }
 
+/// How many pixels of two tightly packed RGBA8 images of the same size differ at all.
+pub fn differing_pixels(a: &[u8], b: &[u8]) -> usize {
+    assert_eq!(a.len(), b.len(), "images of different sizes");
+    a.chunks(4).zip(b.chunks(4)).filter(|(p, q)| p != q).count()
+}
+
 /// The pixel at `(x, y)` of a tightly packed RGBA8 image `width` wide.
 pub fn pixel(rgba: &[u8], width: u32, x: u32, y: u32) -> [u8; 3] {
     let i = ((y * width + x) * 4) as usize;
