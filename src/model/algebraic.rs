@@ -231,31 +231,11 @@ pub fn polish<T: Scalar>(d: &Design, l1: f64, l2: f64, x: [T; 3]) -> [T; 3] {
 
 /// [`polish`], also returning the relative residual of the result (weighed by the size of the
 /// terms at the start, which is the same to the digits that matter when it converges).
-pub fn polish_with_residual<T: Scalar>(
-    d: &Design,
-    l1: f64,
-    l2: f64,
-    mut x: [T; 3],
-) -> ([T; 3], f64) {
-    let weights = term_weights(d, l1, l2, x);
-    let mut g = residual(d, l1, l2, x);
-    let mut size = weighted(&g, &weights);
-    for _ in 0..4 {
-        if size < 1e-30 {
-            break;
-        }
-        let Some(dx) = solve_jacobian(d, x, [-g[0], -g[1], -g[2]]) else {
-            break;
-        };
-        let next = [x[0] + dx[0], x[1] + dx[1], x[2] + dx[2]];
-        let next_g = residual(d, l1, l2, next);
-        let next_size = weighted(&next_g, &weights);
-        if !(next_size < size) {
-            break;
-        }
-        (x, g, size) = (next, next_g, next_size);
-    }
-    (x, size.sqrt())
+pub fn polish_with_residual<T: Scalar>(d: &Design, l1: f64, l2: f64, x: [T; 3]) -> ([T; 3], f64) {
+    let (x, residual, _) = newton(d, l1, l2, x, |x, g| {
+        Some((solve_jacobian(d, x, [-g[0], -g[1], -g[2]])?, ()))
+    });
+    (x, residual)
 }
 
 /// [`polish_with_residual`] that also returns `dx/dl1` and `dx/dl2` (columns of the implicit
@@ -266,17 +246,34 @@ pub fn polish_with_tangents<T: Scalar>(
     d: &Design,
     l1: f64,
     l2: f64,
-    mut x: [T; 3],
+    x: [T; 3],
 ) -> ([T; 3], f64, Option<[[T; 3]; 2]>) {
+    newton(d, l1, l2, x, |x, g| {
+        solve_jacobian_with_tangents(d, l1, l2, x, g)
+    })
+}
+
+/// The Newton iteration both polishes share: from `x`, at most four steps, each kept only if
+/// it lowers the weighted residual, stopping at rounding level. `step(x, g)` solves for the
+/// step at `x` with residual `g`, and returns with it whatever else its Jacobian gave, which
+/// comes back from the last step kept (`None` when none was).
+#[inline(always)]
+fn newton<T: Scalar, E>(
+    d: &Design,
+    l1: f64,
+    l2: f64,
+    mut x: [T; 3],
+    mut step: impl FnMut([T; 3], [T; 3]) -> Option<([T; 3], E)>,
+) -> ([T; 3], f64, Option<E>) {
     let weights = term_weights(d, l1, l2, x);
     let mut g = residual(d, l1, l2, x);
     let mut size = weighted(&g, &weights);
-    let mut tangents = None;
+    let mut extra = None;
     for _ in 0..4 {
         if size < 1e-30 {
             break;
         }
-        let Some((dx, along)) = solve_jacobian_with_tangents(d, l1, l2, x, g) else {
+        let Some((dx, with)) = step(x, g) else {
             break;
         };
         let next = [x[0] + dx[0], x[1] + dx[1], x[2] + dx[2]];
@@ -285,9 +282,9 @@ pub fn polish_with_tangents<T: Scalar>(
         if !(next_size < size) {
             break;
         }
-        (x, g, size, tangents) = (next, next_g, next_size, Some(along));
+        (x, g, size, extra) = (next, next_g, next_size, Some(with));
     }
-    (x, size.sqrt(), tangents)
+    (x, size.sqrt(), extra)
 }
 
 #[cfg(test)]
