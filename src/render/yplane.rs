@@ -114,11 +114,7 @@ impl Content for YPlaneView {
         }
         o.shapes.clear_clip();
 
-        // Numbers beside the discs. Solutions come in pairs (y, -y) and conjugates, so a
-        // number goes up and to the right of its disc, which stays clear of a mirrored partner,
-        // unless that covers a disc or an earlier number or lies nearer another disc than its
-        // own (two solutions nearly coincide); then to the first free one of the other
-        // diagonals, then of the four sides.
+        // Numbers beside the discs, placed by `number_boxes`.
         let label = (axes::size::LABEL * ppp).round();
         let shown: Vec<_> = labels.iter().filter(|(_, c)| plot.contains(*c)).collect();
         let discs: Vec<[f32; 2]> = labels.iter().map(|(_, c)| *c).collect();
