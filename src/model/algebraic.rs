@@ -89,9 +89,20 @@ impl<T: Scalar> Cramer<T> {
     /// `None` where `J` is singular.
     #[inline]
     fn new(d: &Design, [y, c, s]: [T; 3]) -> Option<Self> {
-        let (a, b) = (y + s * d.b1, y - s * d.b2);
-        let (m01, m02) = (T::real(-d.a1 * d.b1), y * d.b1);
-        let (m11, m12) = (T::real(d.a2 * d.b2), y * (-d.b2));
+        Self::of(
+            [
+                [y + s * d.b1, T::real(-d.a1 * d.b1), y * d.b1],
+                [y - s * d.b2, T::real(d.a2 * d.b2), y * (-d.b2)],
+            ],
+            c,
+            s,
+        )
+    }
+
+    /// The factors of `[[a, m01, m02], [b, m11, m12], [0, c, s]]`, given its first two rows;
+    /// `None` where it is singular.
+    #[inline]
+    fn of([[a, m01, m02], [b, m11, m12]]: [[T; 3]; 2], c: T, s: T) -> Option<Self> {
         let minor0 = m11 * s - m12 * c;
         let minor1 = m01 * s - m02 * c;
         let det = a * minor0 - b * minor1;
@@ -232,9 +243,12 @@ pub fn polish<T: Scalar>(d: &Design, l1: f64, l2: f64, x: [T; 3]) -> [T; 3] {
 /// [`polish`], also returning the relative residual of the result (weighed by the size of the
 /// terms at the start, which is the same to the digits that matter when it converges).
 pub fn polish_with_residual<T: Scalar>(d: &Design, l1: f64, l2: f64, x: [T; 3]) -> ([T; 3], f64) {
-    let (x, residual, _) = newton(d, l1, l2, x, |x, g| {
-        Some((solve_jacobian(d, x, [-g[0], -g[1], -g[2]])?, ()))
-    });
+    let (x, residual, _) = newton(
+        term_weights(d, l1, l2, x),
+        x,
+        |x| residual(d, l1, l2, x),
+        |x, g| Some((solve_jacobian(d, x, [-g[0], -g[1], -g[2]])?, ())),
+    );
     (x, residual)
 }
 
@@ -248,25 +262,26 @@ pub fn polish_with_tangents<T: Scalar>(
     l2: f64,
     x: [T; 3],
 ) -> ([T; 3], f64, Option<[[T; 3]; 2]>) {
-    newton(d, l1, l2, x, |x, g| {
-        solve_jacobian_with_tangents(d, l1, l2, x, g)
-    })
+    newton(
+        term_weights(d, l1, l2, x),
+        x,
+        |x| residual(d, l1, l2, x),
+        |x, g| solve_jacobian_with_tangents(d, l1, l2, x, g),
+    )
 }
 
-/// The Newton iteration both polishes share: from `x`, at most four steps, each kept only if
-/// it lowers the weighted residual, stopping at rounding level. `step(x, g)` solves for the
-/// step at `x` with residual `g`, and returns with it whatever else its Jacobian gave, which
-/// comes back from the last step kept (`None` when none was).
+/// The Newton iteration every polish shares: from `x`, at most four steps, each kept only if
+/// it lowers the residual `g` weighted by `weights`, stopping at rounding level. `step(x, g)`
+/// solves for the step at `x` with residual `g`, and returns with it whatever else its Jacobian
+/// gave, which comes back from the last step kept (`None` when none was).
 #[inline(always)]
 fn newton<T: Scalar, E>(
-    d: &Design,
-    l1: f64,
-    l2: f64,
+    weights: [f64; 3],
     mut x: [T; 3],
+    residual: impl Fn([T; 3]) -> [T; 3],
     mut step: impl FnMut([T; 3], [T; 3]) -> Option<([T; 3], E)>,
 ) -> ([T; 3], f64, Option<E>) {
-    let weights = term_weights(d, l1, l2, x);
-    let mut g = residual(d, l1, l2, x);
+    let mut g = residual(x);
     let mut size = weighted(&g, &weights);
     let mut extra = None;
     for _ in 0..4 {
@@ -277,7 +292,7 @@ fn newton<T: Scalar, E>(
             break;
         };
         let next = [x[0] + dx[0], x[1] + dx[1], x[2] + dx[2]];
-        let next_g = residual(d, l1, l2, next);
+        let next_g = residual(next);
         let next_size = weighted(&next_g, &weights);
         if !(next_size < size) {
             break;
@@ -285,6 +300,140 @@ fn newton<T: Scalar, E>(
         (x, g, size, extra) = (next, next_g, next_size, Some(with));
     }
     (x, size.sqrt(), extra)
+}
+
+/// The coordinates `(eta, c, sigma)` of a point `(j eta, c, j sigma)`, `None` unless `x` has
+/// exactly that shape.
+///
+/// The cubic's real roots beyond `[-1, 1]` give such solutions: `1 - c^2 < 0`, and
+/// `y^2 (1 - c^2) = (y s)^2 >= 0` makes `y^2 < 0` too. There every equation of the system is
+/// real (`y^2 = -eta^2`, `y s = -eta sigma`, `s^2 = -sigma^2`), Newton's steps keep the shape
+/// exactly (products of two imaginary parts are real, with exactly zero imaginary part), and so
+/// the pair is polished in real arithmetic, about four times cheaper.
+#[inline]
+pub fn imaginary_parts([y, c, s]: &[Complex64; 3]) -> Option<[f64; 3]> {
+    (y.re == 0.0 && c.im == 0.0 && s.re == 0.0).then_some([y.im, c.re, s.im])
+}
+
+/// The point `(j eta, c, j sigma)` of [`imaginary_parts`].
+#[inline]
+pub fn from_imaginary_parts([eta, c, sigma]: [f64; 3]) -> [Complex64; 3] {
+    [
+        Complex64::new(0.0, eta),
+        Complex64::new(c, 0.0),
+        Complex64::new(0.0, sigma),
+    ]
+}
+
+/// [`residual`] at `(j eta, c, j sigma)`, which is real:
+/// `G1 = (-eta^2 - 2 b1 eta sigma - 2 a1 b1 c + a1^2 + b1^2 - l1^2)/2`,
+/// `G2 = (-eta^2 + 2 b2 eta sigma + 2 a2 b2 c + a2^2 + b2^2 - l2^2)/2`,
+/// `G3 = (c^2 - sigma^2 - 1)/2`.
+#[inline]
+fn imaginary_residual(d: &Design, l1: f64, l2: f64, [eta, c, sigma]: [f64; 3]) -> [f64; 3] {
+    let ee = eta * eta;
+    [
+        (-ee - eta * sigma * (2.0 * d.b1) - c * (2.0 * d.a1 * d.b1)
+            + (d.a1 * d.a1 + d.b1 * d.b1 - l1 * l1))
+            * 0.5,
+        (-ee + eta * sigma * (2.0 * d.b2)
+            + c * (2.0 * d.a2 * d.b2)
+            + (d.a2 * d.a2 + d.b2 * d.b2 - l2 * l2))
+            * 0.5,
+        (c * c - sigma * sigma - 1.0) * 0.5,
+    ]
+}
+
+/// The Jacobian of [`imaginary_residual`] in `(eta, c, sigma)`:
+/// `[[-(eta + b1 sigma), -a1 b1, -b1 eta], [-(eta - b2 sigma), a2 b2, b2 eta], [0, c, -sigma]]`.
+#[inline]
+fn imaginary_cramer(d: &Design, [eta, c, sigma]: [f64; 3]) -> Option<Cramer<f64>> {
+    Cramer::of(
+        [
+            [-(eta + sigma * d.b1), -d.a1 * d.b1, -eta * d.b1],
+            [-(eta - sigma * d.b2), d.a2 * d.b2, eta * d.b2],
+        ],
+        c,
+        -sigma,
+    )
+}
+
+/// [`polish_with_residual`] of a point of [`imaginary_parts`]' shape, in its real coordinates.
+pub fn polish_imaginary(d: &Design, l1: f64, l2: f64, x: [f64; 3]) -> ([f64; 3], f64) {
+    let (x, residual, _) = newton(
+        term_weights(d, l1, l2, x),
+        x,
+        |x| imaginary_residual(d, l1, l2, x),
+        |x, g| Some((imaginary_cramer(d, x)?.solve([-g[0], -g[1], -g[2]]), ())),
+    );
+    (x, residual)
+}
+
+/// [`polish_with_tangents`] of a point of [`imaginary_parts`]' shape, in its real coordinates
+/// (and so are the tangents: `d(eta, c, sigma)/dl`). Differentiating `G(l)` by `l1` gives
+/// `-l1` in the first equation, as for [`residual`], so the right sides are the same.
+pub fn polish_imaginary_with_tangents(
+    d: &Design,
+    l1: f64,
+    l2: f64,
+    x: [f64; 3],
+) -> ([f64; 3], f64, Option<[[f64; 3]; 2]>) {
+    newton(
+        term_weights(d, l1, l2, x),
+        x,
+        |x| imaginary_residual(d, l1, l2, x),
+        |x, g| {
+            let j = imaginary_cramer(d, x)?;
+            Some((j.solve([-g[0], -g[1], -g[2]]), j.joint_columns(l1, l2)))
+        },
+    )
+}
+
+/// [`polish_with_residual`] of a complex point, in real arithmetic when it has
+/// [`imaginary_parts`]' shape.
+#[inline]
+pub fn polish_complex(d: &Design, l1: f64, l2: f64, x: [Complex64; 3]) -> ([Complex64; 3], f64) {
+    match imaginary_parts(&x) {
+        Some(v) => {
+            let (v, residual) = polish_imaginary(d, l1, l2, v);
+            (from_imaginary_parts(v), residual)
+        }
+        None => polish_with_residual(d, l1, l2, x),
+    }
+}
+
+/// [`polish_with_tangents`] of a complex point, in real arithmetic when it has
+/// [`imaginary_parts`]' shape (the tangents then have it too).
+#[inline]
+pub fn polish_complex_with_tangents(
+    d: &Design,
+    l1: f64,
+    l2: f64,
+    x: [Complex64; 3],
+) -> ([Complex64; 3], f64, Option<[[Complex64; 3]; 2]>) {
+    match imaginary_parts(&x) {
+        Some(v) => {
+            let (v, residual, along) = polish_imaginary_with_tangents(d, l1, l2, v);
+            (
+                from_imaginary_parts(v),
+                residual,
+                along.map(|a| a.map(from_imaginary_parts)),
+            )
+        }
+        None => polish_with_tangents(d, l1, l2, x),
+    }
+}
+
+/// [`tangent`] of a point of [`imaginary_parts`]' shape, in its real coordinates.
+#[inline]
+pub fn imaginary_tangent(
+    d: &Design,
+    l1: f64,
+    l2: f64,
+    x: [f64; 3],
+    dl: [f64; 2],
+) -> Option<[f64; 3]> {
+    imaginary_cramer(d, x).map(|j| j.solve([l1 * dl[0], l2 * dl[1], 0.0]))
 }
 
 #[cfg(test)]
@@ -306,6 +455,76 @@ mod tests {
             check(&d, l1, l2, real, g);
             check(&d, l1, l2, complex, g.map(|v| Complex64::new(v, -0.5 * v)));
         }
+    }
+
+    /// At points `(j eta, c, j sigma)` the real system is the complex one: the same residual,
+    /// the same Newton step and tangents (in the real coordinates), and the same polished
+    /// solution, to rounding.
+    #[test]
+    fn imaginary_system_is_the_complex_system_on_its_points() {
+        let d = Design::new(0.4, -0.2, 0.6, 0.5).unwrap();
+        let (l1, l2) = (1.1, 0.8);
+        let close = |a: Complex64, b: Complex64, what: &str| {
+            assert!(
+                (a - b).norm() <= 1e-13 * b.norm().max(1.0),
+                "{what}: {a} vs {b}"
+            );
+        };
+        for k in 0..200 {
+            let t = k as f64 * 0.137;
+            let v = [0.3 + t.sin(), 1.5 + t.cos(), -0.7 * t.cos()];
+            let x = from_imaginary_parts(v);
+            assert_eq!(imaginary_parts(&x), Some(v));
+            for (a, b) in imaginary_residual(&d, l1, l2, v)
+                .iter()
+                .zip(residual(&d, l1, l2, x))
+            {
+                close(Complex64::new(*a, 0.0), b, "residual");
+            }
+            let dl = [0.3, -0.2];
+            let (Some(real), Some(complex)) = (
+                imaginary_tangent(&d, l1, l2, v, dl),
+                tangent(&d, l1, l2, x, dl),
+            ) else {
+                continue;
+            };
+            for (a, b) in from_imaginary_parts(real).iter().zip(complex) {
+                close(*a, b, "tangent");
+            }
+        }
+        // A real root of the cubic beyond [-1, 1] gives a solution of this shape: polished both
+        // ways, it is the same solution, at rounding level.
+        let e = d.elimination(l1, l2);
+        let root = crate::model::cubic::roots(e.cubic())
+            .into_iter()
+            .find(|z| z.im == 0.0 && z.re.abs() > 1.0)
+            .expect("a real root beyond [-1, 1]");
+        let (w, t, u) = (
+            1.0 - root.re * root.re,
+            e.p + root.re * e.q,
+            e.r + root.re * e.s,
+        );
+        assert!(w < 0.0 && t < 0.0, "w = {w}, t = {t}");
+        let eta = (-t).sqrt();
+        let start = [eta * 1.001, root.re * 0.999, -u / eta * 1.002];
+        let (v, res, along) = polish_imaginary_with_tangents(&d, l1, l2, start);
+        let (x, complex_res, complex_along) =
+            polish_with_tangents(&d, l1, l2, from_imaginary_parts(start));
+        assert!(
+            res < 1e-15 && complex_res < 1e-15,
+            "{res:e} {complex_res:e}"
+        );
+        for (a, b) in from_imaginary_parts(v).iter().zip(x) {
+            close(*a, b, "solution");
+        }
+        let (along, complex_along) = (along.unwrap(), complex_along.unwrap());
+        for (a, b) in along.iter().zip(complex_along) {
+            for (p, q) in from_imaginary_parts(*a).iter().zip(b) {
+                close(*p, q, "polish tangent");
+            }
+        }
+        let (polished, r) = polish_complex(&d, l1, l2, from_imaginary_parts(start));
+        assert!(r < 1e-15 && imaginary_parts(&polished).is_some());
     }
 
     fn check<T: Scalar + std::fmt::Debug>(d: &Design, l1: f64, l2: f64, x: [T; 3], g: [T; 3]) {

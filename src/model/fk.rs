@@ -271,13 +271,7 @@ pub fn solve(design: &Design, l1: f64, l2: f64) -> ForwardKinematics {
         };
         [solutions[2 * k], solutions[2 * k + 1]] = pair;
     }
-    sort_solutions(&mut solutions);
-    ForwardKinematics {
-        l1,
-        l2,
-        solutions,
-        real_count,
-    }
+    in_canonical_order(l1, l2, &solutions, real_count)
 }
 
 /// An unused slot value, overwritten before any solution is returned.
@@ -292,7 +286,7 @@ const PLACEHOLDER: Solution = Solution {
 /// Polishes the complex start `x` and returns it with its partner `(-y, c, -s)`: the system
 /// is invariant under `(y, s) -> (-y, -s)`, so the partner needs no polish of its own.
 fn polished_pair(d: &Design, l1: f64, l2: f64, x: [Complex64; 3]) -> [Solution; 2] {
-    let [y, c, s] = algebraic::polish(d, l1, l2, x);
+    let [y, c, s] = algebraic::polish_complex(d, l1, l2, x).0;
     with_partner(Solution::from_algebraic(y, c, s, false))
 }
 
@@ -344,7 +338,7 @@ fn solve_near_quadruple(
     roots: &[Complex64; 3],
     real_count: u8,
 ) -> ForwardKinematics {
-    let polish = |x: [Complex64; 3]| algebraic::polish(design, l1, l2, x);
+    let polish = |x: [Complex64; 3]| algebraic::polish_complex(design, l1, l2, x).0;
     let local = quadruple::local_solutions(near, design);
     let polished = [
         polish(pair_member(e, roots[0])),
@@ -407,18 +401,92 @@ fn solve_near_quadruple(
             polished_pair(design, l1, l2, *x)
         };
     }
-    sort_solutions(&mut solutions);
+    in_canonical_order(l1, l2, &solutions, real_count)
+}
+
+/// The canonical order of solutions: real ones first, then by `Re(phi)`, `Im(phi)`, `Re(y)`,
+/// and equal keys in their order in `solutions` (as a stable sort leaves them).
+pub fn sort_solutions(solutions: &mut [Solution; 6]) {
+    let order = canonical_order(solutions);
+    *solutions = order.map(|k| solutions[usize::from(k)]);
+}
+
+/// The result with `solutions` in [`sort_solutions`]'s order, each copied once, straight into
+/// place.
+#[inline]
+fn in_canonical_order(
+    l1: f64,
+    l2: f64,
+    solutions: &[Solution; 6],
+    real_count: u8,
+) -> ForwardKinematics {
+    let order = canonical_order(solutions);
     ForwardKinematics {
         l1,
         l2,
-        solutions,
+        solutions: std::array::from_fn(|i| solutions[usize::from(order[i])]),
         real_count,
     }
 }
 
-/// The canonical order of solutions: real ones first, then by `Re(phi)`, `Im(phi)`, `Re(y)`.
-pub fn sort_solutions(solutions: &mut [Solution; 6]) {
-    // Insertion sort of six: cheaper than the general-purpose sort at this size.
+/// The positions of `solutions` in [`sort_solutions`]'s order.
+fn canonical_order(solutions: &[Solution; 6]) -> [u8; 6] {
+    // A sorting network of integer keys, each comparator a branch-free min and max in
+    // registers: the order of six solutions at random joint points is unpredictable, and the
+    // mispredicted branches of a comparison sort cost more than the rest of it. A key holds
+    // the real flag, `Re(phi)`, the top 60 bits of `Im(phi)` and, in the last three bits, the
+    // position. Should two keys agree but for the position (the same angle, at a
+    // singularity), the full keys decide.
+    let mut keys: [u128; 6] = std::array::from_fn(|i| {
+        let x = &solutions[i];
+        (u128::from(!x.real) << 127)
+            | (u128::from(ordered_bits(x.phi.re)) << 63)
+            | (u128::from(ordered_bits(x.phi.im) >> 1) & !7)
+            | i as u128
+    });
+    for (i, j) in SIX_SORTER {
+        let (a, b) = (keys[i], keys[j]);
+        keys[i] = a.min(b);
+        keys[j] = a.max(b);
+    }
+    let tie = (0..5).any(|k| keys[k] >> 3 == keys[k + 1] >> 3);
+    if tie {
+        stable_order(solutions)
+    } else {
+        keys.map(|k| (k & 7) as u8)
+    }
+}
+
+/// An optimal sorting network for six elements: 12 comparators in 5 layers (Knuth, TAOCP
+/// vol. 3, sec. 5.3.4). Elements that end up adjacent are always compared directly, so the
+/// network sees any tie.
+const SIX_SORTER: [(usize, usize); 12] = [
+    (0, 5),
+    (1, 3),
+    (2, 4),
+    (1, 2),
+    (3, 4),
+    (0, 3),
+    (2, 5),
+    (0, 1),
+    (2, 3),
+    (4, 5),
+    (1, 2),
+    (3, 4),
+];
+
+/// The bits of `v` as an unsigned integer in [`f64::total_cmp`]'s order.
+#[inline]
+fn ordered_bits(v: f64) -> u64 {
+    let bits = v.to_bits();
+    // Negative values: every bit flipped (larger magnitudes first); others: the sign bit set.
+    let negative = ((bits as i64) >> 63) as u64;
+    bits ^ (negative >> 1) ^ (1 << 63)
+}
+
+/// [`sort_solutions`]'s order by the full keys (`Re(y)` last), equal keys in their order in
+/// `solutions`: an insertion sort of indices.
+fn stable_order(solutions: &[Solution; 6]) -> [u8; 6] {
     let before = |a: &Solution, b: &Solution| {
         b.real
             .cmp(&a.real)
@@ -427,11 +495,108 @@ pub fn sort_solutions(solutions: &mut [Solution; 6]) {
             .then(a.y.re.total_cmp(&b.y.re))
             .is_lt()
     };
+    let mut order = [0_u8, 1, 2, 3, 4, 5];
     for i in 1..6 {
         let mut j = i;
-        while j > 0 && before(&solutions[j], &solutions[j - 1]) {
-            solutions.swap(j, j - 1);
+        while j > 0
+            && before(
+                &solutions[usize::from(order[j])],
+                &solutions[usize::from(order[j - 1])],
+            )
+        {
+            order.swap(j, j - 1);
             j -= 1;
+        }
+    }
+    order
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The network sorts every sequence of zeros and ones, so it sorts everything (the 0-1
+    /// principle, Knuth 5.3.4).
+    #[test]
+    fn six_sorter_is_a_sorting_network() {
+        for bits in 0_u32..64 {
+            let mut v: [u32; 6] = std::array::from_fn(|i| (bits >> i) & 1);
+            for (i, j) in SIX_SORTER {
+                let (a, b) = (v[i], v[j]);
+                (v[i], v[j]) = (a.min(b), a.max(b));
+            }
+            assert!(v.windows(2).all(|w| w[0] <= w[1]), "{bits:06b} gives {v:?}");
+        }
+    }
+
+    fn solution(real: bool, phi: (f64, f64), y: f64) -> Solution {
+        Solution {
+            y: Complex64::new(y, 0.5),
+            phi: Complex64::new(phi.0, phi.1),
+            cos_phi: Complex64::new(1.0, 0.0),
+            sin_phi: Complex64::new(0.0, 0.0),
+            real,
+        }
+    }
+
+    /// The network's order is the stable sort's by the full keys: at random joint points, and
+    /// for the ties the short keys cannot tell apart (equal angles, signed zeros, angles one
+    /// unit in the last place apart, `Im(phi)` in the dropped bits), where the full keys decide.
+    #[test]
+    fn canonical_order_is_the_stable_order_of_the_full_keys() {
+        let d = Design::default();
+        for k in 0..2000 {
+            let (l1, l2) = (
+                0.05 + 2.0 * ((k * 7919) % 2000) as f64 / 2000.0,
+                0.3 + 0.0007 * k as f64,
+            );
+            let x = solve(&d, l1, l2).solutions;
+            let mut reversed = x;
+            reversed.reverse();
+            for set in [x, reversed] {
+                assert_eq!(canonical_order(&set), stable_order(&set), "{set:?}");
+            }
+        }
+        let a = 1.25_f64;
+        let next = f64::from_bits(a.to_bits() + 1);
+        let tiny = f64::from_bits(1.0e-3_f64.to_bits() + 3);
+        let sets = [
+            [
+                (true, (a, 0.0), 0.1),
+                (true, (a, 0.0), -0.1),
+                (false, (a, 0.2), 0.3),
+                (false, (a, -0.2), 0.0),
+                (true, (-a, 0.0), 0.0),
+                (false, (PI, 0.1), 0.0),
+            ],
+            [
+                (true, (0.0, 0.0), 0.2),
+                (true, (-0.0, 0.0), 0.1),
+                (false, (0.0, 1.0), 0.0),
+                (false, (-0.0, -1.0), 0.0),
+                (false, (PI, 2.0), 0.0),
+                (false, (PI, -2.0), 0.0),
+            ],
+            [
+                (true, (next, 0.0), 0.0),
+                (true, (a, 0.0), 0.0),
+                (false, (a, 1.0e-3), 0.0),
+                (false, (a, tiny), 0.0),
+                (false, (a, tiny), -1.0),
+                (true, (a, 0.0), 1.0),
+            ],
+        ];
+        for set in sets {
+            let set = set.map(|(real, phi, y)| solution(real, phi, y));
+            for rotation in 0..6 {
+                let mut v = set;
+                v.rotate_left(rotation);
+                let want = stable_order(&v);
+                assert_eq!(canonical_order(&v), want, "{v:?}");
+                let mut sorted = v;
+                sort_solutions(&mut sorted);
+                assert_eq!(sorted, want.map(|k| v[usize::from(k)]));
+            }
         }
     }
 }

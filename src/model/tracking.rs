@@ -132,11 +132,14 @@ fn separations_sqr(points: &[Point; 6], inv_scale: f64) -> [f64; 6] {
 }
 
 /// The implicit derivative of a solution along `dl`, in real arithmetic when the solution is
-/// real (four times cheaper, and most tracked solutions are real inside R4).
+/// real or of [`algebraic::imaginary_parts`]' shape (four times cheaper, and inside R4 every
+/// tracked solution is one or the other).
 #[inline]
 fn derivative(d: &Design, l: [f64; 2], x: Point, dl: [f64; 2]) -> Option<Point> {
     if x.iter().all(|z| z.im == 0.0) {
         tangent(d, l[0], l[1], x.map(|z| z.re), dl).map(|v| v.map(|r| Complex64::new(r, 0.0)))
+    } else if let Some(v) = algebraic::imaginary_parts(&x) {
+        algebraic::imaginary_tangent(d, l[0], l[1], v, dl).map(algebraic::from_imaginary_parts)
     } else {
         tangent(d, l[0], l[1], x, dl)
     }
@@ -474,7 +477,8 @@ impl Tracker {
                 residual
             } else {
                 let residual;
-                (*x, residual, tangents[i]) = algebraic::polish_with_tangents(d, l1, l2, *x);
+                (*x, residual, tangents[i]) =
+                    algebraic::polish_complex_with_tangents(d, l1, l2, *x);
                 residual
             };
             if !(residual < CONVERGED) {
