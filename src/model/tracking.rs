@@ -456,8 +456,8 @@ impl Tracker {
         if usize::from(singular::real_count(d, l1, l2)) != real_now {
             return None;
         }
+        // Every entry of `there` is written below, each once (partners after their partners).
         let there = &mut *self.next_points;
-        *there = *predicted;
         let tangents = &mut *self.next_tangents;
         for i in 0..6 {
             // A partner's polish is its partner's, negated (see `partner_before`); predictions
@@ -468,17 +468,17 @@ impl Tracker {
                 tangents[i] = None;
                 continue;
             }
-            let (x, real) = (&mut there[i], self.real[i]);
+            let (x, real) = (predicted[i], self.real[i]);
             let residual = if real {
                 let (v, residual, along) =
                     algebraic::polish_with_tangents(d, l1, l2, x.map(|z| z.re));
-                *x = complexified(v);
+                there[i] = complexified(v);
                 tangents[i] = along.map(|a| a.map(complexified));
                 residual
             } else {
                 let residual;
-                (*x, residual, tangents[i]) =
-                    algebraic::polish_complex_with_tangents(d, l1, l2, *x);
+                (there[i], residual, tangents[i]) =
+                    algebraic::polish_complex_with_tangents(d, l1, l2, x);
                 residual
             };
             if !(residual < CONVERGED) {
