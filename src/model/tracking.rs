@@ -41,8 +41,11 @@ pub struct Tracker {
     /// The same as [`Solution`]s, angles included: computed only when asked for, since a
     /// step needs none of them.
     current: OnceCell<[Solution; 6]>,
-    /// Squared neighbour distances of `points`, kept from the step that produced them.
-    current_separation: [f64; 6],
+    /// Lower bounds of the neighbour distances of `points`.
+    separation: Separations,
+    /// [`partners_before`] of `points`: kept from step to step, since the corrector keeps
+    /// partners exact partners, and found afresh only where the full step replaces the set.
+    partners: [Option<usize>; 6],
     /// `dx/dl1` and `dx/dl2` of each of `points` where the corrector's Newton step left them
     /// (see [`algebraic::polish_with_tangents`]); `None` where they must be computed.
     /// Boxed, with its scratch twin `next_tangents` that the corrector fills: accepting a step
@@ -131,6 +134,62 @@ fn separations_sqr(points: &[Point; 6], inv_scale: f64) -> [f64; 6] {
     sep
 }
 
+/// Lower bounds of each solution's distance to its nearest neighbour (in the units of
+/// [`distance_sqr`]), kept up to date without the 15 distances of [`separations_sqr`] at
+/// every step.
+///
+/// When every point moves by at most `m`, no distance between two of them shrinks by more
+/// than `2 m` (the triangle inequality). So the exact distances of the last refresh, less
+/// the sum of `2 m` over the steps since, bound the current ones from below; a refresh is
+/// due once that sum reaches [`SEPARATION_REFRESH`] of the smallest. The checks that use
+/// them only get stricter by it, never looser.
+#[derive(Debug, Clone, Copy)]
+struct Separations {
+    /// The exact distances (not squared) at the last refresh.
+    exact: [f64; 6],
+    /// How much any of them may have shrunk since.
+    slack: f64,
+    /// The bounds, squared: `(exact - slack)^2`.
+    squared: [f64; 6],
+}
+
+/// The fraction of the smallest separation the bounds of [`Separations`] may lose before
+/// they are computed afresh: the checks' limits are then at most 19 % tighter than exact.
+const SEPARATION_REFRESH: f64 = 0.1;
+
+impl Separations {
+    /// Exact separations, from their squares ([`separations_sqr`]).
+    fn exact(squared: [f64; 6]) -> Self {
+        Separations {
+            exact: squared.map(f64::sqrt),
+            slack: 0.0,
+            squared,
+        }
+    }
+
+    /// The bounds after every point moved by at most `moved`; `None` when they would lose too
+    /// much and must be computed afresh.
+    #[inline]
+    fn after_moving(&self, moved: f64) -> Option<Self> {
+        let slack = self.slack + 2.0 * moved;
+        let smallest = self.exact.iter().copied().fold(f64::INFINITY, f64::min);
+        (slack <= SEPARATION_REFRESH * smallest).then(|| Separations {
+            exact: self.exact,
+            slack,
+            squared: self.exact.map(|e| (e - slack) * (e - slack)),
+        })
+    }
+
+    /// The same bounds for the points renumbered by `order` (entry `i` is `order[i]`'s).
+    fn permuted(&self, order: [usize; 6]) -> Self {
+        Separations {
+            exact: order.map(|k| self.exact[k]),
+            slack: self.slack,
+            squared: order.map(|k| self.squared[k]),
+        }
+    }
+}
+
 /// The implicit derivative of a solution along `dl`, in real arithmetic when the solution is
 /// real or of [`algebraic::imaginary_parts`]' shape (four times cheaper, and inside R4 every
 /// tracked solution is one or the other).
@@ -208,7 +267,8 @@ impl Tracker {
             next_points: Box::new(points),
             real: current.map(|s| s.real),
             current: OnceCell::from(current),
-            current_separation: separations_sqr(&points, inv_scale),
+            separation: Separations::exact(separations_sqr(&points, inv_scale)),
+            partners: partners_before(&points, &current.map(|s| s.real)),
             tangents: Box::new([None; 6]),
             next_tangents: Box::new([None; 6]),
             steps: 0,
@@ -235,7 +295,8 @@ impl Tracker {
         if let Some(c) = self.current.get() {
             t.current = OnceCell::from(order.map(|k| c[k]));
         }
-        t.current_separation = order.map(|k| self.current_separation[k]);
+        t.separation = self.separation.permuted(order);
+        t.partners = partners_before(&t.points, &t.real);
         *t.tangents = order.map(|k| self.tangents[k]);
         Some(t)
     }
@@ -343,17 +404,18 @@ impl Tracker {
         let d = self.design;
         let inv_scale = 1.0 / d.scale();
         let h = [target[0] - self.l[0], target[1] - self.l[1]];
-        let partners = partners_before(&self.points, &self.real);
+        let partners = self.partners;
         let predicted = self.predictions(h, &partners);
         if !force && let Some(sep_there) = self.corrected(target, &predicted, &partners) {
             std::mem::swap(&mut self.points, &mut self.next_points);
-            self.current_separation = sep_there;
+            self.separation = sep_there;
             std::mem::swap(&mut self.tangents, &mut self.next_tangents);
             self.current = OnceCell::new();
             self.l = target;
             return true;
         }
         let now = *self.points;
+        let sep_now = self.separation.squared;
         let next = fk::solve(&d, target[0], target[1]).solutions;
         let there: [Point; 6] = next.map(|s| s.algebraic());
 
@@ -378,7 +440,7 @@ impl Tracker {
                 used[best] = true;
                 matched[i] = best;
                 // Forward check: the prediction lands well within the match's neighbourhood.
-                let limit = SAFETY * SAFETY * self.current_separation[i].min(sep_there[best]);
+                let limit = SAFETY * SAFETY * sep_now[i].min(sep_there[best]);
                 if !(best_d < limit) {
                     return false;
                 }
@@ -390,7 +452,7 @@ impl Tracker {
             let confident = (0..6).all(|i| {
                 let j = matched[i];
                 distance_sqr(&predicted[i], &there[j], inv_scale)
-                    < CONFIDENT * CONFIDENT * self.current_separation[i].min(sep_there[j])
+                    < CONFIDENT * CONFIDENT * sep_now[i].min(sep_there[j])
             });
             let back = [-h[0], -h[1]];
             for i in (0..6).filter(|_| !confident) {
@@ -399,7 +461,7 @@ impl Tracker {
                     return false;
                 };
                 let error = distance_sqr(&predict(&there[j], Some(dx_back)), &now[i], inv_scale);
-                let limit = SAFETY * SAFETY * self.current_separation[i].min(sep_there[j]);
+                let limit = SAFETY * SAFETY * sep_now[i].min(sep_there[j]);
                 if !(error < limit) {
                     return false;
                 }
@@ -408,7 +470,8 @@ impl Tracker {
         *self.points = std::array::from_fn(|i| there[matched[i]]);
         self.real = std::array::from_fn(|i| next[matched[i]].real);
         self.current = OnceCell::new();
-        self.current_separation = std::array::from_fn(|i| sep_there[matched[i]]);
+        self.separation = Separations::exact(std::array::from_fn(|i| sep_there[matched[i]]));
+        self.partners = partners_before(&self.points, &self.real);
         *self.tangents = [None; 6];
         self.l = target;
         true
@@ -449,7 +512,7 @@ impl Tracker {
         target: [f64; 2],
         predicted: &[Point; 6],
         partners: &[Option<usize>; 6],
-    ) -> Option<[f64; 6]> {
+    ) -> Option<Separations> {
         let d = &self.design;
         let [l1, l2] = target;
         let real_now = self.real.iter().filter(|&&r| r).count();
@@ -486,9 +549,18 @@ impl Tracker {
             }
         }
         let inv_scale = 1.0 / d.scale();
-        let sep_there = separations_sqr(there, inv_scale);
+        // How far the points moved: a partner as far as its partner.
+        let moved_sqr = (0..6)
+            .filter(|&i| partners[i].is_none())
+            .map(|i| distance_sqr(&self.points[i], &there[i], inv_scale))
+            .fold(0.0, f64::max);
+        let sep_there = self
+            .separation
+            .after_moving(moved_sqr.sqrt())
+            .unwrap_or_else(|| Separations::exact(separations_sqr(there, inv_scale)));
         for i in 0..6 {
-            let limit = CONFIDENT * CONFIDENT * self.current_separation[i].min(sep_there[i]);
+            let limit =
+                CONFIDENT * CONFIDENT * self.separation.squared[i].min(sep_there.squared[i]);
             if !(distance_sqr(&predicted[i], &there[i], inv_scale) < limit) {
                 return None;
             }
@@ -583,6 +655,37 @@ fn greedy_assignment(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Along a loop around a quadruple point, the kept separations never exceed the exact
+    /// ones (to rounding), they are bounds for most steps and exact after each refresh, and the
+    /// kept partner map is the one found afresh.
+    #[test]
+    fn kept_separations_bound_the_exact_ones() {
+        let d = Design::default();
+        let mut t = Tracker::new(d, 1.0, 0.45);
+        let inv_scale = 1.0 / d.scale();
+        let (mut bounded, mut refreshed) = (0, 0);
+        for k in 1..=3000 {
+            let a = k as f64 * std::f64::consts::TAU / 3000.0;
+            t.move_to(1.0 + 0.25 * a.sin(), 0.7 - 0.25 * a.cos());
+            let exact = separations_sqr(&t.points, inv_scale);
+            for i in 0..6 {
+                assert!(
+                    t.separation.squared[i] <= exact[i] * (1.0 + 1e-12),
+                    "step {k}, solution {i}: {} > {}",
+                    t.separation.squared[i],
+                    exact[i]
+                );
+            }
+            assert_eq!(t.partners, partners_before(&t.points, &t.real), "step {k}");
+            if t.separation.slack > 0.0 {
+                bounded += 1;
+            } else {
+                refreshed += 1;
+            }
+        }
+        assert!(bounded > 2000 && refreshed > 10, "{bounded} {refreshed}");
+    }
 
     /// The derivatives the corrector leaves for the next prediction are the implicit
     /// derivatives at the new points, to the accuracy of the Newton step that made them; and
