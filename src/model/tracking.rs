@@ -669,12 +669,10 @@ mod tests {
             let a = k as f64 * std::f64::consts::TAU / 3000.0;
             t.move_to(1.0 + 0.25 * a.sin(), 0.7 - 0.25 * a.cos());
             let exact = separations_sqr(&t.points, inv_scale);
-            for i in 0..6 {
+            for (i, (kept, exact)) in t.separation.squared.iter().zip(exact).enumerate() {
                 assert!(
-                    t.separation.squared[i] <= exact[i] * (1.0 + 1e-12),
-                    "step {k}, solution {i}: {} > {}",
-                    t.separation.squared[i],
-                    exact[i]
+                    *kept <= exact * (1.0 + 1e-12),
+                    "step {k}, solution {i}: {kept} > {exact}"
                 );
             }
             assert_eq!(t.partners, partners_before(&t.points, &t.real), "step {k}");
