@@ -549,11 +549,19 @@ impl Tracker {
             }
         }
         let inv_scale = 1.0 / d.scale();
-        // How far the points moved: a partner as far as its partner.
-        let moved_sqr = (0..6)
-            .filter(|&i| partners[i].is_none())
-            .map(|i| distance_sqr(&self.points[i], &there[i], inv_scale))
-            .fold(0.0, f64::max);
+        // How far each point moved, and how far it landed from its prediction; a partner's
+        // distances are its partner's (the partner map preserves distances exactly).
+        let mut moved_sqr = 0.0_f64;
+        let mut landed_sqr = [0.0; 6];
+        for i in 0..6 {
+            landed_sqr[i] = match partners[i] {
+                Some(j) => landed_sqr[j],
+                None => {
+                    moved_sqr = moved_sqr.max(distance_sqr(&self.points[i], &there[i], inv_scale));
+                    distance_sqr(&predicted[i], &there[i], inv_scale)
+                }
+            };
+        }
         let sep_there = self
             .separation
             .after_moving(moved_sqr.sqrt())
@@ -561,7 +569,7 @@ impl Tracker {
         for i in 0..6 {
             let limit =
                 CONFIDENT * CONFIDENT * self.separation.squared[i].min(sep_there.squared[i]);
-            if !(distance_sqr(&predicted[i], &there[i], inv_scale) < limit) {
+            if !(landed_sqr[i] < limit) {
                 return None;
             }
         }
