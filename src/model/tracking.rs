@@ -553,8 +553,8 @@ impl Tracker {
         // distances are its partner's (the partner map preserves distances exactly).
         let mut moved_sqr = 0.0_f64;
         let mut landed_sqr = [0.0; 6];
-        for i in 0..6 {
-            landed_sqr[i] = match partners[i] {
+        for (i, partner) in partners.iter().enumerate() {
+            landed_sqr[i] = match *partner {
                 Some(j) => landed_sqr[j],
                 None => {
                     moved_sqr = moved_sqr.max(distance_sqr(&self.points[i], &there[i], inv_scale));
