@@ -566,10 +566,9 @@ impl Tracker {
             .separation
             .after_moving(moved_sqr.sqrt())
             .unwrap_or_else(|| Separations::exact(separations_sqr(there, inv_scale)));
-        for i in 0..6 {
-            let limit =
-                CONFIDENT * CONFIDENT * self.separation.squared[i].min(sep_there.squared[i]);
-            if !(landed_sqr[i] < limit) {
+        let bounds = self.separation.squared.iter().zip(&sep_there.squared);
+        for (landed, (now, there)) in landed_sqr.iter().zip(bounds) {
+            if !(*landed < CONFIDENT * CONFIDENT * now.min(*there)) {
                 return None;
             }
         }
