@@ -181,7 +181,7 @@ impl Answered {
                 out.clear();
                 errors.clear();
                 let mut bad = 0;
-                let mut prefix = json_line::DesignPrefix::default();
+                let mut writer = json_line::FkWriter::default();
                 for (i, (range, too_long)) in task.iter().enumerate() {
                     let number = first + k * TASK_LINES + i;
                     let line = &text[range.clone()];
@@ -196,7 +196,7 @@ impl Answered {
                         Sinks {
                             out,
                             errors,
-                            prefix: &mut prefix,
+                            writer: &mut writer,
                         },
                     );
                     bad += usize::from(!good);
@@ -237,12 +237,12 @@ struct Line<'a> {
     number: usize,
 }
 
-/// Where a task's answers go: its output bytes, its error messages (CSV), and the design prefix
-/// it keeps from line to line (JSON Lines).
+/// Where a task's answers go: its output bytes, its error messages (CSV), and what its JSON
+/// Lines writer keeps from line to line.
 struct Sinks<'a> {
     out: &'a mut Vec<u8>,
     errors: &'a mut Vec<String>,
-    prefix: &'a mut json_line::DesignPrefix,
+    writer: &'a mut json_line::FkWriter,
 }
 
 /// Answers `line` into `sinks.out`: as JSON Lines the solutions or an `"error"` line with its
@@ -257,7 +257,7 @@ fn answer_line(default: &Design, line: Line, answers: Answers, sinks: Sinks) -> 
     let Sinks {
         out,
         errors,
-        prefix,
+        writer,
     } = sinks;
     let mut text = line;
     if number == 1 {
@@ -298,7 +298,7 @@ fn answer_line(default: &Design, line: Line, answers: Answers, sinks: Sinks) -> 
     }
     let good = match answered {
         Ok((design, l1, l2)) => {
-            json_line::write_fk_with(out, prefix, &design, &fk::solve(&design, l1, l2));
+            json_line::write_fk_with(out, writer, &design, &fk::solve(&design, l1, l2));
             true
         }
         Err(e) => {

@@ -18,13 +18,74 @@ fn number(out: &mut Vec<u8>, v: f64) {
     }
 }
 
-/// `[re,im]`.
-fn complex(out: &mut Vec<u8>, z: Complex64) {
-    out.push(b'[');
-    number(out, z.re);
-    out.push(b',');
-    number(out, z.im);
-    out.push(b']');
+/// The shortest decimals of the magnitudes one document has formatted: its 24 numbers of
+/// solutions come in partner pairs `(y, phi)`, `(-y, -phi)` and conjugate pairs, so they have
+/// about eight distinct magnitudes. Each is formatted once, then copied. Kept from document to
+/// document (only `count` is reset), so that its table is not cleared each time.
+#[derive(Debug)]
+struct Magnitudes {
+    /// `|v|.to_bits()` of each magnitude formatted.
+    bits: [u64; 24],
+    /// Its decimal, padded: copied whole (one fixed-size move), then cut to its length.
+    digits: [[u8; MAGNITUDE_BYTES]; 24],
+    len: [u8; 24],
+    count: usize,
+}
+
+/// Room for the longest shortest decimal of a positive `f64` (`2.2250738585072014e-308` has
+/// 23 bytes).
+const MAGNITUDE_BYTES: usize = 32;
+
+impl Default for Magnitudes {
+    fn default() -> Self {
+        Magnitudes {
+            bits: [0; 24],
+            digits: [[0; MAGNITUDE_BYTES]; 24],
+            len: [0; 24],
+            count: 0,
+        }
+    }
+}
+
+impl Magnitudes {
+    /// [`number`], with the digits of a magnitude seen before copied instead of formatted.
+    #[inline]
+    fn number(&mut self, out: &mut Vec<u8>, v: f64) {
+        if !v.is_finite() || v == 0.0 {
+            return number(out, v);
+        }
+        if v < 0.0 {
+            out.push(b'-');
+        }
+        let key = v.abs().to_bits();
+        let k = match self.bits[..self.count].iter().position(|&b| b == key) {
+            Some(k) => k,
+            None if self.count < self.bits.len() => {
+                let k = self.count;
+                let mut buffer = zmij::Buffer::new();
+                let text = buffer.format_finite(v.abs()).as_bytes();
+                self.digits[k][..text.len()].copy_from_slice(text);
+                (self.bits[k], self.len[k], self.count) = (key, text.len() as u8, k + 1);
+                k
+            }
+            None => {
+                out.extend_from_slice(zmij::Buffer::new().format_finite(v.abs()).as_bytes());
+                return;
+            }
+        };
+        let end = out.len() + usize::from(self.len[k]);
+        out.extend_from_slice(&self.digits[k]);
+        out.truncate(end);
+    }
+
+    /// `[re,im]`.
+    fn complex(&mut self, out: &mut Vec<u8>, z: Complex64) {
+        out.push(b'[');
+        self.number(out, z.re);
+        out.push(b',');
+        self.number(out, z.im);
+        out.push(b']');
+    }
 }
 
 /// Appends the compact JSON document of one solve (no newline):
@@ -32,13 +93,13 @@ fn complex(out: &mut Vec<u8>, z: Complex64) {
 /// design prefix with [`write_fk_with`]).
 #[cfg(test)]
 pub fn write_fk(out: &mut Vec<u8>, design: &Design, r: &ForwardKinematics) {
-    write_fk_with(out, &mut DesignPrefix::default(), design, r);
+    write_fk_with(out, &mut FkWriter::default(), design, r);
 }
 
 /// The start of a document up to the value of `l1`, `{"design":{..},"l1":`, for the design
 /// last asked for: a run of requests with one design (the usual batch) formats it once.
 #[derive(Debug, Default)]
-pub struct DesignPrefix {
+struct DesignPrefix {
     /// The design's bits, where `bytes` holds its prefix.
     design: Option<[u64; 4]>,
     bytes: Vec<u8>,
@@ -80,26 +141,36 @@ fn write_design(out: &mut Vec<u8>, design: &Design) {
     out.extend_from_slice(b"},\"l1\":");
 }
 
-/// [`write_fk`] with the design's part from `prefix`.
+/// What [`write_fk_with`] keeps from one document to the next: the last design's prefix, and
+/// the table of a document's magnitudes.
+#[derive(Debug, Default)]
+pub struct FkWriter {
+    prefix: DesignPrefix,
+    magnitudes: Magnitudes,
+}
+
+/// [`write_fk`] with the design's part and the table of magnitudes kept in `writer`.
 pub fn write_fk_with(
     out: &mut Vec<u8>,
-    prefix: &mut DesignPrefix,
+    writer: &mut FkWriter,
     design: &Design,
     r: &ForwardKinematics,
 ) {
-    out.extend_from_slice(prefix.of(design));
+    out.extend_from_slice(writer.prefix.of(design));
     number(out, r.l1);
     out.extend_from_slice(b",\"l2\":");
     number(out, r.l2);
     out.extend_from_slice(b",\"solutions\":[");
+    let magnitudes = &mut writer.magnitudes;
+    magnitudes.count = 0;
     for (k, s) in r.solutions.iter().enumerate() {
         if k > 0 {
             out.push(b',');
         }
         out.extend_from_slice(b"{\"y\":");
-        complex(out, s.y);
+        magnitudes.complex(out, s.y);
         out.extend_from_slice(b",\"phi\":");
-        complex(out, s.phi);
+        magnitudes.complex(out, s.phi);
         out.extend_from_slice(if s.real {
             b",\"real\":true}"
         } else {
@@ -163,10 +234,10 @@ mod tests {
         assert!(checked > 6000, "{checked}");
     }
 
-    /// One prefix kept across requests whose designs change (and change back, and differ only
-    /// in the sign of a zero) writes what fresh documents do.
+    /// One writer kept across requests whose designs change (and change back, and differ only
+    /// in the sign of a zero), and whose magnitudes change, writes what fresh documents do.
     #[test]
-    fn kept_design_prefix_writes_the_same_bytes() {
+    fn kept_writer_writes_the_same_bytes() {
         let designs = [
             Design::default(),
             Design::default(),
@@ -175,11 +246,11 @@ mod tests {
             Design::new(-0.0, -0.5, 0.7, 0.4).unwrap(),
             Design::default(),
         ];
-        let mut prefix = DesignPrefix::default();
+        let mut writer = FkWriter::default();
         for (k, d) in designs.iter().cycle().take(40).enumerate() {
             let r = fk::solve(d, 0.5 + 0.05 * k as f64, 0.6);
             let (mut kept, mut fresh) = (Vec::new(), Vec::new());
-            write_fk_with(&mut kept, &mut prefix, d, &r);
+            write_fk_with(&mut kept, &mut writer, d, &r);
             write_fk(&mut fresh, d, &r);
             assert_eq!(
                 String::from_utf8(kept).unwrap(),
