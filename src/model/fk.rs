@@ -324,11 +324,12 @@ fn conjugate(x: &Solution) -> Solution {
 
 /// The six solutions next to a quadruple point.
 ///
-/// Two sets of starting points compete: the three root pairs of the cubic, and the two pairs
-/// of the local closed form of [`quadruple`] (exact to leading order when the cubic's third
-/// root is far from `+-1`, poor when it is not). All are polished; the three best distinct pairs
-/// win, and the pairs closest to the real axis are the real ones, as many as the discriminant
-/// test says.
+/// The three root pairs of the cubic are polished first. Most often (for 99.5 % of
+/// `fk_stress`'s points within `1e-5` of a quadruple point) they reach rounding level and
+/// their six solutions lie clearly apart ([`SURELY_APART`], a thousand times the distance at
+/// which the competition below merges duplicates): they are then the six. Otherwise two sets of
+/// starting points compete ([`competing_pairs`]). The pairs closest to the real axis are the
+/// real ones, as many as the discriminant test says.
 fn solve_near_quadruple(
     design: &Design,
     l1: f64,
@@ -338,51 +339,21 @@ fn solve_near_quadruple(
     roots: &[Complex64; 3],
     real_count: u8,
 ) -> ForwardKinematics {
-    let polish = |x: [Complex64; 3]| algebraic::polish_complex(design, l1, l2, x).0;
-    let local = quadruple::local_solutions(near, design);
-    let polished = [
-        polish(pair_member(e, roots[0])),
-        polish(pair_member(e, roots[1])),
-        polish(pair_member(e, roots[2])),
-        polish(local[0]),
-        polish(local[2]),
-    ];
-    // By residual, best first (each computed once, not at every comparison of the sort).
-    let residuals = polished.map(|x| algebraic::relative_residual(design, l1, l2, x));
-    let mut order = [0, 1, 2, 3, 4];
-    order.sort_by(|&a, &b| residuals[a].total_cmp(&residuals[b]));
-    let candidates = order.map(|k| polished[k]);
-
     let inv_scale = 1.0 / design.scale();
-    let distance = |a: &[Complex64; 3], b: &[Complex64; 3]| {
-        ((a[0] - b[0]).norm_sqr() * inv_scale * inv_scale
-            + (a[1] - b[1]).norm_sqr()
-            + (a[2] - b[2]).norm_sqr())
-        .sqrt()
+    let from_roots =
+        roots.map(|psi| algebraic::polish_complex(design, l1, l2, pair_member(e, psi)).0);
+    let residuals = from_roots.map(|x| algebraic::relative_residual(design, l1, l2, x));
+    let chosen = if surely_the_six(&from_roots, &residuals, inv_scale) {
+        from_roots
+    } else {
+        competing_pairs(design, l1, l2, near, from_roots, residuals)
     };
-    let partner = |x: &[Complex64; 3]| [-x[0], x[1], -x[2]];
-    let mut chosen: Vec<[Complex64; 3]> = Vec::with_capacity(3);
-    for x in &candidates {
-        let duplicate = chosen
-            .iter()
-            .any(|c| distance(c, x) < 1e-9 || distance(&partner(c), x) < 1e-9);
-        if !duplicate && chosen.len() < 3 {
-            chosen.push(*x);
-        }
-    }
-    // Should rounding have merged two candidates, fall back to the best ones in order.
-    for x in &candidates[..3] {
-        if chosen.len() < 3 {
-            chosen.push(*x);
-        }
-    }
     // How far from real a pair is, relative to its own (small) size.
     let imaginary = |x: &[Complex64; 3]| {
         (x[0].im.abs() * inv_scale + x[2].im.abs())
             / (x[0].norm() * inv_scale + x[2].norm()).max(f64::MIN_POSITIVE)
     };
-    let mut chosen: Vec<([Complex64; 3], f64)> =
-        chosen.iter().map(|x| (*x, imaginary(x))).collect();
+    let mut chosen = chosen.map(|x| (x, imaginary(&x)));
     chosen.sort_by(|a, b| a.1.total_cmp(&b.1));
     // This close to the point the discriminant is below rounding (it vanishes to second
     // order there), so the solutions themselves say which are real when they clearly can.
@@ -402,6 +373,98 @@ fn solve_near_quadruple(
         };
     }
     in_canonical_order(l1, l2, &solutions, real_count)
+}
+
+/// Distances below this (relative: `y` in units of the design's size) make
+/// [`solve_near_quadruple`] merge two polished candidates as one solution.
+const DUPLICATE: f64 = 1e-9;
+
+/// Solutions at least this far apart (the units of [`DUPLICATE`]) are surely distinct.
+const SURELY_APART: f64 = 1e3 * DUPLICATE;
+
+/// A relative residual at rounding level, as [`algebraic::polish`] reaches it.
+const ROUNDING_LEVEL: f64 = 1e-15;
+
+/// The distance between two algebraic points, with `y` in units of the design's size.
+#[inline]
+fn algebraic_distance(a: &[Complex64; 3], b: &[Complex64; 3], inv_scale: f64) -> f64 {
+    ((a[0] - b[0]).norm_sqr() * inv_scale * inv_scale
+        + (a[1] - b[1]).norm_sqr()
+        + (a[2] - b[2]).norm_sqr())
+    .sqrt()
+}
+
+/// The partner `(-y, c, -s)` of an algebraic point.
+#[inline]
+fn partner_of(x: &[Complex64; 3]) -> [Complex64; 3] {
+    [-x[0], x[1], -x[2]]
+}
+
+/// Whether three polished pairs (with their relative `residuals`) are surely the six
+/// solutions: all at rounding level, and their six solutions [`SURELY_APART`].
+fn surely_the_six(pairs: &[[Complex64; 3]; 3], residuals: &[f64; 3], inv_scale: f64) -> bool {
+    let apart = |a: &[Complex64; 3], b: &[Complex64; 3]| {
+        algebraic_distance(a, b, inv_scale) >= SURELY_APART
+    };
+    residuals.iter().all(|&r| r < ROUNDING_LEVEL)
+        && (0..3).all(|i| {
+            apart(&pairs[i], &partner_of(&pairs[i]))
+                && (i + 1..3).all(|j| {
+                    apart(&pairs[i], &pairs[j]) && apart(&partner_of(&pairs[i]), &pairs[j])
+                })
+        })
+}
+
+/// [`solve_near_quadruple`]'s three pairs when the cubic's alone do not surely give them: the
+/// cubic's three (`from_roots`, with their relative `residuals`) and the two pairs of the local
+/// closed form of [`quadruple`] (exact to leading order when the cubic's third root is far from
+/// `+-1`, poor when it is not) compete; the three best distinct pairs win.
+fn competing_pairs(
+    design: &Design,
+    l1: f64,
+    l2: f64,
+    near: &quadruple::Neighbourhood,
+    from_roots: [[Complex64; 3]; 3],
+    residuals: [f64; 3],
+) -> [[Complex64; 3]; 3] {
+    let local = quadruple::local_solutions(near, design);
+    let local = [local[0], local[2]].map(|x| algebraic::polish_complex(design, l1, l2, x).0);
+    let polished = [
+        from_roots[0],
+        from_roots[1],
+        from_roots[2],
+        local[0],
+        local[1],
+    ];
+    // By residual, best first (each computed once, not at every comparison of the sort).
+    let residuals = [
+        residuals[0],
+        residuals[1],
+        residuals[2],
+        algebraic::relative_residual(design, l1, l2, local[0]),
+        algebraic::relative_residual(design, l1, l2, local[1]),
+    ];
+    let mut order = [0, 1, 2, 3, 4];
+    order.sort_by(|&a, &b| residuals[a].total_cmp(&residuals[b]));
+    let candidates = order.map(|k| polished[k]);
+    let inv_scale = 1.0 / design.scale();
+    let mut chosen: Vec<[Complex64; 3]> = Vec::with_capacity(3);
+    for x in &candidates {
+        let duplicate = chosen.iter().any(|c| {
+            algebraic_distance(c, x, inv_scale) < DUPLICATE
+                || algebraic_distance(&partner_of(c), x, inv_scale) < DUPLICATE
+        });
+        if !duplicate && chosen.len() < 3 {
+            chosen.push(*x);
+        }
+    }
+    // Should rounding have merged two candidates, fall back to the best ones in order.
+    for x in &candidates[..3] {
+        if chosen.len() < 3 {
+            chosen.push(*x);
+        }
+    }
+    [chosen[0], chosen[1], chosen[2]]
 }
 
 /// The canonical order of solutions: real ones first, then by `Re(phi)`, `Im(phi)`, `Re(y)`,
@@ -514,6 +577,56 @@ fn stable_order(solutions: &[Solution; 6]) -> [u8; 6] {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Near both quadruple points of two designs, at distances from `1e-5` down to `1e-15` of
+    /// the design's size: where the cubic's pairs are taken alone, every one of the six
+    /// solutions is a solution the full competition of [`competing_pairs`] finds too (to the
+    /// conditioning there); both ways are taken; and every solution solves the equations to
+    /// rounding level.
+    #[test]
+    fn near_a_quadruple_point_the_cubic_pairs_alone_are_the_competitions_winners() {
+        let (mut alone, mut competed) = (0, 0);
+        for d in [Design::default(), Design::new(0.3, -0.5, 0.7, 0.4).unwrap()] {
+            for q in [singular::lambda_0(&d), singular::lambda_pi(&d)] {
+                for k in 0..400 {
+                    let r = d.scale() * 10_f64.powf(-5.0 - 10.0 * f64::from(k) / 400.0);
+                    let a = 2.399_963 * f64::from(k);
+                    let (l1, l2) = (q.l1 + r * a.cos(), q.l2 + r * a.sin());
+                    let Some(near) = quadruple::neighbourhood(&d, l1, l2) else {
+                        continue;
+                    };
+                    let e = d.elimination(l1, l2);
+                    let roots = cubic::roots(e.cubic());
+                    let from_roots = roots
+                        .map(|psi| algebraic::polish_complex(&d, l1, l2, pair_member(&e, psi)).0);
+                    let residuals = from_roots.map(|x| algebraic::relative_residual(&d, l1, l2, x));
+                    let full = competing_pairs(&d, l1, l2, &near, from_roots, residuals);
+                    let got = solve(&d, l1, l2);
+                    for x in &got.solutions {
+                        let [a, b] = crate::model::ik::relative_residuals(&d, l1, l2, x.y, x.phi);
+                        assert!(a.max(b) < 1e-13, "{l1} {l2}: residual {a:e} {b:e}");
+                    }
+                    if !surely_the_six(&from_roots, &residuals, 1.0 / d.scale()) {
+                        competed += 1;
+                        continue;
+                    }
+                    alone += 1;
+                    for x in &got.solutions {
+                        let nearest = full
+                            .iter()
+                            .flat_map(|p| [*p, partner_of(p)])
+                            .map(|p| algebraic_distance(&x.algebraic(), &p, 1.0 / d.scale()))
+                            .fold(f64::INFINITY, f64::min);
+                        assert!(nearest < 1e-7, "{l1} {l2}: {nearest:e} from {full:?}");
+                    }
+                }
+            }
+        }
+        assert!(
+            alone > 100 && competed > 10,
+            "{alone} alone, {competed} competed"
+        );
+    }
 
     /// The network sorts every sequence of zeros and ones, so it sorts everything (the 0-1
     /// principle, Knuth 5.3.4).
