@@ -326,7 +326,8 @@ fn read_line(input: &mut impl BufRead, out: &mut Vec<u8>) -> std::io::Result<(bo
         if available.is_empty() {
             return Ok((true, too_long));
         }
-        let (take, done) = match available.iter().position(|&b| b == b'\n') {
+        // memchr's vectorised search: this thread reads while no worker answers.
+        let (take, done) = match memchr::memchr(b'\n', available) {
             Some(i) => (i + 1, true),
             None => (available.len(), false),
         };

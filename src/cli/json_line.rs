@@ -58,24 +58,22 @@ impl Magnitudes {
             out.push(b'-');
         }
         let key = v.abs().to_bits();
-        let k = match self.bits[..self.count].iter().position(|&b| b == key) {
-            Some(k) => k,
-            None if self.count < self.bits.len() => {
-                let k = self.count;
-                let mut buffer = zmij::Buffer::new();
-                let text = buffer.format_finite(v.abs()).as_bytes();
-                self.digits[k][..text.len()].copy_from_slice(text);
-                (self.bits[k], self.len[k], self.count) = (key, text.len() as u8, k + 1);
-                k
-            }
-            None => {
-                out.extend_from_slice(zmij::Buffer::new().format_finite(v.abs()).as_bytes());
-                return;
-            }
-        };
-        let end = out.len() + usize::from(self.len[k]);
-        out.extend_from_slice(&self.digits[k]);
-        out.truncate(end);
+        if let Some(k) = self.bits[..self.count].iter().position(|&b| b == key) {
+            let end = out.len() + usize::from(self.len[k]);
+            out.extend_from_slice(&self.digits[k]);
+            out.truncate(end);
+            return;
+        }
+        let mut buffer = zmij::Buffer::new();
+        let text = buffer.format_finite(v.abs()).as_bytes();
+        // Into the output from zmij's buffer, not from the table just written: reading those
+        // bytes back in wider blocks than they were stored in stalls the store forwarding.
+        out.extend_from_slice(text);
+        if self.count < self.bits.len() {
+            let k = self.count;
+            self.digits[k][..text.len()].copy_from_slice(text);
+            (self.bits[k], self.len[k], self.count) = (key, text.len() as u8, k + 1);
+        }
     }
 
     /// `[re,im]`.
