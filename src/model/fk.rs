@@ -285,8 +285,12 @@ const PLACEHOLDER: Solution = Solution {
 
 /// Polishes the complex start `x` and returns it with its partner `(-y, c, -s)`: the system
 /// is invariant under `(y, s) -> (-y, -s)`, so the partner needs no polish of its own.
+///
+/// In complex arithmetic even for a start of [`algebraic::imaginary_parts`]' shape (which it
+/// keeps exactly): the starts from the cubic are at rounding level already, so the polish is
+/// one residual, and telling the shapes apart costs more than the real arithmetic saves.
 fn polished_pair(d: &Design, l1: f64, l2: f64, x: [Complex64; 3]) -> [Solution; 2] {
-    let [y, c, s] = algebraic::polish_complex(d, l1, l2, x).0;
+    let [y, c, s] = algebraic::polish(d, l1, l2, x);
     with_partner(Solution::from_algebraic(y, c, s, false))
 }
 
