@@ -37,6 +37,7 @@ fn fk_batch(c: &mut Criterion) {
                 black_box(input.as_slice()),
                 &mut output,
                 rprpr::cli::Answers::JsonLines,
+                rprpr::cli::Source::NeverWaits,
             )
             .map_err(|e| e.0)
             .expect("every line is good");

@@ -122,6 +122,61 @@ fn fk_batch_answers_each_request_before_the_next_arrives() {
     }
 }
 
+/// A file on standard input (read ahead while the workers answer) gets the same answers,
+/// errors and exit status as the same bytes through a pipe (read only as far as they are
+/// there): over chunk boundaries (40,000 lines), with a byte-order mark, CRLF line ends,
+/// blank, malformed and over-long lines, and a last line without its LF.
+#[test]
+fn fk_batch_from_a_file_answers_as_from_a_pipe() {
+    let mut input = String::from("\u{feff}");
+    for i in 0..40_000 {
+        let l1 = 0.05 + 2.0 * ((i * 7919) % 40_000) as f64 / 40_000.0;
+        input += &match i % 1000 {
+            17 => "not json\n".to_string(),
+            18 => "\r\n".to_string(),
+            19 if i % 10_000 == 19 => {
+                format!("{{\"l1\": {l1}, \"l2\": {}}}\n", "9".repeat(1 << 21))
+            }
+            20 => format!("{{\"design\": [0.4, 0.4, 0.6, 0.5], \"l1\": {l1}, \"l2\": 0.5}}\r\n"),
+            _ => format!("{{\"l1\": {l1}, \"l2\": 0.7}}\n"),
+        };
+    }
+    input += r#"{"l1": 1.0, "l2": 0.7}"#;
+    let path = common::temp_in("batch-file", "requests.jsonl");
+    std::fs::write(&path, &input).unwrap();
+    let from_file = Command::new(env!("CARGO_BIN_EXE_rprpr"))
+        .args(["fk", "--batch"])
+        .stdin(std::fs::File::open(&path).unwrap())
+        .output()
+        .unwrap();
+    let mut child = Command::new(env!("CARGO_BIN_EXE_rprpr"))
+        .args(["fk", "--batch"])
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut stdin = child.stdin.take().unwrap();
+    let writer = std::thread::spawn(move || stdin.write_all(input.as_bytes()).unwrap());
+    let from_pipe = child.wait_with_output().unwrap();
+    writer.join().unwrap();
+    assert_eq!(from_file.status.code(), Some(1), "bad lines: exit status 1");
+    assert_eq!(from_file.status.code(), from_pipe.status.code());
+    assert_eq!(from_file.stderr, from_pipe.stderr);
+    let lines = String::from_utf8(from_file.stdout.clone()).unwrap();
+    assert_eq!(lines.lines().count(), 40_001, "one answer per line");
+    assert_eq!(
+        lines.matches("\"error\"").count(),
+        3 * 40 + 4,
+        "{}",
+        String::from_utf8_lossy(&from_file.stderr)
+    );
+    assert!(
+        from_file.stdout == from_pipe.stdout,
+        "a file and a pipe answer differently"
+    );
+}
+
 #[test]
 fn fk_batch_answers_every_line() {
     let input = [

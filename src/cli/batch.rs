@@ -57,21 +57,33 @@ const INPUT_BUFFER: usize = 1 << 20;
 /// Lines one task answers: a few hundred microseconds of work, so splitting costs little.
 const TASK_LINES: usize = 256;
 
+/// Whether reading the input can wait on another program, or never does.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Source {
+    /// A pipe or a terminal: a read may wait for a program that waits for our answers.
+    MayWait,
+    /// A file or memory: a read never waits on anyone, so the next chunk is read while this
+    /// one is answered.
+    NeverWaits,
+}
+
 /// Reads requests from `input` until it ends, writing one line per input line; never stops
 /// early: a line that is not UTF-8, too long or malformed gets an `"error"` line with its
 /// number. A UTF-8 byte-order mark before line 1 is skipped, and a CR before the LF dropped.
 /// Fails at the end (exit status 1) if any line was bad.
 ///
-/// The lines already waiting in `input`'s buffer are answered together on all cores and
-/// written (and flushed) in their order; it never waits for more input while it holds
-/// unanswered lines, so a program that writes one request and waits for its answer gets it.
-/// While one chunk's answers are written, the next chunk (if it is already there) is being
-/// answered on the other cores.
+/// The lines are answered in chunks, together on all cores, and written (and flushed) in their
+/// order; while one chunk's answers are written, the next chunk is being answered on the other
+/// cores. From a source that may wait, a chunk is the lines already waiting in `input`'s
+/// buffer, and it never waits for more input while it holds unanswered lines, so a program
+/// that writes one request and waits for its answer gets it. From a source that never waits,
+/// the chunk after is read meanwhile too.
 pub fn fk_lines(
     default: &Design,
     input: impl Read,
     mut output: impl Write,
     answers: Answers,
+    source: Source,
 ) -> CliResult {
     let mut input = BufReader::with_capacity(INPUT_BUFFER, input);
     if answers == Answers::Csv {
@@ -79,57 +91,54 @@ pub fn fk_lines(
             .write_all(csv::fk_header(&["line"]).as_bytes())
             .map_err(write_failed)?;
     }
+    let never_waits = source == Source::NeverWaits;
     let mut bad = 0usize;
     let mut total = 0usize;
-    let mut text = Vec::new();
-    let mut lines: Vec<(Range<usize>, bool)> = Vec::new();
+    let (mut chunk, mut next) = (Chunk::default(), Chunk::default());
     // Two sets of output buffers: one being written while the other is filled.
     let mut filling = Answered::default();
     let mut written = Answered::default();
-    let mut ended = false;
-    while !ended {
-        // Answers still unwritten must go out before anything could wait for input.
-        if written.tasks > 0 && !holds_a_line(&input) {
-            written.write(&mut output)?;
-        }
-        text.clear();
-        lines.clear();
-        let mut failed = None;
-        while lines.len() < CHUNK_LINES && text.len() < CHUNK_BYTES {
-            if !lines.is_empty() && input.buffer().is_empty() {
-                break;
-            }
-            let start = text.len();
-            match read_line(&mut input, &mut text) {
-                Ok((true, _)) if text.len() == start => ended = true,
-                Ok((end, too_long)) => {
-                    lines.push((start..text.len(), too_long));
-                    ended = end;
-                }
-                Err(e) => failed = Some(e),
-            }
-            if ended || failed.is_some() {
-                break;
-            }
-        }
+    let mut read = chunk.read(&mut input, never_waits);
+    loop {
         let first = total + 1;
-        // Answer this chunk on the pool while this thread writes the previous one.
+        // Answer this chunk on the pool while this thread writes the previous one (and,
+        // from a source that never waits, reads the next).
         let mut chunk_bad = 0;
         let mut write_result = Ok(());
+        let mut read_ahead = None;
         rayon::in_place_scope(|scope| {
-            scope.spawn(|_| chunk_bad = filling.answer(default, &text, &lines, first, answers));
+            scope.spawn(|_| {
+                chunk_bad = filling.answer(default, &chunk.text, &chunk.lines, first, answers);
+            });
             write_result = written.write(&mut output);
+            if never_waits && !read.ended && read.failed.is_none() {
+                read_ahead = Some(next.read(&mut input, true));
+            }
         });
         write_result?;
         bad += chunk_bad;
-        total += lines.len();
+        total += chunk.lines.len();
         std::mem::swap(&mut filling, &mut written);
-        if let Some(e) = failed {
+        if let Some(e) = read.failed {
             written.write(&mut output)?;
             return Err(CliError(format!(
                 "cannot read standard input after line {total}: {e}"
             )));
         }
+        if read.ended {
+            break;
+        }
+        read = match read_ahead {
+            Some(read) => read,
+            None => {
+                // Answers still unwritten must go out before anything could wait for input.
+                if written.tasks > 0 && !holds_a_line(&input) {
+                    written.write(&mut output)?;
+                }
+                next.read(&mut input, never_waits)
+            }
+        };
+        std::mem::swap(&mut chunk, &mut next);
     }
     written.write(&mut output)?;
     if bad > 0 {
@@ -142,6 +151,52 @@ pub fn fk_lines(
         )));
     }
     Ok(())
+}
+
+/// One chunk of input lines: their bytes, and each line's range in them with whether it was
+/// cut at [`MAX_LINE`]. Kept from chunk to chunk, so that its buffers are not made again.
+#[derive(Default)]
+struct Chunk {
+    text: Vec<u8>,
+    lines: Vec<(Range<usize>, bool)>,
+}
+
+/// How reading a chunk ended: with the input's end, or with an error after its lines.
+struct ReadEnd {
+    ended: bool,
+    failed: Option<std::io::Error>,
+}
+
+impl Chunk {
+    /// Reads the next chunk: at most [`CHUNK_LINES`] lines or [`CHUNK_BYTES`] bytes, and,
+    /// unless the input `never_waits`, no more than `input`'s buffer holds once it has a line
+    /// (another read could wait for input while these lines are unanswered).
+    fn read(&mut self, input: &mut BufReader<impl Read>, never_waits: bool) -> ReadEnd {
+        self.text.clear();
+        self.lines.clear();
+        let mut end = ReadEnd {
+            ended: false,
+            failed: None,
+        };
+        while self.lines.len() < CHUNK_LINES && self.text.len() < CHUNK_BYTES {
+            if !never_waits && !self.lines.is_empty() && input.buffer().is_empty() {
+                break;
+            }
+            let start = self.text.len();
+            match read_line(input, &mut self.text) {
+                Ok((true, _)) if self.text.len() == start => end.ended = true,
+                Ok((ended, too_long)) => {
+                    self.lines.push((start..self.text.len(), too_long));
+                    end.ended = ended;
+                }
+                Err(e) => end.failed = Some(e),
+            }
+            if end.ended || end.failed.is_some() {
+                break;
+            }
+        }
+        end
+    }
 }
 
 /// Whether `input`'s buffer holds a whole line, so that reading it cannot wait for input.
@@ -339,6 +394,70 @@ fn read_line(input: &mut impl BufRead, out: &mut Vec<u8>) -> std::io::Result<(bo
         input.consume(take);
         if done {
             return Ok((false, too_long));
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Gives its bytes in reads of 1 to 997 bytes, as a pipe gives what it holds.
+    struct Trickle<'a> {
+        bytes: &'a [u8],
+        step: usize,
+    }
+
+    impl Read for Trickle<'_> {
+        fn read(&mut self, buf: &mut [u8]) -> std::io::Result<usize> {
+            self.step = (self.step * 31 + 7) % 997;
+            let n = (self.step + 1).min(buf.len()).min(self.bytes.len());
+            buf[..n].copy_from_slice(&self.bytes[..n]);
+            self.bytes = &self.bytes[n..];
+            Ok(n)
+        }
+    }
+
+    /// Reading ahead (a source that never waits) answers exactly as reading only what is
+    /// there (one that may wait, here in short reads): the same bytes and the same error, over
+    /// several chunks, as JSON Lines and as CSV.
+    #[test]
+    fn reading_ahead_answers_as_reading_what_is_there() {
+        let mut input = String::new();
+        for i in 0..(2 * CHUNK_LINES + 123) {
+            let l1 = 0.05 + 1.9 * ((i * 7919) % 5000) as f64 / 5000.0;
+            input += &if i % 777 == 5 {
+                "{\"l1\": 1.0}\n".to_string()
+            } else {
+                format!("{{\"l1\": {l1}, \"l2\": 0.6}}\n")
+            };
+        }
+        let design = Design::default();
+        for answers in [Answers::JsonLines, Answers::Csv] {
+            let mut ahead = Vec::new();
+            let ahead_result = fk_lines(
+                &design,
+                input.as_bytes(),
+                &mut ahead,
+                answers,
+                Source::NeverWaits,
+            );
+            let mut there = Vec::new();
+            let trickle = Trickle {
+                bytes: input.as_bytes(),
+                step: 1,
+            };
+            let there_result = fk_lines(&design, trickle, &mut there, answers, Source::MayWait);
+            assert!(ahead == there, "{answers:?}: the answers differ");
+            let (Err(a), Err(b)) = (ahead_result, there_result) else {
+                panic!("the bad lines must fail both");
+            };
+            assert_eq!(a.0, b.0);
+            assert!(
+                a.0.starts_with("43 of 32891 input lines were bad"),
+                "{}",
+                a.0
+            );
         }
     }
 }

@@ -27,6 +27,24 @@ pub struct FkArgs {
     batch: bool,
 }
 
+/// Whether standard input is a regular file (`< requests.jsonl`), which a read never waits on.
+fn stdin_is_a_file() -> bool {
+    #[cfg(unix)]
+    {
+        use std::os::fd::AsFd;
+        std::io::stdin()
+            .as_fd()
+            .try_clone_to_owned()
+            .map(std::fs::File::from)
+            .and_then(|f| f.metadata())
+            .is_ok_and(|m| m.is_file())
+    }
+    #[cfg(not(unix))]
+    {
+        false
+    }
+}
+
 /// `rprpr fk`.
 pub fn fk(design: &Design, a: FkArgs) -> CliResult {
     if a.batch {
@@ -35,11 +53,17 @@ pub fn fk(design: &Design, a: FkArgs) -> CliResult {
         } else {
             batch::Answers::JsonLines
         };
+        let source = if stdin_is_a_file() {
+            batch::Source::NeverWaits
+        } else {
+            batch::Source::MayWait
+        };
         return batch::fk_lines(
             design,
             std::io::stdin().lock(),
             std::io::stdout().lock(),
             answers,
+            source,
         );
     }
     let (Some(l1), Some(l2)) = (a.l1, a.l2) else {

@@ -4,7 +4,7 @@ mod args;
 mod batch;
 mod csv;
 /// `fk --batch` on any reader and writer (the benches time it in memory).
-pub use batch::{Answers, fk_lines};
+pub use batch::{Answers, Source, fk_lines};
 mod design_map;
 mod examples;
 mod field;
