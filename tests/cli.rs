@@ -122,6 +122,23 @@ fn fk_batch_answers_each_request_before_the_next_arrives() {
     }
 }
 
+/// `rprpr fk --batch` with `input` written to its standard input through a pipe, from a thread
+/// of its own (a long input would otherwise fill the pipe while the answers are not read).
+fn fk_batch_through_a_pipe(input: String) -> std::process::Output {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_rprpr"))
+        .args(["fk", "--batch"])
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut stdin = child.stdin.take().unwrap();
+    let writer = std::thread::spawn(move || stdin.write_all(input.as_bytes()).unwrap());
+    let out = child.wait_with_output().unwrap();
+    writer.join().unwrap();
+    out
+}
+
 /// A file on standard input (read ahead while the workers answer) gets the same answers,
 /// errors and exit status as the same bytes through a pipe (read only as far as they are
 /// there): over chunk boundaries (40,000 lines), with a byte-order mark, CRLF line ends,
@@ -149,17 +166,7 @@ fn fk_batch_from_a_file_answers_as_from_a_pipe() {
         .stdin(std::fs::File::open(&path).unwrap())
         .output()
         .unwrap();
-    let mut child = Command::new(env!("CARGO_BIN_EXE_rprpr"))
-        .args(["fk", "--batch"])
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
-    let mut stdin = child.stdin.take().unwrap();
-    let writer = std::thread::spawn(move || stdin.write_all(input.as_bytes()).unwrap());
-    let from_pipe = child.wait_with_output().unwrap();
-    writer.join().unwrap();
+    let from_pipe = fk_batch_through_a_pipe(input);
     assert_eq!(from_file.status.code(), Some(1), "bad lines: exit status 1");
     assert_eq!(from_file.status.code(), from_pipe.status.code());
     assert_eq!(from_file.stderr, from_pipe.stderr);
@@ -190,20 +197,7 @@ fn fk_batch_answers_every_line() {
         r#"{"design": [0.4, -0.2, 0.6], "l1": 0.9, "l2": 0.5}"#,
         r#"{"design": [0.4, -0.2, 0.6, 0.5], "l1": 0.3, "l2": 0.6}"#,
     ];
-    let mut child = Command::new(env!("CARGO_BIN_EXE_rprpr"))
-        .args(["fk", "--batch"])
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
-    child
-        .stdin
-        .take()
-        .unwrap()
-        .write_all((input.join("\n") + "\n").as_bytes())
-        .unwrap();
-    let out = child.wait_with_output().unwrap();
+    let out = fk_batch_through_a_pipe(input.join("\n") + "\n");
     assert!(
         !out.status.success(),
         "bad lines make the exit status non-zero"

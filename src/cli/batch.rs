@@ -381,7 +381,7 @@ fn read_line(input: &mut impl BufRead, out: &mut Vec<u8>) -> std::io::Result<(bo
         if available.is_empty() {
             return Ok((true, too_long));
         }
-        // memchr's vectorised search: this thread reads while no worker answers.
+        // memchr's vectorised search: a byte-by-byte scan was most of this thread's reading.
         let (take, done) = match memchr::memchr(b'\n', available) {
             Some(i) => (i + 1, true),
             None => (available.len(), false),

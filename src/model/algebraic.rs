@@ -302,6 +302,21 @@ fn newton<T: Scalar, E>(
     (x, size.sqrt(), extra)
 }
 
+/// Squared distance between two algebraic points `(y, c, s)`, with `y` measured in units of
+/// the design's size (`inv_scale` is its reciprocal).
+#[inline]
+pub fn distance_sqr(a: &[Complex64; 3], b: &[Complex64; 3], inv_scale: f64) -> f64 {
+    (a[0] - b[0]).norm_sqr() * inv_scale * inv_scale
+        + (a[1] - b[1]).norm_sqr()
+        + (a[2] - b[2]).norm_sqr()
+}
+
+/// The partner `(-y, c, -s)` of a solution: the system is invariant under `(y, s) -> (-y, -s)`.
+#[inline]
+pub fn partner(x: &[Complex64; 3]) -> [Complex64; 3] {
+    [-x[0], x[1], -x[2]]
+}
+
 /// The coordinates `(eta, c, sigma)` of a point `(j eta, c, j sigma)`, `None` unless `x` has
 /// exactly that shape.
 ///

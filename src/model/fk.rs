@@ -392,16 +392,7 @@ const ROUNDING_LEVEL: f64 = 1e-15;
 /// The distance between two algebraic points, with `y` in units of the design's size.
 #[inline]
 fn algebraic_distance(a: &[Complex64; 3], b: &[Complex64; 3], inv_scale: f64) -> f64 {
-    ((a[0] - b[0]).norm_sqr() * inv_scale * inv_scale
-        + (a[1] - b[1]).norm_sqr()
-        + (a[2] - b[2]).norm_sqr())
-    .sqrt()
-}
-
-/// The partner `(-y, c, -s)` of an algebraic point.
-#[inline]
-fn partner_of(x: &[Complex64; 3]) -> [Complex64; 3] {
-    [-x[0], x[1], -x[2]]
+    algebraic::distance_sqr(a, b, inv_scale).sqrt()
 }
 
 /// Whether three polished pairs (with their relative `residuals`) are surely the six
@@ -412,9 +403,9 @@ fn surely_the_six(pairs: &[[Complex64; 3]; 3], residuals: &[f64; 3], inv_scale: 
     };
     residuals.iter().all(|&r| r < ROUNDING_LEVEL)
         && (0..3).all(|i| {
-            apart(&pairs[i], &partner_of(&pairs[i]))
+            apart(&pairs[i], &algebraic::partner(&pairs[i]))
                 && (i + 1..3).all(|j| {
-                    apart(&pairs[i], &pairs[j]) && apart(&partner_of(&pairs[i]), &pairs[j])
+                    apart(&pairs[i], &pairs[j]) && apart(&algebraic::partner(&pairs[i]), &pairs[j])
                 })
         })
 }
@@ -456,7 +447,7 @@ fn competing_pairs(
     for x in &candidates {
         let duplicate = chosen.iter().any(|c| {
             algebraic_distance(c, x, inv_scale) < DUPLICATE
-                || algebraic_distance(&partner_of(c), x, inv_scale) < DUPLICATE
+                || algebraic_distance(&algebraic::partner(c), x, inv_scale) < DUPLICATE
         });
         if !duplicate && chosen.len() < 3 {
             chosen.push(*x);
@@ -618,7 +609,7 @@ mod tests {
                     for x in &got.solutions {
                         let nearest = full
                             .iter()
-                            .flat_map(|p| [*p, partner_of(p)])
+                            .flat_map(|p| [*p, algebraic::partner(p)])
                             .map(|p| algebraic_distance(&x.algebraic(), &p, 1.0 / d.scale()))
                             .fold(f64::INFINITY, f64::min);
                         assert!(nearest < 1e-7, "{l1} {l2}: {nearest:e} from {full:?}");

@@ -14,7 +14,7 @@
 //! at most [`MAX_LOOP_STEPS`]; past that the tracker jumps to the segment's end by the closest
 //! matching and reports it ([`Tracker::exhausted`], [`TrackError::StepLimit`]).
 
-use super::algebraic::{self, tangent};
+use super::algebraic::{self, distance_sqr, partner, tangent};
 use super::design::Design;
 use super::fk::{self, Solution};
 use super::singular;
@@ -112,15 +112,6 @@ pub struct LoopResult {
     pub forced_steps: usize,
 }
 
-/// Squared distance between two algebraic points, with `y` measured in units of the design's
-/// size.
-#[inline]
-fn distance_sqr(a: &Point, b: &Point, inv_scale: f64) -> f64 {
-    (a[0] - b[0]).norm_sqr() * inv_scale * inv_scale
-        + (a[1] - b[1]).norm_sqr()
-        + (a[2] - b[2]).norm_sqr()
-}
-
 /// For each solution, the squared distance to its nearest neighbour in the set.
 fn separations_sqr(points: &[Point; 6], inv_scale: f64) -> [f64; 6] {
     let mut sep = [f64::INFINITY; 6];
@@ -149,6 +140,8 @@ struct Separations {
     exact: [f64; 6],
     /// How much any of them may have shrunk since.
     slack: f64,
+    /// The slack at which they are computed afresh: [`SEPARATION_REFRESH`] of the smallest.
+    refresh_at: f64,
     /// The bounds, squared: `(exact - slack)^2`.
     squared: [f64; 6],
 }
@@ -160,9 +153,11 @@ const SEPARATION_REFRESH: f64 = 0.1;
 impl Separations {
     /// Exact separations, from their squares ([`separations_sqr`]).
     fn exact(squared: [f64; 6]) -> Self {
+        let exact = squared.map(f64::sqrt);
         Separations {
-            exact: squared.map(f64::sqrt),
+            exact,
             slack: 0.0,
+            refresh_at: SEPARATION_REFRESH * exact.iter().copied().fold(f64::INFINITY, f64::min),
             squared,
         }
     }
@@ -172,11 +167,10 @@ impl Separations {
     #[inline]
     fn after_moving(&self, moved: f64) -> Option<Self> {
         let slack = self.slack + 2.0 * moved;
-        let smallest = self.exact.iter().copied().fold(f64::INFINITY, f64::min);
-        (slack <= SEPARATION_REFRESH * smallest).then(|| Separations {
-            exact: self.exact,
+        (slack <= self.refresh_at).then(|| Separations {
             slack,
             squared: self.exact.map(|e| (e - slack) * (e - slack)),
+            ..*self
         })
     }
 
@@ -184,8 +178,8 @@ impl Separations {
     fn permuted(&self, order: [usize; 6]) -> Self {
         Separations {
             exact: order.map(|k| self.exact[k]),
-            slack: self.slack,
             squared: order.map(|k| self.squared[k]),
+            ..*self
         }
     }
 }
@@ -217,12 +211,6 @@ fn predict(x: &Point, dx: Option<Point>) -> Point {
         Some(d) => [x[0] + d[0], x[1] + d[1], x[2] + d[2]],
         None => *x,
     }
-}
-
-/// The partner `(-y, c, -s)` of a solution: the system is invariant under `(y, s) -> (-y, -s)`.
-#[inline]
-fn partner(x: &Point) -> Point {
-    [-x[0], x[1], -x[2]]
 }
 
 /// The first of `points[..i]` whose partner is exactly `points[i]` (and as real), if any.
@@ -404,9 +392,8 @@ impl Tracker {
         let d = self.design;
         let inv_scale = 1.0 / d.scale();
         let h = [target[0] - self.l[0], target[1] - self.l[1]];
-        let partners = self.partners;
-        let predicted = self.predictions(h, &partners);
-        if !force && let Some(sep_there) = self.corrected(target, &predicted, &partners) {
+        let predicted = self.predictions(h);
+        if !force && let Some(sep_there) = self.corrected(target, &predicted) {
             std::mem::swap(&mut self.points, &mut self.next_points);
             self.separation = sep_there;
             std::mem::swap(&mut self.tangents, &mut self.next_tangents);
@@ -479,10 +466,10 @@ impl Tracker {
 
     /// Euler predictions of every solution `h` further on; a partner's is its partner's,
     /// negated (see [`partner_before`]).
-    fn predictions(&self, h: [f64; 2], partners: &[Option<usize>; 6]) -> [Point; 6] {
+    fn predictions(&self, h: [f64; 2]) -> [Point; 6] {
         let mut predicted = *self.points;
         for i in 0..6 {
-            predicted[i] = match partners[i] {
+            predicted[i] = match self.partners[i] {
                 Some(j) => partner(&predicted[j]),
                 None => {
                     let x = self.points[i];
@@ -507,13 +494,9 @@ impl Tracker {
     /// margin. That is exactly when the full step of [`Tracker::try_step`] (a fresh solve and
     /// matching) would accept the same matching without its backward check; where it is not,
     /// the full step decides.
-    fn corrected(
-        &mut self,
-        target: [f64; 2],
-        predicted: &[Point; 6],
-        partners: &[Option<usize>; 6],
-    ) -> Option<Separations> {
+    fn corrected(&mut self, target: [f64; 2], predicted: &[Point; 6]) -> Option<Separations> {
         let d = &self.design;
+        let partners = &self.partners;
         let [l1, l2] = target;
         let real_now = self.real.iter().filter(|&&r| r).count();
         if usize::from(singular::real_count(d, l1, l2)) != real_now {
