@@ -350,7 +350,7 @@ fn solve_near_quadruple(
     let chosen = if surely_the_six(&from_roots, &residuals, inv_scale) {
         from_roots
     } else {
-        competing_pairs(design, l1, l2, near, from_roots, residuals)
+        competing_pairs(design, l1, l2, e, near, roots, from_roots, residuals)
     };
     // How far from real a pair is, relative to its own (small) size.
     let imaginary = |x: &[Complex64; 3]| {
@@ -411,37 +411,56 @@ fn surely_the_six(pairs: &[[Complex64; 3]; 3], residuals: &[f64; 3], inv_scale: 
 }
 
 /// [`solve_near_quadruple`]'s three pairs when the cubic's alone do not surely give them: the
-/// cubic's three (`from_roots`, with their relative `residuals`) and the two pairs of the local
-/// closed form of [`quadruple`] (exact to leading order when the cubic's third root is far from
-/// `+-1`, poor when it is not) compete; the three best distinct pairs win.
+/// cubic's three (`from_roots`, from its `roots`, with their relative `residuals`), the two
+/// pairs of the local closed form of [`quadruple`] (exact to leading order when the cubic's third
+/// root is far from `+-1`, poor when it is not) and, when the cubic gave two real roots, the
+/// complex pair those may really be ([`cubic::split_real_pair`]) compete; the three best
+/// distinct pairs win.
+///
+/// The split pair matters where the two roots are a complex pair closer to each other than
+/// rounding resolves: the discriminant is below rounding there too, so nothing else tells the
+/// pair from two real roots, and Newton's method from real starts cannot leave the real axis
+/// (it stalls at the real minimum of the residual, far above rounding level).
+#[allow(clippy::too_many_arguments)]
 fn competing_pairs(
     design: &Design,
     l1: f64,
     l2: f64,
+    e: &Elimination,
     near: &quadruple::Neighbourhood,
+    roots: &[Complex64; 3],
     from_roots: [[Complex64; 3]; 3],
     residuals: [f64; 3],
 ) -> [[Complex64; 3]; 3] {
+    let polish = |x| algebraic::polish_complex(design, l1, l2, x).0;
     let local = quadruple::local_solutions(near, design);
-    let local = [local[0], local[2]].map(|x| algebraic::polish_complex(design, l1, l2, x).0);
-    let polished = [
+    let local = [local[0], local[2]].map(polish);
+    let split = (roots[1].im == 0.0 && roots[2].im == 0.0).then(|| {
+        let (z, z_conj) = cubic::split_real_pair(e.cubic(), roots[0].re, roots[1].re, roots[2].re);
+        [z, z_conj].map(|psi| polish(pair_member(e, psi)))
+    });
+    let mut polished = vec![
         from_roots[0],
         from_roots[1],
         from_roots[2],
         local[0],
         local[1],
     ];
+    polished.extend(split.iter().flatten());
     // By residual, best first (each computed once, not at every comparison of the sort).
-    let residuals = [
-        residuals[0],
-        residuals[1],
-        residuals[2],
-        algebraic::relative_residual(design, l1, l2, local[0]),
-        algebraic::relative_residual(design, l1, l2, local[1]),
-    ];
-    let mut order = [0, 1, 2, 3, 4];
-    order.sort_by(|&a, &b| residuals[a].total_cmp(&residuals[b]));
-    let candidates = order.map(|k| polished[k]);
+    let mut ranked: Vec<(f64, [Complex64; 3])> = polished
+        .iter()
+        .enumerate()
+        .map(|(k, &x)| {
+            let residual = residuals
+                .get(k)
+                .copied()
+                .unwrap_or_else(|| algebraic::relative_residual(design, l1, l2, x));
+            (residual, x)
+        })
+        .collect();
+    ranked.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let candidates: Vec<[Complex64; 3]> = ranked.into_iter().map(|(_, x)| x).collect();
     let inv_scale = 1.0 / design.scale();
     let mut chosen: Vec<[Complex64; 3]> = Vec::with_capacity(3);
     for x in &candidates {
@@ -595,7 +614,8 @@ mod tests {
                     let from_roots = roots
                         .map(|psi| algebraic::polish_complex(&d, l1, l2, pair_member(&e, psi)).0);
                     let residuals = from_roots.map(|x| algebraic::relative_residual(&d, l1, l2, x));
-                    let full = competing_pairs(&d, l1, l2, &near, from_roots, residuals);
+                    let full =
+                        competing_pairs(&d, l1, l2, &e, &near, &roots, from_roots, residuals);
                     let got = solve(&d, l1, l2);
                     for x in &got.solutions {
                         let [a, b] = crate::model::ik::relative_residuals(&d, l1, l2, x.y, x.phi);
@@ -706,5 +726,40 @@ mod tests {
                 assert_eq!(sorted, want.map(|k| v[usize::from(k)]));
             }
         }
+    }
+
+    /// A design with `a1 + b1` nearly zero, so that its lambda_pi sits at `l1 = 4.6e-5`, and a
+    /// joint point 3e-6 from it: the cubic's two roots near `-1` are a complex pair
+    /// `-0.99999460377767275 +- 1.8073409e-8 j` (60-digit arithmetic; the discriminant is
+    /// `-7.3e-18` there, and `+9.1e-18` in doubles), which the cubic's solver returns as two
+    /// real roots. Newton's method from those real starts stalls at a relative residual of
+    /// `7e-12` (the real minimum of the residual); the split pair must win instead: no real
+    /// solution, and all six solutions at rounding level.
+    #[test]
+    fn near_lambda_pi_two_real_roots_that_are_a_complex_pair_give_no_real_solution() {
+        let d = Design::new(
+            -0.5421204147076253,
+            -0.5890346521472837,
+            0.542074579757437,
+            0.37863001672459784,
+        )
+        .unwrap();
+        let (l1, l2) = (4.867549245189909e-5, 0.9676673534331559);
+        assert!(quadruple::neighbourhood(&d, l1, l2).is_some());
+        let got = solve(&d, l1, l2);
+        assert_eq!(got.real_count, 0);
+        for x in &got.solutions {
+            assert!(!x.real);
+            let [a, b] = crate::model::ik::relative_residuals(&d, l1, l2, x.y, x.phi);
+            assert!(a.max(b) < 1e-14, "residual {a:e} {b:e} at {x:?}");
+        }
+        let exact = Complex64::new(-0.999_994_603_777_672_8, 1.807_340_9e-8);
+        let near = |z: Complex64| (z - exact).norm().min((z - exact.conj()).norm());
+        let close = got
+            .solutions
+            .iter()
+            .filter(|x| near(x.cos_phi) < 1e-12)
+            .count();
+        assert_eq!(close, 4, "{:?}", got.solutions);
     }
 }
