@@ -3,7 +3,7 @@
 
 use criterion::{BatchSize, Criterion, Throughput, criterion_group, criterion_main};
 use rprpr::model::dynamics::{Dynamics, simulate};
-use rprpr::model::{Design, fk, singular, tracking::Tracker};
+use rprpr::model::{Design, fk, fk_lanes, singular, tracking::Tracker};
 use rprpr::scene::presets::preset;
 use std::hint::black_box;
 
@@ -30,6 +30,9 @@ fn forward_kinematics(c: &mut Criterion) {
                 black_box(fk::solve(&d, black_box(l1), black_box(l2)));
             }
         })
+    });
+    group.bench_function("solve_many_in_lanes", |b| {
+        b.iter(|| black_box(fk_lanes::solve_many(&d, black_box(&points))))
     });
     group.bench_function("real_count_classification", |b| {
         b.iter(|| {
@@ -74,4 +77,69 @@ fn dynamics(c: &mut Criterion) {
 }
 
 criterion_group!(benches, forward_kinematics, tracking, dynamics);
-criterion_main!(benches);
+criterion_main!(benches, lanes);
+
+/// The parts of the four-lane forward kinematics against their scalar versions: the cubic's
+/// roots and `atan2` (on x86-64 with AVX2, as `fk_lanes` runs them).
+fn lane_parts(c: &mut Criterion) {
+    #[cfg(target_arch = "x86_64")]
+    if std::is_x86_feature_detected!("avx2") {
+        use rprpr::model::lanes::{Complex, Real, WIDTH};
+        use rprpr::model::{atan2, cubic, cubic_lanes};
+        #[target_feature(enable = "avx2")]
+        fn roots_in_lanes(c: [Real; 4]) -> [Complex; 3] {
+            cubic_lanes::roots(c)
+        }
+        #[target_feature(enable = "avx2")]
+        fn atan2_in_lanes(y: [f64; WIDTH], x: [f64; WIDTH]) -> [f64; WIDTH] {
+            atan2::atan2_each(y, x)
+        }
+        let d = Design::default();
+        let coefficients: Vec<[f64; 4]> = joint_points(4096)
+            .iter()
+            .map(|&(l1, l2)| d.elimination(l1, l2).cubic())
+            .collect();
+        let angles: Vec<(f64, f64)> = (0..4096)
+            .map(|i| ((f64::from(i) * 0.37).sin(), (f64::from(i) * 0.91).cos()))
+            .collect();
+        let mut group = c.benchmark_group("lanes");
+        group.throughput(Throughput::Elements(4096));
+        group.bench_function("cubic_roots_one_at_a_time", |b| {
+            b.iter(|| {
+                for c in &coefficients {
+                    black_box(cubic::roots(black_box(*c)));
+                }
+            })
+        });
+        group.bench_function("cubic_roots_in_lanes", |b| {
+            b.iter(|| {
+                for g in coefficients.chunks_exact(WIDTH) {
+                    let c = std::array::from_fn(|k| Real(std::array::from_fn(|i| g[i][k])));
+                    // SAFETY: the CPU has AVX2, checked above.
+                    black_box(unsafe { roots_in_lanes(black_box(c)) });
+                }
+            })
+        });
+        group.bench_function("atan2_c_library", |b| {
+            b.iter(|| {
+                for &(y, x) in &angles {
+                    black_box(black_box(y).atan2(x));
+                }
+            })
+        });
+        group.bench_function("atan2_in_lanes", |b| {
+            b.iter(|| {
+                for g in angles.chunks_exact(WIDTH) {
+                    let (y, x) = (
+                        std::array::from_fn(|i| g[i].0),
+                        std::array::from_fn(|i| g[i].1),
+                    );
+                    // SAFETY: the CPU has AVX2, checked above.
+                    black_box(unsafe { atan2_in_lanes(black_box(y), x) });
+                }
+            })
+        });
+        group.finish();
+    }
+}
+criterion_group!(lanes, lane_parts);

@@ -1,7 +1,7 @@
 //! `rprpr fk --batch`: JSON Lines in, one answer line per input line out.
 
 use super::{CliError, CliResult, csv, json_line};
-use crate::model::{Design, fk};
+use crate::model::{Design, ForwardKinematics, fk, fk_lanes};
 use rayon::prelude::*;
 use serde::Deserialize;
 use serde_json::json;
@@ -235,26 +235,47 @@ impl Answered {
             .map(|(k, (task, (out, errors)))| {
                 out.clear();
                 errors.clear();
-                let mut bad = 0;
                 let mut writer = json_line::FkWriter::default();
-                for (i, (range, too_long)) in task.iter().enumerate() {
+                // Every line parsed first, then the good ones solved together (four at a time,
+                // `fk_lanes`), then the answers written in order.
+                let requests: Vec<Result<(Design, f64, f64), String>> = task
+                    .iter()
+                    .enumerate()
+                    .map(|(i, (range, too_long))| {
+                        let number = first + k * TASK_LINES + i;
+                        parse_line(default, &text[range.clone()], *too_long, number)
+                    })
+                    .collect();
+                let good: Vec<(Design, f64, f64)> = requests
+                    .iter()
+                    .filter_map(|r| r.as_ref().ok().copied())
+                    .collect();
+                let mut solved = Vec::with_capacity(good.len());
+                fk_lanes::solve_each(good.len(), |i| good[i], &mut solved);
+                let mut solutions = solved.iter();
+                let mut bad = 0;
+                for (i, request) in requests.iter().enumerate() {
                     let number = first + k * TASK_LINES + i;
-                    let line = &text[range.clone()];
-                    let good = answer_line(
-                        default,
-                        Line {
-                            bytes: line,
-                            too_long: *too_long,
-                            number,
-                        },
-                        answers,
-                        Sinks {
-                            out,
-                            errors,
-                            writer: &mut writer,
-                        },
-                    );
-                    bad += usize::from(!good);
+                    let sinks = Sinks {
+                        out,
+                        errors,
+                        writer: &mut writer,
+                    };
+                    let answer = if request.is_ok() {
+                        solutions.next()
+                    } else {
+                        None
+                    };
+                    match (request, answer) {
+                        (Ok((design, _, _)), Some(r)) => {
+                            write_answer(design, r, number, answers, sinks)
+                        }
+                        (Err(e), _) => {
+                            write_error(e, number, answers, sinks);
+                            bad += 1;
+                        }
+                        (Ok(_), None) => unreachable!("one answer for every good request"),
+                    }
                 }
                 bad
             })
@@ -284,14 +305,6 @@ fn write_failed(e: std::io::Error) -> CliError {
     CliError(message)
 }
 
-/// One input line: its bytes (with its LF, if any), whether it was cut at [`MAX_LINE`], and its
-/// number.
-struct Line<'a> {
-    bytes: &'a [u8],
-    too_long: bool,
-    number: usize,
-}
-
 /// Where a task's answers go: its output bytes, its error messages (CSV), and what its JSON
 /// Lines writer keeps from line to line.
 struct Sinks<'a> {
@@ -300,71 +313,68 @@ struct Sinks<'a> {
     writer: &'a mut json_line::FkWriter,
 }
 
-/// Answers `line` into `sinks.out`: as JSON Lines the solutions or an `"error"` line with its
-/// number, with a newline; as CSV the six records, or nothing and the error in `sinks.errors`.
-/// Returns whether the line was good.
-fn answer_line(default: &Design, line: Line, answers: Answers, sinks: Sinks) -> bool {
-    let Line {
-        bytes: line,
-        too_long,
-        number,
-    } = line;
-    let Sinks {
-        out,
-        errors,
-        writer,
-    } = sinks;
+/// Parses and checks input line `number` (its bytes with their LF, if any, and whether it
+/// was cut at [`MAX_LINE`]): the request, or what is wrong with it.
+fn parse_line(
+    default: &Design,
+    line: &[u8],
+    too_long: bool,
+    number: usize,
+) -> Result<(Design, f64, f64), String> {
     let mut text = line;
     if number == 1 {
         text = text.strip_prefix(b"\xEF\xBB\xBF").unwrap_or(text);
     }
     let text = text.strip_suffix(b"\n").unwrap_or(text);
     let text = text.strip_suffix(b"\r").unwrap_or(text);
-    let answered = if too_long {
-        Err(format!(
+    if too_long {
+        return Err(format!(
             "the line is longer than {MAX_LINE} bytes; one request is a short JSON object"
-        ))
-    } else {
-        match std::str::from_utf8(text) {
-            Ok(line) => answer(default, line),
-            Err(e) => Err(format!(
-                "not UTF-8 text (invalid byte at column {}); write the request as UTF-8 JSON",
-                e.valid_up_to() + 1
-            )),
-        }
-    };
-    if answers == Answers::Csv {
-        return match answered {
-            Ok((design, l1, l2)) => {
-                // "NUMBER," without an allocation: at most 20 digits and the comma.
-                let mut start = [0u8; 24];
-                let room = start.len();
-                let mut cursor = &mut start[..];
-                let _ = write!(cursor, "{number},");
-                let used = room - cursor.len();
-                csv::write_fk_records(out, &start[..used], &design, l1, l2);
-                true
-            }
-            Err(e) => {
-                errors.push(format!("error: line {number}: {e}"));
-                false
-            }
-        };
+        ));
     }
-    let good = match answered {
-        Ok((design, l1, l2)) => {
-            json_line::write_fk_with(out, writer, &design, &fk::solve(&design, l1, l2));
-            true
-        }
-        Err(e) => {
-            let error = json!({"error": format!("line {number}: {e}")});
-            // Serialising a string map into a Vec cannot fail.
-            let _ = serde_json::to_writer(&mut *out, &error);
-            false
-        }
-    };
-    out.push(b'\n');
-    good
+    match std::str::from_utf8(text) {
+        Ok(line) => answer(default, line),
+        Err(e) => Err(format!(
+            "not UTF-8 text (invalid byte at column {}); write the request as UTF-8 JSON",
+            e.valid_up_to() + 1
+        )),
+    }
+}
+
+/// Writes the answer `r` to line `number` into `sinks.out`: as JSON Lines the solutions with a
+/// newline, as CSV the six records.
+fn write_answer(
+    design: &Design,
+    r: &ForwardKinematics,
+    number: usize,
+    answers: Answers,
+    sinks: Sinks,
+) {
+    if answers == Answers::Csv {
+        // "NUMBER," without an allocation: at most 20 digits and the comma.
+        let mut start = [0u8; 24];
+        let room = start.len();
+        let mut cursor = &mut start[..];
+        let _ = write!(cursor, "{number},");
+        let used = room - cursor.len();
+        csv::write_solved_records(sinks.out, &start[..used], design, r);
+        return;
+    }
+    json_line::write_fk_with(sinks.out, sinks.writer, design, r);
+    sinks.out.push(b'\n');
+}
+
+/// Reports what is wrong with line `number`: as JSON Lines an `"error"` line in `sinks.out`,
+/// as CSV a message in `sinks.errors`.
+fn write_error(e: &str, number: usize, answers: Answers, sinks: Sinks) {
+    if answers == Answers::Csv {
+        sinks.errors.push(format!("error: line {number}: {e}"));
+        return;
+    }
+    let error = json!({"error": format!("line {number}: {e}")});
+    // Serialising a string map into a Vec cannot fail.
+    let _ = serde_json::to_writer(&mut *sinks.out, &error);
+    sinks.out.push(b'\n');
 }
 
 /// Reads one line (with its LF) into `out`, keeping at most [`MAX_LINE`] bytes of it; returns

@@ -131,7 +131,17 @@ pub fn fk_records(prefix: &[String], design: &Design, l1: f64, l2: f64) -> Strin
 /// [`fk_records`] appended to `out`, each record starting with the bytes `start` (the prefix's
 /// fields, each followed by its comma): the given values are formatted once for all six.
 pub fn write_fk_records(out: &mut Vec<u8>, start: &[u8], design: &Design, l1: f64, l2: f64) {
-    let r = crate::model::fk::solve(design, l1, l2);
+    write_solved_records(out, start, design, &crate::model::fk::solve(design, l1, l2));
+}
+
+/// [`write_fk_records`] of solutions solved already (`r`, at the lengths it holds).
+pub fn write_solved_records(
+    out: &mut Vec<u8>,
+    start: &[u8],
+    design: &Design,
+    r: &crate::model::ForwardKinematics,
+) {
+    let (l1, l2) = (r.l1, r.l2);
     let mut given = Vec::with_capacity(160);
     given.extend_from_slice(start);
     for v in [design.a1, design.a2, design.b1, design.b2, l1, l2] {

@@ -103,7 +103,7 @@ fn polish_complex(c: &[f64; 4], mut x: Complex64, max_step: f64) -> Complex64 {
 /// Chebyshev fit of `cos(acos(x) / 3)` on `[0, 1]`, highest power first; its error is below
 /// `1.8e-9` there (the function is analytic on a neighbourhood of the interval: its nearest
 /// singularity, where two roots of `4 t^3 - 3 t = x` meet, is at `x = -1`).
-const COS_THIRD: [f64; 9] = [
+pub(super) const COS_THIRD: [f64; 9] = [
     -0.000_302_854_201_450_862_7,
     0.001_764_856_873_116_898_4,
     -0.004_929_691_172_429_747_5,
@@ -194,7 +194,7 @@ pub fn split_real_pair(
 /// The coefficients scaled so that the largest has a modulus in `[1, 2)`: by a power of two,
 /// so exactly, with multiplications instead of divisions.
 #[inline]
-fn normalized(coefficients: [f64; 4]) -> [f64; 4] {
+pub(super) fn normalized(coefficients: [f64; 4]) -> [f64; 4] {
     let largest = coefficients.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
     // 2^floor(log2 largest): the exponent bits alone.
     let power = f64::from_bits(largest.to_bits() & 0x7ff0_0000_0000_0000);

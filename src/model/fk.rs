@@ -7,6 +7,7 @@
 //! `|c + j s| >= 1` (paper eq. 1).
 
 use super::algebraic;
+use super::atan2;
 use super::cubic;
 use super::design::{Design, Elimination};
 use super::quadruple;
@@ -43,7 +44,7 @@ impl Solution {
     pub fn from_algebraic(y: Complex64, c: Complex64, s: Complex64, real: bool) -> Self {
         let phi = if real {
             // c^2 + s^2 = 1 only to rounding: keep a real angle exactly real.
-            Complex64::new(wrap_angle(s.re.atan2(c.re)), 0.0)
+            Complex64::new(real_angle(c.re, s.re), 0.0)
         } else {
             angle_of(c, s)
         };
@@ -117,17 +118,24 @@ pub fn check_lengths(design: &Design, l1: f64, l2: f64) -> Result<(), JointError
     Ok(())
 }
 
+/// The angle of a real solution `(cos phi, sin phi) = (c, s)`, in `(-pi, pi]`
+/// ([`atan2::atan2`], which the four-lane solver computes bit for bit alike).
+#[inline]
+pub(super) fn real_angle(c: f64, s: f64) -> f64 {
+    wrap_angle(atan2::atan2(s, c))
+}
+
 /// `phi = -j ln(c + j s)` on the branch with `|c + j s| >= 1` (paper eq. 1), `Re` in `(-pi, pi]`.
 pub fn angle_of(c: Complex64, s: Complex64) -> Complex64 {
     let j = Complex64::i();
     let e = c + j * s;
     let modulus_sqr = e.norm_sqr();
     let phi = if modulus_sqr >= 1.0 {
-        Complex64::new(e.arg(), -0.5 * modulus_sqr.ln())
+        Complex64::new(atan2::atan2(e.im, e.re), -0.5 * modulus_sqr.ln())
     } else {
         // e^{-j phi} = c - j s has modulus >= 1 here: take its angle and negate.
         let f = c - j * s;
-        Complex64::new(-f.arg(), 0.5 * f.norm_sqr().ln())
+        Complex64::new(-atan2::atan2(f.im, f.re), 0.5 * f.norm_sqr().ln())
     };
     Complex64::new(wrap_angle(phi.re), phi.im)
 }
@@ -275,7 +283,7 @@ pub fn solve(design: &Design, l1: f64, l2: f64) -> ForwardKinematics {
 }
 
 /// An unused slot value, overwritten before any solution is returned.
-const PLACEHOLDER: Solution = Solution {
+pub(super) const PLACEHOLDER: Solution = Solution {
     y: Complex64::new(0.0, 0.0),
     phi: Complex64::new(0.0, 0.0),
     cos_phi: Complex64::new(1.0, 0.0),
@@ -302,7 +310,7 @@ fn real_polished_pair(d: &Design, l1: f64, l2: f64, x: [f64; 3]) -> [Solution; 2
 }
 
 /// `first` and its partner `(-y, c, -s)`.
-fn with_partner(first: Solution) -> [Solution; 2] {
+pub(super) fn with_partner(first: Solution) -> [Solution; 2] {
     let second = Solution {
         y: -first.y,
         // e^{j phi} of the partner is c - j s = 1 / (c + j s): its angle is -phi.
@@ -316,7 +324,7 @@ fn with_partner(first: Solution) -> [Solution; 2] {
 
 /// The complex-conjugate solution: `phi` goes to its conjugate, since `cos` and `sin` have
 /// real coefficients.
-fn conjugate(x: &Solution) -> Solution {
+pub(super) fn conjugate(x: &Solution) -> Solution {
     Solution {
         y: x.y.conj(),
         phi: x.phi.conj(),
@@ -413,9 +421,9 @@ fn surely_the_six(pairs: &[[Complex64; 3]; 3], residuals: &[f64; 3], inv_scale: 
 /// [`solve_near_quadruple`]'s three pairs when the cubic's alone do not surely give them: the
 /// cubic's three (`from_roots`, from its `roots`, with their relative `residuals`), the two
 /// pairs of the local closed form of [`quadruple`] (exact to leading order when the cubic's third
-/// root is far from `+-1`, poor when it is not) and, when the cubic gave two real roots, the
-/// complex pair those may really be ([`cubic::split_real_pair`]) compete; the three best
-/// distinct pairs win.
+/// root is far from `+-1`, poor when it is not) and, when the cubic gave two real roots whose
+/// pairs did not reach rounding level, the complex pair those may really be
+/// ([`cubic::split_real_pair`]) compete; the three best distinct pairs win.
 ///
 /// The split pair matters where the two roots are a complex pair closer to each other than
 /// rounding resolves: the discriminant is below rounding there too, so nothing else tells the
@@ -435,7 +443,11 @@ fn competing_pairs(
     let polish = |x| algebraic::polish_complex(design, l1, l2, x).0;
     let local = quadruple::local_solutions(near, design);
     let local = [local[0], local[2]].map(polish);
-    let split = (roots[1].im == 0.0 && roots[2].im == 0.0).then(|| {
+    // Only where Newton's method stalled from those real starts: where it reached rounding
+    // level they are solutions, which a split pair (a near-real approximation of them, at the
+    // same residual) must not displace.
+    let stalled = residuals[1].max(residuals[2]) >= ROUNDING_LEVEL;
+    let split = (stalled && roots[1].im == 0.0 && roots[2].im == 0.0).then(|| {
         let (z, z_conj) = cubic::split_real_pair(e.cubic(), roots[0].re, roots[1].re, roots[2].re);
         [z, z_conj].map(|psi| polish(pair_member(e, psi)))
     });
@@ -491,7 +503,7 @@ pub fn sort_solutions(solutions: &mut [Solution; 6]) {
 /// The result with `solutions` in [`sort_solutions`]'s order, each copied once, straight into
 /// place.
 #[inline]
-fn in_canonical_order(
+pub(super) fn in_canonical_order(
     l1: f64,
     l2: f64,
     solutions: &[Solution; 6],
@@ -504,6 +516,25 @@ fn in_canonical_order(
         solutions: std::array::from_fn(|i| solutions[usize::from(order[i])]),
         real_count,
     }
+}
+
+/// [`in_canonical_order`] written into `slot` field by field, with no whole result built
+/// first and copied.
+#[inline]
+pub(super) fn write_in_canonical_order(
+    slot: &mut ForwardKinematics,
+    l1: f64,
+    l2: f64,
+    solutions: &[Solution; 6],
+    real_count: u8,
+) {
+    let order = canonical_order(solutions);
+    slot.l1 = l1;
+    slot.l2 = l2;
+    for (place, &k) in slot.solutions.iter_mut().zip(&order) {
+        *place = solutions[usize::from(k)];
+    }
+    slot.real_count = real_count;
 }
 
 /// The positions of `solutions` in [`sort_solutions`]'s order.

@@ -4,12 +4,16 @@
 
 pub mod algebraic;
 pub mod assembly;
+pub mod atan2;
 pub mod cubic;
+pub mod cubic_lanes;
 pub mod design;
 pub mod design_map;
 pub mod dynamics;
 pub mod fk;
+pub mod fk_lanes;
 pub mod ik;
+pub mod lanes;
 pub mod limits;
 pub mod quadruple;
 pub mod singular;
