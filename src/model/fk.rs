@@ -264,22 +264,72 @@ pub fn solve(design: &Design, l1: f64, l2: f64) -> ForwardKinematics {
         }
     }
 
-    let mut solutions = [PLACEHOLDER; 6];
+    // Each root's polished pair member (none for the conjugate of the one before: the system
+    // has real coefficients, so the conjugate of a solution solves it too, and Newton's method
+    // from conjugated starts takes exactly conjugated steps, IEEE arithmetic being symmetric in
+    // the sign), then the three angles at once.
+    let mut points = [None; 3];
     for (k, (&psi, &real)) in roots.iter().zip(&real_root).enumerate() {
-        let pair = if real {
-            real_polished_pair(design, l1, l2, real_pair_member(&e, psi.re))
+        points[k] = if real {
+            let [y, c, s] = algebraic::polish(design, l1, l2, real_pair_member(&e, psi.re));
+            Some(([y, c, s].map(|v| Complex64::new(v, 0.0)), true))
         } else if k == 2 && !real_root[1] && psi.im != 0.0 && psi == roots[1].conj() {
-            // The system has real coefficients, so the conjugate of a solution solves it too,
-            // and Newton's method from conjugated starts takes exactly conjugated steps (IEEE
-            // arithmetic is symmetric in the sign): the pair of the conjugate root is the
-            // conjugate of the pair just polished, with no polish of its own.
-            [conjugate(&solutions[2]), conjugate(&solutions[3])]
+            None
         } else {
-            polished_pair(design, l1, l2, pair_member(&e, psi))
+            Some((
+                algebraic::polish(design, l1, l2, pair_member(&e, psi)),
+                false,
+            ))
         };
-        [solutions[2 * k], solutions[2 * k + 1]] = pair;
+    }
+    let angles = three_angles(&points);
+    let mut solutions = [PLACEHOLDER; 6];
+    for k in 0..3 {
+        [solutions[2 * k], solutions[2 * k + 1]] = match points[k] {
+            Some(([y, c, s], real)) => with_partner(Solution {
+                y,
+                phi: angles[k],
+                cos_phi: c,
+                sin_phi: s,
+                real,
+            }),
+            None => [conjugate(&solutions[2]), conjugate(&solutions[3])],
+        };
     }
     in_canonical_order(l1, l2, &solutions, real_count)
+}
+
+/// [`Solution::from_algebraic`]'s angles of up to three algebraic points (with whether each is
+/// real), their `atan2`s taken together in the lanes of one [`atan2::atan2_each`]: the same
+/// values, for about half the time of three calls.
+fn three_angles(points: &[Option<([Complex64; 3], bool)>; 3]) -> [Complex64; 3] {
+    let j = Complex64::i();
+    let mut y = [0.0; 4];
+    let mut x = [1.0; 4];
+    // For a complex point: whether |c + j s| >= 1, and the squared modulus of the side taken.
+    let mut outside = [true; 3];
+    let mut modulus = [1.0; 3];
+    for (k, point) in points.iter().enumerate() {
+        let Some(([_, c, s], real)) = *point else {
+            continue;
+        };
+        if real {
+            (y[k], x[k]) = (s.re, c.re);
+            continue;
+        }
+        let e = c + j * s;
+        let e_modulus = e.norm_sqr();
+        let z = if e_modulus >= 1.0 { e } else { c - j * s };
+        (y[k], x[k]) = (z.im, z.re);
+        (outside[k], modulus[k]) = (e_modulus >= 1.0, z.norm_sqr());
+    }
+    let a = atan2::atan2_each(y, x);
+    std::array::from_fn(|k| match points[k] {
+        Some((_, true)) => Complex64::new(wrap_angle(a[k]), 0.0),
+        Some((_, false)) if outside[k] => Complex64::new(wrap_angle(a[k]), -0.5 * modulus[k].ln()),
+        Some((_, false)) => Complex64::new(wrap_angle(-a[k]), 0.5 * modulus[k].ln()),
+        None => Complex64::new(0.0, 0.0),
+    })
 }
 
 /// An unused slot value, overwritten before any solution is returned.

@@ -60,7 +60,7 @@ fn solve_each_avx2(
 /// The requests sorted by the shape of their cubic's roots (four real solutions; three real
 /// roots but no real solution; one real root and a complex pair), so that the lanes of a group
 /// mostly take the same paths and a path no lane takes is skipped; each answer goes to its
-/// request's place.
+/// request's place. Requests next to a quadruple point go straight to [`fk::solve`].
 #[inline(always)]
 fn solve_each_lanes(
     count: usize,
@@ -77,6 +77,13 @@ fn solve_each_lanes(
         let (d, l1, l2) = lanes_of(&group);
         let (three_real_roots, four_real) = shape(&coefficients(&elimination(&d, l1, l2)));
         for i in 0..WIDTH.min(count - start) {
+            // Next to a quadruple point the scalar solver takes a path of its own: solved at
+            // once, with no work in the lanes.
+            let (design, l1, l2) = &group[i];
+            if quadruple::neighbourhood(design, *l1, *l2).is_some() {
+                out[start + i] = fk::solve(design, *l1, *l2);
+                continue;
+            }
             let class = if four_real.lane(i) {
                 0
             } else if three_real_roots.lane(i) {
@@ -163,12 +170,9 @@ fn solve_four(group: &[(Design, f64, f64); WIDTH], slots: &[usize], out: &mut [F
     let mut uses = [[RootUse::Complex; 3]; WIDTH];
     let mut starts = roots;
     for i in 0..WIDTH {
-        let (design, l1, l2) = &group[i];
+        // (Requests next to a quadruple point were solved before the lanes: see
+        // `solve_each_lanes`.)
         let lane_roots = roots.map(|r| r.lane(i));
-        if quadruple::neighbourhood(design, *l1, *l2).is_some() {
-            fallback[i] = true;
-            continue;
-        }
         if !four_real.lane(i) && lane_roots[1].im == 0.0 {
             let (x2, x3) = (lane_roots[1].re, lane_roots[2].re);
             // A complex pair merged by rounding: the scalar solver splits it.
