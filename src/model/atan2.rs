@@ -131,10 +131,27 @@ pub fn atan2<T: Arithmetic>(y: T, x: T) -> T {
     T::choose(x.not_a_number() | y.not_a_number(), x + y, angle)
 }
 
-/// [`atan2`] of four pairs at once.
+/// [`atan2`] of four pairs at once (inlined: in code compiled for AVX2 the four are one
+/// register).
 #[inline(always)]
 pub fn atan2_each(y: [f64; WIDTH], x: [f64; WIDTH]) -> [f64; WIDTH] {
     atan2(Real(y), Real(x)).0
+}
+
+/// [`atan2_each`] for callers compiled without AVX2: on a CPU that has it, a copy compiled for
+/// it (the same values).
+#[inline]
+pub fn atan2_each_detected(y: [f64; WIDTH], x: [f64; WIDTH]) -> [f64; WIDTH] {
+    #[cfg(target_arch = "x86_64")]
+    if std::is_x86_feature_detected!("avx2") {
+        #[target_feature(enable = "avx2")]
+        fn with_avx2(y: [f64; WIDTH], x: [f64; WIDTH]) -> [f64; WIDTH] {
+            atan2_each(y, x)
+        }
+        // SAFETY: the CPU has AVX2, as just checked.
+        return unsafe { with_avx2(y, x) };
+    }
+    atan2_each(y, x)
 }
 
 #[cfg(test)]

@@ -323,7 +323,7 @@ fn three_angles(points: &[Option<([Complex64; 3], bool)>; 3]) -> [Complex64; 3] 
         (y[k], x[k]) = (z.im, z.re);
         (outside[k], modulus[k]) = (e_modulus >= 1.0, z.norm_sqr());
     }
-    let a = atan2::atan2_each(y, x);
+    let a = atan2::atan2_each_detected(y, x);
     std::array::from_fn(|k| match points[k] {
         Some((_, true)) => Complex64::new(wrap_angle(a[k]), 0.0),
         Some((_, false)) if outside[k] => Complex64::new(wrap_angle(a[k]), -0.5 * modulus[k].ln()),
