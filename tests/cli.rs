@@ -184,6 +184,70 @@ fn fk_batch_from_a_file_answers_as_from_a_pipe() {
     );
 }
 
+/// `fk --batch` solves four requests at a time; each answer must still be bit for bit that of
+/// `fk --json` for the same request, run on its own: at random points, next to the singularity
+/// curve and to both quadruple points, for two designs mixed line by line, with bad lines in
+/// between (so that each request meets other neighbours in the lanes).
+#[test]
+fn fk_batch_answers_as_fk_json_does_one_request_at_a_time() {
+    use rprpr::model::{Design, singular};
+    let designs = [Design::default(), Design::new(0.3, -0.5, 0.7, 0.4).unwrap()];
+    let mut requests = Vec::new();
+    for (n, d) in designs.iter().enumerate() {
+        let curve: Vec<[f64; 2]> = singular::joint_space_curves(d, 200)
+            .into_iter()
+            .flatten()
+            .collect();
+        let (q0, qpi) = (singular::lambda_0(d), singular::lambda_pi(d));
+        for k in 0..12_usize {
+            let t = k as f64 / 12.0;
+            let [cl1, cl2] = curve[(k * 37) % curve.len()];
+            let points = [
+                (0.1 + 1.8 * t, 0.1 + 1.3 * ((7.0 * t) % 1.0)),
+                (cl1 + 1e-7 * (t - 0.5), cl2),
+                (q0.l1 + 1e-6 * (t - 0.5), q0.l2 + 2e-6 * t),
+                (qpi.l1 + 3e-6 * t, qpi.l2 - 1e-6 * (t - 0.5)),
+            ];
+            for (l1, l2) in points {
+                requests.push((n, d.to_array(), l1.max(0.0), l2.max(0.0)));
+            }
+        }
+    }
+    // Interleave the designs, with a bad line every seventh.
+    requests.sort_by_key(|r| (r.2 * 1e6) as i64 % 97);
+    let mut input = String::new();
+    for (i, (_, d, l1, l2)) in requests.iter().enumerate() {
+        if i % 7 == 3 {
+            input += "not a request\n";
+        }
+        input += &format!(
+            "{{\"design\": [{}, {}, {}, {}], \"l1\": {l1:?}, \"l2\": {l2:?}}}\n",
+            d[0], d[1], d[2], d[3]
+        );
+    }
+    let out = fk_batch_through_a_pipe(input);
+    let answers: Vec<Value> = String::from_utf8(out.stdout)
+        .unwrap()
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .filter(|v: &Value| v.get("error").is_none())
+        .collect();
+    assert_eq!(answers.len(), requests.len());
+    for ((_, d, l1, l2), batch) in requests.iter().zip(&answers) {
+        let design = format!("--design={},{},{},{}", d[0], d[1], d[2], d[3]);
+        let one = rprpr(&[
+            "fk",
+            &design,
+            &format!("--l1={l1:?}"),
+            &format!("--l2={l2:?}"),
+            "--json",
+        ]);
+        assert!(one.status.success());
+        let one: Value = serde_json::from_slice(&one.stdout).unwrap();
+        assert_eq!(&one, batch, "{design} l1={l1:?} l2={l2:?}");
+    }
+}
+
 #[test]
 fn fk_batch_answers_every_line() {
     let input = [
