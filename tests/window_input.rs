@@ -516,7 +516,10 @@ fn a_saved_scene_reopens_as_it_was_and_ctrl_o_opens_one() {
         "the Open dialog",
         || (changed_pixels() > 5000).then_some(()),
     );
-    x.xdotool(&["key", "Escape"]);
+    // As before typing below: once the dialog has settled on screen (a CI run under load once
+    // lost an Escape sent the moment the dialog's first pixels appeared).
+    std::thread::sleep(std::time::Duration::from_millis(300));
+    x.key(&reopened, "Escape");
     x.wait_for(
         std::time::Duration::from_secs(20),
         "Escape to close the Open dialog",
