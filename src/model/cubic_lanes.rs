@@ -206,8 +206,13 @@ pub fn roots(coefficients: Coefficients) -> [Complex; 3] {
     let gap_b = ((a - b).abs().min((b - r).abs()) / 3.0).max(floor);
     let p2 = polish_real_guarded(&c, a, gap_a, on_axis);
     let p3 = polish_real_guarded(&c, b, gap_b, on_axis);
+    // (The distance only where the complex polish uses it.)
     let to_r = Real(std::array::from_fn(|i| {
-        (x2.re.0[i] - r.0[i]).hypot(x2.im.0[i])
+        if on_axis.lane(i) {
+            0.0
+        } else {
+            (x2.re.0[i] - r.0[i]).hypot(x2.im.0[i])
+        }
     }));
     let gap = ((2.0 * x2.im.abs()).min(to_r) / 3.0).max(floor);
     let pc = polish_complex(&c, x2, gap, !on_axis);

@@ -568,23 +568,28 @@ pub(super) fn in_canonical_order(
     }
 }
 
-/// [`in_canonical_order`] written into `slot` field by field, with no whole result built
-/// first and copied.
+/// [`in_canonical_order`] written into `slot`, an answer's place not yet filled.
 #[inline]
 pub(super) fn write_in_canonical_order(
-    slot: &mut ForwardKinematics,
+    slot: &mut std::mem::MaybeUninit<ForwardKinematics>,
     l1: f64,
     l2: f64,
     solutions: &[Solution; 6],
     real_count: u8,
 ) {
     let order = canonical_order(solutions);
-    slot.l1 = l1;
-    slot.l2 = l2;
-    for (place, &k) in slot.solutions.iter_mut().zip(&order) {
-        *place = solutions[usize::from(k)];
+    let place = slot.as_mut_ptr();
+    // SAFETY: `place` points to `slot`, valid for writes; each field is written once, in
+    // place, with no whole result built first and copied (a copy of 456 bytes per answer).
+    unsafe {
+        std::ptr::addr_of_mut!((*place).l1).write(l1);
+        std::ptr::addr_of_mut!((*place).l2).write(l2);
+        std::ptr::addr_of_mut!((*place).real_count).write(real_count);
+        let first = std::ptr::addr_of_mut!((*place).solutions).cast::<Solution>();
+        for (i, &k) in order.iter().enumerate() {
+            first.add(i).write(solutions[usize::from(k)]);
+        }
     }
-    slot.real_count = real_count;
 }
 
 /// The positions of `solutions` in [`sort_solutions`]'s order.

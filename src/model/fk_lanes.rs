@@ -17,6 +17,7 @@ use super::fk::{self, ForwardKinematics, Solution};
 use super::lanes::{Complex, Mask, Real, WIDTH};
 use super::quadruple;
 use num_complex::Complex64;
+use std::mem::MaybeUninit;
 
 /// The six solutions at each of `points`, for one design; the same as [`fk::solve`] at each.
 pub fn solve_many(design: &Design, points: &[(f64, f64)]) -> Vec<ForwardKinematics> {
@@ -67,9 +68,8 @@ fn solve_each_lanes(
     request: impl Fn(usize) -> (Design, f64, f64),
     out: &mut Vec<ForwardKinematics>,
 ) {
-    let base = out.len();
-    out.resize(base + count, UNSOLVED);
-    let out = &mut out[base..];
+    out.reserve(count);
+    let answers = &mut out.spare_capacity_mut()[..count];
     let mut classes: [Vec<usize>; 3] = std::array::from_fn(|_| Vec::with_capacity(count));
     for start in (0..count).step_by(WIDTH) {
         let group: [(Design, f64, f64); WIDTH] =
@@ -81,7 +81,7 @@ fn solve_each_lanes(
             // once, with no work in the lanes.
             let (design, l1, l2) = &group[i];
             if quadruple::neighbourhood(design, *l1, *l2).is_some() {
-                out[start + i] = fk::solve(design, *l1, *l2);
+                answers[start + i].write(fk::solve(design, *l1, *l2));
                 continue;
             }
             let class = if four_real.lane(i) {
@@ -99,18 +99,14 @@ fn solve_each_lanes(
             // A short last group repeats its last request in the spare lanes.
             let group: [(Design, f64, f64); WIDTH] =
                 std::array::from_fn(|i| request(slots[i.min(slots.len() - 1)]));
-            solve_four(&group, slots, out);
+            solve_four(&group, slots, answers);
         }
     }
+    // SAFETY: every answer's place was written above: each request next to a quadruple point
+    // at once, each other one in the group of its class, in `solve_four`, which writes every
+    // slot it is given. (`ForwardKinematics` is `Copy`: nothing is dropped.)
+    unsafe { out.set_len(out.len() + count) };
 }
-
-/// A value for the answers' places before they are filled.
-const UNSOLVED: ForwardKinematics = ForwardKinematics {
-    l1: 0.0,
-    l2: 0.0,
-    solutions: [fk::PLACEHOLDER; 6],
-    real_count: 0,
-};
 
 /// The designs and lengths of four requests, in lanes.
 #[inline(always)]
@@ -157,7 +153,11 @@ enum RootUse {
 /// The requests of `group`, each as [`fk::solve`] answers it, into `out` at `slots` (one a
 /// lane; lanes beyond them are spare).
 #[inline(always)]
-fn solve_four(group: &[(Design, f64, f64); WIDTH], slots: &[usize], out: &mut [ForwardKinematics]) {
+fn solve_four(
+    group: &[(Design, f64, f64); WIDTH],
+    slots: &[usize],
+    out: &mut [MaybeUninit<ForwardKinematics>],
+) {
     let (d, l1, l2) = lanes_of(group);
     let e = elimination(&d, l1, l2);
     let coefficients = coefficients(&e);
@@ -258,7 +258,7 @@ fn solve_four(group: &[(Design, f64, f64); WIDTH], slots: &[usize], out: &mut [F
 
     for (i, (&slot, (design, l1, l2))) in slots.iter().zip(group).enumerate() {
         if fallback[i] {
-            out[slot] = fk::solve(design, *l1, *l2);
+            out[slot].write(fk::solve(design, *l1, *l2));
             continue;
         }
         let mut solutions = [fk::PLACEHOLDER; 6];
