@@ -439,9 +439,10 @@ fn pair_member(e: &Elimination, psi: Complex) -> [Complex; 3] {
     ]
 }
 
-/// `algebraic`'s `term_weights` from the squared moduli of `y`, `c`, `s`.
+/// `algebraic`'s `term_weights` from the squared moduli of `y`, `c`, `s`, before their
+/// reciprocals are taken.
 #[inline(always)]
-fn term_weights(d: &Designs, l1: Real, l2: Real, [ay, ac, as_]: [Real; 3]) -> [Real; 3] {
+fn term_sizes(d: &Designs, l1: Real, l2: Real, [ay, ac, as_]: [Real; 3]) -> [Real; 3] {
     let Designs { a1, a2, b1, b2 } = *d;
     let square = |v: Real| v * v;
     let w1 =
@@ -449,14 +450,37 @@ fn term_weights(d: &Designs, l1: Real, l2: Real, [ay, ac, as_]: [Real; 3]) -> [R
     let w2 =
         ay * ay + b2 * b2 * ay * as_ + square(a2 * b2) * ac + square(a2 * a2 + b2 * b2 + l2 * l2);
     let w3 = square(ac + as_ + 1.0);
-    [1.0 / w1, 1.0 / w2, 1.0 / w3]
+    [w1, w2, w3]
 }
 
-/// Whether [`algebraic::polish`](super::algebraic::polish) stops at once at the real point
-/// `x` (its weighted squared residual below `1e-30`), leaving it unchanged.
+/// Whether [`algebraic::polish`](super::algebraic::polish) surely stops at once at a point
+/// whose residuals have squared moduli `g` and whose terms have sizes `w`: its weighted squared
+/// residual `g1 / w1 + g2 / w2 + g3 / w3` below `1e-30`. The sum is compared as
+/// `g1 w2 w3 + g2 w1 w3 + g3 w1 w2 < 1e-30 w1 w2 w3`, with no division, and with a margin of
+/// `1e-12` (relative) that covers the rounding of both forms, a few units in the last place:
+/// a lane inside the margin, or with a size that is not finite, is not surely settled and goes
+/// to the scalar solver, which decides as before.
+#[inline(always)]
+fn surely_below_rounding_level(g: [Real; 3], [w1, w2, w3]: [Real; 3]) -> Mask {
+    let w23 = w2 * w3;
+    let sum = g[0] * w23 + (g[1] * w3 + g[2] * w2) * w1;
+    let size = w1 * w23;
+    let settled = sum.lt(size * (1e-30 * (1.0 - 1e-12)));
+    // (Sizes too large for a double: not decided here. A branch, because it never happens
+    // in practice and a blend of the two masks cost 5 % of the solve.)
+    let finite = size.lt(Real::splat(f64::INFINITY));
+    if finite.all() {
+        settled
+    } else {
+        settled & finite
+    }
+}
+
+/// Whether [`algebraic::polish`](super::algebraic::polish) surely stops at once at the real
+/// point `x` (its weighted squared residual below `1e-30`), leaving it unchanged.
 #[inline(always)]
 fn real_at_rounding_level(d: &Designs, l1: Real, l2: Real, [y, c, s]: [Real; 3]) -> Mask {
-    let weights = term_weights(d, l1, l2, [y * y, c * c, s * s]);
+    let sizes = term_sizes(d, l1, l2, [y * y, c * c, s * s]);
     let Designs { a1, a2, b1, b2 } = *d;
     let yy = y * y;
     let g = [
@@ -464,14 +488,13 @@ fn real_at_rounding_level(d: &Designs, l1: Real, l2: Real, [y, c, s]: [Real; 3])
         (yy - y * s * (2.0 * b2) + c * (2.0 * a2 * b2) + (a2 * a2 + b2 * b2 - l2 * l2)) * 0.5,
         (c * c + s * s - 1.0) * 0.5,
     ];
-    let size = g[0] * g[0] * weights[0] + g[1] * g[1] * weights[1] + g[2] * g[2] * weights[2];
-    size.lt(Real::splat(1e-30))
+    surely_below_rounding_level(g.map(|v| v * v), sizes)
 }
 
 /// [`real_at_rounding_level`] at a complex point.
 #[inline(always)]
 fn complex_at_rounding_level(d: &Designs, l1: Real, l2: Real, [y, c, s]: [Complex; 3]) -> Mask {
-    let weights = term_weights(d, l1, l2, [y.norm_sqr(), c.norm_sqr(), s.norm_sqr()]);
+    let sizes = term_sizes(d, l1, l2, [y.norm_sqr(), c.norm_sqr(), s.norm_sqr()]);
     let Designs { a1, a2, b1, b2 } = *d;
     let yy = y * y;
     let ys = y * s;
@@ -484,9 +507,7 @@ fn complex_at_rounding_level(d: &Designs, l1: Real, l2: Real, [y, c, s]: [Comple
             * 0.5,
         (c * c + s * s - 1.0) * 0.5,
     ];
-    let size =
-        g[0].norm_sqr() * weights[0] + g[1].norm_sqr() * weights[1] + g[2].norm_sqr() * weights[2];
-    size.lt(Real::splat(1e-30))
+    surely_below_rounding_level(g.map(|v| v.norm_sqr()), sizes)
 }
 
 #[cfg(test)]
