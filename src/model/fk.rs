@@ -296,7 +296,7 @@ pub fn solve(design: &Design, l1: f64, l2: f64) -> ForwardKinematics {
             None => [conjugate(&solutions[2]), conjugate(&solutions[3])],
         };
     }
-    in_canonical_order(l1, l2, &solutions, real_count)
+    in_canonical_order(l1, l2, &solutions, real_root, real_count)
 }
 
 /// [`Solution::from_algebraic`]'s angles of up to three algebraic points (with whether each is
@@ -434,7 +434,8 @@ fn solve_near_quadruple(
             polished_pair(design, l1, l2, *x)
         };
     }
-    in_canonical_order(l1, l2, &solutions, real_count)
+    let real = [0, 1, 2].map(|k| k < real_pairs);
+    in_canonical_order(l1, l2, &solutions, real, real_count)
 }
 
 /// Distances below this (relative: `y` in units of the design's size) make
@@ -557,9 +558,10 @@ pub(super) fn in_canonical_order(
     l1: f64,
     l2: f64,
     solutions: &[Solution; 6],
+    real_pairs: [bool; 3],
     real_count: u8,
 ) -> ForwardKinematics {
-    let order = canonical_order(solutions);
+    let order = canonical_order_of_pairs(solutions, real_pairs);
     ForwardKinematics {
         l1,
         l2,
@@ -575,9 +577,10 @@ pub(super) fn write_in_canonical_order(
     l1: f64,
     l2: f64,
     solutions: &[Solution; 6],
+    real_pairs: [bool; 3],
     real_count: u8,
 ) {
-    let order = canonical_order(solutions);
+    let order = canonical_order_of_pairs(solutions, real_pairs);
     let place = slot.as_mut_ptr();
     // SAFETY: `place` points to `slot`, valid for writes; each field is written once, in
     // place, with no whole result built first and copied (a copy of 456 bytes per answer).
@@ -600,13 +603,7 @@ fn canonical_order(solutions: &[Solution; 6]) -> [u8; 6] {
     // the real flag, `Re(phi)`, the top 60 bits of `Im(phi)` and, in the last three bits, the
     // position. Should two keys agree but for the position (the same angle, at a
     // singularity), the full keys decide.
-    let mut keys: [u128; 6] = std::array::from_fn(|i| {
-        let x = &solutions[i];
-        (u128::from(!x.real) << 127)
-            | (u128::from(ordered_bits(x.phi.re)) << 63)
-            | (u128::from(ordered_bits(x.phi.im) >> 1) & !7)
-            | i as u128
-    });
+    let mut keys: [u128; 6] = std::array::from_fn(|i| order_key(solutions, i));
     for (i, j) in SIX_SORTER {
         let (a, b) = (keys[i], keys[j]);
         keys[i] = a.min(b);
@@ -619,6 +616,64 @@ fn canonical_order(solutions: &[Solution; 6]) -> [u8; 6] {
         keys.map(|k| (k & 7) as u8)
     }
 }
+
+/// [`canonical_order`] of solutions that come in pairs `(2k, 2k + 1)`, the pairs of
+/// `real_pairs` real: with four real solutions, the real ones come first anyway (the top bit
+/// of their keys), so the four and the other two are sorted apart, with 6 comparators
+/// instead of 12 (the same order, tested).
+#[inline]
+fn canonical_order_of_pairs(solutions: &[Solution; 6], real_pairs: [bool; 3]) -> [u8; 6] {
+    let complex_pair = match real_pairs {
+        [false, true, true] => 0,
+        [true, false, true] => 1,
+        [true, true, false] => 2,
+        _ => return canonical_order(solutions),
+    };
+    debug_assert!((0..6).all(|i| solutions[i].real == real_pairs[i / 2]));
+    let (first, second) = ((complex_pair + 1) % 3, (complex_pair + 2) % 3);
+    // The real ones' keys in 64 bits: `Re(phi)` but for its last three bits, which hold the
+    // position (their `Im(phi)` is zero). Angles within 8 units in the last place of each
+    // other count as a tie, which the full keys decide.
+    let real_key = |i: usize| (ordered_bits(solutions[i].phi.re) & !7) | i as u64;
+    let mut real = [2 * first, 2 * first + 1, 2 * second, 2 * second + 1].map(real_key);
+    for (i, j) in FOUR_SORTER {
+        let (a, b) = (real[i], real[j]);
+        real[i] = a.min(b);
+        real[j] = a.max(b);
+    }
+    let (a, b) = (
+        order_key(solutions, 2 * complex_pair),
+        order_key(solutions, 2 * complex_pair + 1),
+    );
+    let tie = (0..3).any(|k| real[k] >> 3 == real[k + 1] >> 3) || a >> 3 == b >> 3;
+    if tie {
+        return stable_order(solutions);
+    }
+    let position = |k: u64| (k & 7) as u8;
+    [
+        position(real[0]),
+        position(real[1]),
+        position(real[2]),
+        position(real[3]),
+        (a.min(b) & 7) as u8,
+        (a.max(b) & 7) as u8,
+    ]
+}
+
+/// The sort key of `solutions[i]`: the real flag (inverted, so real ones first), `Re(phi)`,
+/// the top 60 bits of `Im(phi)` and, in the last three bits, the position.
+#[inline(always)]
+fn order_key(solutions: &[Solution; 6], i: usize) -> u128 {
+    let x = &solutions[i];
+    (u128::from(!x.real) << 127)
+        | (u128::from(ordered_bits(x.phi.re)) << 63)
+        | (u128::from(ordered_bits(x.phi.im) >> 1) & !7)
+        | i as u128
+}
+
+/// An optimal sorting network for four elements: 5 comparators in 3 layers; elements that
+/// end up adjacent are compared directly.
+const FOUR_SORTER: [(usize, usize); 5] = [(0, 1), (2, 3), (0, 2), (1, 3), (1, 2)];
 
 /// An optimal sorting network for six elements: 12 comparators in 5 layers (Knuth, TAOCP
 /// vol. 3, sec. 5.3.4). Elements that end up adjacent are always compared directly, so the
@@ -812,6 +867,87 @@ mod tests {
                 assert_eq!(sorted, want.map(|k| v[usize::from(k)]));
             }
         }
+    }
+
+    /// With four real solutions in two of the three pairs, the real four and the complex two
+    /// sorted apart give `canonical_order`'s order: four real solutions of random joint points
+    /// and sets with ties (equal angles, signed zeros), each in all 24 orders, with the complex
+    /// two in either order in each of the three pairs.
+    #[test]
+    fn four_real_solutions_sorted_apart_give_the_canonical_order() {
+        let d = Design::default();
+        let mut sets = Vec::new();
+        for k in 0..400 {
+            let (l1, l2) = (
+                0.05 + 2.0 * ((k * 7919) % 400) as f64 / 400.0,
+                0.3 + 0.003 * k as f64,
+            );
+            let x = solve(&d, l1, l2);
+            if x.real_count == 4 {
+                sets.push(x.solutions);
+            }
+        }
+        assert!(sets.len() > 100);
+        let a = 1.25_f64;
+        for tied in [
+            [
+                (true, (a, 0.0), 0.1),
+                (true, (a, 0.0), -0.1),
+                (true, (-a, 0.0), 0.0),
+                (true, (a, 0.0), 0.3),
+                (false, (PI, 0.1), 0.0),
+                (false, (PI, 0.1), 1.0),
+            ],
+            [
+                (true, (0.0, 0.0), 0.2),
+                (true, (-0.0, 0.0), 0.1),
+                (true, (PI, 0.0), 0.0),
+                (true, (-PI, 0.0), 0.0),
+                (false, (0.0, 1.0), 0.0),
+                (false, (-0.0, -1.0), 0.0),
+            ],
+        ] {
+            sets.push(tied.map(|(real, phi, y)| solution(real, phi, y)));
+        }
+        let mut checked = 0;
+        for set in &sets {
+            let (real, complex): (Vec<Solution>, Vec<Solution>) =
+                set.iter().partition(|x| x.real);
+            assert_eq!((real.len(), complex.len()), (4, 2));
+            for permutation in 0..24 {
+                // The permutation's Lehmer code picks the real ones in turn.
+                let mut left = real.clone();
+                let mut code = permutation;
+                let ordered: Vec<Solution> = (0..4)
+                    .map(|i| {
+                        let pick = code % (4 - i);
+                        code /= 4 - i;
+                        left.remove(pick)
+                    })
+                    .collect();
+                for complex_pair in 0..3 {
+                    for swap in [false, true] {
+                        let mut v = [PLACEHOLDER; 6];
+                        let mut reals = ordered.iter();
+                        for (i, place) in v.iter_mut().enumerate() {
+                            *place = if i / 2 == complex_pair {
+                                complex[(i % 2) ^ usize::from(swap)]
+                            } else {
+                                *reals.next().unwrap()
+                            };
+                        }
+                        let real_pairs = [0, 1, 2].map(|k| k != complex_pair);
+                        assert_eq!(
+                            canonical_order_of_pairs(&v, real_pairs),
+                            canonical_order(&v),
+                            "{v:?}"
+                        );
+                        checked += 1;
+                    }
+                }
+            }
+        }
+        assert!(checked > 10_000);
     }
 
     /// A design with `a1 + b1` nearly zero, so that its lambda_pi sits at `l1 = 4.6e-5`, and a

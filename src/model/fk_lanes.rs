@@ -284,7 +284,8 @@ fn solve_four(
             [solutions[2 * k], solutions[2 * k + 1]] = pair;
         }
         let real_count = if four_real.lane(i) { 4 } else { 0 };
-        fk::write_in_canonical_order(&mut out[slot], *l1, *l2, &solutions, real_count);
+        let real_pairs = uses[i].map(|u| u == RootUse::Real);
+        fk::write_in_canonical_order(&mut out[slot], *l1, *l2, &solutions, real_pairs, real_count);
     }
 }
 
