@@ -911,8 +911,7 @@ mod tests {
         }
         let mut checked = 0;
         for set in &sets {
-            let (real, complex): (Vec<Solution>, Vec<Solution>) =
-                set.iter().partition(|x| x.real);
+            let (real, complex): (Vec<Solution>, Vec<Solution>) = set.iter().partition(|x| x.real);
             assert_eq!((real.len(), complex.len()), (4, 2));
             for permutation in 0..24 {
                 // The permutation's Lehmer code picks the real ones in turn.
