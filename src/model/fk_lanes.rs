@@ -617,6 +617,43 @@ mod tests {
         }
     }
 
+    /// The division-free check agrees with `algebraic::polish`'s own sum `g1 / w1 + g2 / w2 +
+    /// g3 / w3 < 1e-30` wherever it decides: never "settled" where the sum is not below
+    /// `1e-30`, and always "settled" where it is below it by more than the margin. Sizes
+    /// and residuals of every magnitude the valid ranges allow, the sums spread around the
+    /// threshold by a few parts in 10^11; and a size too large for a double is never settled.
+    #[test]
+    fn the_division_free_check_decides_as_the_weighted_sum() {
+        let mut rng = Rng(0xc0ffee);
+        let (mut settled, mut unsettled) = (0, 0);
+        for _ in 0..200_000 {
+            let w: [f64; 3] = std::array::from_fn(|_| 10f64.powf(rng.uniform(-12.0, 40.0)));
+            // Shares of the sum for each term, then the sum near 1e-30.
+            let share: [f64; 3] = std::array::from_fn(|_| rng.uniform(0.0, 1.0));
+            let total: f64 = share.iter().sum();
+            let target = 1e-30 * (1.0 + rng.uniform(-5e-11, 5e-11));
+            let g: [f64; 3] = std::array::from_fn(|k| target * share[k] / total * w[k]);
+            let sum = g[0] * (1.0 / w[0]) + g[1] * (1.0 / w[1]) + g[2] * (1.0 / w[2]);
+            let lanes = surely_below_rounding_level(g.map(Real::splat), w.map(Real::splat));
+            if lanes.lane(0) {
+                assert!(sum < 1e-30, "{g:?} {w:?}: settled at {sum:e}");
+                settled += 1;
+            } else {
+                assert!(
+                    sum >= 1e-30 * (1.0 - 2e-12),
+                    "{g:?} {w:?}: not settled at {sum:e}"
+                );
+                unsettled += 1;
+            }
+        }
+        assert!(
+            settled > 50_000 && unsettled > 50_000,
+            "{settled} {unsettled}"
+        );
+        let huge = [Real::splat(1e200); 3];
+        assert!(!surely_below_rounding_level([Real::splat(0.0); 3], huge).any());
+    }
+
     /// One design over a grid of joint points, with counts that leave a short last group: the
     /// same answers as one point at a time, in order.
     #[test]
