@@ -2,6 +2,7 @@
 //! kinematics that depend only on it and on the joint lengths (paper eqs. 2-3; README, "The
 //! robot and its conventions").
 
+use super::lanes::Arithmetic;
 use super::limits;
 use serde::{Deserialize, Serialize};
 
@@ -133,36 +134,44 @@ impl Design {
     /// `(l1, l2)`: eliminating `y` from paper eqs. 2-3 (README, "The robot and its
     /// conventions").
     pub fn elimination(self, l1: f64, l2: f64) -> Elimination {
-        let Design { a1, a2, b1, b2 } = self;
+        Elimination::of([self.a1, self.a2, self.b1, self.b2], l1, l2)
+    }
+}
+
+/// The eliminated forward-kinematics system `y^2 = P + Q c`, `y s = R + S c`, for one joint
+/// point (`f64`) or four in lanes ([`Real`](super::lanes::Real)), computed alike.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Elimination<T = f64> {
+    /// Constant term of `y^2`.
+    pub p: T,
+    /// Coefficient of `c` in `y^2`.
+    pub q: T,
+    /// Constant term of `y s`.
+    pub r: T,
+    /// Coefficient of `c` in `y s`.
+    pub s: T,
+}
+
+impl<T: Arithmetic> Elimination<T> {
+    /// [`Design::elimination`] of the design `[a1, a2, b1, b2]` at `(l1, l2)`, the same
+    /// operations for one value and for lanes.
+    #[inline(always)]
+    pub fn of([a1, a2, b1, b2]: [T; 4], l1: T, l2: T) -> Self {
         let k = b1 + b2;
         let (l1s, l2s) = (l1 * l1, l2 * l2);
         Elimination {
             p: (b2 * l1s + b1 * l2s - b2 * (b1 * b1 + a1 * a1) - b1 * (b2 * b2 + a2 * a2)) / k,
-            q: 2.0 * b1 * b2 * (a1 - a2) / k,
-            r: (l1s - l2s - b1 * b1 + b2 * b2 - a1 * a1 + a2 * a2) / (2.0 * k),
+            q: b1 * 2.0 * b2 * (a1 - a2) / k,
+            r: (l1s - l2s - b1 * b1 + b2 * b2 - a1 * a1 + a2 * a2) / (k * 2.0),
             s: (a1 * b1 + a2 * b2) / k,
         }
     }
-}
 
-/// The eliminated forward-kinematics system `y^2 = P + Q c`, `y s = R + S c`.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Elimination {
-    /// Constant term of `y^2`.
-    pub p: f64,
-    /// Coefficient of `c` in `y^2`.
-    pub q: f64,
-    /// Constant term of `y s`.
-    pub r: f64,
-    /// Coefficient of `c` in `y s`.
-    pub s: f64,
-}
-
-impl Elimination {
     /// Coefficients `[c3, c2, c1, c0]` of the cubic in `psi = cos phi` obtained from
     /// `(P + Q psi)(1 - psi^2) = (R + S psi)^2`.
-    pub fn cubic(self) -> [f64; 4] {
+    #[inline(always)]
+    pub fn cubic(self) -> [T; 4] {
         let Elimination { p, q, r, s } = self;
-        [-q, -(p + s * s), q - 2.0 * r * s, p - r * r]
+        [-q, -(p + s * s), q - r * 2.0 * s, p - r * r]
     }
 }

@@ -12,12 +12,15 @@
 
 use super::atan2;
 use super::cubic_lanes;
-use super::design::Design;
+use super::design::{Design, Elimination as EliminationOf};
 use super::fk::{self, ForwardKinematics, Solution};
 use super::lanes::{Complex, Mask, Real, WIDTH};
 use super::quadruple;
 use num_complex::Complex64;
 use std::mem::MaybeUninit;
+
+/// [`Design::elimination`]'s `P, Q, R, S` in lanes.
+type Elimination = EliminationOf<Real>;
 
 /// The six solutions at each of `points`, for one design; the same as [`fk::solve`] at each.
 pub fn solve_many(design: &Design, points: &[(f64, f64)]) -> Vec<ForwardKinematics> {
@@ -75,7 +78,7 @@ fn solve_each_lanes(
         let group: [(Design, f64, f64); WIDTH] =
             std::array::from_fn(|i| request((start + i).min(count - 1)));
         let (d, l1, l2) = lanes_of(&group);
-        let (three_real_roots, four_real) = shape(&coefficients(&elimination(&d, l1, l2)));
+        let (three_real_roots, four_real) = shape(&elimination(&d, l1, l2).cubic());
         for i in 0..WIDTH.min(count - start) {
             // Next to a quadruple point the scalar solver takes a path of its own: solved at
             // once, with no work in the lanes.
@@ -130,15 +133,6 @@ struct Designs {
     b2: Real,
 }
 
-/// [`Design::elimination`]'s `P, Q, R, S` in lanes.
-#[derive(Clone, Copy)]
-struct Elimination {
-    p: Real,
-    q: Real,
-    r: Real,
-    s: Real,
-}
-
 /// What the scalar solver does with one root of the cubic in one lane.
 #[derive(Clone, Copy, PartialEq, Eq)]
 enum RootUse {
@@ -160,7 +154,7 @@ fn solve_four(
 ) {
     let (d, l1, l2) = lanes_of(group);
     let e = elimination(&d, l1, l2);
-    let coefficients = coefficients(&e);
+    let coefficients = e.cubic();
     let four_real = shape(&coefficients).1;
     let roots = cubic_lanes::roots(coefficients);
 
@@ -322,26 +316,7 @@ fn complex_angles_of(c: Complex, s: Complex) -> Complex {
 /// [`Design::elimination`] in lanes.
 #[inline(always)]
 fn elimination(d: &Designs, l1: Real, l2: Real) -> Elimination {
-    let Designs { a1, a2, b1, b2 } = *d;
-    let k = b1 + b2;
-    let (l1s, l2s) = (l1 * l1, l2 * l2);
-    Elimination {
-        p: (b2 * l1s + b1 * l2s - b2 * (b1 * b1 + a1 * a1) - b1 * (b2 * b2 + a2 * a2)) / k,
-        q: 2.0 * b1 * b2 * (a1 - a2) / k,
-        r: (l1s - l2s - b1 * b1 + b2 * b2 - a1 * a1 + a2 * a2) / (2.0 * k),
-        s: (a1 * b1 + a2 * b2) / k,
-    }
-}
-
-/// [`Elimination::cubic`](super::design::Elimination::cubic) in lanes.
-#[inline(always)]
-fn coefficients(e: &Elimination) -> [Real; 4] {
-    [
-        -e.q,
-        -(e.p + e.s * e.s),
-        e.q - 2.0 * e.r * e.s,
-        e.p - e.r * e.r,
-    ]
+    Elimination::of([d.a1, d.a2, d.b1, d.b2], l1, l2)
 }
 
 /// Whether each cubic's discriminant is positive (three real roots), and
