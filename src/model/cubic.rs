@@ -24,25 +24,10 @@ fn eval_complex(c: &[f64; 4], x: Complex64) -> (Complex64, Complex64) {
     (f, df)
 }
 
-/// Newton polish of a real root, each step accepted only if it lowers `|f|`.
-fn polish_real(c: &[f64; 4], mut x: f64) -> f64 {
-    let (mut f, mut df) = eval_real(c, x);
-    for _ in 0..4 {
-        if f == 0.0 || df == 0.0 {
-            break;
-        }
-        let step = f / df;
-        if negligible(step, x) {
-            return x - step;
-        }
-        let next = x - step;
-        let (nf, ndf) = eval_real(c, next);
-        if !(nf.abs() < f.abs()) {
-            break;
-        }
-        (x, f, df) = (next, nf, ndf);
-    }
-    x
+/// Newton polish of a real root, each step accepted only if it lowers `|f|` (at most four).
+fn polish_real(c: &[f64; 4], x: f64) -> f64 {
+    // Unbounded: only an infinite or NaN step stops it, which the residual test would reject.
+    polish_real_steps(c, x, f64::INFINITY, 4)
 }
 
 /// Whether a Newton step is a few units in the last place of `x`: taken then without checking
@@ -52,10 +37,17 @@ fn negligible(step: f64, x: f64) -> bool {
     step.abs() <= 4.0 * f64::EPSILON * x.abs()
 }
 
-/// Newton polish of a real root that never moves more than `max_step`.
-fn polish_real_guarded(c: &[f64; 4], mut x: f64, max_step: f64) -> f64 {
+/// Newton polish of a real root that never moves more than `max_step` (at most three steps).
+fn polish_real_guarded(c: &[f64; 4], x: f64, max_step: f64) -> f64 {
+    polish_real_steps(c, x, max_step, 3)
+}
+
+/// At most `steps` Newton steps from `x`, each shorter than `max_step` and accepted only if it
+/// lowers `|f|` (or is negligible, and then the last).
+#[inline]
+fn polish_real_steps(c: &[f64; 4], mut x: f64, max_step: f64, steps: usize) -> f64 {
     let (mut f, mut df) = eval_real(c, x);
-    for _ in 0..3 {
+    for _ in 0..steps {
         if f == 0.0 || df == 0.0 {
             break;
         }

@@ -33,39 +33,29 @@ fn negligible(step: Real, x: Real) -> Mask {
 
 /// Newton polish of a real root, each step kept only if it lowers `|f|` (at most four).
 #[inline(always)]
-fn polish_real(c: &Coefficients, mut x: Real) -> Real {
-    let (mut f, mut df) = eval_real(c, x);
-    let zero = Real::splat(0.0);
-    let mut active = Mask::splat(true);
-    for _ in 0..4 {
-        active = active & !(f.eq(zero) | df.eq(zero));
-        if !active.any() {
-            break;
-        }
-        let step = f / df;
-        let next = x - step;
-        let done = active & negligible(step, x);
-        x = done.select(next, x);
-        active = active & !done;
-        if !active.any() {
-            break;
-        }
-        let (nf, ndf) = eval_real(c, next);
-        active = active & nf.abs().lt(f.abs());
-        x = active.select(next, x);
-        f = active.select(nf, f);
-        df = active.select(ndf, df);
-    }
-    x
+fn polish_real(c: &Coefficients, x: Real) -> Real {
+    polish_real_steps(c, x, Real::splat(f64::INFINITY), Mask::splat(true), 4)
 }
 
 /// Newton polish of a real root that never moves more than `max_step` (at most three steps),
 /// in the lanes of `active` only.
 #[inline(always)]
-fn polish_real_guarded(c: &Coefficients, mut x: Real, max_step: Real, mut active: Mask) -> Real {
+fn polish_real_guarded(c: &Coefficients, x: Real, max_step: Real, active: Mask) -> Real {
+    polish_real_steps(c, x, max_step, active, 3)
+}
+
+/// `cubic`'s `polish_real_steps` in lanes, in those of `active` only.
+#[inline(always)]
+fn polish_real_steps(
+    c: &Coefficients,
+    mut x: Real,
+    max_step: Real,
+    mut active: Mask,
+    steps: usize,
+) -> Real {
     let (mut f, mut df) = eval_real(c, x);
     let zero = Real::splat(0.0);
-    for _ in 0..3 {
+    for _ in 0..steps {
         active = active & !(f.eq(zero) | df.eq(zero));
         if !active.any() {
             break;
