@@ -65,13 +65,14 @@ fn with_grid(col: vec3<f32>, p: vec2<f32>) -> vec3<f32> {
 fn grid_coverage(p: vec2<f32>) -> f32 {
     let g = u.grid;
     let d = min(grid_distance(g.x, g.width.y, p.x), grid_distance(g.y, g.width.z, p.y));
-    return clamp(0.5 * g.width.x + 0.5 - d, 0.0, 1.0);
+    return clamp((0.5 * g.width.x + 0.5 * DRAFT - d) / DRAFT, 0.0, 1.0);
 }
 
 // The band pass's vertex stage: a triangle strip per grid line (`instance` below the count of
 // vertical lines: vertical line `instance`; beyond: the horizontal ones), over every pixel the
-// line covers. Coverage vanishes at width/2 + 1/2 px from the line; the band reaches half a
-// pixel further, so no covered pixel's centre lies near the band's edge.
+// line covers. Coverage vanishes at width/2 + DRAFT/2 px from the line; the band reaches half an
+// image pixel further, so no covered pixel's centre lies near the band's edge. The corners are
+// in target pixels over the whole target size, so a draft's smaller image gets the same bands.
 @vertex
 fn vs_grid_band(
     @builtin(vertex_index) corner: u32,
@@ -79,7 +80,7 @@ fn vs_grid_band(
 ) -> @builtin(position) vec4<f32> {
     let g = u.grid;
     let size = u.viewport.zw;
-    let reach = 0.5 * g.width.x + 1.0;
+    let reach = 0.5 * g.width.x + DRAFT;
     let vertical_lines = u32(max(g.x.w, 0.0));
     var lo: vec2<f32>;
     var hi: vec2<f32>;

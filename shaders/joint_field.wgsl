@@ -111,7 +111,7 @@ fn field_at(l: vec2<f32>) -> Field {
 @fragment
 fn fs_main(@builtin(position) pos: vec4<f32>) -> @location(0) vec4<f32> {
     // Pixel centre -> joint coordinates; l2 grows upwards. `pos` is in target pixels.
-    let at = pos.xy - u.viewport.xy;
+    let at = target_pixel(pos) - u.viewport.xy;
     let l = u.map.xz + u.map.yw * at;
 
     let f = field_at(l);

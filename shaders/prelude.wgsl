@@ -12,12 +12,24 @@ fn vs_fullscreen(@builtin(vertex_index) index: u32) -> @builtin(position) vec4<f
     return vec4<f32>(x, y, 0.0, 1.0);
 }
 
-// Coverage of a line of `width` px at signed distance `d` px (box filter of one pixel).
+// Target pixels per pixel of the image being drawn: 1, except for a draft (src/render/
+// field_cache.rs, "Drafts"), which draws a field at half the resolution while it changes frame
+// after frame and is then scaled up. Every position and distance below stays in target pixels;
+// only the antialiasing filter widens to one image pixel. With 1 each expression is, operation
+// for operation, the one it replaces, so full-resolution images keep their bits.
+override DRAFT: f32 = 1.0;
+
+// The centre of the fragment at `pos` in target pixels (the centre of its DRAFT x DRAFT block).
+fn target_pixel(pos: vec4<f32>) -> vec2<f32> {
+    return pos.xy * DRAFT;
+}
+
+// Coverage of a line of `width` px at signed distance `d` px (box filter of one image pixel).
 fn line_coverage(d: f32, width: f32) -> f32 {
-    return clamp(0.5 * width + 0.5 - abs(d), 0.0, 1.0);
+    return clamp((0.5 * width + 0.5 * DRAFT - abs(d)) / DRAFT, 0.0, 1.0);
 }
 
 // Coverage of the half-plane `d > 0` at signed distance `d` px.
 fn edge_coverage(d: f32) -> f32 {
-    return clamp(d + 0.5, 0.0, 1.0);
+    return clamp(d / DRAFT + 0.5, 0.0, 1.0);
 }

@@ -33,7 +33,7 @@ struct Uniforms {
 
 @fragment
 fn fs_main(@builtin(position) pos: vec4<f32>) -> @location(0) vec4<f32> {
-    let at = pos.xy - u.viewport.xy;
+    let at = target_pixel(pos) - u.viewport.xy;
     let phi = u.map.x + u.map.y * at.x;
     let y = u.map.z + u.map.w * at.y;
 
@@ -49,7 +49,7 @@ fn fs_main(@builtin(position) pos: vec4<f32>) -> @location(0) vec4<f32> {
     let d = f / max(length(grad_px), 1e-30);
 
     // det J > 0 where f < 0; blend across the curve over one pixel.
-    let t = clamp(0.5 - d, 0.0, 1.0);
+    let t = clamp(0.5 - d / DRAFT, 0.0, 1.0);
     var col = mix(u.negative.rgb, u.positive.rgb, t);
     col = with_grid(col, at);
     let to_zero = vec2<f32>(phi, y) * u.scale.zw;

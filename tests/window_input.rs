@@ -345,6 +345,95 @@ fn dragging_base_joint_a1_changes_a1() {
 }
 
 #[test]
+fn fields_drafted_while_a_base_joint_is_dragged_settle_to_what_render_draws() {
+    // Dragging a base joint changes the design at every pointer move, so the joint and task
+    // fields change frame after frame and the window draws them as drafts (a quarter of the
+    // pixels). Once the pointer stops, the button still held, the window must draw them in
+    // full by itself, with no further event: the screen is then what `rprpr render` draws for
+    // the saved scene.
+    let x = XSession::start("drafts", 1600, 900);
+    let window = x.open(&[
+        "--preset",
+        "encircle-lambda-pi",
+        "--size",
+        SIZE,
+        "--verbose",
+    ]);
+    let state = opened("encircle-lambda-pi");
+    let l = layout(&state);
+    let frame = state.frame();
+    let ppp = l.pixels_per_point;
+    let [a1, _] = robot::base_joint_positions(&frame, l.rect_of(Panel::Robot).unwrap(), ppp);
+    let from = whole(a1);
+    // Many small moves, quicker than the window's frames: every frame has a new design.
+    let path: Vec<[f32; 2]> = (1..=40).map(|i| [from[0] + i as f32, from[1]]).collect();
+    let mut moves: Vec<String> = Vec::new();
+    for (k, p) in std::iter::once(from).chain(path).enumerate() {
+        moves.extend(["mousemove", "--window", &window.id].map(String::from));
+        moves.extend([format!("{}", p[0]), format!("{}", p[1])]);
+        if k == 0 {
+            moves.extend(["sleep", "0.1", "mousedown", "1"].map(String::from));
+        }
+        moves.extend(["sleep", "0.004"].map(String::from));
+    }
+    let refs: Vec<&str> = moves.iter().map(String::as_str).collect();
+    x.xdotool(&refs);
+    std::thread::sleep(std::time::Duration::from_millis(1500));
+    let screen = x.window_pixels(W, H);
+    x.xdotool(&["mouseup", "1"]);
+    let saved = x.save_scene(&window);
+    let stderr = window.close();
+    assert!(
+        saved.design.a1 > state.design().a1 + 1e-3,
+        "the drag did not move a1"
+    );
+    assert!(
+        stderr.contains("drawn as drafts for"),
+        "the window drew no drafts while the design changed:\n{stderr}"
+    );
+    let scene = x.dir.join("rprpr-scene-1.toml");
+    let reference = render_png(
+        &x.dir,
+        "reference.png",
+        &["--panel", "all", "--size", SIZE, scene.to_str().unwrap()],
+    );
+    let settled = rprpr::app::frame::layout(&opened("encircle-lambda-pi"), W, H);
+    let moved = {
+        let mut s = opened("encircle-lambda-pi");
+        s.set_design(saved.design);
+        s.frame()
+    };
+    let fields = [
+        picking::joint_mapping(&moved, settled.rect_of(Panel::Joint).unwrap(), ppp).rect,
+        picking::task_mapping(&moved, settled.rect_of(Panel::Task).unwrap(), ppp).rect,
+    ];
+    let (mut area, mut differ) = (0usize, 0usize);
+    for (px, py, p) in screen.enumerate_pixels() {
+        let (fx, fy) = (px as f32 + 0.5, py as f32 + 0.5);
+        if fields
+            .iter()
+            .any(|r| fx >= r.x && fx < r.right() && fy >= r.y && fy < r.bottom())
+        {
+            area += 1;
+            if xsession::differs(p, reference.get_pixel(px, py)) {
+                differ += 1;
+            }
+        }
+    }
+    // A draft left on the screen differs in several per cent of these pixels.
+    assert!(area > 50_000, "{area}");
+    assert!(
+        differ * 500 < area,
+        "{differ} of the fields' {area} pixels differ from a fresh render of the same scene"
+    );
+    let outside = differing_outside_controls(&screen, &reference, &l);
+    assert!(
+        outside < (W * H / 200) as usize,
+        "{outside} pixels of the views differ from a fresh render"
+    );
+}
+
+#[test]
 fn scrolling_zooms_the_joint_view_and_dragging_orbits_the_cylinder() {
     let x = XSession::start("zoom", 1600, 900);
     let window = open_preset(&x, "encircle-lambda-pi");

@@ -88,6 +88,11 @@ pub struct RenderArgs {
     /// frames of the same size timed in turn with it.
     #[arg(long, value_name = "STATE", value_delimiter = ',', value_parser = state_names())]
     state: Vec<String>,
+    /// With --state: draw a field that changes frame after frame in full every frame, as
+    /// `record` does, instead of as the window's drafts (a quarter of the pixels until the
+    /// field settles).
+    #[arg(long)]
+    no_drafts: bool,
     /// Print the timings as one JSON document.
     #[arg(long)]
     json: bool,
@@ -138,6 +143,11 @@ pub fn run(design: Option<Design>, a: RenderArgs) -> CliResult {
         return Err(CliError(
             "--state times the whole window: give --panel all (without --bare) and --frames N"
                 .into(),
+        ));
+    }
+    if a.no_drafts && a.state.is_empty() {
+        return Err(CliError(
+            "--no-drafts changes how --state times the window: give --state as well".into(),
         ));
     }
     if a.json && a.frames.is_none() {
@@ -481,7 +491,7 @@ fn run_full_frame(design: Option<Design>, a: &RenderArgs) -> CliResult {
         return time_window_states(&mut r, &state, a, n, size);
     }
     // Without --state: the frame as it is, redrawn unchanged (the idle window).
-    let rows = window_timings(&mut r, &state, &[WindowState::Idle], n, size)?;
+    let rows = window_timings(&mut r, &state, &[WindowState::Idle], n, size, true)?;
     let Some(&StateTiming {
         frame_ms, clear_ms, ..
     }) = rows.first()
@@ -521,15 +531,19 @@ struct StateTiming {
 /// median clear-only frame of the same size measured alongside: the two kinds of frame take
 /// turns, so both see the machine as it is at that moment (a virtual machine's speed drifts
 /// by tens of per cent from one second to the next), and the ratio compares like with like.
+/// With `drafts`, as in the window, a field that changes frame after frame is drawn as a draft.
 fn window_timings(
     r: &mut crate::app::offscreen::AppRenderer,
     start: &crate::app::AppState,
     states: &[WindowState],
     n: usize,
     [width, height]: [u32; 2],
+    drafts: bool,
 ) -> Result<Vec<StateTiming>, CliError> {
     let mut pixels = Vec::new();
     let mut rows = Vec::new();
+    let o = &mut r.offscreen;
+    o.renderer.set_drafts(&o.gpu, drafts)?;
     for &ws in states {
         let mut state = start.clone();
         ws.enter(&mut state);
@@ -603,7 +617,7 @@ fn time_window_states(
             states.push(ws);
         }
     }
-    let rows = window_timings(r, start, &states, n, size)?;
+    let rows = window_timings(r, start, &states, n, size, !a.no_drafts)?;
     let mut clears: Vec<f64> = rows.iter().map(|t| t.clear_ms).collect();
     clears.sort_by(f64::total_cmp);
     let clear_ms = clears.get(clears.len() / 2).copied().unwrap_or(0.0);
@@ -623,12 +637,17 @@ fn time_window_states(
             r,
             size,
             n,
-            json!({"median_clear_ms": clear_ms, "states": list}),
+            json!({"median_clear_ms": clear_ms, "drafts": !a.no_drafts, "states": list}),
         ));
     } else {
         let [width, height] = size;
+        let fields = if a.no_drafts {
+            "changing fields drawn in full"
+        } else {
+            "changing fields drawn as drafts, as in the window"
+        };
         crate::outln!(
-            "{width}x{height} full frame, median of {n} frames after {WARM_UP} warm-up (render + readback), each state against the clear-only frames timed in turn with it (median {clear_ms:.2} ms)"
+            "{width}x{height} full frame, median of {n} frames after {WARM_UP} warm-up (render + readback), each state against the clear-only frames timed in turn with it (median {clear_ms:.2} ms); {fields}"
         );
         for t in rows {
             crate::outln!(

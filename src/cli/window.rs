@@ -29,7 +29,8 @@ pub struct WindowArgs {
     /// written (for scripts).
     #[arg(long, value_name = "S", requires = "record")]
     record_seconds: Option<f64>,
-    /// Say which GPU adapter is used.
+    /// Say which GPU adapter is used, and for how many frames the fields were drawn as drafts
+    /// while they changed.
     #[arg(short, long)]
     verbose: bool,
 }

@@ -14,6 +14,20 @@
 //! own, sized to its panel, without the frame's pass needing one. [`FieldCache::prepare_over`]
 //! starts a redraw from a copy of another cache's image, so a view can cache a layer that
 //! changes seldom apart from one drawn over it that changes often.
+//!
+//! # Drafts
+//!
+//! While a field changes in frame after frame (a design slider or a base joint dragged, the
+//! view panned, the window resized), a cache prepared with [`FieldCache::prepare_drafted`]
+//! may draw it as a draft: at half the resolution in each direction (a quarter of the pixels,
+//! [`Resolution::Draft`]), scaled up with bilinear filtering by the copy shader. The first
+//! change after a still frame is drawn at full resolution, so a single change (a typed value,
+//! a preset) is never a draft; and the first frame whose field is unchanged again draws it at
+//! full resolution, so what settles on the screen is exactly the full picture.
+//! [`FieldCache::is_draft`] tells the window that such a frame is due. Drafts happen only where
+//! [`PrepareContext::drafts`] allows them: the interactive window (not while it records or
+//! takes a screenshot) and the timings of its states; `render`, `record` and vector figures
+//! always draw at full resolution.
 
 use super::background::PixelRect;
 use super::error::RenderError;
@@ -21,10 +35,13 @@ use super::layout::Rect;
 use super::overlay::{PrepareContext, restrict_to, unrestrict};
 use super::pipeline;
 
-/// The copy pipeline, shared by every cache.
+/// The copy pipelines, shared by every cache.
 #[derive(Clone, Debug)]
 pub struct BlitPipeline {
+    /// Texel for texel.
     pipeline: wgpu::RenderPipeline,
+    /// A draft, scaled up.
+    upscaled: wgpu::RenderPipeline,
     layout: wgpu::BindGroupLayout,
     format: wgpu::TextureFormat,
 }
@@ -34,7 +51,36 @@ pub struct BlitPipeline {
 #[derive(Clone, Copy, Debug, bytemuck::Pod, bytemuck::Zeroable)]
 struct Params {
     origin: [f32; 2],
-    pad: [f32; 2],
+    /// Target pixels per image pixel.
+    scale: f32,
+    pad: f32,
+}
+
+/// The resolution a cached image is drawn at.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Resolution {
+    /// One image pixel per target pixel.
+    Full,
+    /// One image pixel per [`Resolution::DRAFT_SCALE`] x `DRAFT_SCALE` target pixels.
+    Draft,
+}
+
+impl Resolution {
+    /// Target pixels per image pixel along each axis in a draft.
+    pub const DRAFT_SCALE: u32 = 2;
+
+    /// Target pixels per image pixel along each axis.
+    pub fn scale(self) -> u32 {
+        match self {
+            Resolution::Full => 1,
+            Resolution::Draft => Self::DRAFT_SCALE,
+        }
+    }
+
+    /// The value of the shaders' `DRAFT` constant (`shaders/prelude.wgsl`).
+    pub fn shader_constant(self) -> f64 {
+        f64::from(self.scale())
+    }
 }
 
 impl BlitPipeline {
@@ -50,8 +96,19 @@ impl BlitPipeline {
                 wgpu::ShaderStages::FRAGMENT,
             );
             let pipeline = pipeline::fullscreen_pipeline(device, "blit", &shader, &layout, format);
+            let upscaled = pipeline::render_pipeline(
+                device,
+                pipeline::PipelineSpec::new(
+                    "blit upscaled",
+                    &shader,
+                    &pipeline::pipeline_layout(device, "blit upscaled", &layout),
+                    ["vs_fullscreen", "fs_upscaled"],
+                    format,
+                ),
+            );
             BlitPipeline {
                 pipeline,
+                upscaled,
                 layout,
                 format,
             }
@@ -67,7 +124,23 @@ struct CacheImage {
     /// The depth attachment of the same size, with [`FieldCache::with_depth`].
     depth: Option<wgpu::TextureView>,
     bind_group: wgpu::BindGroup,
-    size: [u32; 2],
+    /// The rectangle it covers, in target pixels.
+    covers: [u32; 2],
+    /// Its resolution, and so its own size: `covers` divided by the scale, rounded up.
+    resolution: Resolution,
+}
+
+impl CacheImage {
+    /// The texture's size in pixels.
+    fn size(&self) -> [u32; 2] {
+        image_size(self.covers, self.resolution)
+    }
+}
+
+/// The size of an image covering `covers` target pixels at `resolution`.
+fn image_size(covers: [u32; 2], resolution: Resolution) -> [u32; 2] {
+    let s = resolution.scale();
+    [covers[0].div_ceil(s), covers[1].div_ceil(s)]
 }
 
 /// The cached image of one field and where it goes this frame.
@@ -86,6 +159,8 @@ pub struct FieldCache {
     covering: bool,
     /// What the cached image was drawn from (the field's uniform bytes); empty when stale.
     key: Vec<u8>,
+    /// Whether the last prepare found the key or the size changed (two in a row allow a draft).
+    changed_last: bool,
     /// Where the image goes this frame, in whole target pixels.
     rect: Rect,
     target: [u32; 2],
@@ -105,6 +180,7 @@ impl FieldCache {
             clear: wgpu::Color::TRANSPARENT,
             covering: false,
             key: Vec::new(),
+            changed_last: false,
             rect: Rect::new(0.0, 0.0, 0.0, 0.0),
             target: [1, 1],
             redraws: 0,
@@ -158,6 +234,14 @@ impl FieldCache {
         self.redraws
     }
 
+    /// Whether the image is a draft ([`Resolution::Draft`]): then the next prepare draws it
+    /// again at full resolution even if nothing changed, so a frame is due.
+    pub fn is_draft(&self) -> bool {
+        self.image
+            .as_ref()
+            .is_some_and(|image| image.resolution == Resolution::Draft)
+    }
+
     /// Places the field at `rect` (snapped to whole pixels) this frame. If the cached image was
     /// drawn from other uniforms (`key`) or at another size, `draw_field` is called to draw the
     /// field into the cache, filling a `width` x `height` viewport at its origin; the commands
@@ -169,7 +253,20 @@ impl FieldCache {
         key: &[u8],
         draw_field: impl FnOnce(&mut wgpu::RenderPass<'_>),
     ) {
-        self.prepare_on(cx, rect, key, None, draw_field);
+        self.prepare_on(cx, rect, key, None, false, |pass, _| draw_field(pass));
+    }
+
+    /// As [`Self::prepare`], but the redraw may be a draft (see the module docs, "Drafts"):
+    /// `draw_field` is told the resolution and must then draw with the shaders' `DRAFT`
+    /// constant set to [`Resolution::shader_constant`], filling the image's smaller viewport.
+    pub fn prepare_drafted(
+        &mut self,
+        cx: &PrepareContext<'_>,
+        rect: Rect,
+        key: &[u8],
+        draw_field: impl FnOnce(&mut wgpu::RenderPass<'_>, Resolution),
+    ) {
+        self.prepare_on(cx, rect, key, None, true, draw_field);
     }
 
     /// As [`Self::prepare`], but a redraw starts from a copy of `under`'s image instead of the
@@ -184,40 +281,57 @@ impl FieldCache {
         under: &FieldCache,
         draw_field: impl FnOnce(&mut wgpu::RenderPass<'_>),
     ) {
-        self.prepare_on(cx, rect, key, Some(under), draw_field);
+        self.prepare_on(cx, rect, key, Some(under), false, |pass, _| {
+            draw_field(pass)
+        });
     }
 
+    /// The common part of the prepares: `draftable` says whether `draw_field` can draw a draft.
     fn prepare_on(
         &mut self,
         cx: &PrepareContext<'_>,
         rect: Rect,
         key: &[u8],
         under: Option<&FieldCache>,
-        draw_field: impl FnOnce(&mut wgpu::RenderPass<'_>),
+        draftable: bool,
+        draw_field: impl FnOnce(&mut wgpu::RenderPass<'_>, Resolution),
     ) {
         self.target = cx.target;
         self.copied = false;
         self.rect = rect.snapped();
-        let size = [self.rect.w as u32, self.rect.h as u32];
-        if size[0] == 0 || size[1] == 0 {
+        let covers = [self.rect.w as u32, self.rect.h as u32];
+        if covers[0] == 0 || covers[1] == 0 {
             return;
         }
-        if self.image.as_ref().is_none_or(|image| image.size != size) {
-            self.image = Some(self.create_image(cx.device, size));
-            self.key.clear();
-        }
+        let changed = self.key != key || self.image.as_ref().is_none_or(|i| i.covers != covers);
+        // A draft only for the second change in a row; a draft is redrawn in full once its
+        // field stops changing (or drafts are no longer allowed).
+        let resolution = if draftable && cx.drafts && changed && self.changed_last {
+            Resolution::Draft
+        } else {
+            Resolution::Full
+        };
+        self.changed_last = changed;
+        // Where the image goes, every frame (the rectangle may move); an image kept as it is
+        // has full resolution, as `resolution` then says.
         let params = Params {
             origin: [self.rect.x, self.rect.y],
-            pad: [0.0; 2],
+            scale: resolution.scale() as f32,
+            pad: 0.0,
         };
         cx.queue
             .write_buffer(&self.params, 0, bytemuck::bytes_of(&params));
-        if self.key == key {
+        if !changed && !self.is_draft() {
             return;
+        }
+        let fits = |i: &CacheImage| i.covers == covers && i.resolution == resolution;
+        if !self.image.as_ref().is_some_and(fits) {
+            self.image = Some(self.create_image(cx.device, covers, resolution));
         }
         let Some(image) = &self.image else {
             return;
         };
+        let size = image.size();
         let mut encoder = cx
             .device
             .create_command_encoder(&wgpu::CommandEncoderDescriptor {
@@ -225,7 +339,7 @@ impl FieldCache {
             });
         let base = under
             .and_then(|u| u.image.as_ref())
-            .filter(|b| b.size == size);
+            .filter(|b| b.size() == size && b.resolution == resolution);
         if let Some(base) = base {
             encoder.copy_texture_to_texture(
                 base.texture.as_image_copy(),
@@ -269,7 +383,7 @@ impl FieldCache {
                 occlusion_query_set: None,
                 multiview_mask: None,
             });
-            draw_field(&mut pass);
+            draw_field(&mut pass, resolution);
         }
         cx.queue.submit([encoder.finish()]);
         self.key.clear();
@@ -277,7 +391,13 @@ impl FieldCache {
         self.redraws += 1;
     }
 
-    fn create_image(&self, device: &wgpu::Device, size: [u32; 2]) -> CacheImage {
+    fn create_image(
+        &self,
+        device: &wgpu::Device,
+        covers: [u32; 2],
+        resolution: Resolution,
+    ) -> CacheImage {
+        let size = image_size(covers, resolution);
         let extent = wgpu::Extent3d {
             width: size[0],
             height: size[1],
@@ -330,7 +450,8 @@ impl FieldCache {
             view,
             depth,
             bind_group,
-            size,
+            covers,
+            resolution,
         }
     }
 
@@ -345,11 +466,14 @@ impl FieldCache {
     /// Records a texture-to-texture copy of the cached field into its rectangle of `target`
     /// (outside any render pass; `target` needs `COPY_DST` and the renderer's format). A copy
     /// shades no pixels, so it costs a fraction of [`Self::draw`]; `draw` then does nothing
-    /// this frame.
+    /// this frame. A draft cannot be copied (it must be scaled up): `draw` draws it.
     pub fn copy_into(&mut self, encoder: &mut wgpu::CommandEncoder, target: &wgpu::Texture) {
         let Some(image) = &self.image else {
             return;
         };
+        if image.resolution == Resolution::Draft {
+            return;
+        }
         let Some((x, y, w, h)) = self.rect.scissor(target.width(), target.height()) else {
             return;
         };
@@ -380,8 +504,8 @@ impl FieldCache {
         self.copied = true;
     }
 
-    /// Draws the cached field into its rectangle of the target with the copy shader, unless
-    /// [`Self::copy_into`] did it this frame.
+    /// Draws the cached field into its rectangle of the target with the copy shader (scaling
+    /// a draft up), unless [`Self::copy_into`] did it this frame.
     pub fn draw(&self, pass: &mut wgpu::RenderPass<'_>) {
         let Some(image) = &self.image else {
             return;
@@ -390,7 +514,10 @@ impl FieldCache {
             return;
         }
         if restrict_to(pass, self.rect, self.target) {
-            pass.set_pipeline(&self.blit.pipeline);
+            pass.set_pipeline(match image.resolution {
+                Resolution::Full => &self.blit.pipeline,
+                Resolution::Draft => &self.blit.upscaled,
+            });
             pass.set_bind_group(0, &image.bind_group, &[]);
             pass.draw(0..3, 0..1);
             unrestrict(pass, self.target);

@@ -7,10 +7,14 @@
 //! A redraw is two draws of the same fragment shader: over the whole viewport without the grid,
 //! then over narrow bands around the grid lines with it (`shaders/grid.wgsl` says why, and why
 //! the pixels are those of one pass).
+//!
+//! A layer made [`FieldLayer::draftable`] can also draw drafts of its field while it changes
+//! frame after frame ([`super::field_cache`], "Drafts"): the same two draws with the shaders'
+//! `DRAFT` constant set, into an image of a quarter of the pixels.
 
 use super::axes::GridUniform;
 use super::error::RenderError;
-use super::field_cache::FieldCache;
+use super::field_cache::{FieldCache, Resolution};
 use super::layout::Rect;
 use super::overlay::PrepareContext;
 use super::pipeline;
@@ -21,6 +25,8 @@ use super::view::Setup;
 pub struct FieldLayer {
     field: GridField,
     cache: FieldCache,
+    /// Whether [`FieldLayer::enable_drafts`] makes draft pipelines for it.
+    draftable: bool,
 }
 
 impl FieldLayer {
@@ -35,7 +41,28 @@ impl FieldLayer {
         Ok(FieldLayer {
             field: GridField::new::<U>(s.device, s.format, label, body)?,
             cache: FieldCache::covering(s.device, &s.pipelines.blit),
+            draftable: false,
         })
+    }
+
+    /// This layer, allowed to draw drafts once the renderer allows them (for the fields that
+    /// cost the most per frame when they change: the joint and the task space).
+    pub fn draftable(self) -> Self {
+        FieldLayer {
+            draftable: true,
+            ..self
+        }
+    }
+
+    /// Compiles the draft pipelines of a [`Self::draftable`] layer, once; does nothing for
+    /// another.
+    pub fn enable_drafts(&mut self, device: &wgpu::Device) -> Result<(), RenderError> {
+        if self.draftable && self.field.drafts.is_none() {
+            let draft = Resolution::Draft.shader_constant();
+            let drafts = pipeline::validated(device, || self.field.pipelines(device, Some(draft)))?;
+            self.field.drafts = Some(drafts);
+        }
+        Ok(())
     }
 
     /// Writes `uniforms` and redraws the cached image over `rect` (target pixels) if they or
@@ -77,14 +104,27 @@ pub trait GridFieldUniforms: bytemuck::Pod {
 /// its cache with.
 #[derive(Debug)]
 struct GridField {
+    /// At full resolution.
+    full: FieldPipelines,
+    /// For drafts, once made ([`FieldLayer::enable_drafts`]).
+    drafts: Option<FieldPipelines>,
+    shader: wgpu::ShaderModule,
+    layout: wgpu::PipelineLayout,
+    label: &'static str,
+    format: wgpu::TextureFormat,
+    uniforms: wgpu::Buffer,
+    bind_group: wgpu::BindGroup,
+}
+
+/// The three ways of drawing one field at one resolution.
+#[derive(Debug)]
+struct FieldPipelines {
     /// The whole viewport, without the grid (`WITH_GRID` false).
-    pipeline: wgpu::RenderPipeline,
+    whole: wgpu::RenderPipeline,
     /// The bands around the grid lines, with the grid (`vs_grid_band`).
     bands: wgpu::RenderPipeline,
     /// The whole viewport with the grid, in one pass (for [`PrepareContext::grid_in_one_pass`]).
     one_pass: wgpu::RenderPipeline,
-    uniforms: wgpu::Buffer,
-    bind_group: wgpu::BindGroup,
 }
 
 impl GridField {
@@ -103,28 +143,34 @@ impl GridField {
             let (uniforms, layout, bind_group) =
                 pipeline::uniform_binding::<U>(device, label, wgpu::ShaderStages::VERTEX_FRAGMENT);
             let layout = pipeline::pipeline_layout(device, label, &layout);
-            let entries = ["vs_fullscreen", "fs_main"];
-            let whole = pipeline::PipelineSpec {
-                constants: &[("WITH_GRID", 0.0)],
-                ..pipeline::PipelineSpec::new(label, &shader, &layout, entries, format)
-            };
-            let one_pass = pipeline::PipelineSpec::new(label, &shader, &layout, entries, format);
-            let entries = ["vs_grid_band", "fs_main"];
-            let bands = pipeline::PipelineSpec {
-                topology: wgpu::PrimitiveTopology::TriangleStrip,
-                ..pipeline::PipelineSpec::new(label, &shader, &layout, entries, format)
-            };
             GridField {
-                pipeline: pipeline::render_pipeline(device, whole),
-                bands: pipeline::render_pipeline(device, bands),
-                one_pass: pipeline::render_pipeline(device, one_pass),
+                full: FieldPipelines::new(device, &shader, &layout, label, format, None),
+                drafts: None,
+                shader,
+                layout,
+                label,
+                format,
                 uniforms,
                 bind_group,
             }
         })
     }
 
-    /// Writes `uniforms` and redraws `cache` over `rect` if they changed since its last redraw.
+    /// The field's pipelines with the shaders' `DRAFT` constant set to `draft` (its default,
+    /// 1, for `None`: full resolution).
+    fn pipelines(&self, device: &wgpu::Device, draft: Option<f64>) -> FieldPipelines {
+        FieldPipelines::new(
+            device,
+            &self.shader,
+            &self.layout,
+            self.label,
+            self.format,
+            draft,
+        )
+    }
+
+    /// Writes `uniforms` and redraws `cache` over `rect` if they changed since its last redraw
+    /// (as a draft where the cache chooses one and this field has draft pipelines).
     fn prepare<U: GridFieldUniforms>(
         &self,
         cx: &PrepareContext<'_>,
@@ -136,19 +182,71 @@ impl GridField {
         let bands = uniforms.grid().line_count();
         let one_pass = cx.grid_in_one_pass;
         cx.queue.write_buffer(&self.uniforms, 0, bytes);
-        cache.prepare(cx, rect, bytes, |pass| {
+        let draw = |pass: &mut wgpu::RenderPass<'_>, pipelines: &FieldPipelines| {
             pass.set_bind_group(0, &self.bind_group, &[]);
             if one_pass {
-                pass.set_pipeline(&self.one_pass);
+                pass.set_pipeline(&pipelines.one_pass);
                 pass.draw(0..3, 0..1);
                 return;
             }
-            pass.set_pipeline(&self.pipeline);
+            pass.set_pipeline(&pipelines.whole);
             pass.draw(0..3, 0..1);
             if bands > 0 {
-                pass.set_pipeline(&self.bands);
+                pass.set_pipeline(&pipelines.bands);
                 pass.draw(0..4, 0..bands);
             }
-        });
+        };
+        match &self.drafts {
+            Some(drafts) => cache.prepare_drafted(cx, rect, bytes, |pass, resolution| {
+                draw(
+                    pass,
+                    match resolution {
+                        Resolution::Full => &self.full,
+                        Resolution::Draft => drafts,
+                    },
+                )
+            }),
+            None => cache.prepare(cx, rect, bytes, |pass| draw(pass, &self.full)),
+        }
+    }
+}
+
+impl FieldPipelines {
+    /// Compiles the three pipelines of `shader` with `DRAFT` set to `draft` where given.
+    fn new(
+        device: &wgpu::Device,
+        shader: &wgpu::ShaderModule,
+        layout: &wgpu::PipelineLayout,
+        label: &'static str,
+        format: wgpu::TextureFormat,
+        draft: Option<f64>,
+    ) -> Self {
+        let with_draft = |constants: &[(&'static str, f64)]| -> Vec<(&'static str, f64)> {
+            let mut all = constants.to_vec();
+            all.extend(draft.map(|d| ("DRAFT", d)));
+            all
+        };
+        let entries = ["vs_fullscreen", "fs_main"];
+        let whole_constants = with_draft(&[("WITH_GRID", 0.0)]);
+        let whole = pipeline::PipelineSpec {
+            constants: &whole_constants,
+            ..pipeline::PipelineSpec::new(label, shader, layout, entries, format)
+        };
+        let grid_constants = with_draft(&[]);
+        let one_pass = pipeline::PipelineSpec {
+            constants: &grid_constants,
+            ..pipeline::PipelineSpec::new(label, shader, layout, entries, format)
+        };
+        let entries = ["vs_grid_band", "fs_main"];
+        let bands = pipeline::PipelineSpec {
+            topology: wgpu::PrimitiveTopology::TriangleStrip,
+            constants: &grid_constants,
+            ..pipeline::PipelineSpec::new(label, shader, layout, entries, format)
+        };
+        FieldPipelines {
+            whole: pipeline::render_pipeline(device, whole),
+            bands: pipeline::render_pipeline(device, bands),
+            one_pass: pipeline::render_pipeline(device, one_pass),
+        }
     }
 }

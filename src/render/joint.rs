@@ -77,7 +77,8 @@ impl JointView {
             s,
             "joint field",
             include_str!("../../shaders/joint_field.wgsl"),
-        )?;
+        )?
+        .draftable();
         Ok(PanelView::new(s, JointView, vec![field]))
     }
 }

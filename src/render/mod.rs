@@ -71,6 +71,8 @@ pub struct Renderer {
     vector: Option<std::cell::RefCell<vector::VectorLog>>,
     /// See [`Renderer::set_grid_in_one_pass`].
     grid_in_one_pass: bool,
+    /// See [`Renderer::set_drafts`].
+    drafts: bool,
     /// What a target that allows copies gets instead of a clear.
     background: background::Background,
     /// The target size and the rectangles the views' cached images covered in the last frame
@@ -114,6 +116,7 @@ impl Renderer {
             prepared: Vec::new(),
             vector: None,
             grid_in_one_pass: false,
+            drafts: false,
             background: background::Background::new(),
             covered: ([0, 0], Vec::new()),
         })
@@ -135,6 +138,31 @@ impl Renderer {
             self.grid_in_one_pass = one_pass;
             self.invalidate_caches();
         }
+    }
+
+    /// Lets the per-pixel fields of the joint and the task space be drawn as drafts while they
+    /// change in frame after frame, at half the resolution in each direction, and in full the
+    /// first frame they no longer change ([`field_cache`], "Drafts"): for the interactive
+    /// window, where a dragged design slider redraws them every frame. Off by default, and so
+    /// for `render`, `record` and vector figures. The draft pipelines are compiled the first
+    /// time drafts are allowed; a draft on the screen is redrawn in full at the next frame
+    /// once they are not.
+    pub fn set_drafts(&mut self, gpu: &GpuContext, drafts: bool) -> Result<(), RenderError> {
+        if drafts {
+            for v in &mut self.views {
+                v.enable_drafts(&gpu.device)?;
+            }
+        }
+        self.drafts = drafts;
+        Ok(())
+    }
+
+    /// Whether the last frame showed a draft of a field: then the next frame redraws it in
+    /// full even if nothing changes, and the window must ask for that frame.
+    pub fn showing_drafts(&self) -> bool {
+        self.prepared
+            .iter()
+            .any(|&i| self.views[i].showing_drafts())
     }
 
     /// How many times the views have redrawn cached images (fields) so far: it grows only
@@ -194,6 +222,7 @@ impl Renderer {
             target,
             vector: self.vector.as_ref(),
             grid_in_one_pass: self.grid_in_one_pass,
+            drafts: self.drafts && self.vector.is_none(),
         };
         self.prepared.clear();
         for (panel, rect) in &layout.panels {

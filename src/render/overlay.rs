@@ -45,6 +45,10 @@ pub struct PrepareContext<'a> {
     /// looking for its line) rather than in a second pass over the lines' bands
     /// (`shaders/grid.wgsl`): slower, the same pixels; for tests of that claim.
     pub grid_in_one_pass: bool,
+    /// Whether a field that changes in frame after frame may be drawn as a draft, at a
+    /// quarter of its pixels, until it settles ([`super::field_cache`], "Drafts"): the
+    /// interactive window's choice, never `render`'s or `record`'s.
+    pub drafts: bool,
 }
 
 /// Shapes drawn first, then text, both clipped by the caller's choice of clip rectangles.

@@ -53,7 +53,8 @@ impl TaskView {
             s,
             "task field",
             include_str!("../../shaders/task_field.wgsl"),
-        )?;
+        )?
+        .draftable();
         Ok(PanelView::new(s, TaskView, vec![field]))
     }
 }

@@ -128,6 +128,17 @@ pub trait View {
         self.caches().iter().map(|c| c.redraws()).sum()
     }
 
+    /// Makes ready whatever drawing drafts of this view's fields needs (their pipelines;
+    /// see [`super::Renderer::set_drafts`]); a view that draws none has nothing to do.
+    fn enable_drafts(&mut self, _device: &wgpu::Device) -> Result<(), RenderError> {
+        Ok(())
+    }
+
+    /// Whether one of this view's cached images is a draft ([`FieldCache::is_draft`]).
+    fn showing_drafts(&self) -> bool {
+        self.caches().iter().any(|c| c.is_draft())
+    }
+
     /// Records the draws prepared last into `pass`. The pass's viewport and scissor cover the
     /// whole target when this is called and must be left so.
     fn draw(&self, pass: &mut wgpu::RenderPass<'_>);
@@ -209,6 +220,13 @@ impl<C: Content> View for PanelView<C> {
 
     fn caches(&self) -> Vec<&FieldCache> {
         self.layers.fields.iter().map(FieldLayer::cache).collect()
+    }
+
+    fn enable_drafts(&mut self, device: &wgpu::Device) -> Result<(), RenderError> {
+        for field in &mut self.layers.fields {
+            field.enable_drafts(device)?;
+        }
+        Ok(())
     }
 
     fn caches_mut(&mut self) -> Vec<&mut FieldCache> {

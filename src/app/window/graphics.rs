@@ -28,6 +28,9 @@ pub(super) struct Graphics {
     /// The surface must be configured again before the next frame is acquired (it was
     /// suboptimal: reconfiguring while that frame was held is not allowed).
     pub(super) needs_configure: bool,
+    /// Whether the renderer could make its draft pipelines: then the fields are drawn as
+    /// drafts while they change frame after frame ([`Renderer::set_drafts`]).
+    pub(super) drafts: bool,
 }
 
 impl WindowApp {
@@ -102,8 +105,17 @@ impl WindowApp {
         if configured {
             surface.configure(&gpu.device, &config);
         }
-        let renderer =
+        let mut renderer =
             Renderer::new(&gpu, format).map_err(|e| WindowError::Graphics(e.to_string()))?;
+        // Without drafts every frame of a dragged design slider draws the fields in full:
+        // slower, the same pictures; not a reason to give up the window.
+        let drafts = match renderer.set_drafts(&gpu, true) {
+            Ok(()) => true,
+            Err(e) => {
+                eprintln!("rprpr: fields are drawn in full while they change ({e})");
+                false
+            }
+        };
         let egui_layer = EguiLayer::new(&gpu, format);
         let egui_ctx = egui::Context::default();
         let egui_state = egui_winit::State::new(
@@ -129,6 +141,7 @@ impl WindowApp {
             can_capture,
             capture: None,
             needs_configure: !configured,
+            drafts,
         })
     }
 }

@@ -84,6 +84,9 @@ struct WindowApp {
     screenshots: Vec<std::thread::JoinHandle<Result<String, String>>>,
     /// The first recording failure while a `--record` was asked for: the exit status is 1.
     record_failure: Option<String>,
+    /// Frames in a row that showed drafts of changing fields (said with --verbose once the
+    /// fields are drawn in full again).
+    draft_frames: usize,
 }
 
 /// Opens the window on `state` and runs until it is closed.
@@ -130,6 +133,7 @@ pub fn run(
         quit_when_saved: false,
         screenshots: Vec::new(),
         record_failure: None,
+        draft_frames: 0,
     };
     event_loop
         .run_app(&mut app)
@@ -232,6 +236,12 @@ impl WindowApp {
             .texture
             .create_view(&wgpu::TextureViewDescriptor::default());
         let frame = self.state.frame();
+        // A recording or a screenshot keeps every frame in full.
+        let drafts = g.drafts && self.recorder.is_none() && !screenshot;
+        if let Err(e) = g.renderer.set_drafts(&g.gpu, drafts) {
+            eprintln!("rprpr: fields are drawn in full while they change ({e})");
+            g.drafts = false;
+        }
         match g
             .renderer
             .render(&g.gpu, &texture.texture, &view, &frame, &g.layout)
@@ -299,8 +309,21 @@ impl WindowApp {
         }
         g.egui_layer.free_textures(&textures_delta);
         self.drawn_revision = Some(self.state.revision());
-        if repaint_soon || self.state.is_animating() {
+        // A draft on the screen is drawn in full at the next frame.
+        let showing_drafts = g.renderer.showing_drafts();
+        if repaint_soon || self.state.is_animating() || showing_drafts {
             g.window.request_redraw();
+        }
+        if showing_drafts {
+            self.draft_frames += 1;
+        } else if self.draft_frames > 0 {
+            if self.verbose {
+                eprintln!(
+                    "rprpr: the fields were drawn as drafts for {} frames while they changed, then in full",
+                    self.draft_frames
+                );
+            }
+            self.draft_frames = 0;
         }
         let resized = self
             .recorder
