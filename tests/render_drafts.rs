@@ -1,6 +1,6 @@
-//! Drafts of the per-pixel fields (`render::field_cache`, "Drafts"): while the design changes
-//! frame after frame the joint and task fields may be drawn at a quarter of their pixels, and
-//! the first frame with nothing changed must draw them in full again, pixel for pixel what a
+//! Drafts of the per-pixel fields (`render::field_cache`, "Drafts"): while the design keeps
+//! changing the joint and task fields may be drawn at a quarter of their pixels, and once it
+//! has not changed for `SETTLE_AFTER` they must be drawn in full again, pixel for pixel what a
 //! renderer without drafts draws. `render` and `record` never draw drafts.
 //!
 //! Two offscreen renderers see the same sequence of states, one allowing drafts (as the window
@@ -12,6 +12,7 @@ mod common;
 use rprpr::app::offscreen::AppRenderer;
 use rprpr::app::{AppState, picking};
 use rprpr::model::Design;
+use rprpr::render::field_cache::{DRAFT_WITHIN, SETTLE_AFTER};
 use rprpr::render::{BackendPreference, Panel, Rect};
 use rprpr::scene::presets::preset;
 
@@ -86,10 +87,26 @@ fn a_changing_design_is_drafted_and_settles_to_the_full_picture() {
     let mut render = app_renderer(false);
     let mut state = opened("encircle-lambda-pi");
     let mut frames = Vec::new();
-    // A still frame, two changes in a row, then the same state again.
-    for step in [0.0, 0.0, 0.01, 0.02, 0.02] {
+    let quick = 0.5 * DRAFT_WITHIN;
+    // (a1's step, the frame's time): a still frame; a change long after the first frame, then
+    // one soon after it; the same state again, before and after it has settled; a last change
+    // long after.
+    let t2 = 2.0 * DRAFT_WITHIN;
+    let t3 = t2 + quick;
+    let sequence = [
+        (0.0, 0.0),
+        (0.0, quick),
+        (0.01, t2),
+        (0.02, t3),
+        (0.02, t3 + 0.5 * SETTLE_AFTER),
+        (0.02, t3 + SETTLE_AFTER),
+        (0.03, t3 + SETTLE_AFTER + DRAFT_WITHIN),
+    ];
+    for (step, time) in sequence {
         let design = nudged(&opened("encircle-lambda-pi"), step);
         state.set_design(design);
+        window.offscreen.renderer.set_clock(time);
+        render.offscreen.renderer.set_clock(time);
         let a = window.render(&mut state.clone(), W, H).unwrap();
         let b = render.render(&mut state.clone(), W, H).unwrap();
         frames.push((
@@ -100,12 +117,17 @@ fn a_changing_design_is_drafted_and_settles_to_the_full_picture() {
         ));
     }
     let drafted: Vec<bool> = frames.iter().map(|f| f.2).collect();
-    // The first change after a still frame is drawn in full, the second in a row is a draft,
-    // and the unchanged frame after it is full again.
+    // A change long after the last is drawn in full, one soon after it is a draft, which is
+    // kept while the field is unchanged until it has settled, and then drawn in full.
     assert_eq!(
         drafted,
-        [false, false, false, true, false],
+        [false, false, false, true, true, false, false],
         "which frames were drafts"
+    );
+    assert_eq!(
+        window.offscreen.renderer.drafts_settle_at(),
+        None,
+        "nothing left to settle"
     );
     assert!(
         frames.iter().all(|f| !f.3),
@@ -140,8 +162,9 @@ fn a_draft_fills_its_field_in_two_by_two_blocks() {
     let mut window = app_renderer(true);
     let mut state = opened("encircle-lambda-pi");
     let mut last = Vec::new();
-    for step in [0.0, 0.01, 0.02] {
+    for (step, time) in [(0.0, 0.0), (0.01, 0.05), (0.02, 0.1)] {
         state.set_design(nudged(&opened("encircle-lambda-pi"), step));
+        window.offscreen.renderer.set_clock(time);
         let layout = rprpr::render::Layout::compact(W, H, &[Panel::Joint], false);
         let frame = state.frame();
         window
@@ -149,7 +172,11 @@ fn a_draft_fills_its_field_in_two_by_two_blocks() {
             .render_into(&frame, &layout, &mut last)
             .unwrap();
     }
-    assert!(window.offscreen.renderer.showing_drafts());
+    assert_eq!(
+        window.offscreen.renderer.drafts_settle_at(),
+        Some(0.1 + SETTLE_AFTER),
+        "when the draft is due in full"
+    );
     let rect = {
         let layout = rprpr::render::Layout::compact(W, H, &[Panel::Joint], false);
         let joint = layout.rect_of(Panel::Joint).unwrap();

@@ -24,7 +24,7 @@ pub enum WindowState {
 }
 
 /// One window frame, s (the window's display rate).
-const FRAME: f64 = 1.0 / 60.0;
+pub const FRAME: f64 = 1.0 / 60.0;
 
 impl WindowState {
     /// Every state, in the order they are reported.

@@ -89,8 +89,8 @@ pub struct RenderArgs {
     #[arg(long, value_name = "STATE", value_delimiter = ',', value_parser = state_names())]
     state: Vec<String>,
     /// With --state: draw a field that changes frame after frame in full every frame, as
-    /// `record` does, instead of as the window's drafts (a quarter of the pixels until the
-    /// field settles).
+    /// `record` does, instead of as the window's drafts on a CPU rasteriser (a quarter of the
+    /// pixels until the field settles; a GPU never draws drafts).
     #[arg(long)]
     no_drafts: bool,
     /// Print the timings as one JSON document.
@@ -491,7 +491,7 @@ fn run_full_frame(design: Option<Design>, a: &RenderArgs) -> CliResult {
         return time_window_states(&mut r, &state, a, n, size);
     }
     // Without --state: the frame as it is, redrawn unchanged (the idle window).
-    let rows = window_timings(&mut r, &state, &[WindowState::Idle], n, size, true)?;
+    let rows = window_timings(&mut r, &state, &[WindowState::Idle], n, size, false)?;
     let Some(&StateTiming {
         frame_ms, clear_ms, ..
     }) = rows.first()
@@ -531,7 +531,8 @@ struct StateTiming {
 /// median clear-only frame of the same size measured alongside: the two kinds of frame take
 /// turns, so both see the machine as it is at that moment (a virtual machine's speed drifts
 /// by tens of per cent from one second to the next), and the ratio compares like with like.
-/// With `drafts`, as in the window, a field that changes frame after frame is drawn as a draft.
+/// With `drafts` a field that changes frame after frame is drawn as a draft, as the window
+/// draws it on a CPU rasteriser.
 fn window_timings(
     r: &mut crate::app::offscreen::AppRenderer,
     start: &crate::app::AppState,
@@ -559,6 +560,10 @@ fn window_timings(
             let clear_time = t.elapsed();
             k += 1;
             ws.step(&mut state, start, k);
+            // The window's clock at frame k (what decides drafts).
+            r.offscreen
+                .renderer
+                .set_clock(k as f64 * crate::app::workload::FRAME);
             let t = Instant::now();
             r.render_into(&mut state, width, height, &mut pixels)?;
             if i >= WARM_UP {
@@ -617,7 +622,9 @@ fn time_window_states(
             states.push(ws);
         }
     }
-    let rows = window_timings(r, start, &states, n, size, !a.no_drafts)?;
+    // As the window does: drafts on a CPU rasteriser only.
+    let drafts = !a.no_drafts && r.offscreen.gpu.rasterises_on_the_cpu();
+    let rows = window_timings(r, start, &states, n, size, drafts)?;
     let mut clears: Vec<f64> = rows.iter().map(|t| t.clear_ms).collect();
     clears.sort_by(f64::total_cmp);
     let clear_ms = clears.get(clears.len() / 2).copied().unwrap_or(0.0);
@@ -637,14 +644,14 @@ fn time_window_states(
             r,
             size,
             n,
-            json!({"median_clear_ms": clear_ms, "drafts": !a.no_drafts, "states": list}),
+            json!({"median_clear_ms": clear_ms, "drafts": drafts, "states": list}),
         ));
     } else {
         let [width, height] = size;
-        let fields = if a.no_drafts {
-            "changing fields drawn in full"
+        let fields = if drafts {
+            "changing fields drawn as drafts, as the window draws them on a CPU rasteriser"
         } else {
-            "changing fields drawn as drafts, as in the window"
+            "changing fields drawn in full"
         };
         crate::outln!(
             "{width}x{height} full frame, median of {n} frames after {WARM_UP} warm-up (render + readback), each state against the clear-only frames timed in turn with it (median {clear_ms:.2} ms); {fields}"

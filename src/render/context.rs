@@ -147,6 +147,13 @@ impl GpuContext {
         self.device.limits().max_texture_dimension_2d
     }
 
+    /// Whether the adapter is a CPU rasteriser (llvmpipe, lavapipe, SwiftShader), where every
+    /// pixel shaded costs CPU time: the case for drawing changing fields as drafts
+    /// ([`super::Renderer::set_drafts`]).
+    pub fn rasterises_on_the_cpu(&self) -> bool {
+        self.adapter_info.device_type == wgpu::DeviceType::Cpu
+    }
+
     /// One line for logs: `"llvmpipe (LLVM 15.0.6, 256 bits)" (Vulkan, Cpu, driver ...)`.
     pub fn describe(&self) -> String {
         let i = &self.adapter_info;

@@ -17,23 +17,38 @@
 //!
 //! # Drafts
 //!
-//! While a field changes in frame after frame (a design slider or a base joint dragged, the
-//! view panned, the window resized), a cache prepared with [`FieldCache::prepare_drafted`]
-//! may draw it as a draft: at half the resolution in each direction (a quarter of the pixels,
-//! [`Resolution::Draft`]), scaled up with bilinear filtering by the copy shader. The first
-//! change after a still frame is drawn at full resolution, so a single change (a typed value,
-//! a preset) is never a draft; and the first frame whose field is unchanged again draws it at
-//! full resolution, so what settles on the screen is exactly the full picture.
-//! [`FieldCache::is_draft`] tells the window that such a frame is due. Drafts happen only where
-//! [`PrepareContext::drafts`] allows them: the interactive window (not while it records or
-//! takes a screenshot) and the timings of its states; `render`, `record` and vector figures
-//! always draw at full resolution.
+//! While a field keeps changing (a design slider or a base joint dragged, the view panned,
+//! the window resized), a cache prepared with [`FieldCache::prepare_drafted`] may draw it as a
+//! draft: at half the resolution in each direction (a quarter of the pixels,
+//! [`Resolution::Draft`]), each image pixel filling 2 x 2 target pixels when copied in. Time
+//! decides, on the clock the renderer is given ([`PrepareContext::clock`]):
+//!
+//! - a change within [`DRAFT_WITHIN`] of the last one is drawn as a draft; any other change in
+//!   full, so a single change (a typed value, a preset) is never a draft;
+//! - a draft is kept while the field changes no more, for [`SETTLE_AFTER`] after its last
+//!   change (the window draws frames in between for other reasons: egui repaints once after
+//!   every input event, and a drag's moves come between frames), then drawn in full, so what
+//!   settles on the screen is exactly the full picture. [`FieldCache::draft_settles_at`] says
+//!   when that frame is due: the window must draw one then, input or not.
+//!
+//! Drafts happen only where [`PrepareContext::drafts`] allows them: the interactive window on
+//! a CPU rasteriser (not while it records or takes a screenshot) and the timings of its states;
+//! `render`, `record` and vector figures always draw at full resolution.
 
 use super::background::PixelRect;
 use super::error::RenderError;
 use super::layout::Rect;
 use super::overlay::{PrepareContext, restrict_to, unrestrict};
 use super::pipeline;
+
+/// A field that changes again within this long (seconds on [`PrepareContext::clock`]) of its
+/// last change is drawn as a draft: about a quarter of a second between two moves of a drag.
+pub const DRAFT_WITHIN: f64 = 0.25;
+
+/// A draft is drawn in full once its field has not changed for this long (seconds): long
+/// enough not to redraw in full between two moves of a slow drag, short enough to look
+/// immediate when the hand stops.
+pub const SETTLE_AFTER: f64 = 0.12;
 
 /// The copy pipelines, shared by every cache.
 #[derive(Clone, Debug)]
@@ -159,8 +174,8 @@ pub struct FieldCache {
     covering: bool,
     /// What the cached image was drawn from (the field's uniform bytes); empty when stale.
     key: Vec<u8>,
-    /// Whether the last prepare found the key or the size changed (two in a row allow a draft).
-    changed_last: bool,
+    /// When the key or the size last changed ([`PrepareContext::clock`]).
+    last_change: Option<f64>,
     /// Where the image goes this frame, in whole target pixels.
     rect: Rect,
     target: [u32; 2],
@@ -180,7 +195,7 @@ impl FieldCache {
             clear: wgpu::Color::TRANSPARENT,
             covering: false,
             key: Vec::new(),
-            changed_last: false,
+            last_change: None,
             rect: Rect::new(0.0, 0.0, 0.0, 0.0),
             target: [1, 1],
             redraws: 0,
@@ -234,12 +249,20 @@ impl FieldCache {
         self.redraws
     }
 
-    /// Whether the image is a draft ([`Resolution::Draft`]): then the next prepare draws it
-    /// again at full resolution even if nothing changed, so a frame is due.
+    /// Whether the image is a draft ([`Resolution::Draft`]).
     pub fn is_draft(&self) -> bool {
         self.image
             .as_ref()
             .is_some_and(|image| image.resolution == Resolution::Draft)
+    }
+
+    /// When the draft this cache holds is due to be drawn in full ([`SETTLE_AFTER`] after its
+    /// field last changed, on [`PrepareContext::clock`]); `None` unless it holds a draft. A
+    /// frame must be drawn then even if nothing else asks for one.
+    pub fn draft_settles_at(&self) -> Option<f64> {
+        self.is_draft()
+            .then(|| self.last_change.map(|t| t + SETTLE_AFTER))
+            .flatten()
     }
 
     /// Places the field at `rect` (snapped to whole pixels) this frame. If the cached image was
@@ -304,16 +327,24 @@ impl FieldCache {
             return;
         }
         let changed = self.key != key || self.image.as_ref().is_none_or(|i| i.covers != covers);
-        // A draft only for the second change in a row; a draft is redrawn in full once its
-        // field stops changing (or drafts are no longer allowed).
-        let resolution = if draftable && cx.drafts && changed && self.changed_last {
+        let drafts = draftable && cx.drafts;
+        let since_change = self.last_change.map_or(f64::INFINITY, |t| cx.clock - t);
+        // (The module docs, "Drafts".) A millisecond's grace: the frame the window asked for
+        // at the settling time may come a little early.
+        let settled = !drafts || since_change >= SETTLE_AFTER - 1e-3;
+        let resolution = if drafts && changed && since_change < DRAFT_WITHIN {
+            Resolution::Draft
+        } else if !changed && self.is_draft() && !settled {
+            // Kept as it is, with no redraw.
             Resolution::Draft
         } else {
             Resolution::Full
         };
-        self.changed_last = changed;
-        // Where the image goes, every frame (the rectangle may move); an image kept as it is
-        // has full resolution, as `resolution` then says.
+        if changed {
+            self.last_change = Some(cx.clock);
+        }
+        // Where the image goes, every frame (the rectangle may move), at the resolution of the
+        // image it will hold.
         let params = Params {
             origin: [self.rect.x, self.rect.y],
             scale: resolution.scale() as f32,
@@ -321,7 +352,7 @@ impl FieldCache {
         };
         cx.queue
             .write_buffer(&self.params, 0, bytemuck::bytes_of(&params));
-        if !changed && !self.is_draft() {
+        if !changed && (resolution == Resolution::Draft || !self.is_draft()) {
             return;
         }
         let fits = |i: &CacheImage| i.covers == covers && i.resolution == resolution;

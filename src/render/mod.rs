@@ -73,6 +73,8 @@ pub struct Renderer {
     grid_in_one_pass: bool,
     /// See [`Renderer::set_drafts`].
     drafts: bool,
+    /// See [`Renderer::set_clock`].
+    clock: f64,
     /// What a target that allows copies gets instead of a clear.
     background: background::Background,
     /// The target size and the rectangles the views' cached images covered in the last frame
@@ -117,6 +119,7 @@ impl Renderer {
             vector: None,
             grid_in_one_pass: false,
             drafts: false,
+            clock: 0.0,
             background: background::Background::new(),
             covered: ([0, 0], Vec::new()),
         })
@@ -157,12 +160,27 @@ impl Renderer {
         Ok(())
     }
 
-    /// Whether the last frame showed a draft of a field: then the next frame redraws it in
-    /// full even if nothing changes, and the window must ask for that frame.
+    /// Sets the time of the next frame, in seconds from any origin (the window's clock; a
+    /// timed workload's frame times): drafts are drawn while a field changes again within
+    /// [`field_cache::DRAFT_WITHIN`] of its last change, and drawn in full once it has not
+    /// changed for [`field_cache::SETTLE_AFTER`].
+    pub fn set_clock(&mut self, seconds: f64) {
+        self.clock = seconds;
+    }
+
+    /// Whether the last frame showed a draft of a field.
     pub fn showing_drafts(&self) -> bool {
+        self.drafts_settle_at().is_some()
+    }
+
+    /// When the drafts the last frame showed are due to be drawn in full (on the clock of
+    /// [`Renderer::set_clock`]), if it showed any: the window must draw a frame then, whether
+    /// or not anything else asks for one.
+    pub fn drafts_settle_at(&self) -> Option<f64> {
         self.prepared
             .iter()
-            .any(|&i| self.views[i].showing_drafts())
+            .filter_map(|&i| self.views[i].draft_settles_at())
+            .min_by(f64::total_cmp)
     }
 
     /// How many times the views have redrawn cached images (fields) so far: it grows only
@@ -223,6 +241,7 @@ impl Renderer {
             vector: self.vector.as_ref(),
             grid_in_one_pass: self.grid_in_one_pass,
             drafts: self.drafts && self.vector.is_none(),
+            clock: self.clock,
         };
         self.prepared.clear();
         for (panel, rect) in &layout.panels {

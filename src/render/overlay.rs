@@ -49,6 +49,9 @@ pub struct PrepareContext<'a> {
     /// quarter of its pixels, until it settles ([`super::field_cache`], "Drafts"): the
     /// interactive window's choice, never `render`'s or `record`'s.
     pub drafts: bool,
+    /// The time of this frame in seconds, from any origin ([`super::Renderer::set_clock`]):
+    /// what decides drafts.
+    pub clock: f64,
 }
 
 /// Shapes drawn first, then text, both clipped by the caller's choice of clip rectangles.

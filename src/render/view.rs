@@ -134,9 +134,13 @@ pub trait View {
         Ok(())
     }
 
-    /// Whether one of this view's cached images is a draft ([`FieldCache::is_draft`]).
-    fn showing_drafts(&self) -> bool {
-        self.caches().iter().any(|c| c.is_draft())
+    /// When the first of this view's drafts is due to be drawn in full
+    /// ([`FieldCache::draft_settles_at`]), if it holds any.
+    fn draft_settles_at(&self) -> Option<f64> {
+        self.caches()
+            .iter()
+            .filter_map(|c| c.draft_settles_at())
+            .min_by(f64::total_cmp)
     }
 
     /// Records the draws prepared last into `pass`. The pass's viewport and scissor cover the

@@ -107,15 +107,17 @@ impl WindowApp {
         }
         let mut renderer =
             Renderer::new(&gpu, format).map_err(|e| WindowError::Graphics(e.to_string()))?;
-        // Without drafts every frame of a dragged design slider draws the fields in full:
-        // slower, the same pictures; not a reason to give up the window.
-        let drafts = match renderer.set_drafts(&gpu, true) {
-            Ok(()) => true,
-            Err(e) => {
-                eprintln!("rprpr: fields are drawn in full while they change ({e})");
-                false
-            }
-        };
+        // Drafts only where shading costs CPU time: a GPU draws the fields in full in a
+        // fraction of a frame. Without them every frame of a dragged design slider draws the
+        // fields in full: slower, the same pictures; not a reason to give up the window.
+        let drafts = gpu.rasterises_on_the_cpu()
+            && match renderer.set_drafts(&gpu, true) {
+                Ok(()) => true,
+                Err(e) => {
+                    eprintln!("rprpr: fields are drawn in full while they change ({e})");
+                    false
+                }
+            };
         let egui_layer = EguiLayer::new(&gpu, format);
         let egui_ctx = egui::Context::default();
         let egui_state = egui_winit::State::new(

@@ -87,6 +87,11 @@ struct WindowApp {
     /// Frames in a row that showed drafts of changing fields (said with --verbose once the
     /// fields are drawn in full again).
     draft_frames: usize,
+    /// The origin of the renderer's clock ([`crate::render::Renderer::set_clock`]).
+    started: Instant,
+    /// When the drafts on the screen are due to be drawn in full: a frame must be drawn then,
+    /// input or not.
+    settle_at: Option<Instant>,
 }
 
 /// Opens the window on `state` and runs until it is closed.
@@ -134,6 +139,8 @@ pub fn run(
         screenshots: Vec::new(),
         record_failure: None,
         draft_frames: 0,
+        started: Instant::now(),
+        settle_at: None,
     };
     event_loop
         .run_app(&mut app)
@@ -242,6 +249,8 @@ impl WindowApp {
             eprintln!("rprpr: fields are drawn in full while they change ({e})");
             g.drafts = false;
         }
+        g.renderer
+            .set_clock(now.duration_since(self.started).as_secs_f64());
         match g
             .renderer
             .render(&g.gpu, &texture.texture, &view, &frame, &g.layout)
@@ -309,12 +318,16 @@ impl WindowApp {
         }
         g.egui_layer.free_textures(&textures_delta);
         self.drawn_revision = Some(self.state.revision());
-        // A draft on the screen is drawn in full at the next frame.
-        let showing_drafts = g.renderer.showing_drafts();
-        if repaint_soon || self.state.is_animating() || showing_drafts {
+        // A draft on the screen is drawn in full once its field has settled: a frame is due
+        // then (`about_to_wait`).
+        self.settle_at = g
+            .renderer
+            .drafts_settle_at()
+            .map(|t| self.started + Duration::from_secs_f64(t.max(0.0)));
+        if repaint_soon || self.state.is_animating() {
             g.window.request_redraw();
         }
-        if showing_drafts {
+        if self.settle_at.is_some() {
             self.draft_frames += 1;
         } else if self.draft_frames > 0 {
             if self.verbose {
@@ -496,6 +509,18 @@ impl ApplicationHandler<Interrupted> for WindowApp {
             && (animating || self.drawn_revision != Some(self.state.revision()))
         {
             g.window.request_redraw();
+        }
+        // Drafts on the screen: wake up when they are due to be drawn in full.
+        if let (Some(at), Some(g)) = (self.settle_at, &self.graphics) {
+            if Instant::now() >= at {
+                g.window.request_redraw();
+            } else {
+                let until = match event_loop.control_flow() {
+                    ControlFlow::WaitUntil(t) => t.min(at),
+                    _ => at,
+                };
+                event_loop.set_control_flow(ControlFlow::WaitUntil(until));
+            }
         }
     }
 }
