@@ -271,3 +271,33 @@ fn state_times_the_window_in_every_state_it_goes_through() {
         "joint-drag",
     );
 }
+
+#[test]
+fn state_says_whether_changing_fields_were_drafts() {
+    // On a CPU rasteriser (lavapipe in CI) the window draws changing fields as drafts, and so
+    // does `--state`; a GPU never does, nor does `--no-drafts`; the JSON says which.
+    let out = temp("drafts.png");
+    let drafts = |extra: &[&str]| {
+        let args = [
+            &[
+                "render", "--panel", "all", "--size", "480x300", "--frames", "2", "--state",
+                "design", "--json", "--out",
+            ][..],
+            &[out.to_str().unwrap()],
+            extra,
+        ]
+        .concat();
+        let o = rprpr(&args);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+        let cpu = v["adapter"].as_str().unwrap().contains("Cpu");
+        (v["drafts"].as_bool().unwrap(), cpu)
+    };
+    let (with, cpu) = drafts(&[]);
+    assert_eq!(with, cpu);
+    assert_eq!(drafts(&["--no-drafts"]), (false, cpu));
+    fails_with(
+        &["render", "--no-drafts", "--out", out.to_str().unwrap()],
+        "--no-drafts changes how --state times the window: give --state as well",
+    );
+}
