@@ -65,7 +65,10 @@ fn with_grid(col: vec3<f32>, p: vec2<f32>) -> vec3<f32> {
 fn grid_coverage(p: vec2<f32>) -> f32 {
     let g = u.grid;
     let d = min(grid_distance(g.x, g.width.y, p.x), grid_distance(g.y, g.width.z, p.y));
-    return clamp((0.5 * g.width.x + 0.5 * DRAFT - d) / DRAFT, 0.0, 1.0);
+    if DRAFT == 1.0 {
+        return clamp(0.5 * g.width.x + 0.5 - d, 0.0, 1.0);
+    }
+    return box_coverage(d, g.width.x);
 }
 
 // The band pass's vertex stage: a triangle strip per grid line (`instance` below the count of

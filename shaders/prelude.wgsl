@@ -26,7 +26,18 @@ fn target_pixel(pos: vec4<f32>) -> vec2<f32> {
 
 // Coverage of a line of `width` px at signed distance `d` px (box filter of one image pixel).
 fn line_coverage(d: f32, width: f32) -> f32 {
-    return clamp((0.5 * width + 0.5 * DRAFT - abs(d)) / DRAFT, 0.0, 1.0);
+    if DRAFT == 1.0 {
+        return clamp(0.5 * width + 0.5 - abs(d), 0.0, 1.0);
+    }
+    return box_coverage(abs(d), width);
+}
+
+// The share of an image pixel, DRAFT target pixels wide, centred `a` px from the centre of a
+// line `width` px wide, that the line covers. (The one-pixel form above overstates a line
+// narrower than the box: a 1 px grid line would look half as heavy again in a draft.)
+fn box_coverage(a: f32, width: f32) -> f32 {
+    let overlap = min(a + 0.5 * width, 0.5 * DRAFT) - max(a - 0.5 * width, -0.5 * DRAFT);
+    return clamp(overlap / DRAFT, 0.0, 1.0);
 }
 
 // Coverage of the half-plane `d > 0` at signed distance `d` px.
