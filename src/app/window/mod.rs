@@ -183,7 +183,10 @@ impl WindowApp {
         // for the size of the texture actually acquired, draw, present.
         let size = surface_size(g.window.inner_size(), g.gpu.max_texture_side());
         if size[0] == 0 || size[1] == 0 {
-            return; // minimised: nothing to draw into
+            // Minimised: nothing to draw into, and no draft to settle until it is restored
+            // (its first frame then draws the fields in full).
+            self.settle_at = None;
+            return;
         }
         if g.needs_configure || [g.config.width, g.config.height] != size {
             [g.config.width, g.config.height] = size;
