@@ -39,7 +39,7 @@ const FLAG_BARE: u32 = 1u;
 
 @fragment
 fn fs_main(@builtin(position) pos: vec4<f32>) -> @location(0) vec4<f32> {
-    let uv = (pos.xy - u.viewport.xy) / u.viewport.zw;
+    let uv = (target_pixel(pos) - u.viewport.xy) / u.viewport.zw;
     let a1 = mix(u.range.x, u.range.y, uv.x);
     let a2 = mix(u.range.w, u.range.z, uv.y);
     let b1 = u.b.x;
@@ -78,7 +78,7 @@ fn fs_main(@builtin(position) pos: vec4<f32>) -> @location(0) vec4<f32> {
     var col = u.neither.rgb;
     // The rule of thumb fails where a1 > a2 but lambda_pi is not enclosable: diagonal stripes
     // (running the other way from the line a1 = a2, so they never look like it).
-    let p = pos.xy - u.viewport.xy;
+    let p = target_pixel(pos) - u.viewport.xy;
     let t = (p.x + p.y) / u.hatch_period;
     let stripe = line_coverage((t - round(t)) * u.hatch_period, u.hatch_width);
     let fails = edge_coverage(d_diag) * (1.0 - cov_pi);

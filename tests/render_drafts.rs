@@ -210,3 +210,33 @@ fn a_draft_fills_its_field_in_two_by_two_blocks() {
         "{uniform} of {blocks} blocks are uniform"
     );
 }
+
+#[test]
+fn every_drafted_field_settles_to_the_full_picture() {
+    // b1 moves every field that can be drafted: the joint space, the task space and the design
+    // map (over a1, a2 for the frame's b1, b2). Each panel alone, with and without drafts.
+    for panel in [Panel::Joint, Panel::Task, Panel::DesignMap] {
+        let mut window = app_renderer(true);
+        let mut render = app_renderer(false);
+        let mut state = opened("encircle-lambda-pi");
+        let layout = rprpr::render::Layout::compact(W, H, &[panel], false);
+        let mut shown = Vec::new();
+        for (k, time) in [0.0, 0.05, 0.1, 0.1 + SETTLE_AFTER].into_iter().enumerate() {
+            let d = opened("encircle-lambda-pi").design();
+            let b1 = d.b1 * (1.0 + 0.02 * (k.min(2) as f64));
+            state.set_design(Design::new(d.a1, d.a2, b1, d.b2).unwrap());
+            let frame = state.frame();
+            let (mut a, mut b) = (Vec::new(), Vec::new());
+            for (r, out) in [(&mut window, &mut a), (&mut render, &mut b)] {
+                r.offscreen.renderer.set_clock(time);
+                r.offscreen.render_into(&frame, &layout, out).unwrap();
+            }
+            shown.push((window.offscreen.renderer.showing_drafts(), a == b));
+        }
+        assert_eq!(
+            shown,
+            [(false, true), (true, false), (true, false), (false, true)],
+            "{panel:?}: (draft shown, the same pixels as without drafts) frame by frame"
+        );
+    }
+}

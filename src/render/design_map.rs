@@ -111,7 +111,8 @@ impl DesignMapView {
             s,
             "design map",
             include_str!("../../shaders/design_map.wgsl"),
-        )?;
+        )?
+        .draftable();
         Ok(PanelView::new(s, DesignMapView, vec![field]))
     }
 }

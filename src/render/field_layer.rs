@@ -46,7 +46,8 @@ impl FieldLayer {
     }
 
     /// This layer, allowed to draw drafts once the renderer allows them (for the fields that
-    /// cost the most per frame when they change: the joint and the task space).
+    /// cost the most per frame when they change: the joint space, the task space and the
+    /// design map).
     pub fn draftable(self) -> Self {
         FieldLayer {
             draftable: true,
