@@ -117,15 +117,16 @@ struct GridField {
     bind_group: wgpu::BindGroup,
 }
 
-/// The three ways of drawing one field at one resolution.
+/// The ways of drawing one field at one resolution.
 #[derive(Debug)]
 struct FieldPipelines {
     /// The whole viewport, without the grid (`WITH_GRID` false).
     whole: wgpu::RenderPipeline,
     /// The bands around the grid lines, with the grid (`vs_grid_band`).
     bands: wgpu::RenderPipeline,
-    /// The whole viewport with the grid, in one pass (for [`PrepareContext::grid_in_one_pass`]).
-    one_pass: wgpu::RenderPipeline,
+    /// The whole viewport with the grid, in one pass (for [`PrepareContext::grid_in_one_pass`];
+    /// not made for drafts, which draw two passes then too: the same pixels).
+    one_pass: Option<wgpu::RenderPipeline>,
 }
 
 impl GridField {
@@ -185,8 +186,8 @@ impl GridField {
         cx.queue.write_buffer(&self.uniforms, 0, bytes);
         let draw = |pass: &mut wgpu::RenderPass<'_>, pipelines: &FieldPipelines| {
             pass.set_bind_group(0, &self.bind_group, &[]);
-            if one_pass {
-                pass.set_pipeline(&pipelines.one_pass);
+            if let (true, Some(whole_with_grid)) = (one_pass, &pipelines.one_pass) {
+                pass.set_pipeline(whole_with_grid);
                 pass.draw(0..3, 0..1);
                 return;
             }
@@ -213,7 +214,8 @@ impl GridField {
 }
 
 impl FieldPipelines {
-    /// Compiles the three pipelines of `shader` with `DRAFT` set to `draft` where given.
+    /// Compiles the pipelines of `shader` with `DRAFT` set to `draft` where given (and then
+    /// no one-pass pipeline).
     fn new(
         device: &wgpu::Device,
         shader: &wgpu::ShaderModule,
@@ -234,10 +236,12 @@ impl FieldPipelines {
             ..pipeline::PipelineSpec::new(label, shader, layout, entries, format)
         };
         let grid_constants = with_draft(&[]);
-        let one_pass = pipeline::PipelineSpec {
-            constants: &grid_constants,
-            ..pipeline::PipelineSpec::new(label, shader, layout, entries, format)
-        };
+        let one_pass = draft.is_none().then(|| {
+            pipeline::render_pipeline(
+                device,
+                pipeline::PipelineSpec::new(label, shader, layout, entries, format),
+            )
+        });
         let entries = ["vs_grid_band", "fs_main"];
         let bands = pipeline::PipelineSpec {
             topology: wgpu::PrimitiveTopology::TriangleStrip,
@@ -247,7 +251,7 @@ impl FieldPipelines {
         FieldPipelines {
             whole: pipeline::render_pipeline(device, whole),
             bands: pipeline::render_pipeline(device, bands),
-            one_pass: pipeline::render_pipeline(device, one_pass),
+            one_pass,
         }
     }
 }
