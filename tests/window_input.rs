@@ -344,6 +344,129 @@ fn dragging_base_joint_a1_changes_a1() {
     close_cleanly(window);
 }
 
+/// Presses on A1 and moves it 40 pixels to the right in 1-pixel moves 4 ms apart, quicker
+/// than the window's frames (so every frame has a new design), leaving the button held.
+fn press_and_drag_a1_quickly(x: &XSession, window: &AppWindow, state: &AppState) {
+    let l = layout(state);
+    let rect = l.rect_of(Panel::Robot).unwrap();
+    let [a1, _] = robot::base_joint_positions(&state.frame(), rect, l.pixels_per_point);
+    let from = whole(a1);
+    let path: Vec<[f32; 2]> = (1..=40).map(|i| [from[0] + i as f32, from[1]]).collect();
+    let mut moves: Vec<String> = Vec::new();
+    for (k, p) in std::iter::once(from).chain(path).enumerate() {
+        moves.extend(["mousemove", "--window", &window.id].map(String::from));
+        moves.extend([format!("{}", p[0]), format!("{}", p[1])]);
+        if k == 0 {
+            moves.extend(["sleep", "0.1", "mousedown", "1"].map(String::from));
+        }
+        moves.extend(["sleep", "0.004"].map(String::from));
+    }
+    let refs: Vec<&str> = moves.iter().map(String::as_str).collect();
+    x.xdotool(&refs);
+}
+
+/// How many 2 x 2 blocks of `rect` (inset by 2 pixels) are not of one colour (within 8 in a
+/// channel), for the alignment of blocks that gives the fewest. A draft fills its field with
+/// aligned blocks, so only the shapes over it break them; a full field's antialiased curve and
+/// 1-pixel grid lines break blocks at any alignment.
+fn least_broken_blocks(img: &image::RgbImage, rect: rprpr::render::Rect) -> usize {
+    let (x0, y0) = (rect.x as u32 + 2, rect.y as u32 + 2);
+    let (x1, y1) = (rect.right() as u32 - 2, rect.bottom() as u32 - 2);
+    let mut fewest = usize::MAX;
+    for (dx, dy) in [(0, 0), (1, 0), (0, 1), (1, 1)] {
+        let mut broken = 0;
+        for y in ((y0 + dy)..y1 - 1).step_by(2) {
+            for x in ((x0 + dx)..x1 - 1).step_by(2) {
+                let c = img.get_pixel(x, y);
+                let others = [(x + 1, y), (x, y + 1), (x + 1, y + 1)];
+                if others
+                    .iter()
+                    .any(|&(u, v)| xsession::differs(c, img.get_pixel(u, v)))
+                {
+                    broken += 1;
+                }
+            }
+        }
+        fewest = fewest.min(broken);
+    }
+    fewest
+}
+
+#[test]
+fn a_recording_made_while_a_base_joint_is_dragged_holds_no_drafts() {
+    // While the window records, every frame is drawn in full, also while the design changes
+    // frame after frame: a recording is for slides and papers.
+    let x = XSession::start("record-drafts", 1600, 900);
+    let folder = format!("{}/", x.dir.join("frames").display());
+    let window = x.open(&[
+        "--preset",
+        "encircle-lambda-pi",
+        "--size",
+        SIZE,
+        "--record",
+        &folder,
+        "--record-seconds",
+        "2",
+        "--verbose",
+    ]);
+    let state = opened("encircle-lambda-pi");
+    std::thread::sleep(std::time::Duration::from_millis(300));
+    press_and_drag_a1_quickly(&x, &window, &state);
+    x.xdotool(&["mouseup", "1"]);
+    x.wait_for(std::time::Duration::from_secs(60), "the recording", || {
+        window.printed().contains("saved").then_some(())
+    });
+    let printed = window.close();
+    assert!(
+        !printed.contains("drawn as drafts"),
+        "the window drew drafts while recording:\n{printed}"
+    );
+    let mut paths: Vec<_> = std::fs::read_dir(&folder)
+        .unwrap()
+        .flatten()
+        .map(|e| e.path())
+        .filter(|p| p.extension().is_some_and(|e| e == "png"))
+        .collect();
+    paths.sort();
+    assert!(paths.len() >= 40, "{} frames", paths.len());
+    let frames: Vec<image::RgbImage> = paths
+        .iter()
+        .map(|p| image::open(p).unwrap().to_rgb8())
+        .collect();
+    assert!(
+        frames.first() != frames.last(),
+        "the drag is not in the recording"
+    );
+    let l = layout(&state);
+    let rect = picking::joint_mapping(
+        &state.frame(),
+        l.rect_of(Panel::Joint).unwrap(),
+        l.pixels_per_point,
+    )
+    .rect;
+    let reference = render_png(
+        &x.dir,
+        "reference.png",
+        &[
+            "--panel",
+            "all",
+            "--size",
+            SIZE,
+            "--preset",
+            "encircle-lambda-pi",
+        ],
+    );
+    let full = least_broken_blocks(&reference, rect);
+    for (k, frame) in frames.iter().enumerate() {
+        let broken = least_broken_blocks(frame, rect);
+        // A draft breaks about a quarter as many blocks as a full field.
+        assert!(
+            2 * broken > full,
+            "frame {k} looks like a draft: {broken} broken blocks, {full} in a full field"
+        );
+    }
+}
+
 #[test]
 fn fields_drafted_while_a_base_joint_is_dragged_settle_to_what_render_draws() {
     // Dragging a base joint changes the design at every pointer move, so the joint and task
@@ -361,23 +484,8 @@ fn fields_drafted_while_a_base_joint_is_dragged_settle_to_what_render_draws() {
     ]);
     let state = opened("encircle-lambda-pi");
     let l = layout(&state);
-    let frame = state.frame();
     let ppp = l.pixels_per_point;
-    let [a1, _] = robot::base_joint_positions(&frame, l.rect_of(Panel::Robot).unwrap(), ppp);
-    let from = whole(a1);
-    // Many small moves, quicker than the window's frames: every frame has a new design.
-    let path: Vec<[f32; 2]> = (1..=40).map(|i| [from[0] + i as f32, from[1]]).collect();
-    let mut moves: Vec<String> = Vec::new();
-    for (k, p) in std::iter::once(from).chain(path).enumerate() {
-        moves.extend(["mousemove", "--window", &window.id].map(String::from));
-        moves.extend([format!("{}", p[0]), format!("{}", p[1])]);
-        if k == 0 {
-            moves.extend(["sleep", "0.1", "mousedown", "1"].map(String::from));
-        }
-        moves.extend(["sleep", "0.004"].map(String::from));
-    }
-    let refs: Vec<&str> = moves.iter().map(String::as_str).collect();
-    x.xdotool(&refs);
+    press_and_drag_a1_quickly(&x, &window, &state);
     std::thread::sleep(std::time::Duration::from_millis(1500));
     let screen = x.window_pixels(W, H);
     x.xdotool(&["mouseup", "1"]);
