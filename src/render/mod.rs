@@ -71,8 +71,10 @@ pub struct Renderer {
     vector: Option<std::cell::RefCell<vector::VectorLog>>,
     /// See [`Renderer::set_grid_in_one_pass`].
     grid_in_one_pass: bool,
-    /// See [`Renderer::set_drafts`].
+    /// See [`Renderer::set_drafts`] and [`Renderer::allow_drafts`].
     drafts: bool,
+    /// Whether the views' draft pipelines are made ([`Renderer::set_drafts`]).
+    drafts_ready: bool,
     /// See [`Renderer::set_clock`].
     clock: f64,
     /// What a target that allows copies gets instead of a clear.
@@ -119,6 +121,7 @@ impl Renderer {
             vector: None,
             grid_in_one_pass: false,
             drafts: false,
+            drafts_ready: false,
             clock: 0.0,
             background: background::Background::new(),
             covered: ([0, 0], Vec::new()),
@@ -143,21 +146,29 @@ impl Renderer {
         }
     }
 
-    /// Lets the per-pixel fields of the joint and the task space be drawn as drafts while they
-    /// change in frame after frame, at half the resolution in each direction, and in full the
-    /// first frame they no longer change ([`field_cache`], "Drafts"): for the interactive
-    /// window, where a dragged design slider redraws them every frame. Off by default, and so
-    /// for `render`, `record` and vector figures. The draft pipelines are compiled the first
+    /// Lets the draftable per-pixel fields (joint space, task space, design map) be drawn as
+    /// drafts while they keep changing, at half the resolution in each direction, and in full
+    /// once they have settled ([`field_cache`], "Drafts"): for the interactive window on a CPU
+    /// rasteriser, where a dragged design slider redraws them every frame. Off by default, and
+    /// so for `render`, `record` and vector figures. The draft pipelines are compiled the first
     /// time drafts are allowed; a draft on the screen is redrawn in full at the next frame
     /// once they are not.
     pub fn set_drafts(&mut self, gpu: &GpuContext, drafts: bool) -> Result<(), RenderError> {
-        if drafts {
+        if drafts && !self.drafts_ready {
             for v in &mut self.views {
                 v.enable_drafts(&gpu.device)?;
             }
+            self.drafts_ready = true;
         }
         self.drafts = drafts;
         Ok(())
+    }
+
+    /// Turns drafts off for the coming frames (a recording, a screenshot), or on again if
+    /// [`Renderer::set_drafts`] made them ready; a renderer whose drafts were never made
+    /// stays without them.
+    pub fn allow_drafts(&mut self, allowed: bool) {
+        self.drafts = allowed && self.drafts_ready;
     }
 
     /// Sets the time of the next frame, in seconds from any origin (the window's clock; a

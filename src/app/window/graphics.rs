@@ -28,9 +28,6 @@ pub(super) struct Graphics {
     /// The surface must be configured again before the next frame is acquired (it was
     /// suboptimal: reconfiguring while that frame was held is not allowed).
     pub(super) needs_configure: bool,
-    /// Whether the renderer could make its draft pipelines: then the fields are drawn as
-    /// drafts while they change frame after frame ([`Renderer::set_drafts`]).
-    pub(super) drafts: bool,
 }
 
 impl WindowApp {
@@ -110,14 +107,11 @@ impl WindowApp {
         // Drafts only where shading costs CPU time: a GPU draws the fields in full in a
         // fraction of a frame. Without them every frame of a dragged design slider draws the
         // fields in full: slower, the same pictures; not a reason to give up the window.
-        let drafts = gpu.rasterises_on_the_cpu()
-            && match renderer.set_drafts(&gpu, true) {
-                Ok(()) => true,
-                Err(e) => {
-                    eprintln!("rprpr: fields are drawn in full while they change ({e})");
-                    false
-                }
-            };
+        if gpu.rasterises_on_the_cpu()
+            && let Err(e) = renderer.set_drafts(&gpu, true)
+        {
+            eprintln!("rprpr: fields are drawn in full while they change ({e})");
+        }
         let egui_layer = EguiLayer::new(&gpu, format);
         let egui_ctx = egui::Context::default();
         let egui_state = egui_winit::State::new(
@@ -143,7 +137,6 @@ impl WindowApp {
             can_capture,
             capture: None,
             needs_configure: !configured,
-            drafts,
         })
     }
 }

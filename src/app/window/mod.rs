@@ -247,11 +247,8 @@ impl WindowApp {
             .create_view(&wgpu::TextureViewDescriptor::default());
         let frame = self.state.frame();
         // A recording or a screenshot keeps every frame in full.
-        let drafts = g.drafts && self.recorder.is_none() && !screenshot;
-        if let Err(e) = g.renderer.set_drafts(&g.gpu, drafts) {
-            eprintln!("rprpr: fields are drawn in full while they change ({e})");
-            g.drafts = false;
-        }
+        g.renderer
+            .allow_drafts(self.recorder.is_none() && !screenshot);
         g.renderer
             .set_clock(now.duration_since(self.started).as_secs_f64());
         match g
