@@ -70,7 +70,22 @@ fn preset_session(session: &str, preset_name: &str) -> (XSession, AppWindow, App
 }
 
 fn open_preset(x: &XSession, name: &str) -> AppWindow {
-    x.open(&["--preset", name, "--size", SIZE])
+    open_preset_with(x, name, &[])
+}
+
+/// [`open_preset`] with `extra` arguments after the preset and the size.
+fn open_preset_with(x: &XSession, name: &str, extra: &[&str]) -> AppWindow {
+    x.open(&[&["--preset", name, "--size", SIZE][..], extra].concat())
+}
+
+/// `rprpr render --panel all --size SIZE` of `source` (a scene file, or `--preset NAME`):
+/// the whole window as a fresh render draws it, read back.
+fn render_window(x: &XSession, source: &[&str]) -> image::RgbImage {
+    render_png(
+        &x.dir,
+        "reference.png",
+        &[&["--panel", "all", "--size", SIZE][..], source].concat(),
+    )
 }
 
 /// Closes the window and checks that it printed no error on the way.
@@ -161,11 +176,7 @@ fn the_controls_after_a_drag_are_what_a_fresh_render_draws() {
         "the drag did not move the joints"
     );
     let scene = x.dir.join("rprpr-scene-1.toml");
-    let reference = render_png(
-        &x.dir,
-        "reference.png",
-        &["--panel", "all", "--size", SIZE, scene.to_str().unwrap()],
-    );
+    let reference = render_window(&x, &[scene.to_str().unwrap()]);
     let (inside, differ) = differing_in_controls(&screen, &reference, &l);
     assert!(inside > 10_000, "{inside}");
     assert!(
@@ -398,17 +409,11 @@ fn a_recording_made_while_a_base_joint_is_dragged_holds_no_drafts() {
     // frame after frame: a recording is for slides and papers.
     let x = XSession::start("record-drafts", 1600, 900);
     let folder = format!("{}/", x.dir.join("frames").display());
-    let window = x.open(&[
-        "--preset",
+    let window = open_preset_with(
+        &x,
         "encircle-lambda-pi",
-        "--size",
-        SIZE,
-        "--record",
-        &folder,
-        "--record-seconds",
-        "2",
-        "--verbose",
-    ]);
+        &["--record", &folder, "--record-seconds", "2", "--verbose"],
+    );
     let state = opened("encircle-lambda-pi");
     std::thread::sleep(std::time::Duration::from_millis(300));
     press_and_drag_a1_quickly(&x, &window, &state);
@@ -444,18 +449,7 @@ fn a_recording_made_while_a_base_joint_is_dragged_holds_no_drafts() {
         l.pixels_per_point,
     )
     .rect;
-    let reference = render_png(
-        &x.dir,
-        "reference.png",
-        &[
-            "--panel",
-            "all",
-            "--size",
-            SIZE,
-            "--preset",
-            "encircle-lambda-pi",
-        ],
-    );
+    let reference = render_window(&x, &["--preset", "encircle-lambda-pi"]);
     let full = least_broken_blocks(&reference, rect);
     for (k, frame) in frames.iter().enumerate() {
         let broken = least_broken_blocks(frame, rect);
@@ -475,13 +469,7 @@ fn fields_drafted_while_a_base_joint_is_dragged_settle_to_what_render_draws() {
     // full by itself, with no further event: the screen is then what `rprpr render` draws for
     // the saved scene.
     let x = XSession::start("drafts", 1600, 900);
-    let window = x.open(&[
-        "--preset",
-        "encircle-lambda-pi",
-        "--size",
-        SIZE,
-        "--verbose",
-    ]);
+    let window = open_preset_with(&x, "encircle-lambda-pi", &["--verbose"]);
     let state = opened("encircle-lambda-pi");
     let l = layout(&state);
     let ppp = l.pixels_per_point;
@@ -500,11 +488,7 @@ fn fields_drafted_while_a_base_joint_is_dragged_settle_to_what_render_draws() {
         "the window drew no drafts while the design changed:\n{stderr}"
     );
     let scene = x.dir.join("rprpr-scene-1.toml");
-    let reference = render_png(
-        &x.dir,
-        "reference.png",
-        &["--panel", "all", "--size", SIZE, scene.to_str().unwrap()],
-    );
+    let reference = render_window(&x, &[scene.to_str().unwrap()]);
     let settled = rprpr::app::frame::layout(&opened("encircle-lambda-pi"), W, H);
     let moved = {
         let mut s = opened("encircle-lambda-pi");
@@ -790,18 +774,7 @@ fn f12_writes_a_screenshot_of_the_window() {
     );
     close_cleanly(window);
     // And `rprpr render` of the same state agrees with it.
-    let reference = render_png(
-        &x.dir,
-        "reference.png",
-        &[
-            "--panel",
-            "all",
-            "--preset",
-            "encircle-lambda-pi",
-            "--size",
-            SIZE,
-        ],
-    );
+    let reference = render_window(&x, &["--preset", "encircle-lambda-pi"]);
     let from_render = differing(&shot, &reference);
     assert!(
         from_render < (W * H / 200) as usize,
@@ -862,14 +835,7 @@ fn sigterm_closes_a_window_that_is_writing_a_file() {
     // flag, so that the file is finished or removed rather than left half written; the idle
     // window must still notice it and close.
     let x = XSession::start("sigterm", 1600, 900);
-    let window = x.open(&[
-        "--preset",
-        "encircle-lambda-pi",
-        "--size",
-        SIZE,
-        "--record",
-        "rec.gif",
-    ]);
+    let window = open_preset_with(&x, "encircle-lambda-pi", &["--record", "rec.gif"]);
     // The recording starts with the first frames; give it a moment to be under way.
     std::thread::sleep(std::time::Duration::from_secs(2));
     let Some((status, printed)) =
