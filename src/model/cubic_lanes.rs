@@ -145,13 +145,31 @@ fn isolated_real_root(c: &Coefficients) -> Real {
     three_real.select(trigonometric, big + small - shift)
 }
 
+/// `cubic`'s `normalized` in lanes: each cubic's coefficients scaled by the power of two
+/// `2^-e` that brings the largest modulus into `[1, 2)`. That power is made from its exponent
+/// bits, exactly the `1 / 2^e` the scalar code divides out; a lane where `2^e` or `2^-e`
+/// would not be a normal number takes the scalar code's other path.
+#[inline(always)]
+fn normalized_lanes(c: Coefficients) -> Coefficients {
+    const EXPONENT: u64 = 0x7ff0_0000_0000_0000;
+    let largest = c.iter().fold(Real::splat(0.0), |m, v| m.max(v.abs()));
+    // For a biased exponent E (of 2^e, e = E - 1023): 2^-e has the biased exponent 2046 - E,
+    // and both are normal for E in 1..=2045.
+    let exponent = largest.0.map(|v| (v.to_bits() & EXPONENT) >> 52);
+    let inverse = Real(exponent.map(|e| f64::from_bits((2046_u64.wrapping_sub(e)) << 52)));
+    let normal = exponent.iter().all(|&e| (1..=2045).contains(&e));
+    if normal {
+        return c.map(|v| v * inverse);
+    }
+    let scaled: [[f64; 4]; WIDTH] = std::array::from_fn(|i| normalized(c.map(|v| v.0[i])));
+    std::array::from_fn(|k| Real(scaled.map(|lane| lane[k])))
+}
+
 /// All three roots of four cubics `c[0] x^3 + c[1] x^2 + c[2] x + c[3]`, lane by lane those of
 /// [`cubic::roots`](super::cubic::roots).
 #[inline(always)]
 pub fn roots(coefficients: Coefficients) -> [Complex; 3] {
-    let scaled: [[f64; 4]; WIDTH] =
-        std::array::from_fn(|i| normalized(coefficients.map(|c| c.0[i])));
-    let c: Coefficients = std::array::from_fn(|k| Real(scaled.map(|lane| lane[k])));
+    let c = normalized_lanes(coefficients);
 
     let r = polish_real(&c, isolated_real_root(&c));
 
@@ -238,6 +256,13 @@ mod tests {
             [1e-8, 1.0, -2.0, 1.0],
             [1.0, 1e8, 1.0, 1e-8],
             [-1.0, 0.5, 0.25, 0.0],
+            // Largest coefficients whose power of two, or its inverse, is not a normal
+            // number (normalised by division), mixed in groups with ordinary ones.
+            [1e-310, 2e-310, -1e-310, 3e-311],
+            [1.0, -3.0, 2.0, 0.5],
+            [1.5e308, -1e308, 1e307, 2.0],
+            [3e-308, 1e-308, -2e-308, 1e-309],
+            [1e300, 1.0, -1.0, 1e290],
         ];
         for _ in 0..40_000 {
             let scale = 10f64.powf(6.0 * next());

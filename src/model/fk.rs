@@ -220,6 +220,51 @@ fn real_pair_member(e: &Elimination, psi: f64) -> [f64; 3] {
     [y, psi, s]
 }
 
+/// [`pair_member`] for a real root `psi` beyond `[-1, 1]` whose pair has
+/// [`algebraic::imaginary_parts`]' shape `(j eta, c, j sigma)`, in real arithmetic: its
+/// coordinates `(eta, psi, sigma)`, or `None` unless `P + Q psi < 0`, which makes the shape
+/// exact. (`1 - psi^2 = -sigma^2` is negative beyond `[-1, 1]`, and `P + Q psi = y^2 = -eta^2`
+/// is negative unless rounding has reached it, next to `y = 0`.) Of the pair, the member with
+/// the positive square root is taken, and `y s = -eta sigma = R + S psi` gives the other.
+#[inline(always)]
+pub(super) fn imaginary_pair_member(e: &Elimination, psi: f64) -> Option<[f64; 3]> {
+    if !has_imaginary_shape(e.p, e.q, psi) {
+        return None;
+    }
+    let t = e.p + psi * e.q;
+    let w = 1.0 - psi * psi;
+    let u = e.r + psi * e.s;
+    Some(if sqrt_of_w_first(e, psi * psi, w * w, t * t) {
+        let sigma = (-w).sqrt();
+        [-u / sigma, psi, sigma]
+    } else {
+        let eta = (-t).sqrt();
+        [eta, psi, -u / eta]
+    })
+}
+
+/// Whether the real root `psi` of a cubic with elimination constants `p, q` gives a pair of
+/// [`imaginary_pair_member`]'s shape: `psi` beyond `[-1, 1]` and `p + q psi < 0`.
+#[inline(always)]
+pub(super) fn has_imaginary_shape(p: f64, q: f64, psi: f64) -> bool {
+    psi.abs() > 1.0 && p + psi * q < 0.0
+}
+
+/// [`angle_of`] at the point `(j eta, c, j sigma)`, in real arithmetic: there
+/// `c + j s = c - sigma` is real, so `Re(phi)` is `0` or `pi` (`-0` where `angle_of` negates
+/// a zero angle) and `Im(phi) = -ln|c - sigma|`, from the side of modulus `>= 1`.
+#[inline(always)]
+pub(super) fn imaginary_angle(c: f64, sigma: f64) -> Complex64 {
+    let e = c - sigma;
+    let e_modulus = e * e;
+    if e_modulus >= 1.0 {
+        Complex64::new(if e > 0.0 { 0.0 } else { PI }, -0.5 * e_modulus.ln())
+    } else {
+        let f = c + sigma;
+        Complex64::new(if f > 0.0 { -0.0 } else { PI }, 0.5 * (f * f).ln())
+    }
+}
+
 /// Whether `1 - psi^2` (squared modulus `w2`) has lost fewer digits than `P + Q psi` (`t2`):
 /// `|w| / (1 + |psi|^2)` against `|t| / (|P| + |Q psi|)`, squared to avoid roots.
 #[inline]
@@ -268,17 +313,24 @@ pub fn solve(design: &Design, l1: f64, l2: f64) -> ForwardKinematics {
     // has real coefficients, so the conjugate of a solution solves it too, and Newton's method
     // from conjugated starts takes exactly conjugated steps, IEEE arithmetic being symmetric in
     // the sign), then the three angles at once.
+    // A real root beyond [-1, 1] gives a pair of imaginary shape, made and polished in real
+    // arithmetic.
     let mut points = [None; 3];
     for (k, (&psi, &real)) in roots.iter().zip(&real_root).enumerate() {
         points[k] = if real {
             let [y, c, s] = algebraic::polish(design, l1, l2, real_pair_member(&e, psi.re));
-            Some(([y, c, s].map(|v| Complex64::new(v, 0.0)), true))
+            Some(([y, c, s].map(|v| Complex64::new(v, 0.0)), PointKind::Real))
         } else if k == 2 && !real_root[1] && psi.im != 0.0 && psi == roots[1].conj() {
             None
+        } else if psi.im == 0.0
+            && let Some(x) = imaginary_pair_member(&e, psi.re)
+        {
+            let (x, _) = algebraic::polish_imaginary(design, l1, l2, x);
+            Some((algebraic::from_imaginary_parts(x), PointKind::Imaginary))
         } else {
             Some((
                 algebraic::polish(design, l1, l2, pair_member(&e, psi)),
-                false,
+                PointKind::Complex,
             ))
         };
     }
@@ -286,12 +338,12 @@ pub fn solve(design: &Design, l1: f64, l2: f64) -> ForwardKinematics {
     let mut solutions = [PLACEHOLDER; 6];
     for k in 0..3 {
         [solutions[2 * k], solutions[2 * k + 1]] = match points[k] {
-            Some(([y, c, s], real)) => with_partner(Solution {
+            Some(([y, c, s], kind)) => with_partner(Solution {
                 y,
                 phi: angles[k],
                 cos_phi: c,
                 sin_phi: s,
-                real,
+                real: kind == PointKind::Real,
             }),
             None => [conjugate(&solutions[2]), conjugate(&solutions[3])],
         };
@@ -299,10 +351,21 @@ pub fn solve(design: &Design, l1: f64, l2: f64) -> ForwardKinematics {
     in_canonical_order(l1, l2, &solutions, real_root, real_count)
 }
 
-/// [`Solution::from_algebraic`]'s angles of up to three algebraic points (with whether each is
-/// real), their `atan2`s taken together in the lanes of one [`atan2::atan2_each`]: the same
-/// values, for about half the time of three calls.
-fn three_angles(points: &[Option<([Complex64; 3], bool)>; 3]) -> [Complex64; 3] {
+/// Which arithmetic one of [`solve`]'s pair members was made in.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum PointKind {
+    /// Real, a real solution.
+    Real,
+    /// Complex.
+    Complex,
+    /// Real, as the coordinates of [`algebraic::imaginary_parts`]' shape.
+    Imaginary,
+}
+
+/// [`Solution::from_algebraic`]'s angles of up to three algebraic points (with the arithmetic
+/// each was made in), their `atan2`s taken together in the lanes of one
+/// [`atan2::atan2_each`]: the same values, for about half the time of three calls.
+fn three_angles(points: &[Option<([Complex64; 3], PointKind)>; 3]) -> [Complex64; 3] {
     let j = Complex64::i();
     let mut y = [0.0; 4];
     let mut x = [1.0; 4];
@@ -310,24 +373,27 @@ fn three_angles(points: &[Option<([Complex64; 3], bool)>; 3]) -> [Complex64; 3] 
     let mut outside = [true; 3];
     let mut modulus = [1.0; 3];
     for (k, point) in points.iter().enumerate() {
-        let Some(([_, c, s], real)) = *point else {
+        let Some(([_, c, s], kind)) = *point else {
             continue;
         };
-        if real {
-            (y[k], x[k]) = (s.re, c.re);
-            continue;
+        match kind {
+            PointKind::Real => (y[k], x[k]) = (s.re, c.re),
+            PointKind::Complex => {
+                let e = c + j * s;
+                let e_modulus = e.norm_sqr();
+                let z = if e_modulus >= 1.0 { e } else { c - j * s };
+                (y[k], x[k]) = (z.im, z.re);
+                (outside[k], modulus[k]) = (e_modulus >= 1.0, z.norm_sqr());
+            }
+            PointKind::Imaginary => {}
         }
-        let e = c + j * s;
-        let e_modulus = e.norm_sqr();
-        let z = if e_modulus >= 1.0 { e } else { c - j * s };
-        (y[k], x[k]) = (z.im, z.re);
-        (outside[k], modulus[k]) = (e_modulus >= 1.0, z.norm_sqr());
     }
     let a = atan2::atan2_each_detected(y, x);
     std::array::from_fn(|k| match points[k] {
-        Some((_, true)) => Complex64::new(wrap_angle(a[k]), 0.0),
-        Some((_, false)) if outside[k] => Complex64::new(wrap_angle(a[k]), -0.5 * modulus[k].ln()),
-        Some((_, false)) => Complex64::new(wrap_angle(-a[k]), 0.5 * modulus[k].ln()),
+        Some((_, PointKind::Real)) => Complex64::new(wrap_angle(a[k]), 0.0),
+        Some(([_, c, s], PointKind::Imaginary)) => imaginary_angle(c.re, s.im),
+        Some(_) if outside[k] => Complex64::new(wrap_angle(a[k]), -0.5 * modulus[k].ln()),
+        Some(_) => Complex64::new(wrap_angle(-a[k]), 0.5 * modulus[k].ln()),
         None => Complex64::new(0.0, 0.0),
     })
 }
@@ -982,5 +1048,77 @@ mod tests {
             .filter(|x| near(x.cos_phi) < 1e-12)
             .count();
         assert_eq!(close, 4, "{:?}", got.solutions);
+    }
+
+    /// Random designs and joint points: every pair that comes from a real root of the cubic
+    /// beyond `[-1, 1]` (and not from a quadruple point's path) has exactly the shape
+    /// `(j eta, c, j sigma)`, its angle is bit for bit [`angle_of`]'s, it solves the equations
+    /// (paper eqs. 2-3) to rounding level, and it is the pair the complex path finds, to
+    /// rounding. Pairs of that shape turn up at most points.
+    #[test]
+    fn real_roots_beyond_the_interval_give_pairs_of_imaginary_shape() {
+        let mut seed = 0x1234_5678_9abc_def1_u64;
+        let mut next = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let (mut shaped, mut points) = (0, 0);
+        while points < 20_000 {
+            let Ok(d) = Design::new(
+                3.0 * next() - 1.5,
+                3.0 * next() - 1.5,
+                0.05 + 1.45 * next(),
+                0.05 + 1.45 * next(),
+            ) else {
+                continue;
+            };
+            let (l1, l2) = (3.5 * next(), 3.5 * next());
+            if check_lengths(&d, l1, l2).is_err() || quadruple::neighbourhood(&d, l1, l2).is_some()
+            {
+                continue;
+            }
+            points += 1;
+            let e = d.elimination(l1, l2);
+            let got = solve(&d, l1, l2);
+            for psi in cubic::roots(e.cubic()) {
+                if psi.im != 0.0 || imaginary_pair_member(&e, psi.re).is_none() {
+                    continue;
+                }
+                // The complex path's pair from the same root.
+                let complex = algebraic::polish(&d, l1, l2, pair_member(&e, psi));
+                let found: Vec<&Solution> = got
+                    .solutions
+                    .iter()
+                    .filter(|x| x.cos_phi == Complex64::new(psi.re, 0.0))
+                    .collect();
+                if found.len() != 2 {
+                    // (The root was clamped into a real solution's, or polished away.)
+                    continue;
+                }
+                shaped += 1;
+                for x in found {
+                    let shape = algebraic::imaginary_parts(&x.algebraic());
+                    assert!(shape.is_some(), "{d:?} {l1} {l2}: {x:?}");
+                    assert!(!x.real);
+                    let want = angle_of(x.cos_phi, x.sin_phi);
+                    assert_eq!(
+                        (x.phi.re.to_bits(), x.phi.im.to_bits()),
+                        (want.re.to_bits(), want.im.to_bits()),
+                        "{x:?}"
+                    );
+                    let [a, b] = crate::model::ik::relative_residuals(&d, l1, l2, x.y, x.phi);
+                    assert!(a.max(b) < 1e-13, "{d:?} {l1} {l2}: residual {a:e} {b:e}");
+                    let scale = 1.0 / d.scale();
+                    let nearest = [complex, algebraic::partner(&complex)]
+                        .map(|p| algebraic_distance(&x.algebraic(), &p, scale))
+                        .into_iter()
+                        .fold(f64::INFINITY, f64::min);
+                    assert!(nearest < 1e-10, "{d:?} {l1} {l2}: {nearest:e}");
+                }
+            }
+        }
+        assert!(shaped > 10_000, "{shaped} pairs of imaginary shape");
     }
 }

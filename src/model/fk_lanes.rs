@@ -5,11 +5,15 @@
 //! for bit [`fk::solve`]'s (the tests check this on a million joint points of every kind). The
 //! common path runs in the lanes: the elimination, the cubic, its discriminant and roots
 //! ([`super::cubic_lanes`]), each root's pair member and the check that it is at rounding level
-//! already. The angles (`atan2`, `ln`), the partners and the canonical order are then made per
+//! already, in the arithmetic the scalar solver makes that pair in: real for a real solution,
+//! real on `(eta, c, sigma)` for a pair of imaginary shape `(j eta, c, j sigma)` (from a real
+//! root beyond `[-1, 1]`: three pairs in four at typical joint points), complex otherwise. The
+//! angles (`atan2`, `ln`), the partners and the canonical order are then made per
 //! lane by the scalar code itself. A lane that needs one of the scalar solver's rarer paths is
 //! solved by [`fk::solve`] instead: next to a quadruple point, a complex pair that rounding put
 //! on the real axis, or a start above rounding level (where Newton's method would take a step).
 
+use super::algebraic;
 use super::atan2;
 use super::cubic_lanes;
 use super::design::{Design, Elimination as EliminationOf};
@@ -140,6 +144,9 @@ enum RootUse {
     Real,
     /// A complex pair, in complex arithmetic.
     Complex,
+    /// A pair of imaginary shape `(j eta, c, j sigma)` (a real root beyond `[-1, 1]`), in real
+    /// arithmetic on `(eta, c, sigma)`.
+    Imaginary,
     /// The conjugate of the pair before it (the root is that one's conjugate).
     Conjugate,
 }
@@ -192,6 +199,10 @@ fn solve_four(
                 && lane_roots[2] == lane_roots[1].conj()
             {
                 RootUse::Conjugate
+            } else if lane_roots[k].im == 0.0
+                && fk::has_imaginary_shape(e.p.0[i], e.q.0[i], lane_roots[k].re)
+            {
+                RootUse::Imaginary
             } else {
                 RootUse::Complex
             };
@@ -205,12 +216,16 @@ fn solve_four(
     // would take up to three of each.
     let mut pass_of = [[0_usize; 3]; WIDTH];
     let mut real_roots = [[0_usize; 3]; WIDTH];
+    let mut imaginary_roots = [[0_usize; 3]; WIDTH];
     let mut complex_roots = [[0_usize; 3]; WIDTH];
-    let (mut real_count, mut complex_count) = ([0_usize; WIDTH], [0_usize; WIDTH]);
+    let mut real_count = [0_usize; WIDTH];
+    let mut imaginary_count = [0_usize; WIDTH];
+    let mut complex_count = [0_usize; WIDTH];
     for i in (0..WIDTH).filter(|&i| !fallback[i]) {
         for k in 0..3 {
             let (roots, count) = match uses[i][k] {
                 RootUse::Real => (&mut real_roots[i], &mut real_count[i]),
+                RootUse::Imaginary => (&mut imaginary_roots[i], &mut imaginary_count[i]),
                 RootUse::Complex => (&mut complex_roots[i], &mut complex_count[i]),
                 RootUse::Conjugate => continue,
             };
@@ -220,6 +235,7 @@ fn solve_four(
         }
     }
     let mut real_passes: [Option<([Real; 3], Real)>; 3] = [None; 3];
+    let mut imaginary_passes: [Option<([Real; 3], Complex)>; 3] = [None; 3];
     let mut complex_passes: [Option<([Complex; 3], Complex)>; 3] = [None; 3];
     for j in 0..3 {
         let taking =
@@ -233,6 +249,18 @@ fn solve_four(
                 *off |= real.lane(i) && !settled.lane(i);
             }
             real_passes[j] = Some((x, real_angles_of(x[1], x[2])));
+        }
+        let imaginary = taking(&imaginary_count);
+        if imaginary.any() {
+            let psi = Real(std::array::from_fn(|i| {
+                starts[imaginary_roots[i][j]].re.0[i]
+            }));
+            let x = imaginary_pair_member(&e, psi);
+            let settled = imaginary_at_rounding_level(&d, l1, l2, x);
+            for (i, off) in fallback.iter_mut().enumerate() {
+                *off |= imaginary.lane(i) && !settled.lane(i);
+            }
+            imaginary_passes[j] = Some((x, imaginary_angles_of(x[1], x[2])));
         }
         let complex = taking(&complex_count);
         if complex.any() {
@@ -265,12 +293,21 @@ fn solve_four(
                 real,
             };
             let j = pass_of[i][k];
-            let pair = match (uses[i][k], real_passes[j], complex_passes[j]) {
-                (RootUse::Real, Some((x, phi)), _) => {
+            let pair = match (
+                uses[i][k],
+                real_passes[j],
+                imaginary_passes[j],
+                complex_passes[j],
+            ) {
+                (RootUse::Real, Some((x, phi)), _, _) => {
                     let x = x.map(|v| Complex64::new(v.0[i], 0.0));
                     fk::with_partner(solution(x, Complex64::new(phi.0[i], 0.0), true))
                 }
-                (RootUse::Complex, _, Some((x, phi))) => {
+                (RootUse::Imaginary, _, Some(([eta, c, sigma], phi)), _) => {
+                    let x = algebraic::from_imaginary_parts([eta.0[i], c.0[i], sigma.0[i]]);
+                    fk::with_partner(solution(x, phi.lane(i), false))
+                }
+                (RootUse::Complex, _, _, Some((x, phi))) => {
                     fk::with_partner(solution(x.map(|v| v.lane(i)), phi.lane(i), false))
                 }
                 _ => [fk::conjugate(&solutions[2]), fk::conjugate(&solutions[3])],
@@ -303,6 +340,26 @@ fn complex_angles_of(c: Complex, s: Complex) -> Complex {
     let z = outside.select_complex(e, f);
     let angle = atan2::atan2(z.im, z.re);
     let re = outside.select(angle, -angle).map(fk::wrap_angle);
+    let im = Real(std::array::from_fn(|i| {
+        if outside.lane(i) {
+            -0.5 * e_modulus.0[i].ln()
+        } else {
+            0.5 * f_modulus.0[i].ln()
+        }
+    }));
+    Complex { re, im }
+}
+
+/// `fk::imaginary_angle` in lanes (the logarithm per lane, as in [`complex_angles_of`]).
+#[inline(always)]
+fn imaginary_angles_of(c: Real, sigma: Real) -> Complex {
+    let zero = Real::splat(0.0);
+    let (e, f) = (c - sigma, c + sigma);
+    let (e_modulus, f_modulus) = (e * e, f * f);
+    let outside = e_modulus.ge(Real::splat(1.0));
+    let positive = outside.select(e, f).gt(zero);
+    let zero_angle = outside.select(zero, Real::splat(-0.0));
+    let re = positive.select(zero_angle, Real::splat(std::f64::consts::PI));
     let im = Real(std::array::from_fn(|i| {
         if outside.lane(i) {
             -0.5 * e_modulus.0[i].ln()
@@ -359,6 +416,23 @@ fn real_pair_member(e: &Elimination, psi: Real) -> [Real; 3] {
     if !usable.all() {
         other = usable.select(other, w_first.select(t, w).sqrt());
     }
+    [
+        w_first.select(other, root),
+        psi,
+        w_first.select(root, other),
+    ]
+}
+
+/// `fk`'s `imaginary_pair_member` in lanes, in those where `fk::has_imaginary_shape` holds
+/// (the others get meaningless values): `(eta, psi, sigma)`, one square root and one division.
+#[inline(always)]
+fn imaginary_pair_member(e: &Elimination, psi: Real) -> [Real; 3] {
+    let t = e.p + psi * e.q;
+    let w = 1.0 - psi * psi;
+    let u = e.r + psi * e.s;
+    let w_first = sqrt_of_w_first(e, psi * psi, w * w, t * t);
+    let root = w_first.select(-w, -t).sqrt();
+    let other = -u / root;
     [
         w_first.select(other, root),
         psi,
@@ -467,6 +541,24 @@ fn real_at_rounding_level(d: &Designs, l1: Real, l2: Real, [y, c, s]: [Real; 3])
     surely_below_rounding_level(g.map(|v| v * v), sizes)
 }
 
+/// [`real_at_rounding_level`] at the point `(j eta, c, j sigma)` of coordinates `x`, as
+/// [`algebraic::polish_imaginary`] decides there (its residual is real).
+#[inline(always)]
+fn imaginary_at_rounding_level(d: &Designs, l1: Real, l2: Real, x: [Real; 3]) -> Mask {
+    let [eta, c, sigma] = x;
+    let sizes = term_sizes(d, l1, l2, x.map(|v| v * v));
+    let Designs { a1, a2, b1, b2 } = *d;
+    let ee = eta * eta;
+    let g = [
+        (-ee - eta * sigma * (2.0 * b1) - c * (2.0 * a1 * b1) + (a1 * a1 + b1 * b1 - l1 * l1))
+            * 0.5,
+        (-ee + eta * sigma * (2.0 * b2) + c * (2.0 * a2 * b2) + (a2 * a2 + b2 * b2 - l2 * l2))
+            * 0.5,
+        (c * c - sigma * sigma - 1.0) * 0.5,
+    ];
+    surely_below_rounding_level(g.map(|v| v * v), sizes)
+}
+
 /// [`real_at_rounding_level`] at a complex point.
 #[inline(always)]
 fn complex_at_rounding_level(d: &Designs, l1: Real, l2: Real, [y, c, s]: [Complex; 3]) -> Mask {
@@ -556,9 +648,24 @@ mod tests {
                 .flatten()
                 .collect();
             let (q0, qpi) = (singular::lambda_0(&d), singular::lambda_pi(&d));
-            for kind in 0..4 {
+            for kind in 0..5 {
                 for _ in 0..60 {
                     let (l1, l2) = match kind {
+                        // Next to a joint point where a pair of imaginary shape has `y = 0`
+                        // (`P + Q psi = 0`, the edge of that shape): with `y = 0` paper eqs.
+                        // 2-3 give `l1^2 = a1^2 + b1^2 - 2 a1 b1 psi` and
+                        // `l2^2 = a2^2 + b2^2 + 2 a2 b2 psi`.
+                        4 => {
+                            let psi =
+                                (1.0 + rng.uniform(0.0, 2.0)).copysign(rng.uniform(-1.0, 1.0));
+                            let square1 = d.a1 * d.a1 + d.b1 * d.b1 - 2.0 * d.a1 * d.b1 * psi;
+                            let square2 = d.a2 * d.a2 + d.b2 * d.b2 + 2.0 * d.a2 * d.b2 * psi;
+                            if square1 <= 0.0 || square2 <= 0.0 {
+                                continue;
+                            }
+                            let r = 1.0 + rng.uniform(-1e-9, 1e-9);
+                            (square1.sqrt() * r, square2.sqrt())
+                        }
                         0 => (rng.uniform(0.0, 3.5), rng.uniform(0.0, 3.5)),
                         1 if !curve.is_empty() => {
                             let [l1, l2] = curve[(rng.next() * curve.len() as f64) as usize];
