@@ -6,6 +6,7 @@
 //! solved with the cancellation-free formula. Finally the quadratic's roots are polished on the
 //! full cubic with guarded Newton steps that can never jump onto a neighbouring root.
 
+use super::cube_root;
 use num_complex::Complex64;
 
 /// Evaluates `c3 x^3 + c2 x^2 + c1 x + c0` and its derivative (Horner).
@@ -141,7 +142,7 @@ fn isolated_real_root(c: &[f64; 4]) -> f64 {
         -2.0 * q.sqrt() * isolated_cosine(x) - shift
     } else {
         // One real root (or a multiple one): Cardano, written to avoid cancellation.
-        let big = -r.signum() * (r.abs() + (r * r - q * q * q).max(0.0).sqrt()).cbrt();
+        let big = -r.signum() * cube_root::cbrt(r.abs() + (r * r - q * q * q).max(0.0).sqrt());
         let small = if big != 0.0 { q / big } else { 0.0 };
         big + small - shift
     }
@@ -199,6 +200,26 @@ pub(super) fn normalized(coefficients: [f64; 4]) -> [f64; 4] {
     }
 }
 
+/// `|(dx, dy)|` for the polish's guard: the square root of the sum of squares where that sum
+/// is a normal number, `hypot` otherwise (sizes that overflow or underflow). The guard needs
+/// no last-place accuracy, and this form is the same in lanes ([`super::cubic_lanes`]),
+/// where `hypot` cannot be vectorised.
+#[inline(always)]
+pub(super) fn distance(dx: f64, dy: f64) -> f64 {
+    let sum = dx * dx + dy * dy;
+    if is_normal_sum(sum) {
+        sum.sqrt()
+    } else {
+        dx.hypot(dy)
+    }
+}
+
+/// Whether a sum of squares is finite and not below the smallest normal number.
+#[inline(always)]
+pub(super) fn is_normal_sum(sum: f64) -> bool {
+    (f64::MIN_POSITIVE..f64::INFINITY).contains(&sum)
+}
+
 /// All three roots of `c[0] x^3 + c[1] x^2 + c[2] x + c[3]`, with `c[0] != 0`.
 ///
 /// Real roots are returned with an imaginary part of exactly zero, and a complex pair as
@@ -252,7 +273,7 @@ pub fn roots(coefficients: [f64; 4]) -> [Complex64; 3] {
             Complex64::new(p3, 0.0),
         ]
     } else {
-        let gap = ((2.0 * x2.im.abs()).min((x2 - r).norm()) / 3.0).max(floor);
+        let gap = ((2.0 * x2.im.abs()).min(distance(x2.re - r, x2.im)) / 3.0).max(floor);
         let p2 = polish_complex(&c, x2, gap);
         [Complex64::new(r, 0.0), p2, p2.conj()]
     }

@@ -3,7 +3,8 @@
 //! function's. The scalar code's branches are both sides computed and chosen per lane, and its
 //! Newton loops run until no lane is still iterating, a lane that stopped keeping its value.
 
-use super::cubic::{COS_THIRD, normalized};
+use super::cube_root;
+use super::cubic::{COS_THIRD, distance, normalized};
 use super::lanes::{Complex, Mask, Real, WIDTH};
 
 /// Coefficients `[c3, c2, c1, c0]` of four cubics, one per lane.
@@ -131,15 +132,13 @@ fn isolated_real_root(c: &Coefficients) -> Real {
     let three_real = (r * r).lt(q * q * q);
     let x = (r / (q * q * q).sqrt()).map(|v| v.clamp(-1.0, 1.0));
     let trigonometric = -2.0 * q.sqrt() * isolated_cosine(x) - shift;
-    // Cardano, with its cube root only in the lanes that take it.
+    // Cardano, with its cube root only where a lane takes it.
     let radicand = r.abs() + (r * r - q * q * q).max(Real::splat(0.0)).sqrt();
-    let root = Real(std::array::from_fn(|i| {
-        if three_real.lane(i) {
-            0.0
-        } else {
-            radicand.0[i].cbrt()
-        }
-    }));
+    let root = if three_real.all() {
+        Real::splat(0.0)
+    } else {
+        three_real.select(Real::splat(0.0), cube_root::cbrt(radicand))
+    };
     let big = -r.map(f64::signum) * root;
     let small = big.ne(Real::splat(0.0)).select(q / big, Real::splat(0.0));
     three_real.select(trigonometric, big + small - shift)
@@ -215,13 +214,21 @@ pub fn roots(coefficients: Coefficients) -> [Complex; 3] {
     let p2 = polish_real_guarded(&c, a, gap_a, on_axis);
     let p3 = polish_real_guarded(&c, b, gap_b, on_axis);
     // (The distance only where the complex polish uses it.)
-    let to_r = Real(std::array::from_fn(|i| {
-        if on_axis.lane(i) {
-            0.0
-        } else {
-            (x2.re.0[i] - r.0[i]).hypot(x2.im.0[i])
-        }
-    }));
+    let (dx, dy) = (x2.re - r, x2.im);
+    let sum = dx * dx + dy * dy;
+    // (`cubic::is_normal_sum` in lanes.)
+    let normal = sum.ge(Real::splat(f64::MIN_POSITIVE)) & sum.lt(Real::splat(f64::INFINITY));
+    let to_r = if (normal | on_axis).all() {
+        on_axis.select(zero, sum.sqrt())
+    } else {
+        Real(std::array::from_fn(|i| {
+            if on_axis.lane(i) {
+                0.0
+            } else {
+                distance(dx.0[i], dy.0[i])
+            }
+        }))
+    };
     let gap = ((2.0 * x2.im.abs()).min(to_r) / 3.0).max(floor);
     let pc = polish_complex(&c, x2, gap, !on_axis);
     [

@@ -10,6 +10,7 @@ use super::algebraic;
 use super::atan2;
 use super::cubic;
 use super::design::{Design, Elimination};
+use super::logarithm;
 use super::quadruple;
 use super::singular;
 use num_complex::Complex64;
@@ -131,11 +132,11 @@ pub fn angle_of(c: Complex64, s: Complex64) -> Complex64 {
     let e = c + j * s;
     let modulus_sqr = e.norm_sqr();
     let phi = if modulus_sqr >= 1.0 {
-        Complex64::new(atan2::atan2(e.im, e.re), -0.5 * modulus_sqr.ln())
+        Complex64::new(atan2::atan2(e.im, e.re), -0.5 * logarithm::ln(modulus_sqr))
     } else {
         // e^{-j phi} = c - j s has modulus >= 1 here: take its angle and negate.
         let f = c - j * s;
-        Complex64::new(-atan2::atan2(f.im, f.re), 0.5 * f.norm_sqr().ln())
+        Complex64::new(-atan2::atan2(f.im, f.re), 0.5 * logarithm::ln(f.norm_sqr()))
     };
     Complex64::new(wrap_angle(phi.re), phi.im)
 }
@@ -258,10 +259,13 @@ pub(super) fn imaginary_angle(c: f64, sigma: f64) -> Complex64 {
     let e = c - sigma;
     let e_modulus = e * e;
     if e_modulus >= 1.0 {
-        Complex64::new(if e > 0.0 { 0.0 } else { PI }, -0.5 * e_modulus.ln())
+        Complex64::new(
+            if e > 0.0 { 0.0 } else { PI },
+            -0.5 * logarithm::ln(e_modulus),
+        )
     } else {
         let f = c + sigma;
-        Complex64::new(if f > 0.0 { -0.0 } else { PI }, 0.5 * (f * f).ln())
+        Complex64::new(if f > 0.0 { -0.0 } else { PI }, 0.5 * logarithm::ln(f * f))
     }
 }
 
@@ -392,8 +396,8 @@ fn three_angles(points: &[Option<([Complex64; 3], PointKind)>; 3]) -> [Complex64
     std::array::from_fn(|k| match points[k] {
         Some((_, PointKind::Real)) => Complex64::new(wrap_angle(a[k]), 0.0),
         Some(([_, c, s], PointKind::Imaginary)) => imaginary_angle(c.re, s.im),
-        Some(_) if outside[k] => Complex64::new(wrap_angle(a[k]), -0.5 * modulus[k].ln()),
-        Some(_) => Complex64::new(wrap_angle(-a[k]), 0.5 * modulus[k].ln()),
+        Some(_) if outside[k] => Complex64::new(wrap_angle(a[k]), -0.5 * logarithm::ln(modulus[k])),
+        Some(_) => Complex64::new(wrap_angle(-a[k]), 0.5 * logarithm::ln(modulus[k])),
         None => Complex64::new(0.0, 0.0),
     })
 }

@@ -8,8 +8,8 @@
 //! already, in the arithmetic the scalar solver makes that pair in: real for a real solution,
 //! real on `(eta, c, sigma)` for a pair of imaginary shape `(j eta, c, j sigma)` (from a real
 //! root beyond `[-1, 1]`: three pairs in four at typical joint points), complex otherwise. The
-//! angles (`atan2`, `ln`), the partners and the canonical order are then made per
-//! lane by the scalar code itself. A lane that needs one of the scalar solver's rarer paths is
+//! angles are taken in the lanes too ([`super::atan2`], [`super::logarithm`]); the partners
+//! and the canonical order are then made per lane by the scalar code itself. A lane that needs one of the scalar solver's rarer paths is
 //! solved by [`fk::solve`] instead: next to a quadruple point, a complex pair that rounding put
 //! on the real axis, or a start above rounding level (where Newton's method would take a step).
 
@@ -19,6 +19,7 @@ use super::cubic_lanes;
 use super::design::{Design, Elimination as EliminationOf};
 use super::fk::{self, ForwardKinematics, Solution};
 use super::lanes::{Complex, Mask, Real, WIDTH};
+use super::logarithm;
 use super::quadruple;
 use num_complex::Complex64;
 use std::mem::MaybeUninit;
@@ -326,7 +327,7 @@ fn real_angles_of(c: Real, s: Real) -> Real {
     atan2::atan2(s, c).map(fk::wrap_angle)
 }
 
-/// [`fk::angle_of`] in lanes (the logarithm per lane: it is a few percent of the time).
+/// [`fk::angle_of`] in lanes.
 #[inline(always)]
 fn complex_angles_of(c: Complex, s: Complex) -> Complex {
     let j = Complex {
@@ -340,17 +341,12 @@ fn complex_angles_of(c: Complex, s: Complex) -> Complex {
     let z = outside.select_complex(e, f);
     let angle = atan2::atan2(z.im, z.re);
     let re = outside.select(angle, -angle).map(fk::wrap_angle);
-    let im = Real(std::array::from_fn(|i| {
-        if outside.lane(i) {
-            -0.5 * e_modulus.0[i].ln()
-        } else {
-            0.5 * f_modulus.0[i].ln()
-        }
-    }));
+    let ln = logarithm::ln(outside.select(e_modulus, f_modulus));
+    let im = outside.select(-0.5 * ln, 0.5 * ln);
     Complex { re, im }
 }
 
-/// `fk::imaginary_angle` in lanes (the logarithm per lane, as in [`complex_angles_of`]).
+/// `fk::imaginary_angle` in lanes.
 #[inline(always)]
 fn imaginary_angles_of(c: Real, sigma: Real) -> Complex {
     let zero = Real::splat(0.0);
@@ -360,13 +356,8 @@ fn imaginary_angles_of(c: Real, sigma: Real) -> Complex {
     let positive = outside.select(e, f).gt(zero);
     let zero_angle = outside.select(zero, Real::splat(-0.0));
     let re = positive.select(zero_angle, Real::splat(std::f64::consts::PI));
-    let im = Real(std::array::from_fn(|i| {
-        if outside.lane(i) {
-            -0.5 * e_modulus.0[i].ln()
-        } else {
-            0.5 * f_modulus.0[i].ln()
-        }
-    }));
+    let ln = logarithm::ln(outside.select(e_modulus, f_modulus));
+    let im = outside.select(-0.5 * ln, 0.5 * ln);
     Complex { re, im }
 }
 

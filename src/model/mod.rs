@@ -5,6 +5,7 @@
 pub mod algebraic;
 pub mod assembly;
 pub mod atan2;
+pub mod cube_root;
 pub mod cubic;
 pub mod cubic_lanes;
 pub mod design;
@@ -15,6 +16,7 @@ pub mod fk_lanes;
 pub mod ik;
 pub mod lanes;
 pub mod limits;
+pub mod logarithm;
 pub mod quadruple;
 pub mod singular;
 pub mod tracking;

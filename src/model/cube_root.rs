@@ -1,0 +1,202 @@
+//! The cube root for one value or four in lanes ([`super::lanes`]), bit for bit alike, so that
+//! Cardano's formula gives the cubic's roots in the four-lane solver ([`super::cubic_lanes`])
+//! as in the one-cubic solver ([`super::cubic`]); a library's `cbrt` cannot be vectorised.
+//!
+//! The algorithm is fdlibm's `s_cbrt.c` as FreeBSD and musl keep it (Sun Microsystems, 1993;
+//! Bruce Evans): an estimate to 5 bits from the exponent bits divided by 3, a polynomial step
+//! to about 23 bits, rounding that to 22 bits (so the next square is exact), and one Newton
+//! step. Its error is below 0.667 units in the last place; the tests compare it with the
+//! library's `cbrt`. Zero, subnormal, infinite and NaN arguments go to the library, lane by
+//! lane.
+
+// fdlibm's constants are kept as it prints them (more digits than a double holds).
+#![allow(clippy::excessive_precision)]
+
+use super::lanes::{Arithmetic, Real, WIDTH};
+
+/// `(1023 - 1023/3 - 0.03306235651) * 2^20`: the bias of the exponent's estimate.
+const B1: u64 = 715_094_163;
+
+/// The polynomial approximating `1 / cbrt(r)` to about 23 bits.
+const P: [f64; 5] = [
+    1.875_951_824_271_770_096_43,
+    -1.884_979_795_433_771_698_75,
+    1.621_429_720_105_354_466_140,
+    -0.758_397_934_778_766_047_437,
+    0.145_996_192_886_612_446_982,
+];
+
+/// Whether the estimate covers a double of these bits: a normal finite number, either sign.
+#[inline(always)]
+fn covered(bits: u64) -> bool {
+    let high = (bits >> 32) & 0x7fff_ffff;
+    (0x0010_0000..0x7ff0_0000).contains(&high)
+}
+
+/// The first estimate of `cbrt` of a double of these bits: its sign, and a third of its
+/// exponent (with the top mantissa bits) plus [`B1`] in the high word.
+#[inline(always)]
+fn estimate_bits(bits: u64) -> u64 {
+    let high = (bits >> 32) & 0x7fff_ffff;
+    (bits & (1 << 63)) | ((high / 3 + B1) << 32)
+}
+
+/// `t` rounded to 22 significant bits, away from zero in its last bit and a half, so that
+/// `t * t` is exact.
+#[inline(always)]
+fn to_22_bits(bits: u64) -> u64 {
+    bits.wrapping_add(0x8000_0000) & 0xffff_ffff_c000_0000
+}
+
+/// What [`cbrt`] needs of a number type beyond arithmetic: the bit steps of the algorithm,
+/// and a way out for arguments it does not cover.
+pub trait CubeRoot: Arithmetic {
+    /// The first estimate ([`estimate_bits`]) of each value, and whether any value is zero,
+    /// subnormal, infinite or NaN.
+    fn estimate(self) -> (Self, bool);
+    /// Each value rounded to 22 bits ([`to_22_bits`]).
+    fn rounded_to_22_bits(self) -> Self;
+    /// The library's cube root where [`Self::estimate`] found an argument it does not cover.
+    fn library_cbrt(self, computed: Self) -> Self;
+}
+
+impl CubeRoot for f64 {
+    #[inline(always)]
+    fn estimate(self) -> (f64, bool) {
+        let bits = self.to_bits();
+        (f64::from_bits(estimate_bits(bits)), !covered(bits))
+    }
+
+    #[inline(always)]
+    fn rounded_to_22_bits(self) -> f64 {
+        f64::from_bits(to_22_bits(self.to_bits()))
+    }
+
+    #[inline(always)]
+    fn library_cbrt(self, computed: f64) -> f64 {
+        if covered(self.to_bits()) {
+            computed
+        } else {
+            self.cbrt()
+        }
+    }
+}
+
+impl CubeRoot for Real {
+    #[inline(always)]
+    fn estimate(self) -> (Real, bool) {
+        let estimate = self.map(|v| f64::from_bits(estimate_bits(v.to_bits())));
+        (estimate, self.0.iter().any(|v| !covered(v.to_bits())))
+    }
+
+    #[inline(always)]
+    fn rounded_to_22_bits(self) -> Real {
+        self.map(|v| f64::from_bits(to_22_bits(v.to_bits())))
+    }
+
+    #[inline(always)]
+    fn library_cbrt(self, computed: Real) -> Real {
+        self.zip(computed, |v, c| v.library_cbrt(c))
+    }
+}
+
+/// The real cube root of `x`, for one value (`f64`) or four ([`Real`]), bit for bit alike.
+#[inline(always)]
+pub fn cbrt<T: CubeRoot>(x: T) -> T {
+    let p = |i: usize| T::constant(P[i]);
+    let (t, uncovered) = x.estimate();
+    // One step of a polynomial in r = t^3 / x: about 23 bits.
+    let r = (t * t) * (t / x);
+    let t = t * ((p(0) + r * (p(1) + r * p(2))) + ((r * r) * r) * (p(3) + r * p(4)));
+    // Rounded so that t^2 is exact, then one Newton step (of order 3 in the error's terms).
+    let t = t.rounded_to_22_bits();
+    let s = t * t;
+    let r = x / s;
+    let w = t + t;
+    let r = (r - t) / (w + r);
+    let root = t + t * r;
+    if uncovered {
+        x.library_cbrt(root)
+    } else {
+        root
+    }
+}
+
+/// [`cbrt`] of four values at once (inlined: in code compiled for AVX2 the four are one
+/// register).
+#[inline(always)]
+pub fn cbrt_each(x: [f64; WIDTH]) -> [f64; WIDTH] {
+    cbrt(Real(x)).0
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn ulps(a: f64, b: f64) -> u64 {
+        if a == b {
+            return 0;
+        }
+        let key = |v: f64| {
+            let bits = v.to_bits() as i64;
+            if bits < 0 { i64::MIN - bits } else { bits }
+        };
+        key(a).abs_diff(key(b))
+    }
+
+    /// Within one unit in the last place of the library's correctly rounded `cbrt` at
+    /// millions of points of every binade and both signs, and mostly equal to it; the four
+    /// lanes bit for bit the one-value function; the library's values at zeros, subnormals,
+    /// infinities and NaN; and exact cubes give their root exactly.
+    #[test]
+    fn cbrt_is_within_one_ulp_of_the_library() {
+        let mut seed = 0x9e37_79b9_7f4a_7c15_u64;
+        let mut next = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            seed
+        };
+        let (mut worst, mut exact, mut total) = (0, 0, 0);
+        for _ in 0..500_000 {
+            let r = next();
+            let x = f64::from_bits((r & 0x800f_ffff_ffff_ffff) | ((1 + (r >> 20) % 2045) << 52));
+            let xs = [x, -x * 0.37, x * 8.0, x * 1e-3];
+            let got = cbrt_each(xs);
+            for i in 0..WIDTH {
+                let want = xs[i].cbrt();
+                let e = ulps(got[i], want);
+                assert!(e <= 1, "cbrt({:e}) = {:e} vs {want:e}", xs[i], got[i]);
+                assert_eq!(cbrt(xs[i]).to_bits(), got[i].to_bits(), "one at a time");
+                worst = worst.max(e);
+                exact += usize::from(e == 0);
+                total += 1;
+            }
+        }
+        assert!(worst <= 1);
+        assert!(exact * 10 > total * 9, "{exact} of {total} exact");
+        let specials = [
+            0.0,
+            -0.0,
+            1e-310,
+            -4e-320,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::MAX,
+            f64::MIN_POSITIVE,
+        ];
+        for chunk in specials.chunks(WIDTH) {
+            let lanes: [f64; WIDTH] = std::array::from_fn(|i| chunk[i]);
+            let got = cbrt_each(lanes);
+            for (i, &x) in chunk.iter().enumerate() {
+                assert!(ulps(got[i], x.cbrt()) <= 1, "cbrt({x:e})");
+                assert_eq!(cbrt(x).to_bits(), got[i].to_bits(), "cbrt({x:e})");
+            }
+        }
+        assert!(cbrt(f64::NAN).is_nan());
+        for k in [1.0, 2.0, 3.0, 10.0, 1e5, 0.5, 0.125] {
+            assert_eq!(cbrt(k * k * k), k);
+            assert_eq!(cbrt(-k * k * k), -k);
+        }
+    }
+}
