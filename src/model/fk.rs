@@ -641,7 +641,7 @@ pub(super) fn in_canonical_order(
 }
 
 /// [`in_canonical_order`] written into `slot`, an answer's place not yet filled.
-#[inline]
+#[inline(always)]
 pub(super) fn write_in_canonical_order(
     slot: &mut std::mem::MaybeUninit<ForwardKinematics>,
     l1: f64,
@@ -705,7 +705,13 @@ fn canonical_order_of_pairs(solutions: &[Solution; 6], real_pairs: [bool; 3]) ->
     // position (their `Im(phi)` is zero). Angles within 8 units in the last place of each
     // other count as a tie, which the full keys decide.
     let real_key = |i: usize| (ordered_bits(solutions[i].phi.re) & !7) | i as u64;
-    let mut real = [2 * first, 2 * first + 1, 2 * second, 2 * second + 1].map(real_key);
+    // (An array built in place: `map` here is a call the compiler does not inline.)
+    let mut real = [
+        real_key(2 * first),
+        real_key(2 * first + 1),
+        real_key(2 * second),
+        real_key(2 * second + 1),
+    ];
     for (i, j) in FOUR_SORTER {
         let (a, b) = (real[i], real[j]);
         real[i] = a.min(b);
