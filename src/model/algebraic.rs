@@ -256,6 +256,7 @@ pub fn polish_with_residual<T: Scalar>(d: &Design, l1: f64, l2: f64, x: [T; 3]) 
 /// function theorem's tangent) from the Jacobian of its last Newton step, which is that of the
 /// result to the accuracy of the step: a predictor's derivative at no extra solve. `None` for
 /// them when no step was taken.
+#[inline]
 pub fn polish_with_tangents<T: Scalar>(
     d: &Design,
     l1: f64,
