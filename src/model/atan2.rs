@@ -173,34 +173,18 @@ pub fn atan2_each_detected(y: [f64; WIDTH], x: [f64; WIDTH]) -> [f64; WIDTH] {
 
 #[cfg(test)]
 mod tests {
+    use super::super::ulp_check::{Tally, XorShift, ulps};
     use super::*;
-
-    fn ulps(a: f64, b: f64) -> u64 {
-        if a == b {
-            return 0;
-        }
-        let key = |v: f64| {
-            let bits = v.to_bits() as i64;
-            if bits < 0 { i64::MIN - bits } else { bits }
-        };
-        key(a).abs_diff(key(b))
-    }
 
     /// Within one unit in the last place of the C library's `atan2` (correctly rounded
     /// nearly everywhere) at millions of points of every size and quadrant, and exactly its
     /// values at zeros, infinities and NaNs.
     #[test]
     fn atan2_is_within_one_ulp_of_the_c_library() {
-        let mut seed = 0x9e37_79b9_7f4a_7c15_u64;
-        let mut next = move || {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            seed
-        };
-        let mut worst = 0;
+        let mut rng = XorShift(0x9e37_79b9_7f4a_7c15);
+        let mut tally = Tally::default();
         for _ in 0..500_000 {
-            let r = next();
+            let r = rng.next_bits();
             // Magnitudes from 1e-20 to 1e20 and near 1, both signs.
             let magnitude = |bits: u64| {
                 let e = (bits % 140) as i32 - 70;
@@ -210,24 +194,18 @@ mod tests {
             let sign = |bit: u64| if bit & 1 == 0 { 1.0 } else { -1.0 };
             let (y, x) = (
                 sign(r >> 63) * magnitude(r),
-                sign(r >> 62) * magnitude(next()),
+                sign(r >> 62) * magnitude(rng.next_bits()),
             );
             let ys = [y, -y, x, 0.5 * y];
             let xs = [x, x, y, -x];
-            let got = atan2_each(ys, xs);
-            for i in 0..WIDTH {
-                let want = ys[i].atan2(xs[i]);
-                let e = ulps(got[i], want);
-                assert!(e <= 1, "atan2({}, {}) = {} vs {want}", ys[i], xs[i], got[i]);
-                worst = worst.max(e);
-                assert_eq!(
-                    atan2(ys[i], xs[i]).to_bits(),
-                    got[i].to_bits(),
-                    "one at a time"
-                );
-            }
+            tally.check(
+                atan2_each(ys, xs),
+                std::array::from_fn(|i| ys[i].atan2(xs[i])),
+                std::array::from_fn(|i| atan2(ys[i], xs[i])),
+                |i| format!("atan2({:e}, {:e})", ys[i], xs[i]),
+            );
         }
-        assert!(worst <= 1);
+        assert!(tally.worst <= 1);
         let specials = [
             0.0,
             -0.0,

@@ -131,18 +131,8 @@ pub fn cbrt_each(x: [f64; WIDTH]) -> [f64; WIDTH] {
 
 #[cfg(test)]
 mod tests {
+    use super::super::ulp_check::{Tally, XorShift, ulps};
     use super::*;
-
-    fn ulps(a: f64, b: f64) -> u64 {
-        if a == b {
-            return 0;
-        }
-        let key = |v: f64| {
-            let bits = v.to_bits() as i64;
-            if bits < 0 { i64::MIN - bits } else { bits }
-        };
-        key(a).abs_diff(key(b))
-    }
 
     /// Within one unit in the last place of the library's correctly rounded `cbrt` at
     /// millions of points of every binade and both signs, and mostly equal to it; the four
@@ -150,29 +140,21 @@ mod tests {
     /// infinities and NaN; and exact cubes give their root exactly.
     #[test]
     fn cbrt_is_within_one_ulp_of_the_library() {
-        let mut seed = 0x9e37_79b9_7f4a_7c15_u64;
-        let mut next = move || {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            seed
-        };
-        let (mut worst, mut exact, mut total) = (0, 0, 0);
+        let mut rng = XorShift(0x9e37_79b9_7f4a_7c15);
+        let mut tally = Tally::default();
         for _ in 0..500_000 {
-            let r = next();
+            let r = rng.next_bits();
             let x = f64::from_bits((r & 0x800f_ffff_ffff_ffff) | ((1 + (r >> 20) % 2045) << 52));
             let xs = [x, -x * 0.37, x * 8.0, x * 1e-3];
-            let got = cbrt_each(xs);
-            for i in 0..WIDTH {
-                let want = xs[i].cbrt();
-                let e = ulps(got[i], want);
-                assert!(e <= 1, "cbrt({:e}) = {:e} vs {want:e}", xs[i], got[i]);
-                assert_eq!(cbrt(xs[i]).to_bits(), got[i].to_bits(), "one at a time");
-                worst = worst.max(e);
-                exact += usize::from(e == 0);
-                total += 1;
-            }
+            tally.check(cbrt_each(xs), xs.map(f64::cbrt), xs.map(cbrt), |i| {
+                format!("cbrt({:e})", xs[i])
+            });
         }
+        let Tally {
+            worst,
+            exact,
+            total,
+        } = tally;
         assert!(worst <= 1);
         assert!(exact * 10 > total * 9, "{exact} of {total} exact");
         let specials = [

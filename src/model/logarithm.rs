@@ -142,19 +142,9 @@ pub fn ln_each(x: [f64; WIDTH]) -> [f64; WIDTH] {
 
 #[cfg(test)]
 mod tests {
+    use super::super::ulp_check::{Tally, XorShift};
     use super::*;
     use std::f64::consts::{FRAC_1_SQRT_2, SQRT_2};
-
-    fn ulps(a: f64, b: f64) -> u64 {
-        if a == b {
-            return 0;
-        }
-        let key = |v: f64| {
-            let bits = v.to_bits() as i64;
-            if bits < 0 { i64::MIN - bits } else { bits }
-        };
-        key(a).abs_diff(key(b))
-    }
 
     /// Within one unit in the last place of the C library's `log` (correctly rounded nearly
     /// everywhere) at millions of points: every binade from `1e-300` to `1e300`, and densely
@@ -163,16 +153,10 @@ mod tests {
     /// library's values at zeros, negatives, subnormals, infinities and NaN.
     #[test]
     fn ln_is_within_one_ulp_of_the_c_library() {
-        let mut seed = 0x2545_f491_4f6c_dd1d_u64;
-        let mut next = move || {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            seed
-        };
-        let (mut worst, mut exact, mut total) = (0, 0, 0);
+        let mut rng = XorShift(0x2545_f491_4f6c_dd1d);
+        let mut tally = Tally::default();
         for round in 0..600_000 {
-            let r = next();
+            let r = rng.next_bits();
             let x = match round % 3 {
                 // Any positive normal double from 2^-996 to 2^996.
                 0 => f64::from_bits(((r >> 12) & 0x000f_ffff_ffff_ffff) | ((27 + r % 1992) << 52)),
@@ -181,17 +165,15 @@ mod tests {
                 _ => 1.0 + ((r >> 11) as f64 / (1u64 << 53) as f64 - 0.5) * 2f64.powi(-29),
             };
             let xs = [x, x * 1.5, x * FRAC_1_SQRT_2, x * SQRT_2];
-            let got = ln_each(xs);
-            for i in 0..WIDTH {
-                let want = xs[i].ln();
-                let e = ulps(got[i], want);
-                assert!(e <= 1, "ln({:e}) = {:e} vs {want:e}", xs[i], got[i]);
-                assert_eq!(ln(xs[i]).to_bits(), got[i].to_bits(), "one at a time");
-                worst = worst.max(e);
-                exact += usize::from(e == 0);
-                total += 1;
-            }
+            tally.check(ln_each(xs), xs.map(f64::ln), xs.map(ln), |i| {
+                format!("ln({:e})", xs[i])
+            });
         }
+        let Tally {
+            worst,
+            exact,
+            total,
+        } = tally;
         assert!(worst <= 1);
         // Mostly the correctly rounded value (94.8 % of these points, as measured).
         assert!(exact * 10 > total * 9, "{exact} of {total} exact");

@@ -20,6 +20,8 @@ pub mod logarithm;
 pub mod quadruple;
 pub mod singular;
 pub mod tracking;
+#[cfg(test)]
+mod ulp_check;
 
 pub use design::{Design, DesignError, PAPER_DESIGN};
 pub use fk::{ForwardKinematics, JointError, Solution};
