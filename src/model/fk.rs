@@ -228,10 +228,11 @@ fn real_pair_member(e: &Elimination, psi: f64) -> [f64; 3] {
 /// is negative unless rounding has reached it, next to `y = 0`.) Of the pair, the member with
 /// the positive square root is taken, and `y s = -eta sigma = R + S psi` gives the other.
 #[inline(always)]
-pub(super) fn imaginary_pair_member(e: &Elimination, psi: f64) -> Option<[f64; 3]> {
+pub(super) fn imaginary_pair_member(e: &Elimination, psi: Complex64) -> Option<[f64; 3]> {
     if !has_imaginary_shape(e.p, e.q, psi) {
         return None;
     }
+    let psi = psi.re;
     let t = e.p + psi * e.q;
     let w = 1.0 - psi * psi;
     let u = e.r + psi * e.s;
@@ -244,11 +245,11 @@ pub(super) fn imaginary_pair_member(e: &Elimination, psi: f64) -> Option<[f64; 3
     })
 }
 
-/// Whether the real root `psi` of a cubic with elimination constants `p, q` gives a pair of
-/// [`imaginary_pair_member`]'s shape: `psi` beyond `[-1, 1]` and `p + q psi < 0`.
+/// Whether the root `psi` of a cubic with elimination constants `p, q` gives a pair of
+/// [`imaginary_pair_member`]'s shape: `psi` real, beyond `[-1, 1]`, and `p + q psi < 0`.
 #[inline(always)]
-pub(super) fn has_imaginary_shape(p: f64, q: f64, psi: f64) -> bool {
-    psi.abs() > 1.0 && p + psi * q < 0.0
+pub(super) fn has_imaginary_shape(p: f64, q: f64, psi: Complex64) -> bool {
+    psi.im == 0.0 && psi.re.abs() > 1.0 && p + psi.re * q < 0.0
 }
 
 /// [`angle_of`] at the point `(j eta, c, j sigma)`, in real arithmetic: there
@@ -316,9 +317,8 @@ pub fn solve(design: &Design, l1: f64, l2: f64) -> ForwardKinematics {
     // Each root's polished pair member (none for the conjugate of the one before: the system
     // has real coefficients, so the conjugate of a solution solves it too, and Newton's method
     // from conjugated starts takes exactly conjugated steps, IEEE arithmetic being symmetric in
-    // the sign), then the three angles at once.
-    // A real root beyond [-1, 1] gives a pair of imaginary shape, made and polished in real
-    // arithmetic.
+    // the sign), then the three angles at once. A real root beyond [-1, 1] gives a pair of
+    // imaginary shape, made and polished in real arithmetic.
     let mut points = [None; 3];
     for (k, (&psi, &real)) in roots.iter().zip(&real_root).enumerate() {
         points[k] = if real {
@@ -326,9 +326,7 @@ pub fn solve(design: &Design, l1: f64, l2: f64) -> ForwardKinematics {
             Some(([y, c, s].map(|v| Complex64::new(v, 0.0)), PointKind::Real))
         } else if k == 2 && !real_root[1] && psi.im != 0.0 && psi == roots[1].conj() {
             None
-        } else if psi.im == 0.0
-            && let Some(x) = imaginary_pair_member(&e, psi.re)
-        {
+        } else if let Some(x) = imaginary_pair_member(&e, psi) {
             let (x, _) = algebraic::polish_imaginary(design, l1, l2, x);
             Some((algebraic::from_imaginary_parts(x), PointKind::Imaginary))
         } else {
@@ -1067,13 +1065,8 @@ mod tests {
     /// rounding. Pairs of that shape turn up at most points.
     #[test]
     fn real_roots_beyond_the_interval_give_pairs_of_imaginary_shape() {
-        let mut seed = 0x1234_5678_9abc_def1_u64;
-        let mut next = move || {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            (seed >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut rng = super::super::ulp_check::XorShift(0x1234_5678_9abc_def1);
+        let mut next = move || (rng.next_bits() >> 11) as f64 / (1u64 << 53) as f64;
         let (mut shaped, mut points) = (0, 0);
         while points < 20_000 {
             let Ok(d) = Design::new(
@@ -1093,7 +1086,7 @@ mod tests {
             let e = d.elimination(l1, l2);
             let got = solve(&d, l1, l2);
             for psi in cubic::roots(e.cubic()) {
-                if psi.im != 0.0 || imaginary_pair_member(&e, psi.re).is_none() {
+                if imaginary_pair_member(&e, psi).is_none() {
                     continue;
                 }
                 // The complex path's pair from the same root.

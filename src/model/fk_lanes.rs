@@ -9,9 +9,10 @@
 //! real on `(eta, c, sigma)` for a pair of imaginary shape `(j eta, c, j sigma)` (from a real
 //! root beyond `[-1, 1]`: three pairs in four at typical joint points), complex otherwise. The
 //! angles are taken in the lanes too ([`super::atan2`], [`super::logarithm`]); the partners
-//! and the canonical order are then made per lane by the scalar code itself. A lane that needs one of the scalar solver's rarer paths is
-//! solved by [`fk::solve`] instead: next to a quadruple point, a complex pair that rounding put
-//! on the real axis, or a start above rounding level (where Newton's method would take a step).
+//! and the canonical order are then made per lane by the scalar code itself. A lane that needs
+//! one of the scalar solver's rarer paths is solved by [`fk::solve`] instead: next to a
+//! quadruple point, a complex pair that rounding put on the real axis, or a start above
+//! rounding level (where Newton's method would take a step).
 
 use super::algebraic;
 use super::atan2;
@@ -200,9 +201,7 @@ fn solve_four(
                 && lane_roots[2] == lane_roots[1].conj()
             {
                 RootUse::Conjugate
-            } else if lane_roots[k].im == 0.0
-                && fk::has_imaginary_shape(e.p.0[i], e.q.0[i], lane_roots[k].re)
-            {
+            } else if fk::has_imaginary_shape(e.p.0[i], e.q.0[i], lane_roots[k]) {
                 RootUse::Imaginary
             } else {
                 RootUse::Complex

@@ -1,7 +1,7 @@
-//! What the tests of the elementary functions of our own ([`super::atan2`],
-//! [`super::logarithm`], [`super::cube_root`]) share: a deterministic generator, the distance
-//! of two doubles in units in the last place, and a tally of a function's four lanes against
-//! the C library's value and against the one-value function.
+//! What the model's numerical tests share: a deterministic generator, and for the elementary
+//! functions of our own ([`super::atan2`], [`super::logarithm`], [`super::cube_root`]) the
+//! distance of two doubles in units in the last place and a tally of a function's four lanes
+//! against the C library's value and against the one-value function.
 
 /// Xorshift64: the same cases on every run.
 pub struct XorShift(pub u64);
