@@ -48,75 +48,24 @@ fn to_22_bits(bits: u64) -> u64 {
     bits.wrapping_add(0x8000_0000) & 0xffff_ffff_c000_0000
 }
 
-/// What [`cbrt`] needs of a number type beyond arithmetic: the bit steps of the algorithm,
-/// and a way out for arguments it does not cover.
-pub trait CubeRoot: Arithmetic {
-    /// The first estimate ([`estimate_bits`]) of each value, and whether any value is zero,
-    /// subnormal, infinite or NaN.
-    fn estimate(self) -> (Self, bool);
-    /// Each value rounded to 22 bits ([`to_22_bits`]).
-    fn rounded_to_22_bits(self) -> Self;
-    /// The library's cube root where [`Self::estimate`] found an argument it does not cover.
-    fn library_cbrt(self, computed: Self) -> Self;
-}
-
-impl CubeRoot for f64 {
-    #[inline(always)]
-    fn estimate(self) -> (f64, bool) {
-        let bits = self.to_bits();
-        (f64::from_bits(estimate_bits(bits)), !covered(bits))
-    }
-
-    #[inline(always)]
-    fn rounded_to_22_bits(self) -> f64 {
-        f64::from_bits(to_22_bits(self.to_bits()))
-    }
-
-    #[inline(always)]
-    fn library_cbrt(self, computed: f64) -> f64 {
-        if covered(self.to_bits()) {
-            computed
-        } else {
-            self.cbrt()
-        }
-    }
-}
-
-impl CubeRoot for Real {
-    #[inline(always)]
-    fn estimate(self) -> (Real, bool) {
-        let estimate = self.map(|v| f64::from_bits(estimate_bits(v.to_bits())));
-        (estimate, self.0.iter().any(|v| !covered(v.to_bits())))
-    }
-
-    #[inline(always)]
-    fn rounded_to_22_bits(self) -> Real {
-        self.map(|v| f64::from_bits(to_22_bits(v.to_bits())))
-    }
-
-    #[inline(always)]
-    fn library_cbrt(self, computed: Real) -> Real {
-        self.zip(computed, |v, c| v.library_cbrt(c))
-    }
-}
-
 /// The real cube root of `x`, for one value (`f64`) or four ([`Real`]), bit for bit alike.
 #[inline(always)]
-pub fn cbrt<T: CubeRoot>(x: T) -> T {
+pub fn cbrt<T: Arithmetic>(x: T) -> T {
     let p = |i: usize| T::constant(P[i]);
-    let (t, uncovered) = x.estimate();
+    let t = x.map_bits(estimate_bits);
     // One step of a polynomial in r = t^3 / x: about 23 bits.
     let r = (t * t) * (t / x);
     let t = t * ((p(0) + r * (p(1) + r * p(2))) + ((r * r) * r) * (p(3) + r * p(4)));
     // Rounded so that t^2 is exact, then one Newton step (of order 3 in the error's terms).
-    let t = t.rounded_to_22_bits();
+    let t = t.map_bits(to_22_bits);
     let s = t * t;
     let r = x / s;
     let w = t + t;
     let r = (r - t) / (w + r);
     let root = t + t * r;
-    if uncovered {
-        x.library_cbrt(root)
+    let covered = x.test_bits(covered);
+    if T::anywhere(!covered) {
+        T::choose(covered, root, x.map_values(f64::cbrt))
     } else {
         root
     }

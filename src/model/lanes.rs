@@ -274,6 +274,13 @@ pub trait Arithmetic:
     fn choose(truth: Self::Truth, yes: Self, no: Self) -> Self;
     /// Whether `truth` holds anywhere.
     fn anywhere(truth: Self::Truth) -> bool;
+    /// The number whose bits are `f` of each value's bits (integer steps of the elementary
+    /// functions, [`super::logarithm`] and [`super::cube_root`]).
+    fn map_bits(self, f: impl Fn(u64) -> u64) -> Self;
+    /// `f` of each value's bits, as a truth value.
+    fn test_bits(self, f: impl Fn(u64) -> bool) -> Self::Truth;
+    /// `f` of each value, one at a time (for rare paths, such as a C library function).
+    fn map_values(self, f: impl Fn(f64) -> f64) -> Self;
 }
 
 impl Arithmetic for f64 {
@@ -313,6 +320,18 @@ impl Arithmetic for f64 {
     #[inline(always)]
     fn anywhere(truth: bool) -> bool {
         truth
+    }
+    #[inline(always)]
+    fn map_bits(self, f: impl Fn(u64) -> u64) -> Self {
+        f64::from_bits(f(self.to_bits()))
+    }
+    #[inline(always)]
+    fn test_bits(self, f: impl Fn(u64) -> bool) -> bool {
+        f(self.to_bits())
+    }
+    #[inline(always)]
+    fn map_values(self, f: impl Fn(f64) -> f64) -> Self {
+        f(self)
     }
 }
 
@@ -355,6 +374,18 @@ impl Arithmetic for Real {
     #[inline(always)]
     fn anywhere(truth: Mask) -> bool {
         truth.any()
+    }
+    #[inline(always)]
+    fn map_bits(self, f: impl Fn(u64) -> u64) -> Self {
+        self.map(|v| f64::from_bits(f(v.to_bits())))
+    }
+    #[inline(always)]
+    fn test_bits(self, f: impl Fn(u64) -> bool) -> Mask {
+        Mask::from_lanes(self.0.map(|v| f(v.to_bits())))
+    }
+    #[inline(always)]
+    fn map_values(self, f: impl Fn(f64) -> f64) -> Self {
+        self.map(f)
     }
 }
 

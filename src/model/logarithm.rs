@@ -14,7 +14,7 @@
 // fdlibm's constants are kept as it prints them (more digits than a double holds).
 #![allow(clippy::excessive_precision)]
 
-use super::lanes::{Arithmetic, Mask, Real, WIDTH};
+use super::lanes::{Arithmetic, Real, WIDTH};
 
 /// `ln 2` in two parts: the high part has its last 32 bits zero, so `k ln2_hi` is exact.
 const LN2_HI: f64 = 6.931_471_803_691_238_164_90e-01;
@@ -51,16 +51,6 @@ fn reduce_bits(bits: u64) -> (u64, u64, bool) {
     (reduced, biased_k, second_form)
 }
 
-/// What [`ln`] needs of a number type beyond arithmetic: the reduction of [`reduce_bits`],
-/// and a way out for arguments it does not cover.
-pub trait Logarithm: Arithmetic {
-    /// `(1 + f, k, second_form)` of [`reduce_bits`] for each value, `k` as a number, and
-    /// whether any value is zero, negative, subnormal, infinite or NaN.
-    fn reduce(self) -> (Self, Self, Self::Truth, bool);
-    /// The C library's logarithm where `reduce` found an argument it does not cover.
-    fn library_ln(self, computed: Self) -> Self;
-}
-
 /// Whether fdlibm's reduction covers a double of these bits: a positive normal number.
 #[inline(always)]
 fn covered(bits: u64) -> bool {
@@ -68,50 +58,13 @@ fn covered(bits: u64) -> bool {
     (bits >> 52).wrapping_sub(1) < 2046
 }
 
-impl Logarithm for f64 {
-    #[inline(always)]
-    fn reduce(self) -> (f64, f64, bool, bool) {
-        let (reduced, biased_k, second_form) = reduce_bits(self.to_bits());
-        let k = f64::from_bits(TWO_52.to_bits() | biased_k) - (TWO_52 + 1023.0);
-        (
-            f64::from_bits(reduced),
-            k,
-            second_form,
-            !covered(self.to_bits()),
-        )
-    }
-
-    #[inline(always)]
-    fn library_ln(self, computed: f64) -> f64 {
-        if covered(self.to_bits()) {
-            computed
-        } else {
-            self.ln()
-        }
-    }
-}
-
-impl Logarithm for Real {
-    #[inline(always)]
-    fn reduce(self) -> (Real, Real, Mask, bool) {
-        let parts: [(u64, u64, bool); WIDTH] = self.0.map(|v| reduce_bits(v.to_bits()));
-        let reduced = Real(parts.map(|p| f64::from_bits(p.0)));
-        let k = Real(parts.map(|p| f64::from_bits(TWO_52.to_bits() | p.1))) - (TWO_52 + 1023.0);
-        let second_form = Mask::from_lanes(parts.map(|p| p.2));
-        let uncovered = self.0.iter().any(|v| !covered(v.to_bits()));
-        (reduced, k, second_form, uncovered)
-    }
-
-    #[inline(always)]
-    fn library_ln(self, computed: Real) -> Real {
-        self.zip(computed, |v, c| v.library_ln(c))
-    }
-}
-
 /// `ln x` for one value (`f64`) or four ([`Real`]), bit for bit alike.
 #[inline(always)]
-pub fn ln<T: Logarithm>(x: T) -> T {
-    let (one_plus_f, k, second_form, uncovered) = x.reduce();
+pub fn ln<T: Arithmetic>(x: T) -> T {
+    // (Each of the three is `reduce_bits` of the same bits: the compiler computes it once.)
+    let one_plus_f = x.map_bits(|bits| reduce_bits(bits).0);
+    let k = x.map_bits(|bits| TWO_52.to_bits() | reduce_bits(bits).1) - (TWO_52 + 1023.0);
+    let second_form = x.test_bits(|bits| reduce_bits(bits).2);
     let lg = |i: usize| T::constant(LG[i]);
     let f = one_plus_f - 1.0;
     let s = f / (f + 2.0);
@@ -126,8 +79,9 @@ pub fn ln<T: Logarithm>(x: T) -> T {
     let first = high - ((s * (f - r) - low) - f);
     let second = high - ((half_f_squared - (s * (half_f_squared + r) + low)) - f);
     let value = T::choose(second_form, second, first);
-    if uncovered {
-        x.library_ln(value)
+    let covered = x.test_bits(covered);
+    if T::anywhere(!covered) {
+        T::choose(covered, value, x.map_values(f64::ln))
     } else {
         value
     }
