@@ -12,7 +12,7 @@
 // fdlibm's constants are kept as it prints them (more digits than a double holds).
 #![allow(clippy::excessive_precision)]
 
-use super::lanes::{Arithmetic, Real, WIDTH};
+use super::lanes::{self, Arithmetic, Real, WIDTH};
 
 /// `(1023 - 1023/3 - 0.03306235651) * 2^20`: the bias of the exponent's estimate.
 const B1: u64 = 715_094_163;
@@ -63,12 +63,7 @@ pub fn cbrt<T: Arithmetic>(x: T) -> T {
     let w = t + t;
     let r = (r - t) / (w + r);
     let root = t + t * r;
-    let covered = x.test_bits(covered);
-    if T::anywhere(!covered) {
-        T::choose(covered, root, x.map_values(f64::cbrt))
-    } else {
-        root
-    }
+    lanes::or_library(x, root, covered, f64::cbrt)
 }
 
 /// [`cbrt`] of four values at once (inlined: in code compiled for AVX2 the four are one

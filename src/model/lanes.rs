@@ -283,6 +283,24 @@ pub trait Arithmetic:
     fn map_values(self, f: impl Fn(f64) -> f64) -> Self;
 }
 
+/// `value` (computed from `x`), but `library(x)` for each value of `x` whose bits `covered`
+/// rejects: the rare arguments an elementary function of our own hands to the C library
+/// ([`super::logarithm`], [`super::cube_root`]).
+#[inline(always)]
+pub fn or_library<T: Arithmetic>(
+    x: T,
+    value: T,
+    covered: impl Fn(u64) -> bool,
+    library: impl Fn(f64) -> f64,
+) -> T {
+    let covered = x.test_bits(covered);
+    if T::anywhere(!covered) {
+        T::choose(covered, value, x.map_values(library))
+    } else {
+        value
+    }
+}
+
 impl Arithmetic for f64 {
     type Truth = bool;
     #[inline(always)]

@@ -14,7 +14,7 @@
 // fdlibm's constants are kept as it prints them (more digits than a double holds).
 #![allow(clippy::excessive_precision)]
 
-use super::lanes::{Arithmetic, Real, WIDTH};
+use super::lanes::{self, Arithmetic, Real, WIDTH};
 
 /// `ln 2` in two parts: the high part has its last 32 bits zero, so `k ln2_hi` is exact.
 const LN2_HI: f64 = 6.931_471_803_691_238_164_90e-01;
@@ -79,12 +79,7 @@ pub fn ln<T: Arithmetic>(x: T) -> T {
     let first = high - ((s * (f - r) - low) - f);
     let second = high - ((half_f_squared - (s * (half_f_squared + r) + low)) - f);
     let value = T::choose(second_form, second, first);
-    let covered = x.test_bits(covered);
-    if T::anywhere(!covered) {
-        T::choose(covered, value, x.map_values(f64::ln))
-    } else {
-        value
-    }
+    lanes::or_library(x, value, covered, f64::ln)
 }
 
 /// [`ln`] of four values at once (inlined: in code compiled for AVX2 the four are one
