@@ -138,6 +138,7 @@ fn the_number_boxes_never_contradict_the_views() {
     state.drag_joints(1.0, 8.758);
     let layout = rprpr::app::frame::layout(&state, 1280, 720);
     let ctx = egui::Context::default();
+    rprpr::app::ui::install_fonts(&ctx);
     let mut texts = Vec::new();
     for _ in 0..2 {
         let (output, _) =

@@ -5,13 +5,17 @@
 //! Where to press is computed from the same layout and mappings the window draws with; what
 //! should come out is computed by replaying the same pixels on an [`AppState`] in the test.
 
+#[path = "common/controls.rs"]
+mod controls;
 #[path = "common/xsession.rs"]
 mod xsession;
 
+use controls::Controls;
 use rprpr::app::{AppState, Tab, frame, picking};
 use rprpr::model::ik;
 use rprpr::render::{Layout, Panel, robot};
 use rprpr::scene::{Scene, Start, presets::preset};
+use std::time::Duration;
 use xsession::{
     AppWindow, XSession, differing, differing_in_controls, differing_outside_controls, render_png,
 };
@@ -753,6 +757,121 @@ fn a_saved_scene_reopens_as_it_was_and_ctrl_o_opens_one() {
     close_cleanly(reopened);
 }
 
+/// The pixels of `img` inside `rect` (left, top, right, bottom) in egui's warning colour of the
+/// dark theme (orange, 255 143 0), within the antialiasing's blend towards the background.
+fn warning_pixels(img: &image::RgbImage, rect: [f32; 4]) -> usize {
+    let (w, h) = img.dimensions();
+    let x0 = rect[0].max(0.0) as u32;
+    let y0 = rect[1].max(0.0) as u32;
+    let x1 = (rect[2].ceil() as u32).min(w);
+    let y1 = (rect[3].ceil() as u32).min(h);
+    (y0..y1)
+        .flat_map(|y| (x0..x1).map(move |x| (x, y)))
+        .filter(|&(x, y)| {
+            let [r, g, b] = img.get_pixel(x, y).0;
+            r > 200 && (100..=170).contains(&g) && b < 60
+        })
+        .count()
+}
+
+#[test]
+fn the_plan_buttons_give_a_reason_in_sight_then_plan_and_play_a_loop() {
+    let (x, window, state, l) = preset_session("plan", "encircle-lambda-pi");
+    let start = state.solutions()[state.selected()];
+    let panel = l.rect_of(Panel::Controls).unwrap();
+    let mut controls = Controls::new(state, l);
+    let before = x.window_pixels(W, H);
+
+    // On this window the planner's controls lie below the fold: scroll down to them, with
+    // the wheel over the controls.
+    let over = [panel.x + 0.5 * panel.w, panel.y + 0.8 * panel.h];
+    x.xdotool(&[
+        "mousemove",
+        "--window",
+        &window.id,
+        &format!("{}", over[0].round()),
+        &format!("{}", over[1].round()),
+        "sleep",
+        "0.1",
+        "click",
+        "--repeat",
+        "12",
+        "--delay",
+        "30",
+        "5",
+    ]);
+    controls.wheel_down(over, 12);
+    // A person looks before clicking; egui drops a click that comes while the content is
+    // still sliding under the pointer (measured: a click 0.1 s after the last wheel step did
+    // nothing, one a second later worked).
+    std::thread::sleep(Duration::from_secs(1));
+    // AM1 to AM2 (the goal the controls start with) by encircling: λπ swaps AM1 and AM4, so
+    // the planner refuses and says why.
+    let encircle = controls.find("Encircle").centre();
+    x.click(&window, encircle);
+    controls.click(encircle);
+    controls.wait_for_text(Duration::from_secs(20), |t| {
+        t.starts_with("for this design λπ can be encircled and swaps AM1 and AM4")
+    });
+    // The reason lies below the buttons, beyond the panel's bottom: the controls scroll it
+    // into sight, and the window shows it there.
+    controls.settle();
+    let reason = controls.wait_for_text(Duration::ZERO, |t| t.starts_with("for this design λπ"));
+    assert!(
+        reason.rect[3] <= panel.y + panel.h + 1.0 && reason.rect[1] >= panel.y,
+        "the reason {:?} is outside the controls panel {panel:?}",
+        reason.rect
+    );
+    assert_eq!(
+        warning_pixels(&before, reason.rect),
+        0,
+        "the place of the reason was orange before the click"
+    );
+    x.wait_for(
+        Duration::from_secs(20),
+        "the planner's reason in sight",
+        || (warning_pixels(&x.window_pixels(W, H), reason.rect) > 100).then_some(()),
+    );
+
+    // AM4 as the goal from the drop-down, then Encircle again: a loop around λπ, played.
+    let goal = controls.find("AM2").centre();
+    x.click(&window, goal);
+    controls.click(goal);
+    let am4 = controls.find("AM4").centre();
+    x.click(&window, am4);
+    controls.click(am4);
+    let encircle = controls.find("Encircle").centre();
+    x.click(&window, encircle);
+    controls.click(encircle);
+    controls.wait_for_text(Duration::from_secs(20), |t| {
+        t == "AM1 → AM4: encircling λπ (loop verified by the tracker)"
+    });
+    assert!(
+        controls.state.is_playing(),
+        "the planned loop does not play"
+    );
+    let duration = controls.state.scene_duration().unwrap();
+    controls.state.advance_to(duration + 1.0);
+    let expected = controls.state.solutions()[controls.state.selected()];
+    // The window plays it in real time; once it has ended, the saved scene is the plan's,
+    // in the mode the tracker ends in.
+    std::thread::sleep(Duration::from_secs_f64(duration + 2.0));
+    let saved = x.save_scene(&window);
+    assert_eq!(saved.name, "plan-am1-to-am4");
+    let got = start_pose(&saved);
+    assert!(
+        (got[0] - expected.y.re).abs() < 1e-6 && (got[1] - expected.phi.re).abs() < 1e-6,
+        "the window ends in (y, phi) = {got:?}; the tracker says {:?}",
+        [expected.y.re, expected.phi.re]
+    );
+    assert!(
+        (got[1] - start.phi.re).abs() > 0.05,
+        "the loop left the mode as it was: {:?} -> {got:?}",
+        [start.y.re, start.phi.re]
+    );
+    close_cleanly(window);
+}
+
 #[test]
 fn f12_writes_a_screenshot_of_the_window() {
     let x = XSession::start("f12", 1600, 900);
@@ -763,7 +882,6 @@ fn f12_writes_a_screenshot_of_the_window() {
         image::open(&path).ok().map(|i| i.to_rgb8())
     });
     assert_eq!(shot.dimensions(), (W, H));
-    // It is what the screen shows.
     // It is what the screen shows (the controls now say where the screenshot went).
     let screen = x.window_pixels(W, H);
     let l = layout(&opened("encircle-lambda-pi"));

@@ -33,10 +33,16 @@ impl AppRenderer {
     pub fn new(preference: BackendPreference) -> Result<Self, RenderError> {
         let offscreen = OffscreenRenderer::new(preference)?;
         let egui_layer = EguiLayer::new(&offscreen.gpu, OffscreenTarget::FORMAT);
+        let ctx = egui::Context::default();
+        crate::app::ui::install_fonts(&ctx);
+        // A picture shows the controls as they settle in the window, not a moment of their
+        // fades (the controls' scroll bar fades in over a tenth of a second there): the same
+        // pixels on every render of the same state.
+        ctx.all_styles_mut(|style| style.animation_time = 0.0);
         Ok(AppRenderer {
             offscreen,
             egui_layer,
-            ctx: egui::Context::default(),
+            ctx,
             scale_factor: 1.0,
         })
     }

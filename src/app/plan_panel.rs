@@ -16,6 +16,9 @@ type Slot = Arc<Mutex<Option<Result<Plan, PlanError>>>>;
 struct PlanUi {
     to: usize,
     message: Option<(bool, String)>,
+    /// The message is new: scroll the controls until it shows (on a short panel it lies
+    /// below the buttons, out of sight, and the click would seem to do nothing).
+    reveal: bool,
     /// The plan being computed, if any.
     pending: Option<Slot>,
 }
@@ -25,6 +28,7 @@ impl Default for PlanUi {
         PlanUi {
             to: 2,
             message: None,
+            reveal: false,
             pending: None,
         }
     }
@@ -53,6 +57,7 @@ pub fn poll_pending(ctx: &egui::Context, state: &mut AppState) {
                 Ok(m) => (true, m),
                 Err(e) => (false, e),
             });
+            memo.reveal = true;
             ctx.data_mut(|d| d.insert_temp(id, memo));
         }
         None => ctx.request_repaint(),
@@ -113,18 +118,23 @@ pub fn plan_controls(ui: &mut egui::Ui, state: &mut AppState) {
             }
             Err(e) => memo.message = Some((false, e)),
         }
+        memo.reveal = true;
     }
-    match &memo.message {
-        Some((true, m)) => {
-            ui.label(m);
-        }
+    let shown = match &memo.message {
+        Some((true, m)) => Some(ui.label(super::ui::with_symbols(m))),
         Some((false, e)) => {
-            ui.colored_label(ui.visuals().warn_fg_color, e);
+            Some(ui.colored_label(ui.visuals().warn_fg_color, super::ui::with_symbols(e)))
         }
         None if !real => {
             ui.label("Show a real assembly mode to plan from it.");
+            None
         }
-        None => {}
+        None => None,
+    };
+    if let Some(response) = shown
+        && std::mem::take(&mut memo.reveal)
+    {
+        response.scroll_to_me(Some(egui::Align::Max));
     }
     ui.data_mut(|d| d.insert_temp(id, memo));
 }

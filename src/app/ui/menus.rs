@@ -20,10 +20,11 @@ pub(super) fn menu_row(
         ui.menu_button("Edit", |ui| edit_menu(ui, state));
         ui.menu_button("Presets", |ui| {
             for (name, description) in PRESETS {
+                let description = super::with_symbols(description);
                 let button = ui
                     .button(RichText::new(*name).strong())
-                    .on_hover_text(*description);
-                ui.label(RichText::new(*description).small().weak());
+                    .on_hover_text(&description);
+                ui.label(RichText::new(description).small().weak());
                 if button.clicked()
                     && let Ok(scene) = preset(name)
                     && state.open_scene(&scene).is_ok()

@@ -9,7 +9,10 @@ mod help;
 mod menus;
 mod open_dialog;
 mod shortcuts;
+mod symbols;
 mod tabs;
+
+pub use symbols::with_symbols;
 
 pub use help::SHORTCUTS;
 
@@ -24,6 +27,21 @@ pub enum WindowRequest {
     ToggleRecording,
     /// Write a PNG screenshot of the window (F12 or Ctrl Shift S).
     Screenshot,
+}
+
+/// Installs the controls' fonts in `ctx`: egui's own, with Hack (egui's monospace font) added
+/// after the proportional family's fallbacks, for the characters Ubuntu Light lacks (arrows
+/// such as →, which the planner's messages use), which egui would otherwise draw as an empty
+/// box. The views' text falls back to Hack the same way ([`crate::render::text`]). Call it once,
+/// when the context is made.
+pub fn install_fonts(ctx: &egui::Context) {
+    let mut fonts = egui::FontDefinitions::default();
+    if let Some(family) = fonts.families.get_mut(&egui::FontFamily::Proportional)
+        && !family.iter().any(|name| name == "Hack")
+    {
+        family.push("Hack".to_owned());
+    }
+    ctx.set_fonts(fonts);
 }
 
 /// Sizes of egui text for a lecture hall, in points.
@@ -45,6 +63,13 @@ fn apply_style(ctx: &egui::Context, theme: Theme) {
         style.spacing.item_spacing = egui::vec2(10.0, 8.0);
         style.spacing.slider_width = 200.0;
         style.spacing.interact_size.y = 26.0;
+        // A scroll bar always in sight while the controls are taller than their panel (a
+        // 1280 x 720 projector): egui's default bar is invisible until hovered, and the
+        // planner's buttons below the fold looked absent.
+        style.spacing.scroll = egui::style::ScrollStyle {
+            bar_width: 8.0,
+            ..egui::style::ScrollStyle::solid()
+        };
     });
 }
 

@@ -114,6 +114,7 @@ impl WindowApp {
         }
         let egui_layer = EguiLayer::new(&gpu, format);
         let egui_ctx = egui::Context::default();
+        crate::app::ui::install_fonts(&egui_ctx);
         let egui_state = egui_winit::State::new(
             egui_ctx.clone(),
             egui::ViewportId::ROOT,
