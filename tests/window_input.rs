@@ -779,7 +779,7 @@ fn the_plan_buttons_give_a_reason_in_sight_then_plan_and_play_a_loop() {
     let (x, window, state, l) = preset_session("plan", "encircle-lambda-pi");
     let start = state.solutions()[state.selected()];
     let panel = l.rect_of(Panel::Controls).unwrap();
-    let mut controls = Controls::new(state, l);
+    let mut controls = Controls::new(state, W, H);
     let before = x.window_pixels(W, H);
 
     // On this window the planner's controls lie below the fold: scroll down to them, with
@@ -868,6 +868,69 @@ fn the_plan_buttons_give_a_reason_in_sight_then_plan_and_play_a_loop() {
         (got[1] - start.phi.re).abs() > 0.05,
         "the loop left the mode as it was: {:?} -> {got:?}",
         [start.y.re, start.phi.re]
+    );
+    close_cleanly(window);
+}
+
+/// Clicks the text `text` of the controls in the window and in the replayed controls alike.
+fn click_text(x: &XSession, window: &AppWindow, controls: &mut Controls, text: &str) {
+    let at = controls.find(text).centre();
+    x.click(window, at);
+    controls.click(at);
+}
+
+#[test]
+fn the_menus_tabs_and_number_boxes_work_under_the_mouse() {
+    let (x, window, state, _) = preset_session("widgets", "encircle-lambda-pi");
+    let mut controls = Controls::new(state, W, H);
+    // A preset from the Presets menu.
+    click_text(&x, &window, &mut controls, "Presets");
+    click_text(&x, &window, &mut controls, "crossing");
+    // The Geometry tab; a1 typed into its number box.
+    click_text(&x, &window, &mut controls, "Geometry");
+    let a1 = controls.right_of("a1");
+    assert!(
+        a1.text.trim().parse::<f64>().is_ok(),
+        "a1's number box reads '{}'",
+        a1.text
+    );
+    x.click(&window, a1.centre());
+    controls.click(a1.centre());
+    x.xdotool(&["type", "--delay", "40", "0.3"]);
+    x.xdotool(&["key", "Return"]);
+    controls.type_and_enter("0.3");
+    assert_eq!(controls.state.design().a1, 0.3, "the replay did not type");
+    // Solution 3 from the Kinematics tab's "Show:" row.
+    click_text(&x, &window, &mut controls, "Kinematics");
+    let third = controls.right_of("Show:");
+    assert_eq!(third.text, "1");
+    let three = controls.find("3").centre();
+    x.click(&window, three);
+    controls.click(three);
+    assert_eq!(controls.state.selected(), 2);
+    // The time plots from the View menu (a checkbox: the menu stays open until View is
+    // clicked again). They take room from the controls, which then scroll.
+    click_text(&x, &window, &mut controls, "View");
+    click_text(&x, &window, &mut controls, "Time plots (P)");
+    click_text(&x, &window, &mut controls, "View");
+    // Saved from the File menu, not with Ctrl S.
+    let path = x.dir.join("rprpr-scene-1.toml");
+    assert!(!path.exists());
+    click_text(&x, &window, &mut controls, "File");
+    // Only in the window: the replay would save a file of its own.
+    x.click(&window, controls.find("Save (Ctrl S)").centre());
+    let saved = x.wait_for(Duration::from_secs(20), "the saved scene", || {
+        rprpr::scene::read(&path).ok()
+    });
+    assert_eq!(saved.name, "crossing");
+    assert_eq!(saved.animation.view.plots, Some(true));
+    assert_eq!(saved.design.a1, 0.3);
+    let expected = controls.state.solutions()[2];
+    let got = start_pose(&saved);
+    assert!(
+        (got[0] - expected.y.re).abs() < 1e-6 && (got[1] - expected.phi.re).abs() < 1e-6,
+        "the window shows (y, phi) = {got:?}, not solution 3 {:?}",
+        [expected.y.re, expected.phi.re]
     );
     close_cleanly(window);
 }

@@ -6,7 +6,6 @@
 #![allow(dead_code)]
 
 use rprpr::app::{AppState, frame};
-use rprpr::render::Layout;
 
 /// A text the controls draw, and its rectangle in target pixels.
 #[derive(Debug, Clone)]
@@ -26,25 +25,28 @@ impl DrawnText {
     }
 }
 
-/// The controls of `state` on `layout`, run frame after frame as the window runs them.
+/// The controls of `state` in a window of a given size, run frame after frame as the window
+/// runs them.
 pub struct Controls {
     ctx: egui::Context,
     pub state: AppState,
-    layout: Layout,
+    /// The window's size in pixels (scale factor 1); the layout follows the state (the time
+    /// plots, a caption) as the window's does.
+    size: [u32; 2],
     /// What the last frame drew.
     texts: Vec<DrawnText>,
 }
 
 impl Controls {
-    /// The controls of `state` laid out by `layout` (the window's, at scale factor 1), after
-    /// the frames egui takes to settle its layout.
-    pub fn new(state: AppState, layout: Layout) -> Self {
+    /// The controls of `state` in a `width` x `height` window at scale factor 1, after the
+    /// frames egui takes to settle its layout.
+    pub fn new(state: AppState, width: u32, height: u32) -> Self {
         let ctx = egui::Context::default();
         rprpr::app::ui::install_fonts(&ctx);
         let mut controls = Controls {
             ctx,
             state,
-            layout,
+            size: [width, height],
             texts: Vec::new(),
         };
         for _ in 0..3 {
@@ -61,8 +63,9 @@ impl Controls {
             events,
             ..Default::default()
         };
-        let (output, _) = frame::run_ui(&self.ctx, &mut self.state, &self.layout, input, 1.0);
-        let ppp = self.layout.pixels_per_point;
+        let layout = frame::layout(&self.state, self.size[0], self.size[1]);
+        let (output, _) = frame::run_ui(&self.ctx, &mut self.state, &layout, input, 1.0);
+        let ppp = layout.pixels_per_point;
         self.texts.clear();
         let mut missing = Vec::new();
         for clipped in &output.shapes {
@@ -105,6 +108,21 @@ impl Controls {
         self.frame(Vec::new());
     }
 
+    /// Typing `text` and pressing Enter, as egui-winit delivers them (a text event, then the
+    /// key), then a frame in which the effect is drawn.
+    pub fn type_and_enter(&mut self, text: &str) {
+        let enter = |pressed| egui::Event::Key {
+            key: egui::Key::Enter,
+            physical_key: None,
+            pressed,
+            repeat: false,
+            modifiers: egui::Modifiers::NONE,
+        };
+        self.frame(vec![egui::Event::Text(text.to_string()), enter(true)]);
+        self.frame(vec![enter(false)]);
+        self.frame(Vec::new());
+    }
+
     /// `clicks` turns of the wheel down with the pointer at `at`, then the frames egui's
     /// smooth scrolling takes. Scrolling as far as the content goes gives the window's scroll
     /// whatever the size of its wheel steps (winit 0.30 reports each XTEST wheel click twice).
@@ -143,6 +161,20 @@ impl Controls {
                 self.texts.iter().map(|t| &t.text).collect::<Vec<_>>()
             ),
         }
+    }
+
+    /// The nearest text to the right of the label `label` on the same row: the number box
+    /// of a slider row such as `a1`.
+    pub fn right_of(&self, label: &str) -> DrawnText {
+        let l = self.find(label);
+        let row = (l.rect[1] + l.rect[3]) / 2.0;
+        self.texts
+            .iter()
+            .filter(|t| t.rect[0] > l.rect[2] && t.text.trim() != "m")
+            .filter(|t| (t.rect[1] <= row) && (row <= t.rect[3]))
+            .min_by(|a, b| a.rect[0].total_cmp(&b.rect[0]))
+            .cloned()
+            .unwrap_or_else(|| panic!("nothing to the right of '{label}'"))
     }
 
     /// Runs frames (as the window does while something is pending, such as a plan computed on
