@@ -774,16 +774,13 @@ fn warning_pixels(img: &image::RgbImage, rect: [f32; 4]) -> usize {
         .count()
 }
 
-#[test]
-fn the_plan_buttons_give_a_reason_in_sight_then_plan_and_play_a_loop() {
-    let (x, window, state, l) = preset_session("plan", "encircle-lambda-pi");
-    let start = state.solutions()[state.selected()];
+/// Twelve turns of the wheel down over the controls, in the window and in the replayed
+/// controls alike, then a second's wait, as a person looks before clicking: egui drops a click
+/// that comes while the content is still sliding under the pointer (measured: a click 0.1 s
+/// after the last wheel step did nothing, one a second later worked).
+fn scroll_controls_to_the_bottom(x: &XSession, window: &AppWindow, controls: &mut Controls) {
+    let l = layout(&controls.state);
     let panel = l.rect_of(Panel::Controls).unwrap();
-    let mut controls = Controls::new(state, W, H);
-    let before = x.window_pixels(W, H);
-
-    // On this window the planner's controls lie below the fold: scroll down to them, with
-    // the wheel over the controls.
     let over = [panel.x + 0.5 * panel.w, panel.y + 0.8 * panel.h];
     x.xdotool(&[
         "mousemove",
@@ -801,10 +798,19 @@ fn the_plan_buttons_give_a_reason_in_sight_then_plan_and_play_a_loop() {
         "5",
     ]);
     controls.wheel_down(over, 12);
-    // A person looks before clicking; egui drops a click that comes while the content is
-    // still sliding under the pointer (measured: a click 0.1 s after the last wheel step did
-    // nothing, one a second later worked).
     std::thread::sleep(Duration::from_secs(1));
+}
+
+#[test]
+fn the_plan_buttons_give_a_reason_in_sight_then_plan_and_play_a_loop() {
+    let (x, window, state, l) = preset_session("plan", "encircle-lambda-pi");
+    let start = state.solutions()[state.selected()];
+    let panel = l.rect_of(Panel::Controls).unwrap();
+    let mut controls = Controls::new(state, W, H);
+    let before = x.window_pixels(W, H);
+
+    // On this window the planner's controls lie below the fold: scroll down to them.
+    scroll_controls_to_the_bottom(&x, &window, &mut controls);
     // AM1 to AM2 (the goal the controls start with) by encircling: λπ swaps AM1 and AM4, so
     // the planner refuses and says why.
     let encircle = controls.find("Encircle").centre();
@@ -931,6 +937,71 @@ fn the_menus_tabs_and_number_boxes_work_under_the_mouse() {
         (got[0] - expected.y.re).abs() < 1e-6 && (got[1] - expected.phi.re).abs() < 1e-6,
         "the window shows (y, phi) = {got:?}, not solution 3 {:?}",
         [expected.y.re, expected.phi.re]
+    );
+    close_cleanly(window);
+}
+
+#[test]
+fn play_path_plays_loop_u_and_swaps_the_mode() {
+    let (x, window, state, _) = preset_session("play", "encircle-lambda-pi");
+    let start = start_pose(&state.to_scene().unwrap());
+    let mut controls = Controls::new(state, W, H);
+    scroll_controls_to_the_bottom(&x, &window, &mut controls);
+    click_text(&x, &window, &mut controls, "Play path");
+    assert!(
+        controls.state.is_playing(),
+        "Play path did not start the replayed path"
+    );
+    assert_eq!(controls.find("Stop").text, "Stop");
+    let duration = controls.state.scene_duration().unwrap();
+    controls.state.advance_to(duration);
+    let expected = start_pose(&controls.state.to_scene().unwrap());
+    assert!(
+        (expected[1] - start[1]).abs() > 0.05,
+        "loop u must swap the mode: {start:?} -> {expected:?}"
+    );
+    std::thread::sleep(Duration::from_secs_f64(duration + 2.0));
+    let got = start_pose(&x.save_scene(&window));
+    assert!(
+        (got[0] - expected[0]).abs() < 1e-6 && (got[1] - expected[1]).abs() < 1e-6,
+        "after the path the window shows (y, phi) = {got:?}; the tracker says {expected:?}"
+    );
+    close_cleanly(window);
+}
+
+#[test]
+fn run_in_the_control_tab_carries_the_robot_through_the_singularity() {
+    // Fig. 8: the preset opens in the Control tab with its reflected PD reference; a click on
+    // Run, and inertia carries the robot through the singularity into another mode, where the
+    // PD control holds it.
+    let (x, window, state, _) = preset_session("run", "singular-transition");
+    let start = start_pose(&state.to_scene().unwrap());
+    let mut controls = Controls::new(state, W, H);
+    click_text(&x, &window, &mut controls, "Run");
+    assert!(
+        controls.state.is_running(),
+        "Run did not start the replayed dynamics"
+    );
+    // The same dynamics in the test: settled long before 8 s (checked against 12 s).
+    controls.state.advance_to(8.0);
+    let settled = start_pose(&controls.state.to_scene().unwrap());
+    controls.state.advance_to(12.0);
+    let later = start_pose(&controls.state.to_scene().unwrap());
+    assert!(
+        (settled[0] - later[0]).abs() < 1e-4 && (settled[1] - later[1]).abs() < 1e-4,
+        "not settled at 8 s: {settled:?} then {later:?}"
+    );
+    assert!(
+        (settled[1] - start[1]).abs() > 0.5,
+        "the simulation stays in the starting mode: {start:?} -> {settled:?}"
+    );
+    // The window runs it in real time (more slowly when frames take over 0.1 s, so the wait
+    // is generous); once settled, its saved scene holds the same pose.
+    std::thread::sleep(Duration::from_secs(10));
+    let got = start_pose(&x.save_scene(&window));
+    assert!(
+        (got[0] - settled[0]).abs() < 1e-3 && (got[1] - settled[1]).abs() < 1e-3,
+        "the window holds (y, phi) = {got:?}; the dynamics settle in {settled:?} (from {start:?})"
     );
     close_cleanly(window);
 }
