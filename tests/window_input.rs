@@ -1007,6 +1007,48 @@ fn run_in_the_control_tab_carries_the_robot_through_the_singularity() {
 }
 
 #[test]
+fn the_help_fits_a_short_window_with_its_title_and_close_button_in_sight() {
+    // 1280 x 720 is shorter than the list of shortcuts: the list scrolls inside the help
+    // window, and its title bar (with the close button) stays on the screen.
+    let (x, window, mut state, _) = preset_session("help", "encircle-lambda-pi");
+    x.key(&window, "F1");
+    state.show_help = true;
+    let mut controls = Controls::new(state.clone(), W, H);
+    controls.settle();
+    let title = controls.find("Shortcuts");
+    assert!(
+        title.rect[1] > 0.0 && title.rect[3] < H as f32,
+        "the help's title {:?} is off the {W} x {H} window",
+        title.rect
+    );
+    // The window shows the help as the offscreen renderer draws the same state.
+    std::thread::sleep(Duration::from_secs(1));
+    let screen = x.window_pixels(W, H);
+    let mut renderer =
+        rprpr::app::offscreen::AppRenderer::new(rprpr::render::BackendPreference::default())
+            .unwrap();
+    let rgba = renderer.render(&mut state, W, H).unwrap();
+    let expected = image::RgbImage::from_fn(W, H, |px, py| {
+        let i = ((py * W + px) * 4) as usize;
+        image::Rgb([rgba[i], rgba[i + 1], rgba[i + 2]])
+    });
+    let off = differing(&screen, &expected);
+    assert!(
+        off < (W * H / 200) as usize,
+        "{off} pixels differ between the window with its help and the same state rendered"
+    );
+    // F1 again closes it.
+    x.key(&window, "F1");
+    std::thread::sleep(Duration::from_secs(1));
+    let closed = x.window_pixels(W, H);
+    assert!(
+        differing(&closed, &expected) > (W * H / 20) as usize,
+        "F1 did not close the help"
+    );
+    close_cleanly(window);
+}
+
+#[test]
 fn f12_writes_a_screenshot_of_the_window() {
     let x = XSession::start("f12", 1600, 900);
     let window = open_preset(&x, "encircle-lambda-pi");

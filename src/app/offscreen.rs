@@ -28,6 +28,9 @@ pub struct AppRenderer {
     pub scale_factor: f32,
 }
 
+/// The most egui passes a picture takes to settle (see [`AppRenderer::render_into`]).
+const MAX_PASSES: usize = 6;
+
 impl AppRenderer {
     /// A renderer on the best adapter in `preference` order.
     pub fn new(preference: BackendPreference) -> Result<Self, RenderError> {
@@ -68,9 +71,20 @@ impl AppRenderer {
         out: &mut Vec<u8>,
     ) -> Result<(), RenderError> {
         let layout = self.layout(state, width, height);
-        // egui lays a frame out from what it measured in the previous one: two passes settle.
+        // egui lays a frame out from what it measured in the previous one: two passes settle
+        // the controls; a window that has just opened (the help) takes more, and says so by
+        // asking for the next frame at once, as the window would draw it.
         let mut output = None;
-        for _ in 0..2 {
+        for pass in 0..MAX_PASSES {
+            let settled = pass >= 2
+                && output.as_ref().is_some_and(|o: &egui::FullOutput| {
+                    o.viewport_output
+                        .get(&egui::ViewportId::ROOT)
+                        .is_none_or(|v| !v.repaint_delay.is_zero())
+                });
+            if settled {
+                break;
+            }
             let (o, _) = frame::run_ui(
                 &self.ctx,
                 state,

@@ -51,23 +51,35 @@ pub const SHORTCUTS: &[(&str, &str)] = &[
     ("drag A1 or A2", "in the robot view: move a base joint"),
 ];
 
+/// Room the help window keeps free above and below its list, in points: its title bar with
+/// the close button, its margins, and a gap to the window's edges.
+const HELP_CHROME: f32 = 110.0;
+
 pub(super) fn help_overlay(ctx: &egui::Context, state: &mut AppState) {
     let mut open = true;
+    // On a short window (1024 x 768) the whole list is taller than the screen: it scrolls
+    // inside the help window, whose title bar and close button stay in sight.
+    let list_height = (ctx.content_rect().height() - HELP_CHROME).max(80.0);
     egui::Window::new(RichText::new("Shortcuts").heading())
         .open(&mut open)
         .collapsible(false)
         .resizable(false)
         .anchor(egui::Align2::CENTER_CENTER, egui::vec2(0.0, 0.0))
         .show(ctx, |ui| {
-            egui::Grid::new("help-grid")
-                .num_columns(2)
-                .spacing([24.0, 8.0])
+            egui::ScrollArea::vertical()
+                .max_height(list_height)
+                .min_scrolled_height(list_height)
                 .show(ui, |ui| {
-                    for (keys, what) in SHORTCUTS {
-                        ui.label(RichText::new(*keys).strong().monospace());
-                        ui.label(*what);
-                        ui.end_row();
-                    }
+                    egui::Grid::new("help-grid")
+                        .num_columns(2)
+                        .spacing([24.0, 8.0])
+                        .show(ui, |ui| {
+                            for (keys, what) in SHORTCUTS {
+                                ui.label(RichText::new(*keys).strong().monospace());
+                                ui.label(*what);
+                                ui.end_row();
+                            }
+                        });
                 });
         });
     if !open {
