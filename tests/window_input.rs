@@ -998,6 +998,22 @@ fn run_in_the_control_tab_carries_the_robot_through_the_singularity() {
     // The window runs it in real time (more slowly when frames take over 0.1 s, so the wait
     // is generous); once settled, its saved scene holds the same pose.
     std::thread::sleep(Duration::from_secs(10));
+    // Long after the scene's 3 s, its last caption still says what happened: the strip at the
+    // top holds its text (light pixels on the dark background), as the replay says.
+    assert_eq!(
+        controls.state.caption.as_deref(),
+        Some("Inertia carried the robot through the singularity: AM1 became AM2")
+    );
+    let strip = layout(&controls.state).caption_strip.unwrap();
+    let screen = x.window_pixels(W, H);
+    let text_pixels = (0..strip.h as u32)
+        .flat_map(|py| (0..W).map(move |px| (px, py)))
+        .filter(|&(px, py)| screen.get_pixel(px, py).0.iter().all(|&c| c > 180))
+        .count();
+    assert!(
+        text_pixels > 200,
+        "the caption strip is empty after the scene's end ({text_pixels} light pixels)"
+    );
     let got = start_pose(&x.save_scene(&window));
     assert!(
         (got[0] - settled[0]).abs() < 1e-3 && (got[1] - settled[1]).abs() < 1e-3,

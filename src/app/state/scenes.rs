@@ -227,6 +227,9 @@ impl AppState {
             return;
         };
         if !a.captions.is_empty() {
+            // Past the scene's end (the window's dynamics run on, a path rests at its end) the
+            // captions hold as they were at the end, instead of leaving the strip empty.
+            let t = self.scene_duration.map_or(t, |end| t.min(end));
             self.caption = a.caption_at(t);
         }
         if !self.camera_scripted {
