@@ -9,7 +9,7 @@ use rprpr::app::input::Pointer;
 use rprpr::app::state::AppState;
 use rprpr::model::Design;
 use rprpr::model::design_map::{DesignClass, DesignRect, classify_grid};
-use rprpr::render::design_map::{BARE_COLOURS, bare_colour, mapping};
+use rprpr::render::design_map::{BARE_COLOURS, bare_colour, mapping, plot_and_legend};
 use rprpr::render::frame::default_joint_point;
 use rprpr::render::{BareColours, Frame, Layout, Panel, Range2, Rect, ViewRange};
 use serde_json::Value;
@@ -271,6 +271,78 @@ fn gpu_field_agrees_with_the_cpu_grid() {
 fn paper_map_frame() -> Frame {
     let [l1, l2] = default_joint_point(&PAPER);
     Frame::at_joints(PAPER, l1, l2)
+}
+
+#[test]
+fn the_legend_stays_inside_the_panel_and_off_the_plot_at_every_size() {
+    // Panels from a corner of a 1024 x 768 projector to a 4K picture, at three scales.
+    for ppp in [0.67_f32, 1.0, 2.0] {
+        for w in (160..=2400).step_by(37) {
+            for h in (120..=1400).step_by(41) {
+                let viewport = Rect::new(5.0, 7.0, w as f32, h as f32);
+                let (plot, legend) = plot_and_legend(viewport, ppp);
+                let a = legend.area;
+                if legend.scale == 0.0 {
+                    continue;
+                }
+                assert!(
+                    a.x >= viewport.x - 0.5
+                        && a.y >= viewport.y - 0.5
+                        && a.x + a.w <= viewport.x + viewport.w + 0.5
+                        && a.y + legend.height(ppp) <= viewport.y + viewport.h + 0.5,
+                    "{w}x{h} at {ppp}: legend {a:?} leaves the panel {viewport:?}"
+                );
+                let beside = a.x >= plot.x + plot.w;
+                let below = a.y >= plot.y + plot.h + 40.0 * ppp;
+                assert!(
+                    beside || below,
+                    "{w}x{h} at {ppp}: legend {a:?} over the plot {plot:?} or its axis"
+                );
+                assert!(legend.scale >= 0.6 && plot.w > 0.0 && plot.h > 0.0);
+            }
+        }
+    }
+    // The window's 1280 x 720 and 1024 x 768 layouts (their task panel, about 446 x 325 and
+    // 356 x 345 pixels) keep the legend at a readable size.
+    for (w, h) in [(446.0, 325.0), (356.0, 345.0)] {
+        let (_, legend) = plot_and_legend(Rect::new(0.0, 0.0, w, h), 1.0);
+        assert!(legend.scale >= 0.6, "{w}x{h}: {legend:?}");
+    }
+}
+
+#[test]
+fn the_design_map_draws_nothing_outside_its_panel_in_the_window() {
+    // In the window the map replaces the task space; with a short panel its legend used to
+    // run down over the complex y plane below.
+    let frame = paper_map_frame();
+    for (w, h) in [(1024_u32, 768_u32), (1280, 720)] {
+        let mut with_map = Layout::full(w, h, false);
+        with_map.pixels_per_point = rprpr::render::layout::default_pixels_per_point(w, h);
+        with_map.replace_panel(Panel::Task, Panel::DesignMap);
+        let map = with_map.rect_of(Panel::DesignMap).unwrap();
+        let mut without = with_map.clone();
+        without.panels.retain(|(p, _)| *p != Panel::DesignMap);
+        let mut r = renderer();
+        let a = r.render(&frame, &with_map).expect("render");
+        let b = r.render(&frame, &without).expect("render");
+        let mut spilled = 0;
+        for y in 0..h {
+            for x in 0..w {
+                let inside = x as f32 >= map.x - 2.0
+                    && x as f32 <= map.x + map.w + 2.0
+                    && y as f32 >= map.y - 2.0
+                    && y as f32 <= map.y + map.h + 2.0;
+                let i = ((y * w + x) * 4) as usize;
+                if !inside && a[i..i + 3] != b[i..i + 3] {
+                    spilled += 1;
+                }
+            }
+        }
+        assert_eq!(
+            spilled, 0,
+            "{w}x{h}: the design map spills over {spilled} pixels"
+        );
+    }
 }
 
 #[test]

@@ -13,11 +13,12 @@ use super::axes::{self, Axis, GridUniform, Mapping, TickFormat};
 use super::error::RenderError;
 use super::field_layer::{FieldLayer, GridFieldUniforms};
 use super::frame::{Anchor, Frame, Range2};
+use super::labels::{Obstacle, clamp_into, place_label};
 use super::layout::{Panel, Rect};
 use super::overlay::{Overlay, PrepareContext};
 use super::palette::{Rgba, Theme};
 use super::shapes::Paint;
-use super::text::{HAlign, Span, VAlign};
+use super::text::{CAP_HEIGHT, HAlign, Span, VAlign};
 use super::vector;
 use super::view::{Content, Layers, PanelView, Setup};
 use crate::model::design_map::DesignClass;
@@ -120,22 +121,116 @@ impl DesignMapView {
 /// Legend text size in points: larger than tick labels, for the back row.
 const LEGEND_SIZE: f32 = 19.0;
 
-/// Width in points of the legend column beside the plot.
-const LEGEND_WIDTH: f32 = 300.0;
+/// Width in points of a legend column at full size: a swatch and the longest row's words.
+const LEGEND_COLUMN: f32 = 276.0;
 
-/// Where the plot and the legend go inside a panel: the legend to the right of the plot when
-/// the panel is wide enough, else below it.
-pub fn plot_and_legend(viewport: Rect, ppp: f32) -> (Rect, Rect) {
-    let w = LEGEND_WIDTH * ppp;
-    if viewport.w - w >= 0.9 * viewport.h {
-        let plot = axes::plot_area(viewport.inset(0.0, 0.0, w, 0.0), ppp);
-        let legend = Rect::new(plot.right() + 24.0 * ppp, plot.y, w - 34.0 * ppp, plot.h);
-        (plot, legend)
-    } else {
-        let h = 190.0 * ppp;
-        let plot = axes::plot_area(viewport.inset(0.0, 0.0, 0.0, h), ppp);
-        let legend = Rect::new(plot.x, plot.bottom() + 62.0 * ppp, plot.w, h - 70.0 * ppp);
-        (plot, legend)
+/// Height in points of a legend row at full size.
+const LEGEND_ROW: f32 = 1.75 * LEGEND_SIZE;
+
+/// The legend's rows ([`DesignMapView::legend`]).
+const LEGEND_ROWS: usize = 6;
+
+/// Height in points of the note under a one-column legend (two lines of tick-label text).
+const LEGEND_NOTE: f32 = 46.0;
+
+/// The smallest plot, in points, worth shrinking the legend's text for.
+const MIN_PLOT: f32 = 110.0;
+
+/// Where the legend goes and how it is set: in `columns` columns of rows inside `area`, its
+/// text `scale` times [`LEGEND_SIZE`] (smaller only where the panel has no room for it at full
+/// size), with the note on the hatching under a single column when it fits.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LegendLayout {
+    /// Target pixels the legend is drawn in (it never reaches beyond them).
+    pub area: Rect,
+    /// 1 or 2.
+    pub columns: usize,
+    /// Text and swatch size, relative to full size.
+    pub scale: f32,
+    /// Whether the note on the hatching is drawn under the rows.
+    pub note: bool,
+}
+
+impl LegendLayout {
+    /// The legend's height in target pixels: its rows (and the note, when drawn).
+    pub fn height(&self, ppp: f32) -> f32 {
+        let rows = LEGEND_ROWS.div_ceil(self.columns) as f32;
+        let note = if self.note { LEGEND_NOTE } else { 0.0 };
+        (6.0 + rows * LEGEND_ROW + note) * self.scale * ppp
+    }
+}
+
+/// Where the plot and the legend go inside a panel. The legend is beside the plot, or below it
+/// in two columns or in one, whichever leaves the largest square of the map in sight; where
+/// none fits at full size with a plot of at least [`MIN_PLOT`] points, the legend's text is
+/// made smaller (down to 60 %), so that it always stays inside the panel.
+pub fn plot_and_legend(viewport: Rect, ppp: f32) -> (Rect, LegendLayout) {
+    let gap = 24.0 * ppp;
+    let mut best: Option<(f32, Rect, LegendLayout)> = None;
+    for scale in [1.0_f32, 0.85, 0.72, 0.6] {
+        let column = LEGEND_COLUMN * scale * ppp;
+        let mut options = Vec::new();
+        // Beside: one column, with the note.
+        {
+            let legend = LegendLayout {
+                area: Rect::new(0.0, 0.0, column, 0.0),
+                columns: 1,
+                scale,
+                note: true,
+            };
+            let plot = axes::plot_area(viewport.inset(0.0, 0.0, column + gap, 0.0), ppp);
+            let area = Rect::new(plot.right() + gap, plot.y, column, legend.height(ppp));
+            options.push((plot, LegendLayout { area, ..legend }));
+        }
+        // Below: two columns (no note), or one with the note.
+        for (columns, note) in [(2, false), (1, true)] {
+            let legend = LegendLayout {
+                area: Rect::new(0.0, 0.0, 0.0, 0.0),
+                columns,
+                scale,
+                note,
+            };
+            let h = legend.height(ppp);
+            // The x axis' ticks and title sit under the plot, about 62 points.
+            let below = 62.0 * ppp;
+            let plot = axes::plot_area(viewport.inset(0.0, 0.0, 0.0, h + 8.0 * ppp), ppp);
+            let area = Rect::new(plot.x, plot.bottom() + below, columns as f32 * column, h);
+            options.push((plot, LegendLayout { area, ..legend }));
+        }
+        let inside = |r: &Rect| {
+            r.x >= viewport.x - 0.5
+                && r.y >= viewport.y - 0.5
+                && r.right() <= viewport.right() + 0.5
+                && r.bottom() <= viewport.bottom() + 0.5
+        };
+        for (plot, legend) in options {
+            let side = plot.w.min(plot.h);
+            if !inside(&legend.area) || plot.w <= 0.0 || plot.h <= 0.0 {
+                continue;
+            }
+            if best.as_ref().is_none_or(|(s, _, _)| side > *s) {
+                best = Some((side, plot, legend));
+            }
+        }
+        if best
+            .as_ref()
+            .is_some_and(|(side, _, _)| *side >= MIN_PLOT * ppp)
+        {
+            break;
+        }
+    }
+    match best {
+        Some((_, plot, legend)) => (plot, legend),
+        // A panel too small for any legend: the plot alone.
+        None => (
+            axes::plot_area(viewport, ppp),
+            LegendLayout {
+                area: Rect::new(viewport.x, viewport.y, 0.0, 0.0),
+                columns: 1,
+                scale: 0.0,
+                note: false,
+            },
+        ),
     }
 }
 
@@ -301,7 +396,14 @@ impl DesignMapView {
         }
         o.shapes.clear_clip();
 
+        // What the design's label must not cover: the diagonal and its two labels.
+        let mut taken = Vec::new();
         if hi > lo {
+            taken.push(Obstacle::new(
+                map.to_px(lo, lo),
+                map.to_px(hi, hi),
+                3.0 * ppp,
+            ));
             // Labels on the two sides of the diagonal, 78 % of the way up it.
             let t = lo + 0.78 * (hi - lo);
             let q = map.to_px(t, t);
@@ -313,30 +415,66 @@ impl DesignMapView {
                 (&lower, [q[0] + off, q[1] + off + 0.6 * label], HAlign::Left),
             ] {
                 if plot.contains(at) {
-                    // On a dark (light) pad, so that the hatching does not eat the letters.
+                    // On a dark (light) pad, so that the hatching does not eat the letters;
+                    // moved inside the plot where the diagonal ends near its edge.
                     let w = cx.glyphs.rich_width(spans, label);
                     let x0 = if h == HAlign::Right { at[0] - w } else { at[0] };
                     let pad = 4.0 * ppp;
+                    let half = [0.5 * w + pad, 0.5 * label + pad];
+                    let centre = clamp_into(
+                        [x0 + 0.5 * w, at[1] - 0.3 * label].into(),
+                        2.0 * half[0],
+                        2.0 * half[1],
+                        plot,
+                    )
+                    .to_array();
                     o.shapes.rounded_rect(
-                        [x0 + 0.5 * w, at[1] - 0.3 * label],
-                        [0.5 * w + pad, 0.5 * label + pad],
+                        centre,
+                        half,
                         4.0 * ppp,
                         Paint::fill(p.background.with_alpha(0.8)),
                     );
-                    o.text
-                        .rich(cx.glyphs, spans, at, label, p.text, h, VAlign::Baseline);
+                    taken.push(Obstacle::around_box(centre, half));
+                    o.text.rich(
+                        cx.glyphs,
+                        spans,
+                        [centre[0], centre[1] + 0.3 * label],
+                        label,
+                        p.text,
+                        HAlign::Center,
+                        VAlign::Baseline,
+                    );
                 }
             }
         }
         if plot.contains(m) {
+            // Beside the marker, up and to the right first, inside the plot and clear of the
+            // diagonal's labels (it used to run over the legend beside a small plot).
+            let text = "this design";
+            let half = [
+                0.5 * cx.glyphs.width(text, label) + 3.0 * ppp,
+                0.5 * CAP_HEIGHT * label + 3.0 * ppp,
+            ];
+            let d = std::f32::consts::FRAC_1_SQRT_2;
+            let candidates = [
+                (m, [d, -d]),
+                (m, [-d, -d]),
+                (m, [d, d]),
+                (m, [-d, d]),
+                (m, [1.0, 0.0]),
+                (m, [-1.0, 0.0]),
+                (m, [0.0, -1.0]),
+                (m, [0.0, 1.0]),
+            ];
+            let at = place_label(&candidates, arm, half.into(), &taken, plot).to_array();
             o.text.text(
                 cx.glyphs,
-                "this design",
-                [m[0] + 15.0 * ppp, m[1] - 12.0 * ppp],
+                text,
+                at,
                 label,
                 p.text,
-                HAlign::Left,
-                VAlign::Baseline,
+                HAlign::Center,
+                VAlign::Center,
             );
         }
         Self::legend(o, cx, viewport, c);
@@ -346,11 +484,16 @@ impl DesignMapView {
     fn legend(o: &mut Overlay, cx: &mut PrepareContext<'_>, viewport: Rect, c: &MapColours) {
         let p = cx.palette;
         let ppp = cx.ppp;
-        let (_, area) = plot_and_legend(viewport, ppp);
-        let size = (LEGEND_SIZE * ppp).round();
-        let row = 1.75 * size;
-        let sw = [30.0 * ppp, 0.95 * size];
-        let wide = area.w > 2.0 * LEGEND_WIDTH * ppp;
+        let (_, layout) = plot_and_legend(viewport, ppp);
+        if layout.scale <= 0.0 {
+            return;
+        }
+        let area = layout.area;
+        let k = layout.scale * ppp;
+        let size = (LEGEND_SIZE * k).round();
+        let row = LEGEND_ROW * k;
+        let sw = [30.0 * k, 0.95 * size];
+        let wide = layout.columns == 2;
         let rows: [(&[Span<'_>], u8); 6] = [
             (
                 &[
@@ -397,7 +540,7 @@ impl DesignMapView {
         for (i, (spans, kind)) in rows.iter().enumerate() {
             let (col, r) = if wide { (i / 3, i % 3) } else { (0, i) };
             let x = area.x + col as f32 * col_w;
-            let y = area.y + 6.0 * ppp + r as f32 * row;
+            let y = area.y + 6.0 * k + r as f32 * row;
             let centre = [x + 0.5 * sw[0], y + 0.5 * size];
             let swatch = Rect::new(x, y, sw[0], sw[1]);
             let half = [0.5 * sw[0], 0.5 * sw[1]];
@@ -465,9 +608,9 @@ impl DesignMapView {
             );
         }
         // The rule the hatching refers to, under the rows.
-        if !wide {
-            let y = area.y + 6.0 * ppp + 6.0 * row + 0.3 * size;
-            let note = (axes::size::LABEL * ppp).round();
+        if layout.note {
+            let y = area.y + 6.0 * k + 6.0 * row + 0.3 * size;
+            let note = (axes::size::LABEL * k).round();
             let first: &[Span<'_>] = &[Span::normal("hatched: where the rule of thumb")];
             let second: &[Span<'_>] = &[
                 Span::normal("\u{201c}a"),

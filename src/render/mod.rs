@@ -278,16 +278,22 @@ impl Renderer {
                         VAlign::Center,
                     );
                 }
+                // A stamp at the top right, where it fits in the right 40 % of the picture:
+                // further left it would run into a panel's title and its notes (the design
+                // map's "for b1 = ..."), which matter more.
                 None => {
-                    self.chrome.text.text(
-                        cx.glyphs,
-                        caption,
-                        [layout.width as f32 - 18.0 * ppp, 12.0 * ppp],
-                        (axes::size::AXIS_TITLE * ppp).round(),
-                        palette.text_muted,
-                        HAlign::Right,
-                        VAlign::Top,
-                    );
+                    let size = (axes::size::AXIS_TITLE * ppp).round();
+                    if cx.glyphs.width(caption, size) + 18.0 * ppp <= 0.4 * layout.width as f32 {
+                        self.chrome.text.text(
+                            cx.glyphs,
+                            caption,
+                            [layout.width as f32 - 18.0 * ppp, 12.0 * ppp],
+                            size,
+                            palette.text_muted,
+                            HAlign::Right,
+                            VAlign::Top,
+                        );
+                    }
                 }
             }
         }
