@@ -774,6 +774,15 @@ fn warning_pixels(img: &image::RgbImage, rect: [f32; 4]) -> usize {
         .count()
 }
 
+/// Checks that the window's pose `got` `(y, phi)` is `want` within `tolerance`, saying `what`
+/// should have put it there.
+fn assert_pose(got: [f64; 2], want: [f64; 2], tolerance: f64, what: &str) {
+    assert!(
+        (got[0] - want[0]).abs() < tolerance && (got[1] - want[1]).abs() < tolerance,
+        "the window shows (y, phi) = {got:?}; {what} gives {want:?}"
+    );
+}
+
 /// Twelve turns of the wheel down over the controls, in the window and in the replayed
 /// controls alike, then a second's wait, as a person looks before clicking: egui drops a click
 /// that comes while the content is still sliding under the pointer (measured: a click 0.1 s
@@ -865,11 +874,7 @@ fn the_plan_buttons_give_a_reason_in_sight_then_plan_and_play_a_loop() {
     let saved = x.save_scene(&window);
     assert_eq!(saved.name, "plan-am1-to-am4");
     let got = start_pose(&saved);
-    assert!(
-        (got[0] - expected.y.re).abs() < 1e-6 && (got[1] - expected.phi.re).abs() < 1e-6,
-        "the window ends in (y, phi) = {got:?}; the tracker says {:?}",
-        [expected.y.re, expected.phi.re]
-    );
+    assert_pose(got, [expected.y.re, expected.phi.re], 1e-6, "the tracker");
     assert!(
         (got[1] - start.phi.re).abs() > 0.05,
         "the loop left the mode as it was: {:?} -> {got:?}",
@@ -933,11 +938,7 @@ fn the_menus_tabs_and_number_boxes_work_under_the_mouse() {
     assert_eq!(saved.design.a1, 0.3);
     let expected = controls.state.solutions()[2];
     let got = start_pose(&saved);
-    assert!(
-        (got[0] - expected.y.re).abs() < 1e-6 && (got[1] - expected.phi.re).abs() < 1e-6,
-        "the window shows (y, phi) = {got:?}, not solution 3 {:?}",
-        [expected.y.re, expected.phi.re]
-    );
+    assert_pose(got, [expected.y.re, expected.phi.re], 1e-6, "solution 3");
     close_cleanly(window);
 }
 
@@ -962,10 +963,7 @@ fn play_path_plays_loop_u_and_swaps_the_mode() {
     );
     std::thread::sleep(Duration::from_secs_f64(duration + 2.0));
     let got = start_pose(&x.save_scene(&window));
-    assert!(
-        (got[0] - expected[0]).abs() < 1e-6 && (got[1] - expected[1]).abs() < 1e-6,
-        "after the path the window shows (y, phi) = {got:?}; the tracker says {expected:?}"
-    );
+    assert_pose(got, expected, 1e-6, "the tracker at the path's end");
     close_cleanly(window);
 }
 
@@ -1015,10 +1013,7 @@ fn run_in_the_control_tab_carries_the_robot_through_the_singularity() {
         "the caption strip is empty after the scene's end ({text_pixels} light pixels)"
     );
     let got = start_pose(&x.save_scene(&window));
-    assert!(
-        (got[0] - settled[0]).abs() < 1e-3 && (got[1] - settled[1]).abs() < 1e-3,
-        "the window holds (y, phi) = {got:?}; the dynamics settle in {settled:?} (from {start:?})"
-    );
+    assert_pose(got, settled, 1e-3, "the settled dynamics");
     close_cleanly(window);
 }
 

@@ -404,47 +404,67 @@ impl DesignMapView {
                 map.to_px(hi, hi),
                 3.0 * ppp,
             ));
-            // Labels on the two sides of the diagonal, 78 % of the way up it.
-            let t = lo + 0.78 * (hi - lo);
-            let q = map.to_px(t, t);
+            // Labels on the two sides of the diagonal, 78 % of the way up it, or at another
+            // point of it where the design's marker would be under the label.
+            let marker = Obstacle::new(m, m, arm + 4.0 * ppp);
             let off = 14.0 * ppp;
+            let pad = 4.0 * ppp;
             let upper = [a_sub("1"), [Span::normal(" < a"), Span::sub("2")]].concat();
             let lower = [a_sub("1"), [Span::normal(" > a"), Span::sub("2")]].concat();
-            for (spans, at, h) in [
-                (&upper, [q[0] - off, q[1] - off], HAlign::Right),
-                (&lower, [q[0] + off, q[1] + off + 0.6 * label], HAlign::Left),
-            ] {
-                if plot.contains(at) {
-                    // On a dark (light) pad, so that the hatching does not eat the letters;
-                    // moved inside the plot where the diagonal ends near its edge.
-                    let w = cx.glyphs.rich_width(spans, label);
-                    let x0 = if h == HAlign::Right { at[0] - w } else { at[0] };
-                    let pad = 4.0 * ppp;
-                    let half = [0.5 * w + pad, 0.5 * label + pad];
-                    let centre = clamp_into(
-                        [x0 + 0.5 * w, at[1] - 0.3 * label].into(),
-                        2.0 * half[0],
-                        2.0 * half[1],
-                        plot,
-                    )
+            for (spans, above) in [(&upper, true), (&lower, false)] {
+                let w = cx.glyphs.rich_width(spans, label);
+                let half = [0.5 * w + pad, 0.5 * label + pad];
+                // The pad's centre for the point at fraction `f` of the diagonal, moved inside
+                // the plot where the diagonal ends near its edge; None where the label's
+                // anchor falls outside the plot.
+                let place = |f: f64| {
+                    let t = lo + f * (hi - lo);
+                    let q = map.to_px(t, t);
+                    let (at, x0) = if above {
+                        let at = [q[0] - off, q[1] - off];
+                        (at, at[0] - w)
+                    } else {
+                        let at = [q[0] + off, q[1] + off + 0.6 * label];
+                        (at, at[0])
+                    };
+                    plot.contains(at).then(|| {
+                        clamp_into(
+                            [x0 + 0.5 * w, at[1] - 0.3 * label].into(),
+                            2.0 * half[0],
+                            2.0 * half[1],
+                            plot,
+                        )
+                    })
+                };
+                let spots: Vec<_> = [0.78, 0.9, 0.66, 0.55, 0.45]
+                    .into_iter()
+                    .filter_map(place)
+                    .collect();
+                let Some(first) = spots.first().copied() else {
+                    continue;
+                };
+                let centre = spots
+                    .into_iter()
+                    .find(|c| marker.overlap(*c, half.into()) == 0.0)
+                    .unwrap_or(first)
                     .to_array();
-                    o.shapes.rounded_rect(
-                        centre,
-                        half,
-                        4.0 * ppp,
-                        Paint::fill(p.background.with_alpha(0.8)),
-                    );
-                    taken.push(Obstacle::around_box(centre, half));
-                    o.text.rich(
-                        cx.glyphs,
-                        spans,
-                        [centre[0], centre[1] + 0.3 * label],
-                        label,
-                        p.text,
-                        HAlign::Center,
-                        VAlign::Baseline,
-                    );
-                }
+                // On a dark (light) pad, so that the hatching does not eat the letters.
+                o.shapes.rounded_rect(
+                    centre,
+                    half,
+                    4.0 * ppp,
+                    Paint::fill(p.background.with_alpha(0.8)),
+                );
+                taken.push(Obstacle::around_box(centre, half));
+                o.text.rich(
+                    cx.glyphs,
+                    spans,
+                    [centre[0], centre[1] + 0.3 * label],
+                    label,
+                    p.text,
+                    HAlign::Center,
+                    VAlign::Baseline,
+                );
             }
         }
         if plot.contains(m) {
