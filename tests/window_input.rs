@@ -1060,6 +1060,62 @@ fn the_help_fits_a_short_window_with_its_title_and_close_button_in_sight() {
 }
 
 #[test]
+fn a_recording_path_typed_into_the_view_menu_is_where_the_window_records() {
+    // The View menu's field takes a click and a typed path (egui's menus used to close on the
+    // click, before anything could be typed), its letters are not shortcuts ("p" of "clip"
+    // would toggle the time plots), and Start recording records there.
+    let (x, window, state, _) = preset_session("recpath", "encircle-lambda-pi");
+    let mut controls = Controls::new(state, W, H);
+    click_text(&x, &window, &mut controls, "View");
+    let field = controls.find("rprpr-recording-N.gif").centre();
+    x.click(&window, field);
+    controls.click(field);
+    x.xdotool(&["type", "--delay", "40", "clip.gif"]);
+    controls.frame(vec![egui::Event::Text("clip.gif".into())]);
+    controls.frame(Vec::new());
+    assert_eq!(controls.state.recording.target, "clip.gif");
+    // Start, only in the window (the replay would record too), then Ctrl R stops it.
+    x.click(&window, controls.find("Start recording (Ctrl R)").centre());
+    std::thread::sleep(Duration::from_secs(2));
+    x.key(&window, "ctrl+r");
+    let path = x.dir.join("clip.gif");
+    let frames = x.wait_for(Duration::from_secs(30), "the recording", || {
+        let probe = std::process::Command::new("ffprobe")
+            .args([
+                "-v",
+                "error",
+                "-count_frames",
+                "-select_streams",
+                "v:0",
+                "-show_entries",
+                "stream=nb_read_frames,width,height",
+                "-of",
+                "csv=p=0",
+            ])
+            .arg(&path)
+            .output()
+            .ok()?;
+        let text = String::from_utf8_lossy(&probe.stdout).trim().to_string();
+        let fields: Vec<u32> = text.split(',').filter_map(|f| f.parse().ok()).collect();
+        (fields.len() == 3).then_some(fields)
+    });
+    assert_eq!(
+        &frames[..2],
+        &[W, H],
+        "clip.gif is not of the window: {frames:?}"
+    );
+    // An idle window draws (and records) only the frames that change: a few here.
+    assert!(frames[2] >= 1, "clip.gif holds no frame");
+    let saved = x.save_scene(&window);
+    assert_ne!(
+        saved.animation.view.plots,
+        Some(true),
+        "typing the path toggled the time plots"
+    );
+    close_cleanly(window);
+}
+
+#[test]
 fn f12_writes_a_screenshot_of_the_window() {
     let x = XSession::start("f12", 1600, 900);
     let window = open_preset(&x, "encircle-lambda-pi");

@@ -16,7 +16,7 @@ pub(super) fn menu_row(
     requests: &mut Vec<WindowRequest>,
 ) {
     ui.horizontal_wrapped(|ui| {
-        ui.menu_button("File", |ui| file_menu(ui, state, requests));
+        menu_with_fields(ui, "File", |ui| file_menu(ui, state, requests));
         ui.menu_button("Edit", |ui| edit_menu(ui, state));
         ui.menu_button("Presets", |ui| {
             for (name, description) in PRESETS {
@@ -34,7 +34,7 @@ pub(super) fn menu_row(
                 ui.add_space(4.0);
             }
         });
-        ui.menu_button("View", |ui| {
+        menu_with_fields(ui, "View", |ui| {
             if ui
                 .checkbox(&mut state.show_plots, "Time plots (P)")
                 .changed()
@@ -58,6 +58,7 @@ pub(super) fn menu_row(
             }
             if ui.button("Full screen (F11)").clicked() {
                 requests.push(WindowRequest::ToggleFullscreen);
+                ui.close();
             }
             ui.horizontal(|ui| {
                 if ui.button("A−").clicked() {
@@ -104,6 +105,16 @@ pub(super) fn menu_row(
     } else if let Some(message) = &state.recording.message {
         ui.add(egui::Label::new(RichText::new(message).small()).wrap());
     }
+}
+
+/// A menu button whose menu holds a text field (where to save, where to record): egui's menus
+/// close on any click, inside them too, so a click into the field closed the menu before a
+/// path could be typed. This one closes on a click outside it, on Escape, or where an item
+/// closes it (its one-shot actions do).
+fn menu_with_fields<R>(ui: &mut egui::Ui, title: &str, content: impl FnOnce(&mut egui::Ui) -> R) {
+    use egui::containers::menu::{MenuButton, MenuConfig};
+    let config = MenuConfig::new().close_behavior(egui::PopupCloseBehavior::CloseOnClickOutside);
+    MenuButton::new(title).config(config).ui(ui, content);
 }
 
 /// The File menu: open, save (with where to), screenshot.
