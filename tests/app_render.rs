@@ -82,20 +82,7 @@ fn the_controls_stay_in_their_panel_on_a_small_screen() {
         r.offscreen
             .render_into(&state.frame(), &layout, &mut views_only)
             .unwrap();
-        let mut differing = 0;
-        for y in 0..h {
-            for x in 0..w {
-                // The panel's rounded, anti-aliased border may touch the next pixel.
-                let inside = x as f32 >= controls.x - 2.0
-                    && x as f32 <= controls.right() + 2.0
-                    && y as f32 >= controls.y - 2.0
-                    && y as f32 <= controls.bottom() + 2.0;
-                let i = ((y * w + x) * 4) as usize;
-                if !inside && with_controls[i..i + 3] != views_only[i..i + 3] {
-                    differing += 1;
-                }
-            }
-        }
+        let differing = common::differing_outside(&with_controls, &views_only, w, h, controls, 2.0);
         assert_eq!(
             differing, 0,
             "{w}x{h}: the controls spill over {differing} pixels"

@@ -325,19 +325,7 @@ fn the_design_map_draws_nothing_outside_its_panel_in_the_window() {
         let mut r = renderer();
         let a = r.render(&frame, &with_map).expect("render");
         let b = r.render(&frame, &without).expect("render");
-        let mut spilled = 0;
-        for y in 0..h {
-            for x in 0..w {
-                let inside = x as f32 >= map.x - 2.0
-                    && x as f32 <= map.x + map.w + 2.0
-                    && y as f32 >= map.y - 2.0
-                    && y as f32 <= map.y + map.h + 2.0;
-                let i = ((y * w + x) * 4) as usize;
-                if !inside && a[i..i + 3] != b[i..i + 3] {
-                    spilled += 1;
-                }
-            }
-        }
+        let spilled = common::differing_outside(&a, &b, w, h, map, 2.0);
         assert_eq!(
             spilled, 0,
             "{w}x{h}: the design map spills over {spilled} pixels"

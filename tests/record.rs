@@ -312,22 +312,8 @@ fn mp4_goes_through_ffmpeg_or_says_how_to_get_it() {
         std::fs::read(&out).unwrap() == first,
         "two MP4s of one scene differ"
     );
-    let probe = Command::new("ffprobe")
-        .args([
-            "-v",
-            "error",
-            "-count_frames",
-            "-select_streams",
-            "v:0",
-            "-show_entries",
-            "stream=nb_read_frames,width,height,codec_name",
-            "-of",
-            "csv=p=0",
-        ])
-        .arg(&out)
-        .output()
-        .unwrap();
-    let text = String::from_utf8_lossy(&probe.stdout);
+    let text = common::ffprobe_stream(&out, "nb_read_frames,width,height,codec_name")
+        .expect("ffprobe runs");
     // 4.5 s at 5 fps: 23 frames of 322x182 H.264.
     assert_eq!(text.trim(), "h264,322,182,23", "{text}");
 }

@@ -5,6 +5,7 @@
 //! Where to press is computed from the same layout and mappings the window draws with; what
 //! should come out is computed by replaying the same pixels on an [`AppState`] in the test.
 
+mod common;
 #[path = "common/controls.rs"]
 mod controls;
 #[path = "common/xsession.rs"]
@@ -1080,22 +1081,7 @@ fn a_recording_path_typed_into_the_view_menu_is_where_the_window_records() {
     x.key(&window, "ctrl+r");
     let path = x.dir.join("clip.gif");
     let frames = x.wait_for(Duration::from_secs(30), "the recording", || {
-        let probe = std::process::Command::new("ffprobe")
-            .args([
-                "-v",
-                "error",
-                "-count_frames",
-                "-select_streams",
-                "v:0",
-                "-show_entries",
-                "stream=nb_read_frames,width,height",
-                "-of",
-                "csv=p=0",
-            ])
-            .arg(&path)
-            .output()
-            .ok()?;
-        let text = String::from_utf8_lossy(&probe.stdout).trim().to_string();
+        let text = common::ffprobe_stream(&path, "nb_read_frames,width,height")?;
         let fields: Vec<u32> = text.split(',').filter_map(|f| f.parse().ok()).collect();
         (fields.len() == 3).then_some(fields)
     });

@@ -282,3 +282,51 @@ pub fn check_snapshot(name: &str, width: u32, height: u32, rgba: &[u8]) {
     let _ = std::fs::remove_file(&new_path);
     let _ = std::fs::remove_file(&diff_path);
 }
+
+/// How many pixels of two `width` x `height` RGBA pictures differ in colour outside `rect`
+/// widened by `margin` pixels on every side (a panel's rounded, anti-aliased border may touch
+/// the next pixel): what a panel spills over the rest of the picture.
+pub fn differing_outside(
+    a: &[u8],
+    b: &[u8],
+    width: u32,
+    height: u32,
+    rect: rprpr::render::Rect,
+    margin: f32,
+) -> usize {
+    let mut differing = 0;
+    for y in 0..height {
+        for x in 0..width {
+            let inside = x as f32 >= rect.x - margin
+                && x as f32 <= rect.right() + margin
+                && y as f32 >= rect.y - margin
+                && y as f32 <= rect.bottom() + margin;
+            let i = ((y * width + x) * 4) as usize;
+            if !inside && a[i..i + 3] != b[i..i + 3] {
+                differing += 1;
+            }
+        }
+    }
+    differing
+}
+
+/// `ffprobe`'s `stream=ENTRIES` of the first video stream of `path`, its frames counted, as
+/// one CSV line (trimmed); `None` where ffprobe cannot be run.
+pub fn ffprobe_stream(path: &Path, entries: &str) -> Option<String> {
+    let probe = Command::new("ffprobe")
+        .args([
+            "-v",
+            "error",
+            "-count_frames",
+            "-select_streams",
+            "v:0",
+            "-show_entries",
+            &format!("stream={entries}"),
+            "-of",
+            "csv=p=0",
+        ])
+        .arg(path)
+        .output()
+        .ok()?;
+    Some(String::from_utf8_lossy(&probe.stdout).trim().to_string())
+}
