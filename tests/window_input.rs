@@ -172,7 +172,7 @@ fn the_controls_after_a_drag_are_what_a_fresh_render_draws() {
         .map(|i| [p0[0] + 4.0 * i as f32, p0[1] - 2.0 * i as f32])
         .collect();
     x.drag(&window, p0, &path, 30);
-    std::thread::sleep(std::time::Duration::from_millis(800));
+    x.wait_until_still("the drag to be drawn");
     let screen = x.window_pixels(W, H);
     let saved = x.save_scene(&window);
     close_cleanly(window);
@@ -479,7 +479,7 @@ fn fields_drafted_while_a_base_joint_is_dragged_settle_to_what_render_draws() {
     let l = layout(&state);
     let ppp = l.pixels_per_point;
     press_and_drag_a1_quickly(&x, &window, &state);
-    std::thread::sleep(std::time::Duration::from_millis(1500));
+    x.wait_until_still("the fields to settle");
     let screen = x.window_pixels(W, H);
     x.xdotool(&["mouseup", "1"]);
     let saved = x.save_scene(&window);
@@ -602,22 +602,33 @@ fn scrolling_zooms_the_joint_view_and_dragging_orbits_the_cylinder() {
 #[test]
 fn keyboard_shortcuts_work_once_the_window_has_focus() {
     let (x, window, state, _) = preset_session("keys", "encircle-lambda-pi");
-    // Theme, time plots, solution 3.
-    for key in ["t", "p", "3"] {
-        x.key(&window, key);
-        std::thread::sleep(std::time::Duration::from_millis(150));
+    // Theme, time plots (each key's effect is saved before the next key is sent).
+    x.key(&window, "t");
+    assert_eq!(
+        x.save_scene(&window).animation.theme.as_deref(),
+        Some("light")
+    );
+    x.key(&window, "p");
+    assert_eq!(x.save_scene(&window).animation.view.plots, Some(true));
+    // 1 to 6, real or complex: the saved view names the solution shown (a fresh preset numbers
+    // its solutions as the solver does), and a real one is the pose shown.
+    for k in 1..=6 {
+        x.key(&window, &k.to_string());
+        let saved = x.save_scene(&window);
+        assert_eq!(saved.animation.view.shown, Some(k), "key {k}");
+        let s = state.solutions()[k - 1];
+        if s.real {
+            assert_pose(
+                start_pose(&saved),
+                [s.y.re, s.phi.re],
+                1e-6,
+                &format!("key {k}"),
+            );
+        }
     }
-    let saved = x.save_scene(&window);
-    assert_eq!(saved.animation.theme.as_deref(), Some("light"));
-    assert_eq!(saved.animation.view.plots, Some(true));
-    let third = state.solutions()[2];
-    if third.real {
-        let got = start_pose(&saved);
-        assert!(
-            (got[1] - third.phi.re).abs() < 1e-6,
-            "solution 3 not shown: {got:?}"
-        );
-    }
+    let shown = state.selected() + 1;
+    x.key(&window, &shown.to_string());
+    assert_eq!(x.save_scene(&window).animation.view.shown, Some(shown));
     // Undo and redo of a drag.
     let m = joint_mapping(&state);
     let [l1, l2] = state.joints();
@@ -637,13 +648,28 @@ fn keyboard_shortcuts_work_once_the_window_has_focus() {
         (redone[1] - dragged[1]).abs() < 1e-9,
         "Ctrl Shift Z did not redo: {redone:?} vs {dragged:?}"
     );
+    // Ctrl Y redoes too.
+    x.key(&window, "ctrl+z");
+    assert!((start_joints(&x.save_scene(&window))[1] - l2).abs() < 1e-3);
+    x.key(&window, "ctrl+y");
+    let redone = start_joints(&x.save_scene(&window));
+    assert!(
+        (redone[1] - dragged[1]).abs() < 1e-9,
+        "Ctrl Y did not redo: {redone:?} vs {dragged:?}"
+    );
     // The presenter's remote: Page Down to the next preset in the paper's order, Page Up back.
     x.key(&window, "Next");
     assert_eq!(x.save_scene(&window).name, "beside-lambda-pi");
     x.key(&window, "Prior");
     x.key(&window, "Prior");
     assert_eq!(x.save_scene(&window).name, "crossing");
-    close_cleanly(window);
+    // Ctrl Q: the window closes by itself, with success.
+    x.key(&window, "ctrl+q");
+    let Some((status, printed)) = window.wait_for_exit(Duration::from_secs(30)) else {
+        panic!("Ctrl Q did not close the window within 30 s");
+    };
+    assert!(status.success(), "Ctrl Q: {status}\n{printed}");
+    assert!(!printed.contains("panicked"), "{printed}");
 }
 
 #[test]
@@ -704,7 +730,7 @@ fn a_saved_scene_reopens_as_it_was_and_ctrl_o_opens_one() {
     );
     // As before typing below: once the dialog has settled on screen (a CI run under load once
     // lost an Escape sent the moment the dialog's first pixels appeared).
-    std::thread::sleep(std::time::Duration::from_millis(300));
+    x.wait_until_still("the Open dialog to settle");
     x.key(&reopened, "Escape");
     x.wait_for(
         std::time::Duration::from_secs(20),
@@ -718,7 +744,7 @@ fn a_saved_scene_reopens_as_it_was_and_ctrl_o_opens_one() {
         "the Open dialog",
         || (changed_pixels() > 5000).then_some(()),
     );
-    std::thread::sleep(std::time::Duration::from_millis(300));
+    x.wait_until_still("the Open dialog to settle");
     x.xdotool(&["type", "--delay", "20", "other.toml"]);
     x.xdotool(&["key", "Return"]);
     // The window reports the outcome of the open (on screen and on stderr).
@@ -785,9 +811,9 @@ fn assert_pose(got: [f64; 2], want: [f64; 2], tolerance: f64, what: &str) {
 }
 
 /// Twelve turns of the wheel down over the controls, in the window and in the replayed
-/// controls alike, then a second's wait, as a person looks before clicking: egui drops a click
-/// that comes while the content is still sliding under the pointer (measured: a click 0.1 s
-/// after the last wheel step did nothing, one a second later worked).
+/// controls alike, then a wait for a still screen, as a person looks before clicking: egui
+/// drops a click that comes while the content is still sliding under the pointer (measured: a
+/// click 0.1 s after the last wheel step did nothing, one a second later worked).
 fn scroll_controls_to_the_bottom(x: &XSession, window: &AppWindow, controls: &mut Controls) {
     let l = layout(&controls.state);
     let panel = l.rect_of(Panel::Controls).unwrap();
@@ -808,7 +834,7 @@ fn scroll_controls_to_the_bottom(x: &XSession, window: &AppWindow, controls: &mu
         "5",
     ]);
     controls.wheel_down(over, 12);
-    std::thread::sleep(Duration::from_secs(1));
+    x.wait_until_still("the controls to stop scrolling");
 }
 
 #[test]
@@ -869,13 +895,17 @@ fn the_plan_buttons_give_a_reason_in_sight_then_plan_and_play_a_loop() {
     let duration = controls.state.scene_duration().unwrap();
     controls.state.advance_to(duration + 1.0);
     let expected = controls.state.solutions()[controls.state.selected()];
-    // The window plays it in real time; once it has ended, the saved scene is the plan's,
-    // in the mode the tracker ends in.
-    std::thread::sleep(Duration::from_secs_f64(duration + 2.0));
-    let saved = x.save_scene(&window);
+    // The window plays it in real time (more slowly on a loaded machine); once it has ended,
+    // the saved scene is the plan's, in the mode the tracker ends in.
+    let want = [expected.y.re, expected.phi.re];
+    let at_end = |s: &Scene| {
+        let p = start_pose(s);
+        (p[0] - want[0]).abs() < 1e-6 && (p[1] - want[1]).abs() < 1e-6
+    };
+    let limit = Duration::from_secs_f64(4.0 * duration + 60.0);
+    let saved = save_until(&x, &window, limit, "the loop's end", at_end);
     assert_eq!(saved.name, "plan-am1-to-am4");
     let got = start_pose(&saved);
-    assert_pose(got, [expected.y.re, expected.phi.re], 1e-6, "the tracker");
     assert!(
         (got[1] - start.phi.re).abs() > 0.05,
         "the loop left the mode as it was: {:?} -> {got:?}",
@@ -884,8 +914,17 @@ fn the_plan_buttons_give_a_reason_in_sight_then_plan_and_play_a_loop() {
     close_cleanly(window);
 }
 
-/// Clicks the text `text` of the controls in the window and in the replayed controls alike.
+/// Clicks the text `text` of the controls in the window and in the replayed controls alike,
+/// and waits until the window has drawn what the click did (a still screen): a menu item
+/// clicked before its menu is on the screen would land on what lies under it.
 fn click_text(x: &XSession, window: &AppWindow, controls: &mut Controls, text: &str) {
+    click_text_and_go(x, window, controls, text);
+    x.wait_until_still(&format!("the click on '{text}' to be drawn"));
+}
+
+/// [`click_text`] for a click that sets something moving (Run, Play path): the screen will
+/// not stand still, so the test waits for what it expects itself.
+fn click_text_and_go(x: &XSession, window: &AppWindow, controls: &mut Controls, text: &str) {
     let at = controls.find(text).centre();
     x.click(window, at);
     controls.click(at);
@@ -949,7 +988,7 @@ fn play_path_plays_loop_u_and_swaps_the_mode() {
     let start = start_pose(&state.to_scene().unwrap());
     let mut controls = Controls::new(state, W, H);
     scroll_controls_to_the_bottom(&x, &window, &mut controls);
-    click_text(&x, &window, &mut controls, "Play path");
+    click_text_and_go(&x, &window, &mut controls, "Play path");
     assert!(
         controls.state.is_playing(),
         "Play path did not start the replayed path"
@@ -962,9 +1001,18 @@ fn play_path_plays_loop_u_and_swaps_the_mode() {
         (expected[1] - start[1]).abs() > 0.05,
         "loop u must swap the mode: {start:?} -> {expected:?}"
     );
-    std::thread::sleep(Duration::from_secs_f64(duration + 2.0));
-    let got = start_pose(&x.save_scene(&window));
-    assert_pose(got, expected, 1e-6, "the tracker at the path's end");
+    let at_end = |s: &Scene| {
+        let p = start_pose(s);
+        (p[0] - expected[0]).abs() < 1e-6 && (p[1] - expected[1]).abs() < 1e-6
+    };
+    let limit = Duration::from_secs_f64(4.0 * duration + 60.0);
+    let saved = save_until(&x, &window, limit, "the path's end", at_end);
+    assert_pose(
+        start_pose(&saved),
+        expected,
+        1e-6,
+        "the tracker at the path's end",
+    );
     close_cleanly(window);
 }
 
@@ -976,7 +1024,7 @@ fn run_in_the_control_tab_carries_the_robot_through_the_singularity() {
     let (x, window, state, _) = preset_session("run", "singular-transition");
     let start = start_pose(&state.to_scene().unwrap());
     let mut controls = Controls::new(state, W, H);
-    click_text(&x, &window, &mut controls, "Run");
+    click_text_and_go(&x, &window, &mut controls, "Run");
     assert!(
         controls.state.is_running(),
         "Run did not start the replayed dynamics"
@@ -994,9 +1042,27 @@ fn run_in_the_control_tab_carries_the_robot_through_the_singularity() {
         (settled[1] - start[1]).abs() > 0.5,
         "the simulation stays in the starting mode: {start:?} -> {settled:?}"
     );
-    // The window runs it in real time (more slowly when frames take over 0.1 s, so the wait
-    // is generous); once settled, its saved scene holds the same pose.
-    std::thread::sleep(Duration::from_secs(10));
+    // The window runs it in real time (more slowly when frames take over 0.1 s): saved again
+    // and again until it has settled, at rest in the pose the same dynamics settle in.
+    let at_rest = motion(&controls.state.to_scene().unwrap());
+    assert!(
+        at_rest[2].abs() < 1e-3 && at_rest[3].abs() < 1e-3,
+        "{at_rest:?}"
+    );
+    let rest = |s: &Scene| {
+        let m = motion(s);
+        (m[0] - settled[0]).abs() < 1e-3
+            && (m[1] - settled[1]).abs() < 1e-3
+            && m[2].abs() < 1e-2
+            && m[3].abs() < 1e-2
+    };
+    let saved = save_until(
+        &x,
+        &window,
+        Duration::from_secs(90),
+        "the robot to settle",
+        rest,
+    );
     // Long after the scene's 3 s, its last caption still says what happened: the strip at the
     // top holds its text (light pixels on the dark background), as the replay says.
     assert_eq!(
@@ -1013,8 +1079,7 @@ fn run_in_the_control_tab_carries_the_robot_through_the_singularity() {
         text_pixels > 200,
         "the caption strip is empty after the scene's end ({text_pixels} light pixels)"
     );
-    let got = start_pose(&x.save_scene(&window));
-    assert_pose(got, settled, 1e-3, "the settled dynamics");
+    assert_pose(start_pose(&saved), settled, 1e-3, "the settled dynamics");
     close_cleanly(window);
 }
 
@@ -1034,7 +1099,7 @@ fn the_help_fits_a_short_window_with_its_title_and_close_button_in_sight() {
         title.rect
     );
     // The window shows the help as the offscreen renderer draws the same state.
-    std::thread::sleep(Duration::from_secs(1));
+    x.wait_until_still("the help to be drawn");
     let screen = x.window_pixels(W, H);
     let mut renderer =
         rprpr::app::offscreen::AppRenderer::new(rprpr::render::BackendPreference::default())
@@ -1051,12 +1116,9 @@ fn the_help_fits_a_short_window_with_its_title_and_close_button_in_sight() {
     );
     // F1 again closes it.
     x.key(&window, "F1");
-    std::thread::sleep(Duration::from_secs(1));
-    let closed = x.window_pixels(W, H);
-    assert!(
-        differing(&closed, &expected) > (W * H / 20) as usize,
-        "F1 did not close the help"
-    );
+    x.wait_for(Duration::from_secs(20), "F1 to close the help", || {
+        (differing(&x.window_pixels(W, H), &expected) > (W * H / 20) as usize).then_some(())
+    });
     close_cleanly(window);
 }
 
@@ -1075,9 +1137,10 @@ fn a_recording_path_typed_into_the_view_menu_is_where_the_window_records() {
     controls.frame(vec![egui::Event::Text("clip.gif".into())]);
     controls.frame(Vec::new());
     assert_eq!(controls.state.recording.target, "clip.gif");
-    // Start, only in the window (the replay would record too), then Ctrl R stops it.
+    // Start, only in the window (the replay would record too), then Ctrl R stops it once the
+    // red REC button is on the screen (so at least the frame showing it is recorded).
     x.click(&window, controls.find("Start recording (Ctrl R)").centre());
-    std::thread::sleep(Duration::from_secs(2));
+    wait_for_rec(&x);
     x.key(&window, "ctrl+r");
     let path = x.dir.join("clip.gif");
     let frames = x.wait_for(Duration::from_secs(30), "the recording", || {
@@ -1119,6 +1182,29 @@ fn f12_writes_a_screenshot_of_the_window() {
         from_screen < (W * H / 500) as usize,
         "{from_screen} pixels differ between the screenshot and the screen"
     );
+    // Ctrl Shift S and File → Screenshot write the next two, of the screen too.
+    let mut controls = Controls::new(opened("encircle-lambda-pi"), W, H);
+    for (n, how) in [(2, "Ctrl Shift S"), (3, "File → Screenshot")] {
+        if n == 2 {
+            x.key(&window, "ctrl+shift+s");
+        } else {
+            click_text(&x, &window, &mut controls, "File");
+            x.click(
+                &window,
+                controls.find("Screenshot of the window (F12)").centre(),
+            );
+        }
+        let path = x.dir.join(format!("rprpr-screenshot-{n}.png"));
+        let shot = x.wait_for(Duration::from_secs(20), how, || {
+            image::open(&path).ok().map(|i| i.to_rgb8())
+        });
+        assert_eq!(shot.dimensions(), (W, H), "{how}");
+        let off = differing_outside_controls(&shot, &x.window_pixels(W, H), &l);
+        assert!(
+            off < (W * H / 500) as usize,
+            "{off} pixels differ between {how}'s screenshot and the screen"
+        );
+    }
     close_cleanly(window);
     // And `rprpr render` of the same state agrees with it.
     let reference = render_window(&x, &["--preset", "encircle-lambda-pi"]);
@@ -1183,8 +1269,8 @@ fn sigterm_closes_a_window_that_is_writing_a_file() {
     // window must still notice it and close.
     let x = XSession::start("sigterm", 1600, 900);
     let window = open_preset_with(&x, "encircle-lambda-pi", &["--record", "rec.gif"]);
-    // The recording starts with the first frames; give it a moment to be under way.
-    std::thread::sleep(std::time::Duration::from_secs(2));
+    // The recording starts with the first frames: under way once its REC button shows.
+    wait_for_rec(&x);
     let Some((status, printed)) =
         window.signal_and_wait("TERM", std::time::Duration::from_secs(30))
     else {
@@ -1201,4 +1287,677 @@ fn sigterm_closes_a_window_that_is_writing_a_file() {
         .filter(|n| n.contains("rec"))
         .collect();
     assert!(left.is_empty(), "left behind: {left:?}");
+}
+
+/// Waits until the controls on the screen show the red REC button of a recording under way
+/// (egui's text in 235, 70, 70, within its antialiasing), which they do not before.
+fn wait_for_rec(x: &XSession) {
+    let c = layout(&opened("encircle-lambda-pi"))
+        .rect_of(Panel::Controls)
+        .unwrap();
+    let red = || {
+        x.window_pixels(W, H)
+            .enumerate_pixels()
+            .filter(|(px, py, _)| c.contains([*px as f32 + 0.5, *py as f32 + 0.5]))
+            .filter(|(_, _, p)| p[0] > 200 && p[1] < 110 && p[2] < 110)
+            .count()
+    };
+    x.wait_for(Duration::from_secs(30), "the REC button", || {
+        (red() > 40).then_some(())
+    });
+}
+
+/// The line under the menus once the window has saved its first scene, shown by the replayed
+/// controls too (it moves what lies below it by a line).
+fn as_saved(controls: &mut Controls) {
+    controls.state.recording.message = Some("scene saved to rprpr-scene-1.toml".into());
+    controls.settle();
+}
+
+/// The motion a saved scene starts in: `[y, phi, y_dot, phi_dot]`.
+fn motion(scene: &Scene) -> [f64; 4] {
+    let s = scene.start_state().unwrap();
+    [s.y, s.phi, s.y_dot, s.phi_dot]
+}
+
+/// Ctrl S, again and again, until the saved scene satisfies `wanted`: the window's state is
+/// polled, never waited for by the clock. Fails after `limit`, naming the last motion saved.
+fn save_until(
+    x: &XSession,
+    window: &AppWindow,
+    limit: Duration,
+    what: &str,
+    mut wanted: impl FnMut(&Scene) -> bool,
+) -> Scene {
+    let start = std::time::Instant::now();
+    loop {
+        let scene = x.save_scene(window);
+        if wanted(&scene) {
+            return scene;
+        }
+        if start.elapsed() > limit {
+            let shot = x.dir.join("timed-out.png");
+            let _ = x.screenshot(&shot);
+            panic!(
+                "timed out waiting for {what}; the last saved scene starts at {:?} (the screen: {})",
+                motion(&scene),
+                shot.display()
+            );
+        }
+        std::thread::sleep(Duration::from_millis(150));
+    }
+}
+
+/// Saves until two saves in a row hold the same motion (the window's clock stands still), and
+/// returns it.
+fn save_until_still(x: &XSession, window: &AppWindow, what: &str) -> [f64; 4] {
+    let mut last: Option<[f64; 4]> = None;
+    let scene = save_until(x, window, Duration::from_secs(60), what, |s| {
+        let now = motion(s);
+        let same = last == Some(now);
+        last = Some(now);
+        same
+    });
+    motion(&scene)
+}
+
+/// Checks that the saved motion is the replayed state's, to rounding.
+fn assert_motion(saved: &Scene, expected: &AppState, what: &str) {
+    let (got, want) = (motion(saved), motion(&expected.to_scene().unwrap()));
+    assert!(
+        got.iter().zip(want).all(|(g, w)| (g - w).abs() < 1e-9),
+        "after {what} the window is at {got:?}; the replayed state is at {want:?}"
+    );
+}
+
+/// The text of the replayed controls nearest to the right of `of` on its row: the second
+/// number box of a row such as "reference".
+fn right_of_text(controls: &Controls, of: &controls::DrawnText) -> controls::DrawnText {
+    let row = (of.rect[1] + of.rect[3]) / 2.0;
+    controls
+        .texts()
+        .iter()
+        .filter(|t| t.rect[0] > of.rect[2] && t.rect[1] <= row && row <= t.rect[3])
+        .filter(|t| t.text.trim().parse::<f64>().is_ok())
+        .min_by(|a, b| a.rect[0].total_cmp(&b.rect[0]))
+        .cloned()
+        .unwrap_or_else(|| panic!("nothing to the right of '{}'", of.text))
+}
+
+/// Clicks the number box `at` in the window and in the replay, types `value` and Return.
+fn type_into(x: &XSession, window: &AppWindow, controls: &mut Controls, at: [f32; 2], value: &str) {
+    x.click(window, at);
+    controls.click(at);
+    x.xdotool(&["type", "--delay", "40", value]);
+    x.xdotool(&["key", "Return"]);
+    controls.type_and_enter(value);
+}
+
+/// The number a number box shows ("1.2345 m" -> 1.2345).
+fn number_in(text: &controls::DrawnText) -> f64 {
+    let n = text.text.split_whitespace().next().unwrap_or_default();
+    n.parse()
+        .unwrap_or_else(|_| panic!("the number box reads '{}'", text.text))
+}
+
+#[test]
+fn step_run_pause_and_reset_work_by_button_and_by_key_in_the_control_tab() {
+    // Fig. 8 opens in the Control tab. Step (the button, → and .) advances the paused
+    // simulation by one 1/60 s frame each, exactly as the same calls on the replayed state;
+    // Run and Space start it, Pause and Space stop it (the window's clock then stands still),
+    // Reset and Home take it back to its start. The saved scene holds the motion (pose and
+    // velocities) the window shows.
+    let (x, window, state, _) = preset_session("step", "singular-transition");
+    assert_eq!(state.tab, Tab::Control);
+    let start = motion(&state.to_scene().unwrap());
+    let mut controls = Controls::new(state, W, H);
+    click_text(&x, &window, &mut controls, "Step");
+    let one = x.save_scene(&window);
+    as_saved(&mut controls);
+    assert_motion(&one, &controls.state, "the Step button");
+    assert_ne!(motion(&one), start, "Step did not move the simulation");
+    let mut last = motion(&one);
+    for key in ["Right", "period"] {
+        x.key(&window, key);
+        controls.state.step();
+        let saved = x.save_scene(&window);
+        assert_motion(&saved, &controls.state, key);
+        assert_ne!(motion(&saved), last, "{key} did not step");
+        last = motion(&saved);
+    }
+    // Run, then Pause (the same button, relabelled).
+    click_text_and_go(&x, &window, &mut controls, "Run");
+    save_until(&x, &window, Duration::from_secs(30), "Run to move", |s| {
+        motion(s) != last
+    });
+    click_text(&x, &window, &mut controls, "Pause");
+    let paused = save_until_still(&x, &window, "Pause to stop the clock");
+    assert_ne!(paused, last, "the simulation did not run");
+    click_text(&x, &window, &mut controls, "Reset");
+    assert_eq!(
+        motion(&x.save_scene(&window)),
+        start,
+        "Reset did not go back"
+    );
+    // Space runs and pauses, Home resets.
+    x.key(&window, "space");
+    save_until(&x, &window, Duration::from_secs(30), "Space to run", |s| {
+        motion(s) != start
+    });
+    x.key(&window, "space");
+    let paused = save_until_still(&x, &window, "Space to pause");
+    assert_ne!(paused, start);
+    x.key(&window, "Home");
+    assert_eq!(motion(&x.save_scene(&window)), start, "Home did not reset");
+
+    // The number boxes: mass, kp and the reference, typed.
+    let mass = controls.right_of("mass");
+    type_into(&x, &window, &mut controls, mass.centre(), "2.5");
+    // The rest lie below the fold of this window.
+    scroll_controls_to_the_bottom(&x, &window, &mut controls);
+    let kp = controls.right_of("kp");
+    type_into(&x, &window, &mut controls, kp.centre(), "321");
+    let first = controls.right_of("reference");
+    let second = right_of_text(&controls, &first);
+    let (r1, r2) = (number_in(&first) + 0.05, number_in(&second) - 0.04);
+    type_into(
+        &x,
+        &window,
+        &mut controls,
+        first.centre(),
+        &format!("{r1:.3}"),
+    );
+    type_into(
+        &x,
+        &window,
+        &mut controls,
+        second.centre(),
+        &format!("{r2:.3}"),
+    );
+    assert_eq!(controls.state.params.mass, 2.5, "the replay did not type");
+    let saved = x.save_scene(&window);
+    assert_eq!(saved.dynamics.mass, 2.5);
+    assert_eq!(saved.dynamics.kp, 321.0);
+    let keys = saved.reference.keyframes();
+    assert_eq!(keys.len(), 1, "a typed reference is one keyframe: {keys:?}");
+    let want = [format!("{r1:.3}"), format!("{r2:.3}")].map(|v| v.parse::<f64>().unwrap());
+    assert!(
+        (keys[0].l1 - want[0]).abs() < 1e-9 && (keys[0].l2 - want[1]).abs() < 1e-9,
+        "reference {:?}, typed {want:?}",
+        [keys[0].l1, keys[0].l2]
+    );
+    close_cleanly(window);
+}
+
+#[test]
+fn the_l1_and_l2_sliders_and_number_boxes_set_the_joints() {
+    // The Kinematics tab's rows: a number typed into l1's box, a click on l2's slider and on
+    // l1's (the value under the pointer, as the same egui code gives it on the replayed
+    // state), then a number typed into l2's box. The joints the window saves are those.
+    let (x, window, state, _) = preset_session("sliders", "encircle-lambda-pi");
+    let mut controls = Controls::new(state, W, H);
+    let check = |x: &XSession, controls: &Controls, what: &str| {
+        let got = start_joints(&x.save_scene(&window));
+        let want = controls.state.joints();
+        assert!(
+            (got[0] - want[0]).abs() < 1e-6 && (got[1] - want[1]).abs() < 1e-6,
+            "after {what} the window's joints are {got:?}; the replay's {want:?}"
+        );
+        got
+    };
+    let before = controls.state.joints();
+    x.save_scene(&window);
+    as_saved(&mut controls);
+    let l1_box = controls.right_of("l1");
+    let typed = format!("{:.4}", number_in(&l1_box) + 0.03);
+    type_into(&x, &window, &mut controls, l1_box.centre(), &typed);
+    let got = check(&x, &controls, "typing l1");
+    assert!((got[0] - typed.parse::<f64>().unwrap()).abs() < 1e-6);
+    assert!((got[1] - before[1]).abs() < 1e-6, "typing l1 moved l2");
+    // A click on each slider a few pixels right of its handle (where the handle is follows
+    // from the value's share of the rail, between the row's label and its number box).
+    for (row, other) in [("l2", 0), ("l1", 1)] {
+        let label = controls.find(row);
+        let number = controls.right_of(row);
+        let top = 3.0 * controls.state.design().scale() + 1.0;
+        let value = controls.state.joints()[1 - other];
+        let (left, right) = (label.rect[2] + 12.0, number.rect[0] - 12.0);
+        let handle = left + (right - left) * (value / top) as f32;
+        let at = whole([handle + 8.0, (number.rect[1] + number.rect[3]) / 2.0]);
+        let was = controls.state.joints();
+        // Held a moment, as a hand holds a button: a slider follows a pointer held down on
+        // it, and a press and a release within one frame never are.
+        let (px, py) = (format!("{}", at[0]), format!("{}", at[1]));
+        x.xdotool(&[
+            "mousemove",
+            "--window",
+            &window.id,
+            &px,
+            &py,
+            "sleep",
+            "0.1",
+            "mousedown",
+            "1",
+            "sleep",
+            "0.3",
+            "mouseup",
+            "1",
+        ]);
+        controls.click(at);
+        let now = controls.state.joints();
+        assert!(
+            (now[1 - other] - was[1 - other]).abs() > 1e-3 && now[other] == was[other],
+            "the replayed click on {row}'s slider moved the joints {was:?} -> {now:?}"
+        );
+        check(&x, &controls, &format!("a click on {row}'s slider"));
+    }
+    let l2_box = controls.right_of("l2");
+    let typed = format!("{:.4}", number_in(&l2_box) - 0.02);
+    type_into(&x, &window, &mut controls, l2_box.centre(), &typed);
+    let got = check(&x, &controls, "typing l2");
+    assert!((got[1] - typed.parse::<f64>().unwrap()).abs() < 1e-6);
+    close_cleanly(window);
+}
+
+/// How many pixels inside `rect` differ ([`xsession::differs`]) between `a` and `b`.
+fn differing_in(a: &image::RgbImage, b: &image::RgbImage, rect: rprpr::render::Rect) -> usize {
+    a.enumerate_pixels()
+        .filter(|(px, py, _)| rect.contains([*px as f32 + 0.5, *py as f32 + 0.5]))
+        .filter(|(px, py, p)| xsession::differs(p, b.get_pixel(*px, *py)))
+        .count()
+}
+
+#[test]
+fn the_view_menu_clears_the_trail_resets_the_cylinder_and_switches_the_theme() {
+    let (x, window, state, l) = preset_session("viewmenu", "encircle-lambda-pi");
+    // A trail: the joint point dragged round three sides of a square; and the cylinder
+    // orbited.
+    let m = joint_mapping(&state);
+    let [l1, l2] = state.joints();
+    let p0 = whole(m.to_px(l1, l2));
+    let mut path: Vec<[f32; 2]> = (1..=10).map(|i| [p0[0] + 4.0 * i as f32, p0[1]]).collect();
+    path.extend((1..=10).map(|i| [p0[0] + 40.0, p0[1] - 4.0 * i as f32]));
+    path.extend((1..=10).map(|i| [p0[0] + 40.0 - 4.0 * i as f32, p0[1] - 40.0]));
+    x.drag(&window, p0, &path, 10);
+    let cylinder = l.rect_of(Panel::Phi).unwrap();
+    let from = whole([
+        cylinder.x + 0.12 * cylinder.w,
+        cylinder.y + 0.85 * cylinder.h,
+    ]);
+    let orbit: Vec<[f32; 2]> = (1..=10)
+        .map(|i| [from[0] + 6.0 * i as f32, from[1] - 2.0 * i as f32])
+        .collect();
+    x.drag(&window, from, &orbit, 20);
+    let dragged = x.save_scene(&window);
+    let default_camera = rprpr::camera::CylinderCamera::default();
+    let camera = |s: &Scene| {
+        let k = s.animation.camera.first().expect("the camera is saved");
+        [k.yaw, k.pitch, k.zoom]
+    };
+    let default = [
+        f64::from(default_camera.yaw),
+        f64::from(default_camera.pitch),
+        f64::from(default_camera.zoom),
+    ];
+    assert_ne!(
+        camera(&dragged),
+        default,
+        "the orbit did not turn the camera"
+    );
+    // The joint view as a fresh render of the saved state draws it: with no trail.
+    let joint = l.rect_of(Panel::Joint).unwrap();
+    let scene = x.dir.join("rprpr-scene-1.toml");
+    let reference = render_window(&x, &[scene.to_str().unwrap()]);
+    x.wait_until_still("the drags to be drawn");
+    let with_trail = differing_in(&x.window_pixels(W, H), &reference, joint);
+    let mut controls = Controls::new(opened("encircle-lambda-pi"), W, H);
+    click_text(&x, &window, &mut controls, "View");
+    click_text(&x, &window, &mut controls, "Clear the trail");
+    click_text(&x, &window, &mut controls, "View");
+    x.wait_until_still("the trail to be cleared");
+    let cleared = differing_in(&x.window_pixels(W, H), &reference, joint);
+    assert!(
+        with_trail > 150 && cleared * 10 < with_trail,
+        "the joint view differs from a render with no trail in {with_trail} pixels before \
+         'Clear the trail' and in {cleared} after"
+    );
+    // Reset the cylinder view; the theme button.
+    click_text(&x, &window, &mut controls, "View");
+    click_text(&x, &window, &mut controls, "Reset the cylinder view");
+    click_text(&x, &window, &mut controls, "Light theme (T)");
+    assert!(controls.find("Dark theme (T)").text.starts_with("Dark"));
+    click_text(&x, &window, &mut controls, "View");
+    let saved = x.save_scene(&window);
+    assert_eq!(saved.animation.theme.as_deref(), Some("light"));
+    let got = camera(&saved);
+    assert!(
+        got.iter().zip(default).all(|(g, d)| (g - d).abs() < 1e-6),
+        "the camera is at {got:?} after 'Reset the cylinder view', not {default:?}"
+    );
+    assert_eq!(start_joints(&saved), start_joints(&dragged));
+    close_cleanly(window);
+}
+
+/// The menu row's extent on the screen, in pixels from the left of "File" to the right of
+/// "Presets" (the row wraps before "View" when the text grows): the leftmost and rightmost
+/// columns of text in the band of the row as the replayed controls place it, against the
+/// band's commonest colour.
+fn menu_row_span(screen: &image::RgbImage, controls: &Controls) -> f32 {
+    let (file, presets) = (controls.find("File"), controls.find("Presets"));
+    let (top, bottom) = (file.rect[1] - 3.0, file.rect[3] + 3.0);
+    let (left, right) = (file.rect[0] - 8.0, presets.rect[2] + 8.0);
+    let mut counts = std::collections::HashMap::new();
+    let pixels: Vec<(u32, image::Rgb<u8>)> = (top.max(0.0) as u32..bottom as u32)
+        .flat_map(|py| (left.max(0.0) as u32..right as u32).map(move |px| (px, py)))
+        .map(|(px, py)| (px, *screen.get_pixel(px, py)))
+        .collect();
+    for (_, p) in &pixels {
+        *counts.entry(p.0).or_insert(0usize) += 1;
+    }
+    let ground = image::Rgb(counts.into_iter().max_by_key(|(_, n)| *n).unwrap().0);
+    let ink: Vec<u32> = pixels
+        .iter()
+        .filter(|(_, p)| p.0.iter().zip(ground.0).any(|(a, b)| a.abs_diff(b) > 60))
+        .map(|(px, _)| *px)
+        .collect();
+    let (min, max) = (ink.iter().min().unwrap(), ink.iter().max().unwrap());
+    (max - min + 1) as f32
+}
+
+#[test]
+fn ctrl_plus_minus_and_zero_and_the_view_menus_size_buttons_scale_the_text_on_the_screen() {
+    // On 1280 x 720 the text may grow to 120 % (the window must keep 960 x 600 points); each
+    // step is 10 %, down to 50 %. Measured on the screen: the width of the menu row from
+    // "File" to "Presets", which egui lays out in points.
+    let (x, window, state, _) = preset_session("textsize", "encircle-lambda-pi");
+    let max = frame::max_ui_scale(W, H, 1.0);
+    assert!((max - 1.2).abs() < 1e-6, "{max}");
+    let mut controls = Controls::new(state, W, H);
+    x.wait_until_still("the window to settle");
+    let base = menu_row_span(&x.window_pixels(W, H), &controls);
+    let replayed_base = controls.find("Presets").rect[2] - controls.find("File").rect[0];
+    assert!(
+        (base - replayed_base).abs() <= 3.0,
+        "the menu row is {base} pixels wide on the screen, {replayed_base} as replayed"
+    );
+    // What the text size should be after each step, and the step.
+    let steps: [(&str, f32); 9] = [
+        ("ctrl+plus", 1.1),
+        ("ctrl+plus", 1.2),
+        ("ctrl+plus", 1.2),
+        ("ctrl+0", 1.0),
+        ("ctrl+minus", 1.0 / 1.1),
+        ("ctrl+minus", 1.0 / 1.21),
+        ("A+", 1.0 / 1.1),
+        ("A−", 1.0 / 1.21),
+        ("ctrl+0", 1.0),
+    ];
+    for (step, scale) in steps {
+        if step.starts_with("ctrl") {
+            x.key(&window, step);
+            controls.state.ui_scale = scale;
+            controls.settle();
+        } else {
+            click_text(&x, &window, &mut controls, "View");
+            click_text(&x, &window, &mut controls, step);
+            assert!(
+                (controls.state.ui_scale - scale).abs() < 1e-4,
+                "the replayed {step} gave {}",
+                controls.state.ui_scale
+            );
+            click_text(&x, &window, &mut controls, "View");
+        }
+        // Saving, which the window does after every key before it, then a still screen.
+        x.save_scene(&window);
+        x.wait_until_still("the new text size to be drawn");
+        let span = menu_row_span(&x.window_pixels(W, H), &controls);
+        let ratio = span / base;
+        assert!(
+            (ratio - scale).abs() < 0.025,
+            "after {step} the menu row is {span} pixels wide, {ratio:.3} times the {base} at \
+             100 %; the text size should be {scale:.3}"
+        );
+    }
+    close_cleanly(window);
+}
+
+#[test]
+fn a_scene_file_clicked_in_the_open_dialog_opens() {
+    // The dialog lists the .toml files of the window's folder. The replayed controls list the
+    // test's own folder (the package's root), so the window's folder gets the same names, each
+    // a scene of its own: the dialog is then laid out alike in both, and the replay says
+    // where each name is drawn.
+    let names = rprpr::app::scene_files::scene_files_in(std::path::Path::new("."), 30);
+    assert!(!names.is_empty(), "the package root holds Cargo.toml");
+    let x = XSession::start("openlist", 1600, 900);
+    for (k, name) in names.iter().enumerate() {
+        let mut scene = preset("crossing").unwrap();
+        scene.name = format!("listed-{k}");
+        std::fs::write(x.dir.join(name), rprpr::scene::to_toml(&scene)).unwrap();
+    }
+    let window = open_preset(&x, "encircle-lambda-pi");
+    let mut controls = Controls::new(opened("encircle-lambda-pi"), W, H);
+    let before = x.window_pixels(W, H);
+    x.key(&window, "ctrl+o");
+    controls.state.files.open_dialog = Some(String::new());
+    controls.settle();
+    x.wait_for(Duration::from_secs(20), "the Open dialog", || {
+        (differing(&x.window_pixels(W, H), &before) > 5000).then_some(())
+    });
+    // The last name, clicked only in the window (the replay would open its own file).
+    let k = names.len() - 1;
+    let name = names[k].display().to_string();
+    x.click(&window, controls.find(&name).centre());
+    let line = window.wait_printed(&["rprpr: opened"]);
+    assert!(line.ends_with(&name), "{line}");
+    // It is the save target now: Ctrl S writes it anew.
+    let path = x.dir.join(&names[k]);
+    std::fs::remove_file(&path).unwrap();
+    x.key(&window, "ctrl+s");
+    let saved = x.wait_for(Duration::from_secs(20), "the opened file saved", || {
+        rprpr::scene::read(&path).ok()
+    });
+    assert_eq!(saved.name, format!("listed-{k}"));
+    close_cleanly(window);
+}
+
+#[test]
+fn a_click_on_a_sphere_of_the_cylinder_and_one_in_the_design_map_act_in_the_window() {
+    let (x, window, state, l) = preset_session("sphere", "encircle-lambda-pi");
+    let ppp = l.pixels_per_point;
+    let rect = l.rect_of(Panel::Phi).unwrap();
+    let frame = state.frame();
+    let scene = rprpr::render::phi::scene_rect(rect, ppp);
+    let spheres: Vec<[f32; 2]> = frame
+        .solutions
+        .iter()
+        .map(|s| {
+            rprpr::render::phi::project_solution(&frame.camera, scene, s)
+                .unwrap_or([f32::INFINITY; 2])
+        })
+        .collect();
+    // A real solution other than the shown one whose sphere stands apart from the others.
+    let k = (0..6)
+        .filter(|&k| k != state.selected() && frame.solutions[k].real)
+        .find(|&k| {
+            rect.contains(spheres[k])
+                && (0..6).filter(|&j| j != k).all(|j| {
+                    (spheres[j][0] - spheres[k][0]).hypot(spheres[j][1] - spheres[k][1]) > 30.0
+                })
+        })
+        .expect("a real solution's sphere stands apart");
+    x.click(&window, whole(spheres[k]));
+    let saved = x.save_scene(&window);
+    let want = frame.solutions[k];
+    assert_pose(
+        start_pose(&saved),
+        [want.y.re, want.phi.re],
+        1e-6,
+        &format!("solution {}'s sphere", k + 1),
+    );
+    // The design map from the View menu, in the task space's place; a click near the design's
+    // marker sets (a1, a2) there.
+    let mut controls = Controls::new(opened("encircle-lambda-pi"), W, H);
+    click_text(&x, &window, &mut controls, "View");
+    click_text(
+        &x,
+        &window,
+        &mut controls,
+        "Design map (instead of task space)",
+    );
+    click_text(&x, &window, &mut controls, "View");
+    assert!(controls.state.show_design_map);
+    let l = layout(&controls.state);
+    let map_rect = l.rect_of(Panel::DesignMap).unwrap();
+    let shown = controls.state.frame();
+    let m = picking::design_map_mapping(&shown, map_rect, ppp);
+    let d = shown.design;
+    let marker = m.to_px(d.a1, d.a2);
+    let at = whole([marker[0] + 14.0, marker[1] - 10.0]);
+    let want = picking::design_in_map(&shown, map_rect, ppp, at, true).expect("on the map");
+    x.wait_until_still("the design map to be drawn");
+    x.click(&window, at);
+    let saved = x.save_scene(&window);
+    assert_eq!(saved.animation.view.design_map, Some(true));
+    assert!(
+        (saved.design.a1 - want.a1).abs() < 1e-9 && (saved.design.a2 - want.a2).abs() < 1e-9,
+        "design {:?}, clicked {want:?}",
+        saved.design
+    );
+    assert!(
+        (saved.design.a1 - d.a1).abs() > 1e-3,
+        "the click did not move a1"
+    );
+    assert_eq!([saved.design.b1, saved.design.b2], [d.b1, d.b2]);
+    close_cleanly(window);
+}
+
+/// The last cursor the window said (with `--verbose`) it asked winit for.
+fn last_cursor(window: &AppWindow) -> Option<String> {
+    window
+        .printed()
+        .lines()
+        .rev()
+        .find_map(|l| l.strip_prefix("rprpr: cursor "))
+        .map(str::to_string)
+}
+
+#[test]
+fn the_window_asks_for_the_cursor_of_what_a_press_does_and_for_full_screen() {
+    // Under a bare X server neither shows on the screen: there is no cursor theme (the
+    // cursor's shape) and no window manager (which acts on a request for full screen). So the
+    // test reads the requests: the cursor icon the window hands winit and the full-screen
+    // state winit reports, both printed with --verbose, and the _NET_WM_STATE message winit
+    // sends the root window for a window manager, seen by `xev`.
+    let x = XSession::start("cursor", 1600, 900);
+    let events = x.dir.join("xev.txt");
+    let mut xev = std::process::Command::new("xev")
+        .args(["-root", "-event", "substructure"])
+        .env("DISPLAY", &x.display)
+        .stdout(std::fs::File::create(&events).unwrap())
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .expect("xev is installed (x11-utils; ./scripts/test installs it)");
+    let window = open_preset_with(&x, "encircle-lambda-pi", &["--verbose"]);
+    let state = opened("encircle-lambda-pi");
+    let l = layout(&state);
+    let ppp = l.pixels_per_point;
+    let frame = state.frame();
+    let m = joint_mapping(&state);
+    let [l1, l2] = state.joints();
+    let point = whole(m.to_px(l1, l2));
+    let task = picking::task_mapping(&frame, l.rect_of(Panel::Task).unwrap(), ppp);
+    let y_plane = picking::y_plane_mapping(&frame, l.rect_of(Panel::YPlane).unwrap(), ppp);
+    let shown = frame.solutions[state.selected()];
+    let robot_rect = l.rect_of(Panel::Robot).unwrap();
+    let [a1, _] = robot::base_joint_positions(&frame, robot_rect, ppp);
+    let cylinder = l.rect_of(Panel::Phi).unwrap();
+    let places: [([f32; 2], &str); 7] = [
+        (point, "Grab"),
+        (
+            whole([
+                task.rect.x + 0.3 * task.rect.w,
+                task.rect.y + 0.4 * task.rect.h,
+            ]),
+            "Crosshair",
+        ),
+        (whole(y_plane.to_px(shown.y.re, shown.y.im)), "PointingHand"),
+        (
+            whole([
+                cylinder.x + 0.12 * cylinder.w,
+                cylinder.y + 0.85 * cylinder.h,
+            ]),
+            "Move",
+        ),
+        (whole(a1), "ResizeHorizontal"),
+        (
+            whole([
+                robot_rect.x + 0.5 * robot_rect.w,
+                robot_rect.y + 0.12 * robot_rect.h,
+            ]),
+            "Default",
+        ),
+        (whole([point[0] + 40.0, point[1] - 30.0]), "Crosshair"),
+    ];
+    for (at, icon) in places {
+        let (px, py) = (format!("{}", at[0]), format!("{}", at[1]));
+        x.xdotool(&["mousemove", "--window", &window.id, &px, &py]);
+        x.wait_for(
+            Duration::from_secs(20),
+            &format!("the cursor {icon} at {at:?}"),
+            || (last_cursor(&window).as_deref() == Some(icon)).then_some(()),
+        );
+    }
+    // While the joint point is dragged: the closed hand.
+    let (px, py) = (format!("{}", point[0]), format!("{}", point[1]));
+    x.xdotool(&[
+        "mousemove",
+        "--window",
+        &window.id,
+        &px,
+        &py,
+        "mousedown",
+        "1",
+    ]);
+    x.xdotool(&[
+        "mousemove",
+        "--window",
+        &window.id,
+        &format!("{}", point[0] + 6.0),
+        &py,
+    ]);
+    x.wait_for(Duration::from_secs(20), "the cursor Grabbing", || {
+        (last_cursor(&window).as_deref() == Some("Grabbing")).then_some(())
+    });
+    x.xdotool(&["mouseup", "1"]);
+
+    // F11, F11 again, and the View menu's Full screen.
+    let requests = || {
+        std::fs::read_to_string(&events)
+            .unwrap_or_default()
+            .matches("(_NET_WM_STATE)")
+            .count()
+    };
+    let said = |what: &str| window.printed().matches(what).count();
+    let on = "rprpr: full screen on (winit reports it on)";
+    let off = "rprpr: full screen off (winit reports it off)";
+    let before = requests();
+    x.key(&window, "F11");
+    x.wait_for(Duration::from_secs(20), "F11's full screen", || {
+        (said(on) == 1 && requests() > before).then_some(())
+    });
+    let after_first = requests();
+    x.key(&window, "F11");
+    x.wait_for(Duration::from_secs(20), "F11 again", || {
+        (said(off) == 1 && requests() > after_first).then_some(())
+    });
+    let mut controls = Controls::new(state, W, H);
+    click_text(&x, &window, &mut controls, "View");
+    x.click(&window, controls.find("Full screen (F11)").centre());
+    x.wait_for(Duration::from_secs(20), "View's Full screen", || {
+        (said(on) == 2).then_some(())
+    });
+    let _ = xev.kill();
+    let _ = xev.wait();
+    close_cleanly(window);
 }

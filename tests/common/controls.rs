@@ -149,6 +149,11 @@ impl Controls {
         }
     }
 
+    /// Every text the last frame drew.
+    pub fn texts(&self) -> &[DrawnText] {
+        &self.texts
+    }
+
     /// The text the last frame drew that is exactly `text`; fails, listing what was drawn, if
     /// there is none or more than one.
     pub fn find(&self, text: &str) -> DrawnText {

@@ -242,9 +242,34 @@ impl XSession {
             let lit = img.pixels().filter(|p| p.0.iter().any(|&c| c > 40)).count();
             (lit * 50 > (img.width() * img.height()) as usize).then_some(())
         });
-        // Let egui settle its layout (it measures in one frame what it lays out in the next).
-        std::thread::sleep(Duration::from_millis(500));
+        // Let egui settle its layout (it measures in one frame what it lays out in the next):
+        // the screen the same across two reads. (A window that records shows its running time,
+        // and one that plays moves: they never stand still, and their tests wait for what they
+        // need.)
+        if !args.iter().any(|a| *a == "--record" || *a == "--play") {
+            self.wait_until_still("the first frames to settle");
+        }
         window
+    }
+
+    /// Waits until the screen is the same, byte for byte, across two reads a fifth of a
+    /// second apart (and the time a screenshot takes): whatever was under way on it (egui's
+    /// layout, a menu opening, a scroll, a draft drawn in full) has ended. Fails after 60 s.
+    pub fn wait_until_still(&self, what: &str) {
+        // BMP: three times quicker to write than PNG, and compared undecoded.
+        let path = self.dir.join("still.bmp");
+        let read = || {
+            self.screenshot(&path).ok()?;
+            std::fs::read(&path).ok()
+        };
+        let mut last: Option<Vec<u8>> = None;
+        self.wait_for(Duration::from_secs(60), what, || {
+            std::thread::sleep(Duration::from_millis(200));
+            let now = read()?;
+            let same = last.as_ref() == Some(&now);
+            last = Some(now);
+            same.then_some(())
+        });
     }
 
     /// Runs `xdotool ARGS` on this display and checks that it succeeded.
@@ -425,6 +450,45 @@ impl AppWindow {
             std::thread::sleep(Duration::from_millis(50));
         }
         None
+    }
+
+    /// Waits up to `limit` for the window to exit by itself (Ctrl Q): its exit status and what
+    /// it printed, or `None` if it was still running (it is then killed).
+    pub fn wait_for_exit(mut self, limit: Duration) -> Option<(std::process::ExitStatus, String)> {
+        let start = Instant::now();
+        while start.elapsed() < limit {
+            if let Ok(Some(status)) = self.child.try_wait() {
+                let printed = self
+                    .stderr
+                    .take()
+                    .and_then(|h| h.join().ok())
+                    .unwrap_or_default();
+                return Some((status, printed));
+            }
+            std::thread::sleep(Duration::from_millis(50));
+        }
+        None
+    }
+
+    /// Waits for the window to print a line containing every one of `needles` (30 s at most),
+    /// and returns that line.
+    pub fn wait_printed(&self, needles: &[&str]) -> String {
+        let start = Instant::now();
+        loop {
+            if let Some(line) = self
+                .printed()
+                .lines()
+                .find(|l| needles.iter().all(|n| l.contains(n)))
+            {
+                return line.to_string();
+            }
+            assert!(
+                start.elapsed() < Duration::from_secs(30),
+                "the window did not print {needles:?}; it printed:\n{}",
+                self.printed()
+            );
+            std::thread::sleep(Duration::from_millis(50));
+        }
     }
 
     /// Closes the window (SIGTERM) and returns what it printed on stderr.

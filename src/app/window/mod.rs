@@ -72,6 +72,10 @@ struct WindowApp {
     /// What a press at `last_cursor` would do, as a mouse cursor over the views (computed once
     /// per pointer event, not per frame).
     hover_icon: Option<egui::CursorIcon>,
+    /// The last cursor icon handed to winit that `--verbose` has printed ("rprpr: cursor
+    /// Grab"): a bare X server has no cursor theme to show its shape, so the tests read the
+    /// request instead.
+    cursor_said: Option<egui::CursorIcon>,
     size: Option<[u32; 2]>,
     recorder: Option<ScreenRecorder>,
     finishing: Vec<FinishingRecording>,
@@ -130,6 +134,7 @@ pub fn run(
         verbose,
         last_cursor: None,
         hover_icon: None,
+        cursor_said: None,
         size,
         recorder: None,
         finishing: Vec::new(),
@@ -214,6 +219,11 @@ impl WindowApp {
         {
             output.platform_output.cursor_icon = icon;
         }
+        let cursor = output.platform_output.cursor_icon;
+        if self.verbose && self.cursor_said != Some(cursor) {
+            self.cursor_said = Some(cursor);
+            eprintln!("rprpr: cursor {cursor:?}");
+        }
         g.egui_layer.update_textures(&g.gpu, &output.textures_delta);
         let textures_delta = output.textures_delta.clone();
         let platform = output.platform_output.clone();
@@ -230,6 +240,16 @@ impl WindowApp {
                     self.fullscreen = !self.fullscreen;
                     g.window
                         .set_fullscreen(self.fullscreen.then_some(Fullscreen::Borderless(None)));
+                    // Without a window manager (a bare X server) the request changes nothing
+                    // on the screen: `--verbose` says what winit now reports, for the tests.
+                    if self.verbose {
+                        let on = |b: bool| if b { "on" } else { "off" };
+                        eprintln!(
+                            "rprpr: full screen {} (winit reports it {})",
+                            on(self.fullscreen),
+                            on(g.window.fullscreen().is_some())
+                        );
+                    }
                 }
                 WindowRequest::Quit => event_loop.exit(),
                 WindowRequest::ToggleRecording => toggle_recording = true,
