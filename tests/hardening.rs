@@ -834,3 +834,247 @@ fn the_window_says_when_its_simulation_cannot_go_on() {
     let shown = state.recording.message.clone().unwrap_or_default();
     assert!(shown.contains("the simulation stopped"), "{shown}");
 }
+
+// ---- Every input file is read with a bound (issue 24) ----
+
+/// The limits of README "Valid ranges": a scene file, a loop CSV.
+const SCENE_LIMIT: u64 = rprpr::io::bounded::SCENE_LIMIT;
+const LOOP_LIMIT: u64 = rprpr::io::bounded::LOOP_LIMIT;
+
+/// Runs `rprpr args` to its end (within [`DEADLINE`]) and returns what it did with its peak
+/// resident memory in bytes: the largest `VmHWM` read from /proc while it ran, every 2 ms.
+/// (`wait4`'s `ru_maxrss` would not do: Linux carries the spawning process's own high-water
+/// mark across the exec, and this test process holds large strings of other tests.) A read
+/// that grew without bound (4 GB in 3 s before the bound) is caught on its way; a peak in the
+/// last 2 ms of a run would be missed. A run whose memory passes `bound` is killed at once and
+/// fails the test (before the bound, `/dev/zero` took 4 GB in 3 s).
+#[cfg(target_os = "linux")]
+fn run_measured(args: &[&str], bound: u64) -> (Output, u64) {
+    use std::io::Read;
+    let mut child = Command::new(bin())
+        .args(args)
+        .env("NODEVICE_SELECT", "1")
+        .env_remove("DISPLAY")
+        .env_remove("WAYLAND_DISPLAY")
+        .stdin(Stdio::null())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("the binary runs");
+    let (mut out, mut err) = (child.stdout.take().unwrap(), child.stderr.take().unwrap());
+    let readers = (
+        std::thread::spawn(move || {
+            let mut v = Vec::new();
+            let _ = out.read_to_end(&mut v);
+            v
+        }),
+        std::thread::spawn(move || {
+            let mut v = Vec::new();
+            let _ = err.read_to_end(&mut v);
+            v
+        }),
+    );
+    let status_file = format!("/proc/{}/status", child.id());
+    let high_water = || -> Option<u64> {
+        let status = std::fs::read_to_string(&status_file).ok()?;
+        let kb = status.lines().find_map(|l| l.strip_prefix("VmHWM:"))?;
+        kb.trim().trim_end_matches("kB").trim().parse::<u64>().ok()
+    };
+    let started = Instant::now();
+    let mut peak = 0;
+    let status = loop {
+        if let Some(kb) = high_water() {
+            peak = peak.max(kb * 1024);
+        }
+        if peak > bound {
+            let _ = child.kill();
+            let _ = child.wait();
+            panic!(
+                "rprpr {args:?} held {} MiB, more than {} MiB: killed",
+                peak >> 20,
+                bound >> 20
+            );
+        }
+        if let Some(status) = child.try_wait().expect("wait works") {
+            break status;
+        }
+        if started.elapsed() > DEADLINE {
+            let _ = child.kill();
+            panic!("{args:?} did not end within {DEADLINE:?}: an unbounded read");
+        }
+        std::thread::sleep(Duration::from_millis(2));
+    };
+    let output = Output {
+        status,
+        stdout: readers.0.join().unwrap(),
+        stderr: readers.1.join().unwrap(),
+    };
+    (output, peak)
+}
+
+/// A FIFO at `path` fed with `byte` for ever (until its reader goes away) by a thread.
+#[cfg(target_os = "linux")]
+fn endless_fifo(path: &Path, byte: u8) -> std::thread::JoinHandle<u64> {
+    let c = std::ffi::CString::new(path.to_str().unwrap()).unwrap();
+    // SAFETY: a valid NUL-terminated path.
+    assert_eq!(unsafe { libc::mkfifo(c.as_ptr(), 0o600) }, 0, "mkfifo");
+    let path = path.to_path_buf();
+    std::thread::spawn(move || {
+        // Opening blocks until the reader opens its end.
+        let Ok(mut f) = std::fs::OpenOptions::new().write(true).open(&path) else {
+            return 0;
+        };
+        let chunk = vec![byte; 1 << 16];
+        let mut written = 0u64;
+        while f.write_all(&chunk).is_ok() {
+            written += chunk.len() as u64;
+        }
+        written
+    })
+}
+
+/// Every reader of a file read whole (scene files in `simulate`, `render`, `record` and
+/// `window`; the loop CSV of `track`) refuses `/dev/zero`, a FIFO fed for ever, a folder and a
+/// file one byte over its limit: each ends by itself with status 1 and a message naming the
+/// file, the limit and what to do, and its memory stays within the limit and a margin (it was
+/// 4 to 11 GB, and growing, before the bound).
+#[cfg(target_os = "linux")]
+#[test]
+fn every_reader_refuses_endless_and_oversized_inputs_with_bounded_memory() {
+    // std ignores SIGPIPE in this process; the FIFO's writer sees EPIPE when the reader quits.
+    let dir = folder("bounded");
+    let png = dir.join("x.png");
+    let png = png.to_str().unwrap();
+    let gif = dir.join("x.gif");
+    let gif = gif.to_str().unwrap();
+    type Reader<'a> = (&'a str, u64, Box<dyn Fn(&str) -> Vec<String> + 'a>);
+    let readers: Vec<Reader> = vec![
+        (
+            "simulate",
+            SCENE_LIMIT,
+            Box::new(|f| vec!["simulate".into(), f.into()]),
+        ),
+        (
+            "render",
+            SCENE_LIMIT,
+            Box::new(move |f| vec!["render".into(), f.into(), "-o".into(), png.into()]),
+        ),
+        (
+            "record",
+            SCENE_LIMIT,
+            Box::new(move |f| vec!["record".into(), f.into(), "-o".into(), gif.into()]),
+        ),
+        (
+            "window",
+            SCENE_LIMIT,
+            Box::new(|f| vec!["window".into(), f.into()]),
+        ),
+        (
+            "track",
+            LOOP_LIMIT,
+            Box::new(|f| vec!["track".into(), "--loop".into(), f.into()]),
+        ),
+    ];
+    let limit_text = |limit: u64| rprpr::io::bounded::human_size(limit);
+    for (name, limit, args_for) in &readers {
+        let over = dir.join(format!("{name}-over.toml"));
+        let file = std::fs::File::create(&over).unwrap();
+        // A sparse file: its size is all that is looked at.
+        file.set_len(limit + 1).unwrap();
+        let fifo = dir.join(format!("{name}-fifo.toml"));
+        let writer = endless_fifo(&fifo, b'#');
+        let inputs: [(&str, PathBuf, &[&str]); 4] = [
+            (
+                "/dev/zero",
+                PathBuf::from("/dev/zero"),
+                &["/dev/zero", "without ending", "a regular"],
+            ),
+            (
+                "a FIFO fed for ever",
+                fifo.clone(),
+                &["-fifo.toml", "without ending", "never closes"],
+            ),
+            (
+                "a file one byte over the limit",
+                over.clone(),
+                &["-over.toml", "more than the", "right file"],
+            ),
+            ("a folder", dir.clone(), &["is a folder", "inside it"]),
+        ];
+        for (what, path, needles) in inputs {
+            let args = args_for(path.to_str().unwrap());
+            let args: Vec<&str> = args.iter().map(String::as_str).collect();
+            // The limit itself, a chunk and the program (about 60 MB with its libraries).
+            let bound = limit + (160 << 20);
+            let (out, peak) = run_measured(&args, bound);
+            let label = format!("rprpr {name} with {what}");
+            assert_eq!(out.status.code(), Some(1), "{label}: {}", stderr(&out));
+            fails_cleanly(&out, &label, needles);
+            if what != "a folder" {
+                assert!(
+                    stderr(&out).contains(&limit_text(*limit)),
+                    "{label}: the message does not name the limit: {}",
+                    stderr(&out)
+                );
+            }
+            assert!(
+                peak < bound,
+                "{label}: peak memory {} MiB, more than {} MiB",
+                peak >> 20,
+                bound >> 20
+            );
+        }
+        let fed = writer.join().unwrap();
+        assert!(fed > *limit, "the FIFO was fed only {fed} bytes for {name}");
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// A valid scene just under the limit (padded with comments) still opens and simulates, and
+/// a loop CSV just under its limit is read whole (its one bad line reported, so the whole
+/// file was parsed).
+#[test]
+fn inputs_just_under_the_limit_are_read() {
+    let dir = folder("under-limit");
+    let text = scene("");
+    let mut padded = text.clone();
+    let line = format!("# {}\n", "p".repeat(77));
+    while (padded.len() + line.len()) as u64 <= SCENE_LIMIT {
+        padded.push_str(&line);
+    }
+    assert!(SCENE_LIMIT - padded.len() as u64 <= line.len() as u64);
+    let path = write_file(&dir, "big.toml", &padded);
+    let out = run(&["simulate", path.to_str().unwrap()]);
+    assert!(
+        out.status.success(),
+        "a scene just under the limit: {}",
+        stderr(&out)
+    );
+    let plain = run(&[
+        "simulate",
+        write_file(&dir, "small.toml", &text).to_str().unwrap(),
+    ]);
+    // The same samples; the first line names the scene and the time taken.
+    let samples = |o: &Output| {
+        let text = String::from_utf8_lossy(&o.stdout).into_owned();
+        text.lines().skip(1).collect::<Vec<_>>().join("\n")
+    };
+    assert!(samples(&plain).lines().count() > 20, "{}", samples(&plain));
+    assert_eq!(
+        samples(&out),
+        samples(&plain),
+        "the padded scene simulates as the plain one"
+    );
+
+    let mut csv = String::from("l1,l2\n0.9,0.5\n1.0,0.5\n1.0,0.6\n");
+    let filler = "0.95,0.55\n";
+    while (csv.len() + filler.len() + 16) as u64 <= LOOP_LIMIT {
+        csv.push_str(filler);
+    }
+    csv.push_str("0.9,oops\n");
+    let path = write_file(&dir, "big.csv", &csv);
+    let out = run(&["track", "--loop", path.to_str().unwrap()]);
+    fails_cleanly(&out, "a long loop CSV with one bad last line", &["oops"]);
+    assert!(!stderr(&out).contains("more than"), "{}", stderr(&out));
+    std::fs::remove_dir_all(&dir).unwrap();
+}

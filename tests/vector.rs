@@ -153,7 +153,8 @@ fn the_pdf_opens_and_looks_like_the_png() {
     render(&args, &p);
     render(&args, &pdf);
     let bytes = std::fs::read(&pdf).unwrap();
-    assert!(bytes.starts_with(b"%PDF-"), "not a PDF");
+    // PDF 1.5, which pdflatex includes without its version warning (issue 24).
+    assert!(bytes.starts_with(b"%PDF-1.5\n"), "not a PDF 1.5 file");
     // pdftoppm (poppler-utils, installed by scripts/test) at 96 dpi: one PDF point per 0.75
     // SVG pixel, so the page comes out at the figure's pixel size.
     let prefix = temp("pdf-page");
@@ -328,7 +329,7 @@ fn the_whole_frame_as_svg_and_pdf_holds_every_2d_panel() {
             "{title} missing: {strings:?}"
         );
     }
-    assert!(std::fs::read(&pdf).unwrap().starts_with(b"%PDF-"));
+    assert!(std::fs::read(&pdf).unwrap().starts_with(b"%PDF-1.5\n"));
 }
 
 #[test]

@@ -672,6 +672,134 @@ fn keyboard_shortcuts_work_once_the_window_has_focus() {
     assert!(!printed.contains("panicked"), "{printed}");
 }
 
+/// Peak resident memory of process `pid` so far, MB (`VmHWM` in /proc).
+fn peak_mb(pid: u32) -> f64 {
+    let status = std::fs::read_to_string(format!("/proc/{pid}/status")).unwrap_or_default();
+    status
+        .lines()
+        .find_map(|l| l.strip_prefix("VmHWM:"))
+        .and_then(|v| v.trim().trim_end_matches("kB").trim().parse::<f64>().ok())
+        .map(|kb| kb / 1024.0)
+        .unwrap_or(0.0)
+}
+
+/// A FIFO at `path`; with `feed`, a thread writes `#` into it for ever (until the reader goes).
+fn fifo(path: &std::path::Path, feed: bool) {
+    let c = std::ffi::CString::new(path.to_str().unwrap()).unwrap();
+    // SAFETY: a valid NUL-terminated path.
+    assert_eq!(unsafe { libc::mkfifo(c.as_ptr(), 0o600) }, 0, "mkfifo");
+    if feed {
+        let path = path.to_path_buf();
+        std::thread::spawn(move || {
+            use std::io::Write;
+            let Ok(mut f) = std::fs::OpenOptions::new().write(true).open(&path) else {
+                return;
+            };
+            let chunk = vec![b'#'; 1 << 16];
+            while f.write_all(&chunk).is_ok() {}
+        });
+    }
+}
+
+/// Ctrl O, `name` typed into the Open dialog, and Return.
+fn open_by_typing(x: &XSession, window: &AppWindow, name: &str) {
+    let before = x.window_pixels(W, H);
+    x.key(window, "ctrl+o");
+    x.wait_for(Duration::from_secs(20), "the Open dialog", || {
+        (differing(&x.window_pixels(W, H), &before) > 5000).then_some(())
+    });
+    // Type once the dialog has settled on screen: two screenshots in a row the same.
+    let mut last = x.window_pixels(W, H);
+    x.wait_for(Duration::from_secs(20), "the Open dialog to settle", || {
+        let now = x.window_pixels(W, H);
+        let same = differing(&now, &last) == 0;
+        last = now;
+        same.then_some(())
+    });
+    x.xdotool(&["type", "--delay", "20", name]);
+    x.xdotool(&["key", "Return"]);
+}
+
+/// Waits for the window to print a line containing every one of `needles`, and returns it.
+fn printed_line(window: &AppWindow, needles: &[&str]) -> String {
+    let deadline = std::time::Instant::now() + Duration::from_secs(30);
+    loop {
+        let printed = window.printed();
+        if let Some(line) = printed
+            .lines()
+            .find(|l| needles.iter().all(|n| l.contains(n)))
+        {
+            return line.to_string();
+        }
+        assert!(
+            std::time::Instant::now() < deadline,
+            "the window did not print {needles:?}; it printed:\n{printed}"
+        );
+        std::thread::sleep(Duration::from_millis(100));
+    }
+}
+
+/// Ctrl O on an endless FIFO and on a file over the limit: the window says why it refused, in
+/// a few seconds, its state stays as it was and its memory bounded; a FIFO with no writer
+/// (which blocks whoever opens it) is read on the side, and the window goes on answering keys
+/// meanwhile (issue 24).
+#[test]
+fn ctrl_o_refuses_endless_and_oversized_files_and_never_freezes() {
+    let (x, window, state, _) = preset_session("open-bounded", "encircle-lambda-pi");
+    let before = x.save_scene(&window);
+    let limit = rprpr::io::bounded::human_size(rprpr::io::bounded::SCENE_LIMIT);
+    let over = x.dir.join("over.toml");
+    std::fs::File::create(&over)
+        .unwrap()
+        .set_len(rprpr::io::bounded::SCENE_LIMIT + 1)
+        .unwrap();
+    fifo(&x.dir.join("endless.toml"), true);
+    fifo(&x.dir.join("stuck.toml"), false);
+    for (name, needle) in [
+        ("over.toml", "more than the"),
+        ("endless.toml", "without ending"),
+    ] {
+        open_by_typing(&x, &window, name);
+        let line = printed_line(&window, &["cannot open the scene", name]);
+        assert!(line.contains(needle) && line.contains(&limit), "{line}");
+        // The dialog shows again with the path, to correct it; Escape closes it.
+        let with_dialog = x.window_pixels(W, H);
+        x.key(&window, "Escape");
+        x.wait_for(Duration::from_secs(20), "Escape to close the dialog", || {
+            (differing(&x.window_pixels(W, H), &with_dialog) > 5000).then_some(())
+        });
+        let after = x.save_scene(&window);
+        assert_eq!(after.name, before.name, "{name} changed the scene");
+        assert_eq!(start_joints(&after), start_joints(&before), "{name}");
+    }
+    let peak = peak_mb(window.pid());
+    assert!(peak < 600.0, "the window's peak memory was {peak:.0} MB");
+
+    // A FIFO nobody writes: reading it never ends, but the window goes on answering.
+    open_by_typing(&x, &window, "stuck.toml");
+    printed_line(&window, &["reading", "stuck.toml"]);
+    x.key(&window, "t");
+    let themed = x.save_scene(&window);
+    assert_eq!(themed.animation.theme.as_deref(), Some("light"));
+    assert_eq!(themed.name, before.name);
+    // And a good file opened after it is opened.
+    let mut good = preset("crossing").unwrap();
+    good.name = "opened-after-a-stuck-fifo".into();
+    std::fs::write(x.dir.join("good.toml"), rprpr::scene::to_toml(&good)).unwrap();
+    open_by_typing(&x, &window, "good.toml");
+    printed_line(&window, &["rprpr: opened", "good.toml"]);
+    // It is now the save target: Ctrl S writes it anew.
+    let good_path = x.dir.join("good.toml");
+    std::fs::remove_file(&good_path).unwrap();
+    x.key(&window, "ctrl+s");
+    let saved = x.wait_for(Duration::from_secs(20), "good.toml saved", || {
+        rprpr::scene::read(&good_path).ok()
+    });
+    assert_eq!(saved.name, "opened-after-a-stuck-fifo");
+    drop(state);
+    close_cleanly(window);
+}
+
 #[test]
 fn a_saved_scene_reopens_as_it_was_and_ctrl_o_opens_one() {
     let x = XSession::start("reopen", 1600, 900);

@@ -3,6 +3,7 @@
 //! tests share the same code.
 
 use super::state::AppState;
+use crate::scene::Scene;
 use std::path::{Path, PathBuf};
 
 /// `rprpr-scene-N.toml` in the current directory, for the first N not taken.
@@ -21,8 +22,18 @@ pub fn save(state: &AppState, path: &Path) -> Result<String, String> {
     Ok(format!("scene saved to {}", path.display()))
 }
 
-/// Reads the scene file at `path` and opens it as the Presets menu does.
+/// Reads the scene file at `path` and opens it as the Presets menu does. The window reads on
+/// a thread of its own ([`read`] there, [`apply`] back on the window's), so that a slow or
+/// endless file never freezes it; this does both at once.
 pub fn open(state: &mut AppState, path: &Path) -> Result<String, String> {
+    let scene = read(path)?;
+    apply(state, &scene, path)
+}
+
+/// Reads and checks the scene file at `path`: a `.toml`, at most
+/// [`crate::io::bounded::SCENE_LIMIT`] bytes, a valid scene. Plain data in and out, so it can
+/// run away from the window's thread.
+pub fn read(path: &Path) -> Result<Scene, String> {
     let is_toml = path
         .extension()
         .is_some_and(|e| e.eq_ignore_ascii_case("toml"));
@@ -32,9 +43,14 @@ pub fn open(state: &mut AppState, path: &Path) -> Result<String, String> {
             path.display()
         ));
     }
-    let scene = crate::scene::read(path).map_err(|e| format!("cannot open the scene: {e}"))?;
+    crate::scene::read(path).map_err(|e| format!("cannot open the scene: {e}"))
+}
+
+/// Opens a scene read by [`read`] from `path`: the state changes only if the scene is valid
+/// for it, and `path` becomes the save target.
+pub fn apply(state: &mut AppState, scene: &Scene, path: &Path) -> Result<String, String> {
     state
-        .open_scene(&scene)
+        .open_scene(scene)
         .map_err(|e| format!("cannot open the scene: {e}"))?;
     state.files.save_target = path.display().to_string();
     Ok(format!("opened {}", path.display()))

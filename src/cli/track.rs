@@ -22,10 +22,11 @@ pub struct TrackArgs {
     csv: bool,
 }
 
-/// Reads a `l1,l2` CSV polyline, reporting every bad line.
+/// Reads a `l1,l2` CSV polyline (at most [`crate::io::bounded::LOOP_LIMIT`] bytes), reporting
+/// every bad line.
 pub fn read_polyline(design: &Design, path: &Path) -> Result<Vec<[f64; 2]>, CliError> {
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| CliError(format!("cannot read loop file {}: {e}", path.display())))?;
+    let text = crate::io::bounded::read_text(path, crate::io::bounded::LOOP_CSV)
+        .map_err(|e| CliError(e.to_string()))?;
     parse_polyline(design, &text).map_err(|e| CliError(format!("{}: {e}", path.display())))
 }
 

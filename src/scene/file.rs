@@ -558,12 +558,9 @@ fn parse_start(
     }
 }
 
-/// Reads and parses a scene file.
+/// Reads a scene file (at most [`crate::io::bounded::SCENE_LIMIT`] bytes) and parses it.
 pub fn read(path: &std::path::Path) -> Result<Scene, SceneError> {
-    let text = std::fs::read_to_string(path).map_err(|e| SceneError::Io {
-        path: path.display().to_string(),
-        message: e.to_string(),
-    })?;
+    let text = crate::io::bounded::read_text(path, crate::io::bounded::SCENE)?;
     let name = path
         .file_stem()
         .map(|s| s.to_string_lossy().into_owned())

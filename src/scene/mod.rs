@@ -71,14 +71,10 @@ pub enum SceneError {
         /// What is wrong and what to do.
         message: String,
     },
-    /// The file could not be read.
-    #[error("cannot read scene file {path}: {message}")]
-    Io {
-        /// The path given.
-        path: String,
-        /// The operating system's message.
-        message: String,
-    },
+    /// The file could not be read: missing, a folder, not text, or over its limit
+    /// ([`crate::io::bounded`]).
+    #[error("{0}")]
+    Read(#[from] crate::io::bounded::ReadError),
     /// No preset has this name.
     #[error("unknown preset '{0}'; run `rprpr presets` to list them")]
     UnknownPreset(String),

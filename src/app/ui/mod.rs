@@ -12,6 +12,7 @@ mod shortcuts;
 mod symbols;
 mod tabs;
 
+pub use open_dialog::{begin_open, poll_opening};
 pub use symbols::with_symbols;
 
 pub use help::SHORTCUTS;
@@ -86,6 +87,7 @@ pub fn show(
     apply_style(ctx, state.theme);
     let mut requests = Vec::new();
     crate::app::plan_panel::poll_pending(ctx, state);
+    open_dialog::poll_opening(ctx, state);
     shortcuts::shortcuts(ctx, state, max_scale, &mut requests);
     let area = egui::Rect::from_min_size(
         egui::pos2(rect.x / ppp, rect.y / ppp),

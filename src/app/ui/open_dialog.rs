@@ -1,8 +1,94 @@
-//! The Open dialog (Ctrl O, File menu): a path to type, or a scene file here to click.
+//! The Open dialog (Ctrl O, File menu): a path to type, or a scene file here to click; and
+//! the opening itself, dialog or dropped file alike, which reads the file on a thread of its
+//! own so that the window never freezes (a FIFO with no writer, a slow disk), then opens it on
+//! the window's thread at the next frame.
 
 use super::tell;
 use crate::app::state::AppState;
+use crate::scene::Scene;
 use egui::{Key, RichText};
+use std::path::{Path, PathBuf};
+use std::sync::{Arc, Mutex};
+
+/// Where the reading thread leaves the scene it read, or why it could not.
+type Slot = Arc<Mutex<Option<Result<Scene, String>>>>;
+
+/// The scene file being read, kept in egui's memory between frames.
+#[derive(Clone)]
+struct Opening {
+    path: PathBuf,
+    slot: Slot,
+}
+
+/// Where [`Opening`] is kept.
+fn opening_id() -> egui::Id {
+    egui::Id::unique("rprpr-opening-scene")
+}
+
+/// Starts opening the scene file at `path` (the Open dialog, a dropped file): the file is read
+/// and checked on a thread of its own, and [`poll_opening`] opens it once read. The current
+/// state stays as it is until then, and stays for good if the file is refused; the status line
+/// says which. A later open replaces one still being read (its result is dropped).
+pub fn begin_open(ctx: &egui::Context, state: &mut AppState, path: &Path) {
+    let slot: Slot = Arc::new(Mutex::new(None));
+    let reading = (path.to_path_buf(), slot.clone());
+    let spawned = std::thread::Builder::new()
+        .name("rprpr-open".into())
+        .spawn(move || {
+            let (path, slot) = reading;
+            let outcome = crate::app::scene_files::read(&path);
+            if let Ok(mut s) = slot.lock() {
+                *s = Some(outcome);
+            }
+        });
+    if let Err(e) = spawned {
+        tell(state, Err(format!("cannot open {}: {e}", path.display())));
+        return;
+    }
+    tell(state, Ok(format!("reading {} ...", path.display())));
+    ctx.data_mut(|d| {
+        d.insert_temp(
+            opening_id(),
+            Some(Opening {
+                path: path.to_path_buf(),
+                slot,
+            }),
+        )
+    });
+    ctx.request_repaint();
+}
+
+/// Opens a scene whose reading has finished, or reports why it was refused; while one is
+/// still being read, keeps the window drawing (at a modest rate) to look again. Called every
+/// frame. Returns whether a reading finished.
+pub fn poll_opening(ctx: &egui::Context, state: &mut AppState) -> bool {
+    let Some(Some(opening)) = ctx.data(|d| d.get_temp::<Option<Opening>>(opening_id())) else {
+        return false;
+    };
+    let done = opening.slot.lock().ok().and_then(|mut r| r.take());
+    let Some(read) = done else {
+        ctx.request_repaint_after(std::time::Duration::from_millis(50));
+        return false;
+    };
+    ctx.data_mut(|d| d.insert_temp::<Option<Opening>>(opening_id(), None));
+    let outcome =
+        read.and_then(|scene| crate::app::scene_files::apply(state, &scene, &opening.path));
+    let failed = outcome.is_err();
+    tell(state, outcome);
+    if failed && state.files.open_dialog.is_none() {
+        // A failed open from the dialog shows the dialog again, with its path to correct.
+        if let Some(typed) = ctx.data(|d| d.get_temp::<String>(retry_id())) {
+            state.files.open_dialog = Some(typed);
+        }
+    }
+    ctx.data_mut(|d| d.remove::<String>(retry_id()));
+    true
+}
+
+/// The path the dialog opened, to show again if the open fails.
+fn retry_id() -> egui::Id {
+    egui::Id::unique("rprpr-open-retry")
+}
 
 /// The Open dialog's path field.
 pub(super) fn open_path_id() -> egui::Id {
@@ -71,11 +157,11 @@ pub(super) fn open_dialog(ctx: &egui::Context, state: &mut AppState) {
         open = false;
     }
     if let Some(path) = chosen {
-        let outcome = crate::app::scene_files::open(state, &path);
-        let failed = outcome.is_err();
-        tell(state, outcome);
-        // A failed open keeps the dialog, so the path can be corrected.
-        open = failed;
+        // The dialog closes while the file is read; a failed open shows it again, with the
+        // path typed, so that it can be corrected.
+        ctx.data_mut(|d| d.insert_temp(retry_id(), path.display().to_string()));
+        begin_open(ctx, state, &path);
+        open = false;
     }
     if open {
         state.files.open_dialog = Some(typed);
