@@ -746,6 +746,26 @@ fn printed_line(window: &AppWindow, needles: &[&str]) -> String {
 #[test]
 fn ctrl_o_refuses_endless_and_oversized_files_and_never_freezes() {
     let (x, window, state, _) = preset_session("open-bounded", "encircle-lambda-pi");
+    // The legacy WM_NAME (Latin-1) holds plain ASCII, so no tool shows mojibake; the UTF-8
+    // _NET_WM_NAME says the same (issue 28).
+    let xprop = |property: &str| {
+        let out = std::process::Command::new("xprop")
+            .args(["-display", &x.display, "-id", &window.id, property])
+            .output()
+            .expect("xprop is installed (apt-get install x11-utils; ./scripts/test does)");
+        String::from_utf8_lossy(&out.stdout).trim().to_string()
+    };
+    let legacy = xprop("WM_NAME");
+    assert!(
+        legacy.contains("\"rprpr - the 2RPR-PR parallel robot\""),
+        "{legacy}"
+    );
+    assert!(legacy.is_ascii(), "{legacy}");
+    let modern = xprop("_NET_WM_NAME");
+    assert!(
+        modern.contains("\"rprpr - the 2RPR-PR parallel robot\""),
+        "{modern}"
+    );
     let before = x.save_scene(&window);
     let limit = rprpr::io::bounded::human_size(rprpr::io::bounded::SCENE_LIMIT);
     let over = x.dir.join("over.toml");

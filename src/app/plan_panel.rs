@@ -64,21 +64,34 @@ pub fn poll_pending(ctx: &egui::Context, state: &mut AppState) {
     }
 }
 
+/// `goal` (1..=4), or the mode after it (cyclically) if it is the `shown` one.
+fn goal_other_than(goal: usize, shown: Option<usize>) -> usize {
+    if Some(goal) == shown {
+        goal % 4 + 1
+    } else {
+        goal
+    }
+}
+
 /// "From AMk (shown) to" a goal mode, "Encircle" and "Cross the singularity", and the outcome.
 pub fn plan_controls(ui: &mut egui::Ui, state: &mut AppState) {
     let id = memory_id();
     let mut memo: PlanUi = ui.data_mut(|d| d.get_temp_mut_or_default::<PlanUi>(id).clone());
     ui.add_space(6.0);
     ui.label(RichText::new("Plan a mode change").strong());
+    let shown_mode = state.shown_mode();
+    // The shown mode is never its own target: the goal moves off it (to the next mode) when
+    // the shown mode becomes the goal (a click on that solution), and the list leaves it out.
+    memo.to = goal_other_than(memo.to, shown_mode);
     ui.horizontal_wrapped(|ui| {
-        match state.shown_mode() {
+        match shown_mode {
             Some(m) => ui.label(format!("From AM{m} (shown) to")),
             None => ui.label("From the shown mode to"),
         };
         egui::ComboBox::from_id_salt("rprpr-plan-to")
             .selected_text(format!("AM{}", memo.to))
             .show_ui(ui, |ui| {
-                for m in 1..=4 {
+                for m in (1..=4).filter(|m| Some(*m) != shown_mode) {
                     ui.selectable_value(&mut memo.to, m, format!("AM{m}"));
                 }
             });
@@ -137,4 +150,24 @@ pub fn plan_controls(ui: &mut egui::Ui, state: &mut AppState) {
         response.scroll_to_me(Some(egui::Align::Max));
     }
     ui.data_mut(|d| d.insert_temp(id, memo));
+}
+
+#[cfg(test)]
+mod tests {
+    use super::goal_other_than;
+
+    #[test]
+    fn the_goal_is_never_the_shown_mode() {
+        for shown in 1..=4 {
+            for goal in 1..=4 {
+                let g = goal_other_than(goal, Some(shown));
+                assert_ne!(g, shown);
+                assert!((1..=4).contains(&g));
+                if goal != shown {
+                    assert_eq!(g, goal, "a goal other than the shown mode stays");
+                }
+            }
+            assert_eq!(goal_other_than(shown, None), shown);
+        }
+    }
 }

@@ -4,7 +4,10 @@
 //! The solution colours are six of the eight Okabe-Ito colours (Okabe & Ito, "Color Universal
 //! Design", 2008), chosen to differ in lightness as well as hue so that deuteranopes, protanopes
 //! and tritanopes can still tell them apart; markers also carry their number. On the light
-//! theme the two lightest (sky blue, yellow) are darkened a little to keep contrast with white.
+//! theme the hues are darkened (in linear light, hue kept) to WCAG AA against white: markers
+//! and lines to at least 3:1, and the text drawn in a solution's colour (its number) to at
+//! least 4.5:1, so that a projector's washed-out white still leaves them readable. The
+//! contrast of every text and marker colour against what it is drawn on is tested below.
 
 /// A colour in linear RGB with straight (not premultiplied) alpha, as the shaders take it.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -152,8 +155,12 @@ pub struct Palette {
     pub task_positive: Rgba,
     /// Task space: the region where `det J < 0`.
     pub task_negative: Rgba,
-    /// Solution `i` is drawn in `solutions[i]` in every view, for as long as it is tracked.
+    /// Solution `i` is drawn in `solutions[i]` in every view, for as long as it is tracked
+    /// (markers, spheres, legs: at least 3:1 against the background).
     pub solutions: [Rgba; 6],
+    /// Text in solution `i`'s colour (its number beside a ghost of the robot): the same hue,
+    /// at least 4.5:1 against the background.
+    pub solution_text: [Rgba; 6],
 }
 
 /// Okabe-Ito orange, sky blue, bluish green, yellow, vermillion, reddish purple.
@@ -166,14 +173,24 @@ const OKABE_ITO: [Srgb; 6] = [
     Rgba::hex(0xCC79A7),
 ];
 
-/// The same hues, darkened where needed for contrast (>= 3:1) against white.
+/// The same hues, darkened where needed for marker contrast (>= 3:1) against white.
 const OKABE_ITO_ON_WHITE: [Srgb; 6] = [
-    Rgba::hex(0xC98A00),
+    Rgba::hex(0xC08400),
     Rgba::hex(0x2B8CC4),
     Rgba::hex(0x009E73),
-    Rgba::hex(0xB8A800),
+    Rgba::hex(0x9A9227),
     Rgba::hex(0xD55E00),
     Rgba::hex(0xB0578C),
+];
+
+/// The same hues darkened further for text (>= 4.5:1) against white.
+const OKABE_ITO_TEXT_ON_WHITE: [Srgb; 6] = [
+    Rgba::hex(0x9B6A00),
+    Rgba::hex(0x387AA0),
+    Rgba::hex(0x00835F),
+    Rgba::hex(0x7C761E),
+    Rgba::hex(0xBE5300),
+    Rgba::hex(0xA15E83),
 ];
 
 impl Palette {
@@ -184,7 +201,7 @@ impl Palette {
                 background: Rgba::hex(0x0B0E13).linear(),
                 panel_border: Rgba::hex(0x2A323D).linear(),
                 text: Rgba::hex(0xF2F4F7).linear(),
-                text_muted: Rgba::hex(0xB4BCC8).linear(),
+                text_muted: Rgba::hex(0xBCC3CE).linear(),
                 axis: Rgba::hex(0xC8CED8).linear(),
                 grid: Rgba::hex(0xFFFFFF).linear().with_alpha(0.10),
                 r4: Rgba::hex(0x1F4F86).linear(),
@@ -199,6 +216,7 @@ impl Palette {
                 task_positive: Rgba::hex(0x1B3A5C).linear(),
                 task_negative: Rgba::hex(0x3A2A1C).linear(),
                 solutions: OKABE_ITO.map(Srgb::linear),
+                solution_text: OKABE_ITO.map(Srgb::linear),
             },
             Theme::Light => Palette {
                 background: Rgba::hex(0xFFFFFF).linear(),
@@ -219,6 +237,7 @@ impl Palette {
                 task_positive: Rgba::hex(0xD3E4F5).linear(),
                 task_negative: Rgba::hex(0xF5E3D0).linear(),
                 solutions: OKABE_ITO_ON_WHITE.map(Srgb::linear),
+                solution_text: OKABE_ITO_TEXT_ON_WHITE.map(Srgb::linear),
             },
         }
     }
@@ -238,23 +257,65 @@ mod tests {
         (la.max(lb) + 0.05) / (la.min(lb) + 0.05)
     }
 
+    /// WCAG AA in both themes: every text colour at least 4.5:1 against each ground it is
+    /// drawn on (the panel's background; titles and tick labels also over the joint space's
+    /// and task space's fields), every marker and line colour at least 3:1 against the
+    /// background (and the singularity curves against both joint-space fields).
     #[test]
-    fn text_and_solutions_have_projector_contrast() {
+    fn text_and_marks_have_wcag_aa_contrast_in_both_themes() {
         for theme in [Theme::Dark, Theme::Light] {
             let p = Palette::of(theme);
-            assert!(contrast(p.text, p.background) > 12.0, "{theme:?} text");
-            assert!(contrast(p.curve, p.r4) > 3.0, "{theme:?} curve on R4");
-            assert!(
-                contrast(p.curve, p.outside) > 3.0,
-                "{theme:?} curve outside"
-            );
-            for (i, s) in p.solutions.iter().enumerate() {
-                // Markers carry an outline, but the fill itself must stand out too.
-                assert!(
-                    contrast(*s, p.background) > 2.2,
-                    "{theme:?} solution {i}: {}",
-                    contrast(*s, p.background)
-                );
+            let fields = [p.r4, p.outside, p.task_positive, p.task_negative];
+            let mut texts = vec![("text", p.text), ("muted text", p.text_muted)];
+            for (i, c) in p.solution_text.iter().enumerate() {
+                texts.push((["1", "2", "3", "4", "5", "6"][i], *c));
+            }
+            for (name, colour) in &texts {
+                let c = contrast(*colour, p.background);
+                assert!(c >= 4.5, "{theme:?}: {name} on the background is {c:.2}:1");
+            }
+            for (name, colour) in [("text", p.text), ("muted text", p.text_muted)] {
+                for field in fields {
+                    let c = contrast(colour, field);
+                    assert!(c >= 4.5, "{theme:?}: {name} on a field is {c:.2}:1");
+                }
+            }
+            let mut marks = vec![
+                ("axis", p.axis),
+                ("curve", p.curve),
+                ("lambda_0", p.lambda_0),
+                ("lambda_pi", p.lambda_pi),
+                ("reference", p.reference),
+            ];
+            for (i, c) in p.solutions.iter().enumerate() {
+                marks.push((["1", "2", "3", "4", "5", "6"][i], *c));
+            }
+            for (name, colour) in marks {
+                let c = contrast(colour, p.background);
+                assert!(c >= 3.0, "{theme:?}: marker {name} is {c:.2}:1");
+            }
+            for field in [p.r4, p.outside] {
+                let c = contrast(p.curve, field);
+                assert!(c >= 3.0, "{theme:?}: curve on a field is {c:.2}:1");
+            }
+        }
+    }
+
+    /// The text colours keep their marker's hue (Okabe-Ito stays recognisable): the same
+    /// ordering of the channels, only darker or the same.
+    #[test]
+    fn text_colours_keep_their_hue() {
+        for theme in [Theme::Dark, Theme::Light] {
+            let p = Palette::of(theme);
+            for (m, t) in p.solutions.iter().zip(p.solution_text) {
+                let order = |c: Rgba| {
+                    let v = [c.r, c.g, c.b];
+                    let mut idx = [0, 1, 2];
+                    idx.sort_by(|a, b| v[*a].total_cmp(&v[*b]));
+                    idx
+                };
+                assert_eq!(order(*m), order(t), "{theme:?}");
+                assert!(luminance(t) <= luminance(*m) + 1e-6, "{theme:?}");
             }
         }
     }

@@ -60,7 +60,7 @@ pub(super) fn help_overlay(ctx: &egui::Context, state: &mut AppState) {
     // On a short window (1024 x 768) the whole list is taller than the screen: it scrolls
     // inside the help window, whose title bar and close button stay in sight.
     let list_height = (ctx.content_rect().height() - HELP_CHROME).max(80.0);
-    egui::Window::new(RichText::new("Shortcuts").heading())
+    egui::Window::new(RichText::new("Shortcuts").heading().strong())
         .open(&mut open)
         .collapsible(false)
         .resizable(false)

@@ -47,10 +47,18 @@ pub fn install_fonts(ctx: &egui::Context) {
 
 /// Sizes of egui text for a lecture hall, in points.
 fn apply_style(ctx: &egui::Context, theme: Theme) {
-    ctx.set_visuals(match theme {
+    let mut visuals = match theme {
         Theme::Dark => egui::Visuals::dark(),
         Theme::Light => egui::Visuals::light(),
+    };
+    // Greyed ("weak") text at WCAG AA (>= 4.5:1) on egui's panels and windows, not egui's
+    // faded default, which a projector washes out: gray 170 on the dark theme's gray 27 is
+    // 7.5:1, gray 90 on the light theme's gray 248 is 6.5:1.
+    visuals.weak_text_color = Some(match theme {
+        Theme::Dark => egui::Color32::from_gray(170),
+        Theme::Light => egui::Color32::from_gray(90),
     });
+    ctx.set_visuals(visuals);
     ctx.all_styles_mut(|style| {
         use egui::{FontId, TextStyle};
         style.text_styles = [

@@ -81,7 +81,8 @@ pub(super) fn kinematics_tab(ui: &mut egui::Ui, state: &mut AppState) {
     let k = state.selected();
     let s = state.solutions()[k];
     ui.label(format!(
-        "Shown: solution {} ({}), y = {:.4} m, φ = {:.4} rad",
+        // No-break spaces keep each value with its unit on one line when the label wraps.
+        "Shown: solution {} ({}), y\u{a0}=\u{a0}{:.4}\u{a0}m, φ\u{a0}=\u{a0}{:.4}\u{a0}rad",
         k + 1,
         if s.real { "real" } else { "complex" },
         s.y.re,

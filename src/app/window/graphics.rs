@@ -11,6 +11,11 @@ use std::sync::Arc;
 use winit::event_loop::ActiveEventLoop;
 use winit::window::Window;
 
+/// The window's title, in plain ASCII: winit writes it to X11's legacy `WM_NAME` too, a
+/// Latin-1 property, where the UTF-8 bytes of an em dash showed as mojibake in older window
+/// managers and tools (`_NET_WM_NAME` held it right).
+pub const WINDOW_TITLE: &str = "rprpr - the 2RPR-PR parallel robot";
+
 /// Everything that exists only while the window does.
 pub(super) struct Graphics {
     pub(super) window: Arc<Window>,

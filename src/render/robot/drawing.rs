@@ -216,7 +216,7 @@ impl Drawing<'_> {
             &label,
             c,
             size,
-            self.painter.palette.solutions[i],
+            self.painter.palette.solution_text[i],
             HAlign::Center,
             VAlign::Center,
         );
@@ -504,15 +504,23 @@ impl Drawing<'_> {
         let degrees = axes::format_decimal(phi.to_degrees(), 0.1);
         let x_text = x + 2.0 * r + 8.0 * self.painter.ppp;
         let room = self.viewport.right() - 16.0 * self.painter.ppp - x_text;
+        // Every form gives phi in radians and in degrees (in every state alike); where even
+        // the shortest does not fit, its text shrinks (to 60 % at the least).
         let texts = [
             format!("Solution {number}    y = {y} m    \u{3c6} = {rad} rad ({degrees}\u{b0})"),
-            format!("Solution {number}   y = {y} m   \u{3c6} = {rad} rad"),
-            format!("{number}:  y = {y} m   \u{3c6} = {rad}"),
+            format!("Solution {number}   y = {y} m   \u{3c6} = {rad} rad ({degrees}\u{b0})"),
+            format!("{number}:  y = {y} m   \u{3c6} = {rad} rad ({degrees}\u{b0})"),
         ];
-        let text = texts
+        let (text, size) = match texts
             .iter()
             .find(|t| self.painter.glyphs.width(t, size) <= room)
-            .unwrap_or(&texts[2]);
+        {
+            Some(t) => (t, size),
+            None => {
+                let w = self.painter.glyphs.width(&texts[2], size).max(1.0);
+                (&texts[2], (size * room / w).max(0.6 * size).floor())
+            }
+        };
         let w = self.painter.text.rich(
             self.painter.glyphs,
             &[Span::normal(text)],
