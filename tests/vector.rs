@@ -4,6 +4,8 @@
 //! is real text, and bad requests are refused clearly.
 
 mod common;
+#[path = "common/vector_compare.rs"]
+mod vector_compare;
 
 use common::{PAPER, fails_with, rprpr};
 use rprpr::model::singular;
@@ -11,6 +13,7 @@ use rprpr::render::layout::default_pixels_per_point;
 use rprpr::render::vector::curves::distance_to_segment;
 use rprpr::render::{Frame, Rect, frame};
 use std::path::{Path, PathBuf};
+use vector_compare::Likeness;
 
 fn temp(name: &str) -> PathBuf {
     common::temp_in("vector", name)
@@ -55,61 +58,29 @@ fn rasterise(path: &Path) -> (u32, u32, Vec<u8>) {
     (size.width(), size.height(), pixmap.data().to_vec())
 }
 
-fn rgb(rgba: &[u8]) -> Vec<u8> {
-    rgba.chunks_exact(4)
-        .flat_map(|p| [p[0], p[1], p[2]])
-        .collect()
-}
-
-/// Mean FLIP error between two RGBA8 images of one size, and the fraction of pixels whose
-/// error is above 0.5 (plainly different).
-fn flip(width: u32, height: u32, a: &[u8], b: &[u8]) -> (f32, f64) {
-    let (a, b) = (rgb(a), rgb(b));
-    let error = nv_flip::flip(
-        nv_flip::FlipImageRgb8::with_data(width, height, &a),
-        nv_flip::FlipImageRgb8::with_data(width, height, &b),
-        nv_flip::DEFAULT_PIXELS_PER_DEGREE,
-    );
-    let v = error.to_vec();
-    let mean = v.iter().sum::<f32>() / v.len() as f32;
-    let bad = v.iter().filter(|e| **e > 0.5).count() as f64 / v.len() as f64;
-    (mean, bad)
-}
-
-/// A vector figure looks like the PNG of the same request: mean FLIP error at most this (the
-/// PNG's glyphs are hinted to whole pixels and its shapes blended in linear light, the
-/// rasterised SVG's are not, so a small difference along every edge is expected)...
-const MAX_MEAN: f32 = 0.07;
-/// ...and at most this fraction of the pixels plainly different (a missing curve, marker or
-/// label is far more).
-const MAX_BAD: f64 = 0.012;
-
 fn png(path: &Path) -> (u32, u32, Vec<u8>) {
     let img = image::open(path).unwrap().into_rgba8();
     let (w, h) = img.dimensions();
     (w, h, img.into_raw())
 }
 
-/// Compares the vector raster with the PNG; keeps both (and says where) on a mismatch.
+/// Compares the vector raster with the PNG (`common/vector_compare.rs`: over the whole
+/// picture and square by square, so that one missing marker or label fails, as
+/// `tests/vector_markers.rs` shows); keeps both (and says where) on a mismatch.
 fn assert_looks_alike(what: &str, png_path: &Path, raster: (u32, u32, Vec<u8>)) {
     let (w, h, reference) = png(png_path);
     assert_eq!((raster.0, raster.1), (w, h), "{what}: size");
-    let (mean, bad) = flip(w, h, &reference, &raster.2);
-    eprintln!(
-        "{what}: mean FLIP {mean:.4}, plainly different {:.4} %",
-        100.0 * bad
-    );
+    let likeness = Likeness::of(w, h, &reference, &raster.2);
+    eprintln!("{what}: {likeness:?}");
     let kept = png_path.with_extension(format!("{what}.raster.png"));
     image::save_buffer(&kept, &raster.2, w, h, image::ExtendedColorType::Rgba8).unwrap();
-    assert!(
-        mean <= MAX_MEAN && bad <= MAX_BAD,
-        "{what}: mean FLIP error {mean:.4} (max {MAX_MEAN}), {:.3} % of pixels plainly \
-         different (max {:.3} %); compare {} with {}",
-        100.0 * bad,
-        100.0 * MAX_BAD,
-        kept.display(),
-        png_path.display()
-    );
+    if let Err(e) = likeness.verdict() {
+        panic!(
+            "{what}: {e}; compare {} with {}",
+            kept.display(),
+            png_path.display()
+        );
+    }
 }
 
 #[test]

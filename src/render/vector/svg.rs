@@ -24,6 +24,9 @@ pub const FONT_FAMILIES: &str = "'Ubuntu', 'Ubuntu Light', 'Hack', 'DejaVu Sans'
 /// The class of the singularity curves' paths (tests find them by it).
 pub const CURVE_CLASS: &str = "singularity-curve";
 
+/// The class of the discs drawn over the curves' isolated points.
+pub const POINT_CLASS: &str = "singularity-point";
+
 /// An SVG document being written, `width` x `height` pixels (CSS px: 96 per inch).
 pub struct SvgWriter {
     width: u32,
@@ -211,6 +214,27 @@ impl SvgWriter {
                 colour_attr("stroke", c.colour),
                 n(c.width)
             );
+            // An isolated point of the curve (a quadruple point that can be encircled) comes
+            // as a line of (almost) no length: its round caps make a dot of the curve's width,
+            // which a PDF viewer may draw as next to nothing (pdftoppm did). The field shader
+            // draws it twice as wide (near a double zero, its distance estimate disc / |grad|
+            // is half the distance), so a disc of that size goes over it, as in the PNG
+            // (`tests/vector.rs` compares them square by square).
+            if let Some(&first) = line.first() {
+                let extent = line.iter().fold(0.0f32, |m, p| {
+                    m.max((p[0] - first[0]).abs()).max((p[1] - first[1]).abs())
+                });
+                if extent < 0.5 {
+                    let _ = writeln!(
+                        self.body,
+                        "<circle class=\"{POINT_CLASS}\" cx=\"{}\" cy=\"{}\" r=\"{}\"{}/>",
+                        n(first[0]),
+                        n(first[1]),
+                        n(c.width),
+                        colour_attr("fill", c.colour)
+                    );
+                }
+            }
         }
         self.body.push_str("</g>\n");
     }
