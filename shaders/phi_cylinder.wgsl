@@ -240,8 +240,10 @@ struct LineIn {
 
 struct LineOut {
     @builtin(position) position: vec4<f32>,
-    // Pixel coordinates along (from p0) and across the segment: linear in screen space.
-    @location(0) @interpolate(linear) local: vec2<f32>,
+    // Pixel coordinates along (from p0) and across the segment, linear in screen space, as
+    // (local * w, w): the perspective-correct interpolation of both, divided in `fs_line`,
+    // is the screen-space one (GLSL ES 3.0, WebGL2's, has no `@interpolate(linear)`).
+    @location(0) local_w: vec3<f32>,
     @location(1) @interpolate(flat) length_width: vec2<f32>,
     @location(2) @interpolate(flat) caps: u32,
     @location(3) @interpolate(flat) colour: vec4<f32>,
@@ -283,7 +285,8 @@ fn vs_line(@builtin(vertex_index) vi: u32, inst: LineIn) -> LineOut {
     let clip = select(c0, c1, at_end);
     let ndc = (pixel / u.viewport.xy - 0.5) * vec2<f32>(2.0, -2.0);
     out.position = vec4<f32>(ndc * clip.w, clip.z, clip.w);
-    out.local = vec2<f32>(select(0.0, len, at_end) + past, corner.y * margin);
+    let local = vec2<f32>(select(0.0, len, at_end) + past, corner.y * margin);
+    out.local_w = vec3<f32>(local * clip.w, clip.w);
     out.length_width = vec2<f32>(len, inst.width);
     out.caps = inst.caps;
     out.colour = inst.colour;
@@ -292,13 +295,14 @@ fn vs_line(@builtin(vertex_index) vi: u32, inst: LineIn) -> LineOut {
 
 @fragment
 fn fs_line(in: LineOut) -> @location(0) vec4<f32> {
+    let local = in.local_w.xy / in.local_w.z;
     let half = 0.5 * in.length_width.y;
-    var a = clamp(half + 0.5 - abs(in.local.y), 0.0, 1.0);
+    var a = clamp(half + 0.5 - abs(local.y), 0.0, 1.0);
     if (in.caps & CAP_START) != 0u {
-        a = a * clamp(in.local.x + 0.5, 0.0, 1.0);
+        a = a * clamp(local.x + 0.5, 0.0, 1.0);
     }
     if (in.caps & CAP_END) != 0u {
-        a = a * clamp(in.length_width.x - in.local.x + 0.5, 0.0, 1.0);
+        a = a * clamp(in.length_width.x - local.x + 0.5, 0.0, 1.0);
     }
     a = a * in.colour.a;
     if a <= 0.0 {

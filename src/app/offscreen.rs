@@ -4,9 +4,7 @@
 use super::egui_layer::EguiLayer;
 use super::frame;
 use super::state::AppState;
-use crate::render::{
-    BackendPreference, Layout, OffscreenRenderer, OffscreenTarget, Panel, RenderError,
-};
+use crate::render::{Layout, OffscreenRenderer, Panel, RenderError};
 
 /// What a picture shows.
 #[derive(Debug, Clone, PartialEq)]
@@ -32,10 +30,12 @@ pub struct AppRenderer {
 const MAX_PASSES: usize = 6;
 
 impl AppRenderer {
-    /// A renderer on the best adapter in `preference` order.
-    pub fn new(preference: BackendPreference) -> Result<Self, RenderError> {
+    /// A renderer on the best adapter in `preference` order (natively, as
+    /// [`OffscreenRenderer::new`]).
+    #[cfg(not(target_arch = "wasm32"))]
+    pub fn new(preference: crate::render::BackendPreference) -> Result<Self, RenderError> {
         let offscreen = OffscreenRenderer::new(preference)?;
-        let egui_layer = EguiLayer::new(&offscreen.gpu, OffscreenTarget::FORMAT);
+        let egui_layer = EguiLayer::new(&offscreen.gpu, crate::render::OffscreenTarget::FORMAT);
         let ctx = egui::Context::default();
         crate::app::ui::install_fonts(&ctx);
         // A picture shows the controls as they settle in the window, not a moment of their

@@ -1,15 +1,18 @@
 //! Controls that plan a change of assembly mode from the shown one: a goal mode and two
-//! buttons, with the planner's message or its reason for refusing. The planning runs on a
-//! thread of its own ([`AppState::plan_request`], then [`AppState::apply_plan`]), so the
-//! window never freezes while a crossing is searched for (a few tenths of a second).
+//! buttons, with the planner's message or its reason for refusing. The planning runs in the
+//! background ([`AppState::plan_request`], then [`AppState::apply_plan`]; natively a thread
+//! of its own, [`crate::platform::spawn`]), so the window never freezes while a crossing is
+//! searched for (a few tenths of a second). A page has one thread: there the plan is made in
+//! the frame after the click, which shows "planning ..." first.
 
 use super::state::AppState;
 use crate::plan::{Plan, PlanError, Via};
+use crate::platform::Task;
 use egui::RichText;
 use std::sync::{Arc, Mutex};
 
-/// Where the planning thread leaves its result.
-type Slot = Arc<Mutex<Option<Result<Plan, PlanError>>>>;
+/// The plan being made (kept in egui's memory, which wants a value it can clone).
+type Slot = Arc<Mutex<Option<Task<Result<Plan, PlanError>>>>>;
 
 /// What the controls remember between frames (kept in egui's memory).
 #[derive(Debug, Clone)]
@@ -49,9 +52,28 @@ pub fn poll_pending(ctx: &egui::Context, state: &mut AppState) {
     let Some(slot) = memo.pending.clone() else {
         return;
     };
-    let done = slot.lock().ok().and_then(|mut r| r.take());
+    let done = slot.lock().ok().and_then(|mut pending| {
+        let task = pending.take()?;
+        match task.try_take() {
+            Ok(result) => Some(result),
+            Err(task) => {
+                *pending = Some(task);
+                None
+            }
+        }
+    });
     match done {
-        Some(result) => {
+        // The planner panicked: the plan is lost, and the controls say so.
+        Some(None) => {
+            memo.pending = None;
+            memo.message = Some((
+                false,
+                "the planner failed (a bug); nothing was changed".into(),
+            ));
+            memo.reveal = true;
+            ctx.data_mut(|d| d.insert_temp(id, memo));
+        }
+        Some(Some(result)) => {
             memo.pending = None;
             memo.message = Some(match state.apply_plan(result) {
                 Ok(m) => (true, m),
@@ -117,15 +139,8 @@ pub fn plan_controls(ui: &mut egui::Ui, state: &mut AppState) {
     if let Some(via) = via {
         match state.plan_request(memo.to, via) {
             Ok(request) => {
-                let slot: Slot = Arc::new(Mutex::new(None));
-                let out = slot.clone();
-                std::thread::spawn(move || {
-                    let result = request.plan();
-                    if let Ok(mut r) = out.lock() {
-                        *r = Some(result);
-                    }
-                });
-                memo.pending = Some(slot);
+                let task = crate::platform::spawn(move || request.plan());
+                memo.pending = Some(Arc::new(Mutex::new(Some(task))));
                 memo.message = Some((true, "planning ...".into()));
                 ui.ctx().request_repaint();
             }

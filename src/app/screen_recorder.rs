@@ -2,11 +2,11 @@
 //! into a steady frame rate (frame k shows what was on screen at `k / fps`) and encoded on a
 //! background thread, so the window keeps its pace. No GPU or window types.
 
+use crate::platform::Instant;
 use crate::record::{self, Format, FrameSink, PngFolder, RecordError, Summary};
 use std::path::{Path, PathBuf};
 use std::sync::mpsc::{Receiver, SyncSender, TrySendError};
 use std::thread::JoinHandle;
-use std::time::Instant;
 
 /// Frames per second of window recordings.
 pub const WINDOW_FPS: u32 = 30;

@@ -11,7 +11,7 @@ use super::error::RenderError;
 /// Which backends to try, and in which order.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum BackendPreference {
-    /// Vulkan first, then GL.
+    /// Vulkan first, then GL (in a browser: WebGPU, then WebGL2).
     #[default]
     Auto,
     /// Vulkan only.
@@ -46,7 +46,7 @@ impl BackendPreference {
     /// Backends in the order they are tried.
     fn order(self) -> &'static [wgpu::Backends] {
         match self {
-            Self::Auto => &[wgpu::Backends::VULKAN, wgpu::Backends::GL],
+            Self::Auto => crate::platform::AUTO_BACKENDS,
             Self::Vulkan => &[wgpu::Backends::VULKAN],
             Self::Gl => &[wgpu::Backends::GL],
         }
@@ -86,9 +86,10 @@ impl GpuContext {
     }
 
     /// Headless context: creates an instance, picks an adapter, creates the device.
+    #[cfg(not(target_arch = "wasm32"))]
     pub fn new_headless(preference: BackendPreference) -> Result<Self, RenderError> {
         let instance = Self::create_instance(preference);
-        pollster::block_on(Self::with_instance(instance, preference, None))
+        crate::platform::block_on(Self::with_instance(instance, preference, None))
     }
 
     /// Picks an adapter from `instance` (backend by backend, in `preference` order; within one
@@ -131,7 +132,7 @@ impl GpuContext {
         // everything it can fail at (pipelines, frames, targets) and reports those as
         // `RenderError`s; anything else is printed rather than taking the program down.
         device.on_uncaptured_error(std::sync::Arc::new(|error: wgpu::Error| {
-            eprintln!("wgpu error outside an error scope: {error}");
+            crate::platform::log(&format!("wgpu error outside an error scope: {error}"));
         }));
         Ok(Self {
             instance,
@@ -151,7 +152,7 @@ impl GpuContext {
     /// pixel shaded costs CPU time: the case for drawing changing fields as drafts
     /// ([`super::Renderer::set_drafts`]).
     pub fn rasterises_on_the_cpu(&self) -> bool {
-        self.adapter_info.device_type == wgpu::DeviceType::Cpu
+        rasterises_on_the_cpu(self.adapter_info.device_type)
     }
 
     /// One line for logs: `"llvmpipe (LLVM 15.0.6, 256 bits)" (Vulkan, Cpu, driver ...)`.
@@ -162,6 +163,14 @@ impl GpuContext {
             i.name, i.backend, i.device_type, i.driver, i.driver_info
         )
     }
+}
+
+/// Whether an adapter of type `device_type` is a CPU rasteriser: the one decision behind
+/// [`GpuContext::rasterises_on_the_cpu`] (and so behind the window's drafts and `render
+/// --state`'s), a function of the type alone so that a test can put every type to it on a
+/// machine that has only one.
+pub fn rasterises_on_the_cpu(device_type: wgpu::DeviceType) -> bool {
+    device_type == wgpu::DeviceType::Cpu
 }
 
 /// First backend in order that has a usable adapter; the best device type within it.
@@ -180,7 +189,18 @@ async fn pick_adapter(
             return best;
         }
     }
-    None
+    // A browser's WebGL2 adapter exists only for a canvas, and is not listed: ask for the one
+    // that can present to the surface. (Natively the lists above hold every adapter already,
+    // so this finds nothing new there.)
+    let surface = compatible_surface?;
+    instance
+        .request_adapter(&wgpu::RequestAdapterOptions {
+            power_preference: wgpu::PowerPreference::HighPerformance,
+            compatible_surface: Some(surface),
+            ..Default::default()
+        })
+        .await
+        .ok()
 }
 
 /// Lower is better.
@@ -199,7 +219,25 @@ fn backend_name(b: wgpu::Backends) -> &'static str {
         "Vulkan"
     } else if b == wgpu::Backends::GL {
         "GL"
+    } else if b == wgpu::Backends::BROWSER_WEBGPU {
+        "WebGPU"
     } else {
         "other"
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Drafts are for CPU rasterisers only: every GPU type (the branch a machine without a GPU
+    /// never takes) draws changing fields in full.
+    #[test]
+    fn only_a_cpu_rasteriser_is_one() {
+        use wgpu::DeviceType::*;
+        assert!(rasterises_on_the_cpu(Cpu));
+        for gpu in [DiscreteGpu, IntegratedGpu, VirtualGpu, Other] {
+            assert!(!rasterises_on_the_cpu(gpu), "{gpu:?}");
+        }
     }
 }

@@ -452,7 +452,9 @@ pub struct OffscreenRenderer {
 }
 
 impl OffscreenRenderer {
-    /// A context on the best adapter (`preference` order) and a renderer for it.
+    /// A context on the best adapter (`preference` order) and a renderer for it (natively: a
+    /// page has no headless context, as it cannot wait for one).
+    #[cfg(not(target_arch = "wasm32"))]
     pub fn new(preference: BackendPreference) -> Result<Self, RenderError> {
         let gpu = GpuContext::new_headless(preference)?;
         let renderer = Renderer::new(&gpu, OffscreenTarget::FORMAT)?;
@@ -524,7 +526,7 @@ impl OffscreenRenderer {
         overlay(&self.gpu, &mut encoder, target.texture(), target.view());
         target.encode_readback(&mut encoder);
         self.gpu.queue.submit([encoder.finish()]);
-        if let Some(error) = pollster::block_on(scope.pop()) {
+        if let Some(error) = pipeline::scope_error(scope, "an offscreen frame") {
             return Err(RenderError::Validation(error.to_string()));
         }
         target.read_rgba_into(&self.gpu.device, out)
@@ -568,6 +570,7 @@ impl OffscreenRenderer {
 /// tightly packed sRGB RGBA8 rows, top first: `panel` alone covering the `width` x `height`
 /// image, or the full frame (paper Fig. 2) for `None`. For many frames keep an
 /// [`OffscreenRenderer`] instead.
+#[cfg(not(target_arch = "wasm32"))]
 pub fn render_rgba(
     frame: &Frame,
     width: u32,

@@ -76,7 +76,7 @@ impl OffscreenTarget {
             usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
             mapped_at_creation: false,
         });
-        if let Some(error) = pollster::block_on(scope.pop()) {
+        if let Some(error) = super::pipeline::scope_error(scope, "an offscreen target") {
             return Err(RenderError::OutOfMemory(format!(
                 "a {width}x{height} image and its readback buffer: {error}"
             )));

@@ -17,10 +17,22 @@ pub const FULLSCREEN_PRELUDE: &str = include_str!("../../shaders/prelude.wgsl");
 pub fn validated<T>(device: &wgpu::Device, make: impl FnOnce() -> T) -> Result<T, RenderError> {
     let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
     let made = make();
-    if let Some(error) = pollster::block_on(scope.pop()) {
+    if let Some(error) = scope_error(scope, "a shader or pipeline") {
         return Err(RenderError::Validation(error.to_string()));
     }
     Ok(made)
+}
+
+/// The first error `scope` caught. Natively this waits for the GPU's answer; in a browser,
+/// where nothing may wait, it is `None` and an error that arrives later goes to the console,
+/// saying it was about `what`.
+pub fn scope_error(scope: wgpu::ErrorScopeGuard, what: &'static str) -> Option<wgpu::Error> {
+    let late = move |error: Option<wgpu::Error>| {
+        if let Some(error) = error {
+            crate::platform::log(&format!("{what} failed: {error}"));
+        }
+    };
+    crate::platform::now_or_later(scope.pop(), late).flatten()
 }
 
 /// A WGSL module from `parts`, joined in order (a prelude, then the shader's own source).

@@ -1,14 +1,19 @@
 //! What exists only while the window does: the surface, the GPU, the renderer and egui's
 //! state (`Graphics`), how it is created, and how a frame's surface texture is acquired.
+//!
+//! Creating it is two steps: the window (or, in a page, its canvas) at once, then the GPU,
+//! which a browser hands out only through futures ([`Graphics::connect`]; natively the
+//! window waits for it).
 
 use super::WindowApp;
 use super::WindowError;
 use crate::app::capture::FrameCapture;
 use crate::app::egui_layer::EguiLayer;
+#[cfg(doc)]
 use crate::app::frame;
-use crate::render::{GpuContext, Layout, Renderer};
+use crate::render::{BackendPreference, GpuContext, Layout, Renderer};
 use std::sync::Arc;
-use winit::event_loop::ActiveEventLoop;
+use winit::event_loop::{ActiveEventLoop, OwnedDisplayHandle};
 use winit::window::Window;
 
 /// The window's title, in plain ASCII: winit writes it to X11's legacy `WM_NAME` too, a
@@ -33,40 +38,49 @@ pub(super) struct Graphics {
     /// The surface must be configured again before the next frame is acquired (it was
     /// suboptimal: reconfiguring while that frame was held is not allowed).
     pub(super) needs_configure: bool,
+    /// The format the frame is drawn in: the surface's own, or, where the surface offers no
+    /// sRGB format (a browser's WebGPU canvas: `bgra8unorm`), its sRGB view, so that the
+    /// colours are those of the native window.
+    pub(super) view_format: wgpu::TextureFormat,
 }
 
 impl WindowApp {
-    pub(super) fn create_graphics(
+    /// The window: natively a window of its own, in a page its canvas.
+    pub(super) fn create_window(
         &self,
         event_loop: &ActiveEventLoop,
-    ) -> Result<Graphics, WindowError> {
-        let mut attributes = Window::default_attributes()
-            .with_title("rprpr — the 2RPR-PR parallel robot")
-            .with_inner_size(winit::dpi::LogicalSize::new(1600.0, 900.0))
-            .with_min_inner_size(winit::dpi::LogicalSize::new(320.0, 200.0));
-        if let Some([w, h]) = self.size {
-            attributes = attributes.with_inner_size(winit::dpi::PhysicalSize::new(w, h));
-        }
-        let window = Arc::new(
-            event_loop
-                .create_window(attributes)
-                .map_err(|e| WindowError::Graphics(e.to_string()))?,
+    ) -> Result<Arc<Window>, WindowError> {
+        let attributes = crate::platform::window_attributes(
+            Window::default_attributes().with_title(WINDOW_TITLE),
+            self.size,
         );
-        let mut desc =
-            wgpu::InstanceDescriptor::new_with_display_handle(Box::new(self.display.clone()));
-        desc.backends = self.preference.instance_backends();
-        let instance = wgpu::Instance::new(desc);
+        let window = event_loop
+            .create_window(attributes)
+            .map_err(|e| WindowError::Graphics(e.to_string()))?;
+        Ok(Arc::new(window))
+    }
+}
+
+impl Graphics {
+    /// The GPU, the surface on `window`, the renderer and egui for it. Laid out for an empty
+    /// state: the window lays it out for its own ([`frame::layout_scaled`]) once it is here.
+    pub(super) async fn connect(
+        window: Arc<Window>,
+        display: OwnedDisplayHandle,
+        preference: BackendPreference,
+        verbose: bool,
+    ) -> Result<Graphics, WindowError> {
+        let mut desc = wgpu::InstanceDescriptor::new_with_display_handle(Box::new(display));
+        desc.backends = preference.instance_backends();
+        let instance = crate::platform::instance(desc).await;
         let surface = instance
             .create_surface(window.clone())
             .map_err(|e| WindowError::Graphics(e.to_string()))?;
-        let gpu = pollster::block_on(GpuContext::with_instance(
-            instance,
-            self.preference,
-            Some(&surface),
-        ))
-        .map_err(|e| WindowError::Graphics(e.to_string()))?;
-        if self.verbose {
-            eprintln!("rprpr: adapter {}", gpu.describe());
+        let gpu = GpuContext::with_instance(instance, preference, Some(&surface))
+            .await
+            .map_err(|e| WindowError::Graphics(e.to_string()))?;
+        if verbose {
+            crate::platform::log(&format!("adapter {}", gpu.describe()));
         }
         let caps = surface.get_capabilities(&gpu.adapter);
         let format = caps
@@ -78,12 +92,14 @@ impl WindowApp {
             .ok_or_else(|| {
                 WindowError::Graphics("the adapter cannot present to this window".into())
             })?;
+        let view_format = format.add_srgb_suffix();
         let mut usage = wgpu::TextureUsages::RENDER_ATTACHMENT;
         if caps.usages.contains(wgpu::TextureUsages::COPY_DST) {
             usage |= wgpu::TextureUsages::COPY_DST;
         }
-        let can_capture =
-            caps.usages.contains(wgpu::TextureUsages::COPY_SRC) && FrameCapture::supports(format);
+        let can_capture = crate::platform::RECORDING_UNAVAILABLE.is_none()
+            && caps.usages.contains(wgpu::TextureUsages::COPY_SRC)
+            && FrameCapture::supports(format);
         if can_capture {
             usage |= wgpu::TextureUsages::COPY_SRC;
         }
@@ -101,23 +117,27 @@ impl WindowApp {
                 .first()
                 .copied()
                 .unwrap_or(wgpu::CompositeAlphaMode::Auto),
-            view_formats: vec![],
+            view_formats: if view_format == format {
+                vec![]
+            } else {
+                vec![view_format]
+            },
         };
         let configured = size[0] > 0 && size[1] > 0;
         if configured {
             surface.configure(&gpu.device, &config);
         }
         let mut renderer =
-            Renderer::new(&gpu, format).map_err(|e| WindowError::Graphics(e.to_string()))?;
+            Renderer::new(&gpu, view_format).map_err(|e| WindowError::Graphics(e.to_string()))?;
         // Drafts only where shading costs CPU time: a GPU draws the fields in full in a
         // fraction of a frame. Without them every frame of a dragged design slider draws the
         // fields in full: slower, the same pictures; not a reason to give up the window.
         if gpu.rasterises_on_the_cpu()
             && let Err(e) = renderer.set_drafts(&gpu, true)
         {
-            eprintln!("rprpr: fields are drawn in full while they change ({e})");
+            crate::platform::log(&format!("fields are drawn in full while they change ({e})"));
         }
-        let egui_layer = EguiLayer::new(&gpu, format);
+        let egui_layer = EguiLayer::new(&gpu, view_format);
         let egui_ctx = egui::Context::default();
         crate::app::ui::install_fonts(&egui_ctx);
         let egui_state = egui_winit::State::new(
@@ -128,8 +148,7 @@ impl WindowApp {
             None,
             Some(gpu.max_texture_side() as usize),
         );
-        let scale = window.scale_factor() as f32;
-        let layout = frame::layout_scaled(&self.state, config.width, config.height, scale);
+        let layout = Layout::full(config.width, config.height, false);
         Ok(Graphics {
             window,
             surface,
@@ -143,6 +162,15 @@ impl WindowApp {
             can_capture,
             capture: None,
             needs_configure: !configured,
+            view_format,
+        })
+    }
+
+    /// A view of `texture` (the surface's) in [`Graphics::view_format`].
+    pub(super) fn frame_view(&self, texture: &wgpu::Texture) -> wgpu::TextureView {
+        texture.create_view(&wgpu::TextureViewDescriptor {
+            format: Some(self.view_format),
+            ..Default::default()
         })
     }
 }

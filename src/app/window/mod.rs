@@ -11,11 +11,13 @@ use super::input::Pointer;
 use super::screen_recorder::{FinishingRecording, ScreenRecorder};
 use super::state::AppState;
 use super::ui::WindowRequest;
+use crate::platform::{Duration, Instant};
 use crate::render::BackendPreference;
 use graphics::{Graphics, acquire, over_controls, release_freed_memory, surface_size};
 use recording::save_screenshot;
+use std::cell::RefCell;
 use std::path::PathBuf;
-use std::time::{Duration, Instant};
+use std::rc::Rc;
 use winit::application::ApplicationHandler;
 use winit::event::{ElementState, MouseButton, MouseScrollDelta, WindowEvent};
 use winit::event_loop::{ActiveEventLoop, ControlFlow, EventLoop, OwnedDisplayHandle};
@@ -85,7 +87,7 @@ struct WindowApp {
     /// The command line's recording has yet to start.
     record_pending: bool,
     /// Screenshots being written (F12).
-    screenshots: Vec<std::thread::JoinHandle<Result<String, String>>>,
+    screenshots: Vec<crate::platform::Task<Result<String, String>>>,
     /// The first recording failure while a `--record` was asked for: the exit status is 1.
     record_failure: Option<String>,
     /// Frames in a row that showed drafts of changing fields (said with --verbose once the
@@ -96,6 +98,10 @@ struct WindowApp {
     /// When the drafts on the screen are due to be drawn in full: a frame must be drawn then,
     /// input or not.
     settle_at: Option<Instant>,
+    /// Wakes the event loop (in a page, when the GPU has answered).
+    proxy: winit::event_loop::EventLoopProxy<Wake>,
+    /// In a page, while the GPU is being asked for: where its answer lands.
+    connecting: Option<Connecting>,
 }
 
 /// Opens the window on `state` and runs until it is closed.
@@ -117,11 +123,14 @@ pub fn run(
             "DISPLAY and WAYLAND_DISPLAY are not set".into(),
         ));
     }
-    let event_loop = EventLoop::<Interrupted>::with_user_event()
+    let event_loop = EventLoop::<Wake>::with_user_event()
         .build()
         .map_err(|e| WindowError::NoDisplay(e.to_string()))?;
-    watch_for_interruption(event_loop.create_proxy());
-    let mut app = WindowApp {
+    let proxy = event_loop.create_proxy();
+    crate::platform::watch(crate::io::interrupt::requested, move || {
+        let _ = proxy.send_event(Wake::Interrupted);
+    });
+    let app = WindowApp {
         state,
         pointer: Pointer::default(),
         graphics: None,
@@ -146,10 +155,16 @@ pub fn run(
         draft_frames: 0,
         started: Instant::now(),
         settle_at: None,
+        proxy: event_loop.create_proxy(),
+        connecting: None,
     };
-    event_loop
-        .run_app(&mut app)
-        .map_err(|e| WindowError::Graphics(e.to_string()))?;
+    // Natively the window comes back when it is closed; in a page it runs on in the browser's
+    // event loop, and says what stops it on the page itself.
+    let Some(mut app) = crate::platform::run_app(event_loop, app)
+        .map_err(|e| WindowError::Graphics(e.to_string()))?
+    else {
+        return Ok(());
+    };
     match (app.error.take(), app.record_failure.take()) {
         (Some(e), _) => Err(e),
         (None, Some(failure)) => Err(WindowError::Recording(failure)),
@@ -157,23 +172,21 @@ pub fn run(
     }
 }
 
-/// A SIGINT or SIGTERM arrived while a file was being written (see `io::interrupt`), which
-/// only set a flag: the window must close once it sees it.
+/// What wakes the event loop from outside it.
 #[derive(Debug, Clone, Copy)]
-struct Interrupted;
-
-/// Wakes the event loop when an interruption was requested. The signal handler may only set a
-/// flag, and an idle window sleeps in the event loop, so a thread looks at the flag ten times a
-/// second and sends the loop an event. (While nothing is being written a signal ends the
-/// process at once, as everywhere in rprpr.)
-fn watch_for_interruption(proxy: winit::event_loop::EventLoopProxy<Interrupted>) {
-    std::thread::spawn(move || {
-        while !crate::io::interrupt::requested() {
-            std::thread::sleep(Duration::from_millis(100));
-        }
-        let _ = proxy.send_event(Interrupted);
-    });
+enum Wake {
+    /// A SIGINT or SIGTERM arrived while a file was being written (see `io::interrupt`), which
+    /// only set a flag: the window must close once it sees it. The signal handler may only set
+    /// a flag, and an idle window sleeps in the event loop, so [`crate::platform::watch`]
+    /// looks at the flag and sends this. (While nothing is being written a signal ends the
+    /// process at once, as everywhere in rprpr.)
+    Interrupted,
+    /// In a page: the GPU, asked for in `resumed`, has answered (into `connecting`).
+    Connected,
 }
+
+/// Where the GPU's answer lands while a page waits for it.
+type Connecting = Rc<RefCell<Option<Result<Graphics, WindowError>>>>;
 
 impl WindowApp {
     fn redraw(&mut self, event_loop: &ActiveEventLoop) {
@@ -262,9 +275,7 @@ impl WindowApp {
         g.layout
             .panels
             .retain(|(p, _)| *p == crate::render::Panel::Controls || renderer.has_view(*p));
-        let view = texture
-            .texture
-            .create_view(&wgpu::TextureViewDescriptor::default());
+        let view = g.frame_view(&texture.texture);
         let frame = self.state.frame();
         // A recording or a screenshot keeps every frame in full.
         g.renderer
@@ -329,6 +340,7 @@ impl WindowApp {
                 }
                 g.window.pre_present_notify();
                 g.gpu.queue.present(texture);
+                crate::platform::frame_presented();
             }
             Err(e) => {
                 eprintln!("rprpr: cannot draw the frame: {e}");
@@ -401,26 +413,64 @@ impl WindowApp {
     }
 }
 
-impl ApplicationHandler<Interrupted> for WindowApp {
-    /// An interruption: close; `Drop` completes (or, interrupted, removes) what is being
-    /// written, and the command exits with 128 + the signal.
-    fn user_event(&mut self, event_loop: &ActiveEventLoop, _event: Interrupted) {
-        event_loop.exit();
-    }
-
-    fn resumed(&mut self, event_loop: &ActiveEventLoop) {
-        if self.graphics.is_some() {
-            return;
-        }
-        match self.create_graphics(event_loop) {
-            Ok(g) => {
+impl WindowApp {
+    /// The GPU is here (or could not be had): lay the window out, or stop with the reason.
+    fn connected(&mut self, event_loop: &ActiveEventLoop, outcome: Result<Graphics, WindowError>) {
+        match outcome {
+            Ok(mut g) => {
+                let scale = g.window.scale_factor() as f32;
+                g.layout =
+                    frame::layout_scaled(&self.state, g.config.width, g.config.height, scale);
                 g.window.request_redraw();
                 self.graphics = Some(g);
             }
-            Err(e) => {
-                self.error = Some(e);
-                event_loop.exit();
+            Err(e) => self.fail(event_loop, e),
+        }
+    }
+
+    /// Stops the window with `e` (the command returns it; a page shows it).
+    fn fail(&mut self, event_loop: &ActiveEventLoop, e: WindowError) {
+        crate::platform::show_fatal_error(&e.to_string());
+        self.error = Some(e);
+        event_loop.exit();
+    }
+}
+
+impl ApplicationHandler<Wake> for WindowApp {
+    /// An interruption: close; `Drop` completes (or, interrupted, removes) what is being
+    /// written, and the command exits with 128 + the signal. In a page: the GPU answered.
+    fn user_event(&mut self, event_loop: &ActiveEventLoop, event: Wake) {
+        match event {
+            Wake::Interrupted => event_loop.exit(),
+            Wake::Connected => {
+                let outcome = self.connecting.take().and_then(|c| c.borrow_mut().take());
+                if let Some(outcome) = outcome {
+                    self.connected(event_loop, outcome);
+                }
             }
+        }
+    }
+
+    fn resumed(&mut self, event_loop: &ActiveEventLoop) {
+        if self.graphics.is_some() || self.connecting.is_some() {
+            return;
+        }
+        let window = match self.create_window(event_loop) {
+            Ok(w) => w,
+            Err(e) => return self.fail(event_loop, e),
+        };
+        let connect =
+            Graphics::connect(window, self.display.clone(), self.preference, self.verbose);
+        // Natively the GPU is here at once; a page hears from it later, through `user_event`.
+        let slot: Connecting = Rc::default();
+        let (later, proxy) = (slot.clone(), self.proxy.clone());
+        let deliver = move |outcome| {
+            *later.borrow_mut() = Some(outcome);
+            let _ = proxy.send_event(Wake::Connected);
+        };
+        match crate::platform::now_or_later(connect, deliver) {
+            Some(outcome) => self.connected(event_loop, outcome),
+            None => self.connecting = Some(slot),
         }
     }
 
@@ -556,10 +606,10 @@ impl Drop for WindowApp {
                 Ok(line) | Err(line) => eprintln!("rprpr: {line}"),
             }
         }
-        for handle in self.screenshots.drain(..) {
-            match handle.join() {
-                Ok(Ok(line)) | Ok(Err(line)) => eprintln!("rprpr: {line}"),
-                Err(_) => eprintln!("rprpr: a screenshot could not be written"),
+        for task in self.screenshots.drain(..) {
+            match task.wait() {
+                Some(Ok(line)) | Some(Err(line)) => eprintln!("rprpr: {line}"),
+                None => eprintln!("rprpr: a screenshot could not be written"),
             }
         }
     }

@@ -13,6 +13,10 @@ impl WindowApp {
         let Some(g) = &self.graphics else {
             return;
         };
+        if let Some(why) = crate::platform::RECORDING_UNAVAILABLE {
+            self.report(Err(why.into()));
+            return;
+        }
         if !g.can_capture {
             self.report(Err(
                 "this display's surface cannot be read back, so the window cannot record itself; `rprpr record` makes the same animation offscreen".into(),
@@ -69,16 +73,13 @@ impl WindowApp {
             }
             None => true,
         });
-        let (done, pending): (Vec<_>, Vec<_>) = std::mem::take(&mut self.screenshots)
-            .into_iter()
-            .partition(|h| h.is_finished());
-        self.screenshots = pending;
-        for handle in done {
-            outcomes.push(
-                handle
-                    .join()
-                    .unwrap_or_else(|_| Err("the screenshot could not be written".into())),
-            );
+        for task in std::mem::take(&mut self.screenshots) {
+            match task.try_take() {
+                Ok(done) => outcomes.push(
+                    done.unwrap_or_else(|| Err("the screenshot could not be written".into())),
+                ),
+                Err(pending) => self.screenshots.push(pending),
+            }
         }
         for o in outcomes {
             self.report(o);
@@ -97,13 +98,13 @@ impl WindowApp {
 }
 
 /// Writes the window's pixels (RGBA8, `w` x `h`) as `rprpr-screenshot-N.png` in the current
-/// directory, on a thread of its own.
+/// directory, in the background ([`crate::platform::spawn`]).
 pub(super) fn save_screenshot(
     pixels: Option<Vec<u8>>,
     w: u32,
     h: u32,
-) -> std::thread::JoinHandle<Result<String, String>> {
-    std::thread::spawn(move || {
+) -> crate::platform::Task<Result<String, String>> {
+    crate::platform::spawn(move || {
         let pixels = pixels.ok_or_else(|| {
             "this display's surface cannot be read back, so no screenshot was taken; `rprpr render --panel all --out FILE.png` draws the same window offscreen".to_string()
         })?;

@@ -1,0 +1,169 @@
+//! The web page: one thread, no waiting, no files; the window is a canvas filling the page.
+//!
+//! The page (`web/index.html`, built by `scripts/web`) holds `<canvas id="rprpr">` and an
+//! element for messages; the program draws into the canvas and writes a fatal error, or a
+//! panic, into the page as text as well as to the console.
+
+use super::Task;
+use std::cell::Cell;
+use std::future::Future;
+use wasm_bindgen::JsCast;
+use winit::platform::web::WindowAttributesExtWebSys;
+use winit::window::WindowAttributes;
+
+/// The backends `BackendPreference::Auto` tries, in order: the browser's WebGPU, then WebGL2
+/// (through wgpu's GL backend) where the browser hands out no WebGPU adapter.
+pub const AUTO_BACKENDS: &[wgpu::Backends] = &[wgpu::Backends::BROWSER_WEBGPU, wgpu::Backends::GL];
+
+/// Why the window cannot record itself here.
+pub const RECORDING_UNAVAILABLE: Option<&str> = Some(
+    "recording needs the native program: `rprpr window` records its window, and `rprpr record --preset NAME --out FILE.gif` records a scene offscreen",
+);
+
+/// The work, run when its result is first asked for: a page has one thread.
+pub(super) struct Inner<T>(Box<dyn FnOnce() -> T + Send>);
+
+impl<T: Send + 'static> Inner<T> {
+    pub(super) fn is_finished(&self) -> bool {
+        true
+    }
+
+    pub(super) fn try_take(self) -> Result<Option<T>, Self> {
+        Ok(Some((self.0)()))
+    }
+
+    pub(super) fn wait(self) -> Option<T> {
+        Some((self.0)())
+    }
+}
+
+/// Keeps `work` until its result is asked for ([`Task::try_take`]), then runs it on the page's
+/// thread: the frame that started it is drawn first, the page then waits for the work.
+pub fn spawn<T: Send + 'static>(work: impl FnOnce() -> T + Send + 'static) -> Task<T> {
+    Task(Inner(Box::new(work)))
+}
+
+/// Nothing may wait in a page: `future` runs on the browser's event loop and `later` receives
+/// its output; `None` comes back at once.
+pub fn now_or_later<F: Future + 'static>(
+    future: F,
+    later: impl FnOnce(F::Output) + 'static,
+) -> Option<F::Output> {
+    wasm_bindgen_futures::spawn_local(async move { later(future.await) });
+    None
+}
+
+/// A page receives no signals, so there is nothing to watch for.
+pub fn watch(_requested: fn() -> bool, _then: impl FnOnce() + Send + 'static) {}
+
+/// A wgpu instance for `desc`'s backends, without WebGPU where the browser offers no WebGPU
+/// adapter (Chromium without WebGPU has `navigator.gpu` but no adapter, and an instance with
+/// WebGPU would then never try WebGL2).
+pub async fn instance(desc: wgpu::InstanceDescriptor) -> wgpu::Instance {
+    wgpu::util::new_instance_with_webgpu_detection(desc).await
+}
+
+/// The window's attributes: the page's `<canvas id="rprpr">` (or a new canvas added to the
+/// page), sized by the page's style sheet; the browser's own handling of keys and the wheel
+/// is left out. `size` is the native window's and does not apply.
+pub fn window_attributes(base: WindowAttributes, _size: Option<[u32; 2]>) -> WindowAttributes {
+    let canvas = web_sys::window()
+        .and_then(|w| w.document())
+        .and_then(|d| d.get_element_by_id("rprpr"))
+        .and_then(|e| e.dyn_into::<web_sys::HtmlCanvasElement>().ok());
+    let append = canvas.is_none();
+    base.with_canvas(canvas)
+        .with_append(append)
+        .with_prevent_default(true)
+        .with_focusable(true)
+}
+
+/// Starts `app` on the browser's event loop; this returns at once, with `None`, while the
+/// loop runs on (natively the app comes back when its window closes).
+pub fn run_app<T: 'static, A: winit::application::ApplicationHandler<T> + 'static>(
+    event_loop: winit::event_loop::EventLoop<T>,
+    app: A,
+) -> Result<Option<A>, winit::error::EventLoopError> {
+    use winit::platform::web::EventLoopExtWebSys;
+    event_loop.spawn_app(app);
+    Ok(None)
+}
+
+thread_local! {
+    static PRESENTED: Cell<bool> = const { Cell::new(false) };
+}
+
+/// Marks the page ready (`document.documentElement.dataset.rprpr = "ready"`, which tests wait
+/// for) when the first frame is presented, and says on the console how long that took.
+pub fn frame_presented() {
+    if PRESENTED.replace(true) {
+        return;
+    }
+    let Some(window) = web_sys::window() else {
+        return;
+    };
+    if let Some(root) = window.document().and_then(|d| d.document_element())
+        && let Some(root) = root.dyn_ref::<web_sys::HtmlElement>()
+    {
+        let _ = root.dataset().set("rprpr", "ready");
+    }
+    if let Some(performance) = window.performance() {
+        log(&format!(
+            "first frame presented {:.0} ms after navigation",
+            performance.now()
+        ));
+    }
+}
+
+/// Shows `message` in the page, in place of the canvas, and on the console; the page is
+/// marked `data-rprpr="error"`.
+pub fn show_fatal_error(message: &str) {
+    web_sys::console::error_1(&format!("rprpr: {message}").into());
+    let Some(document) = web_sys::window().and_then(|w| w.document()) else {
+        return;
+    };
+    if let Some(root) = document.document_element()
+        && let Some(root) = root.dyn_ref::<web_sys::HtmlElement>()
+    {
+        let _ = root.dataset().set("rprpr", "error");
+    }
+    let shown = match document.get_element_by_id("rprpr-message") {
+        Some(element) => Some(element),
+        None => document.create_element("pre").ok().inspect(|element| {
+            element.set_id("rprpr-message");
+            if let Some(body) = document.body() {
+                let _ = body.append_child(element);
+            }
+        }),
+    };
+    if let Some(element) = shown {
+        element.set_text_content(Some(message));
+        let _ = element.set_attribute("class", "shown");
+    }
+    if let Some(canvas) = document.get_element_by_id("rprpr") {
+        let _ = canvas.set_attribute("class", "hidden");
+    }
+}
+
+/// Where messages for a person go: the browser's console.
+pub fn log(message: &str) {
+    web_sys::console::log_1(&format!("rprpr: {message}").into());
+}
+
+/// Sends panics to the console (with `console_error_panic_hook`'s stack) and into the page.
+pub fn install_panic_hook() {
+    std::panic::set_hook(Box::new(|info| {
+        console_error_panic_hook::hook(info);
+        show_fatal_error(&format!(
+            "rprpr stopped: {info}\n\nThis is a bug; please report it with the browser's console output. Reloading the page starts again."
+        ));
+    }));
+}
+
+/// The value of `name` in the page's query string (`index.html?preset=NAME`), if given.
+pub fn query(name: &str) -> Option<String> {
+    let search = web_sys::window()?.location().search().ok()?;
+    web_sys::UrlSearchParams::new_with_str(&search)
+        .ok()?
+        .get(name)
+}

@@ -1,0 +1,48 @@
+//! The web page's entry point: what `rprpr window` is natively. `scripts/web` builds the crate
+//! for `wasm32-unknown-unknown` and the page (`web/index.html`) calls [`start`] once the
+//! module is loaded.
+//!
+//! The page is the window: the same [`AppState`], renderer and controls, started by
+//! [`crate::app::window::run`] on a canvas filling the page. `index.html?preset=NAME` opens a
+//! preset (`rprpr presets` lists them).
+
+use crate::app::AppState;
+use crate::app::window::WindowOptions;
+use crate::render::BackendPreference;
+use wasm_bindgen::prelude::wasm_bindgen;
+
+/// Starts the page: a panic or an error that stops the window is shown on the page (and on
+/// the console), never a blank canvas.
+#[wasm_bindgen(start)]
+pub fn start() {
+    crate::platform::install_panic_hook();
+    let state = match initial_state() {
+        Ok(state) => state,
+        Err(message) => {
+            crate::platform::show_fatal_error(&message);
+            return;
+        }
+    };
+    let options = WindowOptions {
+        verbose: true,
+        ..WindowOptions::default()
+    };
+    if let Err(e) = crate::app::window::run(state, BackendPreference::Auto, options) {
+        crate::platform::show_fatal_error(&e.to_string());
+    }
+}
+
+/// The state the page opens with: the preset named in the query string, else the paper's
+/// design.
+fn initial_state() -> Result<AppState, String> {
+    let mut state = AppState::new(crate::model::Design::default());
+    if let Some(name) = crate::platform::query("preset") {
+        let scene = crate::scene::presets::preset(&name).map_err(|e| {
+            format!("index.html?preset={name} cannot be opened: {e}. Leave out ?preset=... for the paper's design.")
+        })?;
+        state
+            .open_scene(&scene)
+            .map_err(|e| format!("the preset {name} cannot be opened: {e}"))?;
+    }
+    Ok(state)
+}
