@@ -70,6 +70,19 @@ pub fn mapping(frame: &Frame, viewport: Rect, ppp: f32) -> Mapping {
     }
 }
 
+/// Where a pose `(phi, y)` shows in the plot of `map` (phi across one period, `[-pi, pi]`): at
+/// `phi` brought into the period, and again one period to the left or right where that copy
+/// comes within `reach` pixels of the plot (a marker at an edge shows on both sides).
+pub fn periodic_copies(map: &Mapping, phi: f64, y: f64, reach: f32) -> Vec<[f32; 2]> {
+    let wrapped = (phi + PI).rem_euclid(2.0 * PI) - PI;
+    let (left, right) = (map.rect.x - reach, map.rect.right() + reach);
+    [wrapped, wrapped - 2.0 * PI, wrapped + 2.0 * PI]
+        .into_iter()
+        .map(|p| map.to_px(p, y))
+        .filter(|c| (left..=right).contains(&c[0]))
+        .collect()
+}
+
 impl Content for TaskView {
     const PANEL: Panel = Panel::Task;
 
@@ -149,44 +162,87 @@ impl Content for TaskView {
                 .square(c, marker - 2.0 * ppp, Paint::stroke(p.lambda_pi, 2.5 * ppp));
         }
 
-        // Real solutions: dots, the selected one a square, each in its own colour.
+        // Real solutions: dots, the selected one a square, each in its own colour. The plane
+        // is periodic in phi: a solution within a marker of phi = +-pi shows at both edges,
+        // each copy clipped to the plot (a pose at phi = pi is the pose at -pi).
         let label = (axes::size::LABEL * ppp).round();
         let mut labels = Vec::new();
+        let reach = 8.5 * ppp;
+        let copies = |phi: f64, y: f64| periodic_copies(&map, phi, y, reach);
         for (i, s) in frame.solutions.iter().enumerate() {
             if !s.real || i == frame.selected {
                 continue;
             }
-            let c = map.to_px(s.phi.re, s.y.re);
-            o.shapes.circle(
-                c,
-                6.0 * ppp,
-                Paint::filled_outlined(p.solutions[i], p.background, 1.5 * ppp),
-            );
-            labels.push((i, c));
+            for c in copies(s.phi.re, s.y.re) {
+                o.shapes.circle(
+                    c,
+                    6.0 * ppp,
+                    Paint::filled_outlined(p.solutions[i], p.background, 1.5 * ppp),
+                );
+                labels.push((i, c));
+            }
         }
         if let Some(s) = frame.solutions.get(frame.selected).filter(|s| s.real) {
-            let c = map.to_px(s.phi.re, s.y.re);
-            o.shapes.square(
-                c,
-                6.5 * ppp,
-                Paint::filled_outlined(p.solutions[frame.selected], p.text, 2.0 * ppp),
-            );
-            labels.push((frame.selected, c));
+            for c in copies(s.phi.re, s.y.re) {
+                o.shapes.square(
+                    c,
+                    6.5 * ppp,
+                    Paint::filled_outlined(p.solutions[frame.selected], p.text, 2.0 * ppp),
+                );
+                labels.push((frame.selected, c));
+            }
         }
         o.shapes.clear_clip();
         for (i, c) in labels {
             if plot.contains(c) {
+                // Up and to the right of the marker; to the left where it would leave the plot.
+                let number = (i + 1).to_string();
+                let w = cx.glyphs.width(&number, label);
+                let right = c[0] + 10.0 * ppp + w <= plot.right();
+                let (x, align) = if right {
+                    (c[0] + 10.0 * ppp, HAlign::Left)
+                } else {
+                    (c[0] - 10.0 * ppp, HAlign::Right)
+                };
                 o.text.text(
                     cx.glyphs,
-                    &(i + 1).to_string(),
-                    [c[0] + 10.0 * ppp, c[1] - 8.0 * ppp],
+                    &number,
+                    [x, c[1] - 8.0 * ppp],
                     label,
                     p.text,
-                    HAlign::Left,
+                    align,
                     VAlign::Baseline,
                 );
             }
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn map() -> Mapping {
+        Mapping {
+            rect: Rect::new(100.0, 50.0, 628.0, 300.0),
+            range: Range2::new(-PI, PI, -1.0, 1.0),
+        }
+    }
+
+    /// A pose near phi = +-pi shows at both edges, one period apart; one inside shows once;
+    /// phi beyond the period is brought into it.
+    #[test]
+    fn poses_near_the_edges_show_on_both_sides() {
+        let m = map();
+        let px_per_rad = 628.0 / (2.0 * PI) as f32;
+        let near_pi = periodic_copies(&m, PI - 0.01, 0.0, 8.0);
+        assert_eq!(near_pi.len(), 2, "{near_pi:?}");
+        assert!((near_pi[0][0] - (728.0 - 0.01 * px_per_rad)).abs() < 0.01);
+        assert!((near_pi[1][0] - (100.0 - 0.01 * px_per_rad)).abs() < 0.01);
+        assert_eq!(periodic_copies(&m, 0.3, 0.0, 8.0).len(), 1);
+        let beyond = periodic_copies(&m, 0.3 + 2.0 * PI, 0.0, 8.0);
+        assert_eq!(beyond, periodic_copies(&m, 0.3, 0.0, 8.0));
+        assert_eq!(periodic_copies(&m, -PI, 0.5, 8.0).len(), 2);
     }
 }
