@@ -249,7 +249,10 @@ mod tests {
         std::fs::write(&big, [b'#'; 11]).unwrap();
         let refused = read_text(&big, small).unwrap_err();
         assert!(matches!(refused, ReadError::TooLarge { .. }), "{refused}");
-        assert!(refused.to_string().contains("11 bytes, more than the 10"), "{refused}");
+        assert!(
+            refused.to_string().contains("11 bytes, more than the 10"),
+            "{refused}"
+        );
         std::fs::write(&big, [b'#'; 10]).unwrap();
         assert_eq!(read_text(&big, small).unwrap(), "##########");
 

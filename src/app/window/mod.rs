@@ -102,6 +102,9 @@ struct WindowApp {
     proxy: winit::event_loop::EventLoopProxy<Wake>,
     /// In a page, while the GPU is being asked for: where its answer lands.
     connecting: Option<Connecting>,
+    /// When egui asked to be drawn again after a delay (a scene file being read looks again
+    /// every 50 ms): a frame must be drawn then, input or not.
+    egui_due: Option<Instant>,
 }
 
 /// Opens the window on `state` and runs until it is closed.
@@ -155,6 +158,7 @@ pub fn run(
         draft_frames: 0,
         started: Instant::now(),
         settle_at: None,
+        egui_due: None,
         proxy: event_loop.create_proxy(),
         connecting: None,
     };
@@ -241,10 +245,16 @@ impl WindowApp {
         let textures_delta = output.textures_delta.clone();
         let platform = output.platform_output.clone();
         g.egui_state.handle_platform_output(&g.window, platform);
-        let repaint_soon = output
+        let repaint_delay = output
             .viewport_output
             .get(&egui::ViewportId::ROOT)
-            .is_some_and(|v| v.repaint_delay.is_zero());
+            .map(|v| v.repaint_delay);
+        let repaint_soon = repaint_delay.is_some_and(|d| d.is_zero());
+        // A delay of a second or less is a request to look again soon; egui's "never" is
+        // Duration::MAX.
+        self.egui_due = repaint_delay
+            .filter(|d| !d.is_zero() && *d <= Duration::from_secs(1))
+            .map(|d| Instant::now() + d);
         let mut toggle_recording = false;
         let mut screenshot = false;
         for request in requests {
@@ -536,8 +546,9 @@ impl ApplicationHandler<Wake> for WindowApp {
                 }
             }
             WindowEvent::DroppedFile(path) => {
-                let outcome = super::scene_files::open(&mut self.state, &path);
-                crate::app::ui::tell(&mut self.state, outcome);
+                // Read on a thread of its own, as Ctrl O's: the window never freezes on it.
+                crate::app::ui::begin_open(&g.egui_ctx, &mut self.state, &path);
+                g.window.request_redraw();
             }
             _ => {}
         }
@@ -580,8 +591,13 @@ impl ApplicationHandler<Wake> for WindowApp {
         {
             g.window.request_redraw();
         }
-        // Drafts on the screen: wake up when they are due to be drawn in full.
-        if let (Some(at), Some(g)) = (self.settle_at, &self.graphics) {
+        // Drafts on the screen: wake up when they are due to be drawn in full; and when egui
+        // asked to be drawn again.
+        let due = match (self.settle_at, self.egui_due) {
+            (Some(a), Some(b)) => Some(a.min(b)),
+            (a, b) => a.or(b),
+        };
+        if let (Some(at), Some(g)) = (due, &self.graphics) {
             if Instant::now() >= at {
                 g.window.request_redraw();
             } else {
