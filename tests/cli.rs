@@ -85,29 +85,44 @@ fn fk_batch_answers_each_request_before_the_next_arrives() {
             .unwrap();
         let mut stdin = child.stdin.take().unwrap();
         let mut stdout = BufReader::new(child.stdout.take().unwrap());
+        // Were an answer held back, read_line would wait for ever: a watchdog kills the batch
+        // after 60 s, so that its output ends and this test (only this one: the other tests of
+        // the binary run on) fails saying why.
+        let child = std::sync::Arc::new(std::sync::Mutex::new(child));
+        let timed_out = std::sync::Arc::new(std::sync::atomic::AtomicBool::new(false));
+        let (done, finished) = std::sync::mpsc::channel::<()>();
+        let watchdog = {
+            let (child, timed_out) = (child.clone(), timed_out.clone());
+            std::thread::spawn(move || {
+                if finished
+                    .recv_timeout(std::time::Duration::from_secs(60))
+                    .is_err()
+                {
+                    timed_out.store(true, std::sync::atomic::Ordering::SeqCst);
+                    let _ = child.lock().unwrap().kill();
+                }
+            })
+        };
+        let mut read_line = |line: &mut String| {
+            line.clear();
+            let read = stdout.read_line(line).unwrap();
+            assert!(
+                !timed_out.load(std::sync::atomic::Ordering::SeqCst),
+                "{args:?}: no answer within 60 s"
+            );
+            assert!(read > 0, "{args:?}: the batch ended without an answer");
+        };
         let mut line = String::new();
         if csv {
-            stdout.read_line(&mut line).unwrap();
+            read_line(&mut line);
             assert!(line.starts_with("line,"), "{line}");
         }
-        // Were an answer held back, read_line would wait for ever: a watchdog ends the test.
-        let (done, finished) = std::sync::mpsc::channel::<()>();
-        std::thread::spawn(move || {
-            if finished
-                .recv_timeout(std::time::Duration::from_secs(60))
-                .is_err()
-            {
-                eprintln!("no answer within 60 s");
-                std::process::exit(1);
-            }
-        });
         for k in 0..5 {
             let l1 = 0.8 + 0.1 * k as f64;
             writeln!(stdin, r#"{{"l1": {l1}, "l2": 0.6}}"#).unwrap();
             stdin.flush().unwrap();
             for _ in 0..if csv { 6 } else { 1 } {
-                line.clear();
-                stdout.read_line(&mut line).unwrap();
+                read_line(&mut line);
                 if csv {
                     assert!(line.starts_with(&format!("{},", k + 1)), "{line}");
                 } else {
@@ -117,8 +132,9 @@ fn fk_batch_answers_each_request_before_the_next_arrives() {
             }
         }
         drop(stdin);
-        assert!(child.wait().unwrap().success());
         done.send(()).unwrap();
+        watchdog.join().unwrap();
+        assert!(child.lock().unwrap().wait().unwrap().success());
     }
 }
 

@@ -68,13 +68,14 @@ fn presets_print_as_scene_files_that_read_back_identically() {
 /// `--preset` takes only the presets' names, which the error and the completions list.
 #[test]
 fn preset_names_are_checked_listed_and_completed() {
-    let out = rprpr(&["render", "--preset", "crosing", "-o", "x.png"]);
+    let png = temp_dir("conventions-presets").join("x.png");
+    let out = rprpr(&["render", "--preset", "crosing", "-o", png.to_str().unwrap()]);
     assert_eq!(out.status.code(), Some(2), "a malformed command line");
     let stderr = String::from_utf8_lossy(&out.stderr);
     for (name, _) in PRESETS {
         assert!(stderr.contains(name), "{stderr}");
     }
-    assert!(!Path::new("x.png").exists());
+    assert!(!png.exists());
     let bash = text(&["completions", "bash"]);
     let fish = text(&["completions", "fish"]);
     let zsh = text(&["completions", "zsh"]);
@@ -144,18 +145,17 @@ fn completion_scripts_parse_in_their_shells() {
         ("zsh", ["-n"].as_slice()),
         ("fish", ["--no-execute"].as_slice()),
     ] {
-        match Command::new(shell)
+        common::require_tool(shell, shell);
+        let out = Command::new(shell)
             .args(check)
             .arg(dir.join(shell))
             .output()
-        {
-            Ok(out) => assert!(
-                out.status.success(),
-                "{shell}: {}",
-                String::from_utf8_lossy(&out.stderr)
-            ),
-            Err(_) => eprintln!("{shell} not installed (./scripts/test installs it): not parsed"),
-        }
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "{shell}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
     }
 }
 
@@ -183,19 +183,14 @@ fn manual_pages_render() {
     }
     assert_eq!(std::fs::read_to_string(dir.join("rprpr.1")).unwrap(), page);
     fails_with(&["man", "-o", "/nonexistent/folder"], "not a folder");
+    common::require_tool("groff", "groff-base");
     for file in std::fs::read_dir(&dir).unwrap() {
         let path = file.unwrap().path();
-        let out = match Command::new("groff")
+        let out = Command::new("groff")
             .args(["-man", "-Tutf8", "-ww", "-z"])
             .arg(&path)
             .output()
-        {
-            Ok(out) => out,
-            Err(_) => {
-                eprintln!("groff not installed: only the roff structure was checked");
-                return;
-            }
-        };
+            .unwrap();
         assert!(
             out.status.success() && out.stderr.is_empty(),
             "{}: {}",
@@ -224,10 +219,14 @@ fn a_scene_is_given_the_same_way_to_every_command() {
         ok(&["simulate", file, "--csv"]),
         ok(&["simulate", "--scene", file, "--csv"])
     );
+    // Refused before anything is written; the outputs are named in the scratch folder all
+    // the same, so that a refusal that did write would not leave a file in the repository.
+    let (png, gif) = (dir.join("x.png"), dir.join("x.gif"));
+    let (png, gif) = (png.to_str().unwrap(), gif.to_str().unwrap());
     for (command, out) in [
         ("simulate", [].as_slice()),
-        ("render", ["-o", "x.png"].as_slice()),
-        ("record", ["-o", "x.gif"].as_slice()),
+        ("render", ["-o", png].as_slice()),
+        ("record", ["-o", gif].as_slice()),
         ("window", [].as_slice()),
     ] {
         let extra: &[&str] = out;
@@ -254,7 +253,11 @@ fn a_scene_is_given_the_same_way_to_every_command() {
             "{help}"
         );
     }
-    fails_with(&["record", "-o", "x.gif"], "--preset NAME");
+    fails_with(&["record", "-o", gif], "--preset NAME");
+    assert!(
+        !Path::new(png).exists() && !Path::new(gif).exists(),
+        "a refused command wrote its output"
+    );
 }
 
 /// `-o`, `-q` and `-v` where users expect them.

@@ -827,9 +827,11 @@ fn refusals_are_true_and_every_hint_printed_works() {
         ];
         let out = plan_cli(design, &args);
         let err = String::from_utf8_lossy(&out.stderr).to_string();
-        if out.status.success() {
-            continue;
-        }
+        assert!(
+            !out.status.success(),
+            "{design:?} {args:?} is a case of refusal, but a plan was made: {}",
+            String::from_utf8_lossy(&out.stdout)
+        );
         assert_eq!(out.status.code(), Some(1), "{args:?}");
         // The refusal as JSON on stdout, the message on stderr.
         let v: serde_json::Value = serde_json::from_slice(&out.stdout)

@@ -6,7 +6,6 @@ mod common;
 
 use common::{fails_with, rprpr, rprpr_env};
 use std::path::{Path, PathBuf};
-use std::process::Command;
 
 fn temp(name: &str) -> PathBuf {
     common::temp_in("record", name)
@@ -301,10 +300,7 @@ fn mp4_goes_through_ffmpeg_or_says_how_to_get_it() {
         stderr.contains("MP4 needs ffmpeg") && stderr.contains("apt-get install ffmpeg"),
         "{stderr}"
     );
-    if Command::new("ffprobe").arg("-version").output().is_err() {
-        eprintln!("ffmpeg/ffprobe not installed: only the message was checked");
-        return;
-    }
+    common::require_tool("ffprobe", "ffmpeg");
     ok(&args);
     let first = std::fs::read(&out).unwrap();
     ok(&args);
@@ -403,10 +399,18 @@ fn bad_requests_are_explained() {
     // `render` writes pictures: its own refusals are checked with a .png target.
     let png = temp("x.png");
     let png = png.to_str().unwrap();
+    let avi = temp("clip.avi");
     fails_with(
-        &["record", "--preset", "crossing", "--out", "clip.avi"],
+        &[
+            "record",
+            "--preset",
+            "crossing",
+            "--out",
+            avi.to_str().unwrap(),
+        ],
         "end the name in .gif",
     );
+    assert!(!avi.exists());
     fails_with(
         &[
             "record",

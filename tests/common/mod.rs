@@ -136,16 +136,47 @@ impl Scratch {
     }
 }
 
-/// Asserts that two scenes are the same in every part a scene file holds.
+/// Asserts that two scenes are the same in every part a scene file holds. The original is
+/// taken apart field by field, so a field added to `Scene` does not compile here until it is
+/// compared too.
 pub fn assert_same_scene(back: &rprpr::scene::Scene, original: &rprpr::scene::Scene) {
-    let name = &original.name;
-    assert_eq!(back.name, original.name);
-    assert_eq!(back.design, original.design, "{name}");
-    assert_eq!(back.dynamics, original.dynamics, "{name}");
-    assert_eq!(back.start, original.start, "{name}");
-    assert_eq!(back.reference, original.reference, "{name}");
-    assert_eq!(back.duration, original.duration, "{name}");
-    assert_eq!(back.animation, original.animation, "{name}");
+    let rprpr::scene::Scene {
+        name,
+        description,
+        design,
+        dynamics,
+        start,
+        reference,
+        duration,
+        sample_interval,
+        animation,
+    } = original;
+    assert_eq!(&back.name, name);
+    assert_eq!(&back.description, description, "{name}");
+    assert_eq!(&back.design, design, "{name}");
+    assert_eq!(&back.dynamics, dynamics, "{name}");
+    assert_eq!(&back.start, start, "{name}");
+    assert_eq!(&back.reference, reference, "{name}");
+    assert_eq!(&back.duration, duration, "{name}");
+    assert_eq!(&back.sample_interval, sample_interval, "{name}");
+    assert_eq!(&back.animation, animation, "{name}");
+}
+
+/// Fails the test, with the line that installs it, where the program `tool` cannot be run
+/// (`tool --version` is tried; `package` is its Debian package). `./scripts/test` installs
+/// every tool the tests use, so a missing one is a broken setup, never a reason to skip.
+pub fn require_tool(tool: &str, package: &str) {
+    let found = Command::new(tool)
+        .arg("--version")
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::null())
+        .status()
+        .is_ok();
+    assert!(
+        found,
+        "{tool} is needed by this test and cannot be run: install it with \
+         `apt-get install -y {package}` (./scripts/test does)"
+    );
 }
 
 // ---- GPU tests ----
