@@ -629,13 +629,21 @@ fn keyboard_shortcuts_work_once_the_window_has_focus() {
     let shown = state.selected() + 1;
     x.key(&window, &shown.to_string());
     assert_eq!(x.save_scene(&window).animation.view.shown, Some(shown));
-    // Undo and redo of a drag.
-    let m = joint_mapping(&state);
+    // Undo and redo of a drag, in the joint view as it is laid out now, beside the time
+    // plots (a drag where it lay before P once missed it, and undo and redo had nothing to
+    // act on).
+    let mut with_plots = opened("encircle-lambda-pi");
+    with_plots.show_plots = true;
+    let m = joint_mapping(&with_plots);
     let [l1, l2] = state.joints();
     let p0 = whole(m.to_px(l1, l2));
     let path: Vec<[f32; 2]> = (1..=6).map(|i| [p0[0], p0[1] - 5.0 * i as f32]).collect();
     x.drag(&window, p0, &path, 15);
     let dragged = start_joints(&x.save_scene(&window));
+    assert!(
+        (dragged[1] - l2).abs() > 0.01,
+        "the drag did not move the joints: {dragged:?}"
+    );
     x.key(&window, "ctrl+z");
     let undone = start_joints(&x.save_scene(&window));
     assert!(
@@ -785,9 +793,11 @@ fn ctrl_o_refuses_endless_and_oversized_files_and_never_freezes() {
         // The dialog shows again with the path, to correct it; Escape closes it.
         let with_dialog = x.window_pixels(W, H);
         x.key(&window, "Escape");
-        x.wait_for(Duration::from_secs(20), "Escape to close the dialog", || {
-            (differing(&x.window_pixels(W, H), &with_dialog) > 5000).then_some(())
-        });
+        x.wait_for(
+            Duration::from_secs(20),
+            "Escape to close the dialog",
+            || (differing(&x.window_pixels(W, H), &with_dialog) > 5000).then_some(()),
+        );
         let after = x.save_scene(&window);
         assert_eq!(after.name, before.name, "{name} changed the scene");
         assert_eq!(start_joints(&after), start_joints(&before), "{name}");
@@ -878,7 +888,7 @@ fn a_saved_scene_reopens_as_it_was_and_ctrl_o_opens_one() {
     );
     // As before typing below: once the dialog has settled on screen (a CI run under load once
     // lost an Escape sent the moment the dialog's first pixels appeared).
-    x.wait_until_still("the Open dialog to settle");
+    std::thread::sleep(std::time::Duration::from_millis(300));
     x.key(&reopened, "Escape");
     x.wait_for(
         std::time::Duration::from_secs(20),
@@ -892,10 +902,11 @@ fn a_saved_scene_reopens_as_it_was_and_ctrl_o_opens_one() {
         "the Open dialog",
         || (changed_pixels() > 5000).then_some(()),
     );
-    x.wait_until_still("the Open dialog to settle");
+    std::thread::sleep(std::time::Duration::from_millis(300));
     x.xdotool(&["type", "--delay", "20", "other.toml"]);
     x.xdotool(&["key", "Return"]);
-    // The window reports the outcome of the open (on screen and on stderr).
+    // The window reports the outcome of the open (on screen and on stderr), after "reading
+    // other.toml ..." (the file is read on a thread of its own).
     x.wait_for(
         std::time::Duration::from_secs(20),
         "the window to report opening other.toml",
@@ -903,7 +914,7 @@ fn a_saved_scene_reopens_as_it_was_and_ctrl_o_opens_one() {
             let printed = reopened.printed();
             printed
                 .lines()
-                .any(|l| l.contains("other.toml") || l.contains("cannot"))
+                .any(|l| l.starts_with("rprpr: opened") || l.contains("cannot"))
                 .then_some(())
         },
     );
@@ -1437,8 +1448,9 @@ fn sigterm_closes_a_window_that_is_writing_a_file() {
     assert!(left.is_empty(), "left behind: {left:?}");
 }
 
-/// Waits until the controls on the screen show the red REC button of a recording under way
-/// (egui's text in 235, 70, 70, within its antialiasing), which they do not before.
+/// Waits until the controls on the screen show the red REC button of a recording under way:
+/// its text's colour, 235, 70, 70, within 30 (a solution's vermillion text, 213, 94, 0, is not
+/// it).
 fn wait_for_rec(x: &XSession) {
     let c = layout(&opened("encircle-lambda-pi"))
         .rect_of(Panel::Controls)
@@ -1447,7 +1459,9 @@ fn wait_for_rec(x: &XSession) {
         x.window_pixels(W, H)
             .enumerate_pixels()
             .filter(|(px, py, _)| c.contains([*px as f32 + 0.5, *py as f32 + 0.5]))
-            .filter(|(_, _, p)| p[0] > 200 && p[1] < 110 && p[2] < 110)
+            .filter(|(_, _, p)| {
+                p[0].abs_diff(235) <= 30 && p[1].abs_diff(70) <= 30 && p[2].abs_diff(70) <= 30
+            })
             .count()
     };
     x.wait_for(Duration::from_secs(30), "the REC button", || {
@@ -1759,6 +1773,7 @@ fn the_view_menu_clears_the_trail_resets_the_cylinder_and_switches_the_theme() {
     x.wait_until_still("the drags to be drawn");
     let with_trail = differing_in(&x.window_pixels(W, H), &reference, joint);
     let mut controls = Controls::new(opened("encircle-lambda-pi"), W, H);
+    as_saved(&mut controls);
     click_text(&x, &window, &mut controls, "View");
     click_text(&x, &window, &mut controls, "Clear the trail");
     click_text(&x, &window, &mut controls, "View");
@@ -1787,29 +1802,41 @@ fn the_view_menu_clears_the_trail_resets_the_cylinder_and_switches_the_theme() {
 }
 
 /// The menu row's extent on the screen, in pixels from the left of "File" to the right of
-/// "Presets" (the row wraps before "View" when the text grows): the leftmost and rightmost
-/// columns of text in the band of the row as the replayed controls place it, against the
-/// band's commonest colour.
-fn menu_row_span(screen: &image::RgbImage, controls: &Controls) -> f32 {
-    let (file, presets) = (controls.find("File"), controls.find("Presets"));
-    let (top, bottom) = (file.rect[1] - 3.0, file.rect[3] + 3.0);
-    let (left, right) = (file.rect[0] - 8.0, presets.rect[2] + 8.0);
+/// "Presets" (the row wraps before "View" when the text grows), measured on the screen alone:
+/// the columns of text (more than 60 from the band's commonest colour in a channel) between the
+/// top of the controls panel and `bottom`, grouped into words (gaps over 8 pixels), from the
+/// first word's left to the third's right.
+fn menu_row_span(screen: &image::RgbImage, panel: rprpr::render::Rect, bottom: f32) -> f32 {
+    let (top, bottom) = (panel.y as u32 + 2, bottom as u32);
+    let (left, right) = (panel.x as u32 + 2, panel.right() as u32 - 2);
     let mut counts = std::collections::HashMap::new();
-    let pixels: Vec<(u32, image::Rgb<u8>)> = (top.max(0.0) as u32..bottom as u32)
-        .flat_map(|py| (left.max(0.0) as u32..right as u32).map(move |px| (px, py)))
-        .map(|(px, py)| (px, *screen.get_pixel(px, py)))
-        .collect();
-    for (_, p) in &pixels {
-        *counts.entry(p.0).or_insert(0usize) += 1;
+    for py in top..bottom {
+        for px in left..right {
+            *counts.entry(screen.get_pixel(px, py).0).or_insert(0usize) += 1;
+        }
     }
-    let ground = image::Rgb(counts.into_iter().max_by_key(|(_, n)| *n).unwrap().0);
-    let ink: Vec<u32> = pixels
-        .iter()
-        .filter(|(_, p)| p.0.iter().zip(ground.0).any(|(a, b)| a.abs_diff(b) > 60))
-        .map(|(px, _)| *px)
-        .collect();
-    let (min, max) = (ink.iter().min().unwrap(), ink.iter().max().unwrap());
-    (max - min + 1) as f32
+    let ground = counts.into_iter().max_by_key(|(_, n)| *n).unwrap().0;
+    let ink = |px: u32| {
+        (top..bottom).any(|py| {
+            let p = screen.get_pixel(px, py).0;
+            p.iter().zip(ground).any(|(a, b)| a.abs_diff(b) > 60)
+        })
+    };
+    let mut words: Vec<[u32; 2]> = Vec::new();
+    for px in (left..right).filter(|&px| ink(px)) {
+        match words.last_mut() {
+            Some(w) if px - w[1] <= 8 => w[1] = px,
+            _ => words.push([px, px]),
+        }
+    }
+    assert!(words.len() >= 3, "the menu row shows {words:?}");
+    (words[2][1] - words[0][0] + 1) as f32
+}
+
+/// Where the row under the menus (the "scene saved" line) begins in the replayed controls:
+/// the bottom of the band [`menu_row_span`] looks in.
+fn under_the_menus(controls: &Controls) -> f32 {
+    controls.find("scene saved to rprpr-scene-1.toml").rect[1] - 2.0
 }
 
 #[test]
@@ -1817,12 +1844,15 @@ fn ctrl_plus_minus_and_zero_and_the_view_menus_size_buttons_scale_the_text_on_th
     // On 1280 x 720 the text may grow to 120 % (the window must keep 960 x 600 points); each
     // step is 10 %, down to 50 %. Measured on the screen: the width of the menu row from
     // "File" to "Presets", which egui lays out in points.
-    let (x, window, state, _) = preset_session("textsize", "encircle-lambda-pi");
+    let (x, window, state, l) = preset_session("textsize", "encircle-lambda-pi");
+    let panel = l.rect_of(Panel::Controls).unwrap();
     let max = frame::max_ui_scale(W, H, 1.0);
     assert!((max - 1.2).abs() < 1e-6, "{max}");
     let mut controls = Controls::new(state, W, H);
+    x.save_scene(&window);
+    as_saved(&mut controls);
     x.wait_until_still("the window to settle");
-    let base = menu_row_span(&x.window_pixels(W, H), &controls);
+    let base = menu_row_span(&x.window_pixels(W, H), panel, under_the_menus(&controls));
     let replayed_base = controls.find("Presets").rect[2] - controls.find("File").rect[0];
     assert!(
         (base - replayed_base).abs() <= 3.0,
@@ -1858,7 +1888,7 @@ fn ctrl_plus_minus_and_zero_and_the_view_menus_size_buttons_scale_the_text_on_th
         // Saving, which the window does after every key before it, then a still screen.
         x.save_scene(&window);
         x.wait_until_still("the new text size to be drawn");
-        let span = menu_row_span(&x.window_pixels(W, H), &controls);
+        let span = menu_row_span(&x.window_pixels(W, H), panel, under_the_menus(&controls));
         let ratio = span / base;
         assert!(
             (ratio - scale).abs() < 0.025,
@@ -1946,6 +1976,7 @@ fn a_click_on_a_sphere_of_the_cylinder_and_one_in_the_design_map_act_in_the_wind
     // The design map from the View menu, in the task space's place; a click near the design's
     // marker sets (a1, a2) there.
     let mut controls = Controls::new(opened("encircle-lambda-pi"), W, H);
+    as_saved(&mut controls);
     click_text(&x, &window, &mut controls, "View");
     click_text(
         &x,

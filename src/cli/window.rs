@@ -29,8 +29,9 @@ pub struct WindowArgs {
     /// written (for scripts).
     #[arg(long, value_name = "S", requires = "record")]
     record_seconds: Option<f64>,
-    /// Say which GPU adapter is used, and for how many frames the fields were drawn as drafts
-    /// while they changed.
+    /// Say which GPU adapter is used, for how many frames the fields were drawn as drafts
+    /// while they changed, and what the window asks of winit: each new cursor icon, and
+    /// whether the window is full screen after F11 (which a bare X server cannot show).
     #[arg(short, long)]
     verbose: bool,
 }
