@@ -188,6 +188,10 @@ impl PhiView {
                     continue;
                 }
                 used.push(y);
+                // Kept clear by the spheres' numbers placed below.
+                let w = cx.glyphs.width(text, label);
+                self.taken
+                    .push(Rect::new(x - 5.0 * ppp - w, y - 0.5 * label, w, label));
                 o.shapes.segment([x, y], [x + tick, y], 1.5 * ppp, p.axis);
                 o.text.text(
                     cx.glyphs,
@@ -202,6 +206,9 @@ impl PhiView {
             o.shapes.clear_clip();
             let title_y = y0.min(y1) - 14.0 * ppp;
             if title_y - label >= scene.y - 8.0 * ppp {
+                let w = cx.glyphs.width("Im \u{3c6}", label);
+                self.taken
+                    .push(Rect::new(x - 0.5 * w, title_y - label, w, 1.2 * label));
                 o.text.text(
                     cx.glyphs,
                     "Im \u{3c6}",
@@ -217,8 +224,9 @@ impl PhiView {
         // Numbers beside the spheres, and the ring around the selected one (the paper's white
         // square of the y plane, round here; black on the light theme, where white would
         // vanish), drawn after every number's veil so that none covers it. A number goes up
-        // and to the right of its sphere unless that covers an angle label, a sphere or an
-        // earlier number; then to the first free one of the other three diagonals.
+        // and to the right of its sphere unless that covers an angle label, the ruler's labels,
+        // a sphere or an earlier number; then to the first free one of the other three
+        // diagonals, the four sides, and the diagonals farther out.
         let mut ring = None;
         for &(i, q, r) in &placed {
             if i == frame.selected {
@@ -243,8 +251,23 @@ impl PhiView {
                 ];
                 Rect::new(c[0] - half[0], c[1] - half[1], 2.0 * half[0], 2.0 * half[1])
             };
-            let candidates =
-                [(1.0, -1.0), (-1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)].map(|(x, y)| boxed(x, y));
+            // The four diagonals, then the four sides, then the diagonals twice as far out
+            // (two spheres close together leave no diagonal of one free).
+            let candidates = [
+                (1.0, -1.0),
+                (-1.0, -1.0),
+                (1.0, 1.0),
+                (-1.0, 1.0),
+                (1.4, 0.0),
+                (-1.4, 0.0),
+                (0.0, -1.4),
+                (0.0, 1.4),
+                (2.0, -2.0),
+                (-2.0, -2.0),
+                (2.0, 2.0),
+                (-2.0, 2.0),
+            ]
+            .map(|(x, y)| boxed(x, y));
             // Kept a little apart too, so that a number does not read as part of a label.
             let apart = 4.0 * ppp;
             let free = |b: &Rect| {
