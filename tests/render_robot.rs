@@ -314,8 +314,9 @@ fn plotted_lines_and_the_time_marker_sit_at_the_data() {
 
 #[test]
 fn many_samples_are_decimated_and_still_drawn() {
-    // 60 000 samples (10 minutes at 100 Hz): the frame draws, quickly enough, and the same as
-    // a frame of every tenth sample where the lines are smooth.
+    // 60 000 samples (10 minutes at 100 Hz): the frame draws, with its text. How long it
+    // takes is a figure of `cargo bench --bench render` (plots_60000_samples), not a bound
+    // here: a test's wall-clock time depends on the machine and its load.
     let mut frame = simulated_frame("singular-transition", 1.0, Theme::Dark);
     let base = frame.samples.clone();
     let mut long = Vec::with_capacity(60_000);
@@ -330,10 +331,7 @@ fn many_samples_are_decimated_and_still_drawn() {
     let mut r = renderer();
     let layout = Layout::single(Panel::Plots, W, H);
     r.render(&frame, &layout).unwrap();
-    let started = std::time::Instant::now();
     let pixels = r.render(&frame, &layout).unwrap();
-    let elapsed = started.elapsed();
-    assert!(elapsed.as_secs_f64() < 2.0, "{elapsed:?}");
     assert!(count_near(&pixels, srgb(Palette::of(Theme::Dark).text), 30) > 2000);
 }
 

@@ -408,25 +408,46 @@ fn least_broken_blocks(img: &image::RgbImage, rect: rprpr::render::Rect) -> usiz
     fewest
 }
 
+/// Whether the window that printed `printed` (with `--verbose`, which names its adapter as
+/// `rprpr: adapter "NAME" (BACKEND, DEVICE TYPE, ...)`) draws on a CPU rasteriser (lavapipe,
+/// llvmpipe), the one kind of adapter on which the window draws changing fields as drafts
+/// (`GpuContext::rasterises_on_the_cpu`, whose unit test covers every device type).
+fn window_rasterises_on_the_cpu(printed: &str) -> bool {
+    let line = printed
+        .lines()
+        .find(|l| l.starts_with("rprpr: adapter "))
+        .unwrap_or_else(|| panic!("the window did not name its adapter:\n{printed}"));
+    let device_type = line
+        .rsplit_once("\" (")
+        .and_then(|(_, rest)| rest.split(", ").nth(1))
+        .unwrap_or_else(|| panic!("no device type in {line:?}"));
+    device_type == "Cpu"
+}
+
 #[test]
 fn a_recording_made_while_a_base_joint_is_dragged_holds_no_drafts() {
     // While the window records, every frame is drawn in full, also while the design changes
-    // frame after frame: a recording is for slides and papers.
+    // frame after frame: a recording is for slides and papers. (On a GPU the window never
+    // draws drafts; the frames must be full all the same.)
     let x = XSession::start("record-drafts", 1600, 900);
     let folder = format!("{}/", x.dir.join("frames").display());
+    // Recording from the first frame, which `open` waits for: the frames before the drag are
+    // in the recording, and it stops (Ctrl R) only once the drag is over, however slowly the
+    // machine runs.
     let window = open_preset_with(
         &x,
         "encircle-lambda-pi",
-        &["--record", &folder, "--record-seconds", "2", "--verbose"],
+        &["--record", &folder, "--verbose"],
     );
     let state = opened("encircle-lambda-pi");
-    std::thread::sleep(std::time::Duration::from_millis(300));
     press_and_drag_a1_quickly(&x, &window, &state);
     x.xdotool(&["mouseup", "1"]);
+    x.key(&window, "ctrl+r");
     x.wait_for(std::time::Duration::from_secs(60), "the recording", || {
         window.printed().contains("saved").then_some(())
     });
     let printed = window.close();
+    window_rasterises_on_the_cpu(&printed);
     assert!(
         !printed.contains("drawn as drafts"),
         "the window drew drafts while recording:\n{printed}"
@@ -488,9 +509,13 @@ fn fields_drafted_while_a_base_joint_is_dragged_settle_to_what_render_draws() {
         saved.design.a1 > state.design().a1 + 1e-3,
         "the drag did not move a1"
     );
-    assert!(
+    // Drafts on a CPU rasteriser only; on a GPU the fields are drawn in full at every frame,
+    // and the screen must equal the render below all the same.
+    let cpu = window_rasterises_on_the_cpu(&stderr);
+    assert_eq!(
         stderr.contains("drawn as drafts for"),
-        "the window drew no drafts while the design changed:\n{stderr}"
+        cpu,
+        "drafts while the design changed: expected exactly where the adapter rasterises on the CPU ({cpu}):\n{stderr}"
     );
     let scene = x.dir.join("rprpr-scene-1.toml");
     let reference = render_window(&x, &[scene.to_str().unwrap()]);

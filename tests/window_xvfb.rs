@@ -1,13 +1,15 @@
-//! The real window under a virtual X server (xvfb-run), screenshotted, against
-//! `rprpr render --panel all` of the same state. Needs `xvfb-run` and ImageMagick's `import`
-//! (`./scripts/test` installs both).
+//! The real window under a virtual X server (Xvfb, started by `common/xsession.rs` or by
+//! `xvfb-run`), screenshotted, against `rprpr render --panel all` of the same state; and its
+//! recordings, decoded. Needs Xvfb, `xvfb-run` and ImageMagick's `import` (`./scripts/test`
+//! installs them).
+
+#[path = "common/xsession.rs"]
+mod xsession;
 
 use std::path::Path;
 use std::process::Command;
-
-fn bin() -> &'static str {
-    env!("CARGO_BIN_EXE_rprpr")
-}
+use std::time::Duration;
+use xsession::{XSession, bin, differing, render_png};
 
 fn load(path: &Path) -> image::RgbImage {
     image::open(path)
@@ -17,58 +19,36 @@ fn load(path: &Path) -> image::RgbImage {
 
 #[test]
 fn the_window_shows_the_same_pixels_as_render_panel_all() {
-    let dir = std::env::temp_dir().join(format!("rprpr-window-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let (reference, shot) = (dir.join("reference.png"), dir.join("window.png"));
+    let (w, h) = (1280, 720);
     let size = "1280x720";
-    let status = Command::new(bin())
-        .args([
-            "render",
+    let x = XSession::start("first-frame", w, h);
+    let a = render_png(
+        &x.dir,
+        "reference.png",
+        &[
             "--panel",
             "all",
             "--preset",
             "encircle-lambda-pi",
             "--size",
             size,
-            "--out",
-        ])
-        .arg(&reference)
-        .status()
-        .expect("rprpr runs");
-    assert!(status.success());
-
-    // Start the window, wait until it has drawn (the screen is no longer black), let it settle,
-    // take the screenshot, close the window.
-    let script = format!(
-        r#""{bin}" window --preset encircle-lambda-pi --size {size} & pid=$!
-for i in $(seq 1 60); do
-  sleep 1
-  import -window root "{shot}" 2>/dev/null || continue
-  mean=$(identify -format '%[fx:mean]' "{shot}")
-  if awk "BEGIN {{ exit !($mean > 0.02) }}"; then sleep 2; import -window root "{shot}"; break; fi
-done
-kill $pid; wait $pid 2>/dev/null; true"#,
-        bin = bin(),
-        shot = shot.display()
+        ],
     );
-    let output = Command::new("xvfb-run")
-        .args(["-a", "-s", "-screen 0 1280x720x24", "bash", "-c", &script])
-        .output()
-        .expect("xvfb-run is installed (./scripts/test installs it)");
-    assert!(
-        shot.exists(),
-        "no screenshot: {}",
-        String::from_utf8_lossy(&output.stderr)
-    );
+    // Open the window (`open` waits until the screen is no longer black), then wait until it
+    // has settled: two screenshots in a row the same. No fixed pause: a loaded machine only
+    // takes longer.
+    let window = x.open(&["--preset", "encircle-lambda-pi", "--size", size]);
+    let mut last = x.window_pixels(w, h);
+    let b = x.wait_for(Duration::from_secs(60), "the window to settle", || {
+        let now = x.window_pixels(w, h);
+        let settled = differing(&now, &last) == 0;
+        last = now.clone();
+        settled.then_some(now)
+    });
+    window.close();
 
-    let (a, b) = (load(&reference), load(&shot));
     assert_eq!(a.dimensions(), b.dimensions());
-    let differing = a
-        .pixels()
-        .zip(b.pixels())
-        .filter(|(p, q)| p.0.iter().zip(q.0.iter()).any(|(x, y)| x.abs_diff(*y) > 8))
-        .count();
-    let share = differing as f64 / (a.width() * a.height()) as f64;
+    let share = differing(&a, &b) as f64 / f64::from(w * h);
     assert!(
         share < 0.005,
         "{:.3} % of the pixels differ between the window and render --panel all",
@@ -82,18 +62,30 @@ kill $pid; wait $pid 2>/dev/null; true"#,
     );
 }
 
-/// Every frame of an animated PNG, composited (source blend, as `rprpr` writes them).
-fn apng_frames(path: &Path) -> (u32, u32, Vec<Vec<u8>>) {
+/// An animated PNG, decoded.
+struct Apng {
+    width: u32,
+    height: u32,
+    /// Every frame, composited (RGBA8).
+    frames: Vec<Vec<u8>>,
+    /// Each frame's delay: numerator, denominator, in seconds.
+    delays: Vec<(u16, u16)>,
+}
+
+/// Every frame of an animated PNG, composited (source blend, as `rprpr` writes them), and
+/// each frame's delay.
+fn apng_frames(path: &Path) -> Apng {
     let decoder = png::Decoder::new(std::io::BufReader::new(std::fs::File::open(path).unwrap()));
     let mut reader = decoder.read_info().unwrap();
     let (w, h) = (reader.info().width, reader.info().height);
     let count = reader.info().animation_control.unwrap().num_frames as usize;
     let mut canvas = vec![0u8; (w * h * 4) as usize];
     let mut buf = vec![0u8; reader.output_buffer_size().unwrap()];
-    let mut frames = Vec::new();
+    let (mut frames, mut delays) = (Vec::new(), Vec::new());
     for _ in 0..count {
         let out = reader.next_frame(&mut buf).unwrap();
         let fc = reader.info().frame_control.unwrap();
+        delays.push((fc.delay_num, fc.delay_den));
         for y in 0..fc.height as usize {
             let src = y * out.line_size;
             let dst = ((fc.y_offset as usize + y) * w as usize + fc.x_offset as usize) * 4;
@@ -102,7 +94,12 @@ fn apng_frames(path: &Path) -> (u32, u32, Vec<Vec<u8>>) {
         }
         frames.push(canvas.clone());
     }
-    (w, h, frames)
+    Apng {
+        width: w,
+        height: h,
+        frames,
+        delays,
+    }
 }
 
 #[test]
@@ -144,10 +141,29 @@ fn the_window_records_itself() {
     );
     assert!(stderr.contains("saved"), "no 'saved' line: {stderr}");
 
-    // 1.5 s at 30 fps: 46 frames (a frame or two more if the window was slow to stop).
-    let (w, h, frames) = apng_frames(&still);
+    // At least 1.5 s at 30 fps: 46 frames or more (how many more depends on how soon a busy
+    // machine stops the recording, so no upper bound), each shown for 1/30 s, and as many as
+    // the window said it saved.
+    let Apng {
+        width: w,
+        height: h,
+        frames,
+        delays,
+    } = apng_frames(&still);
     assert_eq!((w, h), (1280, 720));
-    assert!((46..=50).contains(&frames.len()), "{} frames", frames.len());
+    assert!(frames.len() >= 46, "{} frames", frames.len());
+    assert!(
+        delays.iter().all(|&d| d == (1, 30)),
+        "frame delays other than 1/30 s: {delays:?}"
+    );
+    let said = format!(", {} frames", frames.len());
+    assert!(
+        stderr.lines().any(|l| l.contains("saved")
+            && l.contains(&still.display().to_string())
+            && l.contains(&said)),
+        "no 'saved {} ... {said}' line: {stderr}",
+        still.display()
+    );
 
     // The views in the recording are what `render --panel all` draws (the controls differ: they
     // show the REC button).
@@ -193,7 +209,7 @@ fn the_window_records_itself() {
     );
 
     // Playing, the picture moves during the recording.
-    let (_, _, frames) = apng_frames(&moving);
+    let frames = apng_frames(&moving).frames;
     assert!(frames.len() >= 46);
     assert!(
         frames[0] != *frames.last().unwrap(),

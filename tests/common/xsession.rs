@@ -339,16 +339,19 @@ impl XSession {
 
     /// Presses Ctrl S in the window and reads back the scene it saves (the first save of a
     /// window goes to `rprpr-scene-1.toml` in its working directory, later ones to the same
-    /// file).
+    /// file). The file of an earlier save is deleted first and this save's awaited: the window
+    /// writes a scene whole or not at all (`rprpr::io::staged`), so the file is there once it
+    /// is complete. (Waiting instead for a newer modification time hung when two saves fell in
+    /// one tick of the file system's clock.)
     pub fn save_scene(&self, window: &AppWindow) -> rprpr::scene::Scene {
         let path = self.dir.join("rprpr-scene-1.toml");
-        let before = std::fs::metadata(&path).and_then(|m| m.modified()).ok();
+        match std::fs::remove_file(&path) {
+            Ok(()) => {}
+            Err(e) if e.kind() == std::io::ErrorKind::NotFound => {}
+            Err(e) => panic!("cannot delete the last save {}: {e}", path.display()),
+        }
         self.key(window, "ctrl+s");
         self.wait_for(Duration::from_secs(20), "the saved scene", || {
-            let modified = std::fs::metadata(&path).and_then(|m| m.modified()).ok()?;
-            if before.is_some_and(|b| b >= modified) {
-                return None;
-            }
             rprpr::scene::read(&path).ok()
         })
     }
