@@ -37,8 +37,15 @@ pub fn start() {
 fn initial_state() -> Result<AppState, String> {
     let mut state = AppState::new(crate::model::Design::default());
     if let Some(name) = crate::platform::query("preset") {
-        let scene = crate::scene::presets::preset(&name).map_err(|e| {
-            format!("index.html?preset={name} cannot be opened: {e}. Leave out ?preset=... for the paper's design.")
+        let scene = crate::scene::presets::preset(&name).map_err(|_| {
+            let names: Vec<&str> = crate::scene::presets::PRESETS
+                .iter()
+                .map(|(n, _)| *n)
+                .collect();
+            format!(
+                "index.html?preset={name} names no preset. The presets are: {}. Leave out ?preset=... for the paper's design.",
+                names.join(", ")
+            )
         })?;
         state
             .open_scene(&scene)

@@ -125,7 +125,12 @@ class Browser:
         self.profile = tempfile.mkdtemp(prefix="rprpr-chromium-")
         self.process = subprocess.Popen(
             [chromium(), *QUIET, *flags, f"--user-data-dir={self.profile}",
-             "--remote-debugging-port=0", f"--window-size={width},{height}", "about:blank"],
+             "--remote-debugging-port=0", f"--window-size={width},{height}",
+             # A device scale factor of the "screen", not DevTools' emulated one: under
+             # Emulation.setDeviceMetricsOverride's deviceScaleFactor the canvas's
+             # devicePixelContentBoxSize stays in CSS pixels, so the page is drawn at half
+             # resolution and scaled up.
+             f"--force-device-scale-factor={scale}", "about:blank"],
             stdout=subprocess.DEVNULL,
             stderr=subprocess.DEVNULL,
         )
@@ -146,7 +151,7 @@ class Browser:
         self.call("Page.enable")
         self.call(
             "Emulation.setDeviceMetricsOverride",
-            width=width, height=height, deviceScaleFactor=scale, mobile=False,
+            width=width, height=height, deviceScaleFactor=0, mobile=False,
         )
 
     def call(self, method, **params):

@@ -13,6 +13,9 @@ pub fn default_save_path() -> PathBuf {
 
 /// Writes the state as a scene to `path` (complete or not at all: [`crate::io::staged`]). Returns the line the window shows.
 pub fn save(state: &AppState, path: &Path) -> Result<String, String> {
+    if let Some(why) = crate::platform::FILES_UNAVAILABLE {
+        return Err(why.into());
+    }
     let scene = state
         .to_scene()
         .map_err(|e| format!("cannot save the scene: {e}"))?;

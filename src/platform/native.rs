@@ -13,6 +13,9 @@ pub const AUTO_BACKENDS: &[wgpu::Backends] = &[wgpu::Backends::VULKAN, wgpu::Bac
 /// can be read back.
 pub const RECORDING_UNAVAILABLE: Option<&str> = None;
 
+/// Why scene files cannot be saved here, if they cannot: natively they can.
+pub const FILES_UNAVAILABLE: Option<&str> = None;
+
 /// A thread running the work.
 pub(super) struct Inner<T>(JoinHandle<T>);
 

@@ -20,6 +20,12 @@ pub const RECORDING_UNAVAILABLE: Option<&str> = Some(
     "recording needs the native program: `rprpr window` records its window, and `rprpr record --preset NAME --out FILE.gif` records a scene offscreen",
 );
 
+/// Why scene files cannot be saved here: a page has no file system (std's file functions fail
+/// there, and its staged writes would panic asking for a process id).
+pub const FILES_UNAVAILABLE: Option<&str> = Some(
+    "saving needs the native program in this version of the page: a page cannot write files (`rprpr window`, then Ctrl S)",
+);
+
 /// The work, run when its result is first asked for: a page has one thread.
 pub(super) struct Inner<T>(Box<dyn FnOnce() -> T + Send>);
 
