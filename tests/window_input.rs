@@ -468,6 +468,21 @@ fn a_recording_made_while_a_base_joint_is_dragged_holds_no_drafts() {
         frames.first() != frames.last(),
         "the drag is not in the recording"
     );
+    // Frames drawn while the design changed, not only before and after the drag: at least one
+    // picture between the first and the last (how many more depends on the machine's speed,
+    // so no more is asked).
+    let mut distinct: Vec<&image::RgbImage> = Vec::new();
+    for f in &frames {
+        if !distinct.contains(&f) {
+            distinct.push(f);
+        }
+    }
+    assert!(
+        distinct.len() >= 3,
+        "{} distinct frames of {}: none drawn during the drag",
+        distinct.len(),
+        frames.len()
+    );
     let l = layout(&state);
     let rect = picking::joint_mapping(
         &state.frame(),
