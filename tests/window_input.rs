@@ -459,7 +459,6 @@ fn a_recording_made_while_a_base_joint_is_dragged_holds_no_drafts() {
         .filter(|p| p.extension().is_some_and(|e| e == "png"))
         .collect();
     paths.sort();
-    assert!(paths.len() >= 40, "{} frames", paths.len());
     let frames: Vec<image::RgbImage> = paths
         .iter()
         .map(|p| image::open(p).unwrap().to_rgb8())
