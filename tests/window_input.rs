@@ -719,17 +719,6 @@ fn keyboard_shortcuts_work_once_the_window_has_focus() {
     assert!(!printed.contains("panicked"), "{printed}");
 }
 
-/// Peak resident memory of process `pid` so far, MB (`VmHWM` in /proc).
-fn peak_mb(pid: u32) -> f64 {
-    let status = std::fs::read_to_string(format!("/proc/{pid}/status")).unwrap_or_default();
-    status
-        .lines()
-        .find_map(|l| l.strip_prefix("VmHWM:"))
-        .and_then(|v| v.trim().trim_end_matches("kB").trim().parse::<f64>().ok())
-        .map(|kb| kb / 1024.0)
-        .unwrap_or(0.0)
-}
-
 /// A FIFO at `path`; with `feed`, a thread writes `#` into it for ever (until the reader goes).
 fn fifo(path: &std::path::Path, feed: bool) {
     let c = std::ffi::CString::new(path.to_str().unwrap()).unwrap();
@@ -841,12 +830,15 @@ fn ctrl_o_refuses_endless_and_oversized_files_and_never_freezes() {
         assert_eq!(after.name, before.name, "{name} changed the scene");
         assert_eq!(start_joints(&after), start_joints(&before), "{name}");
     }
-    let peak = peak_mb(window.pid());
+    let peak = window.peak_mb();
     assert!(peak < 600.0, "the window's peak memory was {peak:.0} MB");
 
     // A FIFO nobody writes: reading it never ends, but the window goes on answering.
     open_by_typing(&x, &window, "stuck.toml");
     printed_line(&window, &["reading", "stuck.toml"]);
+    // Once the closed dialog has let go of the keyboard (egui keeps a vanished field's focus
+    // for a frame), T switches the theme.
+    x.wait_until_still("the Open dialog to close");
     x.key(&window, "t");
     let themed = x.save_scene(&window);
     assert_eq!(themed.animation.theme.as_deref(), Some("light"));

@@ -410,11 +410,21 @@ impl AppWindow {
 
     /// Resident memory of the process, MB (from /proc).
     pub fn resident_mb(&self) -> f64 {
+        self.memory_mb("VmRSS")
+    }
+
+    /// The most resident memory the process has held so far, MB (from /proc).
+    pub fn peak_mb(&self) -> f64 {
+        self.memory_mb("VmHWM")
+    }
+
+    /// The field `key` (in kB) of the process's /proc status, MB; 0 once it has exited.
+    fn memory_mb(&self, key: &str) -> f64 {
         let status =
             std::fs::read_to_string(format!("/proc/{}/status", self.pid())).unwrap_or_default();
         status
             .lines()
-            .find_map(|l| l.strip_prefix("VmRSS:"))
+            .find_map(|l| l.strip_prefix(key)?.strip_prefix(':'))
             .and_then(|v| v.trim().trim_end_matches("kB").trim().parse::<f64>().ok())
             .map(|kb| kb / 1024.0)
             .unwrap_or(0.0)
