@@ -912,27 +912,6 @@ fn run_measured(args: &[&str], bound: u64) -> (Output, u64) {
     (output, peak)
 }
 
-/// A FIFO at `path` fed with `byte` for ever (until its reader goes away) by a thread.
-#[cfg(target_os = "linux")]
-fn endless_fifo(path: &Path, byte: u8) -> std::thread::JoinHandle<u64> {
-    let c = std::ffi::CString::new(path.to_str().unwrap()).unwrap();
-    // SAFETY: a valid NUL-terminated path.
-    assert_eq!(unsafe { libc::mkfifo(c.as_ptr(), 0o600) }, 0, "mkfifo");
-    let path = path.to_path_buf();
-    std::thread::spawn(move || {
-        // Opening blocks until the reader opens its end.
-        let Ok(mut f) = std::fs::OpenOptions::new().write(true).open(&path) else {
-            return 0;
-        };
-        let chunk = vec![byte; 1 << 16];
-        let mut written = 0u64;
-        while f.write_all(&chunk).is_ok() {
-            written += chunk.len() as u64;
-        }
-        written
-    })
-}
-
 /// Every reader of a file read whole (scene files in `simulate`, `render`, `record` and
 /// `window`; the loop CSV of `track`) refuses `/dev/zero`, a FIFO fed for ever, a folder and a
 /// file one byte over its limit: each ends by itself with status 1 and a message naming the
@@ -982,7 +961,7 @@ fn every_reader_refuses_endless_and_oversized_inputs_with_bounded_memory() {
         // A sparse file: its size is all that is looked at.
         file.set_len(limit + 1).unwrap();
         let fifo = dir.join(format!("{name}-fifo.toml"));
-        let writer = endless_fifo(&fifo, b'#');
+        let writer = common::fifo(&fifo, Some(b'#')).unwrap();
         let inputs: [(&str, PathBuf, &[&str]); 4] = [
             (
                 "/dev/zero",

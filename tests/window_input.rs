@@ -719,24 +719,6 @@ fn keyboard_shortcuts_work_once_the_window_has_focus() {
     assert!(!printed.contains("panicked"), "{printed}");
 }
 
-/// A FIFO at `path`; with `feed`, a thread writes `#` into it for ever (until the reader goes).
-fn fifo(path: &std::path::Path, feed: bool) {
-    let c = std::ffi::CString::new(path.to_str().unwrap()).unwrap();
-    // SAFETY: a valid NUL-terminated path.
-    assert_eq!(unsafe { libc::mkfifo(c.as_ptr(), 0o600) }, 0, "mkfifo");
-    if feed {
-        let path = path.to_path_buf();
-        std::thread::spawn(move || {
-            use std::io::Write;
-            let Ok(mut f) = std::fs::OpenOptions::new().write(true).open(&path) else {
-                return;
-            };
-            let chunk = vec![b'#'; 1 << 16];
-            while f.write_all(&chunk).is_ok() {}
-        });
-    }
-}
-
 /// Ctrl O, `name` typed into the Open dialog, and Return.
 fn open_by_typing(x: &XSession, window: &AppWindow, name: &str) {
     let before = x.window_pixels(W, H);
@@ -809,8 +791,8 @@ fn ctrl_o_refuses_endless_and_oversized_files_and_never_freezes() {
         .unwrap()
         .set_len(rprpr::io::bounded::SCENE_LIMIT + 1)
         .unwrap();
-    fifo(&x.dir.join("endless.toml"), true);
-    fifo(&x.dir.join("stuck.toml"), false);
+    common::fifo(&x.dir.join("endless.toml"), Some(b'#'));
+    common::fifo(&x.dir.join("stuck.toml"), None);
     for (name, needle) in [
         ("over.toml", "more than the"),
         ("endless.toml", "without ending"),

@@ -361,3 +361,30 @@ pub fn ffprobe_stream(path: &Path, entries: &str) -> Option<String> {
         .ok()?;
     Some(String::from_utf8_lossy(&probe.stdout).trim().to_string())
 }
+
+// ---- FIFOs ----
+
+/// A FIFO at `path` (created). With `feed`, a thread writes that byte into it for ever, until
+/// its reader goes away, and returns how many bytes it wrote; without, nobody ever writes (an
+/// opener blocks). For the tests of bounded reading (issue 24).
+#[cfg(unix)]
+pub fn fifo(path: &Path, feed: Option<u8>) -> Option<std::thread::JoinHandle<u64>> {
+    use std::io::Write;
+    let c = std::ffi::CString::new(path.to_str().unwrap()).unwrap();
+    // SAFETY: a valid NUL-terminated path.
+    assert_eq!(unsafe { libc::mkfifo(c.as_ptr(), 0o600) }, 0, "mkfifo");
+    let byte = feed?;
+    let path = path.to_path_buf();
+    Some(std::thread::spawn(move || {
+        // Opening blocks until the reader opens its end.
+        let Ok(mut f) = std::fs::OpenOptions::new().write(true).open(&path) else {
+            return 0;
+        };
+        let chunk = vec![byte; 1 << 16];
+        let mut written = 0u64;
+        while f.write_all(&chunk).is_ok() {
+            written += chunk.len() as u64;
+        }
+        written
+    }))
+}

@@ -443,26 +443,14 @@ impl AppWindow {
     /// exit: its exit status and what it printed, or `None` if it was still running (it is
     /// then killed).
     pub fn signal_and_wait(
-        mut self,
+        self,
         signal: &str,
         limit: Duration,
     ) -> Option<(std::process::ExitStatus, String)> {
         let _ = Command::new("kill")
             .args(["-s", signal, &self.child.id().to_string()])
             .status();
-        let start = Instant::now();
-        while start.elapsed() < limit {
-            if let Ok(Some(status)) = self.child.try_wait() {
-                let printed = self
-                    .stderr
-                    .take()
-                    .and_then(|h| h.join().ok())
-                    .unwrap_or_default();
-                return Some((status, printed));
-            }
-            std::thread::sleep(Duration::from_millis(50));
-        }
-        None
+        self.wait_for_exit(limit)
     }
 
     /// Waits up to `limit` for the window to exit by itself (Ctrl Q): its exit status and what
