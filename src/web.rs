@@ -1,6 +1,7 @@
 //! The web page's entry point: what `rprpr window` is natively. `scripts/web` builds the crate
-//! for `wasm32-unknown-unknown` and the page (`web/index.html`) calls [`start`] once the
-//! module is loaded.
+//! for `wasm32-unknown-unknown`; the page (`web/index.html`) calls [`start`] once the module
+//! is loaded, and the page's web worker (`web/worker.js`, a second instance of the module)
+//! calls [`run_job`] for the heavy work the window hands it (the planner).
 //!
 //! The page is the window: the same [`AppState`], renderer and controls, started by
 //! [`crate::app::window::run`] on a canvas filling the page. `index.html?preset=NAME` opens a
@@ -12,8 +13,9 @@ use crate::render::BackendPreference;
 use wasm_bindgen::prelude::wasm_bindgen;
 
 /// Starts the page: a panic or an error that stops the window is shown on the page (and on
-/// the console), never a blank canvas.
-#[wasm_bindgen(start)]
+/// the console), never a blank canvas. (Not the module's automatic start: the web worker
+/// loads the same module and must not open a window.)
+#[wasm_bindgen]
 pub fn start() {
     crate::platform::install_panic_hook();
     let state = match initial_state() {
@@ -30,6 +32,12 @@ pub fn start() {
     if let Err(e) = crate::app::window::run(state, BackendPreference::Auto, options) {
         crate::platform::show_fatal_error(&e.to_string());
     }
+}
+
+/// Runs a background job in the web worker: [`crate::app::jobs::run`].
+#[wasm_bindgen]
+pub fn run_job(job: &str, input: &str) -> String {
+    crate::app::jobs::run(job, input)
 }
 
 /// The state the page opens with: the preset named in the query string, else the paper's

@@ -7,6 +7,7 @@ pub mod egui_damage;
 pub mod egui_layer;
 pub mod frame;
 pub mod input;
+pub mod jobs;
 pub mod numbered;
 pub mod offscreen;
 pub mod picking;

@@ -1,18 +1,17 @@
 //! Controls that plan a change of assembly mode from the shown one: a goal mode and two
 //! buttons, with the planner's message or its reason for refusing. The planning runs in the
-//! background ([`AppState::plan_request`], then [`AppState::apply_plan`]; natively a thread
-//! of its own, [`crate::platform::spawn`]), so the window never freezes while a crossing is
-//! searched for (a few tenths of a second). A page has one thread: there the plan is made in
-//! the frame after the click, which shows "planning ..." first.
+//! background ([`AppState::plan_request`], then [`AppState::apply_planned`], through
+//! [`crate::platform::spawn_job`]: natively a thread of its own, in the page a web worker), so
+//! the window never freezes while a crossing is searched for (up to a second).
 
 use super::state::AppState;
-use crate::plan::{Plan, PlanError, Via};
+use crate::plan::Via;
 use crate::platform::Task;
 use egui::RichText;
 use std::sync::{Arc, Mutex};
 
 /// The plan being made (kept in egui's memory, which wants a value it can clone).
-type Slot = Arc<Mutex<Option<Task<Result<Plan, PlanError>>>>>;
+type Slot = Arc<Mutex<Option<Task<String>>>>;
 
 /// What the controls remember between frames (kept in egui's memory).
 #[derive(Debug, Clone)]
@@ -75,10 +74,12 @@ pub fn poll_pending(ctx: &egui::Context, state: &mut AppState) {
         }
         Some(Some(result)) => {
             memo.pending = None;
-            memo.message = Some(match state.apply_plan(result) {
-                Ok(m) => (true, m),
-                Err(e) => (false, e),
-            });
+            memo.message = Some(
+                match state.apply_planned(super::jobs::plan_outcome(&result)) {
+                    Ok(m) => (true, m),
+                    Err(e) => (false, e),
+                },
+            );
             memo.reveal = true;
             ctx.data_mut(|d| d.insert_temp(id, memo));
         }
@@ -139,7 +140,8 @@ pub fn plan_controls(ui: &mut egui::Ui, state: &mut AppState) {
     if let Some(via) = via {
         match state.plan_request(memo.to, via) {
             Ok(request) => {
-                let task = crate::platform::spawn(move || request.plan());
+                let input = super::jobs::plan_input(&request);
+                let task = crate::platform::spawn_job(super::jobs::PLAN, input, super::jobs::run);
                 memo.pending = Some(Arc::new(Mutex::new(Some(task))));
                 memo.message = Some((true, "planning ...".into()));
                 ui.ctx().request_repaint();

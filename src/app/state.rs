@@ -150,8 +150,9 @@ pub struct FilesStatus {
 }
 
 /// A planning job: everything [`crate::plan::plan`] needs, taken from the state, so that it
-/// can run away from the window's thread.
-#[derive(Debug, Clone, PartialEq)]
+/// can run away from the window's thread (or, as JSON, in the page's web worker:
+/// [`crate::app::jobs`]).
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct PlanRequest {
     /// The robot.
     pub design: Design,

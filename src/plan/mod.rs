@@ -23,7 +23,7 @@ use crate::model::{Design, Solution, assembly, fk};
 use crate::scene::{Animation, Caption, Motion, Scene, Start};
 
 /// How a mode change may be made.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
 pub enum Via {
     /// Only by a loop around a quadruple point (no singularity crossed).
     Encircle,

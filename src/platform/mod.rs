@@ -8,7 +8,12 @@
 //! functions with the same signatures, which the shared code calls; this module re-exports
 //! whichever applies. The native side adds `block_on` (the command line and the headless
 //! renderer wait for the GPU), the web side what only a page has (`install_panic_hook`,
-//! `query`). The platform layer imports nothing of the crate (it sits below `render` and
+//! `query`).
+//!
+//! Heavy work the window starts (the planner) goes through [`spawn_job`]: a named job with its
+//! input and output as text, so that the page can run it in a web worker (`web/worker.js`, a
+//! second instance of the same module, calling `run_job` in `src/web.rs`) while natively it
+//! runs on a thread. The platform layer imports nothing of the crate (it sits below `render` and
 //! `app`), but may name wgpu and winit types.
 
 #[cfg(not(target_arch = "wasm32"))]

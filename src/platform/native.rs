@@ -42,6 +42,12 @@ pub fn spawn<T: Send + 'static>(work: impl FnOnce() -> T + Send + 'static) -> Ta
     Task(Inner(std::thread::spawn(work)))
 }
 
+/// Runs `run(job, &input)` on a thread of its own (the page runs it in a web worker instead,
+/// where `run` is reached through the module's exported job runner).
+pub fn spawn_job(job: &'static str, input: String, run: fn(&str, &str) -> String) -> Task<String> {
+    spawn(move || run(job, &input))
+}
+
 /// Waits for `future` on this thread (the headless renderer and the command line).
 pub fn block_on<F: Future>(future: F) -> F::Output {
     pollster::block_on(future)

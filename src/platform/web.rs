@@ -4,9 +4,12 @@
 //! element for messages; the program draws into the canvas and writes a fatal error, or a
 //! panic, into the page as text as well as to the console.
 
+mod worker;
+
 use super::Task;
 use std::cell::Cell;
 use std::future::Future;
+use std::sync::{Arc, Mutex};
 use wasm_bindgen::JsCast;
 use winit::platform::web::WindowAttributesExtWebSys;
 use winit::window::WindowAttributes;
@@ -26,27 +29,62 @@ pub const FILES_UNAVAILABLE: Option<&str> = Some(
     "saving needs the native program in this version of the page: a page cannot write files (`rprpr window`, then Ctrl S)",
 );
 
-/// The work, run when its result is first asked for: a page has one thread.
-pub(super) struct Inner<T>(Box<dyn FnOnce() -> T + Send>);
+/// Work for the page: a closure run on the page's one thread when its result is first asked
+/// for, or a job running in the web worker, whose answer lands in a slot.
+pub(super) enum Inner<T> {
+    Deferred(Box<dyn FnOnce() -> T + Send>),
+    InWorker(Slot<T>),
+}
+
+/// Where a worker's answer lands: `Some(Some(output))`, or `Some(None)` if the job failed.
+pub(super) type Slot<T> = Arc<Mutex<Option<Option<T>>>>;
 
 impl<T: Send + 'static> Inner<T> {
     pub(super) fn is_finished(&self) -> bool {
-        true
+        match self {
+            Inner::Deferred(_) => true,
+            Inner::InWorker(slot) => slot.lock().map(|s| s.is_some()).unwrap_or(true),
+        }
     }
 
     pub(super) fn try_take(self) -> Result<Option<T>, Self> {
-        Ok(Some((self.0)()))
+        match self {
+            Inner::Deferred(work) => Ok(Some(work())),
+            Inner::InWorker(slot) => {
+                let answer = slot.lock().ok().and_then(|mut s| s.take());
+                match answer {
+                    Some(output) => Ok(output),
+                    None => Err(Inner::InWorker(slot)),
+                }
+            }
+        }
     }
 
     pub(super) fn wait(self) -> Option<T> {
-        Some((self.0)())
+        match self {
+            Inner::Deferred(work) => Some(work()),
+            // Nothing may wait in a page: a job not yet answered is given up.
+            Inner::InWorker(slot) => slot.lock().ok().and_then(|mut s| s.take()).flatten(),
+        }
     }
 }
 
 /// Keeps `work` until its result is asked for ([`Task::try_take`]), then runs it on the page's
 /// thread: the frame that started it is drawn first, the page then waits for the work.
 pub fn spawn<T: Send + 'static>(work: impl FnOnce() -> T + Send + 'static) -> Task<T> {
-    Task(Inner(Box::new(work)))
+    Task(Inner::Deferred(Box::new(work)))
+}
+
+/// Runs `run(job, &input)` in the page's web worker (`worker.js`, which loads a second
+/// instance of this module and calls its `run_job`), so that the page keeps drawing while it
+/// works. Where the browser cannot start the worker, or the worker fails to load, the job runs
+/// on the page's thread instead, as [`spawn`]'s work does.
+pub fn spawn_job(job: &'static str, input: String, run: fn(&str, &str) -> String) -> Task<String> {
+    let slot: Slot<String> = Arc::new(Mutex::new(None));
+    match worker::post(job, input, run, slot.clone()) {
+        Ok(()) => Task(Inner::InWorker(slot)),
+        Err(input) => spawn(move || run(job, &input)),
+    }
 }
 
 /// Nothing may wait in a page: `future` runs on the browser's event loop and `later` receives

@@ -52,19 +52,27 @@ impl AppState {
         &mut self,
         planned: Result<crate::plan::Plan, crate::plan::PlanError>,
     ) -> Result<String, String> {
-        use crate::plan::{self, Method};
-        let planned = planned.map_err(|e| e.to_string())?;
-        self.open_scene(&planned.scene).map_err(|e| e.to_string())?;
+        self.apply_planned(crate::app::jobs::PlannedChange::from_plan(planned))
+    }
+
+    /// [`AppState::apply_plan`] for a plan that came back as text from the background job
+    /// ([`crate::app::jobs::PLAN`]).
+    pub fn apply_planned(
+        &mut self,
+        planned: crate::app::jobs::PlanOutcome,
+    ) -> Result<String, String> {
+        use crate::plan;
+        let planned = planned?;
+        let scene = crate::scene::parse(&planned.scene, "plan")
+            .map_err(|e| format!("the plan's scene did not read back ({e}); this is a bug"))?;
+        self.open_scene(&scene).map_err(|e| e.to_string())?;
         let (a, b) = (plan::mode_name(planned.from), plan::mode_name(planned.to));
-        Ok(match &planned.method {
-            Method::Loop(l) => {
+        Ok(match &planned.encircled {
+            Some(point) => {
                 self.play_path();
-                format!(
-                    "{a} → {b}: encircling {} (loop verified by the tracker)",
-                    plan::point_name(l.point.kind)
-                )
+                format!("{a} → {b}: encircling {point} (loop verified by the tracker)")
             }
-            Method::Cross(_) => {
+            None => {
                 self.run();
                 format!("{a} → {b}: crossing the singularity (verified by simulation)")
             }
