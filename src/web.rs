@@ -59,5 +59,29 @@ fn initial_state() -> Result<AppState, String> {
             .open_scene(&scene)
             .map_err(|e| format!("the preset {name} cannot be opened: {e}"))?;
     }
+    open_linked_scene(&mut state);
     Ok(state)
+}
+
+/// Opens the scene of a link (`index.html#scene=...`, [`crate::scene::link`]). A link that
+/// cannot be opened leaves the state as it was (the preset, or the paper's design) and says why
+/// in the status line, as a refused Ctrl O does, and on the console.
+fn open_linked_scene(state: &mut AppState) {
+    let fragment = crate::platform::fragment().unwrap_or_default();
+    let Some(code) = crate::scene::link::code_in_fragment(&fragment) else {
+        return;
+    };
+    let opened = crate::scene::link::decode(code, "link")
+        .map_err(|e| e.to_string())
+        .and_then(|scene| {
+            state
+                .open_scene(&scene)
+                .map_err(|e| format!("the link's scene cannot be opened: {e}"))
+        });
+    if let Err(e) = opened {
+        let line = format!("cannot open the link: {e}");
+        crate::platform::log(&line);
+        state.recording.message = Some(line);
+        state.mark_changed();
+    }
 }

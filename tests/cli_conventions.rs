@@ -12,7 +12,7 @@ use std::process::Command;
 use common::succeeds as ok;
 
 /// Every command, as `rprpr COMMAND` names it.
-const COMMANDS: [&str; 14] = [
+const COMMANDS: [&str; 15] = [
     "fk",
     "ik",
     "singular",
@@ -25,6 +25,7 @@ const COMMANDS: [&str; 14] = [
     "record",
     "plan",
     "presets",
+    "link",
     "completions",
     "man",
 ];
@@ -228,6 +229,7 @@ fn a_scene_is_given_the_same_way_to_every_command() {
         ("render", ["-o", png].as_slice()),
         ("record", ["-o", gif].as_slice()),
         ("window", [].as_slice()),
+        ("link", [].as_slice()),
     ] {
         let extra: &[&str] = out;
         let out = rprpr(&[&[command, file, "--preset", "crossing"], extra].concat());

@@ -41,8 +41,8 @@ fn memory_id() -> egui::Id {
     egui::Id::unique("rprpr-plan-controls")
 }
 
-/// Starts a plan that has finished on its thread; while one is still being computed, keeps
-/// the window drawing. Called every frame, whichever tab is shown.
+/// Starts a plan that has finished on its thread; while one is still being computed, looks
+/// again ten times a second. Called every frame, whichever tab is shown.
 pub fn poll_pending(ctx: &egui::Context, state: &mut AppState) {
     let id = memory_id();
     let Some(mut memo) = ctx.data(|d| d.get_temp::<PlanUi>(id)) else {
@@ -83,7 +83,9 @@ pub fn poll_pending(ctx: &egui::Context, state: &mut AppState) {
             memo.reveal = true;
             ctx.data_mut(|d| d.insert_temp(id, memo));
         }
-        None => ctx.request_repaint(),
+        // Look again in a tenth of a second: soon enough that the plan seems to start at once,
+        // and the window does not draw flat out (on the page, beside the worker) meanwhile.
+        None => ctx.request_repaint_after(std::time::Duration::from_millis(100)),
     }
 }
 

@@ -11,18 +11,18 @@ pub fn default_save_path() -> PathBuf {
     super::numbered::first_unused("rprpr-scene", "toml")
 }
 
-/// Writes the state as a scene to `path` (complete or not at all: [`crate::io::staged`]). Returns the line the window shows.
+/// Writes the state as a scene to `path` (natively complete or not at all:
+/// [`crate::io::staged`]; in a page, a download named after `path`'s file name). Returns the
+/// line the window shows.
 pub fn save(state: &AppState, path: &Path) -> Result<String, String> {
-    if let Some(why) = crate::platform::FILES_UNAVAILABLE {
-        return Err(why.into());
-    }
     let scene = state
         .to_scene()
         .map_err(|e| format!("cannot save the scene: {e}"))?;
     let text = crate::scene::to_toml(&scene);
-    crate::io::staged::write(path, text.as_bytes())
-        .map_err(|e| format!("cannot save the scene to {}: {e}", path.display()))?;
-    Ok(format!("scene saved to {}", path.display()))
+    let write = |path: &Path, bytes: &[u8]| crate::io::staged::write(path, bytes).map(|_| ());
+    crate::platform::save_file(path, "application/toml", text.as_bytes(), write)
+        .map(|saved| format!("scene {saved}"))
+        .map_err(|e| format!("cannot save the scene: {e}"))
 }
 
 /// Reads the scene file at `path` and opens it as the Presets menu does. The window reads on
@@ -47,6 +47,29 @@ pub fn read(path: &Path) -> Result<Scene, String> {
         ));
     }
     crate::scene::read(path).map_err(|e| format!("cannot open the scene: {e}"))
+}
+
+/// Checks the text of a scene file named `name` that the browser read (a file picked or
+/// dropped on the page, at most [`crate::io::bounded::SCENE_LIMIT`] bytes), as [`read`] checks
+/// a file.
+pub fn parse_named(name: &str, text: &str) -> Result<Scene, String> {
+    let path = Path::new(name);
+    let is_toml = path
+        .extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("toml"));
+    if !is_toml {
+        return Err(format!(
+            "{name} is not a scene file: open a .toml scene (see `rprpr presets NAME --toml` or the README's scene format)"
+        ));
+    }
+    let stem = path
+        .file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    crate::scene::parse(text, &stem).map_err(|e| match e {
+        crate::scene::SceneError::Syntax(m) => format!("cannot open the scene: {name}: {m}"),
+        other => format!("cannot open the scene: {other}"),
+    })
 }
 
 /// Opens a scene read by [`read`] from `path`: the state changes only if the scene is valid

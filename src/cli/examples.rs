@@ -94,6 +94,12 @@ Examples:
   rprpr presets
   rprpr presets crossing --toml > my-scene.toml";
 
+/// `rprpr link --help`.
+pub const LINK: &str = "\
+Examples:
+  rprpr link --preset crossing
+  rprpr link my-scene.toml --base https://example.org/rprpr/index.html";
+
 /// `rprpr completions --help`.
 pub const COMPLETIONS: &str = "\
 Examples:

@@ -12,6 +12,7 @@ mod figure;
 mod json;
 mod json_line;
 mod kinematics;
+mod link;
 mod manual;
 mod output;
 mod plan;
@@ -101,6 +102,9 @@ enum Command {
     /// List the preset scenes, or print one as a scene file to start from (--toml).
     #[command(after_help = examples::PRESETS)]
     Presets(presets::PresetsArgs),
+    /// Print the link that opens a scene in the web page (index.html#scene=...).
+    #[command(after_help = examples::LINK)]
+    Link(link::LinkArgs),
     /// Print a shell completion script (bash, zsh, fish, elvish, powershell) on stdout.
     #[command(after_help = examples::COMPLETIONS)]
     Completions(manual::CompletionsArgs),
@@ -165,6 +169,7 @@ fn run(cli: Cli) -> CliResult {
         Command::Record(a) => record::run(cli.design.map(|d| d.0), a),
         Command::Plan(a) => plan::run(&design, a),
         Command::Presets(a) => presets::run(a),
+        Command::Link(a) => link::run(cli.design.map(|d| d.0), a),
         Command::Completions(a) => manual::completions(a),
         Command::Man(a) => manual::man(a),
     }

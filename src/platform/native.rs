@@ -1,5 +1,9 @@
 //! The native program: threads, blocking on futures, a window of its own.
 
+mod files;
+
+pub use files::*;
+
 use super::Task;
 use std::future::Future;
 use std::thread::JoinHandle;
@@ -12,9 +16,6 @@ pub const AUTO_BACKENDS: &[wgpu::Backends] = &[wgpu::Backends::VULKAN, wgpu::Bac
 /// Why the window cannot record itself here, if it cannot: natively it can, where the surface
 /// can be read back.
 pub const RECORDING_UNAVAILABLE: Option<&str> = None;
-
-/// Why scene files cannot be saved here, if they cannot: natively they can.
-pub const FILES_UNAVAILABLE: Option<&str> = None;
 
 /// A thread running the work.
 pub(super) struct Inner<T>(JoinHandle<T>);

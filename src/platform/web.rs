@@ -138,11 +138,13 @@ thread_local! {
 }
 
 /// Marks the page ready (`document.documentElement.dataset.rprpr = "ready"`, which tests wait
-/// for) when the first frame is presented, and says on the console how long that took.
+/// for) when the first frame is presented, and says on the console how long that took; then
+/// starts the web worker, which loads while the page is looked at.
 pub fn frame_presented() {
     if PRESENTED.replace(true) {
         return;
     }
+    worker::start_early();
     let Some(window) = web_sys::window() else {
         return;
     };

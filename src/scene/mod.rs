@@ -3,6 +3,7 @@
 
 pub mod animation;
 mod file;
+pub mod link;
 pub mod presets;
 pub mod view;
 

@@ -1,7 +1,8 @@
-//! The menu row: File (open, save, screenshot), Edit (undo, redo), Presets, View (plots,
-//! theme, size, recording) and Help, with the status line under it.
+//! The menu row: File (open, save, copy link, screenshot), Edit (undo, redo), Presets, View
+//! (plots, theme, size, recording) and Help, with the status line under it.
 
-use super::open_dialog::show_open_dialog;
+use super::links::copy_link;
+use super::open_dialog::open_scene_file;
 use super::shortcuts::{toggle_theme, zoom_text};
 use super::{WindowRequest, tell};
 use crate::app::state::AppState;
@@ -117,14 +118,14 @@ fn menu_with_fields<R>(ui: &mut egui::Ui, title: &str, content: impl FnOnce(&mut
     MenuButton::new(title).config(config).ui(ui, content);
 }
 
-/// The File menu: open, save (with where to), screenshot.
+/// The File menu: open, save (with where to), copy link, screenshot.
 pub(super) fn file_menu(
     ui: &mut egui::Ui,
     state: &mut AppState,
     requests: &mut Vec<WindowRequest>,
 ) {
     if ui.button("Open a scene… (Ctrl O)").clicked() {
-        show_open_dialog(ui.ctx(), state);
+        open_scene_file(ui.ctx(), state);
         ui.close();
     }
     ui.separator();
@@ -135,6 +136,11 @@ pub(super) fn file_menu(
     ui.add(edit);
     if ui.button("Save (Ctrl S)").clicked() {
         save_scene(state);
+        ui.close();
+    }
+    let hover = "A link (index.html#scene=...) that opens exactly this state in the web page";
+    if ui.button("Copy link").on_hover_text(hover).clicked() {
+        copy_link(ui.ctx(), state);
         ui.close();
     }
     ui.separator();

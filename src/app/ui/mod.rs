@@ -6,13 +6,15 @@ use super::state::{AppState, Tab};
 use crate::render::{Rect, Theme};
 
 mod help;
+mod links;
 mod menus;
 mod open_dialog;
 mod shortcuts;
 mod symbols;
 mod tabs;
 
-pub use open_dialog::{begin_open, poll_opening};
+pub use links::link_to;
+pub use open_dialog::{begin_open, poll_opening, watch_drops};
 pub use symbols::with_symbols;
 
 pub use help::SHORTCUTS;
@@ -96,6 +98,7 @@ pub fn show(
     let mut requests = Vec::new();
     crate::app::plan_panel::poll_pending(ctx, state);
     open_dialog::poll_opening(ctx, state);
+    links::poll_copying(ctx, state);
     shortcuts::shortcuts(ctx, state, max_scale, &mut requests);
     let area = egui::Rect::from_min_size(
         egui::pos2(rect.x / ppp, rect.y / ppp),
@@ -149,7 +152,7 @@ pub(super) fn tell(state: &mut AppState, outcome: Result<String, String>) {
     let line = match outcome {
         Ok(l) | Err(l) => l,
     };
-    eprintln!("rprpr: {line}");
+    crate::platform::log(&line);
     state.recording.message = Some(line);
     state.mark_changed();
 }

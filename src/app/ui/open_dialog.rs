@@ -1,7 +1,8 @@
-//! The Open dialog (Ctrl O, File menu): a path to type, or a scene file here to click; and
-//! the opening itself, dialog or dropped file alike, which reads the file on a thread of its
-//! own so that the window never freezes (a FIFO with no writer, a slow disk), then opens it on
-//! the window's thread at the next frame.
+//! The Open dialog (Ctrl O, File menu): a path to type, or a scene file here to click (in a
+//! page, the browser's file picker instead); and the opening itself, dialog, picker or dropped
+//! file alike, which reads the file away from the window's thread (natively a thread of its
+//! own, so that a FIFO with no writer or a slow disk never freezes the window; in a page the
+//! browser's own reading), then opens it on the window's thread at the next frame.
 
 use super::tell;
 use crate::app::state::AppState;
@@ -10,13 +11,13 @@ use egui::{Key, RichText};
 use std::path::{Path, PathBuf};
 use std::sync::{Arc, Mutex};
 
-/// Where the reading thread leaves the scene it read, or why it could not.
-type Slot = Arc<Mutex<Option<Result<Scene, String>>>>;
+/// Where the reading leaves the scene it read and the file's path (in a page, its name), or
+/// why it could not.
+type Slot = Arc<Mutex<Option<Result<(PathBuf, Scene), String>>>>;
 
 /// The scene file being read, kept in egui's memory between frames.
 #[derive(Clone)]
 struct Opening {
-    path: PathBuf,
     slot: Slot,
 }
 
@@ -36,7 +37,7 @@ pub fn begin_open(ctx: &egui::Context, state: &mut AppState, path: &Path) {
         .name("rprpr-open".into())
         .spawn(move || {
             let (path, slot) = reading;
-            let outcome = crate::app::scene_files::read(&path);
+            let outcome = crate::app::scene_files::read(&path).map(|scene| (path, scene));
             if let Ok(mut s) = slot.lock() {
                 *s = Some(outcome);
             }
@@ -46,16 +47,51 @@ pub fn begin_open(ctx: &egui::Context, state: &mut AppState, path: &Path) {
         return;
     }
     tell(state, Ok(format!("reading {} ...", path.display())));
-    ctx.data_mut(|d| {
-        d.insert_temp(
-            opening_id(),
-            Some(Opening {
-                path: path.to_path_buf(),
-                slot,
-            }),
-        )
-    });
+    await_opening(ctx, slot);
+}
+
+/// Keeps `slot` in egui's memory, where [`poll_opening`] looks for the scene each frame.
+fn await_opening(ctx: &egui::Context, slot: Slot) {
+    ctx.data_mut(|d| d.insert_temp(opening_id(), Some(Opening { slot })));
     ctx.request_repaint();
+}
+
+/// What a picked or dropped file in a page gave, checked as a scene file is.
+fn picked_scene(picked: crate::platform::Picked) -> Result<(PathBuf, Scene), String> {
+    let (name, text) = picked?;
+    let scene = crate::app::scene_files::parse_named(&name, &text)?;
+    Ok((PathBuf::from(name), scene))
+}
+
+/// Ctrl O and the File menu's Open: in a page the browser's file picker (a `.toml`, at most
+/// [`crate::io::bounded::SCENE_LIMIT`] bytes), natively the Open dialog.
+pub(super) fn open_scene_file(ctx: &egui::Context, state: &mut AppState) {
+    let slot: Slot = Arc::new(Mutex::new(None));
+    let (delivered, repaint) = (slot.clone(), ctx.clone());
+    let deliver = move |picked| {
+        if let Ok(mut s) = delivered.lock() {
+            *s = Some(picked_scene(picked));
+        }
+        repaint.request_repaint();
+    };
+    let limit = crate::io::bounded::SCENE_LIMIT;
+    if crate::platform::pick_file(".toml", limit, deliver) {
+        tell(state, Ok("choose a scene file (.toml) ...".into()));
+        await_opening(ctx, slot);
+    } else {
+        show_open_dialog(ctx, state);
+    }
+}
+
+/// In a page, opens a `.toml` dropped on it (natively winit reports a drop itself, and the
+/// window calls [`begin_open`]); `wake` asks the window for a frame, in which
+/// [`poll_opening`] opens it. Call once, when the window has its graphics.
+pub fn watch_drops(ctx: &egui::Context, wake: impl Fn() + 'static) {
+    let ctx = ctx.clone();
+    crate::platform::watch_drops(crate::io::bounded::SCENE_LIMIT, move |picked| {
+        await_opening(&ctx, Arc::new(Mutex::new(Some(picked_scene(picked)))));
+        wake();
+    });
 }
 
 /// Opens a scene whose reading has finished, or reports why it was refused; while one is
@@ -72,7 +108,7 @@ pub fn poll_opening(ctx: &egui::Context, state: &mut AppState) -> bool {
     };
     ctx.data_mut(|d| d.insert_temp::<Option<Opening>>(opening_id(), None));
     let outcome =
-        read.and_then(|scene| crate::app::scene_files::apply(state, &scene, &opening.path));
+        read.and_then(|(path, scene)| crate::app::scene_files::apply(state, &scene, &path));
     let failed = outcome.is_err();
     tell(state, outcome);
     if failed && state.files.open_dialog.is_none() {

@@ -2,7 +2,7 @@
 //! that only keys and menus start: text size, preset stepping, theme, run / pause.
 
 use super::menus::save_scene;
-use super::open_dialog::show_open_dialog;
+use super::open_dialog::open_scene_file;
 use super::{WindowRequest, tell};
 use crate::app::state::{AppState, Tab};
 use crate::render::Theme;
@@ -68,7 +68,7 @@ pub(super) fn shortcuts(
             state.files.open_dialog = None;
             state.mark_changed();
         } else {
-            show_open_dialog(ctx, state);
+            open_scene_file(ctx, state);
         }
     }
     if pressed(Key::PageDown) {

@@ -431,6 +431,9 @@ impl WindowApp {
                 let scale = g.window.scale_factor() as f32;
                 g.layout =
                     frame::layout_scaled(&self.state, g.config.width, g.config.height, scale);
+                // In a page, a scene file dropped on it opens (natively: DroppedFile below).
+                let window = g.window.clone();
+                crate::app::ui::watch_drops(&g.egui_ctx, move || window.request_redraw());
                 g.window.request_redraw();
                 self.graphics = Some(g);
             }

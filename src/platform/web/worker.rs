@@ -1,7 +1,8 @@
 //! The page's web worker for heavy jobs: `worker.js`, beside `index.html`, loads a second
 //! instance of this module and answers each message `{id, job, input}` with `{id, output}`
-//! (from the module's exported `run_job`) or `{id, error}`. The worker starts with the first
-//! job and serves every later one, in order.
+//! (from the module's exported `run_job`) or `{id, error}`. The worker starts once the page's
+//! first frame is on the screen (or with the first job, if that comes sooner) and serves
+//! every job, in order.
 //!
 //! Where the browser cannot start the worker, or it fails to load (`worker.js` missing from
 //! the site, module workers unsupported), every job still runs: on the page's own thread, as
@@ -46,6 +47,29 @@ thread_local! {
     static WORKER: RefCell<Worker> = const { RefCell::new(Worker::NotStarted) };
 }
 
+/// Starts the worker now, if it has not started, so that the first job does not wait while
+/// the worker loads and compiles the module (seconds on a slow machine).
+pub(super) fn start_early() {
+    WORKER.with_borrow_mut(|state| {
+        if matches!(state, Worker::NotStarted) {
+            *state = started();
+        }
+    });
+}
+
+/// The worker started, or why not (said on the console).
+fn started() -> Worker {
+    match start() {
+        Ok(running) => Worker::Running(running),
+        Err(why) => {
+            super::log(&format!(
+                "no web worker ({why}); heavy work runs on the page's thread"
+            ));
+            Worker::Unavailable
+        }
+    }
+}
+
 /// Sends a job to the worker, starting it first if need be; its answer lands in `slot`. Gives
 /// `input` back where there is no worker, for the caller to run the job itself.
 pub(super) fn post(
@@ -56,15 +80,7 @@ pub(super) fn post(
 ) -> Result<(), String> {
     WORKER.with_borrow_mut(|state| {
         if matches!(state, Worker::NotStarted) {
-            *state = match start() {
-                Ok(running) => Worker::Running(running),
-                Err(why) => {
-                    super::log(&format!(
-                        "no web worker ({why}); heavy work runs on the page's thread"
-                    ));
-                    Worker::Unavailable
-                }
-            };
+            *state = started();
         }
         let Worker::Running(running) = state else {
             return Err(input);
