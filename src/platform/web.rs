@@ -4,7 +4,10 @@
 //! element for messages; the program draws into the canvas and writes a fatal error, or a
 //! panic, into the page as text as well as to the console.
 
+mod files;
 mod worker;
+
+pub use files::*;
 
 use super::Task;
 use std::cell::Cell;
@@ -21,12 +24,6 @@ pub const AUTO_BACKENDS: &[wgpu::Backends] = &[wgpu::Backends::BROWSER_WEBGPU, w
 /// Why the window cannot record itself here.
 pub const RECORDING_UNAVAILABLE: Option<&str> = Some(
     "recording needs the native program: `rprpr window` records its window, and `rprpr record --preset NAME --out FILE.gif` records a scene offscreen",
-);
-
-/// Why scene files cannot be saved here: a page has no file system (std's file functions fail
-/// there, and its staged writes would panic asking for a process id).
-pub const FILES_UNAVAILABLE: Option<&str> = Some(
-    "saving needs the native program in this version of the page: a page cannot write files (`rprpr window`, then Ctrl S)",
 );
 
 /// Work for the page: a closure run on the page's one thread when its result is first asked
