@@ -5,12 +5,15 @@
 //!
 //! The page is the window: the same [`AppState`], renderer and controls, started by
 //! [`crate::app::window::run`] on a canvas filling the page. `index.html?preset=NAME` opens a
-//! preset (`rprpr presets` lists them).
+//! preset (`rprpr presets` lists them); `?state=NAME` keeps one of the window's timed states
+//! going (as `rprpr render --state` names them), for measuring the page's frame times.
 
 use crate::app::AppState;
 use crate::app::window::WindowOptions;
 use crate::render::BackendPreference;
 use wasm_bindgen::prelude::wasm_bindgen;
+
+pub mod probe;
 
 /// Starts the page: a panic or an error that stops the window is shown on the page (and on
 /// the console), never a blank canvas. (Not the module's automatic start: the web worker
@@ -25,8 +28,16 @@ pub fn start() {
             return;
         }
     };
+    let workload = match workload() {
+        Ok(workload) => workload,
+        Err(message) => {
+            crate::platform::show_fatal_error(&message);
+            return;
+        }
+    };
     let options = WindowOptions {
         verbose: true,
+        workload,
         ..WindowOptions::default()
     };
     if let Err(e) = crate::app::window::run(state, BackendPreference::Auto, options) {
@@ -84,4 +95,20 @@ fn open_linked_scene(state: &mut AppState) {
         state.recording.message = Some(line);
         state.mark_changed();
     }
+}
+
+/// The window state named by `?state=NAME`, kept going frame after frame (`scripts/web-bench`
+/// times the page's frames in it); none without the parameter.
+fn workload() -> Result<Option<crate::app::workload::WindowState>, String> {
+    use crate::app::workload::WindowState;
+    let Some(name) = crate::platform::query("state") else {
+        return Ok(None);
+    };
+    WindowState::named(&name).map(Some).ok_or_else(|| {
+        let names: Vec<&str> = WindowState::ALL.iter().map(|s| s.name()).collect();
+        format!(
+            "index.html?state={name} names no window state. The states are: {}. Leave out ?state=... for the page as a person uses it.",
+            names.join(", ")
+        )
+    })
 }

@@ -98,9 +98,62 @@ impl WindowState {
     }
 }
 
+/// A window state kept going frame after frame in a live window (the page's `?state=NAME`,
+/// for measuring its frame times): entered once, then advanced one frame each time the window
+/// draws.
+pub struct Workload {
+    state: WindowState,
+    start: AppState,
+    k: usize,
+}
+
+impl Workload {
+    /// Puts `app` into `state` and keeps what it was, which every step starts from.
+    pub fn enter(state: WindowState, app: &mut AppState) -> Self {
+        let start = app.clone();
+        state.enter(app);
+        Workload { state, start, k: 0 }
+    }
+
+    /// Advances `app` by the next frame of the workload.
+    pub fn advance(&mut self, app: &mut AppState) {
+        self.k += 1;
+        self.state.step(app, &self.start, self.k);
+    }
+
+    /// The window state kept going.
+    pub fn state(&self) -> WindowState {
+        self.state
+    }
+}
+
+impl WindowState {
+    /// The state named `name` (as [`WindowState::name`] gives it), if any.
+    pub fn named(name: &str) -> Option<WindowState> {
+        WindowState::ALL.into_iter().find(|s| s.name() == name)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_workload_advances_its_state_frame_after_frame() {
+        assert_eq!(
+            WindowState::named("joint-drag"),
+            Some(WindowState::JointDrag)
+        );
+        assert_eq!(WindowState::named("nothing"), None);
+        let mut app = AppState::default();
+        let mut w = Workload::enter(WindowState::JointDrag, &mut app);
+        let mut seen = vec![app.joints()];
+        for _ in 0..3 {
+            w.advance(&mut app);
+            seen.push(app.joints());
+        }
+        assert!(seen.windows(2).all(|p| p[0] != p[1]), "{seen:?}");
+    }
 
     #[test]
     fn every_state_changes_what_it_claims_to() {

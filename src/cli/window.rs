@@ -68,6 +68,7 @@ pub fn run(design: Option<Design>, a: WindowArgs) -> CliResult {
         size: a.size.map(|s| [s.width, s.height]),
         verbose: a.verbose,
         record,
+        workload: None,
     };
     crate::app::window::run(state, preference, options).map_err(|e| CliError(e.to_string()))
 }

@@ -193,10 +193,15 @@ pub fn log(message: &str) {
     web_sys::console::log_1(&format!("rprpr: {message}").into());
 }
 
-/// Sends panics to the console (with `console_error_panic_hook`'s stack) and into the page.
+/// Sends panics to the console (with `console_error_panic_hook`'s stack) and into the page;
+/// the page keeps the first, which is the cause (winit's handlers run on after a panic and
+/// may panic again, on a `RefCell` the first left borrowed).
 pub fn install_panic_hook() {
     std::panic::set_hook(Box::new(|info| {
         console_error_panic_hook::hook(info);
+        if PANIC_SHOWN.replace(true) {
+            return;
+        }
         show_fatal_error(&format!(
             "rprpr stopped: {info}\n\nThis is a bug; please report it with the browser's console output. Reloading the page starts again."
         ));
@@ -209,4 +214,9 @@ pub fn query(name: &str) -> Option<String> {
     web_sys::UrlSearchParams::new_with_str(&search)
         .ok()?
         .get(name)
+}
+
+thread_local! {
+    /// A panic is already shown on the page.
+    static PANIC_SHOWN: Cell<bool> = const { Cell::new(false) };
 }

@@ -57,6 +57,9 @@ pub struct WindowOptions {
     pub verbose: bool,
     /// Start recording at once.
     pub record: Option<RecordRequest>,
+    /// Keep this window state going, a frame each redraw, drawing without pause (the page's
+    /// `?state=NAME`, for measuring its frame times; see [`crate::app::workload`]).
+    pub workload: Option<crate::app::workload::WindowState>,
 }
 
 struct WindowApp {
@@ -105,6 +108,8 @@ struct WindowApp {
     /// When egui asked to be drawn again after a delay (a scene file being read looks again
     /// every 50 ms): a frame must be drawn then, input or not.
     egui_due: Option<Instant>,
+    /// A window state kept going frame after frame ([`WindowOptions::workload`]).
+    workload: Option<crate::app::workload::Workload>,
 }
 
 /// Opens the window on `state` and runs until it is closed.
@@ -117,7 +122,10 @@ pub fn run(
         size,
         verbose,
         record,
+        workload,
     } = options;
+    let mut state = state;
+    let workload = workload.map(|w| crate::app::workload::Workload::enter(w, &mut state));
     let has_display = ["DISPLAY", "WAYLAND_DISPLAY"]
         .iter()
         .any(|v| std::env::var_os(v).is_some_and(|s| !s.is_empty()));
@@ -161,6 +169,7 @@ pub fn run(
         egui_due: None,
         proxy: event_loop.create_proxy(),
         connecting: None,
+        workload,
     };
     // Natively the window comes back when it is closed; in a page it runs on in the browser's
     // event loop, and says what stops it on the page itself.
@@ -198,6 +207,9 @@ impl WindowApp {
         let dt = (now - self.last_tick).as_secs_f64();
         self.last_tick = now;
         self.state.tick(dt);
+        if let Some(w) = &mut self.workload {
+            w.advance(&mut self.state);
+        }
         let Some(g) = &mut self.graphics else {
             return;
         };
@@ -366,7 +378,7 @@ impl WindowApp {
             .renderer
             .drafts_settle_at()
             .map(|t| self.started + Duration::from_secs_f64(t.max(0.0)));
-        if repaint_soon || self.state.is_animating() {
+        if repaint_soon || self.state.is_animating() || self.workload.is_some() {
             g.window.request_redraw();
         }
         if self.settle_at.is_some() {
