@@ -13,6 +13,10 @@ use winit::window::WindowAttributes;
 /// is no GPU), then GL.
 pub const AUTO_BACKENDS: &[wgpu::Backends] = &[wgpu::Backends::VULKAN, wgpu::Backends::GL];
 
+/// The logical pixels of a scroll (a touchpad reports pixels, a wheel lines) that count as one
+/// line of a wheel: one 10 % zoom step.
+pub const WHEEL_PIXELS_PER_LINE: f64 = 40.0;
+
 /// Why the window cannot record itself here, if it cannot: natively it can, where the surface
 /// can be read back.
 pub const RECORDING_UNAVAILABLE: Option<&str> = None;

@@ -21,6 +21,11 @@ use winit::window::WindowAttributes;
 /// (through wgpu's GL backend) where the browser hands out no WebGPU adapter.
 pub const AUTO_BACKENDS: &[wgpu::Backends] = &[wgpu::Backends::BROWSER_WEBGPU, wgpu::Backends::GL];
 
+/// The logical pixels of a scroll that count as one line of a wheel (one 10 % zoom step):
+/// browsers report a mouse wheel's notch as 100 CSS pixels (Chromium, Edge, Safari), and a
+/// touchpad in smaller steps.
+pub const WHEEL_PIXELS_PER_LINE: f64 = 100.0;
+
 /// Why the window cannot record itself here.
 pub const RECORDING_UNAVAILABLE: Option<&str> = Some(
     "recording needs the native program: `rprpr window` records its window, and `rprpr record --preset NAME --out FILE.gif` records a scene offscreen",

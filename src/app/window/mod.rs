@@ -555,7 +555,13 @@ impl ApplicationHandler<Wake> for WindowApp {
                 {
                     let lines = match delta {
                         MouseScrollDelta::LineDelta(_, y) => y,
-                        MouseScrollDelta::PixelDelta(p) => (p.y / 40.0) as f32,
+                        // Pixels (a touchpad's, or a browser's for a wheel) in logical
+                        // pixels, so that a notch zooms as much at any scale factor.
+                        MouseScrollDelta::PixelDelta(p) => {
+                            (p.y / (g.window.scale_factor()
+                                * crate::platform::WHEEL_PIXELS_PER_LINE))
+                                as f32
+                        }
                     };
                     self.pointer.scroll(&mut self.state, &g.layout, pos, lines);
                 }
