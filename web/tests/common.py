@@ -107,9 +107,11 @@ class Page:
     with the site's index.html (plus `?query`) open; `state` is what the page said
     (`data-rprpr`: "ready", "error", or None if it said nothing within the timeout) and
     `seconds` how long after navigation. `before_load` is JavaScript run in the page before
-    its own scripts (a stub of a browser API). Use as a context manager."""
+    its own scripts (a stub of a browser API); `fragment` follows a `#` (`scene=...`). Use as
+    a context manager."""
 
-    def __init__(self, a, backend, query="", before_load=None, scale=1.0, wait=True):
+    def __init__(self, a, backend, query="", before_load=None, scale=1.0, wait=True,
+                 fragment=""):
         self.a = a
         self.backend = backend
         flags = BACKENDS[backend] if isinstance(backend, str) else list(backend)
@@ -119,6 +121,7 @@ class Page:
                 self.browser.call("Page.addScriptToEvaluateOnNewDocument", source=before_load)
             port = serve(a.site)
             self.url = f"http://127.0.0.1:{port}/index.html" + (f"?{query}" if query else "")
+            self.url += f"#{fragment}" if fragment else ""
             started = time.time()
             self.browser.open(self.url)
             self.state = self.browser.wait_for_state(a.timeout) if wait else None
