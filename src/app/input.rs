@@ -217,6 +217,47 @@ impl Pointer {
         self.drag = None;
     }
 
+    /// Two fingers pinching (a [`crate::app::touch::Gesture::Pinch`]): the view under
+    /// `start` zooms by `scale` (> 1 zooms in) and pans so that what was under `from` is under
+    /// `to`, as the wheel zooms about the cursor: the joint view zooms and pans, the cylinder
+    /// zooms. Ends any drag in progress.
+    pub fn pinch(
+        &mut self,
+        state: &mut AppState,
+        layout: &Layout,
+        start: [f32; 2],
+        from: [f32; 2],
+        to: [f32; 2],
+        scale: f32,
+    ) {
+        self.drag = None;
+        if !(scale.is_finite() && scale > 0.0) {
+            return;
+        }
+        let Some((panel, rect)) = picking::panel_at(layout, start) else {
+            return;
+        };
+        match panel {
+            Panel::Joint => {
+                let m = picking::joint_mapping(&state.frame(), rect, layout.pixels_per_point);
+                if !picking::in_plot(&m, start) {
+                    return;
+                }
+                let (a, b) = (picking::to_data(&m, from), picking::to_data(&m, to));
+                // What was under the old centre comes under the new one, then the view
+                // zooms about it.
+                state.pan_joint_view([a[0] - b[0], a[1] - b[1]]);
+                state.zoom_joint_view(1.0 / f64::from(scale), a);
+            }
+            Panel::Phi => {
+                state.take_camera();
+                state.camera.zoom_by(scale);
+                state.mark_changed();
+            }
+            _ => {}
+        }
+    }
+
     /// Scrolling by `lines` (positive = away from the user) at `pos`: zooms the view under it.
     pub fn scroll(&mut self, state: &mut AppState, layout: &Layout, pos: [f32; 2], lines: f32) {
         let Some((panel, rect)) = picking::panel_at(layout, pos) else {
@@ -237,5 +278,68 @@ impl Pointer {
             }
             _ => {}
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::app::frame;
+
+    fn joint_point_px(state: &AppState, layout: &Layout) -> [f32; 2] {
+        let rect = layout.rect_of(Panel::Joint).expect("a joint view");
+        let m = picking::joint_mapping(&state.frame(), rect, layout.pixels_per_point);
+        let [l1, l2] = state.joints();
+        m.to_px(l1, l2)
+    }
+
+    fn setup() -> (AppState, Layout, [f32; 2]) {
+        let state = AppState::new(crate::model::Design::default());
+        let layout = frame::layout_scaled(&state, 1280, 800, 1.0);
+        let p = joint_point_px(&state, &layout);
+        (state, layout, p)
+    }
+
+    #[test]
+    fn a_pinch_zooms_the_joint_view_about_the_fingers_centre() {
+        let (mut state, layout, p) = setup();
+        let c = [p[0] - 30.0, p[1] - 20.0];
+        Pointer::default().pinch(&mut state, &layout, c, c, c, 2.0);
+        let q = joint_point_px(&state, &layout);
+        let expected = [c[0] + 2.0 * (p[0] - c[0]), c[1] + 2.0 * (p[1] - c[1])];
+        assert!(
+            (q[0] - expected[0]).abs() < 0.5 && (q[1] - expected[1]).abs() < 0.5,
+            "{p:?} -> {q:?}, expected {expected:?}"
+        );
+    }
+
+    #[test]
+    fn a_pinch_whose_centre_moves_pans_the_joint_view_with_it() {
+        let (mut state, layout, p) = setup();
+        let from = [p[0] + 10.0, p[1] + 10.0];
+        let to = [from[0] - 40.0, from[1] + 25.0];
+        Pointer::default().pinch(&mut state, &layout, from, from, to, 1.0);
+        let q = joint_point_px(&state, &layout);
+        assert!(
+            (q[0] - (p[0] - 40.0)).abs() < 0.5 && (q[1] - (p[1] + 25.0)).abs() < 0.5,
+            "{p:?} -> {q:?}"
+        );
+    }
+
+    #[test]
+    fn a_pinch_outside_the_zoomable_views_or_with_a_bad_scale_changes_nothing() {
+        let (mut state, layout, _) = setup();
+        let before = state.ranges();
+        let camera = state.camera;
+        let robot = layout.rect_of(Panel::Robot).expect("a robot view");
+        let inside = [robot.x + robot.w / 2.0, robot.y + robot.h / 2.0];
+        let mut pointer = Pointer::default();
+        pointer.pinch(&mut state, &layout, inside, inside, inside, 2.0);
+        for scale in [f32::NAN, 0.0, -1.0, f32::INFINITY] {
+            let (_, _, p) = setup();
+            pointer.pinch(&mut state, &layout, p, p, p, scale);
+        }
+        assert_eq!(state.ranges(), before);
+        assert_eq!(state.camera, camera);
     }
 }

@@ -15,6 +15,7 @@ pub mod plan_panel;
 pub mod scene_files;
 pub mod screen_recorder;
 pub mod state;
+pub mod touch;
 pub mod ui;
 pub mod window;
 pub mod workload;

@@ -1,8 +1,10 @@
 //! The native program: threads, blocking on futures, a window of its own.
 
 mod files;
+mod media;
 
 pub use files::*;
+pub use media::*;
 
 use super::Task;
 use std::future::Future;
@@ -16,10 +18,6 @@ pub const AUTO_BACKENDS: &[wgpu::Backends] = &[wgpu::Backends::VULKAN, wgpu::Bac
 /// The logical pixels of a scroll (a touchpad reports pixels, a wheel lines) that count as one
 /// line of a wheel: one 10 % zoom step.
 pub const WHEEL_PIXELS_PER_LINE: f64 = 40.0;
-
-/// Why the window cannot record itself here, if it cannot: natively it can, where the surface
-/// can be read back.
-pub const RECORDING_UNAVAILABLE: Option<&str> = None;
 
 /// A thread running the work.
 pub(super) struct Inner<T>(JoinHandle<T>);

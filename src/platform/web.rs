@@ -5,9 +5,11 @@
 //! panic, into the page as text as well as to the console.
 
 mod files;
+mod media;
 mod worker;
 
 pub use files::*;
+pub use media::*;
 
 use super::Task;
 use std::cell::Cell;
@@ -25,11 +27,6 @@ pub const AUTO_BACKENDS: &[wgpu::Backends] = &[wgpu::Backends::BROWSER_WEBGPU, w
 /// browsers report a mouse wheel's notch as 100 CSS pixels (Chromium, Edge, Safari), and a
 /// touchpad in smaller steps.
 pub const WHEEL_PIXELS_PER_LINE: f64 = 100.0;
-
-/// Why the window cannot record itself here.
-pub const RECORDING_UNAVAILABLE: Option<&str> = Some(
-    "recording needs the native program: `rprpr window` records its window, and `rprpr record --preset NAME --out FILE.gif` records a scene offscreen",
-);
 
 /// Work for the page: a closure run on the page's one thread when its result is first asked
 /// for, or a job running in the web worker, whose answer lands in a slot.

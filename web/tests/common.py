@@ -314,3 +314,31 @@ def drawn_somewhere(path, crop=None):
     run = subprocess.run(["convert", source, "-format", "%k", "info:"],
                          capture_output=True, text=True, check=True)
     return int(run.stdout.split()[0])
+
+
+def components(path, rect, select):
+    """The connected components (8-connected, at least 20 pixels) of the pixels of `path`
+    within `rect` ([x, y, w, h]) that `select` (an ImageMagick -fx expression, true where a
+    pixel belongs) picks: a list of dicts with the page's bounding box (x, y, w, h), centroid
+    (cx, cy) and area."""
+    x, y, w, h = (int(round(v)) for v in rect)
+    run = subprocess.run(
+        ["convert", f"{path}[{w}x{h}+{x}+{y}]", "+repage", "-fx", select,
+         "-define", "connected-components:verbose=true",
+         "-define", "connected-components:area-threshold=20",
+         "-connected-components", "8", "null:"],
+        capture_output=True, text=True)
+    if run.returncode != 0:
+        raise RuntimeError(f"ImageMagick's convert failed: {run.stderr.strip()}")
+    out = []
+    for line in run.stdout.splitlines()[1:]:
+        parts = line.split()
+        if len(parts) < 5 or parts[-1] != "srgb(255,255,255)" and "gray(255)" not in parts[-1]:
+            continue
+        box, centroid, area = parts[1], parts[2], int(parts[3])
+        size, bx, by = box.split("+")
+        bw, bh = (int(v) for v in size.split("x"))
+        cx, cy = (float(v) for v in centroid.split(","))
+        out.append(dict(x=x + int(bx), y=y + int(by), w=bw, h=bh, cx=x + cx, cy=y + cy,
+                        area=area))
+    return out

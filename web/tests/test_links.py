@@ -6,7 +6,7 @@
   light theme) opens exactly: the page's picture is `rprpr render --panel all --scene FILE`'s
   at the same size, and Ctrl S in the page downloads a scene whose state is the original's;
 - File -> Copy link puts the page's own link on the clipboard, and that link opens the same
-  state in a new page;
+  state in a new page; where the browser refuses the clipboard, the page says so;
 - damaged links (not base64url, over-long, a decompression bomb) open the paper's design and
   say why, never a blank page;
 - Ctrl O's file picker and a file dropped on the page open a scene (Ctrl S gives it back), and
@@ -344,6 +344,18 @@ def main():
         return (f"{said!r}; the clipboard's link holds the state; opened again, "
                 f"{share:.3%} of the pixels differ from rprpr render")
 
+    def copy_refused(page):
+        origin = f"http://127.0.0.1:{port}"
+        for name in ("clipboard-write", "clipboard-read"):
+            page.browser.call("Browser.setPermission", origin=origin, setting="denied",
+                              permission={"name": name})
+        page.open(link)
+        page.click(*FILE_MENU)
+        time.sleep(0.5)
+        page.click(*COPY_LINK)
+        said = page.said("the browser refused to put the link on the clipboard")
+        return f"{said!r}"
+
     def bad_link(code, needle):
         def body(page):
             page.open(f"{base}#scene={code}")
@@ -394,6 +406,7 @@ def main():
 
     check("a #scene= link opens the saved state exactly", link_opens_exactly)
     check("Copy link copies a link that opens the same state", copy_link)
+    check("a refused clipboard is said in the status line", copy_refused)
     check("a link that is not base64url", bad_link("not*base64", "not valid base64url"))
     check("an over-long link", bad_link("A" * (LINK_LIMIT + 1), "65537 characters long"))
     check("a decompression bomb", bad_link(bomb, f"more than {INFLATE_LIMIT} bytes"))

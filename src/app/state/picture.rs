@@ -36,6 +36,28 @@ impl AppState {
         }
     }
 
+    /// Moves the joint view by `delta` (data units: what was at `p` is then at `p - delta`'s
+    /// place on the screen), as two fingers moving together do.
+    pub fn pan_joint_view(&mut self, delta: [f64; 2]) {
+        if !(delta[0].is_finite() && delta[1].is_finite()) {
+            return;
+        }
+        let r = self.ranges.joint.range;
+        let moved = Range2::new(
+            r.x_min + delta[0],
+            r.x_max + delta[0],
+            r.y_min + delta[1],
+            r.y_max + delta[1],
+        );
+        let bounded = [moved.x_min, moved.x_max, moved.y_min, moved.y_max]
+            .iter()
+            .all(|v| v.abs() < 1e6);
+        if moved.is_valid() && bounded {
+            self.ranges.joint.range = moved;
+            self.touch();
+        }
+    }
+
     /// The picture of this state.
     pub fn frame(&self) -> Frame {
         let mut frame = Frame::with_solutions(self.design, self.joints(), *self.solutions());

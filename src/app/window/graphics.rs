@@ -97,7 +97,7 @@ impl Graphics {
         if caps.usages.contains(wgpu::TextureUsages::COPY_DST) {
             usage |= wgpu::TextureUsages::COPY_DST;
         }
-        let can_capture = crate::platform::RECORDING_UNAVAILABLE.is_none()
+        let can_capture = crate::platform::READS_FRAMES_BACK
             && caps.usages.contains(wgpu::TextureUsages::COPY_SRC)
             && FrameCapture::supports(format);
         if can_capture {

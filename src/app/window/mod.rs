@@ -4,12 +4,14 @@
 
 mod graphics;
 mod recording;
+mod touch;
 
 use super::capture::FrameCapture;
 use super::frame;
 use super::input::Pointer;
 use super::screen_recorder::{FinishingRecording, ScreenRecorder};
 use super::state::AppState;
+use super::touch::Touches;
 use super::ui::WindowRequest;
 use crate::platform::{Duration, Instant};
 use crate::render::BackendPreference;
@@ -65,6 +67,8 @@ pub struct WindowOptions {
 struct WindowApp {
     state: AppState,
     pointer: Pointer,
+    /// The fingers on the window (touch gestures).
+    touches: Touches,
     graphics: Option<Graphics>,
     display: OwnedDisplayHandle,
     preference: BackendPreference,
@@ -84,6 +88,10 @@ struct WindowApp {
     size: Option<[u32; 2]>,
     recorder: Option<ScreenRecorder>,
     finishing: Vec<FinishingRecording>,
+    /// In a page: the canvas being recorded (the browser's MediaRecorder), and those stopped
+    /// and being put together into their downloads.
+    canvas_recorder: Option<crate::platform::CanvasRecorder>,
+    canvas_finishing: Vec<crate::platform::CanvasRecorder>,
     record_request: Option<RecordRequest>,
     /// Close the window once every recording is written (`--record-seconds`).
     quit_when_saved: bool,
@@ -144,6 +152,7 @@ pub fn run(
     let app = WindowApp {
         state,
         pointer: Pointer::default(),
+        touches: Touches::default(),
         graphics: None,
         display: event_loop.owned_display_handle(),
         preference,
@@ -158,6 +167,8 @@ pub fn run(
         size,
         recorder: None,
         finishing: Vec::new(),
+        canvas_recorder: None,
+        canvas_finishing: Vec::new(),
         record_pending: record.is_some(),
         record_request: record,
         quit_when_saved: false,
@@ -272,7 +283,9 @@ impl WindowApp {
         for request in requests {
             match request {
                 WindowRequest::ToggleFullscreen => {
-                    self.fullscreen = !self.fullscreen;
+                    // From what winit reports now: a page's full screen may have been left
+                    // with Escape (the browser's own way out), which no key here saw.
+                    self.fullscreen = g.window.fullscreen().is_none();
                     g.window
                         .set_fullscreen(self.fullscreen.then_some(Fullscreen::Borderless(None)));
                     // Without a window manager (a bare X server) the request changes nothing
@@ -351,9 +364,7 @@ impl WindowApp {
                 } else {
                     None
                 };
-                if screenshot {
-                    self.screenshots.push(save_screenshot(pixels.clone(), w, h));
-                }
+                let shot_pixels = if screenshot { pixels.clone() } else { None };
                 if recording_due && let (Some(r), Some(pixels)) = (&mut self.recorder, pixels) {
                     r.offer(pixels);
                 }
@@ -363,6 +374,14 @@ impl WindowApp {
                 g.window.pre_present_notify();
                 g.gpu.queue.present(texture);
                 crate::platform::frame_presented();
+                // A page's screenshot is its canvas, taken once the frame is on it.
+                if screenshot {
+                    let shot = match crate::platform::screenshot_canvas(&g.window) {
+                        Some(outcome) => crate::platform::spawn(move || outcome),
+                        None => save_screenshot(shot_pixels, w, h),
+                    };
+                    self.screenshots.push(shot);
+                }
             }
             Err(e) => {
                 eprintln!("rprpr: cannot draw the frame: {e}");
@@ -409,8 +428,9 @@ impl WindowApp {
                 self.state.mark_changed();
             }
         }
+        self.canvas_readout();
         if toggle_recording {
-            if self.recorder.is_some() {
+            if self.is_recording() {
                 self.stop_recording();
             } else {
                 self.start_recording(None);
@@ -523,7 +543,9 @@ impl ApplicationHandler<Wake> for WindowApp {
             }
             WindowEvent::CursorMoved { position, .. } => {
                 let pos = Self::pointer_position(g, position);
-                self.pointer.moved(&mut self.state, &g.layout, pos);
+                if !self.touches.is_active() {
+                    self.pointer.moved(&mut self.state, &g.layout, pos);
+                }
                 self.last_cursor = Some(pos);
             }
             WindowEvent::CursorLeft { .. } => self.last_cursor = None,
@@ -536,6 +558,7 @@ impl ApplicationHandler<Wake> for WindowApp {
                 // frame old): only the controls' area and egui's popups and windows are egui's.
                 if let Some(pos) = self.last_cursor
                     && !over_controls(g, pos)
+                    && !self.touches.is_active()
                 {
                     self.pointer.press(&mut self.state, &g.layout, pos);
                     g.window.request_redraw();
@@ -545,10 +568,17 @@ impl ApplicationHandler<Wake> for WindowApp {
                 state: ElementState::Released,
                 button: MouseButton::Left,
                 ..
-            } => {
+            } if !self.touches.is_active() => {
                 self.pointer.release();
                 g.window.request_redraw();
             }
+            WindowEvent::Touch(touch) => touch::handle(
+                &mut self.touches,
+                &mut self.pointer,
+                &mut self.state,
+                g,
+                &touch,
+            ),
             WindowEvent::MouseWheel { delta, .. } => {
                 if let Some(pos) = self.last_cursor
                     && !over_controls(g, pos)
@@ -605,6 +635,9 @@ impl ApplicationHandler<Wake> for WindowApp {
             }
         } else if !self.finishing.is_empty() {
             let wait = Duration::from_millis(50);
+            event_loop.set_control_flow(ControlFlow::WaitUntil(Instant::now() + wait));
+        }
+        if let Some(wait) = self.canvas_wait() {
             event_loop.set_control_flow(ControlFlow::WaitUntil(Instant::now() + wait));
         }
         if let Some(g) = &self.graphics

@@ -1,5 +1,8 @@
 //! The window's recordings and screenshots: starting and stopping a recording of the window,
-//! collecting the files written in the background, and reporting their outcome.
+//! collecting the files written in the background, and reporting their outcome. Natively the
+//! window reads its frames back and writes the files; a page records its canvas with the
+//! browser's MediaRecorder and takes screenshots from it, as downloads
+//! ([`crate::platform::CanvasRecorder`], [`crate::platform::screenshot_canvas`]).
 
 use super::WindowApp;
 use crate::app::screen_recorder::ScreenRecorder;
@@ -13,8 +16,21 @@ impl WindowApp {
         let Some(g) = &self.graphics else {
             return;
         };
-        if let Some(why) = crate::platform::RECORDING_UNAVAILABLE {
-            self.report(Err(why.into()));
+        // A page records its canvas.
+        if let Some(started) = crate::platform::CanvasRecorder::start(&g.window) {
+            match started {
+                Ok(r) => {
+                    let line = format!(
+                        "recording the page to {} (downloaded when the recording stops)",
+                        r.file_name()
+                    );
+                    self.report(Ok(line));
+                    self.state.recording.active = Some(0.0);
+                    self.canvas_recorder = Some(r);
+                }
+                Err(e) => self.report(Err(format!("cannot record: {e}"))),
+            }
+            self.state.mark_changed();
             return;
         }
         if !g.can_capture {
@@ -48,6 +64,11 @@ impl WindowApp {
             self.state.recording.message = Some(format!("saving {} ...", r.path().display()));
             self.finishing.push(r.stop());
         }
+        if let Some(mut r) = self.canvas_recorder.take() {
+            self.state.recording.message = Some(format!("saving {} ...", r.file_name()));
+            r.stop();
+            self.canvas_finishing.push(r);
+        }
         self.state.recording.active = None;
         self.state.mark_changed();
     }
@@ -73,6 +94,19 @@ impl WindowApp {
             }
             None => true,
         });
+        self.canvas_finishing.retain_mut(|r| match r.poll() {
+            Some(outcome) => {
+                outcomes.push(outcome);
+                false
+            }
+            None => true,
+        });
+        // A recording that failed while it recorded.
+        if let Some(outcome) = self.canvas_recorder.as_mut().and_then(|r| r.poll()) {
+            self.canvas_recorder = None;
+            self.state.recording.active = None;
+            outcomes.push(outcome);
+        }
         for task in std::mem::take(&mut self.screenshots) {
             match task.try_take() {
                 Ok(done) => outcomes.push(
@@ -94,6 +128,37 @@ impl WindowApp {
         if self.quit_when_saved && self.recorder.is_none() && self.finishing.is_empty() {
             event_loop.exit();
         }
+    }
+}
+
+impl WindowApp {
+    /// Whether a recording is running (the window's own or a page's).
+    pub(super) fn is_recording(&self) -> bool {
+        self.recorder.is_some() || self.canvas_recorder.is_some()
+    }
+
+    /// A page's recording: the controls' readout follows its whole seconds.
+    pub(super) fn canvas_readout(&mut self) {
+        if let Some(r) = &self.canvas_recorder {
+            let seconds = r.elapsed().floor();
+            if self.state.recording.active != Some(seconds) {
+                self.state.recording.active = Some(seconds);
+                self.state.mark_changed();
+            }
+        }
+    }
+
+    /// How long the event loop may sleep while a page records (until the readout's next whole
+    /// second) or a stopped recording is being put together (looked at every 50 ms).
+    pub(super) fn canvas_wait(&self) -> Option<crate::platform::Duration> {
+        use crate::platform::Duration;
+        if let Some(r) = &self.canvas_recorder {
+            let t = r.elapsed();
+            return Some(Duration::from_secs_f64(
+                (t.floor() + 1.0 - t).clamp(0.01, 1.0),
+            ));
+        }
+        (!self.canvas_finishing.is_empty()).then(|| Duration::from_millis(50))
     }
 }
 
