@@ -214,6 +214,23 @@ class Page:
         self.browser.mouse("mousePressed", x, y, buttons=1, button="left")
         self.browser.mouse("mouseReleased", x, y, button="left")
 
+    def region(self, x, y, half=12):
+        """The pixels around (x, y), as a PNG."""
+        clip = dict(x=x - half, y=y - half, width=2 * half, height=2 * half, scale=1)
+        return self.browser.call("Page.captureScreenshot", format="png", clip=clip)["data"]
+
+    def copy_link(self):
+        """Opens the File menu and clicks Copy link once the menu is drawn there."""
+        before = self.region(*COPY_LINK)
+        self.click(*FILE_MENU)
+        deadline = time.time() + 10
+        while self.region(*COPY_LINK) == before:
+            if time.time() > deadline:
+                raise Failed(f"the File menu did not open at {FILE_MENU}")
+            time.sleep(0.05)
+        time.sleep(0.2)
+        self.click(*COPY_LINK)
+
     def save(self):
         """Ctrl S; returns the downloaded scene file's text."""
         before = set(os.listdir(self.downloads))
@@ -321,9 +338,7 @@ def main():
         page.browser.call("Browser.grantPermissions", origin=origin,
                           permissions=["clipboardReadWrite", "clipboardSanitizedWrite"])
         page.open(link)
-        page.click(*FILE_MENU)
-        time.sleep(0.5)
-        page.click(*COPY_LINK)
+        page.copy_link()
         said = page.said("link copied")
         copied = page.browser.evaluate("navigator.clipboard.readText()")
         if not isinstance(copied, str) or not copied.startswith(base + "#scene="):
@@ -350,9 +365,7 @@ def main():
             page.browser.call("Browser.setPermission", origin=origin, setting="denied",
                               permission={"name": name})
         page.open(link)
-        page.click(*FILE_MENU)
-        time.sleep(0.5)
-        page.click(*COPY_LINK)
+        page.copy_link()
         said = page.said("the browser refused to put the link on the clipboard")
         return f"{said!r}"
 
