@@ -6,6 +6,8 @@
 //! to the callbacks given, which leave them where the window looks each frame; nothing here
 //! waits.
 
+use std::cell::RefCell;
+use std::rc::Rc;
 use wasm_bindgen::JsCast;
 use wasm_bindgen::JsValue;
 use wasm_bindgen::closure::Closure;
@@ -161,6 +163,26 @@ fn read_file(file: web_sys::File, limit: u64, done: impl FnOnce(Picked) + 'stati
     });
 }
 
+/// A picker's `change` and `cancel` listeners, kept until one of them has answered.
+type Listeners = Rc<RefCell<Option<(Closure<dyn FnMut()>, Closure<dyn FnMut()>)>>>;
+
+/// Removes a picker's listeners from `input` and drops them, on the next turn of the browser's
+/// event loop (they are running when this is called).
+fn release_later(input: &web_sys::HtmlInputElement, listeners: &Listeners) {
+    let (input, listeners) = (input.clone(), listeners.clone());
+    let release = Closure::once_into_js(move || {
+        if let Some((change, cancel)) = listeners.borrow_mut().take() {
+            let _ = input
+                .remove_event_listener_with_callback("change", change.as_ref().unchecked_ref());
+            let _ = input
+                .remove_event_listener_with_callback("cancel", cancel.as_ref().unchecked_ref());
+        }
+    });
+    if let Some(window) = web_sys::window() {
+        let _ = window.set_timeout_with_callback(release.unchecked_ref());
+    }
+}
+
 /// Shows the browser's file picker for files ending in `accept` (".toml"); `done` receives
 /// the chosen file's name and text (at most `limit` bytes), or why there is none (the picker
 /// was closed without a choice). Returns `true`: the page has a picker of its own (natively
@@ -182,10 +204,12 @@ pub fn pick_file(accept: &str, limit: u64, done: impl FnOnce(Picked) + 'static) 
     input.set_type("file");
     input.set_accept(accept);
     // `change` when a file is chosen, `cancel` when the picker closes without one: whichever
-    // comes first answers, once.
-    let done = std::rc::Rc::new(std::cell::RefCell::new(Some(done)));
+    // comes first answers, once, and then lets both listeners go (on the next turn of the
+    // browser's event loop: a listener cannot be dropped while it runs).
+    let done = Rc::new(RefCell::new(Some(done)));
+    let listeners: Listeners = Rc::default();
     let (on_change, on_cancel) = (done.clone(), done);
-    let picked = input.clone();
+    let (picked, held) = (input.clone(), listeners.clone());
     let change = Closure::<dyn FnMut()>::new(move || {
         let Some(done) = on_change.borrow_mut().take() else {
             return;
@@ -194,17 +218,18 @@ pub fn pick_file(accept: &str, limit: u64, done: impl FnOnce(Picked) + 'static) 
             Some(file) => read_file(file, limit, done),
             None => done(Err("no file was chosen".into())),
         }
+        release_later(&picked, &held);
     });
+    let (picked, held) = (input.clone(), listeners.clone());
     let cancel = Closure::<dyn FnMut()>::new(move || {
         if let Some(done) = on_cancel.borrow_mut().take() {
             done(Err("no file was chosen; the scene is as it was".into()));
         }
+        release_later(&picked, &held);
     });
     let _ = input.add_event_listener_with_callback("change", change.as_ref().unchecked_ref());
     let _ = input.add_event_listener_with_callback("cancel", cancel.as_ref().unchecked_ref());
-    // The input lives as long as the picker can answer; the listeners with it.
-    change.forget();
-    cancel.forget();
+    *listeners.borrow_mut() = Some((change, cancel));
     input.click();
     true
 }
@@ -222,7 +247,7 @@ pub fn watch_drops(limit: u64, on_drop: impl Fn(Picked) + 'static) {
             transfer.set_drop_effect("copy");
         }
     });
-    let on_drop = std::rc::Rc::new(on_drop);
+    let on_drop = Rc::new(on_drop);
     let drop = Closure::<dyn FnMut(web_sys::DragEvent)>::new(move |event: web_sys::DragEvent| {
         event.prevent_default();
         let file = event
