@@ -327,6 +327,20 @@ mod tests {
     }
 
     #[test]
+    fn a_pinch_on_the_cylinder_zooms_its_camera() {
+        let (mut state, layout, _) = setup();
+        let zoom = state.camera.zoom;
+        let phi = layout.rect_of(Panel::Phi).expect("a cylinder view");
+        let c = [phi.x + phi.w / 2.0, phi.y + phi.h / 2.0];
+        Pointer::default().pinch(&mut state, &layout, c, c, c, 1.5);
+        assert!(
+            (state.camera.zoom - zoom * 1.5).abs() < 1e-5,
+            "{zoom} -> {}",
+            state.camera.zoom
+        );
+    }
+
+    #[test]
     fn a_pinch_outside_the_zoomable_views_or_with_a_bad_scale_changes_nothing() {
         let (mut state, layout, _) = setup();
         let before = state.ranges();
