@@ -7,6 +7,8 @@ Emulation.setTouchEmulationEnabled, which the page receives as pointer events of
 
 Checked, on ?preset=crossing at 1280 x 800 (the page module's probe_layout says where
 its joint view and y plane lie):
+- a finger on the controls is egui's: dragging the l1 slider's knob moves the knob and the
+  joint point along l1 only;
 - a one-finger drag of the joint point (the white square of the joint view) ends with the
   square under the finger;
 - a tap on another solution's marker in the y plane selects it: the white ring of the shown
@@ -15,8 +17,9 @@ its joint view and y plane lie):
   about that point: the joint point's distance from the fingers' centre doubles;
 - two fingers moving together pan the joint view: the joint point moves with them;
 - no error or exception on the console.
-Each check fails on a page whose window ignores touches (the square, the ring and the view
-stay where they were)."""
+Each check of the views fails on a page whose window ignores touches (the square, the ring
+and the view stay where they were); the slider's is egui's own handling of touches, which the
+window leaves alone."""
 
 import os
 import sys
@@ -94,6 +97,22 @@ def markers(path, panel):
             if 40 <= c["area"] <= 600 and abs(c["w"] - c["h"]) <= 3]
 
 
+# egui's slider knob and rail (the dark theme's inactive widget colour).
+WIDGET = ("abs(u.r-60/255)<0.002 && abs(u.g-60/255)<0.002 && abs(u.b-60/255)<0.002"
+          " ? 1 : 0")
+
+
+def slider_knob(path, controls):
+    """The centre of the first slider's knob (l1) in the controls: the top-most round blob of
+    egui's widget colour (the rails beside it are 8 pixels high)."""
+    knobs = [c for c in common.components(path, controls, WIDGET)
+             if 14 <= c["h"] <= 24 and 10 <= c["w"] <= 24]
+    if not knobs:
+        return None
+    first = min(knobs, key=lambda c: c["y"])
+    return first["cx"], first["cy"]
+
+
 def distance(a, b):
     return ((a[0] - b[0]) ** 2 + (a[1] - b[1]) ** 2) ** 0.5
 
@@ -116,6 +135,22 @@ def main():
         if not checks.check("the joint point is on the screen", start is not None,
                             f"white squares in the joint view: {seen}"):
             return checks.finish()
+
+        # A finger on the controls is egui's: dragging the l1 slider's knob changes l1 alone.
+        knob = slider_knob(shot, layout["panels"]["controls"])
+        if checks.check("the l1 slider's knob is on the screen", knob is not None,
+                        f"knob at {knob}"):
+            kx, ky = round(knob[0]), round(knob[1])
+            gesture(page, [[(8, kx + 4 * k, ky)] for k in range(11)])
+            shot = page.still_screenshot("slider")
+            after, seen = joint_point(shot, plot)
+            moved_knob = slider_knob(shot, layout["panels"]["controls"])
+            checks.check("a finger dragging the l1 slider (egui's) changes l1 alone",
+                         after is not None and moved_knob is not None
+                         and moved_knob[0] > knob[0] + 20 and after[0] > start[0] + 5
+                         and abs(after[1] - start[1]) <= 1.5,
+                         f"the knob {knob} -> {moved_knob}, the joint point {start} -> {after}")
+            start = after or start
 
         # One finger drags the joint point.
         target = (round(start[0] + 0.15 * plot[2]), round(start[1] + 0.12 * plot[3]))
