@@ -92,8 +92,13 @@ fn stored_deflate(bytes: &[u8]) -> Vec<u8> {
 /// The code of `n` zero bytes, compressed as tightly as DEFLATE allows (about 1,000 bytes of
 /// output per byte): the shape of a decompression bomb.
 fn zeros_code(n: usize) -> String {
+    zeros_like(&vec![0; n])
+}
+
+/// The code of `bytes` compressed as tightly as DEFLATE allows (for long repetitive inputs).
+fn zeros_like(bytes: &[u8]) -> String {
     use base64::Engine;
-    let packed = miniz_oxide::deflate::compress_to_vec(&vec![0; n], 10);
+    let packed = miniz_oxide::deflate::compress_to_vec(bytes, 10);
     base64::engine::general_purpose::URL_SAFE_NO_PAD.encode(packed)
 }
 
@@ -229,6 +234,20 @@ fn damaged_links_say_what_is_wrong_and_what_to_do() {
     assert!(
         e.to_string().contains("[start]"),
         "names the key that is wrong: {e}"
+    );
+    // A scene of one long line: the parser quotes the line, the link's error only its start.
+    let line = format!("name = \"{}", "x".repeat(INFLATE_LIMIT - 100));
+    let e = link::decode(&zeros_like(line.as_bytes()), "x").unwrap_err();
+    assert!(
+        matches!(e, LinkError::Scene(SceneError::Syntax(_))),
+        "{e:?}"
+    );
+    let text = e.to_string();
+    assert!(
+        text.len() < 1000 && text.ends_with("(cut short)"),
+        "{} characters: {}",
+        text.len(),
+        &text[..200]
     );
     // Padding added by some program is accepted.
     let padded = format!("{good}{}", "=".repeat((4 - good.len() % 4) % 4));
