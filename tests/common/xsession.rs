@@ -320,7 +320,8 @@ impl XSession {
         image::imageops::crop_imm(&img, 0, 0, w, h).to_image()
     }
 
-    /// Polls `check` every 100 ms until it returns something, or panics after `limit`.
+    /// Polls `check` every 100 ms until it returns something, or panics after `limit` (with a
+    /// screenshot of the display, named in the message).
     pub fn wait_for<T>(
         &self,
         limit: Duration,
@@ -332,7 +333,15 @@ impl XSession {
             if let Some(v) = check() {
                 return v;
             }
-            assert!(start.elapsed() < limit, "timed out waiting for {what}");
+            if start.elapsed() >= limit {
+                // What the screen showed then, for the one who reads the failure.
+                let shot = self.dir.join("timed-out.png");
+                let seen = match self.screenshot(&shot) {
+                    Ok(()) => format!("the screen then: {}", shot.display()),
+                    Err(e) => format!("no screenshot: {e}"),
+                };
+                panic!("timed out waiting for {what} ({seen})");
+            }
             std::thread::sleep(Duration::from_millis(100));
         }
     }
