@@ -355,3 +355,30 @@ fn example_scenes_parse() {
     }
     assert!(n >= 1, "no example scenes found in {}", dir.display());
 }
+
+#[test]
+fn a_file_of_one_long_line_is_refused_with_a_short_message() {
+    // The TOML parser quotes the line it stops on: a scene file (or a link's scene) of one
+    // line of megabytes must not become a message of megabytes, on the terminal or in the
+    // window's status line.
+    let line = format!("name = \"{}", "x".repeat(4 << 20));
+    let e = error_of(&line);
+    assert!(
+        e.len() < 2000 && e.contains("(cut short)"),
+        "{} characters: {}",
+        e.len(),
+        &e[..e.len().min(300)]
+    );
+    // And the command line says the same, briefly.
+    let path = common::temp_in("long-line", "one-line.toml");
+    std::fs::write(&path, &line).unwrap();
+    let out = common::rprpr(&["link", path.to_str().unwrap()]);
+    assert!(!out.status.success());
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        stderr.len() < 2000 && stderr.contains("(cut short)"),
+        "{} bytes on stderr: {}",
+        stderr.len(),
+        &stderr[..stderr.len().min(300)]
+    );
+}

@@ -174,9 +174,36 @@ fn value_error(key: &str, message: impl Into<String>) -> SceneError {
     }
 }
 
+/// The most characters of one line of the TOML parser's message kept, and the most lines.
+const QUOTED_LINE: usize = 160;
+const QUOTED_LINES: usize = 12;
+
+/// The parser's message, each line cut to [`QUOTED_LINE`] characters: it quotes the line it
+/// stopped on, and a file (or a link's scene) may be one line of megabytes, which a terminal
+/// or the window's status line would then have to show.
+fn briefly(message: &str) -> String {
+    let mut out: Vec<String> = message
+        .lines()
+        .take(QUOTED_LINES)
+        .map(|line| {
+            if line.chars().count() > QUOTED_LINE {
+                let kept: String = line.chars().take(QUOTED_LINE).collect();
+                format!("{kept} ... (cut short)")
+            } else {
+                line.to_string()
+            }
+        })
+        .collect();
+    if message.lines().count() > QUOTED_LINES {
+        out.push("... (cut short)".into());
+    }
+    out.join("\n")
+}
+
 /// Parses and validates a scene from TOML text; `name` is used when the file gives none.
 pub fn parse(text: &str, name: &str) -> Result<Scene, SceneError> {
-    let raw: RawScene = toml::from_str(text).map_err(|e| SceneError::Syntax(e.to_string()))?;
+    let raw: RawScene =
+        toml::from_str(text).map_err(|e| SceneError::Syntax(briefly(&e.to_string())))?;
 
     let design = match raw.design {
         None => Design::default(),

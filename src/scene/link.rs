@@ -160,23 +160,8 @@ pub fn decode(code: &str, name: &str) -> Result<Scene, LinkError> {
         },
     )?;
     let text = String::from_utf8(text).map_err(|_| LinkError::NotText)?;
-    super::parse(&text, name).map_err(|e| LinkError::Scene(shortened(e)))
-}
-
-/// The most characters of the TOML parser's message a link's error quotes: the parser quotes
-/// the line it stopped on, and a link's scene may be one line of a megabyte, which the status
-/// line would then have to lay out.
-const QUOTED: usize = 400;
-
-/// `e` with its parser's message cut to [`QUOTED`] characters.
-fn shortened(e: SceneError) -> SceneError {
-    match e {
-        SceneError::Syntax(message) if message.chars().count() > QUOTED => {
-            let kept: String = message.chars().take(QUOTED).collect();
-            SceneError::Syntax(format!("{kept}... (cut short)"))
-        }
-        other => other,
-    }
+    // The parser's message quotes at most the start of a long line (see `file::briefly`).
+    super::parse(&text, name).map_err(LinkError::Scene)
 }
 
 /// The code of the scene in a page's fragment (`location.hash`: `#scene=CODE`, or `scene=CODE`
