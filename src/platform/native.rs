@@ -11,9 +11,63 @@ use std::future::Future;
 use std::thread::JoinHandle;
 use winit::window::WindowAttributes;
 
-/// The backends `BackendPreference::Auto` tries, in order: Vulkan (Mesa's lavapipe where there
-/// is no GPU), then GL.
-pub const AUTO_BACKENDS: &[wgpu::Backends] = &[wgpu::Backends::VULKAN, wgpu::Backends::GL];
+/// The operating systems whose graphics differ: what wgpu draws with there, and what a person
+/// does when it finds nothing to draw with.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Os {
+    /// Linux and the other Unixes (Vulkan; Mesa where there is no GPU).
+    Unix,
+    /// Windows (DirectX 12, or Vulkan).
+    Windows,
+    /// macOS (Metal: it has no Vulkan of its own, and its OpenGL is deprecated).
+    MacOs,
+}
+
+/// The system this program was built for.
+pub const OS: Os = if cfg!(target_os = "windows") {
+    Os::Windows
+} else if cfg!(target_os = "macos") {
+    Os::MacOs
+} else {
+    Os::Unix
+};
+
+/// The backends `BackendPreference::Auto` tries on `os`, in order: the system's own first
+/// (wgpu's primary backend there), then GL.
+pub const fn backends_for(os: Os) -> &'static [wgpu::Backends] {
+    match os {
+        Os::Unix => &[wgpu::Backends::VULKAN, wgpu::Backends::GL],
+        Os::Windows => &[
+            wgpu::Backends::DX12,
+            wgpu::Backends::VULKAN,
+            wgpu::Backends::GL,
+        ],
+        Os::MacOs => &[wgpu::Backends::METAL, wgpu::Backends::GL],
+    }
+}
+
+/// What to do on `os` when no adapter is found.
+pub const fn no_adapter_advice(os: Os) -> &'static str {
+    match os {
+        Os::Unix => {
+            "On a machine without a GPU install Mesa's software drivers: `apt-get install -y mesa-vulkan-drivers libvulkan1` (Vulkan/lavapipe), or `libegl1 libegl-mesa0 libgl1-mesa-dri` (GL/llvmpipe)"
+        }
+        Os::Windows => {
+            "Update the graphics driver (from the maker of the GPU, or Windows Update): rprpr needs DirectX 12, Vulkan or OpenGL 3.3; in a virtual machine, turn on its 3D acceleration"
+        }
+        Os::MacOs => {
+            "rprpr draws with Metal, which needs macOS 10.13 (High Sierra) or later on a Mac from 2012 or later"
+        }
+    }
+}
+
+/// The backends `BackendPreference::Auto` tries here, in order ([`backends_for`]): Vulkan on
+/// Linux (Mesa's lavapipe where there is no GPU), DirectX 12 then Vulkan on Windows, Metal on
+/// macOS; then GL.
+pub const AUTO_BACKENDS: &[wgpu::Backends] = backends_for(OS);
+
+/// What to do here when no adapter is found ([`no_adapter_advice`]).
+pub const NO_ADAPTER_ADVICE: &str = no_adapter_advice(OS);
 
 /// The logical pixels of a scroll (a touchpad reports pixels, a wheel lines) that count as one
 /// line of a wheel: one 10 % zoom step.
@@ -113,4 +167,27 @@ pub fn show_fatal_error(_message: &str) {}
 /// Where messages for a person go: the terminal.
 pub fn log(message: &str) {
     eprintln!("rprpr: {message}");
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every system's chain, each tested here on whichever system builds it: the system's own
+    /// backend first, GL last, and advice that fits it.
+    #[test]
+    fn each_system_tries_its_own_backend_first_then_gl() {
+        use wgpu::Backends as B;
+        assert_eq!(backends_for(Os::Unix), &[B::VULKAN, B::GL]);
+        assert_eq!(backends_for(Os::Windows), &[B::DX12, B::VULKAN, B::GL]);
+        assert_eq!(backends_for(Os::MacOs), &[B::METAL, B::GL]);
+        assert!(no_adapter_advice(Os::Unix).contains("apt-get install"));
+        assert!(no_adapter_advice(Os::Windows).contains("driver"));
+        assert!(!no_adapter_advice(Os::Windows).contains("apt-get"));
+        assert!(no_adapter_advice(Os::MacOs).contains("Metal"));
+        assert!(!no_adapter_advice(Os::MacOs).contains("apt-get"));
+        assert_eq!(AUTO_BACKENDS, backends_for(OS));
+        #[cfg(target_os = "linux")]
+        assert_eq!(OS, Os::Unix);
+    }
 }

@@ -23,6 +23,9 @@ use winit::window::WindowAttributes;
 /// (through wgpu's GL backend) where the browser hands out no WebGPU adapter.
 pub const AUTO_BACKENDS: &[wgpu::Backends] = &[wgpu::Backends::BROWSER_WEBGPU, wgpu::Backends::GL];
 
+/// What to do when the browser hands out no adapter.
+pub const NO_ADAPTER_ADVICE: &str = "This browser offers neither WebGPU nor WebGL2, or has them turned off (look for \"hardware acceleration\" or \"WebGL\" in its settings); a current Chrome, Edge, Firefox or Safari runs the page, and so does the native program";
+
 /// The logical pixels of a scroll that count as one line of a wheel (one 10 % zoom step):
 /// browsers report a mouse wheel's notch as 100 CSS pixels (Chromium, Edge, Safari), and a
 /// touchpad in smaller steps.

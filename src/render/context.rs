@@ -3,44 +3,62 @@
 //!
 //! The instance is created first and kept, so a window surface can be created from it and passed
 //! to [`GpuContext::with_instance`] as the surface the adapter must be able to present to.
-//! Offscreen use passes `None`. Adapters are tried backend by backend (Vulkan first, then GL),
-//! so on a machine with no GPU Mesa's lavapipe (Vulkan) wins over llvmpipe (GL).
+//! Offscreen use passes `None`. Adapters are tried backend by backend, the platform's own first
+//! (`platform::AUTO_BACKENDS`: Vulkan on Linux, DirectX 12 then Vulkan on Windows, Metal on
+//! macOS), then GL; so on a Linux machine with no GPU Mesa's lavapipe (Vulkan) wins over
+//! llvmpipe (GL).
 
 use super::error::RenderError;
 
 /// Which backends to try, and in which order.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum BackendPreference {
-    /// Vulkan first, then GL (in a browser: WebGPU, then WebGL2).
+    /// The platform's own backend first, then GL (`platform::AUTO_BACKENDS`; in a browser:
+    /// WebGPU, then WebGL2).
     #[default]
     Auto,
     /// Vulkan only.
     Vulkan,
-    /// GL (EGL on Linux) only.
+    /// GL (EGL on Linux, WGL on Windows) only.
     Gl,
+    /// Metal only (macOS).
+    Metal,
+    /// DirectX 12 only (Windows).
+    Dx12,
 }
 
 impl BackendPreference {
-    /// Parses `auto`, `vulkan`/`vk` or `gl`/`gles`/`opengl` (case-insensitive).
+    /// Parses `auto`, `vulkan`/`vk`, `gl`/`gles`/`opengl`, `metal`/`mtl` or
+    /// `dx12`/`d3d12` (case-insensitive).
     pub fn from_name(name: &str) -> Option<Self> {
         match name.to_ascii_lowercase().as_str() {
             "auto" => Some(Self::Auto),
             "vulkan" | "vk" => Some(Self::Vulkan),
             "gl" | "gles" | "opengl" => Some(Self::Gl),
+            "metal" | "mtl" => Some(Self::Metal),
+            "dx12" | "d3d12" => Some(Self::Dx12),
             _ => None,
         }
     }
 
-    /// Reads the standard `WGPU_BACKEND` variable (`vulkan`, `gl`), if set to one of ours.
+    /// Reads the standard `WGPU_BACKEND` variable (`vulkan`, `gl`, `metal`, `dx12`, as wgpu
+    /// names them); a list of several, or one this program does not name, means the automatic
+    /// order.
     pub fn from_env() -> Option<Self> {
-        let backends = wgpu::Backends::from_env()?;
-        if backends == wgpu::Backends::VULKAN {
-            Some(Self::Vulkan)
-        } else if backends == wgpu::Backends::GL {
-            Some(Self::Gl)
-        } else {
-            Some(Self::Auto)
-        }
+        Some(Self::for_backends(wgpu::Backends::from_env()?))
+    }
+
+    /// The preference for exactly `backends`.
+    fn for_backends(backends: wgpu::Backends) -> Self {
+        [
+            (wgpu::Backends::VULKAN, Self::Vulkan),
+            (wgpu::Backends::GL, Self::Gl),
+            (wgpu::Backends::METAL, Self::Metal),
+            (wgpu::Backends::DX12, Self::Dx12),
+        ]
+        .into_iter()
+        .find(|(b, _)| *b == backends)
+        .map_or(Self::Auto, |(_, p)| p)
     }
 
     /// Backends in the order they are tried.
@@ -49,6 +67,8 @@ impl BackendPreference {
             Self::Auto => crate::platform::AUTO_BACKENDS,
             Self::Vulkan => &[wgpu::Backends::VULKAN],
             Self::Gl => &[wgpu::Backends::GL],
+            Self::Metal => &[wgpu::Backends::METAL],
+            Self::Dx12 => &[wgpu::Backends::DX12],
         }
     }
 
@@ -221,6 +241,10 @@ fn backend_name(b: wgpu::Backends) -> &'static str {
         "GL"
     } else if b == wgpu::Backends::BROWSER_WEBGPU {
         "WebGPU"
+    } else if b == wgpu::Backends::METAL {
+        "Metal"
+    } else if b == wgpu::Backends::DX12 {
+        "DirectX 12"
     } else {
         "other"
     }
@@ -232,6 +256,28 @@ mod tests {
 
     /// Drafts are for CPU rasterisers only: every GPU type (the branch a machine without a GPU
     /// never takes) draws changing fields in full.
+    /// `WGPU_BACKEND` names every backend wgpu has; ours each stand for themselves.
+    #[test]
+    fn every_backend_wgpu_names_is_a_preference() {
+        use wgpu::Backends as B;
+        for (name, backends, preference) in [
+            ("vulkan", B::VULKAN, BackendPreference::Vulkan),
+            ("gl", B::GL, BackendPreference::Gl),
+            ("metal", B::METAL, BackendPreference::Metal),
+            ("dx12", B::DX12, BackendPreference::Dx12),
+        ] {
+            assert_eq!(B::from_comma_list(name), backends, "{name}");
+            assert_eq!(BackendPreference::for_backends(backends), preference);
+            assert_eq!(BackendPreference::from_name(name), Some(preference));
+            assert_eq!(preference.order(), &[backends]);
+            assert_ne!(backend_name(backends), "other");
+        }
+        assert_eq!(
+            BackendPreference::for_backends(B::VULKAN | B::GL),
+            BackendPreference::Auto
+        );
+    }
+
     #[test]
     fn only_a_cpu_rasteriser_is_one() {
         use wgpu::DeviceType::*;

@@ -47,9 +47,8 @@ impl fmt::Display for RenderError {
         match self {
             Self::NoAdapter { tried } => write!(
                 f,
-                "no GPU adapter found (tried {tried}). On a machine without a GPU install \
-                 Mesa's software drivers: `apt-get install -y mesa-vulkan-drivers libvulkan1` \
-                 (Vulkan/lavapipe), or `libegl1 libegl-mesa0 libgl1-mesa-dri` (GL/llvmpipe)"
+                "no GPU adapter found (tried {tried}). {}",
+                crate::platform::NO_ADAPTER_ADVICE
             ),
             Self::RequestDevice(e) => write!(f, "the GPU adapter refused to create a device: {e}"),
             Self::EmptyTarget => write!(f, "the image must be at least 1x1 pixels"),
