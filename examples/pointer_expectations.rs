@@ -14,7 +14,11 @@
 //! - `a1_drag`: a drag of base joint A1 to the right, the `a1` it ends with (`was` before)
 //!   and the `a2` it leaves alone;
 //! - `wheel`: a point of the joint view and the joint range after 1 to 6 zoom steps in there;
-//! - `orbit`: a drag across the φ cylinder's panel and the camera's yaw and pitch after it.
+//! - `orbit`: a drag across the φ cylinder's panel and the camera's yaw and pitch after it;
+//! - `sphere_click`: the sphere of a real solution that stands apart on the φ cylinder (not
+//!   the shown one) and its pose;
+//! - `map_click`: with the design map shown in the task space's place, a point beside the
+//!   design's marker and the design `[a1, a2, b1, b2]` a click there sets.
 
 use rprpr::app::{AppState, frame, picking};
 use rprpr::model::ik;
@@ -143,7 +147,49 @@ fn expectations(preset: &str, w: u32, h: u32) -> Result<serde_json::Value, Strin
     }
     let orbit = json!({ "from": from, "path": path, "yaw": camera.yaw, "pitch": camera.pitch });
 
+    // A real solution's sphere on the cylinder, apart from the others and not the shown one.
+    let scene = rprpr::render::phi::scene_rect(phi_rect, ppp);
+    let spheres: Vec<[f32; 2]> = frame
+        .solutions
+        .iter()
+        .map(|s| {
+            rprpr::render::phi::project_solution(&frame.camera, scene, s)
+                .unwrap_or([f32::INFINITY; 2])
+        })
+        .collect();
+    let k = (0..6)
+        .filter(|&k| k != state.selected() && frame.solutions[k].real)
+        .find(|&k| {
+            phi_rect.contains(spheres[k])
+                && (0..6).filter(|&j| j != k).all(|j| {
+                    (spheres[j][0] - spheres[k][0]).hypot(spheres[j][1] - spheres[k][1]) > 30.0
+                })
+        })
+        .ok_or("no real solution's sphere stands apart on the cylinder")?;
+    let s = frame.solutions[k];
+    let sphere_click =
+        json!({ "at": whole(spheres[k]), "solution": k + 1, "pose": [s.y.re, s.phi.re] });
+
+    // The design map in the task space's place: a click beside the design's marker.
+    let mut mapped = opened(preset)?;
+    mapped.show_design_map = true;
+    let ml = frame::layout(&mapped, w, h);
+    let map_rect = ml
+        .rect_of(Panel::DesignMap)
+        .ok_or("no design map at this size")?;
+    let shown = mapped.frame();
+    let m = picking::design_map_mapping(&shown, map_rect, ppp);
+    let d = shown.design;
+    let marker = m.to_px(d.a1, d.a2);
+    let at = whole([marker[0] + 14.0, marker[1] - 10.0]);
+    let want = picking::design_in_map(&shown, map_rect, ppp, at, true).ok_or("off the map")?;
+    let map_click = json!({
+        "at": at, "design": [want.a1, want.a2, want.b1, want.b2], "was": [d.a1, d.a2, d.b1, d.b2],
+    });
+
     Ok(json!({
+        "sphere_click": sphere_click,
+        "map_click": map_click,
         "task_click": task_click,
         "y_click": y_click,
         "a1_drag": a1_drag,

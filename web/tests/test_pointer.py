@@ -6,7 +6,10 @@ over the DevTools protocol and read back from the scene file Ctrl S downloads:
 - a click on a real solution's marker in the y plane shows that solution;
 - a drag of base joint A1 changes a1 (and only a1);
 - the wheel over the joint view zooms it about the point under the pointer;
-- a drag across the φ cylinder's panel orbits the camera.
+- a drag across the φ cylinder's panel orbits the camera;
+- a click on a real solution's sphere on the φ cylinder shows that solution;
+- with the design map shown (a `#scene=` link of the preset with `design_map = true`, made by
+  `rprpr link`), a click beside the design's marker sets (a1, a2) there.
 
 What each must end in comes from the window's own mappings and state calls replayed on a
 state of their own (`examples/pointer_expectations.rs`, built by `cargo test --release` or
@@ -69,9 +72,21 @@ def close(a, b, tolerance):
     return all(abs(x - y) < tolerance for x, y in zip(a, b))
 
 
-def fresh(a, query):
+def map_link(a):
+    """The `#scene=` code of the preset with the design map shown."""
+    text = subprocess.run([common.need_rprpr(a), "presets", PRESET, "--toml"],
+                          capture_output=True, text=True, check=True).stdout
+    path = os.path.join(a.out, "design-map.toml")
+    with open(path, "w") as f:
+        f.write(text + "\n[view]\ndesign_map = true\n")
+    out = subprocess.run([common.need_rprpr(a), "link", path], capture_output=True, text=True,
+                         check=True)
+    return out.stdout.strip().split("#", 1)[1]
+
+
+def fresh(a, query, fragment=""):
     """A page of the preset, with its keyboard focus and a downloads folder."""
-    page = common.Page(a, "webgl2", query=query)
+    page = common.Page(a, "webgl2", query=query, fragment=fragment)
     page.evaluate("document.getElementById('rprpr').focus()")
     return page, Downloads(page, os.path.join(a.out, "downloads"))
 
@@ -146,6 +161,30 @@ def main():
                      f"yaw {camera.get('yaw')} pitch {camera.get('pitch')}, "
                      f"expected {o['yaw']} {o['pitch']}")
         checks.no_console_errors(page, " (wheel and orbit)")
+    page, downloads = fresh(a, query)
+    with page:
+        c = want["sphere_click"]
+        click(page, c["at"])
+        start = downloads.save()["start"]
+        got = (start["y"], start["phi"])
+        checks.check(f"a click on solution {c['solution']}'s sphere on the cylinder shows it",
+                     close(got, c["pose"], 1e-6), f"pose {got}, the solution's {c['pose']}")
+        checks.no_console_errors(page, " (cylinder)")
+
+    page, downloads = fresh(a, "", fragment=map_link(a))
+    with page:
+        c = want["map_click"]
+        page.still_screenshot("design-map", timeout=120)
+        click(page, c["at"])
+        saved = downloads.save()
+        d = saved["design"]
+        got = [d["a1"], d["a2"], d["b1"], d["b2"]]
+        checks.check("a click in the design map sets the design there",
+                     saved.get("view", {}).get("design_map") is True
+                     and close(got, c["design"], 1e-9) and abs(got[0] - c["was"][0]) > 1e-3
+                     and got[2:] == c["was"][2:],
+                     f"design {got}, clicked {c['design']} (was {c['was']})")
+        checks.no_console_errors(page, " (design map)")
     sys.exit(checks.finish())
 
 
