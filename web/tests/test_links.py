@@ -23,13 +23,11 @@ left in target/web-tests/links/."""
 import argparse
 import base64
 import functools
-import http.server
 import json
 import os
 import shutil
 import subprocess
 import sys
-import threading
 import time
 import tomllib
 import zlib
@@ -37,6 +35,9 @@ import zlib
 here = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(here, ".."))
 import cdp  # noqa: E402
+
+sys.path.insert(0, here)
+import common  # noqa: E402
 
 WIDTH, HEIGHT = 1280, 800
 # Where the File menu and its Copy link item are at 1280 x 800 (CSS pixels, scale 1).
@@ -58,18 +59,6 @@ OUT = "target/web-tests/links"
 
 class Failed(Exception):
     pass
-
-
-def serve(folder):
-    """Serves `folder` on a free port of 127.0.0.1 in a thread; returns the port."""
-    class Quiet(http.server.SimpleHTTPRequestHandler):
-        def log_message(self, *args):
-            pass
-
-    handler = functools.partial(Quiet, directory=folder)
-    server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
-    threading.Thread(target=server.serve_forever, daemon=True).start()
-    return server.server_address[1]
 
 
 def saved_scene(rprpr):
@@ -295,7 +284,7 @@ def main():
     native = os.path.join(OUT, "native.png")
     subprocess.run([a.rprpr, "render", "--panel", "all", "--size", f"{WIDTH}x{HEIGHT}",
                     "--scene", scene_path, "--out", native], check=True)
-    port = serve(a.site)
+    port = common.serve(a.site)
     base = f"http://127.0.0.1:{port}/index.html"
     link = subprocess.run([a.rprpr, "link", scene_path, "--base", base], capture_output=True,
                           text=True, check=True).stdout.strip()

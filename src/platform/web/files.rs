@@ -18,7 +18,7 @@ use web_sys::js_sys;
 const REVOKE_AFTER_MS: i32 = 60_000;
 
 /// A JavaScript error as text.
-fn js_error(e: JsValue) -> String {
+pub(super) fn js_error(e: JsValue) -> String {
     e.as_string()
         .or_else(|| {
             e.dyn_ref::<js_sys::Error>()
@@ -36,13 +36,19 @@ fn document() -> Result<web_sys::Document, String> {
 /// Offers `bytes` as a download named `file_name` of type `mime` (the browser saves it into
 /// its downloads folder, or asks where).
 pub fn download(file_name: &str, mime: &str, bytes: &[u8]) -> Result<(), String> {
-    let document = document()?;
     let parts = js_sys::Array::of1(&js_sys::Uint8Array::from(bytes));
     let options = web_sys::BlobPropertyBag::new();
     options.set_type(mime);
     let blob = web_sys::Blob::new_with_u8_array_sequence_and_options(&parts, &options)
         .map_err(js_error)?;
-    let url = web_sys::Url::create_object_url_with_blob(&blob).map_err(js_error)?;
+    download_blob(&blob, file_name)
+}
+
+/// Offers `blob` as a download named `file_name` (a hidden `<a download>`, clicked): what
+/// [`download`] does with bytes, and the screenshots and recordings with the canvas's blobs.
+pub fn download_blob(blob: &web_sys::Blob, file_name: &str) -> Result<(), String> {
+    let document = document()?;
+    let url = web_sys::Url::create_object_url_with_blob(blob).map_err(js_error)?;
     let anchor = document
         .create_element("a")
         .map_err(js_error)?

@@ -7,6 +7,7 @@
 //! (`app::window::recording`, `app::screen_recorder`); `native.rs` has the same names, which
 //! answer `None` there.
 
+use super::files::{download_blob, js_error};
 use std::cell::{Cell, RefCell};
 use std::rc::Rc;
 use wasm_bindgen::JsCast;
@@ -26,10 +27,6 @@ pub const NO_MEDIA_RECORDER: &str = "this browser has no MediaRecorder, so the p
 /// Frames a second the canvas's stream offers the recorder (at most: an unchanged canvas
 /// gives none).
 const FRAMES_PER_SECOND: f64 = 30.0;
-
-/// How long a download's object URL is kept before it is let go, ms (revoking it at once can
-/// cancel the download in some browsers).
-const KEEP_URL_MS: i32 = 60_000;
 
 /// Video types tried in order; the first the browser's MediaRecorder writes is used.
 const VIDEO_TYPES: &[(&str, &str)] = &[
@@ -53,50 +50,10 @@ fn next(counter: &'static std::thread::LocalKey<Cell<u32>>) -> u32 {
     })
 }
 
-/// A JavaScript error as text.
-fn js_error(e: JsValue) -> String {
-    e.as_string()
-        .or_else(|| {
-            e.dyn_ref::<js_sys::Error>()
-                .map(|e| String::from(e.message()))
-        })
-        .unwrap_or_else(|| format!("{e:?}"))
-}
-
 fn canvas(window: &Window) -> Result<web_sys::HtmlCanvasElement, String> {
     window
         .canvas()
         .ok_or_else(|| "the page's canvas is gone".to_string())
-}
-
-/// Offers `blob` as a download named `file_name` (a hidden `<a download>`, clicked).
-pub fn download_blob(blob: &web_sys::Blob, file_name: &str) -> Result<(), String> {
-    let document = web_sys::window()
-        .and_then(|w| w.document())
-        .ok_or("the page has no document")?;
-    let url = web_sys::Url::create_object_url_with_blob(blob).map_err(js_error)?;
-    let anchor = document
-        .create_element("a")
-        .map_err(js_error)?
-        .dyn_into::<web_sys::HtmlAnchorElement>()
-        .map_err(|_| "cannot make a link to download".to_string())?;
-    anchor.set_href(&url);
-    anchor.set_download(file_name);
-    let _ = anchor.set_attribute("style", "display: none");
-    let body = document.body().ok_or("the page has no body")?;
-    body.append_child(&anchor).map_err(js_error)?;
-    anchor.click();
-    let _ = body.remove_child(&anchor);
-    let revoke = Closure::once_into_js(move || {
-        let _ = web_sys::Url::revoke_object_url(&url);
-    });
-    if let Some(window) = web_sys::window() {
-        let _ = window.set_timeout_with_callback_and_timeout_and_arguments_0(
-            revoke.unchecked_ref(),
-            KEEP_URL_MS,
-        );
-    }
-    Ok(())
 }
 
 /// Screenshot: the canvas as it is now, downloaded as `rprpr-screenshot-N.png`. Call it once
