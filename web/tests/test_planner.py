@@ -26,10 +26,12 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import common  # noqa: E402
 
 # The page keeps drawing while the plan is made: no gap between its animation frames longer
-# than GAP_MS, or than SLOW times its typical gap while planning (the page's own frames take
-# that long on a software rasteriser of a loaded machine); and at least FRAMES frames.
-GAP_MS = 250
-SLOW = 2.5
+# than GAP_MS, or than SLOW times its typical gap while planning (one of the page's own frames
+# takes up to a second on a software rasteriser of a loaded machine: measured 0.4 s quiet and
+# 1.0 s loaded, beside a typical 0.15 and 0.45 s); and at least FRAMES frames. Planning on the
+# page's thread stands it still for the whole plan: 3.9 to 5.0 s measured.
+GAP_MS = 1000
+SLOW = 4
 FRAMES = 5
 # The controls of the page at this size show the planner's buttons without scrolling.
 SIZE = "1400x1100"
@@ -130,8 +132,8 @@ def main():
         checks.check("the plan arrives and runs (the Control tab with Pause)", took is not None,
                      f"{took:.1f} s after the click" if took else "not within 180 s")
         if took is not None:
-            checks.check("the plan takes long enough to show a freeze (over 1 s)", took > 1.0,
-                         f"{took:.2f} s")
+            checks.check(f"the plan takes long enough to show a freeze (over {2 * GAP_MS} ms)",
+                         took > 2 * GAP_MS / 1000, f"{took:.2f} s")
             checks.check("the page kept drawing while it planned",
                          gap <= allowed and frames >= FRAMES,
                          f"{frames} frames; longest gap {gap:.0f} ms, {allowed:.0f} ms allowed")
