@@ -22,7 +22,7 @@
 
 use rprpr::app::{AppState, frame, picking};
 use rprpr::model::ik;
-use rprpr::render::{Panel, robot};
+use rprpr::render::{Panel, Rect, robot};
 use serde_json::json;
 use std::process::ExitCode;
 
@@ -58,6 +58,20 @@ fn opened(preset: &str) -> Result<AppState, String> {
     Ok(state)
 }
 
+/// A real solution other than the shown one whose point (of `points`, one per solution) lies
+/// in `rect` and more than 30 pixels from every other solution's: one a click picks surely.
+fn standing_apart(state: &AppState, points: &[[f32; 2]], rect: Rect) -> Option<usize> {
+    let solutions = state.frame().solutions;
+    (0..6)
+        .filter(|&k| k != state.selected() && solutions[k].real)
+        .find(|&k| {
+            rect.contains(points[k])
+                && (0..6).filter(|&j| j != k).all(|j| {
+                    (points[j][0] - points[k][0]).hypot(points[j][1] - points[k][1]) > 30.0
+                })
+        })
+}
+
 fn whole(p: [f32; 2]) -> [f32; 2] {
     [p[0].round(), p[1].round()]
 }
@@ -86,15 +100,7 @@ fn expectations(preset: &str, w: u32, h: u32) -> Result<serde_json::Value, Strin
         .iter()
         .map(|s| m.to_px(s.y.re, s.y.im))
         .collect();
-    let apart = |k: usize| {
-        (0..6)
-            .filter(|&j| j != k)
-            .all(|j| (markers[j][0] - markers[k][0]).hypot(markers[j][1] - markers[k][1]) > 30.0)
-            && m.rect.contains(markers[k])
-    };
-    let k = (0..6)
-        .filter(|&k| k != state.selected() && frame.solutions[k].real)
-        .find(|&k| apart(k))
+    let k = standing_apart(&state, &markers, m.rect)
         .ok_or("no real solution stands apart in the y plane")?;
     let s = frame.solutions[k];
     let y_click = json!({ "at": whole(markers[k]), "solution": k + 1, "pose": [s.y.re, s.phi.re] });
@@ -157,14 +163,7 @@ fn expectations(preset: &str, w: u32, h: u32) -> Result<serde_json::Value, Strin
                 .unwrap_or([f32::INFINITY; 2])
         })
         .collect();
-    let k = (0..6)
-        .filter(|&k| k != state.selected() && frame.solutions[k].real)
-        .find(|&k| {
-            phi_rect.contains(spheres[k])
-                && (0..6).filter(|&j| j != k).all(|j| {
-                    (spheres[j][0] - spheres[k][0]).hypot(spheres[j][1] - spheres[k][1]) > 30.0
-                })
-        })
+    let k = standing_apart(&state, &spheres, phi_rect)
         .ok_or("no real solution's sphere stands apart on the cylinder")?;
     let s = frame.solutions[k];
     let sphere_click =
