@@ -1677,7 +1677,6 @@ fn step_run_pause_and_reset_work_by_button_and_by_key_in_the_control_tab() {
 }
 
 #[test]
-#[ignore = "flaky: about 1 run in 4 a Ctrl S after typing into a box or clicking a slider is never answered (the box looks still focused); run with --ignored until issue 25's follow-up finds why"]
 fn the_l1_and_l2_sliders_and_number_boxes_set_the_joints() {
     // The Kinematics tab's rows: a number typed into l1's box, a click on l2's slider and on
     // l1's (the value under the pointer, as the same egui code gives it on the replayed
@@ -1713,8 +1712,18 @@ fn the_l1_and_l2_sliders_and_number_boxes_set_the_joints() {
         let handle = left + (right - left) * (value / top) as f32;
         let at = whole([handle + 8.0, (number.rect[1] + number.rect[3]) / 2.0]);
         let was = controls.state.joints();
-        // Held a moment, as a hand holds a button: a slider follows a pointer held down on
-        // it, and a press and a release within one frame never are.
+        // Held, as a hand holds a button, until the row shows the new value, and released
+        // only then; the pointer leaves (for Ctrl S) only once the release is drawn. On a
+        // loaded machine one slow frame can take in the press, the release and the move away
+        // together, and egui then takes the slider's value where the pointer ended (far left,
+        // l = 0), so each step waits for the screen instead of a fixed time.
+        let strip = rprpr::render::Rect::new(
+            label.rect[0],
+            number.rect[1],
+            number.rect[2] - label.rect[0],
+            number.rect[3] - number.rect[1],
+        );
+        let before = x.window_pixels(W, H);
         let (px, py) = (format!("{}", at[0]), format!("{}", at[1]));
         x.xdotool(&[
             "mousemove",
@@ -1726,11 +1735,15 @@ fn the_l1_and_l2_sliders_and_number_boxes_set_the_joints() {
             "0.1",
             "mousedown",
             "1",
-            "sleep",
-            "0.3",
-            "mouseup",
-            "1",
         ]);
+        x.wait_for(
+            Duration::from_secs(30),
+            &format!("{row}'s slider to follow the pressed pointer"),
+            || (differing_in(&x.window_pixels(W, H), &before, strip) > 20).then_some(()),
+        );
+        x.wait_until_still(&format!("{row}'s slider to settle under the pointer"));
+        x.xdotool(&["mouseup", "1"]);
+        x.wait_until_still(&format!("the release on {row}'s slider to be drawn"));
         controls.click(at);
         let now = controls.state.joints();
         assert!(
