@@ -320,7 +320,7 @@ fn solve_four(
     }
 }
 
-/// `fk::real_angle` in lanes.
+/// `fk::angles::real_angle` in lanes.
 #[inline(always)]
 fn real_angles_of(c: Real, s: Real) -> Real {
     atan2::atan2(s, c).map(fk::wrap_angle)
@@ -345,7 +345,7 @@ fn complex_angles_of(c: Complex, s: Complex) -> Complex {
     Complex { re, im }
 }
 
-/// `fk::imaginary_angle` in lanes.
+/// `fk::angles::imaginary_angle` in lanes.
 #[inline(always)]
 fn imaginary_angles_of(c: Real, sigma: Real) -> Complex {
     let zero = Real::splat(0.0);
@@ -413,7 +413,7 @@ fn real_pair_member(e: &Elimination, psi: Real) -> [Real; 3] {
     ]
 }
 
-/// `fk`'s `imaginary_pair_member` in lanes, in those where `fk::has_imaginary_shape` holds
+/// `fk::pairs::imaginary_pair_member` in lanes, in those where `fk::has_imaginary_shape` holds
 /// (the others get meaningless values): `(eta, psi, sigma)`, one square root and one division.
 #[inline(always)]
 fn imaginary_pair_member(e: &Elimination, psi: Real) -> [Real; 3] {
