@@ -39,7 +39,17 @@ fn stdin_is_a_file() -> bool {
             .and_then(|f| f.metadata())
             .is_ok_and(|m| m.is_file())
     }
-    #[cfg(not(unix))]
+    #[cfg(windows)]
+    {
+        use std::os::windows::io::AsHandle;
+        std::io::stdin()
+            .as_handle()
+            .try_clone_to_owned()
+            .map(std::fs::File::from)
+            .and_then(|f| f.metadata())
+            .is_ok_and(|m| m.is_file())
+    }
+    #[cfg(not(any(unix, windows)))]
     {
         false
     }

@@ -6,6 +6,9 @@
 //! frames of a recording) check between units of work, and that makes every commit refuse, so
 //! the run stops, removes its staged files and exits with the same status. A second signal
 //! ends the process at once.
+//!
+//! On Windows the C runtime's `signal` delivers Ctrl C as SIGINT, on a thread of its own, and
+//! the same handler serves; SIGTERM is never raised there.
 
 use std::sync::atomic::{AtomicI32, AtomicUsize, Ordering};
 
@@ -14,7 +17,7 @@ static SIGNAL: AtomicI32 = AtomicI32::new(0);
 /// How many [`Cooperative`] guards are alive.
 static ACTIVE: AtomicUsize = AtomicUsize::new(0);
 
-#[cfg(unix)]
+#[cfg(any(unix, windows))]
 extern "C" fn on_signal(signal: libc::c_int) {
     // Only async-signal-safe work here: atomics, `write` and `_exit`.
     let first = SIGNAL.swap(signal, Ordering::SeqCst) == 0;
@@ -22,7 +25,7 @@ extern "C" fn on_signal(signal: libc::c_int) {
         let message = b"rprpr: interrupted\n";
         // SAFETY: `write` and `_exit` are async-signal-safe; the buffer is valid.
         unsafe {
-            libc::write(2, message.as_ptr().cast(), message.len());
+            libc::write(2, message.as_ptr().cast(), message.len() as _);
             libc::_exit(128 + signal);
         }
     }
@@ -30,7 +33,7 @@ extern "C" fn on_signal(signal: libc::c_int) {
 
 /// Installs the handler for SIGINT and SIGTERM (call once, early in `main`).
 pub fn install() {
-    #[cfg(unix)]
+    #[cfg(any(unix, windows))]
     // SAFETY: the handler only touches atomics and calls async-signal-safe functions.
     unsafe {
         let handler = on_signal as extern "C" fn(libc::c_int) as libc::sighandler_t;
@@ -70,7 +73,7 @@ pub fn exit_status() -> Option<u8> {
 
 /// The signal's name for messages.
 pub fn name() -> &'static str {
-    #[cfg(unix)]
+    #[cfg(any(unix, windows))]
     match SIGNAL.load(Ordering::SeqCst) {
         libc::SIGINT => return "SIGINT (Ctrl C)",
         libc::SIGTERM => return "SIGTERM",

@@ -62,6 +62,16 @@ impl Format {
     }
 }
 
+/// How to install ffmpeg on the system rprpr was built for (the advice of
+/// [`RecordError::NoFfmpeg`]).
+pub const FFMPEG_INSTALL: &str = if cfg!(windows) {
+    "Windows: winget install Gyan.FFmpeg, then open a new terminal"
+} else if cfg!(target_os = "macos") {
+    "macOS: brew install ffmpeg"
+} else {
+    "Debian/Ubuntu: apt-get install ffmpeg"
+};
+
 /// Why a recording could not be written.
 #[derive(Debug, thiserror::Error)]
 pub enum RecordError {
@@ -72,7 +82,7 @@ pub enum RecordError {
     UnknownFormat(PathBuf),
     /// `ffmpeg` is not installed.
     #[error(
-        "MP4 needs ffmpeg, and '{0}' was not found: install it (Debian/Ubuntu: apt-get install ffmpeg; macOS: brew install ffmpeg), set RPRPR_FFMPEG to its path, or record to .gif, .png or a folder instead"
+        "MP4 needs ffmpeg, and '{0}' was not found: install it ({FFMPEG_INSTALL}), set RPRPR_FFMPEG to its path, or record to .gif, .png or a folder instead"
     )]
     NoFfmpeg(String),
     /// A file could not be created or written.

@@ -196,6 +196,8 @@ pub(super) fn surface_size(size: winit::dpi::PhysicalSize<u32>, max_side: u32) -
 /// freed heap back to the system, so that memory returns to its level after a large window.
 pub(super) fn release_freed_memory(gpu: &crate::render::GpuContext) {
     let _ = gpu.device.poll(wgpu::PollType::Poll);
+    // glibc keeps freed blocks in its arenas until asked; Windows' heap and macOS's malloc
+    // return large blocks (a frame's staging buffers) to the system when they are freed.
     #[cfg(all(target_os = "linux", target_env = "gnu"))]
     // SAFETY: malloc_trim only returns free heap pages to the kernel; it has no preconditions.
     unsafe {
