@@ -9,37 +9,9 @@
 //! count this build found for each, one a line, in `JSONL.counts`, so that another build's
 //! answers can be compared line by line.
 
-use rprpr::model::{Design, fk, ik, singular};
-use std::f64::consts::PI;
+use rprpr::model::stress::{Places, Rng};
+use rprpr::model::{Design, fk, ik};
 use std::io::Write;
-
-/// SplitMix64: a small deterministic generator, so every run checks the same cases.
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
-    }
-
-    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * self.next()
-    }
-
-    /// A valid design from the property tests' ranges.
-    fn design(&mut self) -> Design {
-        loop {
-            let (a1, a2) = (self.uniform(-1.5, 1.5), self.uniform(-1.5, 1.5));
-            let (b1, b2) = (self.uniform(0.05, 1.5), self.uniform(0.05, 1.5));
-            if let Ok(d) = Design::new(a1, a2, b1, b2) {
-                return d;
-            }
-        }
-    }
-}
 
 /// Worst residual, real flags count and real count of one solve.
 fn check(d: &Design, l1: f64, l2: f64) -> (f64, usize, u8) {
@@ -87,26 +59,11 @@ fn main() -> std::io::Result<()> {
     while done < total {
         let d = rng.design();
         // 100 points per design and kind: the curve is sampled once per design.
-        let curve: Vec<[f64; 2]> = singular::joint_space_curves(&d, 4000)
-            .into_iter()
-            .flatten()
-            .collect();
-        let (q0, qpi) = (singular::lambda_0(&d), singular::lambda_pi(&d));
+        let places = Places::of(&d, 4000);
         for (kind, t) in tallies.iter_mut().enumerate() {
             for _ in 0..100 {
-                let (l1, l2) = match kind {
-                    0 => (rng.uniform(0.0, 3.5), rng.uniform(0.0, 3.5)),
-                    1 if !curve.is_empty() => {
-                        let [l1, l2] = curve[(rng.next() * curve.len() as f64) as usize];
-                        let (r, a) = (rng.uniform(-1e-6, 1e-6), rng.uniform(0.0, 2.0 * PI));
-                        ((l1 + r * a.cos()).max(0.0), (l2 + r * a.sin()).max(0.0))
-                    }
-                    1 => continue,
-                    _ => {
-                        let q = if kind == 2 { q0 } else { qpi };
-                        let (r, a) = (rng.uniform(0.0, 1e-5), rng.uniform(0.0, 2.0 * PI));
-                        ((q.l1 + r * a.cos()).max(0.0), (q.l2 + r * a.sin()).max(0.0))
-                    }
+                let Some((l1, l2)) = rng.joint_point(kind, &places, 1e-5) else {
+                    continue;
                 };
                 if fk::check_lengths(&d, l1, l2).is_err() {
                     continue;

@@ -75,7 +75,7 @@ pub fn cbrt_each(x: [f64; WIDTH]) -> [f64; WIDTH] {
 
 #[cfg(test)]
 mod tests {
-    use super::super::ulp_check::{Tally, XorShift, ulps};
+    use super::super::ulp_check::{Tally, XorShift, in_lanes, sweep, ulps};
     use super::*;
 
     /// Within one unit in the last place of the library's correctly rounded `cbrt` at
@@ -84,21 +84,16 @@ mod tests {
     /// infinities and NaN; and exact cubes give their root exactly.
     #[test]
     fn cbrt_is_within_one_ulp_of_the_library() {
-        let mut rng = XorShift(0x9e37_79b9_7f4a_7c15);
-        let mut tally = Tally::default();
-        for _ in 0..500_000 {
-            let r = rng.next_bits();
+        let draw = |r: u64, _| {
             let x = f64::from_bits((r & 0x800f_ffff_ffff_ffff) | ((1 + (r >> 20) % 2045) << 52));
-            let xs = [x, -x * 0.37, x * 8.0, x * 1e-3];
-            tally.check(cbrt_each(xs), xs.map(f64::cbrt), xs.map(cbrt), |i| {
-                format!("cbrt({:e})", xs[i])
-            });
-        }
+            [x, -x * 0.37, x * 8.0, x * 1e-3]
+        };
+        let seed = XorShift(0x9e37_79b9_7f4a_7c15);
         let Tally {
             worst,
             exact,
             total,
-        } = tally;
+        } = sweep("cbrt", seed, 500_000, draw, cbrt_each, cbrt, f64::cbrt);
         assert!(worst <= 1);
         assert!(exact * 10 > total * 9, "{exact} of {total} exact");
         let specials = [
@@ -111,13 +106,9 @@ mod tests {
             f64::MAX,
             f64::MIN_POSITIVE,
         ];
-        for chunk in specials.chunks(WIDTH) {
-            let lanes: [f64; WIDTH] = std::array::from_fn(|i| chunk[i]);
-            let got = cbrt_each(lanes);
-            for (i, &x) in chunk.iter().enumerate() {
-                assert!(ulps(got[i], x.cbrt()) <= 1, "cbrt({x:e})");
-                assert_eq!(cbrt(x).to_bits(), got[i].to_bits(), "cbrt({x:e})");
-            }
+        for (x, got) in in_lanes(&specials, cbrt_each) {
+            assert!(ulps(got, x.cbrt()) <= 1, "cbrt({x:e})");
+            assert_eq!(cbrt(x).to_bits(), got.to_bits(), "cbrt({x:e})");
         }
         assert!(cbrt(f64::NAN).is_nan());
         for k in [1.0, 2.0, 3.0, 10.0, 1e5, 0.5, 0.125] {

@@ -571,35 +571,7 @@ fn complex_at_rounding_level(d: &Designs, l1: Real, l2: Real, [y, c, s]: [Comple
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::singular;
-    use std::f64::consts::PI;
-
-    /// SplitMix64, so every run checks the same cases.
-    struct Rng(u64);
-
-    impl Rng {
-        fn next(&mut self) -> f64 {
-            self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-            let mut z = self.0;
-            z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-            z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-            ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
-        }
-
-        fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-            lo + (hi - lo) * self.next()
-        }
-
-        fn design(&mut self) -> Design {
-            loop {
-                let (a1, a2) = (self.uniform(-1.5, 1.5), self.uniform(-1.5, 1.5));
-                let (b1, b2) = (self.uniform(0.05, 1.5), self.uniform(0.05, 1.5));
-                if let Ok(d) = Design::new(a1, a2, b1, b2) {
-                    return d;
-                }
-            }
-        }
-    }
+    use crate::model::stress::{Places, Rng};
 
     fn bits(z: Complex64) -> (u64, u64) {
         (z.re.to_bits(), z.im.to_bits())
@@ -625,19 +597,16 @@ mod tests {
     }
 
     /// Random designs, each at random joint points, points within `1e-6` of its singularity
-    /// curve and within `1e-5` of its quadruple points (as `examples/fk_stress.rs` draws them),
-    /// four designs mixed in every group of lanes: every answer is bit for bit `fk::solve`'s.
+    /// curve and within `1e-4` of its quadruple points (drawn by `model::stress`, as
+    /// `examples/fk_stress.rs` draws them), and next to the edge of the imaginary shape, four
+    /// designs mixed in every group of lanes: every answer is bit for bit `fk::solve`'s.
     #[test]
     fn lanes_answer_bit_for_bit_as_the_scalar_solver() {
         let mut rng = Rng(0x5eed);
         let mut requests = Vec::new();
         for _ in 0..300 {
             let d = rng.design();
-            let curve: Vec<[f64; 2]> = singular::joint_space_curves(&d, 1000)
-                .into_iter()
-                .flatten()
-                .collect();
-            let (q0, qpi) = (singular::lambda_0(&d), singular::lambda_pi(&d));
+            let places = Places::of(&d, 1000);
             for kind in 0..5 {
                 for _ in 0..60 {
                     let (l1, l2) = match kind {
@@ -656,18 +625,10 @@ mod tests {
                             let r = 1.0 + rng.uniform(-1e-9, 1e-9);
                             (square1.sqrt() * r, square2.sqrt())
                         }
-                        0 => (rng.uniform(0.0, 3.5), rng.uniform(0.0, 3.5)),
-                        1 if !curve.is_empty() => {
-                            let [l1, l2] = curve[(rng.next() * curve.len() as f64) as usize];
-                            let (r, a) = (rng.uniform(-1e-6, 1e-6), rng.uniform(0.0, 2.0 * PI));
-                            ((l1 + r * a.cos()).max(0.0), (l2 + r * a.sin()).max(0.0))
-                        }
-                        1 => continue,
-                        _ => {
-                            let q = if kind == 2 { q0 } else { qpi };
-                            let (r, a) = (rng.uniform(0.0, 1e-4), rng.uniform(0.0, 2.0 * PI));
-                            ((q.l1 + r * a.cos()).max(0.0), (q.l2 + r * a.sin()).max(0.0))
-                        }
+                        _ => match rng.joint_point(kind, &places, 1e-4) {
+                            Some(point) => point,
+                            None => continue,
+                        },
                     };
                     if fk::check_lengths(&d, l1, l2).is_ok() {
                         requests.push((d, l1, l2));

@@ -91,7 +91,7 @@ pub fn ln_each(x: [f64; WIDTH]) -> [f64; WIDTH] {
 
 #[cfg(test)]
 mod tests {
-    use super::super::ulp_check::{Tally, XorShift};
+    use super::super::ulp_check::{Tally, XorShift, in_lanes, sweep};
     use super::*;
     use std::f64::consts::{FRAC_1_SQRT_2, SQRT_2};
 
@@ -102,10 +102,7 @@ mod tests {
     /// library's values at zeros, negatives, subnormals, infinities and NaN.
     #[test]
     fn ln_is_within_one_ulp_of_the_c_library() {
-        let mut rng = XorShift(0x2545_f491_4f6c_dd1d);
-        let mut tally = Tally::default();
-        for round in 0..600_000 {
-            let r = rng.next_bits();
+        let draw = |r: u64, round: usize| {
             let x = match round % 3 {
                 // Any positive normal double from 2^-996 to 2^996.
                 0 => f64::from_bits(((r >> 12) & 0x000f_ffff_ffff_ffff) | ((27 + r % 1992) << 52)),
@@ -113,16 +110,14 @@ mod tests {
                 1 => 1.0 + ((r >> 11) as f64 / (1u64 << 53) as f64 - 0.5) * 2f64.powi(-9),
                 _ => 1.0 + ((r >> 11) as f64 / (1u64 << 53) as f64 - 0.5) * 2f64.powi(-29),
             };
-            let xs = [x, x * 1.5, x * FRAC_1_SQRT_2, x * SQRT_2];
-            tally.check(ln_each(xs), xs.map(f64::ln), xs.map(ln), |i| {
-                format!("ln({:e})", xs[i])
-            });
-        }
+            [x, x * 1.5, x * FRAC_1_SQRT_2, x * SQRT_2]
+        };
+        let seed = XorShift(0x2545_f491_4f6c_dd1d);
         let Tally {
             worst,
             exact,
             total,
-        } = tally;
+        } = sweep("ln", seed, 600_000, draw, ln_each, ln, f64::ln);
         assert!(worst <= 1);
         // Mostly the correctly rounded value (94.8 % of these points, as measured).
         assert!(exact * 10 > total * 9, "{exact} of {total} exact");
@@ -139,14 +134,9 @@ mod tests {
             2.0,
             0.5,
         ];
-        for chunk in specials.chunks(WIDTH) {
-            let mut lanes = [1.0; WIDTH];
-            lanes[..chunk.len()].copy_from_slice(chunk);
-            let got = ln_each(lanes);
-            for (i, &x) in chunk.iter().enumerate() {
-                assert_eq!(got[i].to_bits(), x.ln().to_bits(), "ln({x:e})");
-                assert_eq!(ln(x).to_bits(), x.ln().to_bits(), "ln({x:e})");
-            }
+        for (x, got) in in_lanes(&specials, ln_each) {
+            assert_eq!(got.to_bits(), x.ln().to_bits(), "ln({x:e})");
+            assert_eq!(ln(x).to_bits(), x.ln().to_bits(), "ln({x:e})");
         }
         assert!(ln(f64::NAN).is_nan() && ln_each([f64::NAN, 1.0, 1.0, 1.0])[0].is_nan());
         assert_eq!(ln(1.0).to_bits(), 0.0_f64.to_bits());

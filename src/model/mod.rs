@@ -19,6 +19,8 @@ pub mod limits;
 pub mod logarithm;
 pub mod quadruple;
 pub mod singular;
+#[doc(hidden)]
+pub mod stress;
 pub mod tracking;
 #[cfg(test)]
 mod ulp_check;

@@ -1,7 +1,8 @@
 //! What the model's numerical tests share: a deterministic generator, and for the elementary
 //! functions of our own ([`super::atan2`], [`super::logarithm`], [`super::cube_root`]) the
-//! distance of two doubles in units in the last place and a tally of a function's four lanes
-//! against the C library's value and against the one-value function.
+//! distance of two doubles in units in the last place, a tally of a function's four lanes
+//! against the C library's value and against the one-value function, and the sweep of a
+//! function of one argument that [`super::logarithm`]'s and [`super::cube_root`]'s tests share.
 
 /// Xorshift64: the same cases on every run.
 pub struct XorShift(pub u64);
@@ -64,4 +65,41 @@ impl Tally {
             self.total += 1;
         }
     }
+}
+
+/// Sweeps a function of one argument: `rounds` times, four arguments from `draw` (given the
+/// generator's next bits and the round) go through the four lanes `each`, which [`Tally::check`]
+/// compares with the C library's `library` and with the one-value function `one`; `name` names
+/// the function in a failure's message. Returns the tally.
+pub fn sweep(
+    name: &str,
+    mut rng: XorShift,
+    rounds: usize,
+    draw: impl Fn(u64, usize) -> [f64; 4],
+    each: impl Fn([f64; 4]) -> [f64; 4],
+    one: impl Fn(f64) -> f64,
+    library: impl Fn(f64) -> f64,
+) -> Tally {
+    let mut tally = Tally::default();
+    for round in 0..rounds {
+        let xs = draw(rng.next_bits(), round);
+        tally.check(each(xs), xs.map(&library), xs.map(&one), |i| {
+            format!("{name}({:e})", xs[i])
+        });
+    }
+    tally
+}
+
+/// The four lanes' values `each` at `values`, four at a time (a short last group filled with
+/// ones), each with its argument: for the checks of special values.
+pub fn in_lanes(values: &[f64], each: impl Fn([f64; 4]) -> [f64; 4]) -> Vec<(f64, f64)> {
+    values
+        .chunks(4)
+        .flat_map(|chunk| {
+            let mut lanes = [1.0; 4];
+            lanes[..chunk.len()].copy_from_slice(chunk);
+            let got = each(lanes);
+            chunk.iter().copied().zip(got).collect::<Vec<_>>()
+        })
+        .collect()
 }
