@@ -2,6 +2,7 @@
 //! multiples of pi/4 for angles), tick labels, grid lines and axis titles.
 
 use super::frame::Range2;
+use super::labels::{Importance, Label};
 use super::layout::Rect;
 use super::overlay::Painter;
 use super::text::{HAlign, Span, VAlign};
@@ -387,10 +388,10 @@ pub fn grid_lines(
 pub fn draw_axes(painter: &mut Painter<'_>, map: &Mapping, x: Axis<'_>, y: Axis<'_>) {
     let Painter {
         shapes,
-        text,
-        glyphs,
+        labels,
         palette,
         ppp,
+        ..
     } = painter;
     let ppp = *ppp;
     let r = map.rect;
@@ -407,53 +408,41 @@ pub fn draw_axes(painter: &mut Painter<'_>, map: &Mapping, x: Axis<'_>, y: Axis<
             1.5 * ppp,
             palette.axis,
         );
-        text.text(
-            glyphs,
-            s,
+        labels.add(Label::new(s, label, palette.text, Importance::Tick).at(
             [px, r.bottom() + tick + 5.0 * ppp],
-            label,
-            palette.text,
             HAlign::Center,
             VAlign::Top,
-        );
+        ));
     }
     for (k, (_, s)) in y_ticks.iter().enumerate() {
         let py = y_placement.at(k);
         shapes.segment([r.x - tick, py], [r.x, py], 1.5 * ppp, palette.axis);
-        text.text(
-            glyphs,
-            s,
+        labels.add(Label::new(s, label, palette.text, Importance::Tick).at(
             [r.x - tick - 5.0 * ppp, py],
-            label,
-            palette.text,
             HAlign::Right,
             VAlign::Center,
-        );
+        ));
     }
     shapes.rect_outline(r, 1.5 * ppp, palette.axis);
 
     // x title centred below the tick labels; y title above the plot's top-left corner.
     let title = (size::AXIS_TITLE * ppp).round();
-    text.rich(
-        glyphs,
-        x.title,
-        [
-            r.x + 0.5 * r.w,
-            r.bottom() + tick + 5.0 * ppp + label + 10.0 * ppp,
-        ],
-        title,
-        palette.text,
-        HAlign::Center,
-        VAlign::Top,
+    labels.add(
+        Label::rich(x.title, title, palette.text, Importance::Title).at(
+            [
+                r.x + 0.5 * r.w,
+                r.bottom() + tick + 5.0 * ppp + label + 10.0 * ppp,
+            ],
+            HAlign::Center,
+            VAlign::Top,
+        ),
     );
-    text.rich(
-        glyphs,
-        y.title,
-        [r.x, r.y - 10.0 * ppp],
-        title,
-        palette.text,
-        HAlign::Left,
-        VAlign::Baseline,
+    labels.add(
+        Label::rich(y.title, title, palette.text, Importance::Title).at(
+            [r.x, r.y - 10.0 * ppp],
+            HAlign::Left,
+            VAlign::Baseline,
+        ),
     );
 }
 
@@ -463,14 +452,18 @@ pub fn draw_panel_frame(painter: &mut Painter<'_>, panel: Rect, title: &str) {
     painter
         .shapes
         .rect_outline(panel, 1.0 * ppp, palette.panel_border);
-    painter.text.text(
-        painter.glyphs,
-        title,
-        [panel.x + 14.0 * ppp, panel.y + 12.0 * ppp],
-        (size::TITLE * ppp).round(),
-        palette.text,
-        HAlign::Left,
-        VAlign::Top,
+    painter.labels.add(
+        Label::new(
+            title,
+            (size::TITLE * ppp).round(),
+            palette.text,
+            Importance::Title,
+        )
+        .at(
+            [panel.x + 14.0 * ppp, panel.y + 12.0 * ppp],
+            HAlign::Left,
+            VAlign::Top,
+        ),
     );
 }
 

@@ -13,12 +13,12 @@ use super::axes::{self, Axis, GridUniform, Mapping, TickFormat};
 use super::error::RenderError;
 use super::field_layer::{FieldLayer, GridFieldUniforms};
 use super::frame::{Anchor, Frame, Range2};
-use super::labels::{Obstacle, clamp_into, place_label};
+use super::labels::{Importance, Label, Obstacle};
 use super::layout::{Panel, Rect};
 use super::overlay::{Overlay, PrepareContext};
 use super::palette::{Rgba, Theme};
 use super::shapes::Paint;
-use super::text::{CAP_HEIGHT, HAlign, Span, VAlign};
+use super::text::{HAlign, Span, VAlign};
 use super::vector;
 use super::view::{Content, Layers, PanelView, Setup};
 use crate::model::design_map::DesignClass;
@@ -351,24 +351,34 @@ impl DesignMapView {
         let d = frame.design;
         let b1 = format!(" = {} m,  ", trim(d.b1));
         let b2 = format!(" = {} m", trim(d.b2));
-        o.text.rich(
-            cx.glyphs,
-            &[
-                Span::normal("for b"),
-                Span::sub("1"),
-                Span::normal(&b1),
-                Span::normal("b"),
-                Span::sub("2"),
-                Span::normal(&b2),
-            ],
-            [
-                viewport.x + 14.0 * ppp + title_w + 18.0 * ppp,
-                viewport.y + 12.0 * ppp,
-            ],
-            (axes::size::AXIS_TITLE * ppp).round(),
-            p.text_muted,
-            HAlign::Left,
-            VAlign::Top,
+        let spans = [
+            Span::normal("for b"),
+            Span::sub("1"),
+            Span::normal(&b1),
+            Span::normal("b"),
+            Span::sub("2"),
+            Span::normal(&b2),
+        ];
+        let note_size = (axes::size::AXIS_TITLE * ppp).round();
+        // Beside the title, else under it.
+        o.labels.add(
+            Label::rich(&spans, note_size, p.text_muted, Importance::Note)
+                .at(
+                    [
+                        viewport.x + 14.0 * ppp + title_w + 18.0 * ppp,
+                        viewport.y + 12.0 * ppp,
+                    ],
+                    HAlign::Left,
+                    VAlign::Top,
+                )
+                .at(
+                    [
+                        viewport.x + 14.0 * ppp,
+                        viewport.y + 12.0 * ppp + 1.3 * title_size,
+                    ],
+                    HAlign::Left,
+                    VAlign::Top,
+                ),
         );
 
         // The line a1 = a2 across the plot, dashed, labelled near its upper end.
@@ -396,105 +406,54 @@ impl DesignMapView {
         }
         o.shapes.clear_clip();
 
-        // What the design's label must not cover: the diagonal and its two labels.
-        let mut taken = Vec::new();
+        // What the labels should not cover: the diagonal and the design's marker.
+        o.labels.avoid(Obstacle::new(m, m, arm + 4.0 * ppp));
         if hi > lo {
-            taken.push(Obstacle::new(
+            o.labels.avoid(Obstacle::new(
                 map.to_px(lo, lo),
                 map.to_px(hi, hi),
                 3.0 * ppp,
             ));
             // Labels on the two sides of the diagonal, 78 % of the way up it, or at another
-            // point of it where the design's marker would be under the label.
-            let marker = Obstacle::new(m, m, arm + 4.0 * ppp);
+            // point of it; on a dark (light) pad, so that the hatching does not eat the letters.
             let off = 14.0 * ppp;
             let pad = 4.0 * ppp;
             let upper = [a_sub("1"), [Span::normal(" < a"), Span::sub("2")]].concat();
             let lower = [a_sub("1"), [Span::normal(" > a"), Span::sub("2")]].concat();
             for (spans, above) in [(&upper, true), (&lower, false)] {
-                let w = cx.glyphs.rich_width(spans, label);
-                let half = [0.5 * w + pad, 0.5 * label + pad];
-                // The pad's centre for the point at fraction `f` of the diagonal, moved inside
-                // the plot where the diagonal ends near its edge; None where the label's
-                // anchor falls outside the plot.
-                let place = |f: f64| {
+                let mut l = Label::rich(spans, label, p.text, Importance::Name)
+                    .veil(p.background.with_alpha(0.8), pad, 4.0 * ppp)
+                    .within(plot);
+                for f in [0.78, 0.9, 0.66, 0.55, 0.45] {
                     let t = lo + f * (hi - lo);
                     let q = map.to_px(t, t);
-                    let (at, x0) = if above {
-                        let at = [q[0] - off, q[1] - off];
-                        (at, at[0] - w)
+                    l = if above {
+                        l.at([q[0] - off, q[1] - off], HAlign::Right, VAlign::Baseline)
                     } else {
-                        let at = [q[0] + off, q[1] + off + 0.6 * label];
-                        (at, at[0])
+                        l.at([q[0] + off, q[1] + off], HAlign::Left, VAlign::Top)
                     };
-                    plot.contains(at).then(|| {
-                        clamp_into(
-                            [x0 + 0.5 * w, at[1] - 0.3 * label].into(),
-                            2.0 * half[0],
-                            2.0 * half[1],
-                            plot,
-                        )
-                    })
-                };
-                let spots: Vec<_> = [0.78, 0.9, 0.66, 0.55, 0.45]
-                    .into_iter()
-                    .filter_map(place)
-                    .collect();
-                let Some(first) = spots.first().copied() else {
-                    continue;
-                };
-                let centre = spots
-                    .into_iter()
-                    .find(|c| marker.overlap(*c, half.into()) == 0.0)
-                    .unwrap_or(first)
-                    .to_array();
-                // On a dark (light) pad, so that the hatching does not eat the letters.
-                o.shapes.rounded_rect(
-                    centre,
-                    half,
-                    4.0 * ppp,
-                    Paint::fill(p.background.with_alpha(0.8)),
-                );
-                taken.push(Obstacle::around_box(centre, half));
-                o.text.rich(
-                    cx.glyphs,
-                    spans,
-                    [centre[0], centre[1] + 0.3 * label],
-                    label,
-                    p.text,
-                    HAlign::Center,
-                    VAlign::Baseline,
-                );
+                }
+                o.labels.add(l);
             }
         }
         if plot.contains(m) {
-            // Beside the marker, up and to the right first, inside the plot and clear of the
-            // diagonal's labels (it used to run over the legend beside a small plot).
-            let text = "this design";
-            let half = [
-                0.5 * cx.glyphs.width(text, label) + 3.0 * ppp,
-                0.5 * CAP_HEIGHT * label + 3.0 * ppp,
-            ];
+            // Beside the marker, up and to the right first, inside the plot.
             let d = std::f32::consts::FRAC_1_SQRT_2;
-            let candidates = [
-                (m, [d, -d]),
-                (m, [-d, -d]),
-                (m, [d, d]),
-                (m, [-d, d]),
-                (m, [1.0, 0.0]),
-                (m, [-1.0, 0.0]),
-                (m, [0.0, -1.0]),
-                (m, [0.0, 1.0]),
-            ];
-            let at = place_label(&candidates, arm, half.into(), &taken, plot).to_array();
-            o.text.text(
-                cx.glyphs,
-                text,
-                at,
-                label,
-                p.text,
-                HAlign::Center,
-                VAlign::Center,
+            let dirs = [
+                [d, -d],
+                [-d, -d],
+                [d, d],
+                [-d, d],
+                [1.0, 0.0],
+                [-1.0, 0.0],
+                [0.0, -1.0],
+                [0.0, 1.0],
+            ]
+            .map(glam::Vec2::from);
+            o.labels.add(
+                Label::new("this design", label, p.text, Importance::Note)
+                    .beside(m, &dirs, arm + 3.0 * ppp)
+                    .within(plot),
             );
         }
         Self::legend(o, cx, viewport, c);
@@ -617,15 +576,12 @@ impl DesignMapView {
                     }
                 }
             }
-            o.text.rich(
-                cx.glyphs,
-                spans,
-                [x + sw[0] + 12.0 * ppp, centre[1]],
-                size,
-                p.text,
-                HAlign::Left,
-                VAlign::Center,
-            );
+            o.labels
+                .add(Label::rich(spans, size, p.text, Importance::Title).at(
+                    [x + sw[0] + 12.0 * ppp, centre[1]],
+                    HAlign::Left,
+                    VAlign::Center,
+                ));
         }
         // The rule the hatching refers to, under the rows.
         if layout.note {
@@ -642,15 +598,12 @@ impl DesignMapView {
                 Span::normal("\u{201d} fails"),
             ];
             for (k, line) in [first, second].iter().enumerate() {
-                o.text.rich(
-                    cx.glyphs,
-                    line,
-                    [area.x, y + k as f32 * 1.4 * note],
-                    note,
-                    p.text_muted,
-                    HAlign::Left,
-                    VAlign::Top,
-                );
+                o.labels
+                    .add(Label::rich(line, note, p.text_muted, Importance::Note).at(
+                        [area.x, y + k as f32 * 1.4 * note],
+                        HAlign::Left,
+                        VAlign::Top,
+                    ));
             }
         }
     }

@@ -7,6 +7,7 @@ use super::axes::{self, Axis, GridUniform, Mapping, TickFormat};
 use super::error::RenderError;
 use super::field_layer::{FieldLayer, GridFieldUniforms};
 use super::frame::{Anchor, Frame, Range2};
+use super::labels::{Importance, Label};
 use super::layout::{Panel, Rect};
 use super::overlay::{Overlay, PrepareContext};
 use super::palette::Rgba;
@@ -243,15 +244,27 @@ fn overlay_for(o: &mut Overlay, cx: &mut PrepareContext<'_>, frame: &Frame, map:
     let offset = 11.0 * ppp;
     for (c, sub) in [(c0, "0"), (cpi, "\u{3c0}")] {
         if plot.contains(c) {
-            o.text.rich(
-                cx.glyphs,
+            // Up and to the right of the point, else the other diagonals.
+            let mut name = Label::rich(
                 &[Span::normal("\u{3bb}"), Span::sub(sub)],
-                [c[0] + offset, c[1] - offset],
                 label + 2.0,
                 p.text,
-                HAlign::Left,
-                VAlign::Baseline,
+                Importance::Name,
             );
+            for (sx, sy) in [(1.0, -1.0), (-1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)] {
+                let h = if sx > 0.0 {
+                    HAlign::Left
+                } else {
+                    HAlign::Right
+                };
+                let v = if sy < 0.0 {
+                    VAlign::Baseline
+                } else {
+                    VAlign::Top
+                };
+                name = name.at([c[0] + sx * offset, c[1] + sy * offset], h, v);
+            }
+            o.labels.add(name);
         }
     }
 }

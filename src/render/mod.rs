@@ -261,7 +261,10 @@ impl Renderer {
                 self.prepared.push(i);
             }
         }
-        self.chrome.begin();
+        self.chrome.begin(
+            Rect::new(0.0, 0.0, layout.width as f32, layout.height as f32),
+            layout.pixels_per_point,
+        );
         if let (Some(caption), None) = (&frame.caption, frame.bare) {
             let ppp = layout.pixels_per_point;
             match layout.caption_strip {
@@ -305,6 +308,15 @@ impl Renderer {
             .text
             .prepare(&gpu.queue, &mut self.glyphs, layout.width, layout.height);
         Ok(())
+    }
+
+    /// The panels of the last prepared frame with each one's overlay (its shapes and text as
+    /// drawn, in target pixels), in layout order; a view without an overlay is left out. What
+    /// the vector writer writes, and what the tests of label placement read.
+    pub fn overlays(&self) -> impl Iterator<Item = (Panel, &Overlay)> {
+        self.prepared
+            .iter()
+            .filter_map(|&i| Some((self.views[i].panel(), self.views[i].overlay()?)))
     }
 
     /// The clear colour of the last prepared frame (its theme's background).

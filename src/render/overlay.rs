@@ -5,6 +5,7 @@
 use std::cell::RefCell;
 
 use super::field_cache::BlitPipeline;
+use super::labels::Labels;
 use super::layout::Rect;
 use super::palette::Palette;
 use super::shapes::{ShapeLayer, ShapeList, ShapePipeline};
@@ -61,6 +62,8 @@ pub struct Overlay {
     pub shapes: ShapeList,
     /// This frame's glyphs.
     pub text: TextList,
+    /// This frame's labels, placed into `text` by [`Overlay::place_labels`].
+    pub labels: Labels,
     shape_layer: ShapeLayer,
     text_layer: TextLayer,
 }
@@ -71,15 +74,24 @@ impl Overlay {
         Overlay {
             shapes: ShapeList::new(),
             text: TextList::new(),
+            labels: Labels::default(),
             shape_layer: pipelines.shapes.layer(device),
             text_layer: pipelines.text.layer(device),
         }
     }
 
-    /// Starts a frame: forgets the last frame's shapes and text (keeping the allocations).
-    pub fn begin(&mut self) {
+    /// Starts a frame: forgets the last frame's shapes, text and labels (keeping the
+    /// allocations); this frame's labels stay inside `panel`.
+    pub fn begin(&mut self, panel: Rect, ppp: f32) {
         self.shapes.clear();
         self.text.clear();
+        self.labels.begin(panel, ppp);
+    }
+
+    /// Places the queued labels (see [`Labels::place`]) and draws them into the text.
+    pub fn place_labels(&mut self, cx: &mut PrepareContext<'_>) {
+        self.labels
+            .place(cx.glyphs, &mut self.shapes, &mut self.text);
     }
 
     /// This overlay's shapes and text with the context's glyphs, palette and pixels per point,
@@ -89,6 +101,7 @@ impl Overlay {
         Painter {
             shapes: &mut self.shapes,
             text: &mut self.text,
+            labels: &mut self.labels,
             glyphs: cx.glyphs,
             palette: cx.palette,
             ppp: cx.ppp,
@@ -124,6 +137,8 @@ pub struct Painter<'p> {
     pub shapes: &'p mut ShapeList,
     /// The view's glyphs.
     pub text: &'p mut TextList,
+    /// The view's labels, placed when it is done.
+    pub labels: &'p mut Labels,
     /// The font and the glyph atlas's CPU side.
     pub glyphs: &'p mut Glyphs,
     /// Colours of the frame's theme.

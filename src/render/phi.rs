@@ -49,7 +49,6 @@ use super::layout::{Panel, Rect};
 use super::overlay::{Overlay, PrepareContext};
 use super::palette::{Palette, Rgba};
 use super::pipeline::{self, instance_layout};
-use super::shapes::Paint;
 use super::text::{CAP_HEIGHT, HAlign, Span, VAlign};
 use super::view::{Setup, View};
 mod labels;
@@ -142,8 +141,6 @@ pub struct PhiView {
     /// What the cached walls and the cached scene were drawn from; reused.
     walls_key: Vec<u8>,
     key: Vec<u8>,
-    /// Boxes of this frame's labels and spheres on screen, for placing the numbers; reused.
-    taken: Vec<Rect>,
     /// The layer that depends only on the camera, the size and the theme: the walls and the
     /// lines on the far half. Not redrawn while only the solutions move.
     walls: FieldCache,
@@ -170,7 +167,6 @@ impl PhiView {
             back_lines: 0,
             walls_key: Vec::new(),
             key: Vec::new(),
-            taken: Vec::new(),
             walls: FieldCache::new(device, &pipelines.blit),
             cache: FieldCache::with_depth(device, &pipelines.blit),
             overlay: Overlay::new(device, pipelines),
@@ -271,6 +267,10 @@ impl View for PhiView {
         self.overlay_for(cx, frame, viewport, &projection);
         self.overlay.upload(cx);
         Ok(())
+    }
+
+    fn overlay(&self) -> Option<&Overlay> {
+        Some(&self.overlay)
     }
 
     fn copy_cached(&mut self, encoder: &mut wgpu::CommandEncoder, target: &wgpu::Texture) {

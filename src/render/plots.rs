@@ -12,6 +12,7 @@ use super::axes::{self, Axis, Mapping, TickFormat};
 use super::error::RenderError;
 use super::frame::{Frame, Range2, round_up};
 use super::ground;
+use super::labels::{Importance, Label};
 use super::layout::{Panel, Rect};
 use super::notice::{NoticeStyle, draw_notice};
 use super::overlay::PrepareContext;
@@ -411,21 +412,12 @@ impl Content for PlotsView {
                 }
                 if k == 0 {
                     let text = format!("t = {} s", axes::format_decimal(now, 0.01));
-                    let w = cx.glyphs.width(&text, label);
                     // Beside the line, on the side with room.
-                    let (xa, align) = if x + 8.0 * ppp + w < r.right() - 4.0 * ppp {
-                        (x + 8.0 * ppp, HAlign::Left)
-                    } else {
-                        (x - 8.0 * ppp, HAlign::Right)
-                    };
-                    o.text.text(
-                        cx.glyphs,
-                        &text,
-                        [xa, r.y + 8.0 * ppp],
-                        label,
-                        p.text,
-                        align,
-                        VAlign::Top,
+                    o.labels.add(
+                        Label::new(&text, label, p.text, Importance::Note)
+                            .at([x + 8.0 * ppp, r.y + 8.0 * ppp], HAlign::Left, VAlign::Top)
+                            .at([x - 8.0 * ppp, r.y + 8.0 * ppp], HAlign::Right, VAlign::Top)
+                            .within(r),
                     );
                 }
             }
@@ -458,15 +450,13 @@ impl Content for PlotsView {
                 } else {
                     o.shapes.segment(a, b, line, p.text);
                 }
-                let w = o.text.rich(
-                    cx.glyphs,
-                    &[Span::normal(name)],
-                    [x + swatch + 8.0 * ppp, y],
-                    label,
-                    p.text,
-                    HAlign::Left,
-                    VAlign::Center,
-                );
+                let w = cx.glyphs.width(name, label);
+                o.labels
+                    .add(Label::new(name, label, p.text, Importance::Title).at(
+                        [x + swatch + 8.0 * ppp, y],
+                        HAlign::Left,
+                        VAlign::Center,
+                    ));
                 x += swatch + w + 24.0 * ppp;
             }
         }

@@ -11,16 +11,18 @@
 //! Everything is shapes and text on the shared pipelines (`shaders/shapes.wgsl`): bars
 //! (oriented rounded rectangles) for the cylinders and the platform, discs for the joints.
 
+use glam::Vec2;
+
 use super::axes::{self, Mapping};
 use super::error::RenderError;
 use super::frame::{Anchor, Frame, Range2, bounds_of, fit_robot};
-use super::labels::{Obstacle, clamp_into, label_centre, place_label};
+use super::labels::{Importance, Label, Obstacle};
 use super::layout::{Panel, Rect};
 use super::notice::{NoticeLayout, NoticeStyle};
 use super::overlay::{Painter, PrepareContext};
 use super::palette::{Palette, Rgba};
 use super::shapes::Paint;
-use super::text::{CAP_HEIGHT, HAlign, Span, VAlign};
+use super::text::{HAlign, Span, VAlign};
 use super::view::{Content, Layers, PanelView, Setup};
 use crate::model::{Design, ik};
 

@@ -9,10 +9,11 @@ use super::axes::{self, Axis, GridUniform, Mapping, TickFormat};
 use super::error::RenderError;
 use super::field_layer::{FieldLayer, GridFieldUniforms};
 use super::frame::{Frame, Range2};
+use super::labels::{Importance, Label};
 use super::layout::{Panel, Rect};
 use super::overlay::PrepareContext;
 use super::shapes::Paint;
-use super::text::{HAlign, Span, VAlign};
+use super::text::Span;
 use super::vector;
 use super::view::{Content, Layers, PanelView, Setup};
 use crate::model::singular;
@@ -195,24 +196,12 @@ impl Content for TaskView {
         o.shapes.clear_clip();
         for (i, c) in labels {
             if plot.contains(c) {
-                // Up and to the right of the marker; to the left where it would leave the plot.
+                // Up and to the right of the marker, else the first free place around it.
                 let number = (i + 1).to_string();
-                let w = cx.glyphs.width(&number, label);
-                let right = c[0] + 10.0 * ppp + w <= plot.right();
-                let (x, align) = if right {
-                    (c[0] + 10.0 * ppp, HAlign::Left)
-                } else {
-                    (c[0] - 10.0 * ppp, HAlign::Right)
-                };
-                o.text.text(
-                    cx.glyphs,
-                    &number,
-                    [x, c[1] - 8.0 * ppp],
-                    label,
-                    p.text,
-                    align,
-                    VAlign::Baseline,
-                );
+                let l = Label::new(&number, label, p.text, Importance::Number)
+                    .of(c)
+                    .around(c, 10.0 * ppp, 8.0 * ppp);
+                o.labels.add(l);
             }
         }
         Ok(())

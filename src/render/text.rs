@@ -12,6 +12,7 @@ use std::collections::HashMap;
 use ab_glyph::{Font, FontArc, GlyphId, PxScale, ScaleFont, point};
 
 use super::error::RenderError;
+use super::layout::Rect;
 use super::palette::Rgba;
 
 mod gpu;
@@ -297,6 +298,18 @@ impl Glyphs {
     }
 }
 
+/// The height of a row of spans whose normal text is `size` pixels, from the top of its
+/// capitals to its lowest baseline (a subscript's, lowered): the height of the box
+/// [`TextList::row_boxes`] gives it.
+pub fn row_height(spans: &[Span<'_>], size: f32) -> f32 {
+    let drop = if spans.iter().any(|s| s.subscript) {
+        (SUB_DROP * size).round()
+    } else {
+        0.0
+    };
+    CAP_HEIGHT * size + drop
+}
+
 fn span_size(span: &Span<'_>, size: f32) -> f32 {
     if span.subscript {
         (size * SUB_SCALE).round()
@@ -373,6 +386,40 @@ impl TextList {
     /// The characters of `run`.
     pub fn run_text(&self, run: &TextRun) -> &str {
         self.chars.get(run.chars.clone()).unwrap_or("")
+    }
+
+    /// The box of each laid-out row ([`TextList::rich`] call) in target pixels, in drawing
+    /// order, with the row's characters: across from the first pen position to the last run's
+    /// end, down from the top of the capitals to the baseline (a subscript's lowered baseline
+    /// included). What a reader of the drawing sees as one label.
+    pub fn row_boxes(&self, glyphs: &Glyphs) -> Vec<(Rect, String)> {
+        let mut out: Vec<(u32, [f32; 4], String)> = Vec::new();
+        for run in &self.runs {
+            let text = self.run_text(run);
+            let [x, y] = run.origin;
+            let edges = [
+                x,
+                y - CAP_HEIGHT * run.size,
+                x + glyphs.width(text, run.size),
+                y,
+            ];
+            match out.last_mut() {
+                Some((row, e, s)) if *row == run.row => {
+                    *e = [
+                        e[0].min(edges[0]),
+                        e[1].min(edges[1]),
+                        e[2].max(edges[2]),
+                        e[3].max(edges[3]),
+                    ];
+                    s.push_str(text);
+                }
+                _ => out.push((run.row, edges, text.to_string())),
+            }
+        }
+        out.into_iter()
+            .filter(|(_, _, s)| !s.trim().is_empty())
+            .map(|(_, e, s)| (Rect::new(e[0], e[1], e[2] - e[0], e[3] - e[1]), s))
+            .collect()
     }
 
     /// Lays out `text` at `size` pixels, anchored at `anchor` as `h` and `v` say.

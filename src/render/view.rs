@@ -211,13 +211,14 @@ impl<C: Content> View for PanelView<C> {
         viewport: Rect,
     ) -> Result<(), RenderError> {
         let o = &mut self.layers.overlay;
-        o.begin();
+        o.begin(viewport, cx.ppp);
         // A bare frame is a field alone, pixel for pixel: no border, no title.
         if frame.bare.is_none() {
             axes::draw_panel_frame(&mut o.painter(cx), viewport, C::PANEL.title());
         }
         self.content
             .prepare(cx, &mut self.layers, frame, viewport)?;
+        self.layers.overlay.place_labels(cx);
         self.layers.overlay.upload(cx);
         Ok(())
     }

@@ -1,9 +1,10 @@
 //! The phi view's 2D layer over the cached 3D scene: the title and the height-map note, the
-//! angle labels round the real circle, the `Im(phi)` ruler, the sphere numbers (placed so that
-//! they do not collide) and the selected solution's ring.
+//! angle labels round the real circle, the `Im(phi)` ruler, the sphere numbers and the
+//! selected solution's ring. Every text goes through the overlay's label placer
+//! ([`crate::render::labels`]), the spheres given to it as markers.
 
 use super::*;
-use crate::render::labels::{boxes_overlap, choose, clash, disc_meets_box};
+use crate::render::labels::{Importance, Label, Obstacle};
 
 impl PhiView {
     /// Title, note, angle and height labels, sphere numbers and the selected solution's ring.
@@ -18,9 +19,9 @@ impl PhiView {
         let ppp = cx.ppp;
         let scene = projection.viewport();
         let o = &mut self.overlay;
-        o.begin();
-        self.taken.clear();
+        o.begin(viewport, ppp);
         axes::draw_panel_frame(&mut o.painter(cx), viewport, Panel::Phi.title());
+        o.labels.place(cx.glyphs, &mut o.shapes, &mut o.text);
         let label = (axes::size::LABEL * ppp).round();
         let visible = |q: [f32; 2]| scene.contains(q);
 
@@ -31,26 +32,24 @@ impl PhiView {
         let x = viewport.x + 14.0 * ppp;
         let baseline = viewport.bottom() - 14.0 * ppp;
         let one_line = [map, gap, rims];
+        // (Queued now, placed with the numbers and the ruler, after the angle labels.)
+        let mut notes = Vec::new();
         if cx.glyphs.rich_width(&one_line, label) <= viewport.w - 28.0 * ppp {
-            o.text.rich(
-                cx.glyphs,
-                &one_line,
-                [x, baseline],
-                label,
-                p.text_muted,
-                HAlign::Left,
-                VAlign::Baseline,
+            notes.push(
+                Label::rich(&one_line, label, p.text_muted, Importance::Note).at(
+                    [x, baseline],
+                    HAlign::Left,
+                    VAlign::Baseline,
+                ),
             );
         } else {
             for (span, y) in [(map, baseline - 1.3 * label), (rims, baseline)] {
-                o.text.rich(
-                    cx.glyphs,
-                    &[span],
-                    [x, y],
-                    label,
-                    p.text_muted,
-                    HAlign::Left,
-                    VAlign::Baseline,
+                notes.push(
+                    Label::rich(&[span], label, p.text_muted, Importance::Note).at(
+                        [x, y],
+                        HAlign::Left,
+                        VAlign::Baseline,
+                    ),
                 );
             }
         }
@@ -66,17 +65,15 @@ impl PhiView {
                 Some((i, q, SPHERE_RADIUS * projection.pixels_per_unit(centre)))
             })
             .collect();
-        // Whether a box on screen touches another sphere than `own`'s (or its ring).
-        let hits_sphere = |b: &Rect, own: Option<usize>| {
-            placed.iter().any(|&(j, c, r)| {
-                let r = if j == frame.selected {
-                    r + (RING_GAP + 3.0) * ppp
-                } else {
-                    r
-                };
-                own != Some(j) && disc_meets_box(c.into(), r, b)
-            })
-        };
+        // The spheres are the panel's markers (the selected one's ring included).
+        for &(i, c, r) in &placed {
+            let r = if i == frame.selected {
+                r + (RING_GAP + 3.0) * ppp
+            } else {
+                r
+            };
+            o.labels.marker(c, r);
+        }
 
         // Angle labels beyond the long ticks, pushed out along the tick's direction on screen
         // until the text clears it, on a veil of the background so they read over the lines.
@@ -115,38 +112,26 @@ impl PhiView {
             // Further out, in steps, while the label would cover a sphere.
             let clearance = out.x.abs() * half.x + out.y.abs() * half.y + 6.0 * ppp;
             let at = |k: f32| glam::Vec2::from(tip) + out * (clearance + k * 8.0 * ppp);
-            let boxed = |q: glam::Vec2| {
-                // The veil and a little air.
-                let h = half + glam::Vec2::splat(6.0 * ppp);
-                Rect::new(q.x - h.x, q.y - h.y, 2.0 * h.x, 2.0 * h.y)
-            };
-            let steps = (0..6).map(|k| at(k as f32));
-            let scored = steps.map(|q| (q, clash(hits_sphere(&boxed(q), None))));
-            let q = choose(scored, 0.0).unwrap_or(at(0.0));
-            if !visible(q.into()) {
+            if !visible(at(0.0).into()) {
                 continue;
             }
-            leftmost = leftmost.min(q.x - half.x);
-            let pad = glam::Vec2::splat(4.0 * ppp);
-            let corner = q - half - pad;
-            let size = 2.0 * (half + pad);
-            self.taken
-                .push(Rect::new(corner.x, corner.y, size.x, size.y));
-            o.shapes.rounded_rect(
-                q.into(),
-                (half + glam::Vec2::splat(4.0 * ppp)).into(),
+            let mut l = Label::new(text, label_size, p.text, Importance::Name).veil(
+                p.background.with_alpha(0.7),
                 4.0 * ppp,
-                Paint::fill(p.background.with_alpha(0.7)),
+                4.0 * ppp,
             );
-            o.text.text(
-                cx.glyphs,
-                text,
-                q.into(),
-                label_size,
-                p.text,
-                HAlign::Center,
-                VAlign::Center,
-            );
+            for k in 0..6 {
+                l = l.at(at(k as f32).into(), HAlign::Center, VAlign::Center);
+            }
+            o.labels.add(l);
+        }
+        // The angle labels are placed first: the ruler goes left of them.
+        let places = o.labels.place(cx.glyphs, &mut o.shapes, &mut o.text);
+        for placed in places.iter().flatten() {
+            leftmost = leftmost.min(placed.rect.x + 4.0 * ppp);
+        }
+        for note in notes {
+            o.labels.add(note);
         }
 
         // The Im(phi) ruler, left of everything: its ticks are level with the height lines
@@ -188,113 +173,56 @@ impl PhiView {
                     continue;
                 }
                 used.push(y);
-                // Kept clear by the spheres' numbers placed below.
-                let w = cx.glyphs.width(text, label);
-                self.taken
-                    .push(Rect::new(x - 5.0 * ppp - w, y - 0.5 * label, w, label));
                 o.shapes.segment([x, y], [x + tick, y], 1.5 * ppp, p.axis);
-                o.text.text(
-                    cx.glyphs,
-                    text,
-                    [x - 5.0 * ppp, y],
-                    label,
-                    p.text,
-                    HAlign::Right,
-                    VAlign::Center,
-                );
+                o.labels
+                    .add(Label::new(text, label, p.text, Importance::Tick).at(
+                        [x - 5.0 * ppp, y],
+                        HAlign::Right,
+                        VAlign::Center,
+                    ));
             }
             o.shapes.clear_clip();
-            let title_y = y0.min(y1) - 14.0 * ppp;
-            if title_y - label >= scene.y - 8.0 * ppp {
-                let w = cx.glyphs.width("Im \u{3c6}", label);
-                self.taken
-                    .push(Rect::new(x - 0.5 * w, title_y - label, w, 1.2 * label));
-                o.text.text(
-                    cx.glyphs,
-                    "Im \u{3c6}",
-                    [x, title_y],
-                    label,
-                    p.text,
-                    HAlign::Center,
-                    VAlign::Baseline,
-                );
-            }
+            // The ruler's title above it, else below it (clamped into the panel).
+            let (top, bottom) = (y0.min(y1), y0.max(y1));
+            o.labels.add(
+                Label::new("Im \u{3c6}", label, p.text, Importance::Title)
+                    .at([x, top - 14.0 * ppp], HAlign::Center, VAlign::Baseline)
+                    .at([x, bottom + 14.0 * ppp], HAlign::Center, VAlign::Top),
+            );
         }
 
         // Numbers beside the spheres, and the ring around the selected one (the paper's white
         // square of the y plane, round here; black on the light theme, where white would
         // vanish), drawn after every number's veil so that none covers it. A number goes up
-        // and to the right of its sphere unless that covers an angle label, the ruler's labels,
-        // a sphere or an earlier number; then to the first free one of the other three
-        // diagonals, the four sides, and the diagonals farther out.
+        // and to the right of its sphere, else to the first free one of the other three
+        // diagonals, the four sides, and the same farther out (two spheres close together
+        // leave no diagonal of one free).
         let mut ring = None;
         for &(i, q, r) in &placed {
             if i == frame.selected {
                 ring = Some((q, r + RING_GAP * ppp));
             }
-            let number = (i + 1).to_string();
-            let half = [
-                0.5 * cx.glyphs.width(&number, label) + 3.0 * ppp,
-                0.31 * label + 3.0 * ppp,
-            ];
             // Off the sphere, or off the selected one's ring.
             let clear = if i == frame.selected {
                 r + (RING_GAP + 2.5) * ppp
             } else {
                 r
             };
-            let offset = clear * std::f32::consts::FRAC_1_SQRT_2 + 3.0 * ppp;
-            let boxed = |sx: f32, sy: f32| {
-                let c = [
-                    q[0] + sx * (offset + half[0]),
-                    q[1] + sy * (offset + half[1]),
-                ];
-                Rect::new(c[0] - half[0], c[1] - half[1], 2.0 * half[0], 2.0 * half[1])
-            };
-            // The four diagonals, then the four sides, then the diagonals twice as far out
-            // (two spheres close together leave no diagonal of one free).
-            let candidates = [
-                (1.0, -1.0),
-                (-1.0, -1.0),
-                (1.0, 1.0),
-                (-1.0, 1.0),
-                (1.4, 0.0),
-                (-1.4, 0.0),
-                (0.0, -1.4),
-                (0.0, 1.4),
-                (2.0, -2.0),
-                (-2.0, -2.0),
-                (2.0, 2.0),
-                (-2.0, 2.0),
-            ]
-            .map(|(x, y)| boxed(x, y));
-            // Kept a little apart too, so that a number does not read as part of a label.
-            let apart = 4.0 * ppp;
-            let free = |b: &Rect| {
-                let b = b.inset(-apart, -apart, -apart, -apart);
-                // (The offset keeps the box off this sphere's own disc.)
-                !self.taken.iter().any(|t| boxes_overlap(t, &b)) && !hits_sphere(&b, Some(i))
-            };
-            let scored = candidates.iter().map(|b| (*b, clash(!free(b))));
-            let b = choose(scored, 0.0).unwrap_or(candidates[0]);
-            self.taken.push(b);
-            let c = [b.x + 0.5 * b.w, b.y + 0.5 * b.h];
-            o.shapes.rounded_rect(
-                c,
-                half,
-                3.0 * ppp,
-                Paint::fill(p.background.with_alpha(0.55)),
+            let pad = 3.0 * ppp;
+            let offset = clear * std::f32::consts::FRAC_1_SQRT_2 + 3.0 * ppp + pad;
+            o.labels.add(
+                Label::new(&(i + 1).to_string(), label, p.text, Importance::Number)
+                    .veil(p.background.with_alpha(0.55), pad, 3.0 * ppp)
+                    .of(q)
+                    .around(q, offset, offset)
+                    .around(q, 2.0 * offset, 2.0 * offset),
             );
-            o.text.text(
-                cx.glyphs,
-                &number,
-                c,
-                label,
-                p.text,
-                HAlign::Center,
-                VAlign::Center,
-            );
+            if i == frame.selected {
+                o.labels
+                    .avoid(Obstacle::new(q, q, r + (RING_GAP + 2.5) * ppp));
+            }
         }
+        o.labels.place(cx.glyphs, &mut o.shapes, &mut o.text);
         if let Some((q, radius)) = ring {
             if p.background.r > 0.5 {
                 o.shapes.ring(q, radius, 2.5 * ppp, p.marker_outline);

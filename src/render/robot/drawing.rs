@@ -203,22 +203,23 @@ impl Drawing<'_> {
                 Paint::filled_outlined(self.painter.palette.background, colour, 2.0 * u),
             );
         }
-        // The solution's number beside the ghost's B1 end, in its colour.
+        // The solution's number beside the ghost's B1 end, in its colour, off its legs.
         let out = unit([b1[0] - pivot[0], b1[1] - pivot[1]], [1.0, 0.0]);
         let size = (axes::size::LABEL * self.painter.ppp).round();
-        let label = (i + 1).to_string();
-        let w = self.painter.glyphs.width(&label, size);
-        let h = CAP_HEIGHT * size;
-        let centre = label_centre(b1.into(), out.into(), 8.0 * u, w, h);
-        let c = clamp_into(centre, w, h, self.viewport).to_array();
-        self.painter.text.text(
-            self.painter.glyphs,
-            &label,
-            c,
-            size,
-            self.painter.palette.solution_text[i],
-            HAlign::Center,
-            VAlign::Center,
+        let within = self.mechanism_bounds();
+        let labels = &mut *self.painter.labels;
+        for (a, b, w) in [(a1, b1, 2.5), (a2, b2, 2.5), (b2, b1, 5.0)] {
+            labels.avoid(Obstacle::new(a, b, (0.5 * w + 1.0) * u));
+        }
+        labels.add(
+            Label::new(
+                &(i + 1).to_string(),
+                size,
+                self.painter.palette.solution_text[i],
+                Importance::Number,
+            )
+            .beside(b1, &turns(out), 8.0 * u)
+            .within(within),
         );
     }
 
@@ -308,34 +309,29 @@ impl Drawing<'_> {
         }
     }
 
-    /// `spans` centred on `centre` on a pill of the background colour, so that it reads over
-    /// anything drawn below.
-    fn label_pill(&mut self, spans: &[Span<'_>], centre: [f32; 2], size: f32, colour: Rgba) {
-        let w = self.painter.glyphs.rich_width(spans, size);
-        let h = CAP_HEIGHT * size;
-        self.painter.shapes.rounded_rect(
-            centre,
-            [
-                0.5 * w + 5.0 * self.painter.ppp,
-                0.5 * h + 5.0 * self.painter.ppp,
-            ],
-            4.0 * self.painter.ppp,
-            Paint::fill(self.painter.palette.background.with_alpha(0.8)),
-        );
-        self.painter.text.rich(
-            self.painter.glyphs,
-            spans,
-            centre,
-            size,
-            colour,
-            HAlign::Center,
-            VAlign::Center,
-        );
+    /// A label of `spans` on a pill of the background colour, so that it reads over anything
+    /// drawn below, kept to the mechanism's part of the panel.
+    fn pill(&self, spans: &[Span<'_>], size: f32, importance: Importance) -> Label {
+        let ppp = self.painter.ppp;
+        Label::rich(spans, size, self.painter.palette.text, importance)
+            .veil(
+                self.painter.palette.background.with_alpha(0.8),
+                5.0 * ppp,
+                4.0 * ppp,
+            )
+            .within(self.mechanism_bounds())
+    }
+
+    /// Where the mechanism's labels go: the panel less its title and its readout row.
+    fn mechanism_bounds(&self) -> Rect {
+        let ppp = self.painter.ppp;
+        self.viewport.inset(0.0, 40.0 * ppp, 0.0, 46.0 * ppp)
     }
 
     /// "A1" and "A2" by the base joints (below the ground where there is room); with a pose,
-    /// "l1 = ..." beside each actuator and "B1", "B2" beside the platform's ends. Each goes
-    /// where it covers the least of the mechanism (see [`place_label`]).
+    /// "l1 = ..." beside each actuator and "B1", "B2" beside the platform's ends. Each is
+    /// queued with its places in order of preference; the panel's [`Labels`] puts it where
+    /// it covers the least of the mechanism (the lines given to [`Labels::avoid`]).
     fn labels(&mut self, pose: Option<(f64, f64)>, notice: Option<Rect>) {
         let design = self.frame.design;
         let u = self.u;
@@ -344,24 +340,28 @@ impl Drawing<'_> {
         let base = self.px([0.0, 0.0]);
         let line = size::BASE_LINE * u;
         let hatch = size::HATCH * u;
-        let bounds = v.inset(0.0, 44.0 * ppp, 0.0, 50.0 * ppp);
-        let pad = 5.0 * ppp;
         let small = (axes::size::LABEL * ppp).round();
         let points = pose.map(|(y, phi)| ik::points(&design, y, phi));
+        if let Some(n) = notice {
+            self.painter.labels.keep_clear(n);
+        }
         // What labels should not cover: the base line, the slider and, with a pose, the
-        // actuators, the platform and the carriage (ghosts are faint and may be covered).
-        let mut obstacles = vec![
-            Obstacle::new([v.x, base[1]], [v.right(), base[1]], 0.5 * line),
-            Obstacle::new(
-                [base[0], v.y],
-                [base[0], v.bottom()],
-                size::GUIDE_HALF_GAP * u,
-            ),
-        ];
-        if let Some(p) = &points {
-            let [a1, a2, b1, b2, pivot] = [p.a1, p.a2, p.b1, p.b2, p.pivot].map(|q| self.px(q));
+        // actuators, the platform and the carriage (ghosts are faint; their legs cost less).
+        let px = points.map(|p| [p.a1, p.a2, p.b1, p.b2, p.pivot].map(|q| self.px(q)));
+        let labels = &mut *self.painter.labels;
+        labels.avoid(Obstacle::new(
+            [v.x, base[1]],
+            [v.right(), base[1]],
+            0.5 * line,
+        ));
+        labels.avoid(Obstacle::new(
+            [base[0], v.y],
+            [base[0], v.bottom()],
+            size::GUIDE_HALF_GAP * u,
+        ));
+        if let Some([a1, a2, b1, b2, pivot]) = px {
             let [cw, ch] = size::CARRIAGE;
-            obstacles.extend([
+            for o in [
                 Obstacle::new(a1, b1, 0.5 * size::HOUSING * u),
                 Obstacle::new(a2, b2, 0.5 * size::HOUSING * u),
                 Obstacle::new(b2, b1, (size::JOINT + 2.0) * u),
@@ -370,53 +370,47 @@ impl Drawing<'_> {
                     [pivot[0], pivot[1] + (ch - cw) * u],
                     cw * u,
                 ),
-            ]);
-        }
-
-        // A1, A2: below the hatching first, then beside the joint.
-        for (a, sub) in [(design.a1, "1"), (design.a2, "2")] {
-            let c = self.px([a, 0.0]);
-            let spans = [Span::normal("A"), Span::sub(sub)];
-            let half = [
-                0.5 * self.painter.glyphs.rich_width(&spans, small) + pad,
-                0.5 * CAP_HEIGHT * small + pad,
-            ];
-            let below = [c[0], c[1] + 0.5 * line + hatch - size::BASE_JOINT * u];
-            let diagonal = std::f32::consts::FRAC_1_SQRT_2;
-            let candidates = [
-                (below, [0.0, 1.0]),
-                (below, [-diagonal, diagonal]),
-                (below, [diagonal, diagonal]),
-                (c, [-diagonal, -diagonal]),
-                (c, [diagonal, -diagonal]),
-                (c, [0.0, -1.0]),
-            ];
-            let at = place_label(
-                &candidates,
-                size::BASE_JOINT * u + 3.0 * ppp,
-                half.into(),
-                &obstacles,
-                bounds,
-            )
-            .to_array();
-            // A label the notice would cover (text is drawn over every shape) is left out.
-            let hidden = notice.is_some_and(|n| {
-                (at[0] - (n.x + 0.5 * n.w)).abs() < half[0] + 0.5 * n.w
-                    && (at[1] - (n.y + 0.5 * n.h)).abs() < half[1] + 0.5 * n.h
-            });
-            if hidden {
-                continue;
+            ] {
+                labels.avoid(o);
             }
-            self.label_pill(&spans, at, small, self.painter.palette.text);
-            obstacles.push(Obstacle::around_box(at, half));
         }
-        let Some(p) = points else { return };
         // The hatching, which the A labels may sit on, is kept clear of the others.
-        obstacles.push(Obstacle::new(
+        let hatching = Obstacle::new(
             [v.x, base[1] + 0.5 * (line + hatch)],
             [v.right(), base[1] + 0.5 * (line + hatch)],
             0.5 * (line + hatch),
-        ));
+        );
+
+        // A1, A2: below the hatching first, then beside the joint.
+        let diagonal = std::f32::consts::FRAC_1_SQRT_2;
+        for (a, sub) in [(design.a1, "1"), (design.a2, "2")] {
+            let c = self.px([a, 0.0]);
+            let spans = [Span::normal("A"), Span::sub(sub)];
+            let below = [c[0], c[1] + 0.5 * line + hatch - size::BASE_JOINT * u];
+            let gap = size::BASE_JOINT * u + 3.0 * ppp;
+            let label = self
+                .pill(&spans, small, Importance::Name)
+                .beside(
+                    below,
+                    &[
+                        Vec2::new(0.0, 1.0),
+                        Vec2::new(-diagonal, diagonal),
+                        Vec2::new(diagonal, diagonal),
+                    ],
+                    gap,
+                )
+                .beside(
+                    c,
+                    &[
+                        Vec2::new(-diagonal, -diagonal),
+                        Vec2::new(diagonal, -diagonal),
+                        Vec2::new(0.0, -1.0),
+                    ],
+                    gap,
+                );
+            self.painter.labels.add(label);
+        }
+        let Some(p) = points else { return };
         let [a1, a2, b1, b2, pivot] = [p.a1, p.a2, p.b1, p.b2, p.pivot].map(|q| self.px(q));
         let (l1, l2) = (
             (p.b1[0] - p.a1[0]).hypot(p.b1[1] - p.a1[1]),
@@ -426,24 +420,18 @@ impl Drawing<'_> {
         for (pa, pb, l, sub) in [(a1, b1, l1, "1"), (a2, b2, l2, "2")] {
             let value = format!(" = {} m", axes::format_decimal(l, 0.001));
             let spans = [Span::normal("l"), Span::sub(sub), Span::normal(&value)];
-            let half = [
-                0.5 * self.painter.glyphs.rich_width(&spans, size) + pad,
-                0.5 * CAP_HEIGHT * size + pad,
-            ];
             let dir = unit([pb[0] - pa[0], pb[1] - pa[1]], [0.0, -1.0]);
-            let n = [-dir[1], dir[0]];
+            let n = Vec2::new(-dir[1], dir[0]);
             // Beside the actuator at a few points along it, on either side, the middle first.
-            let mut candidates = Vec::new();
+            let gap = 0.5 * size::HOUSING * u + 6.0 * ppp;
+            let mut label = self
+                .pill(&spans, size, Importance::Length)
+                .avoiding(hatching);
             for t in [0.5, 0.62, 0.38, 0.75, 0.25, 0.86, 0.14] {
                 let at = [pa[0] + (pb[0] - pa[0]) * t, pa[1] + (pb[1] - pa[1]) * t];
-                for side in [1.0, -1.0] {
-                    candidates.push((at, [side * n[0], side * n[1]]));
-                }
+                label = label.beside(at, &[n, -n], gap);
             }
-            let gap = 0.5 * size::HOUSING * u + 6.0 * ppp;
-            let c = place_label(&candidates, gap, half.into(), &obstacles, bounds).to_array();
-            self.label_pill(&spans, c, size, self.painter.palette.text);
-            obstacles.push(Obstacle::around_box(c, half));
+            self.painter.labels.add(label);
         }
         for (pb, pa, sub) in [(b1, a1, "1"), (b2, a2, "2")] {
             let out = unit([pb[0] - pivot[0], pb[1] - pivot[1]], [1.0, 0.0]);
@@ -451,32 +439,12 @@ impl Drawing<'_> {
             // First between "along the platform, outwards" and "on along the actuator", then
             // turning away from that by steps of 45 degrees.
             let first = unit([out[0] + on[0], out[1] + on[1]], out);
-            let candidates: Vec<([f32; 2], [f32; 2])> =
-                [0.0_f32, 45.0, -45.0, 90.0, -90.0, 135.0, -135.0]
-                    .iter()
-                    .map(|deg| {
-                        let (s, c) = deg.to_radians().sin_cos();
-                        (
-                            pb,
-                            [c * first[0] - s * first[1], s * first[0] + c * first[1]],
-                        )
-                    })
-                    .collect();
             let spans = [Span::normal("B"), Span::sub(sub)];
-            let half = [
-                0.5 * self.painter.glyphs.rich_width(&spans, small) + pad,
-                0.5 * CAP_HEIGHT * small + pad,
-            ];
-            let c = place_label(
-                &candidates,
-                (size::JOINT + 1.0) * u,
-                half.into(),
-                &obstacles,
-                bounds,
-            )
-            .to_array();
-            self.label_pill(&spans, c, small, self.painter.palette.text);
-            obstacles.push(Obstacle::around_box(c, half));
+            let label = self
+                .pill(&spans, small, Importance::Name)
+                .avoiding(hatching)
+                .beside(pb, &turns(first), (size::JOINT + 1.0) * u);
+            self.painter.labels.add(label);
         }
     }
 
@@ -521,14 +489,13 @@ impl Drawing<'_> {
                 (&texts[2], (size * room / w).max(0.6 * size).floor())
             }
         };
-        let w = self.painter.text.rich(
-            self.painter.glyphs,
-            &[Span::normal(text)],
-            [x_text, base],
-            size,
-            self.painter.palette.text,
-            HAlign::Left,
-            VAlign::Baseline,
+        let w = self.painter.glyphs.width(text, size);
+        self.painter.labels.add(
+            Label::new(text, size, self.painter.palette.text, Importance::Title).at(
+                [x_text, base],
+                HAlign::Left,
+                VAlign::Baseline,
+            ),
         );
         x_text + w
     }
@@ -540,21 +507,21 @@ impl Drawing<'_> {
         let v1 = format!(" = {} m    ", axes::format_decimal(l1, 0.001));
         let v2 = format!(" = {} m", axes::format_decimal(l2, 0.001));
         let x = self.viewport.x + 16.0 * self.painter.ppp;
-        let w = self.painter.text.rich(
-            self.painter.glyphs,
-            &[
-                Span::normal("l"),
-                Span::sub("1"),
-                Span::normal(&v1),
-                Span::normal("l"),
-                Span::sub("2"),
-                Span::normal(&v2),
-            ],
-            [x, self.readout_baseline()],
-            size,
-            self.painter.palette.text,
-            HAlign::Left,
-            VAlign::Baseline,
+        let spans = [
+            Span::normal("l"),
+            Span::sub("1"),
+            Span::normal(&v1),
+            Span::normal("l"),
+            Span::sub("2"),
+            Span::normal(&v2),
+        ];
+        let w = self.painter.glyphs.rich_width(&spans, size);
+        self.painter.labels.add(
+            Label::rich(&spans, size, self.painter.palette.text, Importance::Title).at(
+                [x, self.readout_baseline()],
+                HAlign::Left,
+                VAlign::Baseline,
+            ),
         );
         x + w
     }
@@ -592,14 +559,20 @@ impl Drawing<'_> {
                 colour,
             );
         }
-        self.painter.text.text(
-            self.painter.glyphs,
-            &label,
-            [x0 - 10.0 * self.painter.ppp, base],
-            size,
-            colour,
-            HAlign::Right,
-            VAlign::Baseline,
-        );
+        self.painter
+            .labels
+            .add(Label::new(&label, size, colour, Importance::Note).at(
+                [x0 - 10.0 * self.painter.ppp, base],
+                HAlign::Right,
+                VAlign::Baseline,
+            ));
     }
+}
+
+/// `first` and the directions turning away from it by steps of 45 degrees, both ways.
+fn turns(first: [f32; 2]) -> [Vec2; 8] {
+    [0.0_f32, 45.0, -45.0, 90.0, -90.0, 135.0, -135.0, 180.0].map(|deg| {
+        let (s, c) = deg.to_radians().sin_cos();
+        Vec2::new(c * first[0] - s * first[1], s * first[0] + c * first[1])
+    })
 }

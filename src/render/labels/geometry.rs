@@ -1,16 +1,11 @@
-//! Placing labels where they cover nothing, on glam vectors in target pixels: what the robot
-//! view (its joint and length labels) and the phi cylinder (its angle labels and sphere
-//! numbers) share.
-//!
-//! Every placement is the same idea: a list of candidate places in order of preference, each
-//! with a cost (how much it covers of what must stay visible); [`choose`] takes the first that
-//! covers nothing, else the cheapest. The costs come from the shapes here: [`Obstacle`]
-//! (the pixels near a segment, such as an actuator or a label already placed),
-//! [`disc_meets_box`] (a sphere on screen) and [`boxes_overlap`].
+//! The geometry of placing labels, on glam vectors in target pixels: candidate scoring
+//! ([`choose`]), where a label goes beside a point ([`label_centre`]), keeping it inside a
+//! rectangle ([`clamp_into`]), and what it may cover: [`Obstacle`] (the pixels near a
+//! segment), [`disc_meets_box`] and [`boxes_overlap`]. The placer itself is [`super::Labels`].
 
 use glam::Vec2;
 
-use super::layout::Rect;
+use crate::render::layout::Rect;
 
 /// The first of `scored` (a candidate and its cost, `0` for one that covers nothing) whose cost
 /// is 0; else the one whose cost plus `penalty` times its rank is least (the earlier of equals),
@@ -94,28 +89,6 @@ impl Obstacle {
     }
 }
 
-/// The centre of a label with half-size `half` among `candidates` (a point and a unit
-/// direction: the label sits `gap` pixels from the point that way): the first that covers no
-/// obstacle, else the one that covers least, each kept inside `bounds` (moving it there counts
-/// as covering; later candidates are a little less preferred, so ties go to the natural place).
-pub fn place_label<P: Into<Vec2> + Copy>(
-    candidates: &[(P, P)],
-    gap: f32,
-    half: Vec2,
-    obstacles: &[Obstacle],
-    bounds: Rect,
-) -> Vec2 {
-    let (w, h) = (2.0 * half.x, 2.0 * half.y);
-    let scored = candidates.iter().map(|&(point, dir)| {
-        let wanted = label_centre(point.into(), dir.into(), gap, w, h);
-        let c = clamp_into(wanted, w, h, bounds);
-        let moved = (c.x - wanted.x).hypot(c.y - wanted.y);
-        let covered: f32 = obstacles.iter().map(|o| o.overlap(c, half)).sum();
-        (c, covered + moved)
-    });
-    choose(scored, 0.25).unwrap_or(candidates.first().map_or(Vec2::ZERO, |c| c.0.into()))
-}
-
 /// Whether the disc of radius `r` about `centre` meets the box `b`: its point nearest the centre
 /// lies within `r`.
 pub fn disc_meets_box(centre: Vec2, r: f32, b: &Rect) -> bool {
@@ -151,14 +124,9 @@ mod tests {
     }
 
     #[test]
-    fn a_label_avoids_an_obstacle_and_stays_inside() {
+    fn obstacles_measure_how_far_a_box_reaches_into_them() {
         let bounds = Rect::new(0.0, 0.0, 200.0, 100.0);
-        let point = Vec2::new(100.0, 50.0);
-        // An obstacle right of the point: the label goes left, the second candidate.
         let wall = Obstacle::new([120.0, 0.0], [120.0, 100.0], 4.0);
-        let candidates = [(point, Vec2::X), (point, -Vec2::X)];
-        let c = place_label(&candidates, 5.0, Vec2::new(10.0, 5.0), &[wall], bounds);
-        assert_eq!(c, Vec2::new(85.0, 50.0));
         // Near the edge a label is moved inside, 4 px to spare.
         let edge = clamp_into(Vec2::new(198.0, 50.0), 20.0, 10.0, bounds);
         assert_eq!(edge, Vec2::new(186.0, 50.0));
