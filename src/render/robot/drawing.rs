@@ -427,9 +427,12 @@ impl Drawing<'_> {
             let mut label = self
                 .pill(&spans, size, Importance::Length)
                 .avoiding(hatching);
-            for t in [0.5, 0.62, 0.38, 0.75, 0.25, 0.86, 0.14] {
-                let at = [pa[0] + (pb[0] - pa[0]) * t, pa[1] + (pb[1] - pa[1]) * t];
-                label = label.beside(at, &[n, -n], gap);
+            // Then the same farther out, where the near places are all taken.
+            for reach in [gap, 2.5 * gap + size] {
+                for t in [0.5, 0.62, 0.38, 0.75, 0.25, 0.86, 0.14] {
+                    let at = [pa[0] + (pb[0] - pa[0]) * t, pa[1] + (pb[1] - pa[1]) * t];
+                    label = label.beside(at, &[n, -n], reach);
+                }
             }
             self.painter.labels.add(label);
         }
