@@ -638,7 +638,7 @@ mod tests {
         }
         // Shuffle so that lanes mix designs and kinds of points.
         for i in (1..requests.len()).rev() {
-            let j = (rng.next() * (i + 1) as f64) as usize;
+            let j = (rng.next_unit() * (i + 1) as f64) as usize;
             requests.swap(i, j);
         }
         assert!(requests.len() > 60_000);

@@ -13,7 +13,7 @@ pub struct Rng(pub u64);
 
 impl Rng {
     /// The next value, uniform in `[0, 1)` (53 random bits).
-    pub fn next(&mut self) -> f64 {
+    pub fn next_unit(&mut self) -> f64 {
         self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
         let mut z = self.0;
         z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
@@ -23,7 +23,7 @@ impl Rng {
 
     /// A value uniform in `[lo, hi)`.
     pub fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * self.next()
+        lo + (hi - lo) * self.next_unit()
     }
 
     /// A valid design from the property tests' ranges: `a1, a2` in `[-1.5, 1.5)`, `b1, b2` in
@@ -52,7 +52,7 @@ impl Rng {
             0 => (self.uniform(0.0, 3.5), self.uniform(0.0, 3.5)),
             1 if places.curve.is_empty() => return None,
             1 => {
-                let point = places.curve[(self.next() * places.curve.len() as f64) as usize];
+                let point = places.curve[(self.next_unit() * places.curve.len() as f64) as usize];
                 self.around(point, -1e-6, 1e-6)
             }
             _ => {
