@@ -2179,3 +2179,288 @@ fn the_window_asks_for_the_cursor_of_what_a_press_does_and_for_full_screen() {
     let _ = xev.wait();
     close_cleanly(window);
 }
+
+/// The planner's goal list after a real click on a solution in the y plane: the solution
+/// clicked is chosen among those whose mode is the controls' current goal (the case of issue
+/// 28, "From AM2 (shown) to AM2"), so the goal must move off it; the list the window opens
+/// then offers exactly the other three modes (the replayed controls list them, the screen
+/// changes where they are drawn), and each one clicked in the window becomes the goal, the
+/// last one planned to the scene the replay plans.
+#[test]
+fn after_a_click_on_a_solution_the_planner_offers_only_the_other_modes() {
+    let (x, window, state, l) = preset_session("goals", "encircle-lambda-pi");
+    // The goal the controls offer before the click, read from the replay.
+    let mut first = Controls::new(state.clone(), W, H);
+    let shown_before = state.shown_mode().expect("the preset shows a real mode");
+    let label_before = format!("From AM{shown_before} (shown) to");
+    let panel = l.rect_of(Panel::Controls).unwrap();
+    first.wheel_down([panel.x + 0.5 * panel.w, panel.y + 0.8 * panel.h], 12);
+    let goal_before = first.right_of(&label_before).text;
+    // A real solution other than the shown one, standing apart in the y plane, whose mode is
+    // that goal.
+    let rect = l.rect_of(Panel::YPlane).unwrap();
+    let frame = state.frame();
+    let m = picking::y_plane_mapping(&frame, rect, l.pixels_per_point);
+    let markers: Vec<[f32; 2]> = frame
+        .solutions
+        .iter()
+        .map(|s| m.to_px(s.y.re, s.y.im))
+        .collect();
+    let mode_of = |k: usize| {
+        let mut s = state.clone();
+        s.select(k);
+        s.shown_mode()
+    };
+    let k = (0..6)
+        .filter(|&k| k != state.selected() && frame.solutions[k].real)
+        .find(|&k| {
+            (0..6).filter(|&j| j != k).all(|j| {
+                (markers[j][0] - markers[k][0]).hypot(markers[j][1] - markers[k][1]) > 30.0
+            }) && m.rect.contains(markers[k])
+                && mode_of(k).map(|m| format!("AM{m}")) == Some(goal_before.clone())
+        })
+        .unwrap_or_else(|| panic!("no solution of mode {goal_before} stands apart"));
+    let at = whole(markers[k]);
+    x.click(&window, at);
+    let saved = x.save_scene(&window);
+    let want = frame.solutions[k];
+    assert_pose(
+        start_pose(&saved),
+        [want.y.re, want.phi.re],
+        1e-6,
+        &format!("the click on solution {}", k + 1),
+    );
+    // The same click on the replayed state, and the same scroll down to the planner.
+    let mut replayed = state.clone();
+    let mut pointer = rprpr::app::input::Pointer::default();
+    pointer.press(&mut replayed, &l, at);
+    pointer.release();
+    assert_eq!(replayed.selected(), k);
+    let mut controls = Controls::new(replayed, W, H);
+    as_saved(&mut controls);
+    scroll_controls_to_the_bottom(&x, &window, &mut controls);
+    let shown = controls.state.shown_mode().unwrap();
+    let shown_name = format!("AM{shown}");
+    assert_eq!(
+        shown_name, goal_before,
+        "the click did not show the goal's mode"
+    );
+    let label = format!("From AM{shown} (shown) to");
+    let goal = controls.right_of(&label);
+    assert_ne!(
+        goal.text, shown_name,
+        "the planner offers the shown mode as its goal: '{label} {}'",
+        goal.text
+    );
+    let is_mode = |t: &str| t.len() == 3 && t.starts_with("AM");
+    let mut current = goal.text.clone();
+    let mut offered_order: Vec<String> = Vec::new();
+    for round in 0..3 {
+        // Open the list in the window and in the replay.
+        let before = x.window_pixels(W, H);
+        let combo = controls.right_of(&label);
+        assert_eq!(combo.text, current);
+        x.click(&window, combo.centre());
+        controls.click(combo.centre());
+        controls.settle();
+        x.wait_until_still("the goal list to open");
+        let items: Vec<controls::DrawnText> = controls
+            .texts()
+            .iter()
+            .filter(|t| is_mode(&t.text) && t.rect != combo.rect)
+            .cloned()
+            .collect();
+        let mut offered: Vec<String> = items.iter().map(|t| t.text.clone()).collect();
+        assert!(
+            !offered.contains(&shown_name),
+            "the list offers the shown mode {shown_name}: {offered:?}"
+        );
+        offered.sort();
+        let others: Vec<String> = (1..=4)
+            .filter(|&m| m != shown)
+            .map(|m| format!("AM{m}"))
+            .collect();
+        assert_eq!(offered, others, "the goals offered from {shown_name}");
+        let open = x.window_pixels(W, H);
+        for item in &items {
+            let r = item.rect;
+            let r = rprpr::render::Rect::new(r[0], r[1], r[2] - r[0], r[3] - r[1]);
+            assert!(
+                differing_in(&open, &before, r) > 10,
+                "the window draws no '{}' where the replayed list has it ({r:?})",
+                item.text
+            );
+        }
+        if round == 0 {
+            offered_order = items.iter().map(|t| t.text.clone()).collect();
+        }
+        // Choose the round's goal (each offered one in turn) in both.
+        let pick = items
+            .iter()
+            .find(|t| t.text == offered_order[round])
+            .unwrap()
+            .clone();
+        let shut = x.window_pixels(W, H);
+        x.click(&window, pick.centre());
+        controls.click(pick.centre());
+        controls.settle();
+        x.wait_until_still("the chosen goal to be drawn");
+        let chosen = controls.right_of(&label);
+        assert_eq!(chosen.text, pick.text, "the replay did not take the goal");
+        let after = x.window_pixels(W, H);
+        let r = chosen.rect;
+        let r = rprpr::render::Rect::new(r[0], r[1], r[2] - r[0], r[3] - r[1]);
+        if pick.text != current {
+            assert!(
+                differing_in(&after, &before, r) > 10,
+                "the goal shown in the window did not change from {current} to {}",
+                pick.text
+            );
+        }
+        assert!(
+            differing_in(&after, &shut, r) > 10 || pick.text == current,
+            "the list did not close over the goal"
+        );
+        current = pick.text.clone();
+    }
+    // The last goal chosen is the window's goal as it is the replay's: the same plan (or the
+    // same refusal, in sight) from the same button.
+    let before = x.window_pixels(W, H);
+    let name_before = controls.state.to_scene().unwrap().name;
+    let cross = controls.find("Cross the singularity").centre();
+    x.click(&window, cross);
+    controls.click(cross);
+    // The planner's answer (it runs on a thread of its own): a plan, which the controls
+    // apply at once (the Control tab, a scene of the plan's name), or the reason there is
+    // none, under the buttons.
+    let deadline = std::time::Instant::now() + Duration::from_secs(60);
+    let refusal = loop {
+        if controls.state.to_scene().unwrap().name != name_before {
+            break None;
+        }
+        let button = controls.find("Cross the singularity");
+        if let Some(t) = controls
+            .texts()
+            .iter()
+            .find(|t| t.rect[1] > button.rect[3] && t.text != "planning ...")
+        {
+            break Some(t.clone());
+        }
+        assert!(
+            std::time::Instant::now() < deadline,
+            "the replayed planner gave no answer; the controls show {:?}",
+            controls.texts().iter().map(|t| &t.text).collect::<Vec<_>>()
+        );
+        std::thread::sleep(Duration::from_millis(10));
+        controls.frame(Vec::new());
+    };
+    match refusal {
+        None => {
+            let planned = controls.state.to_scene().unwrap().name;
+            assert_eq!(
+                planned,
+                format!("plan-am{shown}-to-{}", current.to_lowercase())
+            );
+            save_until(&x, &window, Duration::from_secs(60), "the plan", |s| {
+                s.name == planned
+            });
+        }
+        Some(message) => {
+            controls.settle();
+            let reason = controls.wait_for_text(Duration::ZERO, |t| t == message.text);
+            x.wait_for(
+                Duration::from_secs(20),
+                "the planner's reason in sight",
+                || (warning_pixels(&x.window_pixels(W, H), reason.rect) > 100).then_some(()),
+            );
+            assert_eq!(warning_pixels(&before, reason.rect), 0);
+        }
+    }
+    close_cleanly(window);
+}
+
+/// The text of the robot view's caption in the SVG that `rprpr render` writes for `scene` at
+/// the window's size: the `<tspan>` holding "φ = ".
+fn phi_caption(x: &XSession, scene: &std::path::Path) -> String {
+    let out = x.dir.join("caption.svg");
+    let status = std::process::Command::new(xsession::bin())
+        .arg("render")
+        .arg(scene)
+        .args(["--panel", "all", "--size", SIZE, "--out"])
+        .arg(&out)
+        .status()
+        .expect("rprpr runs");
+    assert!(status.success(), "rprpr render {} failed", scene.display());
+    let svg = std::fs::read_to_string(&out).unwrap();
+    let captions: Vec<&str> = svg
+        .split("<tspan")
+        .skip(1)
+        .filter_map(|t| t.split_once('>').and_then(|(_, r)| r.split_once('<')))
+        .map(|(text, _)| text)
+        .filter(|t| t.contains("\u{3c6} = "))
+        .collect();
+    match captions.as_slice() {
+        [one] => one.to_string(),
+        _ => panic!("{} φ captions in the render: {captions:?}", captions.len()),
+    }
+}
+
+/// The robot view's caption gives φ in degrees as well as radians across the range of φ (the
+/// issue: "φ = 2.077 rad (119.0°)" against "φ = −2.213 rad"), in the real window at 1280 x
+/// 720, where its robot panel is narrow: each pose set by a click in the task space, saved,
+/// and the caption read as text from what the renderer draws for the saved scene, whose
+/// robot panel is the window's on the screen.
+#[test]
+fn the_robot_caption_gives_phi_in_degrees_across_its_range() {
+    let (x, window, state, l) = preset_session("caption", "encircle-lambda-pi");
+    let mut replayed = state;
+    let mut pointer = rprpr::app::input::Pointer::default();
+    let task = l.rect_of(Panel::Task).unwrap();
+    let robot = l.rect_of(Panel::Robot).unwrap();
+    let fmt = rprpr::render::axes::format_decimal;
+    for phi in [-3.05, -2.213, -1.2, 0.35, 2.077, 3.05] {
+        let lay = layout(&replayed);
+        let m = picking::task_mapping(&replayed.frame(), task, lay.pixels_per_point);
+        let [_, y] = picking::to_data(&m, [m.rect.x + 0.5 * m.rect.w, m.rect.y + 0.4 * m.rect.h]);
+        let at = whole(m.to_px(phi, y));
+        x.click(&window, at);
+        pointer.press(&mut replayed, &lay, at);
+        pointer.release();
+        x.wait_until_still("the click to be drawn");
+        let screen = x.window_pixels(W, H);
+        let saved = x.save_scene(&window);
+        let s = replayed.solutions()[replayed.selected()];
+        let pose = start_pose(&saved);
+        assert_pose(
+            pose,
+            [s.y.re, s.phi.re],
+            1e-6,
+            &format!("the click at φ = {phi}"),
+        );
+        assert!(
+            (pose[1] - phi).abs() < 0.05,
+            "the click at φ = {phi} shows φ = {}",
+            pose[1]
+        );
+        let file = x.dir.join("rprpr-scene-1.toml");
+        let caption = phi_caption(&x, &file);
+        let want = format!(
+            "\u{3c6} = {} rad ({}\u{b0})",
+            fmt(pose[1], 0.001),
+            fmt(pose[1].to_degrees(), 0.1)
+        );
+        assert!(
+            caption.contains(&want),
+            "at φ = {phi} the caption reads '{caption}', not '{want}'"
+        );
+        // What was rendered is what the window shows in its robot panel.
+        let reference = render_window(&x, &[file.to_str().unwrap()]);
+        let inside = (robot.w * robot.h) as usize;
+        let differ = differing_in(&screen, &reference, robot);
+        assert!(
+            differ < inside / 1000,
+            "at φ = {phi} {differ} of the robot panel's {inside} pixels differ from a render of the saved scene"
+        );
+    }
+    close_cleanly(window);
+}
