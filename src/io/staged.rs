@@ -86,7 +86,9 @@ impl Staged {
         if super::interrupt::requested() {
             return Err(io::Error::new(io::ErrorKind::Interrupted, "interrupted"));
         }
-        let file = File::open(&self.temp)?;
+        // Opened for writing: Windows flushes a file only through a handle that may write
+        // (FlushFileBuffers wants GENERIC_WRITE; a read-only handle gets "Access denied").
+        let file = File::options().write(true).open(&self.temp)?;
         file.sync_all()?;
         let bytes = file.metadata()?.len();
         if bytes == 0 {

@@ -2,6 +2,7 @@
 //! residuals of the original length equations for complex poses.
 
 use super::design::Design;
+use super::math;
 use num_complex::Complex64;
 
 /// Positions of the robot's joints for a real pose, in metres (paper Fig. 1).
@@ -21,7 +22,7 @@ pub struct Points {
 
 /// Joint points for the pose `(y, phi)`.
 pub fn points(design: &Design, y: f64, phi: f64) -> Points {
-    let (s, c) = phi.sin_cos();
+    let (s, c) = math::sin_cos(phi);
     Points {
         a1: [design.a1, 0.0],
         a2: [design.a2, 0.0],
@@ -34,8 +35,8 @@ pub fn points(design: &Design, y: f64, phi: f64) -> Points {
 /// Actuator lengths `(l1, l2)` of the pose `(y, phi)` (paper eqs. 2-3).
 pub fn inverse(design: &Design, y: f64, phi: f64) -> (f64, f64) {
     let p = points(design, y, phi);
-    let l1 = (p.b1[0] - p.a1[0]).hypot(p.b1[1] - p.a1[1]);
-    let l2 = (p.b2[0] - p.a2[0]).hypot(p.b2[1] - p.a2[1]);
+    let l1 = math::hypot(p.b1[0] - p.a1[0], p.b1[1] - p.a1[1]);
+    let l2 = math::hypot(p.b2[0] - p.a2[0], p.b2[1] - p.a2[1]);
     (l1, l2)
 }
 
@@ -43,7 +44,7 @@ pub fn inverse(design: &Design, y: f64, phi: f64) -> (f64, f64) {
 ///
 /// A row is zero where its actuator has zero length (the direction is undefined there).
 pub fn jacobian(design: &Design, y: f64, phi: f64) -> [[f64; 2]; 2] {
-    let (s, c) = phi.sin_cos();
+    let (s, c) = math::sin_cos(phi);
     let (l1, l2) = inverse(design, y, phi);
     let Design { a1, a2, b1, b2 } = *design;
     let row = |l: f64, dy: f64, dphi: f64| {
@@ -62,7 +63,7 @@ pub fn jacobian(design: &Design, y: f64, phi: f64) -> [[f64; 2]; 2] {
 /// `l1 l2 det J`: a polynomial in `(y, cos phi, sin phi)` whose zero set is the task-space
 /// singularity curve (it has the sign of `det J` wherever both lengths are positive).
 pub fn jacobian_det_numerator(design: &Design, y: f64, phi: f64) -> f64 {
-    let (s, c) = phi.sin_cos();
+    let (s, c) = math::sin_cos(phi);
     let Design { a1, a2, b1, b2 } = *design;
     -(y + b1 * s) * b2 * (a2 * s + y * c) - b1 * (a1 * s + y * c) * (y - b2 * s)
 }

@@ -17,6 +17,7 @@ pub mod ik;
 pub mod lanes;
 pub mod limits;
 pub mod logarithm;
+pub mod math;
 pub mod quadruple;
 pub mod singular;
 #[doc(hidden)]

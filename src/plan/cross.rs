@@ -4,9 +4,9 @@
 
 use super::region::inside;
 use super::{end_mode, mode_pose};
-use crate::model::Design;
 use crate::model::dynamics::{Dynamics, Keyframe, Params, Reference, State, simulate};
 use crate::model::singular::real_count;
+use crate::model::{Design, math};
 use rayon::prelude::*;
 
 /// A planned reflection and its simulated verification.
@@ -107,8 +107,8 @@ pub fn simulate_reflection(
     let samples = simulate(dynamics, state, duration, 0.01).ok()?;
     let last = samples.last()?;
     let scale = design.scale();
-    let speed = last.y_dot.hypot(scale * last.phi_dot);
-    let error = (last.l1 - start[0]).hypot(last.l2 - start[1]);
+    let speed = math::hypot(last.y_dot, scale * last.phi_dot);
+    let error = math::hypot(last.l1 - start[0], last.l2 - start[1]);
     let mode = end_mode(design, start, [last.l1, last.l2], [last.y, last.phi])?;
     Some((mode, error, speed))
 }
@@ -151,7 +151,7 @@ struct Candidate {
 
 impl Candidate {
     fn new(design: &Design, start: [f64; 2], angle: f64, overshoot: f64, t1: f64) -> Option<Self> {
-        let u = [angle.cos(), angle.sin()];
+        let u = [math::cos(angle), math::sin(angle)];
         let exit = exit_point(design, start, u)?;
         let reach = exit + overshoot;
         let turn = [start[0] + u[0] * reach, start[1] + u[1] * reach];
@@ -217,8 +217,8 @@ impl Search<'_> {
                 score: f64::INFINITY,
             };
         };
-        let speed = last.y_dot.hypot(scale * last.phi_dot);
-        let error = (last.l1 - self.start[0]).hypot(last.l2 - self.start[1]);
+        let speed = math::hypot(last.y_dot, scale * last.phi_dot);
+        let error = math::hypot(last.l1 - self.start[0], last.l2 - self.start[1]);
         let end = end_mode(
             self.design,
             self.start,
@@ -231,7 +231,7 @@ impl Search<'_> {
         }
         // Distance of the final pose from the goal mode's pose at the start (in metres, phi
         // scaled by the design's size), plus how far it is from settling.
-        let d = (last.y - self.goal[0]).hypot(scale * (last.phi - self.goal[1]));
+        let d = math::hypot(last.y - self.goal[0], scale * (last.phi - self.goal[1]));
         let unsettled = (error / (JOINT_TOLERANCE * scale) - 1.0).max(0.0) + speed;
         Outcome {
             end,
@@ -441,8 +441,8 @@ pub fn plan_crossing(
     Ok(CrossPlan {
         direction: c.angle.rem_euclid(std::f64::consts::TAU),
         crossing: [
-            start[0] + c.angle.cos() * c.exit,
-            start[1] + c.angle.sin() * c.exit,
+            start[0] + math::cos(c.angle) * c.exit,
+            start[1] + math::sin(c.angle) * c.exit,
         ],
         turn: c.turn,
         overshoot: c.overshoot,

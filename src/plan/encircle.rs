@@ -3,9 +3,9 @@
 
 use super::region::{self, inside};
 use super::{PlanError, real_indices};
-use crate::model::Design;
 use crate::model::singular::{self, QuadrupleKind, QuadruplePoint};
 use crate::model::tracking::Tracker;
+use crate::model::{Design, math};
 
 /// A planned loop and its verification.
 #[derive(Debug, Clone)]
@@ -93,8 +93,8 @@ pub fn loop_around(
     // segments stay inside; else search a path to the facing point. The first loop the
     // tracker follows without a forced step is taken (a straight approach can pass where
     // the complex pair's angle has a branch point, which the tracker cannot step over).
-    let facing = (start[1] - c[1]).atan2(start[0] - c[0]);
-    let at = |a: f64| [c[0] + radius * a.cos(), c[1] + radius * a.sin()];
+    let facing = math::atan2(start[1] - c[1], start[0] - c[0]);
+    let at = |a: f64| [c[0] + radius * math::cos(a), c[1] + radius * math::sin(a)];
     let mut approaches: Vec<(f64, Vec<[f64; 2]>)> = (0..32_usize)
         .map(|k| {
             let step = std::f64::consts::TAU / 32.0 * k.div_ceil(2) as f64;

@@ -17,6 +17,7 @@ pub use cross::CrossPlan;
 pub use encircle::{LoopPlan, point_name};
 
 use crate::model::dynamics::{Keyframe, Params, Reference};
+use crate::model::math;
 use crate::model::singular::{self, real_count};
 use crate::model::tracking::Tracker;
 use crate::model::{Design, Solution, assembly, fk};
@@ -231,7 +232,7 @@ pub fn check_request(
         return Err(PlanError::OutsideR4 { l1, l2 });
     }
     for q in [singular::lambda_0(design), singular::lambda_pi(design)] {
-        let d = (l1 - q.l1).hypot(l2 - q.l2);
+        let d = math::hypot(l1 - q.l1, l2 - q.l2);
         if d < 1e-3 * design.scale() {
             return Err(PlanError::AtQuadruplePoint {
                 point: point_name(q.kind),
@@ -410,7 +411,7 @@ pub const CIRCLE_SECONDS: f64 = 4.0;
 fn length(points: &[[f64; 2]]) -> f64 {
     points
         .windows(2)
-        .map(|w| (w[1][0] - w[0][0]).hypot(w[1][1] - w[0][1]))
+        .map(|w| math::hypot(w[1][0] - w[0][0], w[1][1] - w[0][1]))
         .sum()
 }
 
@@ -420,7 +421,7 @@ fn timed(points: &[[f64; 2]], t0: f64, seconds: f64, out: &mut Vec<Keyframe>) {
     let total = length(points);
     let mut s = 0.0;
     for w in points.windows(2) {
-        let step = (w[1][0] - w[0][0]).hypot(w[1][1] - w[0][1]);
+        let step = math::hypot(w[1][0] - w[0][0], w[1][1] - w[0][1]);
         if step == 0.0 {
             continue;
         }

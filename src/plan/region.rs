@@ -2,8 +2,8 @@
 //! quadruple point, and a grid search (A* over an R4 mask, then string pulling) for a path
 //! that stays inside R4.
 
-use crate::model::Design;
 use crate::model::singular::real_count;
+use crate::model::{Design, math};
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 
@@ -19,7 +19,7 @@ pub fn spacing(design: &Design, focus: [f64; 2], floor: f64) -> impl Fn([f64; 2]
     let coarse = 1e-3 * design.scale();
     let floor = floor.min(coarse);
     move |p: [f64; 2]| {
-        let d = (p[0] - focus[0]).hypot(p[1] - focus[1]);
+        let d = math::hypot(p[0] - focus[0], p[1] - focus[1]);
         (0.02 * d).max(floor).min(coarse)
     }
 }
@@ -36,7 +36,7 @@ pub fn segment_inside(
         return false;
     }
     let d = [b[0] - a[0], b[1] - a[1]];
-    let length = d[0].hypot(d[1]);
+    let length = math::hypot(d[0], d[1]);
     let mut s = 0.0;
     while s < length {
         let p = [a[0] + d[0] * s / length, a[1] + d[1] * s / length];
@@ -64,7 +64,7 @@ pub fn circle(c: [f64; 2], r: f64, n: usize, start: f64) -> Vec<[f64; 2]> {
     (0..n)
         .map(|k| {
             let a = start + std::f64::consts::TAU * k as f64 / n as f64;
-            [c[0] + r * a.cos(), c[1] + r * a.sin()]
+            [c[0] + r * math::cos(a), c[1] + r * math::sin(a)]
         })
         .collect()
 }
@@ -243,7 +243,7 @@ impl Grid {
                         continue;
                     }
                     let q = self.centre(cell);
-                    let d = (q[0] - p[0]).hypot(q[1] - p[1]);
+                    let d = math::hypot(q[0] - p[0], q[1] - p[1]);
                     if best.is_none_or(|(_, bd)| d < bd) && segment_inside(design, p, q, spacing) {
                         best = Some((cell, d));
                     }
@@ -317,7 +317,7 @@ fn astar(grid: &Grid, start: (usize, usize), goal: (usize, usize)) -> Option<Vec
     let index = |(i, j): (usize, usize)| j * nx + i;
     let h = |c: (usize, usize)| {
         let (dx, dy) = (c.0.abs_diff(goal.0) as f64, c.1.abs_diff(goal.1) as f64);
-        (dx * grid.cell[0]).hypot(dy * grid.cell[1])
+        math::hypot(dx * grid.cell[0], dy * grid.cell[1])
     };
     let mut g = vec![f64::INFINITY; nx * ny];
     let mut came = vec![usize::MAX; nx * ny];
@@ -357,7 +357,7 @@ fn astar(grid: &Grid, start: (usize, usize), goal: (usize, usize)) -> Option<Vec
                 {
                     continue;
                 }
-                let step = (di as f64 * grid.cell[0]).hypot(dj as f64 * grid.cell[1]);
+                let step = math::hypot(di as f64 * grid.cell[0], dj as f64 * grid.cell[1]);
                 let tentative = gc + step;
                 if tentative < g[index(next)] {
                     g[index(next)] = tentative;

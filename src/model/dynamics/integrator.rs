@@ -2,7 +2,7 @@
 //! built on it.
 
 use super::{Dynamics, DynamicsError, MAX_STEPS, MIN_STEP, Sample, State};
-use crate::model::{fk, ik, limits};
+use crate::model::{fk, ik, limits, math};
 
 /// Tolerances of the adaptive integrator.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -189,14 +189,14 @@ impl Integrator {
                 let grow = if err == 0.0 {
                     5.0
                 } else {
-                    (0.9 * err.powf(-0.2)).clamp(0.2, 5.0)
+                    (0.9 * math::pow(err, -0.2)).clamp(0.2, 5.0)
                 };
                 if !last || grow < 1.0 {
                     self.h = h * grow;
                 }
             } else {
                 // Rejected (a NaN error counts as rejected): shrink, or give up when too small.
-                let shrink = (0.9 * err.powf(-0.2)).clamp(0.1, 1.0);
+                let shrink = (0.9 * math::pow(err, -0.2)).clamp(0.1, 1.0);
                 let shrink = if shrink.is_nan() { 0.1 } else { shrink };
                 self.h = h * shrink;
                 if self.h < MIN_STEP && remaining > MIN_STEP {

@@ -24,6 +24,7 @@ pub use reference::{Keyframe, Reference, ReferenceError};
 use super::design::Design;
 use super::ik;
 use super::limits;
+use super::math;
 use nalgebra::{Matrix2, Vector2};
 use serde::{Deserialize, Serialize};
 
@@ -233,7 +234,7 @@ impl Dynamics {
             kd,
         } = self.params;
         let (d, inertia) = self.bar();
-        let (s, c) = x.phi.sin_cos();
+        let (s, c) = math::sin_cos(x.phi);
         // l' = J q' with J = dl/dq (rows: actuators, columns: y and phi).
         let [[j11, j12], [j21, j22]] = ik::jacobian(&self.design, x.y, x.phi);
         let jacobian = Matrix2::new(j11, j12, j21, j22);
@@ -268,7 +269,7 @@ impl Dynamics {
             ..
         } = self.params;
         let (d, inertia) = self.bar();
-        let (s, c) = x.phi.sin_cos();
+        let (s, c) = math::sin_cos(x.phi);
         let kinetic = 0.5 * (m + ms) * x.y_dot * x.y_dot
             + m * d * c * x.y_dot * x.phi_dot
             + 0.5 * (m * d * d + inertia) * x.phi_dot * x.phi_dot;
