@@ -114,40 +114,50 @@ impl GpuContext {
 
     /// Picks an adapter from `instance` (backend by backend, in `preference` order; within one
     /// backend the most capable device type) that can present to `compatible_surface` if one is
-    /// given, and creates a device with the adapter's own limits.
+    /// given, and creates a device with the adapter's own limits. An adapter that refuses to
+    /// create a device (a broken driver; Wine's DirectX 12, which cannot compile shaders) gives
+    /// way to the next backend's, and the error names every refusal.
     pub async fn with_instance(
         instance: wgpu::Instance,
         preference: BackendPreference,
         compatible_surface: Option<&wgpu::Surface<'_>>,
     ) -> Result<Self, RenderError> {
-        let adapter = pick_adapter(&instance, preference, compatible_surface)
-            .await
-            .ok_or_else(|| RenderError::NoAdapter {
+        let adapters = candidate_adapters(&instance, preference, compatible_surface).await;
+        if adapters.is_empty() {
+            return Err(RenderError::NoAdapter {
                 tried: preference
                     .order()
                     .iter()
                     .map(|b| backend_name(*b))
                     .collect::<Vec<_>>()
                     .join(", "),
-            })?;
+            });
+        }
+        let mut refused = Vec::new();
+        let mut opened = None;
+        for adapter in adapters {
+            match request_device(&adapter).await {
+                Ok(pair) => {
+                    opened = Some((adapter, pair));
+                    break;
+                }
+                Err(e) => {
+                    let info = adapter.get_info();
+                    let backend = backend_name(wgpu::Backends::from(info.backend));
+                    crate::platform::log(&format!(
+                        "the {backend} adapter \"{}\" refused to create a device ({e})",
+                        info.name
+                    ));
+                    refused.push(format!("{backend} \"{}\": {e}", info.name));
+                }
+            }
+        }
+        let Some((adapter, (device, queue))) = opened else {
+            return Err(RenderError::RequestDevice {
+                refused: refused.join("; "),
+            });
+        };
         let adapter_info = adapter.get_info();
-        let (device, queue) = adapter
-            .request_device(&wgpu::DeviceDescriptor {
-                label: Some("rprpr device"),
-                required_features: wgpu::Features::empty(),
-                // The adapter's own limits: on lavapipe/llvmpipe these are what the CPU driver
-                // offers (e.g. the largest texture), and GL would fail wgpu's default limits.
-                required_limits: adapter.limits(),
-                experimental_features: wgpu::ExperimentalFeatures::disabled(),
-                // Few, large resources (the views' field caches, sized by the window): with
-                // wgpu's "performance" hint the allocator keeps blocks of 128 MB and more for
-                // good, so one frame of a huge window left ~70-110 MB resident for the rest of
-                // the session. With this hint large textures get memory of their own, given
-                // back when they are dropped.
-                memory_hints: wgpu::MemoryHints::MemoryUsage,
-                trace: wgpu::Trace::Off,
-            })
-            .await?;
         // wgpu's default for an error outside any error scope is to panic. The renderer scopes
         // everything it can fail at (pipelines, frames, targets) and reports those as
         // `RenderError`s; anything else is printed rather than taking the program down.
@@ -193,34 +203,65 @@ pub fn rasterises_on_the_cpu(device_type: wgpu::DeviceType) -> bool {
     device_type == wgpu::DeviceType::Cpu
 }
 
-/// First backend in order that has a usable adapter; the best device type within it.
-async fn pick_adapter(
+/// A device and its queue on `adapter`, with the adapter's own limits.
+async fn request_device(
+    adapter: &wgpu::Adapter,
+) -> Result<(wgpu::Device, wgpu::Queue), wgpu::RequestDeviceError> {
+    adapter
+        .request_device(&wgpu::DeviceDescriptor {
+            label: Some("rprpr device"),
+            required_features: wgpu::Features::empty(),
+            // The adapter's own limits: on lavapipe/llvmpipe these are what the CPU driver
+            // offers (e.g. the largest texture), and GL would fail wgpu's default limits.
+            required_limits: adapter.limits(),
+            experimental_features: wgpu::ExperimentalFeatures::disabled(),
+            // Few, large resources (the views' field caches, sized by the window): with
+            // wgpu's "performance" hint the allocator keeps blocks of 128 MB and more for
+            // good, so one frame of a huge window left ~70-110 MB resident for the rest of
+            // the session. With this hint large textures get memory of their own, given
+            // back when they are dropped.
+            memory_hints: wgpu::MemoryHints::MemoryUsage,
+            trace: wgpu::Trace::Off,
+        })
+        .await
+}
+
+/// The adapters to try, in order: for each backend of the preference that has a usable one,
+/// its best device type.
+async fn candidate_adapters(
     instance: &wgpu::Instance,
     preference: BackendPreference,
     compatible_surface: Option<&wgpu::Surface<'_>>,
-) -> Option<wgpu::Adapter> {
+) -> Vec<wgpu::Adapter> {
+    let mut found = Vec::new();
     for &backends in preference.order() {
         let adapters = instance.enumerate_adapters(backends).await;
         let best = adapters
             .into_iter()
             .filter(|a| compatible_surface.is_none_or(|s| a.is_surface_supported(s)))
             .min_by_key(|a| device_type_rank(a.get_info().device_type));
-        if best.is_some() {
-            return best;
-        }
+        found.extend(best);
+    }
+    if !found.is_empty() {
+        return found;
     }
     // A browser's WebGL2 adapter exists only for a canvas, and is not listed: ask for the one
     // that can present to the surface. (Natively the lists above hold every adapter already,
     // so this finds nothing new there.)
-    let surface = compatible_surface?;
-    instance
-        .request_adapter(&wgpu::RequestAdapterOptions {
-            power_preference: wgpu::PowerPreference::HighPerformance,
-            compatible_surface: Some(surface),
-            ..Default::default()
-        })
-        .await
-        .ok()
+    let Some(surface) = compatible_surface else {
+        return found;
+    };
+    found.extend(
+        instance
+            .request_adapter(&wgpu::RequestAdapterOptions {
+                power_preference: wgpu::PowerPreference::HighPerformance,
+                compatible_surface: Some(surface),
+                ..Default::default()
+            })
+            .await
+            .ok(),
+    );
+    found
 }
 
 /// Lower is better.

@@ -12,8 +12,11 @@ pub enum RenderError {
         /// Backends that were tried, in order, e.g. `"Vulkan, GL"`.
         tried: String,
     },
-    /// The adapter refused to create a device.
-    RequestDevice(wgpu::RequestDeviceError),
+    /// Every adapter found refused to create a device.
+    RequestDevice {
+        /// Each refusal, in the order tried: `DirectX 12 "NAME": REASON`, joined with `; `.
+        refused: String,
+    },
     /// A render target was requested with a zero width or height.
     EmptyTarget,
     /// A render target exceeds what the device allows.
@@ -50,7 +53,11 @@ impl fmt::Display for RenderError {
                 "no GPU adapter found (tried {tried}). {}",
                 crate::platform::NO_ADAPTER_ADVICE
             ),
-            Self::RequestDevice(e) => write!(f, "the GPU adapter refused to create a device: {e}"),
+            Self::RequestDevice { refused } => write!(
+                f,
+                "the GPU adapter refused to create a device ({refused}). {}",
+                crate::platform::NO_ADAPTER_ADVICE
+            ),
             Self::EmptyTarget => write!(f, "the image must be at least 1x1 pixels"),
             Self::TargetTooLarge { width, height, max } => write!(
                 f,
@@ -78,16 +85,9 @@ impl fmt::Display for RenderError {
 impl std::error::Error for RenderError {
     fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
         match self {
-            Self::RequestDevice(e) => Some(e),
             Self::Poll(e) => Some(e),
             _ => None,
         }
-    }
-}
-
-impl From<wgpu::RequestDeviceError> for RenderError {
-    fn from(e: wgpu::RequestDeviceError) -> Self {
-        Self::RequestDevice(e)
     }
 }
 
