@@ -7,8 +7,8 @@
 //! cargo run --release --example controls_layout -- PRESET WIDTHxHEIGHT [TEXT ...]
 //! ```
 //!
-//! `PRESET` is a preset's name (`rprpr presets`), or `none` for the state the window opens
-//! with when it is given none.
+//! `PRESET` is a preset's name (`rprpr presets`), a scene file (`FILE.toml`, as Ctrl S saves
+//! it), or `none` for the state the window opens with when it is given none.
 //!
 //! Prints one JSON document per line: the texts at the start (`"after": null`), then after each
 //! click on `TEXT` (once any plan it started has been made), each text with its rectangle
@@ -27,7 +27,7 @@ fn main() -> ExitCode {
     let (preset, size, clicks) = match args.as_slice() {
         [preset, size, clicks @ ..] => (preset, size, clicks),
         _ => {
-            eprintln!("usage: controls_layout PRESET WIDTHxHEIGHT [TEXT ...]");
+            eprintln!("usage: controls_layout PRESET|FILE.toml|none WIDTHxHEIGHT [TEXT ...]");
             return ExitCode::from(2);
         }
     };
@@ -41,7 +41,12 @@ fn main() -> ExitCode {
     // `none` is the state the window opens with when given no preset.
     let mut state = AppState::default();
     if preset != "none" {
-        let scene = match rprpr::scene::presets::preset(preset) {
+        let scene = if preset.ends_with(".toml") {
+            rprpr::scene::read(std::path::Path::new(preset))
+        } else {
+            rprpr::scene::presets::preset(preset)
+        };
+        let scene = match scene {
             Ok(scene) => scene,
             Err(e) => {
                 eprintln!("controls_layout: {e}");

@@ -9,13 +9,17 @@
   state in a new page; where the browser refuses the clipboard, the page says so;
 - damaged links (not base64url, over-long, a decompression bomb) open the paper's design and
   say why, never a blank page;
-- Ctrl O's file picker and a file dropped on the page open a scene (Ctrl S gives it back), and
-  a file over the scene limit is refused before it is read.
+- Ctrl O's file picker and a file dropped on the page open a scene (Ctrl S gives it back), a
+  picker closed without a choice leaves the scene as it was and says so, and a file over the
+  scene limit is refused before it is read.
 
 Every check fails on an exception or an error on the page's console.
 
     python3 web/tests/test_links.py --site target/web [--rprpr target/release/rprpr]
-        [--backend webgl2|webgpu]
+        [--backend webgl2|webgpu] [--controls-layout target/release/examples/controls_layout]
+
+File and Copy link are found where the window's own egui code draws them for the linked
+state (the headless replay `examples/controls_layout`).
 
 Prints each check's result; exits 0 only when every check passed. Pictures and downloads are
 left in target/web-tests/links/."""
@@ -40,9 +44,6 @@ sys.path.insert(0, here)
 import common  # noqa: E402
 
 WIDTH, HEIGHT = 1280, 800
-# Where the File menu and its Copy link item are at 1280 x 800 (CSS pixels, scale 1).
-FILE_MENU = (42, 357)
-COPY_LINK = (64, 534)
 # The design and joints of the saved state; its start is the solver's fourth solution there.
 DESIGN = "0.45,-0.25,0.6,0.5"
 L1, L2 = 0.9, 0.5
@@ -208,17 +209,19 @@ class Page:
         clip = dict(x=x - half, y=y - half, width=2 * half, height=2 * half, scale=1)
         return self.browser.call("Page.captureScreenshot", format="png", clip=clip)["data"]
 
-    def copy_link(self):
-        """Opens the File menu and clicks Copy link once the menu is drawn there."""
-        before = self.region(*COPY_LINK)
-        self.click(*FILE_MENU)
-        deadline = time.time() + 10
-        while self.region(*COPY_LINK) == before:
+    def copy_link(self, places):
+        """Opens the File menu and clicks Copy link once the menu is drawn there; `places` are
+        the centres of File and Copy link ([`menu_places`])."""
+        file_menu, copy = places
+        before = self.region(*copy)
+        self.click(*file_menu)
+        deadline = time.time() + 30
+        while self.region(*copy) == before:
             if time.time() > deadline:
-                raise Failed(f"the File menu did not open at {FILE_MENU}")
+                raise Failed(f"the File menu did not open at {file_menu}")
             time.sleep(0.05)
         time.sleep(0.2)
-        self.click(*COPY_LINK)
+        self.click(*copy)
 
     def save(self):
         """Ctrl S; returns the downloaded scene file's text."""
@@ -253,6 +256,29 @@ class Page:
         self.browser.close()
 
 
+def menu_places(controls_layout, scene_path):
+    """The centres of the File menu's button and of its Copy link item, in CSS pixels, where
+    the window's own egui code draws them for the scene at WIDTH x HEIGHT (the headless replay
+    `examples/controls_layout`, as test_planner.py finds its buttons)."""
+    if not os.access(controls_layout, os.X_OK):
+        raise SystemExit(f"{controls_layout} is missing: build it with "
+                         "`cargo build --release --example controls_layout`")
+    run = subprocess.run([controls_layout, scene_path, f"{WIDTH}x{HEIGHT}", "File"],
+                         capture_output=True, text=True)
+    if run.returncode != 0:
+        raise SystemExit(f"controls_layout failed: {run.stderr.strip()}")
+    before, after = [json.loads(line) for line in run.stdout.splitlines()]
+
+    def centre(step, text):
+        found = [t["rect"] for t in step["texts"] if t["text"] == text]
+        if len(found) != 1:
+            raise SystemExit(f"the controls draw {len(found)} texts '{text}' (replay)")
+        left, top, right, bottom = found[0]
+        return round((left + right) / 2), round((top + bottom) / 2)
+
+    return centre(before, "File"), centre(after, "Copy link")
+
+
 def check_saved(page, original, label):
     name, text = page.save()
     with open(os.path.join(OUT, f"{label}-saved.toml"), "w") as f:
@@ -268,6 +294,10 @@ def main():
     parser.add_argument("--site", default="target/web")
     parser.add_argument("--rprpr", default="target/release/rprpr")
     parser.add_argument("--backend", choices=["webgl2", "webgpu"], default="webgl2")
+    parser.add_argument(
+        "--controls-layout",
+        default=os.path.join(common.ROOT, "target", "release", "examples", "controls_layout"),
+        help="the controls_layout example (cargo build --release --example controls_layout)")
     a = parser.parse_args()
     if not os.path.exists(os.path.join(a.site, "rprpr_bg.wasm")):
         raise SystemExit(f"{a.site}/rprpr_bg.wasm is missing: run scripts/web first")
@@ -284,6 +314,7 @@ def main():
     native = os.path.join(OUT, "native.png")
     subprocess.run([a.rprpr, "render", "--panel", "all", "--size", f"{WIDTH}x{HEIGHT}",
                     "--scene", scene_path, "--out", native], check=True)
+    places = menu_places(a.controls_layout, scene_path)
     port = common.serve(a.site)
     base = f"http://127.0.0.1:{port}/index.html"
     link = subprocess.run([a.rprpr, "link", scene_path, "--base", base], capture_output=True,
@@ -327,7 +358,7 @@ def main():
         page.browser.call("Browser.grantPermissions", origin=origin,
                           permissions=["clipboardReadWrite", "clipboardSanitizedWrite"])
         page.open(link)
-        page.copy_link()
+        page.copy_link(places)
         said = page.said("link copied")
         copied = page.browser.evaluate("navigator.clipboard.readText()")
         if not isinstance(copied, str) or not copied.startswith(base + "#scene="):
@@ -354,7 +385,7 @@ def main():
             page.browser.call("Browser.setPermission", origin=origin, setting="denied",
                               permission={"name": name})
         page.open(link)
-        page.copy_link()
+        page.copy_link(places)
         said = page.said("the browser refused to put the link on the clipboard")
         return f"{said!r}"
 
@@ -383,6 +414,15 @@ def main():
         big = os.path.abspath(os.path.join(OUT, "big.toml"))
         with open(big, "wb") as f:
             f.truncate((16 << 20) + 1)
+        # A picker closed without a choice: the browser's `cancel` on the page's own file
+        # input (the one the intercepted picker belongs to); the scene stays as it was.
+        page.ctrl_key("o", "KeyO", 79)
+        chooser = page.event("Page.fileChooserOpened")
+        node = page.browser.call("DOM.resolveNode", backendNodeId=chooser["backendNodeId"])
+        page.browser.call("Runtime.callFunctionOn", objectId=node["object"]["objectId"],
+                          functionDeclaration="function () { "
+                          "this.dispatchEvent(new Event('cancel')); }")
+        cancelled = page.said("no file was chosen; the scene is as it was")
         page.ctrl_key("o", "KeyO", 79)
         chooser = page.event("Page.fileChooserOpened")
         page.browser.call("DOM.setFileInputFiles", files=[big],
@@ -394,7 +434,8 @@ def main():
                           backendNodeId=chooser["backendNodeId"])
         said = page.said("opened links-test.toml")
         name = check_saved(page, original, "picker")
-        return f"refused {refused!r}; {said!r}; Ctrl S downloaded {name} with the same state"
+        return (f"cancelled: {cancelled!r}; refused {refused!r}; {said!r}; Ctrl S downloaded "
+                f"{name} with the same state")
 
     def drop(page):
         page.open(base)
