@@ -29,30 +29,25 @@ pub struct FkArgs {
 
 /// Whether standard input is a regular file (`< requests.jsonl`), which a read never waits on.
 fn stdin_is_a_file() -> bool {
+    // A second handle to standard input (a file descriptor on Unix, a handle on Windows), as
+    // a `File`, to ask for its metadata.
     #[cfg(unix)]
-    {
+    let handle = {
         use std::os::fd::AsFd;
-        std::io::stdin()
-            .as_fd()
-            .try_clone_to_owned()
-            .map(std::fs::File::from)
-            .and_then(|f| f.metadata())
-            .is_ok_and(|m| m.is_file())
-    }
+        std::io::stdin().as_fd().try_clone_to_owned()
+    };
     #[cfg(windows)]
-    {
+    let handle = {
         use std::os::windows::io::AsHandle;
-        std::io::stdin()
-            .as_handle()
-            .try_clone_to_owned()
-            .map(std::fs::File::from)
-            .and_then(|f| f.metadata())
-            .is_ok_and(|m| m.is_file())
-    }
+        std::io::stdin().as_handle().try_clone_to_owned()
+    };
+    #[cfg(any(unix, windows))]
+    return handle
+        .map(std::fs::File::from)
+        .and_then(|f| f.metadata())
+        .is_ok_and(|m| m.is_file());
     #[cfg(not(any(unix, windows)))]
-    {
-        false
-    }
+    false
 }
 
 /// `rprpr fk`.
