@@ -20,9 +20,12 @@
 //! - `map_click`: with the design map shown in the task space's place, a point beside the
 //!   design's marker and the design `[a1, a2, b1, b2]` a click there sets.
 
+#[path = "../tests/common/picks.rs"]
+mod picks;
+
 use rprpr::app::{AppState, frame, picking};
 use rprpr::model::ik;
-use rprpr::render::{Panel, Rect, robot};
+use rprpr::render::{Panel, robot};
 use serde_json::json;
 use std::process::ExitCode;
 
@@ -58,20 +61,6 @@ fn opened(preset: &str) -> Result<AppState, String> {
     Ok(state)
 }
 
-/// A real solution other than the shown one whose point (of `points`, one per solution) lies
-/// in `rect` and more than 30 pixels from every other solution's: one a click picks surely.
-fn standing_apart(state: &AppState, points: &[[f32; 2]], rect: Rect) -> Option<usize> {
-    let solutions = state.frame().solutions;
-    (0..6)
-        .filter(|&k| k != state.selected() && solutions[k].real)
-        .find(|&k| {
-            rect.contains(points[k])
-                && (0..6).filter(|&j| j != k).all(|j| {
-                    (points[j][0] - points[k][0]).hypot(points[j][1] - points[k][1]) > 30.0
-                })
-        })
-}
-
 fn whole(p: [f32; 2]) -> [f32; 2] {
     [p[0].round(), p[1].round()]
 }
@@ -100,7 +89,8 @@ fn expectations(preset: &str, w: u32, h: u32) -> Result<serde_json::Value, Strin
         .iter()
         .map(|s| m.to_px(s.y.re, s.y.im))
         .collect();
-    let k = standing_apart(&state, &markers, m.rect)
+    let k = picks::standing_apart(&state, &markers, m.rect)
+        .next()
         .ok_or("no real solution stands apart in the y plane")?;
     let s = frame.solutions[k];
     let y_click = json!({ "at": whole(markers[k]), "solution": k + 1, "pose": [s.y.re, s.phi.re] });
@@ -163,7 +153,8 @@ fn expectations(preset: &str, w: u32, h: u32) -> Result<serde_json::Value, Strin
                 .unwrap_or([f32::INFINITY; 2])
         })
         .collect();
-    let k = standing_apart(&state, &spheres, phi_rect)
+    let k = picks::standing_apart(&state, &spheres, phi_rect)
+        .next()
         .ok_or("no real solution's sphere stands apart on the cylinder")?;
     let s = frame.solutions[k];
     let sphere_click =

@@ -8,6 +8,8 @@
 mod common;
 #[path = "common/controls.rs"]
 mod controls;
+#[path = "common/picks.rs"]
+mod picks;
 #[path = "common/xsession.rs"]
 mod xsession;
 
@@ -277,13 +279,8 @@ fn clicking_a_solution_in_the_y_plane_shows_it() {
         .map(|s| m.to_px(s.y.re, s.y.im))
         .collect();
     // A real solution other than the shown one, whose marker stands apart from the others.
-    let k = (0..6)
-        .filter(|&k| k != state.selected() && frame.solutions[k].real)
-        .find(|&k| {
-            (0..6).filter(|&j| j != k).all(|j| {
-                (markers[j][0] - markers[k][0]).hypot(markers[j][1] - markers[k][1]) > 30.0
-            }) && m.rect.contains(markers[k])
-        })
+    let k = picks::standing_apart(&state, &markers, m.rect)
+        .next()
         .expect("a real solution stands apart in the y plane");
     x.click(&window, whole(markers[k]));
     let saved = x.save_scene(&window);
@@ -1994,14 +1991,8 @@ fn a_click_on_a_sphere_of_the_cylinder_and_one_in_the_design_map_act_in_the_wind
         })
         .collect();
     // A real solution other than the shown one whose sphere stands apart from the others.
-    let k = (0..6)
-        .filter(|&k| k != state.selected() && frame.solutions[k].real)
-        .find(|&k| {
-            rect.contains(spheres[k])
-                && (0..6).filter(|&j| j != k).all(|j| {
-                    (spheres[j][0] - spheres[k][0]).hypot(spheres[j][1] - spheres[k][1]) > 30.0
-                })
-        })
+    let k = picks::standing_apart(&state, &spheres, rect)
+        .next()
         .expect("a real solution's sphere stands apart");
     x.click(&window, whole(spheres[k]));
     let saved = x.save_scene(&window);
@@ -2211,14 +2202,8 @@ fn after_a_click_on_a_solution_the_planner_offers_only_the_other_modes() {
         s.select(k);
         s.shown_mode()
     };
-    let k = (0..6)
-        .filter(|&k| k != state.selected() && frame.solutions[k].real)
-        .find(|&k| {
-            (0..6).filter(|&j| j != k).all(|j| {
-                (markers[j][0] - markers[k][0]).hypot(markers[j][1] - markers[k][1]) > 30.0
-            }) && m.rect.contains(markers[k])
-                && mode_of(k).map(|m| format!("AM{m}")) == Some(goal_before.clone())
-        })
+    let k = picks::standing_apart(&state, &markers, m.rect)
+        .find(|&k| mode_of(k).map(|m| format!("AM{m}")) == Some(goal_before.clone()))
         .unwrap_or_else(|| panic!("no solution of mode {goal_before} stands apart"));
     let at = whole(markers[k]);
     x.click(&window, at);
