@@ -98,6 +98,18 @@ pub struct Label {
 }
 
 impl Label {
+    /// The label's text as [`TextList::rich`] takes it: measured to place it, drawn once
+    /// placed.
+    fn text_spans(&self) -> Vec<Span<'_>> {
+        self.spans
+            .iter()
+            .map(|(t, sub)| Span {
+                text: t,
+                subscript: *sub,
+            })
+            .collect()
+    }
+
     /// `text` at `size` pixels in `colour`, with no place yet (add some with [`Label::at`] and
     /// [`Label::beside`]).
     pub fn new(text: &str, size: f32, colour: Rgba, importance: Importance) -> Label {
@@ -330,14 +342,7 @@ impl Labels {
 
     /// The place of `label`: the first free candidate at the largest size that has one.
     fn find(&self, glyphs: &Glyphs, label: &Label, markers: &[(Vec2, f32)]) -> Option<Placed> {
-        let spans: Vec<Span<'_>> = label
-            .spans
-            .iter()
-            .map(|(t, sub)| Span {
-                text: t,
-                subscript: *sub,
-            })
-            .collect();
+        let spans = label.text_spans();
         let bounds = label
             .within
             .map_or(self.bounds, |w| intersection(&w, &self.bounds));
@@ -475,14 +480,7 @@ fn draw(
             Paint::fill(v.fill),
         );
     }
-    let spans: Vec<Span<'_>> = label
-        .spans
-        .iter()
-        .map(|(t, sub)| Span {
-            text: t,
-            subscript: *sub,
-        })
-        .collect();
+    let spans = label.text_spans();
     text.rich(
         glyphs,
         &spans,
