@@ -3,7 +3,7 @@
 //! with `cargo bench --bench render`. The whole window's frames are timed by
 //! `rprpr render --state ... --json`.
 //!
-//! This was once a bound in `tests/render_robot.rs` (under 2 s); a test's wall-clock time
+//! This was once a bound in `tests/it/render_robot.rs` (under 2 s); a test's wall-clock time
 //! depends on the machine and its load, so the figure lives here.
 
 use criterion::{Criterion, criterion_group, criterion_main};

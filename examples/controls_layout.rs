@@ -1,6 +1,6 @@
 //! Where the window's controls draw each of their texts, for a preset at a window size, before
 //! and after clicks on named texts: the same egui code the window runs, replayed headless (the
-//! replay the window tests use, `tests/common/controls.rs`). The browser tests use it to find
+//! replay the window tests use, `tests/it/common/controls.rs`). The browser tests use it to find
 //! a button in the page's canvas, which has no DOM of its own to query.
 //!
 //! ```text
@@ -14,7 +14,7 @@
 //! click on `TEXT` (once any plan it started has been made), each text with its rectangle
 //! `[left, top, right, bottom]` in window pixels at scale factor 1.
 
-#[path = "../tests/common/controls.rs"]
+#[path = "../tests/it/common/controls.rs"]
 mod controls;
 
 use controls::{Controls, DrawnText};

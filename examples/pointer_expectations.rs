@@ -20,7 +20,7 @@
 //! - `map_click`: with the design map shown in the task space's place, a point beside the
 //!   design's marker and the design `[a1, a2, b1, b2]` a click there sets.
 
-#[path = "../tests/common/picks.rs"]
+#[path = "../tests/it/common/picks.rs"]
 mod picks;
 
 use rprpr::app::{AppState, frame, picking};
@@ -75,7 +75,7 @@ fn expectations(preset: &str, w: u32, h: u32) -> Result<serde_json::Value, Strin
     };
     let frame = state.frame();
 
-    // A click in the task space: the joints of its pose (tests/window_input.rs).
+    // A click in the task space: the joints of its pose (tests/it/window_input.rs).
     let m = picking::task_mapping(&frame, rect(Panel::Task)?, ppp);
     let at = whole([m.rect.x + 0.3 * m.rect.w, m.rect.y + 0.4 * m.rect.h]);
     let [phi, y] = picking::to_data(&m, at);

@@ -1,5 +1,5 @@
 //! The EXAMPLES section of each command's `--help` (and of its manual page). Every line is a
-//! command that works as written from the repository's root (`tests/cli_conventions.rs` runs
+//! command that works as written from the repository's root (`tests/it/cli_conventions.rs` runs
 //! the ones that need no GPU).
 
 /// `rprpr --help`.

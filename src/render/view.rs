@@ -30,8 +30,8 @@
 //!    onto `views` in [`Renderer::new`](super::Renderer::new). A new panel also needs its
 //!    variant in [`Panel`] and a place in [`Layout`](super::layout::Layout) (see
 //!    `docs/ARCHITECTURE.md`, "Recipes").
-//! 4. Add snapshot tests in `tests/render_snapshots.rs` (both designs; `UPDATE_SNAPSHOTS=1`
-//!    writes them; look at them) and a pixel-property test in `tests/render_properties.rs`.
+//! 4. Add snapshot tests in `tests/it/render_snapshots.rs` (both designs; `UPDATE_SNAPSHOTS=1`
+//!    writes them; look at them) and a pixel-property test in `tests/it/render_properties.rs`.
 //!
 //! [`axes::draw_axes`]: super::axes::draw_axes
 //! [`axes::Mapping`]: super::axes::Mapping

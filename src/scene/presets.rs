@@ -115,7 +115,7 @@ fn slow_turn(t_end: f64, turn: f64) -> Vec<CameraKey> {
 }
 
 /// The presentation each preset records with: the views that show its phenomenon, timed
-/// captions that say what happens (each claim is checked in `tests/scenes.rs`), and for the
+/// captions that say what happens (each claim is checked in `tests/it/scenes.rs`), and for the
 /// loops a slow turn of the cylinder.
 fn scripted(mut scene: Scene) -> Scene {
     let panels = |names: &[&str]| Some(names.iter().map(|n| n.to_string()).collect());

@@ -55,7 +55,7 @@ def to_px(joint, l1, l2):
 
 def pixel_loop(joint, vertices):
     """The loop through `vertices` (l1, l2) as whole pixels, no step longer than 4 pixels;
-    the press point first (tests/window_input.rs's pixel_loop)."""
+    the press point first (tests/it/window_input.rs's pixel_loop)."""
     out = []
     for (a1, a2), (b1, b2) in zip(vertices, vertices[1:]):
         ax, ay = to_px(joint, a1, a2)

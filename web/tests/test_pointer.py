@@ -14,7 +14,7 @@ over the DevTools protocol and read back from the scene file Ctrl S downloads:
 What each must end in comes from the window's own mappings and state calls replayed on a
 state of their own (`examples/pointer_expectations.rs`, built by `cargo test --release` or
 `cargo build --release --example pointer_expectations`), as the native window's tests replay
-theirs (tests/window_input.rs).
+theirs (tests/it/window_input.rs).
 
     python3 web/tests/test_pointer.py --site target/web [--rprpr target/release/rprpr]"""
 

@@ -219,7 +219,7 @@ impl SvgWriter {
             // which a PDF viewer may draw as next to nothing (pdftoppm did). The field shader
             // draws it twice as wide (near a double zero, its distance estimate disc / |grad|
             // is half the distance), so a disc of that size goes over it, as in the PNG
-            // (`tests/vector.rs` compares them square by square).
+            // (`tests/it/vector.rs` compares them square by square).
             if let Some(&first) = line.first() {
                 let extent = line.iter().fold(0.0f32, |m, p| {
                     m.max((p[0] - first[0]).abs()).max((p[1] - first[1]).abs())

@@ -1,7 +1,7 @@
 //! Scene files and presets: every preset is valid and does what it says; every kind of bad
 //! file is an error that names the key.
 
-mod common;
+use crate::common;
 
 use rprpr::model::{fk, singular, tracking::Tracker};
 use rprpr::scene::{Start, parse, presets};

@@ -2,7 +2,7 @@
 //! way to give a scene to every command, short flags, and the EXAMPLES of every `--help`
 //! (each CPU example is run as written).
 
-mod common;
+use crate::common;
 
 use common::{fails_with, rprpr, temp_dir};
 use rprpr::scene::{self, presets::PRESETS};

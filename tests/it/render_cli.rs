@@ -1,7 +1,7 @@
 //! `rprpr render` from the outside: files written, timings printed, clear errors with a
 //! non-zero exit status and no panic for bad input.
 
-mod common;
+use crate::common;
 
 use common::{fails_with, rprpr};
 use std::path::PathBuf;

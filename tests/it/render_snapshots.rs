@@ -1,7 +1,7 @@
 //! Snapshot tests of the GPU views against PNGs in tests/snapshots/ (perceptual comparison with
-//! FLIP; see tests/common). Run with UPDATE_SNAPSHOTS=1 to rewrite them after looking at them.
+//! FLIP; see tests/it/common). Run with UPDATE_SNAPSHOTS=1 to rewrite them after looking at them.
 
-mod common;
+use crate::common;
 
 use common::{FIG7B, PAPER, check_snapshot, renderer};
 use rprpr::model::tracking::Tracker;

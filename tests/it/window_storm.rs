@@ -4,8 +4,7 @@
 //! turn with Page Down. Afterwards the window is alive, still redraws, draws its text as
 //! `rprpr render` does, printed no wgpu error, and its resident memory is back near its level.
 
-#[path = "common/xsession.rs"]
-mod xsession;
+use crate::common::xsession;
 
 use std::time::Duration;
 use xsession::{XSession, differing_outside_controls, render_png};

@@ -7,7 +7,7 @@
 //! plots and the design map on or off), every window size the README names, three text scales
 //! and both themes.
 
-mod common;
+use crate::common;
 
 use rprpr::app::frame::layout_scaled;
 use rprpr::app::state::AppState;

@@ -5,7 +5,7 @@
 //! In the expected lines, `[..]` stands for any text within a line (timings, which differ from
 //! run to run) and a line `...` for any number of lines (a long output cut short).
 
-mod common;
+use crate::common;
 
 use std::path::Path;
 

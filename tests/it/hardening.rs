@@ -6,7 +6,7 @@
 //! Commands run from outside the process, as a user would run them. Each run has a generous
 //! deadline: a run past it is a hang (a bound missing), never a timing measurement.
 
-mod common;
+use crate::common;
 
 use proptest::prelude::*;
 use std::io::Write;

@@ -1,12 +1,11 @@
 //! The markers of the vector figures, checked on their own, as the curves and the text are in
-//! `tests/vector.rs`: their count, kind (disc, ring, square) and position against the model.
-//! Then the test of the test: the pixel check that `tests/vector.rs` makes of every figure
+//! `tests/it/vector.rs`: their count, kind (disc, ring, square) and position against the model.
+//! Then the test of the test: the pixel check that `tests/it/vector.rs` makes of every figure
 //! (`common/vector_compare.rs`) must fail when any one marker or label is taken out of the
 //! SVG, so that a figure that loses one cannot pass it.
 
-mod common;
-#[path = "common/vector_compare.rs"]
-mod vector_compare;
+use crate::common;
+use crate::common::vector_compare;
 
 use common::rprpr;
 use rprpr::model::{Design, fk, singular};
@@ -169,7 +168,7 @@ fn without(svg: &str, elements: &[&Element]) -> String {
     out
 }
 
-/// usvg options with the renderer's fonts and no system font, as in `tests/vector.rs`.
+/// usvg options with the renderer's fonts and no system font, as in `tests/it/vector.rs`.
 fn options() -> resvg::usvg::Options<'static> {
     let mut o = resvg::usvg::Options::default();
     let db = o.fontdb_mut();

@@ -2,7 +2,7 @@
 //! `base_joint_positions`, the rods ending at B1 and B2 in the selected solution's colours, the
 //! notice instead of a robot outside R4, the plotted lines and the time marker.
 
-mod common;
+use crate::common;
 
 use common::{FIG7B, PAPER, channel_distance, pixel, renderer, srgb};
 use rprpr::model::{Design, ik};

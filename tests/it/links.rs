@@ -3,7 +3,7 @@
 //! memory, an over-long link), damaged links refused with what to do, and `rprpr link` run as
 //! a process.
 
-mod common;
+use crate::common;
 
 use common::{fails_with, rprpr, temp_dir};
 use proptest::prelude::*;

@@ -4,6 +4,11 @@
 //! with NVIDIA's FLIP metric.
 #![allow(dead_code)]
 
+pub mod controls;
+pub mod picks;
+pub mod vector_compare;
+pub mod xsession;
+
 use rprpr::model::{Design, fk, ik};
 use rprpr::render::{BackendPreference, OffscreenRenderer};
 use std::path::{Path, PathBuf};

@@ -1,7 +1,7 @@
 //! The command line's contract: JSON shapes, batch behaviour, and a clear error (non-zero
 //! exit, message on stderr, nothing on stdout) for every kind of bad input.
 
-mod common;
+use crate::common;
 
 use common::rprpr;
 use serde_json::Value;
@@ -584,7 +584,7 @@ fn gpu_commands_print_no_false_alarm_without_a_desktop_session() {
 #[test]
 fn a_picture_s_extension_decides_its_format_and_unknown_ones_are_refused() {
     // `render --out fig.svg` used to write PNG bytes under that name and exit 0; now `render`
-    // writes SVG and PDF as well (tests/vector.rs), the raster-only commands refuse them.
+    // writes SVG and PDF as well (tests/it/vector.rs), the raster-only commands refuse them.
     let dir = std::env::temp_dir().join(format!("rprpr-ext-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     for (command, extra) in [

@@ -2,7 +2,7 @@
 //! path of the scene as written and read back, every planned crossing by simulating the written
 //! scene; refusals are checked to be true.
 
-mod common;
+use crate::common;
 
 use common::rprpr;
 use proptest::prelude::*;

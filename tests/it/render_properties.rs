@@ -1,7 +1,7 @@
 //! Properties of rendered pixels: markers where the model puts them, task-space tint by the
 //! sign of det J, determinism, no state carried between frames, clear errors.
 
-mod common;
+use crate::common;
 
 use common::{FIG7B, PAPER, channel_distance, differing_pixels, pixel, renderer, srgb};
 use rprpr::model::{ik, singular};

@@ -1,7 +1,7 @@
 //! Forward kinematics: residuals of the original equations everywhere, and especially where
 //! naive formulas break (next to the singularity curve and the quadruple points).
 
-mod common;
+use crate::common;
 
 use common::worst_residual;
 use proptest::prelude::*;

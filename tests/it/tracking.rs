@@ -1,7 +1,7 @@
 //! Tracking the six solutions along joint-space paths: the permutations of the paper's Fig. 6
 //! loops, independence from how coarsely a loop is given, and continuity along the way.
 
-mod common;
+use crate::common;
 
 use common::polygon;
 use rprpr::model::{Design, fk, ik, singular, tracking::Tracker};

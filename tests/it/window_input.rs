@@ -5,13 +5,10 @@
 //! Where to press is computed from the same layout and mappings the window draws with; what
 //! should come out is computed by replaying the same pixels on an [`AppState`] in the test.
 
-mod common;
-#[path = "common/controls.rs"]
-mod controls;
-#[path = "common/picks.rs"]
-mod picks;
-#[path = "common/xsession.rs"]
-mod xsession;
+use crate::common;
+use crate::common::controls;
+use crate::common::picks;
+use crate::common::xsession;
 
 use controls::Controls;
 use rprpr::app::{AppState, Tab, frame, picking};

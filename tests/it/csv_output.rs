@@ -2,7 +2,7 @@
 //! an independent CSV parser (the `csv` crate): the header, the original equations' residuals
 //! at the written numbers, and exact agreement with the `--json` output of the same command.
 
-mod common;
+use crate::common;
 
 use common::PAPER;
 use num_complex::Complex64;

@@ -1,7 +1,7 @@
 //! The shader's joint-space field against the CPU: `render --bare` must classify the pixels as
 //! `model::singular::real_count` (and `rprpr field`) does, on at least 99.5 % of them.
 
-mod common;
+use crate::common;
 
 use common::{FIG7B, PAPER, channel_distance, pixel, renderer};
 use rprpr::model::{Design, singular};

@@ -3,8 +3,7 @@
 //! recordings, decoded. Needs Xvfb, `xvfb-run` and ImageMagick's `import` (`./scripts/test`
 //! installs them).
 
-#[path = "common/xsession.rs"]
-mod xsession;
+use crate::common::xsession;
 
 use std::path::Path;
 use std::process::Command;

@@ -7,8 +7,6 @@
 //! does) and one not (as `render` does), so that any difference between their frames is the
 //! drafts' alone.
 
-mod common;
-
 use rprpr::app::offscreen::AppRenderer;
 use rprpr::app::{AppState, picking};
 use rprpr::model::Design;

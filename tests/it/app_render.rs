@@ -1,6 +1,6 @@
 //! The whole application frame (views and controls) rendered offscreen, against snapshots.
 
-mod common;
+use crate::common;
 
 use rprpr::app::offscreen::AppRenderer;
 use rprpr::app::{AppState, Tab};

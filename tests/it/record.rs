@@ -2,7 +2,7 @@
 //! of a recording equal to `rprpr render --frame N`, every format decoded back, scripted
 //! captions and camera, and clear errors.
 
-mod common;
+use crate::common;
 
 use common::{fails_with, rprpr, rprpr_env};
 use std::path::{Path, PathBuf};

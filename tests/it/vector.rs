@@ -3,9 +3,8 @@
 //! opens (`pdftoppm`) and looks the same, the singularity curves lie on the model's, the text
 //! is real text, and bad requests are refused clearly.
 
-mod common;
-#[path = "common/vector_compare.rs"]
-mod vector_compare;
+use crate::common;
+use crate::common::vector_compare;
 
 use common::{PAPER, fails_with, rprpr};
 use rprpr::model::singular;
@@ -66,7 +65,7 @@ fn png(path: &Path) -> (u32, u32, Vec<u8>) {
 
 /// Compares the vector raster with the PNG (`common/vector_compare.rs`: over the whole
 /// picture and square by square, so that one missing marker or label fails, as
-/// `tests/vector_markers.rs` shows); keeps both (and says where) on a mismatch.
+/// `tests/it/vector_markers.rs` shows); keeps both (and says where) on a mismatch.
 fn assert_looks_alike(what: &str, png_path: &Path, raster: (u32, u32, Vec<u8>)) {
     let (w, h, reference) = png(png_path);
     assert_eq!((raster.0, raster.1), (w, h), "{what}: size");

@@ -2,7 +2,7 @@
 //! of them next to the class boundaries), the GPU view's field against the CPU grid, a snapshot
 //! of the view, the command's errors, and the window's hook (click in the map, keep b1, b2).
 
-mod common;
+use crate::common;
 
 use common::{PAPER, channel_distance, check_snapshot, pixel, renderer, rprpr};
 use rprpr::app::input::Pointer;

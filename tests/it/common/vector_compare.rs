@@ -1,5 +1,5 @@
 //! Whether a vector figure, rasterised (resvg for SVG, `pdftoppm` for PDF), looks like the PNG
-//! of the same request: the pixel checks of `tests/vector.rs` and `tests/vector_markers.rs`.
+//! of the same request: the pixel checks of `tests/it/vector.rs` and `tests/it/vector_markers.rs`.
 //!
 //! Two measures over the whole picture (mean FLIP error, and the share of plainly different
 //! pixels) allow for the small differences along every edge and glyph (the PNG's glyphs are
@@ -11,7 +11,7 @@
 //! (the difference from a wide blur: markers, glyphs, lines) the busier of the two has there.
 //! A glyph a little heavier in one picture differs by a part of its detail (at most 0.61 in
 //! the figures tested); a marker or a label missing from one differs by about all of it (0.88
-//! and more). `tests/vector_markers.rs` shows that removing any one marker or text fails it.
+//! and more). `tests/it/vector_markers.rs` shows that removing any one marker or text fails it.
 #![allow(dead_code)]
 
 /// A vector figure looks like the PNG of the same request: mean FLIP error at most this...

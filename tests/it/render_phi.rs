@@ -1,7 +1,7 @@
 //! The phi cylinder's pixels: spheres in their palette colours where `project_solution` puts
 //! them, the selected one ringed there, the cached scene redrawn when (and only as) it changes.
 
-mod common;
+use crate::common;
 
 use common::{FIG7B, PAPER, pixel, renderer, srgb};
 use rprpr::render::frame::CylinderCamera;
@@ -242,7 +242,7 @@ fn tiny_and_odd_panels_render_without_error() {
 /// Not a check: prints what the view costs at 1920x1080 when its whole scene is redrawn every
 /// frame (the camera orbits a little each frame, as while dragging), when only the solutions'
 /// layer is (the joint point moves), when nothing is (the same frame again), and a clear-only
-/// frame. Run with `cargo test --release --test render_phi -- --ignored --nocapture`.
+/// frame. Run with `cargo test --release --test it render_phi:: -- --ignored --nocapture`.
 #[test]
 #[ignore]
 fn timing_at_1080p() {

@@ -1,7 +1,7 @@
 //! Singularities: the quadruple points of the paper's Fig. 7, their enclosability computed
 //! (not assumed) and checked against the field, and the curves against the discriminant.
 
-mod common;
+use crate::common;
 
 use proptest::prelude::*;
 use rprpr::model::{Design, ik, singular};
