@@ -878,6 +878,10 @@ fn a_saved_scene_reopens_as_it_was_and_ctrl_o_opens_one() {
     let mut scene = preset("crossing").unwrap();
     scene.name = "opened-by-ctrl-o".into();
     std::fs::write(&other, rprpr::scene::to_toml(&scene)).unwrap();
+    // The window draws the save's message ("scene saved to ...") a frame or more after the file
+    // is written; the picture to compare with must hold it (a run under load once took it
+    // before the message, and the message alone then kept the dialog "open").
+    x.wait_until_still("the save's message to be drawn");
     let before_dialog = x.window_pixels(W, H);
     let changed_pixels = || {
         x.window_pixels(W, H)
