@@ -11,7 +11,7 @@
 
 use super::axes::{self, Axis, GridUniform, Mapping, TickFormat};
 use super::error::RenderError;
-use super::field_layer::{FieldLayer, GridFieldUniforms};
+use super::field_layer::GridFieldUniforms;
 use super::frame::{Anchor, Frame, Range2};
 use super::labels::{Importance, Label, Obstacle};
 use super::layout::{Panel, Rect};
@@ -20,7 +20,7 @@ use super::palette::{Rgba, Theme};
 use super::shapes::Paint;
 use super::text::{HAlign, Span, VAlign};
 use super::vector;
-use super::view::{Content, Layers, PanelView, Setup};
+use super::view::{self, Content, Layers, PanelView, Setup};
 use crate::model::design_map::DesignClass;
 
 /// The flat colours of the bare map (sRGB), indexed by [`DesignClass::index`]: lambda_pi
@@ -108,13 +108,12 @@ pub struct DesignMapView;
 impl DesignMapView {
     /// Compiles the map's shader for the setup's targets.
     pub fn new(s: &Setup<'_>) -> Result<PanelView<Self>, RenderError> {
-        let field = FieldLayer::new::<Uniforms>(
+        PanelView::with_field::<Uniforms>(
             s,
+            DesignMapView,
             "design map",
             include_str!("../../shaders/design_map.wgsl"),
-        )?
-        .draftable();
-        Ok(PanelView::new(s, DesignMapView, vec![field]))
+        )
     }
 }
 
@@ -237,11 +236,7 @@ pub fn plot_and_legend(viewport: Rect, ppp: f32) -> (Rect, LegendLayout) {
 /// The mapping from `(a1, a2)` to pixels for a panel at `viewport` (what the view draws with,
 /// and what a click in it is read with).
 pub fn mapping(frame: &Frame, viewport: Rect, ppp: f32) -> Mapping {
-    let plot = if frame.bare.is_some() {
-        viewport.snapped()
-    } else {
-        plot_and_legend(viewport, ppp).0
-    };
+    let plot = view::field_plot(frame, viewport, || plot_and_legend(viewport, ppp).0);
     Mapping {
         rect: plot,
         range: shown_range(frame, plot),
@@ -250,12 +245,7 @@ pub fn mapping(frame: &Frame, viewport: Rect, ppp: f32) -> Mapping {
 
 /// The part of the `(a1, a2)` plane shown in a plot of the given size.
 pub fn shown_range(frame: &Frame, plot: Rect) -> Range2 {
-    let r = frame.ranges.design_map;
-    match frame.bare {
-        // The bare field covers exactly the range, pixel for pixel.
-        Some(_) => r.range,
-        None => r.shown(plot.w, plot.h, Anchor::Centre),
-    }
+    view::shown_part(frame, frame.ranges.design_map, plot, Anchor::Centre)
 }
 
 impl Content for DesignMapView {

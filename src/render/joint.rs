@@ -5,7 +5,7 @@
 
 use super::axes::{self, Axis, GridUniform, Mapping, TickFormat};
 use super::error::RenderError;
-use super::field_layer::{FieldLayer, GridFieldUniforms};
+use super::field_layer::GridFieldUniforms;
 use super::frame::{Anchor, Frame, Range2};
 use super::labels::{Importance, Label};
 use super::layout::{Panel, Rect};
@@ -14,7 +14,7 @@ use super::palette::Rgba;
 use super::shapes::Paint;
 use super::text::{HAlign, Span, VAlign};
 use super::vector;
-use super::view::{Content, Layers, PanelView, Setup};
+use super::view::{self, Content, Layers, PanelView, Setup};
 use crate::model::singular;
 
 const FLAG_BARE: u32 = 1;
@@ -74,24 +74,18 @@ pub struct JointView;
 impl JointView {
     /// Compiles the field shader for the setup's targets.
     pub fn new(s: &Setup<'_>) -> Result<PanelView<Self>, RenderError> {
-        let field = FieldLayer::new::<Uniforms>(
+        PanelView::with_field::<Uniforms>(
             s,
+            JointView,
             "joint field",
             include_str!("../../shaders/joint_field.wgsl"),
-        )?
-        .draftable();
-        Ok(PanelView::new(s, JointView, vec![field]))
+        )
     }
 }
 
 /// The part of the joint plane shown in a plot of the given size.
 pub fn shown_range(frame: &Frame, plot: Rect) -> Range2 {
-    let r = frame.ranges.joint;
-    match frame.bare {
-        // The bare field covers exactly the range, pixel for pixel.
-        Some(_) => r.range,
-        None => r.shown(plot.w, plot.h, Anchor::Min),
-    }
+    view::shown_part(frame, frame.ranges.joint, plot, Anchor::Min)
 }
 
 /// The joint view's data-to-pixel mapping for the panel rectangle `viewport`: its plot area
@@ -99,11 +93,7 @@ pub fn shown_range(frame: &Frame, plot: Rect) -> Range2 {
 /// shown there. The view draws with it and the application's picking (`app::picking`)
 /// inverts it, so the two cannot disagree.
 pub fn mapping(frame: &Frame, viewport: Rect, ppp: f32) -> Mapping {
-    let plot = if frame.bare.is_some() {
-        viewport.snapped()
-    } else {
-        axes::plot_area(viewport, ppp)
-    };
+    let plot = view::field_plot(frame, viewport, || axes::plot_area(viewport, ppp));
     Mapping {
         rect: plot,
         range: shown_range(frame, plot),

@@ -5,17 +5,16 @@
 
 use std::f64::consts::PI;
 
-use super::axes::{self, Axis, GridUniform, Mapping, TickFormat};
+use super::axes::{self, GridUniform, Mapping, TickFormat};
 use super::error::RenderError;
-use super::field_layer::{FieldLayer, GridFieldUniforms};
+use super::field_layer::GridFieldUniforms;
 use super::frame::{Frame, Range2};
 use super::labels::{Importance, Label};
 use super::layout::{Panel, Rect};
 use super::overlay::PrepareContext;
 use super::shapes::Paint;
-use super::text::Span;
 use super::vector;
-use super::view::{Content, Layers, PanelView, Setup};
+use super::view::{self, Content, Layers, PanelView, Setup};
 use crate::model::singular;
 
 /// Uniform block; layout matches `Uniforms` in `task_field.wgsl` (192 bytes).
@@ -50,13 +49,12 @@ pub struct TaskView;
 impl TaskView {
     /// Compiles the field shader for the setup's targets.
     pub fn new(s: &Setup<'_>) -> Result<PanelView<Self>, RenderError> {
-        let field = FieldLayer::new::<Uniforms>(
+        PanelView::with_field::<Uniforms>(
             s,
+            TaskView,
             "task field",
             include_str!("../../shaders/task_field.wgsl"),
-        )?
-        .draftable();
-        Ok(PanelView::new(s, TaskView, vec![field]))
+        )
     }
 }
 
@@ -135,17 +133,11 @@ impl Content for TaskView {
         layers.fields[0].prepare(cx, plot, &u);
 
         let o = &mut layers.overlay;
-        axes::draw_axes(
+        view::draw_plain_axes(
             &mut o.painter(cx),
             &map,
-            Axis {
-                title: &[Span::normal("\u{3c6}  (rad)")],
-                format: TickFormat::Pi,
-            },
-            Axis {
-                title: &[Span::normal("y  (m)")],
-                format: TickFormat::Decimal,
-            },
+            ("\u{3c6}  (rad)", TickFormat::Pi),
+            ("y  (m)", TickFormat::Decimal),
         );
 
         // The quadruple points' images: lambda_0 at (0, 0), lambda_pi at (+-pi, 0), marked as in

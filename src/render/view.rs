@@ -10,11 +10,12 @@
 //!    `grid: Grid` member and an `fs_main`; the vertex stage is the prelude's.
 //! 2. Write `src/render/NAME.rs` with a struct of what the view keeps between frames (often
 //!    nothing), a `pub fn new(s: &Setup) -> Result<PanelView<Self>, RenderError>` that makes
-//!    its fields with [`FieldLayer::new`] and wraps it with [`PanelView::new`], and
-//!    `impl Content` for it:
+//!    its fields with [`FieldLayer::new`] and wraps it with [`PanelView::new`] (or, for one
+//!    field of its own, [`PanelView::with_field`]), and `impl Content` for it:
 //!    - `PANEL` is its [`Panel`];
 //!    - `prepare()` reads the [`Frame`] only. Use [`axes::plot_area`](super::axes::plot_area)
-//!      for the plot rectangle inside `viewport` and expose the view's [`axes::Mapping`] as a
+//!      for the plot rectangle inside `viewport` ([`field_plot`] and [`shown_part`] where the
+//!      field can be drawn bare) and expose the view's [`axes::Mapping`] as a
 //!      `pub fn mapping(frame, viewport, ppp)` that `prepare` and the app's picking both use.
 //!      The overlay comes begun, with the panel's border and title drawn (unless the frame is
 //!      bare); draw the axes with [`axes::draw_axes`] on `&mut layers.overlay.painter(cx)`,
@@ -36,14 +37,15 @@
 //! [`axes::draw_axes`]: super::axes::draw_axes
 //! [`axes::Mapping`]: super::axes::Mapping
 
-use super::axes;
+use super::axes::{self, Axis, Mapping, TickFormat};
 use super::background::PixelRect;
 use super::error::RenderError;
 use super::field_cache::FieldCache;
-use super::field_layer::FieldLayer;
-use super::frame::Frame;
+use super::field_layer::{FieldLayer, GridFieldUniforms};
+use super::frame::{Anchor, Frame, Range2, ViewRange};
 use super::layout::{Panel, Rect};
-use super::overlay::{Overlay, Pipelines, PrepareContext};
+use super::overlay::{Overlay, Painter, Pipelines, PrepareContext};
+use super::text::Span;
 
 /// What making a view needs: the device, the format of the targets it will draw into and the
 /// pipelines every view shares.
@@ -193,6 +195,59 @@ impl<C: Content> PanelView<C> {
             },
         }
     }
+
+    /// `content` over one per-pixel field of its own, the shader `body` (see [`FieldLayer`])
+    /// with the uniform block `U`, allowed to draw drafts: the joint, task and design-map
+    /// views.
+    pub fn with_field<U: GridFieldUniforms>(
+        s: &Setup<'_>,
+        content: C,
+        label: &'static str,
+        body: &str,
+    ) -> Result<Self, RenderError> {
+        let field = FieldLayer::new::<U>(s, label, body)?.draftable();
+        Ok(PanelView::new(s, content, vec![field]))
+    }
+}
+
+/// The plot of a view whose field can be drawn bare ([`Frame::bare`]): for a bare field the
+/// whole panel `viewport`, snapped to whole pixels; otherwise `plot()`.
+pub fn field_plot(frame: &Frame, viewport: Rect, plot: impl FnOnce() -> Rect) -> Rect {
+    if frame.bare.is_some() {
+        viewport.snapped()
+    } else {
+        plot()
+    }
+}
+
+/// The part of `shown` that the plot `plot` of such a view shows: for a bare field exactly
+/// `shown.range`, pixel for pixel; otherwise `shown` fitted to the plot at `anchor`
+/// ([`ViewRange::shown`]).
+pub fn shown_part(frame: &Frame, shown: ViewRange, plot: Rect, anchor: Anchor) -> Range2 {
+    match frame.bare {
+        Some(_) => shown.range,
+        None => shown.shown(plot.w, plot.h, anchor),
+    }
+}
+
+/// Draws the axes of `map` ([`axes::draw_axes`]) with plain titles: `x` and `y` are each an
+/// axis' title and how its ticks are written.
+pub fn draw_plain_axes(
+    painter: &mut Painter<'_>,
+    map: &Mapping,
+    (x_title, x_format): (&str, TickFormat),
+    (y_title, y_format): (&str, TickFormat),
+) {
+    let (x, y) = ([Span::normal(x_title)], [Span::normal(y_title)]);
+    let x = Axis {
+        title: &x,
+        format: x_format,
+    };
+    let y = Axis {
+        title: &y,
+        format: y_format,
+    };
+    axes::draw_axes(painter, map, x, y);
 }
 
 impl<C: Content> View for PanelView<C> {

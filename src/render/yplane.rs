@@ -2,7 +2,7 @@
 //! in their colours with their numbers, the selected one in a white rounded square (as in the
 //! paper). Shapes and text over a cached ground with the grid ([`ground`]).
 
-use super::axes::{self, Axis, Mapping, TickFormat};
+use super::axes::{self, Mapping, TickFormat};
 use super::error::RenderError;
 use super::frame::{Anchor, Frame};
 use super::ground;
@@ -10,8 +10,7 @@ use super::labels::{Importance, Label, Obstacle};
 use super::layout::{Panel, Rect};
 use super::overlay::PrepareContext;
 use super::shapes::Paint;
-use super::text::Span;
-use super::view::{Content, Layers, PanelView, Setup};
+use super::view::{self, Content, Layers, PanelView, Setup};
 
 /// The y-plane view: its ground is its one field.
 #[derive(Debug)]
@@ -54,17 +53,11 @@ impl Content for YPlaneView {
             TickFormat::Decimal,
             p.outside,
         );
-        axes::draw_axes(
+        view::draw_plain_axes(
             &mut o.painter(cx),
             &map,
-            Axis {
-                title: &[Span::normal("Re y  (m)")],
-                format: TickFormat::Decimal,
-            },
-            Axis {
-                title: &[Span::normal("Im y  (m)")],
-                format: TickFormat::Decimal,
-            },
+            ("Re y  (m)", TickFormat::Decimal),
+            ("Im y  (m)", TickFormat::Decimal),
         );
 
         o.shapes.set_clip(plot);
