@@ -6,21 +6,11 @@
 //! over real and complex scalars, so real assembly modes are refined in real arithmetic.
 
 use super::design::Design;
+use super::lanes::Operators;
 use num_complex::Complex64;
-use std::ops::{Add, Div, Mul, Neg, Sub};
 
 /// A field the system can be evaluated in: `f64` or `Complex64`.
-pub trait Scalar:
-    Copy
-    + Add<Output = Self>
-    + Sub<Output = Self>
-    + Mul<Output = Self>
-    + Div<Output = Self>
-    + Neg<Output = Self>
-    + Mul<f64, Output = Self>
-    + Add<f64, Output = Self>
-    + Sub<f64, Output = Self>
-{
+pub trait Scalar: Operators {
     /// The squared modulus.
     fn modulus_sqr(self) -> f64;
     /// A real constant.
@@ -37,6 +27,8 @@ impl Scalar for f64 {
         v
     }
 }
+
+impl Operators for Complex64 {}
 
 impl Scalar for Complex64 {
     #[inline]
@@ -179,30 +171,49 @@ pub fn solve_jacobian<T: Scalar>(d: &Design, x: [T; 3], rhs: [T; 3]) -> Option<[
     Cramer::new(d, x).map(|j| j.solve(rhs))
 }
 
-/// [`solve_jacobian`] for `-g` and for the joint directions `(l1, 0, 0)` and `(0, l2, 0)` at
-/// once, sharing the cofactors and the determinant: the Newton step and the two columns of
-/// `dx/dl` (the implicit function theorem's tangents, scaled by `dl1`, `dl2` to predict).
-#[inline]
-fn solve_jacobian_with_tangents<T: Scalar>(
-    d: &Design,
-    l1: f64,
-    l2: f64,
-    x: [T; 3],
-    g: [T; 3],
-) -> Option<([T; 3], [[T; 3]; 2])> {
-    let j = Cramer::new(d, x)?;
-    Some((j.solve([-g[0], -g[1], -g[2]]), j.joint_columns(l1, l2)))
-}
-
 /// Derivative `dx/dl` of a solution along a joint-space direction `(dl1, dl2)` (implicit
 /// function theorem: `J dx = (l1 dl1, l2 dl2, 0)`); `None` at a singularity.
 #[inline]
 pub fn tangent<T: Scalar>(d: &Design, l1: f64, l2: f64, x: [T; 3], dl: [f64; 2]) -> Option<[T; 3]> {
-    solve_jacobian(
-        d,
-        x,
-        [T::real(l1 * dl[0]), T::real(l2 * dl[1]), T::real(0.0)],
-    )
+    tangent_in::<T, Direct>(d, l1, l2, x, dl)
+}
+
+/// [`tangent`] in the coordinates `C`.
+#[inline]
+fn tangent_in<T: Scalar, C: Coordinates<T>>(
+    d: &Design,
+    l1: f64,
+    l2: f64,
+    x: [T; 3],
+    dl: [f64; 2],
+) -> Option<[T; 3]> {
+    C::jacobian(d, x).map(|j| j.solve([T::real(l1 * dl[0]), T::real(l2 * dl[1]), T::real(0.0)]))
+}
+
+/// The coordinates Newton's method works in, with the system written in them: `(y, c, s)`
+/// themselves ([`Direct`]), or the real coordinates `(eta, c, sigma)` of a point of
+/// [`imaginary_parts`]' shape ([`ImaginaryParts`]). The polish ([`newton`]) and the tangent are
+/// written once for both.
+trait Coordinates<T: Scalar> {
+    /// The system's residual at `x`.
+    fn residual(d: &Design, l1: f64, l2: f64, x: [T; 3]) -> [T; 3];
+    /// The Jacobian of [`Self::residual`] at `x`, factored; `None` where it is singular.
+    fn jacobian(d: &Design, x: [T; 3]) -> Option<Cramer<T>>;
+}
+
+/// The system in `(y, c, s)`: [`residual`] and its Jacobian.
+struct Direct;
+
+impl<T: Scalar> Coordinates<T> for Direct {
+    #[inline(always)]
+    fn residual(d: &Design, l1: f64, l2: f64, x: [T; 3]) -> [T; 3] {
+        residual(d, l1, l2, x)
+    }
+
+    #[inline(always)]
+    fn jacobian(d: &Design, x: [T; 3]) -> Option<Cramer<T>> {
+        Cramer::new(d, x)
+    }
 }
 
 /// Reciprocal squared magnitudes of the terms of each equation at `x`: the scale against
@@ -243,12 +254,18 @@ pub fn polish<T: Scalar>(d: &Design, l1: f64, l2: f64, x: [T; 3]) -> [T; 3] {
 /// [`polish`], also returning the relative residual of the result (weighed by the size of the
 /// terms at the start, which is the same to the digits that matter when it converges).
 pub fn polish_with_residual<T: Scalar>(d: &Design, l1: f64, l2: f64, x: [T; 3]) -> ([T; 3], f64) {
-    let (x, residual, _) = newton(
-        term_weights(d, l1, l2, x),
-        x,
-        |x| residual(d, l1, l2, x),
-        |x, g| Some((solve_jacobian(d, x, [-g[0], -g[1], -g[2]])?, ())),
-    );
+    polished::<T, Direct>(d, l1, l2, x)
+}
+
+/// [`polish_with_residual`] in the coordinates `C`.
+#[inline(always)]
+fn polished<T: Scalar, C: Coordinates<T>>(
+    d: &Design,
+    l1: f64,
+    l2: f64,
+    x: [T; 3],
+) -> ([T; 3], f64) {
+    let (x, residual, _) = newton::<T, C, _>(d, l1, l2, x, |_| ());
     (x, residual)
 }
 
@@ -263,37 +280,36 @@ pub fn polish_with_tangents<T: Scalar>(
     l2: f64,
     x: [T; 3],
 ) -> ([T; 3], f64, Option<[[T; 3]; 2]>) {
-    newton(
-        term_weights(d, l1, l2, x),
-        x,
-        |x| residual(d, l1, l2, x),
-        |x, g| solve_jacobian_with_tangents(d, l1, l2, x, g),
-    )
+    newton::<T, Direct, _>(d, l1, l2, x, |j| j.joint_columns(l1, l2))
 }
 
-/// The Newton iteration every polish shares: from `x`, at most four steps, each kept only if
-/// it lowers the residual `g` weighted by `weights`, stopping at rounding level. `step(x, g)`
-/// solves for the step at `x` with residual `g`, and returns with it whatever else its Jacobian
-/// gave, which comes back from the last step kept (`None` when none was).
+/// The Newton iteration every polish shares, on the system in the coordinates `C`: from `x`, at
+/// most four steps, each kept only if it lowers the residual weighted by the size of the terms
+/// at `x` ([`term_weights`]), stopping at rounding level. Each step is solved by Cramer's rule,
+/// which gives `also` too (the tangents' columns, sharing the cofactors and the determinant);
+/// what it gave at the last step kept comes back (`None` when none was).
 #[inline(always)]
-fn newton<T: Scalar, E>(
-    weights: [f64; 3],
+fn newton<T: Scalar, C: Coordinates<T>, E>(
+    d: &Design,
+    l1: f64,
+    l2: f64,
     mut x: [T; 3],
-    residual: impl Fn([T; 3]) -> [T; 3],
-    mut step: impl FnMut([T; 3], [T; 3]) -> Option<([T; 3], E)>,
+    also: impl Fn(&Cramer<T>) -> E,
 ) -> ([T; 3], f64, Option<E>) {
-    let mut g = residual(x);
+    let weights = term_weights(d, l1, l2, x);
+    let mut g = C::residual(d, l1, l2, x);
     let mut size = weighted(&g, &weights);
     let mut extra = None;
     for _ in 0..4 {
         if size < 1e-30 {
             break;
         }
-        let Some((dx, with)) = step(x, g) else {
+        let Some(j) = C::jacobian(d, x) else {
             break;
         };
+        let (dx, with) = (j.solve([-g[0], -g[1], -g[2]]), also(&j));
         let next = [x[0] + dx[0], x[1] + dx[1], x[2] + dx[2]];
-        let next_g = residual(next);
+        let next_g = C::residual(d, l1, l2, next);
         let next_size = weighted(&next_g, &weights);
         if !(next_size < size) {
             break;
@@ -341,68 +357,51 @@ pub fn from_imaginary_parts([eta, c, sigma]: [f64; 3]) -> [Complex64; 3] {
     ]
 }
 
-/// [`residual`] at `(j eta, c, j sigma)`, which is real:
-/// `G1 = (-eta^2 - 2 b1 eta sigma - 2 a1 b1 c + a1^2 + b1^2 - l1^2)/2`,
-/// `G2 = (-eta^2 + 2 b2 eta sigma + 2 a2 b2 c + a2^2 + b2^2 - l2^2)/2`,
-/// `G3 = (c^2 - sigma^2 - 1)/2`.
-#[inline]
-fn imaginary_residual(d: &Design, l1: f64, l2: f64, [eta, c, sigma]: [f64; 3]) -> [f64; 3] {
-    let ee = eta * eta;
-    [
-        (-ee - eta * sigma * (2.0 * d.b1) - c * (2.0 * d.a1 * d.b1)
-            + (d.a1 * d.a1 + d.b1 * d.b1 - l1 * l1))
-            * 0.5,
-        (-ee + eta * sigma * (2.0 * d.b2)
-            + c * (2.0 * d.a2 * d.b2)
-            + (d.a2 * d.a2 + d.b2 * d.b2 - l2 * l2))
-            * 0.5,
-        (c * c - sigma * sigma - 1.0) * 0.5,
-    ]
-}
+/// The system in the real coordinates `(eta, c, sigma)` of a point `(j eta, c, j sigma)` of
+/// [`imaginary_parts`]' shape. The weights of its terms are [`term_weights`]' at the same point
+/// (they depend on the moduli only). Differentiating `G(l)` by `l1` gives `-l1` in the first
+/// equation, as for [`residual`], so the tangents' right sides are the same too (and the
+/// tangents are `d(eta, c, sigma)/dl`).
+struct ImaginaryParts;
 
-/// The Jacobian of [`imaginary_residual`] in `(eta, c, sigma)`:
-/// `[[-(eta + b1 sigma), -a1 b1, -b1 eta], [-(eta - b2 sigma), a2 b2, b2 eta], [0, c, -sigma]]`.
-#[inline]
-fn imaginary_cramer(d: &Design, [eta, c, sigma]: [f64; 3]) -> Option<Cramer<f64>> {
-    Cramer::of(
+impl Coordinates<f64> for ImaginaryParts {
+    /// [`residual`] at `(j eta, c, j sigma)`, which is real:
+    /// `G1 = (-eta^2 - 2 b1 eta sigma - 2 a1 b1 c + a1^2 + b1^2 - l1^2)/2`,
+    /// `G2 = (-eta^2 + 2 b2 eta sigma + 2 a2 b2 c + a2^2 + b2^2 - l2^2)/2`,
+    /// `G3 = (c^2 - sigma^2 - 1)/2`.
+    #[inline]
+    fn residual(d: &Design, l1: f64, l2: f64, [eta, c, sigma]: [f64; 3]) -> [f64; 3] {
+        let ee = eta * eta;
         [
-            [-(eta + sigma * d.b1), -d.a1 * d.b1, -eta * d.b1],
-            [-(eta - sigma * d.b2), d.a2 * d.b2, eta * d.b2],
-        ],
-        c,
-        -sigma,
-    )
+            (-ee - eta * sigma * (2.0 * d.b1) - c * (2.0 * d.a1 * d.b1)
+                + (d.a1 * d.a1 + d.b1 * d.b1 - l1 * l1))
+                * 0.5,
+            (-ee + eta * sigma * (2.0 * d.b2)
+                + c * (2.0 * d.a2 * d.b2)
+                + (d.a2 * d.a2 + d.b2 * d.b2 - l2 * l2))
+                * 0.5,
+            (c * c - sigma * sigma - 1.0) * 0.5,
+        ]
+    }
+
+    /// The Jacobian of the residual in `(eta, c, sigma)`:
+    /// `[[-(eta + b1 sigma), -a1 b1, -b1 eta], [-(eta - b2 sigma), a2 b2, b2 eta], [0, c, -sigma]]`.
+    #[inline]
+    fn jacobian(d: &Design, [eta, c, sigma]: [f64; 3]) -> Option<Cramer<f64>> {
+        Cramer::of(
+            [
+                [-(eta + sigma * d.b1), -d.a1 * d.b1, -eta * d.b1],
+                [-(eta - sigma * d.b2), d.a2 * d.b2, eta * d.b2],
+            ],
+            c,
+            -sigma,
+        )
+    }
 }
 
 /// [`polish_with_residual`] of a point of [`imaginary_parts`]' shape, in its real coordinates.
 pub fn polish_imaginary(d: &Design, l1: f64, l2: f64, x: [f64; 3]) -> ([f64; 3], f64) {
-    let (x, residual, _) = newton(
-        term_weights(d, l1, l2, x),
-        x,
-        |x| imaginary_residual(d, l1, l2, x),
-        |x, g| Some((imaginary_cramer(d, x)?.solve([-g[0], -g[1], -g[2]]), ())),
-    );
-    (x, residual)
-}
-
-/// [`polish_with_tangents`] of a point of [`imaginary_parts`]' shape, in its real coordinates
-/// (and so are the tangents: `d(eta, c, sigma)/dl`). Differentiating `G(l)` by `l1` gives
-/// `-l1` in the first equation, as for [`residual`], so the right sides are the same.
-pub fn polish_imaginary_with_tangents(
-    d: &Design,
-    l1: f64,
-    l2: f64,
-    x: [f64; 3],
-) -> ([f64; 3], f64, Option<[[f64; 3]; 2]>) {
-    newton(
-        term_weights(d, l1, l2, x),
-        x,
-        |x| imaginary_residual(d, l1, l2, x),
-        |x, g| {
-            let j = imaginary_cramer(d, x)?;
-            Some((j.solve([-g[0], -g[1], -g[2]]), j.joint_columns(l1, l2)))
-        },
-    )
+    polished::<f64, ImaginaryParts>(d, l1, l2, x)
 }
 
 /// [`polish_with_residual`] of a complex point, in real arithmetic when it has
@@ -429,7 +428,8 @@ pub fn polish_complex_with_tangents(
 ) -> ([Complex64; 3], f64, Option<[[Complex64; 3]; 2]>) {
     match imaginary_parts(&x) {
         Some(v) => {
-            let (v, residual, along) = polish_imaginary_with_tangents(d, l1, l2, v);
+            let (v, residual, along) =
+                newton::<f64, ImaginaryParts, _>(d, l1, l2, v, |j| j.joint_columns(l1, l2));
             (
                 from_imaginary_parts(v),
                 residual,
@@ -449,7 +449,7 @@ pub fn imaginary_tangent(
     x: [f64; 3],
     dl: [f64; 2],
 ) -> Option<[f64; 3]> {
-    imaginary_cramer(d, x).map(|j| j.solve([l1 * dl[0], l2 * dl[1], 0.0]))
+    tangent_in::<f64, ImaginaryParts>(d, l1, l2, x, dl)
 }
 
 #[cfg(test)]
@@ -491,7 +491,7 @@ mod tests {
             let v = [0.3 + t.sin(), 1.5 + t.cos(), -0.7 * t.cos()];
             let x = from_imaginary_parts(v);
             assert_eq!(imaginary_parts(&x), Some(v));
-            for (a, b) in imaginary_residual(&d, l1, l2, v)
+            for (a, b) in ImaginaryParts::residual(&d, l1, l2, v)
                 .iter()
                 .zip(residual(&d, l1, l2, x))
             {
@@ -523,7 +523,8 @@ mod tests {
         assert!(w < 0.0 && t < 0.0, "w = {w}, t = {t}");
         let eta = (-t).sqrt();
         let start = [eta * 1.001, root.re * 0.999, -u / eta * 1.002];
-        let (v, res, along) = polish_imaginary_with_tangents(&d, l1, l2, start);
+        let (v, res, along) =
+            newton::<f64, ImaginaryParts, _>(&d, l1, l2, start, |j| j.joint_columns(l1, l2));
         let (x, complex_res, complex_along) =
             polish_with_tangents(&d, l1, l2, from_imaginary_parts(start));
         assert!(
@@ -544,7 +545,8 @@ mod tests {
     }
 
     fn check<T: Scalar + std::fmt::Debug>(d: &Design, l1: f64, l2: f64, x: [T; 3], g: [T; 3]) {
-        let (step, [t1, t2]) = solve_jacobian_with_tangents(d, l1, l2, x, g).unwrap();
+        let j = Cramer::new(d, x).unwrap();
+        let (step, [t1, t2]) = (j.solve([-g[0], -g[1], -g[2]]), j.joint_columns(l1, l2));
         let want = solve_jacobian(d, x, [-g[0], -g[1], -g[2]]).unwrap();
         let want1 = tangent(d, l1, l2, x, [1.0, 0.0]).unwrap();
         let want2 = tangent(d, l1, l2, x, [0.0, 1.0]).unwrap();

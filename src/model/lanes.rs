@@ -237,10 +237,11 @@ impl Neg for Real {
     }
 }
 
-/// What code written once for one value (`f64`) and for four ([`Real`]) needs: arithmetic,
-/// comparisons into a truth type, and choosing by it. Both do the same operations per value,
-/// so the two instantiations of such code agree bit for bit ([`super::atan2`]).
-pub trait Arithmetic:
+/// The arithmetic operators that code written once for several number types uses: the four
+/// operations and negation within the type, and adding, subtracting and multiplying by an
+/// `f64`. [`Arithmetic`] (`f64` and [`Real`]) and the algebraic system's
+/// [`Scalar`](super::algebraic::Scalar) (`f64` and `Complex64`) both build on it.
+pub trait Operators:
     Copy
     + Add<Output = Self>
     + Sub<Output = Self>
@@ -251,6 +252,16 @@ pub trait Arithmetic:
     + Sub<f64, Output = Self>
     + Mul<f64, Output = Self>
 {
+}
+
+impl Operators for f64 {}
+
+impl Operators for Real {}
+
+/// What code written once for one value (`f64`) and for four ([`Real`]) needs: arithmetic,
+/// comparisons into a truth type, and choosing by it. Both do the same operations per value,
+/// so the two instantiations of such code agree bit for bit ([`super::atan2`]).
+pub trait Arithmetic: Operators {
     /// One truth value per value.
     type Truth: Copy
         + BitAnd<Output = Self::Truth>

@@ -68,9 +68,14 @@ pub fn show(v: f64) -> String {
 }
 
 impl Range {
+    /// The range `[min, max]` in `unit`.
+    pub const fn new(min: f64, max: f64, unit: &'static str) -> Range {
+        Range { min, max, unit }
+    }
+
     /// Checks that `value` is finite and within the range; `key` names it in the error.
     pub fn check(self, key: &str, value: f64) -> Result<f64, RangeError> {
-        if value.is_finite() && value >= self.min && value <= self.max {
+        if self.contains(value) {
             Ok(value)
         } else {
             Err(RangeError {
@@ -88,17 +93,9 @@ impl Range {
 }
 
 /// Base joint abscissae `a1`, `a2`, m.
-pub const BASE: Range = Range {
-    min: -1000.0,
-    max: 1000.0,
-    unit: "m",
-};
+pub const BASE: Range = Range::new(-1000.0, 1000.0, "m");
 /// Platform lengths `b1`, `b2`, m.
-pub const PLATFORM: Range = Range {
-    min: 1e-3,
-    max: 1000.0,
-    unit: "m",
-};
+pub const PLATFORM: Range = Range::new(1e-3, 1000.0, "m");
 /// `a1` and `a2` must differ by at least this fraction of the design's size
 /// (`max(|a1|, |a2|, b1, b2)`): closer, the cubic's leading coefficient `-Q`
 /// ([`Design::elimination`](super::design::Design::elimination)) is below rounding and the
@@ -110,88 +107,36 @@ pub const LENGTH_FACTOR: f64 = 1e3;
 /// The valid range of the actuator lengths `l1`, `l2` for a design of size `scale`
 /// (`Design::scale`): `0` to `LENGTH_FACTOR * scale` metres.
 pub fn lengths(scale: f64) -> Range {
-    Range {
-        min: 0.0,
-        max: LENGTH_FACTOR * scale,
-        unit: "m",
-    }
+    Range::new(0.0, LENGTH_FACTOR * scale, "m")
 }
 
 /// The valid range of the pivot position `y` for a design of size `scale`.
 pub fn slider(scale: f64) -> Range {
-    Range {
-        min: -LENGTH_FACTOR * scale,
-        max: LENGTH_FACTOR * scale,
-        unit: "m",
-    }
+    Range::new(-LENGTH_FACTOR * scale, LENGTH_FACTOR * scale, "m")
 }
 
 /// Platform angle `phi` of a starting pose, rad (any angle, a few hundred turns at most).
-pub const ANGLE: Range = Range {
-    min: -1e3,
-    max: 1e3,
-    unit: "rad",
-};
+pub const ANGLE: Range = Range::new(-1e3, 1e3, "rad");
 /// Starting slider velocity, m/s.
-pub const SPEED: Range = Range {
-    min: -1e3,
-    max: 1e3,
-    unit: "m/s",
-};
+pub const SPEED: Range = Range::new(-1e3, 1e3, "m/s");
 /// Starting angular velocity, rad/s.
-pub const ANGULAR_SPEED: Range = Range {
-    min: -1e3,
-    max: 1e3,
-    unit: "rad/s",
-};
+pub const ANGULAR_SPEED: Range = Range::new(-1e3, 1e3, "rad/s");
 /// Platform mass, kg.
-pub const MASS: Range = Range {
-    min: 1e-3,
-    max: 1e3,
-    unit: "kg",
-};
+pub const MASS: Range = Range::new(1e-3, 1e3, "kg");
 /// Slider carriage mass, kg.
-pub const SLIDER_MASS: Range = Range {
-    min: 0.0,
-    max: 1e3,
-    unit: "kg",
-};
+pub const SLIDER_MASS: Range = Range::new(0.0, 1e3, "kg");
 /// Gravitational acceleration, m/s^2 (0 is off; ten times Jupiter's at most).
-pub const GRAVITY: Range = Range {
-    min: 0.0,
-    max: 250.0,
-    unit: "m/s^2",
-};
+pub const GRAVITY: Range = Range::new(0.0, 250.0, "m/s^2");
 /// Viscous friction on the slider, N s/m.
-pub const FRICTION: Range = Range {
-    min: 0.0,
-    max: 1e4,
-    unit: "N s/m",
-};
+pub const FRICTION: Range = Range::new(0.0, 1e4, "N s/m");
 /// Proportional gain, N/m.
-pub const KP: Range = Range {
-    min: 0.0,
-    max: 1e6,
-    unit: "N/m",
-};
+pub const KP: Range = Range::new(0.0, 1e6, "N/m");
 /// Derivative gain, N s/m.
-pub const KD: Range = Range {
-    min: 0.0,
-    max: 1e4,
-    unit: "N s/m",
-};
+pub const KD: Range = Range::new(0.0, 1e4, "N s/m");
 /// Simulated duration and keyframe times, s.
-pub const TIME: Range = Range {
-    min: 0.0,
-    max: 3600.0,
-    unit: "s",
-};
+pub const TIME: Range = Range::new(0.0, 3600.0, "s");
 /// Interval between recorded samples, s.
-pub const SAMPLE_INTERVAL: Range = Range {
-    min: 1e-5,
-    max: 0.01,
-    unit: "s",
-};
+pub const SAMPLE_INTERVAL: Range = Range::new(1e-5, 0.01, "s");
 /// The most samples one simulation records (`duration / sample_interval`): about 70 MB.
 pub const MAX_SAMPLES: usize = 1_000_000;
 /// The most frames one recording or timing run renders (an hour at 120 fps is 432,000).
