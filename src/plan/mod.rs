@@ -180,6 +180,25 @@ pub struct Plan {
     pub scene: Scene,
 }
 
+impl Plan {
+    /// The plan that takes `start` from mode `from` to mode `to` by `method`, with the scene
+    /// that shows it.
+    fn new(design: &Design, start: [f64; 2], from: usize, to: usize, method: Method) -> Plan {
+        let scene = match &method {
+            Method::Loop(plan) => loop_scene(design, start, from, to, plan),
+            Method::Cross(plan) => cross_scene(design, start, from, to, plan),
+        };
+        Plan {
+            start,
+            from,
+            to,
+            method,
+            loop_refusal: None,
+            scene,
+        }
+    }
+}
+
 /// Canonical indices of the real solutions, in order: mode `m` is `real_indices(..)[m - 1]`.
 pub fn real_indices(solutions: &[Solution; 6]) -> Vec<usize> {
     (0..6).filter(|&i| solutions[i].real).collect()
@@ -252,14 +271,8 @@ pub fn check_request(
 }
 
 /// Plans a loop from `start` that takes mode `from` to mode `to` without crossing a
-/// singularity, verified by the tracker.
-pub fn plan_loop(
-    design: &Design,
-    start: [f64; 2],
-    from: usize,
-    to: usize,
-) -> Result<Plan, PlanError> {
-    check_request(design, start, from, to)?;
+/// singularity, verified by the tracker (the request is checked first, [`check_request`]).
+fn plan_loop(design: &Design, start: [f64; 2], from: usize, to: usize) -> Result<Plan, PlanError> {
     let points = encircle::enclosable(design);
     if points.is_empty() {
         return Err(PlanError::NoEnclosable {
@@ -278,15 +291,7 @@ pub fn plan_loop(
                 let mut asked = [from, to];
                 asked.sort_unstable();
                 if pair == asked {
-                    let scene = loop_scene(design, start, from, to, &plan);
-                    return Ok(Plan {
-                        start,
-                        from,
-                        to,
-                        method: Method::Loop(plan),
-                        loop_refusal: None,
-                        scene,
-                    });
+                    return Ok(Plan::new(design, start, from, to, Method::Loop(plan)));
                 }
                 refusal = Some(PlanError::WrongPair {
                     point: point_name(point.kind),
@@ -301,26 +306,11 @@ pub fn plan_loop(
     Err(refusal.unwrap_or(PlanError::SameMode(from)))
 }
 
-/// Plans a crossing from `start` that takes mode `from` to mode `to`, verified by simulation.
-pub fn plan_cross(
-    design: &Design,
-    start: [f64; 2],
-    from: usize,
-    to: usize,
-) -> Result<Plan, PlanError> {
-    check_request(design, start, from, to)?;
+/// Plans a crossing from `start` that takes mode `from` to mode `to`, verified by simulation
+/// (the request is checked first, [`check_request`]).
+fn plan_cross(design: &Design, start: [f64; 2], from: usize, to: usize) -> Result<Plan, PlanError> {
     match cross::plan_crossing(design, start, from, to) {
-        Ok(plan) => {
-            let scene = cross_scene(design, start, from, to, &plan);
-            Ok(Plan {
-                start,
-                from,
-                to,
-                method: Method::Cross(plan),
-                loop_refusal: None,
-                scene,
-            })
-        }
+        Ok(plan) => Ok(Plan::new(design, start, from, to, Method::Cross(plan))),
         Err(searched) => Err(PlanError::NoCrossing {
             candidates: searched.candidates,
             grid: searched.grid,
@@ -341,25 +331,23 @@ pub fn plan(
     to: usize,
     via: Via,
 ) -> Result<Plan, PlanError> {
+    check_request(design, start, from, to)?;
     match via {
         Via::Encircle => plan_loop(design, start, from, to),
         Via::Cross => plan_cross(design, start, from, to),
-        Via::Any => {
-            check_request(design, start, from, to)?;
-            match plan_loop(design, start, from, to) {
-                Ok(p) => Ok(p),
-                Err(encircle) => match plan_cross(design, start, from, to) {
-                    Ok(mut p) => {
-                        p.loop_refusal = Some(encircle);
-                        Ok(p)
-                    }
-                    Err(cross) => Err(PlanError::Neither {
-                        encircle: Box::new(encircle),
-                        cross: Box::new(cross),
-                    }),
-                },
-            }
-        }
+        Via::Any => match plan_loop(design, start, from, to) {
+            Ok(p) => Ok(p),
+            Err(encircle) => match plan_cross(design, start, from, to) {
+                Ok(mut p) => {
+                    p.loop_refusal = Some(encircle);
+                    Ok(p)
+                }
+                Err(cross) => Err(PlanError::Neither {
+                    encircle: Box::new(encircle),
+                    cross: Box::new(cross),
+                }),
+            },
+        },
     }
 }
 
@@ -374,6 +362,7 @@ pub fn checked_hint(
     via: Via,
     error: &PlanError,
 ) -> Option<String> {
+    check_request(design, start, from, to).ok()?;
     match (via, error) {
         (
             Via::Encircle,
@@ -493,11 +482,30 @@ fn loop_scene(design: &Design, start: [f64; 2], from: usize, to: usize, plan: &L
     let mut animation = Animation::plain(Motion::Path);
     animation.captions = captions;
     Scene {
-        name: format!("plan-{}-to-{}", a.to_lowercase(), b.to_lowercase()),
         description: format!(
             "Planned {a} -> {b} by encircling {name}: a loop from ({:.4}, {:.4}) around {name} (radius {:.3e} m) and back, inside R4, verified by the tracker",
             start[0], start[1], plan.radius
         ),
+        reference: Reference::new(keys).unwrap_or_default(),
+        duration,
+        ..plan_scene(design, start, from, to, animation)
+    }
+}
+
+/// What the scenes of both kinds of plan share: named for the modes, on `design`, starting at
+/// `start` in mode `from`, sampled every 10 ms, shown with `animation`; the default dynamics,
+/// and no description, reference or duration yet (each kind gives its own).
+fn plan_scene(
+    design: &Design,
+    start: [f64; 2],
+    from: usize,
+    to: usize,
+    animation: Animation,
+) -> Scene {
+    let (a, b) = (mode_name(from), mode_name(to));
+    Scene {
+        name: format!("plan-{}-to-{}", a.to_lowercase(), b.to_lowercase()),
+        description: String::new(),
         design: *design,
         dynamics: Params::default(),
         start: Start::Joints {
@@ -505,8 +513,8 @@ fn loop_scene(design: &Design, start: [f64; 2], from: usize, to: usize, plan: &L
             l2: start[1],
             mode: from,
         },
-        reference: Reference::new(keys).unwrap_or_default(),
-        duration,
+        reference: Reference::default(),
+        duration: 0.0,
         sample_interval: 0.01,
         animation,
     }
@@ -541,21 +549,13 @@ fn cross_scene(
         },
     ];
     Scene {
-        name: format!("plan-{}-to-{}", a.to_lowercase(), b.to_lowercase()),
         description: format!(
             "Planned {a} -> {b} by crossing the singularity: a PD reference from ({:.4}, {:.4}) to {:.3} m beyond the curve and back (Fig. 8), verified by simulation",
             start[0], start[1], plan.overshoot
         ),
-        design: *design,
         dynamics: plan.params,
-        start: Start::Joints {
-            l1: start[0],
-            l2: start[1],
-            mode: from,
-        },
         reference: plan.reference.clone(),
         duration: plan.duration,
-        sample_interval: 0.01,
-        animation,
+        ..plan_scene(design, start, from, to, animation)
     }
 }
