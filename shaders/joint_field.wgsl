@@ -1,4 +1,4 @@
-// Joint-space field of a 2RPR-PR design (README, "The model and its assumptions"), one triangle over the view's own
+// Joint-space field of a 2RPR-PR design (docs/model.md, "The model and its assumptions"), one triangle over the view's own
 // viewport (src/render/joint.rs).
 //
 // Per pixel: the forward-kinematics cubic in psi = cos(phi) at (l1, l2), its discriminant and

@@ -42,7 +42,7 @@ pub fn read(path: &Path) -> Result<Scene, String> {
         .is_some_and(|e| e.eq_ignore_ascii_case("toml"));
     if !is_toml {
         return Err(format!(
-            "{} is not a scene file: open a .toml scene (see `rprpr presets NAME --toml` or the README's scene format)",
+            "{} is not a scene file: open a .toml scene (see `rprpr presets NAME --toml` or the scene format in docs/scenes.md)",
             path.display()
         ));
     }
@@ -59,7 +59,7 @@ pub fn parse_named(name: &str, text: &str) -> Result<Scene, String> {
         .is_some_and(|e| e.eq_ignore_ascii_case("toml"));
     if !is_toml {
         return Err(format!(
-            "{name} is not a scene file: open a .toml scene (see `rprpr presets NAME --toml` or the README's scene format)"
+            "{name} is not a scene file: open a .toml scene (see `rprpr presets NAME --toml` or the scene format in docs/scenes.md)"
         ));
     }
     let stem = path

@@ -408,8 +408,8 @@ impl AppState {
         self.move_joints(l1, l2);
     }
 
-    /// Lengths clamped into their valid range for the design ([`limits::lengths`], README
-    /// "Valid ranges"), as the number boxes and drags of the window give them.
+    /// Lengths clamped into their valid range for the design ([`limits::lengths`],
+    /// docs/ranges.md), as the number boxes and drags of the window give them.
     fn clamp_lengths(&self, l1: f64, l2: f64) -> [f64; 2] {
         let max = limits::lengths(self.design.scale()).max;
         [l1.clamp(0.0, max), l2.clamp(0.0, max)]

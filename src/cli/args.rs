@@ -159,8 +159,8 @@ impl FromStr for ViewArg {
 
 impl ViewArg {
     /// Checks that every edge is within the joint lengths' range for `design`, widened to
-    /// negative values (README "Valid ranges"): beyond it the field would be computed at
-    /// lengths where the forward kinematics has no correct digit left.
+    /// negative values (docs/ranges.md, "Valid ranges"): beyond it the field would be computed
+    /// at lengths where the forward kinematics has no correct digit left.
     pub fn check(&self, design: &Design) -> Result<(), String> {
         let limit = crate::model::limits::lengths(design.scale()).max;
         let range = crate::model::limits::Range {

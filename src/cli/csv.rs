@@ -1,6 +1,6 @@
 //! CSV shapes of the command line's output (`--csv`): a header row, then one record per line,
-//! numbers written so that they read back exactly (README "Data as CSV" lists the columns and
-//! their units).
+//! numbers written so that they read back exactly (docs/cli.md, "Data as CSV", lists the columns
+//! and their units).
 
 use crate::model::{Design, Solution};
 use std::io::Write;

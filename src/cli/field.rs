@@ -26,8 +26,8 @@ pub struct FieldArgs {
     /// Print one JSON document.
     #[arg(long, conflicts_with = "csv")]
     json: bool,
-    /// Print the histogram as a CSV table `real_solutions,pixels,share` (README "Data as
-    /// CSV"; the grid itself is --out's picture).
+    /// Print the histogram as a CSV table `real_solutions,pixels,share` (docs/cli.md, "Data
+    /// as CSV"; the grid itself is --out's picture).
     #[arg(long)]
     csv: bool,
     /// Also write the grid as a PNG (R4 in one colour, the rest in another).

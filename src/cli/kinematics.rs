@@ -17,7 +17,7 @@ pub struct FkArgs {
     /// Print one JSON document.
     #[arg(long, conflicts_with = "csv")]
     json: bool,
-    /// Print a CSV table: the six solutions, one record each (README "Data as CSV").
+    /// Print a CSV table: the six solutions, one record each (docs/cli.md, "Data as CSV").
     #[arg(long)]
     csv: bool,
     /// Read JSON Lines `{"design": [a1, a2, b1, b2], "l1": .., "l2": ..}` on stdin and answer
@@ -158,7 +158,7 @@ pub struct SingularArgs {
     #[arg(long, conflicts_with = "csv")]
     json: bool,
     /// Print a CSV table: the two quadruple points, or with --curves the curves' points
-    /// (README "Data as CSV").
+    /// (docs/cli.md, "Data as CSV").
     #[arg(long)]
     csv: bool,
     /// Also output the singularity curves, sampled at this many angles.

@@ -113,10 +113,10 @@ enum Command {
     Man(manual::ManArgs),
 }
 
-/// Parses the process arguments and runs the command; returns the exit status (README "Exit
-/// statuses"): 0 on success, 1 on any failure (bad input, a failed write, an internal error),
-/// 2 for a malformed command line, 130 or 143 when interrupted by SIGINT or SIGTERM, 141 when
-/// the reader of standard output went away.
+/// Parses the process arguments and runs the command; returns the exit status (docs/ranges.md,
+/// "Exit statuses"): 0 on success, 1 on any failure (bad input, a failed write, an internal
+/// error), 2 for a malformed command line, 130 or 143 when interrupted by SIGINT or SIGTERM, 141
+/// when the reader of standard output went away.
 pub fn main() -> std::process::ExitCode {
     let cli = Cli::parse();
     // A panic is a bug, but it must still end as a failure with a message, after the staged

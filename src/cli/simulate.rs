@@ -17,7 +17,7 @@ pub struct SimulateArgs {
     /// Print one JSON document.
     #[arg(long, conflicts_with = "csv")]
     json: bool,
-    /// Print the samples as a CSV table, one record each (README "Data as CSV").
+    /// Print the samples as a CSV table, one record each (docs/cli.md, "Data as CSV").
     #[arg(long)]
     csv: bool,
 }

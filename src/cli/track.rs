@@ -16,8 +16,8 @@ pub struct TrackArgs {
     /// Print one JSON document (solutions and permutation entries numbered from 1).
     #[arg(long, conflicts_with = "csv")]
     json: bool,
-    /// Print every solution at every vertex along the loop as a CSV table (README "Data as
-    /// CSV").
+    /// Print every solution at every vertex along the loop as a CSV table (docs/cli.md, "Data
+    /// as CSV").
     #[arg(long)]
     csv: bool,
 }

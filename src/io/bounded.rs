@@ -1,4 +1,4 @@
-//! Reading an input file whole, with a bound (README "Valid ranges, exit statuses and output
+//! Reading an input file whole, with a bound (docs/ranges.md, "Input
 //! files"): every file rprpr reads whole (scene files from the command line, `window FILE`,
 //! Ctrl O or a drop; loop CSVs) goes through [`read_text`], so that an endless input
 //! (`/dev/zero`, a FIFO that is never closed) or a huge file given by mistake (a video instead

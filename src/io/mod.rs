@@ -1,4 +1,4 @@
-//! Input and output that survive faults (README "Output files and exit statuses"): input files
+//! Input and output that survive faults (docs/ranges.md): input files
 //! read whole with a bound, so that an endless or enormous input is refused ([`bounded`]);
 //! outputs staged beside their target and renamed into place only when complete ([`staged`]),
 //! interruption by SIGINT or SIGTERM noticed between units of work ([`interrupt`]), and

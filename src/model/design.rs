@@ -1,6 +1,6 @@
 //! The robot's geometric design `{a1, a2, b1, b2}` and the quantities of the forward
-//! kinematics that depend only on it and on the joint lengths (paper eqs. 2-3; README, "The
-//! robot and its conventions").
+//! kinematics that depend only on it and on the joint lengths (paper eqs. 2-3; docs/model.md,
+//! "The robot and its conventions").
 
 use super::lanes::Arithmetic;
 use super::limits;
@@ -29,7 +29,7 @@ pub enum DesignError {
         /// The offending value.
         value: f64,
     },
-    /// A parameter is outside its valid range (README "Valid ranges").
+    /// A parameter is outside its valid range (docs/ranges.md, "Valid ranges").
     #[error("design parameter {0}")]
     OutOfRange(#[from] super::limits::RangeError),
     /// `a1` and `a2` are closer than [`limits::BASE_SEPARATION`] times the design's size.
@@ -131,8 +131,8 @@ impl Design {
     }
 
     /// The coefficients `P, Q, R, S` of `y^2 = P + Q c` and `y s = R + S c` at joint lengths
-    /// `(l1, l2)`: eliminating `y` from paper eqs. 2-3 (README, "The robot and its
-    /// conventions").
+    /// `(l1, l2)`: eliminating `y` from paper eqs. 2-3 (docs/model.md, "The robot and
+    /// its conventions").
     pub fn elimination(self, l1: f64, l2: f64) -> Elimination {
         Elimination::of([self.a1, self.a2, self.b1, self.b2], l1, l2)
     }

@@ -1,5 +1,5 @@
 //! The design map: over the plane of base abscissas `(a1, a2)`, for fixed platform lengths
-//! `b1, b2`, which quadruple point a real loop can encircle (README, "The model and its
+//! `b1, b2`, which quadruple point a real loop can encircle (docs/model.md, "The model and its
 //! assumptions", "Which quadruple point can be encircled"), i.e. where a design can change
 //! assembly mode without crossing a singularity.
 //!

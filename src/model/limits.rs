@@ -1,4 +1,4 @@
-//! The valid range of every physical input (README "Valid ranges").
+//! The valid range of every physical input (docs/ranges.md, "Valid ranges").
 //!
 //! One table of ranges, checked by one function, shared by the scene format, the command line
 //! and the window's number boxes, so that a value means the same everywhere and anything
@@ -45,7 +45,7 @@ impl std::fmt::Display for RangeError {
         };
         write!(
             f,
-            "{} = {} is outside its valid range {} to {}{unit}; give a value in that range (README, \"Valid ranges\")",
+            "{} = {} is outside its valid range {} to {}{unit}; give a value in that range (docs/ranges.md)",
             self.key,
             show(self.value),
             show(min),

@@ -21,7 +21,8 @@ pub fn discriminant([a, b, c, d]: [f64; 4]) -> f64 {
 /// With `psi = (t - 1)/(t + 1)` the roots in `(-1, 1)` become positive roots in `t`; the
 /// transformed cubic has coefficients `[f(1), g2, g1, f(-1)]` where `f(+-1) <= 0`, so by
 /// Descartes' rule (exact when all roots are real) two roots lie in `(-1, 1)` exactly when the
-/// discriminant is positive and `g1 > 0` or `g2 > 0` (README, "The model and its assumptions", "Real or not").
+/// discriminant is positive and `g1 > 0` or `g2 > 0` (docs/model.md, "The model and its
+/// assumptions", "Real or not").
 #[inline]
 pub fn real_count_of_cubic(c: [f64; 4]) -> u8 {
     let [c3, c2, c1, c0] = c;

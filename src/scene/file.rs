@@ -9,7 +9,7 @@
 //! b1 = 0.6
 //! b2 = 0.5
 //! [dynamics]                        # optional, every key optional
-//! mass = 1.0          # kg, platform (every value has a valid range: README "Valid ranges")
+//! mass = 1.0          # kg, platform (every value has a valid range: docs/ranges.md)
 //! slider_mass = 0.0   # kg
 //! gravity = 9.81      # m/s^2, or true / false
 //! friction = 1.0      # N s/m on the slider

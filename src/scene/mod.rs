@@ -133,7 +133,7 @@ impl Scene {
 
     /// The scene with another design (`--design` over a scene file), validated again as a
     /// whole by the scene format's own checks, so that its start, keyframes and lengths are
-    /// within their ranges for the new design (README "Valid ranges").
+    /// within their ranges for the new design (docs/ranges.md, "Valid ranges").
     pub fn with_design(&self, design: Design) -> Result<Scene, SceneError> {
         let mut scene = self.clone();
         scene.design = design;

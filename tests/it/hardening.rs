@@ -837,7 +837,7 @@ fn the_window_says_when_its_simulation_cannot_go_on() {
 
 // ---- Every input file is read with a bound (issue 24) ----
 
-/// The limits of README "Valid ranges": a scene file, a loop CSV.
+/// The limits of docs/ranges.md, "Input files": a scene file, a loop CSV.
 const SCENE_LIMIT: u64 = rprpr::io::bounded::SCENE_LIMIT;
 const LOOP_LIMIT: u64 = rprpr::io::bounded::LOOP_LIMIT;
 

@@ -4,8 +4,8 @@
 //! prepared the whole window's frame.
 //!
 //! A seeded loop over random states (presets at random times, joint points, selections, time
-//! plots and the design map on or off), every window size the README names, three text scales
-//! and both themes.
+//! plots and the design map on or off), every window size README.md and docs/ name, three text
+//! scales and both themes.
 
 use crate::common;
 
@@ -17,7 +17,7 @@ use rprpr::render::text::{Glyphs, HAlign, TextList, VAlign};
 use rprpr::render::{Frame, Layout, OffscreenRenderer, Panel, Rect, Theme};
 use rprpr::scene::presets::{PRESETS, preset};
 
-/// The window sizes the README names (the window's default, the recordings', projectors').
+/// The window sizes README.md and docs/ name (the window's default, the recordings', projectors').
 const SIZES: [(u32, u32); 7] = [
     (800, 450),
     (960, 540),

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The keyboard in the page does what it does in the native window (README, "The window"),
+"""The keyboard in the page does what it does in the native window (docs/window.md),
 sent as real key events over the DevTools protocol and read back from what the page saves
 (Ctrl S downloads the scene file, read here with Python's own TOML parser) or from the screen:
 

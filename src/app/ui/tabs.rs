@@ -173,7 +173,7 @@ pub(super) fn control_tab(ui: &mut egui::Ui, state: &mut AppState) {
         .spacing([12.0, 6.0])
         .show(ui, |ui| {
             // Each box edits within the valid range of its input (the same ranges as the
-            // scene files', README "Valid ranges"), and says it on hover.
+            // scene files', docs/ranges.md), and says it on hover.
             let mut row =
                 |ui: &mut egui::Ui, label: &str, value: &mut f64, speed: f64, r: Range| {
                     ui.label(label);

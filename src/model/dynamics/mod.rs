@@ -1,4 +1,5 @@
-//! PD-controlled dynamics of the robot (paper section 5; README, "The model and its assumptions").
+//! PD-controlled dynamics of the robot (paper section 5; docs/model.md, "The model and its
+//! assumptions").
 //!
 //! Generalised coordinates `q = (y, phi)`. The platform is a uniform bar from B2 to B1 of mass
 //! `M` whose centre of mass lies `d = (b1 - b2)/2` from the pivot along the bar, with inertia
@@ -83,8 +84,8 @@ impl Params {
         ]
     }
 
-    /// Checks every parameter against its range in [`limits`] (README "Valid ranges"); the
-    /// window's number boxes, the scene format and the command line all go through here.
+    /// Checks every parameter against its range in [`limits`] (docs/ranges.md, "Valid ranges");
+    /// the window's number boxes, the scene format and the command line all go through here.
     pub fn validated(self) -> Result<Self, ParamsError> {
         for (name, value, range) in self.fields() {
             if !value.is_finite() {
@@ -99,7 +100,7 @@ impl Params {
                     name,
                     value,
                     requirement: format!(
-                        "is outside its valid range {} to {} {}; give a value in that range (README, \"Valid ranges\")",
+                        "is outside its valid range {} to {} {}; give a value in that range (docs/ranges.md)",
                         limits::show(range.min),
                         limits::show(range.max),
                         range.unit

@@ -5,6 +5,7 @@
 #![allow(dead_code)]
 
 pub mod controls;
+pub mod docs;
 pub mod picks;
 pub mod vector_compare;
 pub mod xsession;
@@ -99,9 +100,9 @@ pub fn succeeds(args: &[&str]) -> Vec<u8> {
     out.stdout
 }
 
-/// A scratch folder for running command lines as a user types them (the README's transcripts,
-/// the `--help` examples): it holds a link to the repository's `examples/`, and the built
-/// `rprpr` comes first on `PATH`.
+/// A scratch folder for running command lines as a user types them (the transcripts of
+/// README.md and docs/, the `--help` examples): it holds a link to the repository's
+/// `examples/`, and the built `rprpr` comes first on `PATH`.
 pub struct Scratch {
     /// The folder the lines run in.
     pub dir: PathBuf,

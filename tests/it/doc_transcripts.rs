@@ -1,13 +1,14 @@
-//! The README's `$ rprpr ...` transcripts are true: every command shown in a ```text block
-//! (with the commands between them, like `$ cat errors.txt`) is run in order, as written (with bash, in a scratch folder holding the repository's examples/), and its
-//! output (stdout and stderr together) must match the lines shown under it.
+//! The documentation's `$ rprpr ...` transcripts are true: every command shown in a ```text
+//! block of README.md and of each `docs/*.md` (with the commands between them, like
+//! `$ cat errors.txt`) is run as written, with bash, and its output (stdout and stderr together)
+//! must match the lines shown under it. Each file's transcripts run in their order, in a scratch
+//! folder of that file's own holding the repository's examples/, so that a later command may
+//! read what an earlier one of the same file wrote.
 //!
 //! In the expected lines, `[..]` stands for any text within a line (timings, which differ from
 //! run to run) and a line `...` for any number of lines (a long output cut short).
 
 use crate::common;
-
-use std::path::Path;
 
 /// One transcript: the command after `$ ` and the lines shown under it.
 #[derive(Debug)]
@@ -17,12 +18,12 @@ struct Transcript {
     expected: Vec<String>,
 }
 
-/// The transcripts of every ```text block of `readme`.
-fn transcripts(readme: &str) -> Vec<Transcript> {
+/// The transcripts of every ```text block of `text`.
+fn transcripts(text: &str) -> Vec<Transcript> {
     let mut out: Vec<Transcript> = Vec::new();
     let mut in_text = false;
     let mut current: Option<Transcript> = None;
-    for (i, line) in readme.lines().enumerate() {
+    for (i, line) in text.lines().enumerate() {
         if line.starts_with("```") {
             in_text = !in_text && line.trim() == "```text";
             out.extend(current.take());
@@ -99,26 +100,33 @@ fn the_matching_rules_work() {
 }
 
 #[test]
-fn readme_transcripts_are_true() {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let readme = std::fs::read_to_string(root.join("README.md")).unwrap();
-    let all = transcripts(&readme);
-    assert!(all.len() >= 20, "only {} transcripts found", all.len());
-    let scratch = common::Scratch::new("readme");
+fn transcripts_are_true() {
+    let mut count = 0;
     let mut wrong = Vec::new();
-    for t in &all {
-        let out = scratch.run(&format!("{{ {}\n}} 2>&1", t.command));
-        let text = String::from_utf8_lossy(&out.stdout);
-        let actual: Vec<&str> = text.trim_end().lines().collect();
-        if !lines_match(&t.expected, &actual) {
-            wrong.push(format!(
-                "README line {}: $ {}\n--- expected\n{}\n--- got\n{}",
-                t.line,
-                t.command,
-                t.expected.join("\n"),
-                actual.join("\n")
-            ));
+    for doc in common::docs::documents() {
+        let all = transcripts(&doc.text);
+        if all.is_empty() {
+            continue;
+        }
+        count += all.len();
+        let tag = format!("transcripts-{}", doc.path.replace(['/', '.'], "-"));
+        let scratch = common::Scratch::new(&tag);
+        for t in &all {
+            let out = scratch.run(&format!("{{ {}\n}} 2>&1", t.command));
+            let text = String::from_utf8_lossy(&out.stdout);
+            let actual: Vec<&str> = text.trim_end().lines().collect();
+            if !lines_match(&t.expected, &actual) {
+                wrong.push(format!(
+                    "{} line {}: $ {}\n--- expected\n{}\n--- got\n{}",
+                    doc.path,
+                    t.line,
+                    t.command,
+                    t.expected.join("\n"),
+                    actual.join("\n")
+                ));
+            }
         }
     }
+    assert!(count >= 20, "only {count} transcripts found");
     assert!(wrong.is_empty(), "{}", wrong.join("\n\n"));
 }
