@@ -223,6 +223,12 @@ class Checks:
             print(f"FAIL  {name}: {seen}", flush=True)
         return ok
 
+    def page_ready(self, page):
+        """Checks that `page` started (its `data-rprpr` is "ready"), saying what it shows if
+        not; returns whether it did."""
+        return self.check("the page is ready", page.state == "ready",
+                          f"data-rprpr={page.state!r}; {page.message()!r}")
+
     def no_console_errors(self, page, what=""):
         errors = page.errors()
         return self.check(f"no error or exception on the console{what}", not errors,

@@ -128,7 +128,7 @@ def main():
     a = common.arguments(__doc__)
     checks = common.Checks("keys")
     with common.Page(a, "webgl2", query="preset=encircle-lambda-pi") as page:
-        checks.check("the page is ready", page.state == "ready", page.state or page.message())
+        checks.page_ready(page)
         page.evaluate("document.getElementById('rprpr').focus()")
         downloads = Downloads(page, os.path.join(a.out, "downloads"))
         first = downloads.save()

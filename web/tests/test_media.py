@@ -266,8 +266,7 @@ def main():
     common.need_tool("ffprobe", "ffmpeg")
     checks = common.Checks("test_media")
     with common.Page(a, a.backend, query="preset=crossing") as page:
-        if not checks.check("the page is ready", page.state == "ready",
-                            f"data-rprpr={page.state!r}; {page.message()!r}"):
+        if not checks.page_ready(page):
             return checks.finish()
         screenshot_check(a, checks, page)
         recording_check(a, checks, page)

@@ -127,7 +127,7 @@ def main():
     checks = common.Checks("planner")
 
     with common.Page(a, "webgl2") as page:
-        checks.check("the page is ready", page.state == "ready", page.state or page.message())
+        checks.page_ready(page)
         took, gap, allowed, frames = plan_in(page, steps, "worker")
         checks.check("the plan arrives and runs (the Control tab with Pause)", took is not None,
                      f"{took:.1f} s after the click" if took else "not within 180 s")

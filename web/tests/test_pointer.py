@@ -99,7 +99,7 @@ def main():
 
     page, downloads = fresh(a, query)
     with page:
-        checks.check("the page is ready", page.state == "ready", page.state or page.message())
+        checks.page_ready(page)
         click(page, want["task_click"]["at"])
         saved = downloads.save()
         got = joints(saved, a)

@@ -122,8 +122,7 @@ def main():
     common.need_tool("convert", "imagemagick")
     checks = common.Checks("test_touch")
     with common.Page(a, a.backend, query="preset=crossing") as page:
-        if not checks.check("the page is ready", page.state == "ready",
-                            f"data-rprpr={page.state!r}; {page.message()!r}"):
+        if not checks.page_ready(page):
             return checks.finish()
         page.browser.call("Emulation.setTouchEmulationEnabled", enabled=True,
                           maxTouchPoints=5)
