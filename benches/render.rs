@@ -7,34 +7,18 @@
 //! depends on the machine and its load, so the figure lives here.
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use rprpr::render::{BackendPreference, Frame, Layout, OffscreenRenderer, Panel};
+use rprpr::render::{BackendPreference, Layout, OffscreenRenderer, Panel};
 use std::hint::black_box;
 
-/// The singular-transition preset's frame at t = 1 s with its samples repeated 200 times: 60 000
-/// samples, 10 minutes at 100 Hz.
-fn long_plots_frame() -> Frame {
-    let scene = rprpr::scene::presets::preset("singular-transition").unwrap();
-    let start = scene.start_state().unwrap();
-    let [l1, l2] = scene.start_joints().unwrap();
-    let mut frame = Frame::at_joints(scene.design, l1, l2);
-    let base = scene.simulate(start).unwrap();
-    let mut long = Vec::with_capacity(60_000);
-    for k in 0..200 {
-        for s in &base[..300] {
-            let mut s = *s;
-            s.t += 3.0 * f64::from(k);
-            long.push(s);
-        }
-    }
-    frame.samples = long;
-    frame.time = Some(1.0);
-    frame
-}
+/// The frame the test `render_robot::many_samples_are_decimated_and_still_drawn` draws.
+#[allow(dead_code)]
+#[path = "../tests/it/common/frames.rs"]
+mod frames;
 
 fn plots(c: &mut Criterion) {
     let mut r = OffscreenRenderer::new(BackendPreference::from_env().unwrap_or_default())
         .expect("a GPU adapter (apt-get install mesa-vulkan-drivers libvulkan1)");
-    let frame = long_plots_frame();
+    let frame = frames::long_plots_frame();
     let layout = Layout::single(Panel::Plots, 800, 500);
     // Shaders compile at the first draw: warm up before timing.
     r.render(&frame, &layout).unwrap();

@@ -84,11 +84,7 @@ fn expectations(preset: &str, w: u32, h: u32) -> Result<serde_json::Value, Strin
 
     // A real solution's marker in the y plane, apart from the others and not the shown one.
     let m = picking::y_plane_mapping(&frame, rect(Panel::YPlane)?, ppp);
-    let markers: Vec<[f32; 2]> = frame
-        .solutions
-        .iter()
-        .map(|s| m.to_px(s.y.re, s.y.im))
-        .collect();
+    let markers = picks::y_plane_points(&frame, &m);
     let k = picks::standing_apart(&state, &markers, m.rect)
         .next()
         .ok_or("no real solution stands apart in the y plane")?;
@@ -144,15 +140,7 @@ fn expectations(preset: &str, w: u32, h: u32) -> Result<serde_json::Value, Strin
     let orbit = json!({ "from": from, "path": path, "yaw": camera.yaw, "pitch": camera.pitch });
 
     // A real solution's sphere on the cylinder, apart from the others and not the shown one.
-    let scene = rprpr::render::phi::scene_rect(phi_rect, ppp);
-    let spheres: Vec<[f32; 2]> = frame
-        .solutions
-        .iter()
-        .map(|s| {
-            rprpr::render::phi::project_solution(&frame.camera, scene, s)
-                .unwrap_or([f32::INFINITY; 2])
-        })
-        .collect();
+    let spheres = picks::sphere_points(&frame, phi_rect, ppp);
     let k = picks::standing_apart(&state, &spheres, phi_rect)
         .next()
         .ok_or("no real solution's sphere stands apart on the cylinder")?;

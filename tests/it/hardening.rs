@@ -236,15 +236,8 @@ fn huge_lengths_are_refused_everywhere() {
 #[test]
 fn frame_counts_are_bounded() {
     let dir = folder("frames");
-    let out = run(&[
-        "render",
-        "--panel",
-        "joint",
-        "--frames",
-        "1000000000",
-        "--out",
-        dir.join("x.png").to_str().unwrap(),
-    ]);
+    let frames = ["render", "--panel", "joint", "--frames", "1000000000"];
+    let out = run(&out_to(&frames, &dir.join("x.png")));
     fails_cleanly(&out, "render --frames 1e9", &["--frames", "valid range"]);
 }
 
@@ -458,24 +451,10 @@ fn the_window_state_keeps_inputs_in_their_ranges() {
 #[cfg(unix)]
 #[test]
 fn pngs_written_to_a_full_disk_fail() {
+    let full = Path::new("/dev/full");
     for args in [
-        vec![
-            "field",
-            "--view",
-            "0,2,0,2",
-            "--size",
-            "16x16",
-            "--out",
-            "/dev/full",
-        ],
-        vec![
-            "design-map",
-            "--bare",
-            "--size",
-            "16x16",
-            "--out",
-            "/dev/full",
-        ],
+        out_to(&FIELD, full),
+        out_to(&["design-map", "--bare", "--size", "16x16"], full),
     ] {
         let out = run(&args);
         fails_cleanly(&out, &format!("{args:?}"), &["/dev/full"]);
@@ -501,29 +480,21 @@ fn a_recording_is_never_renamed_over_a_pipe_or_device() {
 #[test]
 fn a_failed_write_leaves_no_file() {
     let dir = folder("nofile");
-    let out = run(&[
-        "field",
-        "--view",
-        "0,2,0,2",
-        "--size",
-        "16x16",
-        "--out",
-        dir.join("missing/x.png").to_str().unwrap(),
-    ]);
+    let out = run(&out_to(&FIELD, &dir.join("missing/x.png")));
     fails_cleanly(&out, "field --out into a missing folder", &["missing"]);
-    let out = run(&[
-        "field",
-        "--view",
-        "0,2,0,2",
-        "--size",
-        "16x16",
-        "--out",
-        dir.join("ok.png").to_str().unwrap(),
-    ]);
+    let out = run(&out_to(&FIELD, &dir.join("ok.png")));
     assert!(out.status.success(), "{}", stderr(&out));
     assert_eq!(names(&dir), vec!["ok.png"], "no temporary file is left");
     let img = image::open(dir.join("ok.png")).expect("a whole PNG");
     assert_eq!((img.width(), img.height()), (16, 16));
+}
+
+/// A small field picture, 16 x 16 pixels, without its `--out`.
+const FIELD: [&str; 5] = ["field", "--view", "0,2,0,2", "--size", "16x16"];
+
+/// `args`, then `--out out`.
+fn out_to<'a>(args: &[&'a str], out: &'a Path) -> Vec<&'a str> {
+    [args, &["--out", out.to_str().unwrap()]].concat()
 }
 
 fn record_args<'a>(out: &'a str, seconds: &'a str) -> Vec<&'a str> {

@@ -4,7 +4,7 @@
 
 use crate::common;
 
-use common::rprpr;
+use common::{FIG7B, FIG7D, PAPER, rprpr};
 use proptest::prelude::*;
 use rprpr::app::AppState;
 use rprpr::model::singular::{self, real_count};
@@ -12,20 +12,6 @@ use rprpr::model::tracking::Tracker;
 use rprpr::model::{Design, assembly, fk, ik};
 use rprpr::plan::{self, Method, PlanError, Via, region};
 use rprpr::scene::{self, Motion, Scene, Start};
-
-const PAPER: Design = rprpr::model::PAPER_DESIGN;
-const FIG7B: Design = Design {
-    a1: -1.0,
-    a2: -0.2,
-    b1: 0.6,
-    b2: 0.5,
-};
-const FIG7D: Design = Design {
-    a1: -0.18,
-    a2: -0.2,
-    b1: 0.6,
-    b2: 0.5,
-};
 
 /// The scene as a file would give it back.
 fn round_trip(scene: &Scene) -> Scene {
@@ -486,70 +472,30 @@ fn cli_errors_are_clear() {
         assert!(err.contains(needle), "{args:?}: {err}");
         assert!(!err.contains("panicked"));
     };
-    fails(
-        &[
-            "plan", "--l1", "1.7", "--l2", "0.5", "--from", "1", "--to", "2",
-        ],
-        "outside R4",
-    );
-    fails(
-        &[
-            "plan", "--l1", "1", "--l2", "0.45", "--from", "0", "--to", "2",
-        ],
-        "give 1, 2, 3 or 4",
-    );
-    fails(
-        &[
-            "plan", "--l1", "1", "--l2", "0.45", "--from", "1", "--to", "-3",
-        ],
-        "give 1, 2, 3 or 4",
-    );
-    fails(
-        &[
-            "plan", "--l1", "1", "--l2", "0.45", "--from", "2", "--to", "2",
-        ],
-        "nothing to change",
-    );
-    fails(
-        &[
-            "plan", "--l1", "1", "--l2", "0.45", "--from", "1", "--to", "2", "--via", "encircle",
-        ],
-        "swaps AM1 and AM4",
-    );
-    fails(
-        &[
-            "--design",
-            "-0.18,-0.2,0.6,0.5",
-            "plan",
-            "--l1",
-            "1.2",
-            "--l2",
-            "0.5",
-            "--from",
-            "1",
-            "--to",
-            "2",
-            "--via",
-            "encircle",
-        ],
-        "neither lambda_0 nor lambda_pi",
-    );
-    fails(
-        &[
-            "plan",
-            "--l1",
-            "1",
-            "--l2",
-            "0.45",
-            "--from",
-            "1",
-            "--to",
-            "4",
-            "--out",
-            "/nonexistent-dir/x.toml",
-        ],
-        "cannot write the scene",
-    );
+    // Each command line as words, with what its error must say.
+    for (line, needle) in [
+        ("plan --l1 1.7 --l2 0.5 --from 1 --to 2", "outside R4"),
+        ("plan --l1 1 --l2 0.45 --from 0 --to 2", "give 1, 2, 3 or 4"),
+        (
+            "plan --l1 1 --l2 0.45 --from 1 --to -3",
+            "give 1, 2, 3 or 4",
+        ),
+        ("plan --l1 1 --l2 0.45 --from 2 --to 2", "nothing to change"),
+        (
+            "plan --l1 1 --l2 0.45 --from 1 --to 2 --via encircle",
+            "swaps AM1 and AM4",
+        ),
+        (
+            "--design -0.18,-0.2,0.6,0.5 plan --l1 1.2 --l2 0.5 --from 1 --to 2 --via encircle",
+            "neither lambda_0 nor lambda_pi",
+        ),
+        (
+            "plan --l1 1 --l2 0.45 --from 1 --to 4 --out /nonexistent-dir/x.toml",
+            "cannot write the scene",
+        ),
+    ] {
+        fails(&line.split_whitespace().collect::<Vec<_>>(), needle);
+    }
 }
 
 // ---- the application hook ----

@@ -4,7 +4,7 @@
 
 use crate::common;
 
-use common::{FIG7B, PAPER, channel_distance, pixel, renderer, srgb};
+use common::{FIG7B, PAPER, channel_distance, frames, pixel, renderer, srgb};
 use rprpr::model::{Design, ik};
 use rprpr::render::axes::Mapping;
 use rprpr::render::palette::Rgba;
@@ -19,15 +19,9 @@ fn viewport() -> Rect {
     Rect::new(0.0, 0.0, W as f32, H as f32)
 }
 
-/// The pose `(y, phi)` with that solution selected.
+/// The pose `(y, phi)` with that solution selected, in `theme`.
 fn pose_frame(design: Design, y: f64, phi: f64, theme: Theme) -> Frame {
-    let (l1, l2) = ik::inverse(&design, y, phi);
-    let mut frame = Frame::at_joints(design, l1, l2);
-    frame.selected = frame
-        .solutions
-        .iter()
-        .position(|s| s.real && (s.y.re - y).abs() < 1e-9 && (s.phi.re - phi).abs() < 1e-9)
-        .expect("the pose is one of the solutions");
+    let mut frame = frames::pose_frame(design, y, phi);
     frame.theme = theme;
     frame
 }
@@ -244,12 +238,7 @@ fn ghosts_follow_the_flag() {
 }
 
 fn simulated_frame(preset: &str, time: f64, theme: Theme) -> Frame {
-    let scene = rprpr::scene::presets::preset(preset).unwrap();
-    let start = scene.start_state().unwrap();
-    let [l1, l2] = scene.start_joints().unwrap();
-    let mut frame = Frame::at_joints(scene.design, l1, l2);
-    frame.samples = scene.simulate(start).unwrap();
-    frame.time = Some(time);
+    let mut frame = frames::simulated_frame(preset, time);
     frame.theme = theme;
     frame
 }
@@ -317,17 +306,7 @@ fn many_samples_are_decimated_and_still_drawn() {
     // 60 000 samples (10 minutes at 100 Hz): the frame draws, with its text. How long it
     // takes is a figure of `cargo bench --bench render` (plots_60000_samples), not a bound
     // here: a test's wall-clock time depends on the machine and its load.
-    let mut frame = simulated_frame("singular-transition", 1.0, Theme::Dark);
-    let base = frame.samples.clone();
-    let mut long = Vec::with_capacity(60_000);
-    for k in 0..200 {
-        for s in &base[..300] {
-            let mut s = *s;
-            s.t += 3.0 * f64::from(k);
-            long.push(s);
-        }
-    }
-    frame.samples = long;
+    let frame = frames::long_plots_frame();
     let mut r = renderer();
     let layout = Layout::single(Panel::Plots, W, H);
     r.render(&frame, &layout).unwrap();

@@ -3,9 +3,10 @@
 
 use crate::common;
 
+use common::frames::{pose_frame, simulated_frame};
 use common::{FIG7B, PAPER, check_snapshot, renderer};
+use rprpr::model::Design;
 use rprpr::model::tracking::Tracker;
-use rprpr::model::{Design, ik};
 use rprpr::render::frame::default_joint_point;
 use rprpr::render::{Frame, Layout, Panel, Theme};
 
@@ -130,30 +131,6 @@ fn y_plane_fig7b_light() {
     let mut frame = default_frame(FIG7B);
     frame.theme = Theme::Light;
     snapshot("y_plane_fig7b_light", &frame, Panel::YPlane);
-}
-
-/// The pose `(y, phi)` of `design`: its joint point, with the solution that is this pose
-/// selected.
-fn pose_frame(design: Design, y: f64, phi: f64) -> Frame {
-    let (l1, l2) = ik::inverse(&design, y, phi);
-    let mut frame = Frame::at_joints(design, l1, l2);
-    frame.selected = frame
-        .solutions
-        .iter()
-        .position(|s| s.real && (s.y.re - y).abs() < 1e-9 && (s.phi.re - phi).abs() < 1e-9)
-        .expect("the pose is one of the solutions");
-    frame
-}
-
-/// A preset's start with its simulated dynamics, the time marker at `time`.
-fn simulated_frame(preset: &str, time: f64) -> Frame {
-    let scene = rprpr::scene::presets::preset(preset).expect("preset");
-    let start = scene.start_state().expect("start");
-    let [l1, l2] = scene.start_joints().expect("start");
-    let mut frame = Frame::at_joints(scene.design, l1, l2);
-    frame.samples = scene.simulate(start).unwrap();
-    frame.time = Some(time);
-    frame
 }
 
 /// The paper's design (Fig. 1 and 7a) above the base: the pose y = 0.75 m, phi = 0.3 rad, with

@@ -13,7 +13,8 @@ use crate::common::xsession;
 use controls::Controls;
 use rprpr::app::{AppState, Tab, frame, picking};
 use rprpr::model::ik;
-use rprpr::render::{Layout, Panel, robot};
+use rprpr::render::axes::Mapping;
+use rprpr::render::{Frame, Layout, Panel, robot};
 use rprpr::scene::{Scene, Start, presets::preset};
 use std::time::Duration;
 use xsession::{
@@ -44,6 +45,11 @@ fn joint_mapping(state: &AppState) -> rprpr::render::axes::Mapping {
 /// Pixels as the X server delivers them: whole.
 fn whole(p: [f32; 2]) -> [f32; 2] {
     [p[0].round(), p[1].round()]
+}
+
+/// Whether both coordinates of `a` are within `tolerance` of those of `b`.
+fn within(a: [f64; 2], b: [f64; 2], tolerance: f64) -> bool {
+    (a[0] - b[0]).abs() < tolerance && (a[1] - b[1]).abs() < tolerance
 }
 
 /// The joints a saved scene starts at.
@@ -145,7 +151,7 @@ fn dragging_the_joint_point_moves_the_joints() {
     let expected = picking::to_data(&m, *path.last().unwrap());
     let got = start_joints(&saved);
     assert!(
-        (got[0] - expected[0]).abs() < 1e-6 && (got[1] - expected[1]).abs() < 1e-6,
+        within(got, expected, 1e-6),
         "joints {got:?}, expected {expected:?} (from {:?})",
         [l1, l2]
     );
@@ -212,7 +218,7 @@ fn drag_preset_loop(name: &str) -> ([f64; 2], [f64; 2]) {
     let shown = expected.solutions()[expected.selected()];
     let got = start_pose(&saved);
     assert!(
-        (got[0] - shown.y.re).abs() < 1e-6 && (got[1] - shown.phi.re).abs() < 1e-6,
+        within(got, [shown.y.re, shown.phi.re], 1e-6),
         "the window shows (y, phi) = {got:?}; the tracker says {:?}",
         [shown.y.re, shown.phi.re]
     );
@@ -234,7 +240,7 @@ fn a_hand_drawn_loop_beside_lambda_pi_keeps_the_assembly_mode() {
     // Back at (within a pixel of) the start, in the same mode: the same pose but for the
     // pixel the joint point was pressed at.
     assert!(
-        (got[0] - start[0]).abs() < 0.02 && (got[1] - start[1]).abs() < 0.02,
+        within(got, start, 0.02),
         "loop v changed the mode: {start:?} -> {got:?}"
     );
 }
@@ -251,13 +257,13 @@ fn a_click_in_the_task_space_sets_the_joints_by_inverse_kinematics() {
     let (l1, l2) = ik::inverse(&saved.design, y, phi);
     let got = start_joints(&saved);
     assert!(
-        (got[0] - l1).abs() < 1e-6 && (got[1] - l2).abs() < 1e-6,
+        within(got, [l1, l2], 1e-6),
         "joints {got:?}, inverse kinematics of the click {:?}",
         [l1, l2]
     );
     let pose = start_pose(&saved);
     assert!(
-        (pose[0] - y).abs() < 1e-6 && (pose[1] - phi).abs() < 1e-6,
+        within(pose, [y, phi], 1e-6),
         "shown pose {pose:?}, clicked {:?}",
         [y, phi]
     );
@@ -267,28 +273,14 @@ fn a_click_in_the_task_space_sets_the_joints_by_inverse_kinematics() {
 #[test]
 fn clicking_a_solution_in_the_y_plane_shows_it() {
     let (x, window, state, l) = preset_session("yplane", "encircle-lambda-pi");
-    let rect = l.rect_of(Panel::YPlane).unwrap();
     let frame = state.frame();
-    let m = picking::y_plane_mapping(&frame, rect, l.pixels_per_point);
-    let markers: Vec<[f32; 2]> = frame
-        .solutions
-        .iter()
-        .map(|s| m.to_px(s.y.re, s.y.im))
-        .collect();
+    let (m, markers) = y_plane_markers(&frame, &l);
     // A real solution other than the shown one, whose marker stands apart from the others.
     let k = picks::standing_apart(&state, &markers, m.rect)
         .next()
         .expect("a real solution stands apart in the y plane");
-    x.click(&window, whole(markers[k]));
-    let saved = x.save_scene(&window);
-    let want = frame.solutions[k];
-    let got = start_pose(&saved);
-    assert!(
-        (got[0] - want.y.re).abs() < 1e-6 && (got[1] - want.phi.re).abs() < 1e-6,
-        "shown {got:?}, clicked solution {} at {:?}",
-        k + 1,
-        [want.y.re, want.phi.re]
-    );
+    let what = format!("the click on solution {} at {:?}", k + 1, markers[k]);
+    click_shows_solution(&x, &window, whole(markers[k]), &frame, k, &what);
     close_cleanly(window);
 }
 
@@ -312,14 +304,14 @@ fn a_click_in_joint_space_in_the_control_tab_sets_the_reference() {
         "a clicked reference is one keyframe: {keys:?}"
     );
     assert!(
-        (keys[0].l1 - want[0]).abs() < 1e-6 && (keys[0].l2 - want[1]).abs() < 1e-6,
+        within([keys[0].l1, keys[0].l2], want, 1e-6),
         "reference {:?}, clicked {want:?}",
         [keys[0].l1, keys[0].l2]
     );
     // The joints did not move: the click set only the reference.
     let got = start_joints(&saved);
     let [l1, l2] = state.joints();
-    assert!((got[0] - l1).abs() < 1e-6 && (got[1] - l2).abs() < 1e-6);
+    assert!(within(got, [l1, l2], 1e-6));
     close_cleanly(window);
 }
 
@@ -584,16 +576,7 @@ fn scrolling_zooms_the_joint_view_and_dragging_orbits_the_cylinder() {
         let r = s.ranges().joint.range;
         [r.x_min, r.x_max, r.y_min, r.y_max]
     };
-    let (px, py) = (format!("{}", at[0]), format!("{}", at[1]));
-    x.xdotool(&[
-        "mousemove",
-        "--window",
-        &window.id,
-        &px,
-        &py,
-        "sleep",
-        "0.1",
-    ]);
+    x.move_to(&window, at, &["sleep", "0.1"]);
     for _ in 0..3 {
         x.xdotool(&["click", "4", "sleep", "0.15"]);
     }
@@ -683,21 +666,19 @@ fn keyboard_shortcuts_work_once_the_window_has_focus() {
         (undone[1] - l2).abs() < 1e-3,
         "Ctrl Z did not undo the drag: {undone:?}"
     );
-    x.key(&window, "ctrl+shift+z");
-    let redone = start_joints(&x.save_scene(&window));
-    assert!(
-        (redone[1] - dragged[1]).abs() < 1e-9,
-        "Ctrl Shift Z did not redo: {redone:?} vs {dragged:?}"
-    );
+    let redoes = |keys: &str, name: &str| {
+        x.key(&window, keys);
+        let redone = start_joints(&x.save_scene(&window));
+        assert!(
+            (redone[1] - dragged[1]).abs() < 1e-9,
+            "{name} did not redo: {redone:?} vs {dragged:?}"
+        );
+    };
+    redoes("ctrl+shift+z", "Ctrl Shift Z");
     // Ctrl Y redoes too.
     x.key(&window, "ctrl+z");
     assert!((start_joints(&x.save_scene(&window))[1] - l2).abs() < 1e-3);
-    x.key(&window, "ctrl+y");
-    let redone = start_joints(&x.save_scene(&window));
-    assert!(
-        (redone[1] - dragged[1]).abs() < 1e-9,
-        "Ctrl Y did not redo: {redone:?} vs {dragged:?}"
-    );
+    redoes("ctrl+y", "Ctrl Y");
     // The presenter's remote: Page Down to the next preset in the paper's order, Page Up back.
     x.key(&window, "Next");
     assert_eq!(x.save_scene(&window).name, "beside-lambda-pi");
@@ -866,10 +847,7 @@ fn a_saved_scene_reopens_as_it_was_and_ctrl_o_opens_one() {
     );
     let again = x.save_scene(&reopened);
     let (a, b) = (start_joints(&again), start_joints(&first));
-    assert!(
-        (a[0] - b[0]).abs() < 1e-9 && (a[1] - b[1]).abs() < 1e-9,
-        "reopened at {a:?}, saved at {b:?}"
-    );
+    assert!(within(a, b, 1e-9), "reopened at {a:?}, saved at {b:?}");
     assert_eq!(again.animation.view, first.animation.view);
     assert_eq!(again.animation.theme.as_deref(), Some("light"));
 
@@ -890,16 +868,20 @@ fn a_saved_scene_reopens_as_it_was_and_ctrl_o_opens_one() {
             .filter(|(p, q)| p != q)
             .count()
     };
-    // Ctrl O shows the dialog; Escape closes it again (although its text field has the focus).
-    x.key(&reopened, "ctrl+o");
-    x.wait_for(
-        std::time::Duration::from_secs(20),
-        "the Open dialog",
-        || (changed_pixels() > 5000).then_some(()),
-    );
-    // As before typing below: once the dialog has settled on screen (a CI run under load once
-    // lost an Escape sent the moment the dialog's first pixels appeared).
-    std::thread::sleep(std::time::Duration::from_millis(300));
+    // Ctrl O shows the dialog, and the keys that follow go to it once it has settled on screen
+    // (a CI run under load once lost an Escape sent the moment the dialog's first pixels
+    // appeared).
+    let open_dialog = || {
+        x.key(&reopened, "ctrl+o");
+        x.wait_for(
+            std::time::Duration::from_secs(20),
+            "the Open dialog",
+            || (changed_pixels() > 5000).then_some(()),
+        );
+        std::thread::sleep(std::time::Duration::from_millis(300));
+    };
+    // Escape closes it again (although its text field has the focus).
+    open_dialog();
     x.key(&reopened, "Escape");
     x.wait_for(
         std::time::Duration::from_secs(20),
@@ -907,13 +889,7 @@ fn a_saved_scene_reopens_as_it_was_and_ctrl_o_opens_one() {
         || (changed_pixels() < 500).then_some(()),
     );
     // Type only once the dialog is on screen (it takes its text field's focus when shown).
-    x.key(&reopened, "ctrl+o");
-    x.wait_for(
-        std::time::Duration::from_secs(20),
-        "the Open dialog",
-        || (changed_pixels() > 5000).then_some(()),
-    );
-    std::thread::sleep(std::time::Duration::from_millis(300));
+    open_dialog();
     x.xdotool(&["type", "--delay", "20", "other.toml"]);
     x.xdotool(&["key", "Return"]);
     // The window reports the outcome of the open (on screen and on stderr), after "reading
@@ -975,9 +951,37 @@ fn warning_pixels(img: &image::RgbImage, rect: [f32; 4]) -> usize {
 /// should have put it there.
 fn assert_pose(got: [f64; 2], want: [f64; 2], tolerance: f64, what: &str) {
     assert!(
-        (got[0] - want[0]).abs() < tolerance && (got[1] - want[1]).abs() < tolerance,
+        within(got, want, tolerance),
         "the window shows (y, phi) = {got:?}; {what} gives {want:?}"
     );
+}
+
+/// Clicks at `at` and checks that the window then shows solution `k` of `frame` (`what` says
+/// what the click was on).
+fn click_shows_solution(
+    x: &XSession,
+    window: &AppWindow,
+    at: [f32; 2],
+    frame: &Frame,
+    k: usize,
+    what: &str,
+) {
+    x.click(window, at);
+    let want = frame.solutions[k];
+    assert_pose(
+        start_pose(&x.save_scene(window)),
+        [want.y.re, want.phi.re],
+        1e-6,
+        what,
+    );
+}
+
+/// The y-plane view's mapping in the layout `l`, and where it draws each solution of `frame`.
+fn y_plane_markers(frame: &Frame, l: &Layout) -> (Mapping, Vec<[f32; 2]>) {
+    let rect = l.rect_of(Panel::YPlane).unwrap();
+    let m = picking::y_plane_mapping(frame, rect, l.pixels_per_point);
+    let markers = picks::y_plane_points(frame, &m);
+    (m, markers)
 }
 
 /// Twelve turns of the wheel down over the controls, in the window and in the replayed
@@ -988,21 +992,13 @@ fn scroll_controls_to_the_bottom(x: &XSession, window: &AppWindow, controls: &mu
     let l = layout(&controls.state);
     let panel = l.rect_of(Panel::Controls).unwrap();
     let over = [panel.x + 0.5 * panel.w, panel.y + 0.8 * panel.h];
-    x.xdotool(&[
-        "mousemove",
-        "--window",
-        &window.id,
-        &format!("{}", over[0].round()),
-        &format!("{}", over[1].round()),
-        "sleep",
-        "0.1",
-        "click",
-        "--repeat",
-        "12",
-        "--delay",
-        "30",
-        "5",
-    ]);
+    x.move_to(
+        window,
+        over,
+        &[
+            "sleep", "0.1", "click", "--repeat", "12", "--delay", "30", "5",
+        ],
+    );
     controls.wheel_down(over, 12);
     x.wait_until_still("the controls to stop scrolling");
 }
@@ -1070,7 +1066,7 @@ fn the_plan_buttons_give_a_reason_in_sight_then_plan_and_play_a_loop() {
     let want = [expected.y.re, expected.phi.re];
     let at_end = |s: &Scene| {
         let p = start_pose(s);
-        (p[0] - want[0]).abs() < 1e-6 && (p[1] - want[1]).abs() < 1e-6
+        within(p, want, 1e-6)
     };
     let limit = Duration::from_secs_f64(4.0 * duration + 60.0);
     let saved = save_until(&x, &window, limit, "the loop's end", at_end);
@@ -1173,7 +1169,7 @@ fn play_path_plays_loop_u_and_swaps_the_mode() {
     );
     let at_end = |s: &Scene| {
         let p = start_pose(s);
-        (p[0] - expected[0]).abs() < 1e-6 && (p[1] - expected[1]).abs() < 1e-6
+        within(p, expected, 1e-6)
     };
     let limit = Duration::from_secs_f64(4.0 * duration + 60.0);
     let saved = save_until(&x, &window, limit, "the path's end", at_end);
@@ -1205,7 +1201,7 @@ fn run_in_the_control_tab_carries_the_robot_through_the_singularity() {
     controls.state.advance_to(12.0);
     let later = start_pose(&controls.state.to_scene().unwrap());
     assert!(
-        (settled[0] - later[0]).abs() < 1e-4 && (settled[1] - later[1]).abs() < 1e-4,
+        within(settled, later, 1e-4),
         "not settled at 8 s: {settled:?} then {later:?}"
     );
     assert!(
@@ -1667,7 +1663,7 @@ fn step_run_pause_and_reset_work_by_button_and_by_key_in_the_control_tab() {
     assert_eq!(keys.len(), 1, "a typed reference is one keyframe: {keys:?}");
     let want = [format!("{r1:.3}"), format!("{r2:.3}")].map(|v| v.parse::<f64>().unwrap());
     assert!(
-        (keys[0].l1 - want[0]).abs() < 1e-9 && (keys[0].l2 - want[1]).abs() < 1e-9,
+        within([keys[0].l1, keys[0].l2], want, 1e-9),
         "reference {:?}, typed {want:?}",
         [keys[0].l1, keys[0].l2]
     );
@@ -1685,7 +1681,7 @@ fn the_l1_and_l2_sliders_and_number_boxes_set_the_joints() {
         let got = start_joints(&x.save_scene(&window));
         let want = controls.state.joints();
         assert!(
-            (got[0] - want[0]).abs() < 1e-6 && (got[1] - want[1]).abs() < 1e-6,
+            within(got, want, 1e-6),
             "after {what} the window's joints are {got:?}; the replay's {want:?}"
         );
         got
@@ -1722,18 +1718,7 @@ fn the_l1_and_l2_sliders_and_number_boxes_set_the_joints() {
             number.rect[3] - number.rect[1],
         );
         let before = x.window_pixels(W, H);
-        let (px, py) = (format!("{}", at[0]), format!("{}", at[1]));
-        x.xdotool(&[
-            "mousemove",
-            "--window",
-            &window.id,
-            &px,
-            &py,
-            "sleep",
-            "0.1",
-            "mousedown",
-            "1",
-        ]);
+        x.move_to(&window, at, &["sleep", "0.1", "mousedown", "1"]);
         x.wait_for(
             Duration::from_secs(30),
             &format!("{row}'s slider to follow the pressed pointer"),
@@ -1982,28 +1967,13 @@ fn a_click_on_a_sphere_of_the_cylinder_and_one_in_the_design_map_act_in_the_wind
     let ppp = l.pixels_per_point;
     let rect = l.rect_of(Panel::Phi).unwrap();
     let frame = state.frame();
-    let scene = rprpr::render::phi::scene_rect(rect, ppp);
-    let spheres: Vec<[f32; 2]> = frame
-        .solutions
-        .iter()
-        .map(|s| {
-            rprpr::render::phi::project_solution(&frame.camera, scene, s)
-                .unwrap_or([f32::INFINITY; 2])
-        })
-        .collect();
+    let spheres = picks::sphere_points(&frame, rect, ppp);
     // A real solution other than the shown one whose sphere stands apart from the others.
     let k = picks::standing_apart(&state, &spheres, rect)
         .next()
         .expect("a real solution's sphere stands apart");
-    x.click(&window, whole(spheres[k]));
-    let saved = x.save_scene(&window);
-    let want = frame.solutions[k];
-    assert_pose(
-        start_pose(&saved),
-        [want.y.re, want.phi.re],
-        1e-6,
-        &format!("solution {}'s sphere", k + 1),
-    );
+    let what = format!("solution {}'s sphere", k + 1);
+    click_shows_solution(&x, &window, whole(spheres[k]), &frame, k, &what);
     // The design map from the View menu, in the task space's place; a click near the design's
     // marker sets (a1, a2) there.
     let mut controls = Controls::new(opened("encircle-lambda-pi"), W, H);
@@ -2030,7 +2000,7 @@ fn a_click_on_a_sphere_of_the_cylinder_and_one_in_the_design_map_act_in_the_wind
     let saved = x.save_scene(&window);
     assert_eq!(saved.animation.view.design_map, Some(true));
     assert!(
-        (saved.design.a1 - want.a1).abs() < 1e-9 && (saved.design.a2 - want.a2).abs() < 1e-9,
+        within([saved.design.a1, saved.design.a2], [want.a1, want.a2], 1e-9),
         "design {:?}, clicked {want:?}",
         saved.design
     );
@@ -2110,8 +2080,7 @@ fn the_window_asks_for_the_cursor_of_what_a_press_does_and_for_full_screen() {
         (whole([point[0] + 40.0, point[1] - 30.0]), "Crosshair"),
     ];
     for (at, icon) in places {
-        let (px, py) = (format!("{}", at[0]), format!("{}", at[1]));
-        x.xdotool(&["mousemove", "--window", &window.id, &px, &py]);
+        x.move_to(&window, at, &[]);
         x.wait_for(
             Duration::from_secs(20),
             &format!("the cursor {icon} at {at:?}"),
@@ -2119,23 +2088,8 @@ fn the_window_asks_for_the_cursor_of_what_a_press_does_and_for_full_screen() {
         );
     }
     // While the joint point is dragged: the closed hand.
-    let (px, py) = (format!("{}", point[0]), format!("{}", point[1]));
-    x.xdotool(&[
-        "mousemove",
-        "--window",
-        &window.id,
-        &px,
-        &py,
-        "mousedown",
-        "1",
-    ]);
-    x.xdotool(&[
-        "mousemove",
-        "--window",
-        &window.id,
-        &format!("{}", point[0] + 6.0),
-        &py,
-    ]);
+    x.move_to(&window, point, &["mousedown", "1"]);
+    x.move_to(&window, [point[0] + 6.0, point[1]], &[]);
     x.wait_for(Duration::from_secs(20), "the cursor Grabbing", || {
         (last_cursor(&window).as_deref() == Some("Grabbing")).then_some(())
     });
@@ -2190,14 +2144,8 @@ fn after_a_click_on_a_solution_the_planner_offers_only_the_other_modes() {
     let goal_before = first.right_of(&label_before).text;
     // A real solution other than the shown one, standing apart in the y plane, whose mode is
     // that goal.
-    let rect = l.rect_of(Panel::YPlane).unwrap();
     let frame = state.frame();
-    let m = picking::y_plane_mapping(&frame, rect, l.pixels_per_point);
-    let markers: Vec<[f32; 2]> = frame
-        .solutions
-        .iter()
-        .map(|s| m.to_px(s.y.re, s.y.im))
-        .collect();
+    let (m, markers) = y_plane_markers(&frame, &l);
     let mode_of = |k: usize| {
         let mut s = state.clone();
         s.select(k);
@@ -2207,15 +2155,8 @@ fn after_a_click_on_a_solution_the_planner_offers_only_the_other_modes() {
         .find(|&k| mode_of(k).map(|m| format!("AM{m}")) == Some(goal_before.clone()))
         .unwrap_or_else(|| panic!("no solution of mode {goal_before} stands apart"));
     let at = whole(markers[k]);
-    x.click(&window, at);
-    let saved = x.save_scene(&window);
-    let want = frame.solutions[k];
-    assert_pose(
-        start_pose(&saved),
-        [want.y.re, want.phi.re],
-        1e-6,
-        &format!("the click on solution {}", k + 1),
-    );
+    let what = format!("the click on solution {}", k + 1);
+    click_shows_solution(&x, &window, at, &frame, k, &what);
     // The same click on the replayed state, and the same scroll down to the planner.
     let mut replayed = state.clone();
     let mut pointer = rprpr::app::input::Pointer::default();

@@ -6,6 +6,7 @@
 
 pub mod controls;
 pub mod docs;
+pub mod frames;
 pub mod picks;
 pub mod vector_compare;
 pub mod xsession;
@@ -205,6 +206,13 @@ pub const PAPER: Design = rprpr::model::PAPER_DESIGN;
 /// The paper's Fig. 7b design (a1 < a2).
 pub const FIG7B: Design = Design {
     a1: -1.0,
+    a2: -0.2,
+    b1: 0.6,
+    b2: 0.5,
+};
+/// The paper's Fig. 7d design (a1 close to a2: both quadruple points on the curve).
+pub const FIG7D: Design = Design {
+    a1: -0.18,
     a2: -0.2,
     b1: 0.6,
     b2: 0.5,

@@ -369,8 +369,17 @@ impl XSession {
     /// over the window, so that the keyboard focus (which follows the pointer without a
     /// window manager) is the window's.
     pub fn key(&self, window: &AppWindow, keys: &str) {
-        self.xdotool(&["mousemove", "--window", &window.id, "5", "5"]);
+        self.move_to(window, [5.0, 5.0], &[]);
         self.xdotool(&["key", "--delay", "30", keys]);
+    }
+
+    /// Moves the pointer to `at` (window pixels, rounded to whole ones), then runs the xdotool
+    /// commands `then` in the same call (`sleep 0.1`, `mousedown 1`, ...).
+    pub fn move_to(&self, window: &AppWindow, at: [f32; 2], then: &[&str]) {
+        let (x, y) = (format!("{}", at[0].round()), format!("{}", at[1].round()));
+        let mut args = vec!["mousemove", "--window", &window.id, &x, &y];
+        args.extend(then);
+        self.xdotool(&args);
     }
 
     /// A press at `from`, moves through `path` and a release at its end (window pixels), with
@@ -400,8 +409,7 @@ impl XSession {
 
     /// A left click at `at` (window pixels).
     pub fn click(&self, window: &AppWindow, at: [f32; 2]) {
-        let (x, y) = (format!("{}", at[0].round()), format!("{}", at[1].round()));
-        self.xdotool(&["mousemove", "--window", &window.id, &x, &y, "sleep", "0.1"]);
+        self.move_to(window, at, &["sleep", "0.1"]);
         self.xdotool(&["click", "1"]);
     }
 }
