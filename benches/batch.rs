@@ -8,9 +8,7 @@ use std::hint::black_box;
 /// Requests spread over the paper design's interesting region, a third naming the design.
 fn requests(n: usize) -> Vec<u8> {
     let mut text = String::new();
-    for i in 0..n {
-        let l1 = 0.05 + 2.0 * ((i * 7919) % n) as f64 / n as f64;
-        let l2 = 0.05 + 1.5 * ((i * 104_729) % n) as f64 / n as f64;
+    for (i, (l1, l2)) in rprpr::model::stress::spread(n).into_iter().enumerate() {
         if i % 3 == 0 {
             text +=
                 &format!("{{\"design\": [0.4, -0.2, 0.6, 0.5], \"l1\": {l1:?}, \"l2\": {l2:?}}}\n");

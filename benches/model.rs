@@ -3,25 +3,14 @@
 
 use criterion::{BatchSize, Criterion, Throughput, criterion_group, criterion_main};
 use rprpr::model::dynamics::{Dynamics, simulate};
+use rprpr::model::stress::spread;
 use rprpr::model::{Design, fk, fk_lanes, singular, tracking::Tracker};
 use rprpr::scene::presets::preset;
 use std::hint::black_box;
 
-/// A fixed spread of joint points over the paper design's interesting region.
-fn joint_points(n: usize) -> Vec<(f64, f64)> {
-    (0..n)
-        .map(|i| {
-            (
-                0.05 + 2.0 * ((i * 7919) % n) as f64 / n as f64,
-                0.05 + 1.5 * ((i * 104_729) % n) as f64 / n as f64,
-            )
-        })
-        .collect()
-}
-
 fn forward_kinematics(c: &mut Criterion) {
     let d = Design::default();
-    let points = joint_points(4096);
+    let points = spread(4096);
     let mut group = c.benchmark_group("fk");
     group.throughput(Throughput::Elements(points.len() as u64));
     group.bench_function("solve_all_six_polished", |b| {
@@ -95,7 +84,7 @@ fn lane_parts(c: &mut Criterion) {
             atan2::atan2_each(y, x)
         }
         let d = Design::default();
-        let coefficients: Vec<[f64; 4]> = joint_points(4096)
+        let coefficients: Vec<[f64; 4]> = spread(4096)
             .iter()
             .map(|&(l1, l2)| d.elimination(l1, l2).cubic())
             .collect();

@@ -1,12 +1,27 @@
 //! The cases of the forward kinematics' stress runs, which `examples/fk_stress.rs` and the
 //! four-lane solver's bit-for-bit test ([`super::fk_lanes`]) both draw: random designs from
 //! the property tests' ranges, and joint points of four kinds (anywhere, next to the
-//! singularity curve, next to each quadruple point). Not an interface: hidden from the
-//! documentation, public only so that the example can use it.
+//! singularity curve, next to each quadruple point); and the fixed spread of joint points the
+//! benchmarks time ([`spread`]: `benches/model.rs`, `benches/batch.rs` and the page's own in
+//! `web::probe`). Not an interface: hidden from the documentation, public only so that the
+//! example and the benchmarks can use it.
 
 use super::Design;
 use super::singular;
 use std::f64::consts::PI;
+
+/// `n` joint points spread over the paper design's interesting region, `l1` in `[0.05, 2.05)`
+/// and `l2` in `[0.05, 1.55)`, in a fixed scrambled order (multiples of two primes modulo `n`).
+pub fn spread(n: usize) -> Vec<(f64, f64)> {
+    (0..n)
+        .map(|i| {
+            (
+                0.05 + 2.0 * ((i * 7919) % n) as f64 / n as f64,
+                0.05 + 1.5 * ((i * 104_729) % n) as f64 / n as f64,
+            )
+        })
+        .collect()
+}
 
 /// SplitMix64: a small deterministic generator, so every run checks the same cases.
 pub struct Rng(pub u64);

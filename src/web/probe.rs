@@ -110,19 +110,6 @@ fn replay(name: &str, width: u32, height: u32, pixels: &str) -> Result<Value, St
     }))
 }
 
-/// The joint points `benches/model.rs` times: a fixed spread over the paper design's
-/// interesting region.
-fn joint_points(n: usize) -> Vec<(f64, f64)> {
-    (0..n)
-        .map(|i| {
-            (
-                0.05 + 2.0 * ((i * 7919) % n) as f64 / n as f64,
-                0.05 + 1.5 * ((i * 104_729) % n) as f64 / n as f64,
-            )
-        })
-        .collect()
-}
-
 /// Times forward kinematics on the page's thread, as `benches/model.rs` does natively (its
 /// `fk/solve_all_six_polished` and `fk/solve_many_in_lanes`): `rounds` passes over the same
 /// 4096 joint points, each way. Returns JSON `{"points", "rounds", "solve_ns", "lanes_ns"}`
@@ -131,7 +118,7 @@ fn joint_points(n: usize) -> Vec<(f64, f64)> {
 pub fn probe_fk_speed(rounds: u32) -> String {
     let rounds = rounds.clamp(1, 1000) as usize;
     let design = Design::default();
-    let points = joint_points(4096);
+    let points = crate::model::stress::spread(4096);
     let per_point = |mut times: Vec<f64>| {
         times.sort_by(f64::total_cmp);
         times[times.len() / 2] * 1e9 / points.len() as f64
