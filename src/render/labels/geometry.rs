@@ -47,12 +47,15 @@ pub fn clamp_into(c: Vec2, w: f32, h: f32, bounds: Rect) -> Vec2 {
     )
 }
 
-/// A part of the drawing a label should not cover: the pixels within `r` of a segment.
+/// A part of the drawing a label should not cover: the pixels within `r` of a segment (a
+/// line with round ends), or of a bar (the rectangle along a segment, `r` to each side, flat
+/// at its ends: an actuator, a band, a box).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Obstacle {
     a: Vec2,
     b: Vec2,
     r: f32,
+    flat: bool,
 }
 
 impl Obstacle {
@@ -62,7 +65,22 @@ impl Obstacle {
             a: a.into(),
             b: b.into(),
             r,
+            flat: false,
         }
+    }
+
+    /// The rectangle along the segment from `a` to `b`, `r` to each side, flat at `a` and `b`.
+    pub fn bar(a: impl Into<Vec2>, b: impl Into<Vec2>, r: f32) -> Self {
+        Obstacle {
+            flat: true,
+            ..Obstacle::new(a, b, r)
+        }
+    }
+
+    /// The axis-aligned rectangle `rect`.
+    pub fn rect(rect: Rect) -> Self {
+        let y = rect.y + 0.5 * rect.h;
+        Obstacle::bar([rect.x, y], [rect.right(), y], 0.5 * rect.h)
     }
 
     /// A label already placed, centre `c` and half-size `half`.
@@ -73,9 +91,12 @@ impl Obstacle {
     }
 
     /// How far a box (centre `c`, half-size `half`) reaches into this obstacle, in pixels; 0
-    /// when they are apart. Measured at points along the segment (exact enough for placing
-    /// labels, and cheap).
+    /// when they are apart. For a segment, measured at points along it (exact enough for
+    /// placing labels, and cheap); for a bar, the depth of the overlap.
     pub fn overlap(&self, c: Vec2, half: Vec2) -> f32 {
+        if self.flat {
+            return self.bar_depth(c, half);
+        }
         const STEPS: usize = 24;
         let mut worst = 0.0_f32;
         for k in 0..=STEPS {
@@ -87,6 +108,89 @@ impl Obstacle {
         }
         worst
     }
+
+    /// Whether a box (centre `c`, half-size `half`) shares interior points with this
+    /// obstacle: exactly, however long the segment.
+    pub fn meets(&self, c: Vec2, half: Vec2) -> bool {
+        if self.flat {
+            self.bar_depth(c, half) > 0.0
+        } else {
+            segment_box_distance(self.a, self.b, c, half) < self.r
+        }
+    }
+
+    /// How deep a box (centre `c`, half-size `half`) and this bar overlap: the least overlap
+    /// of their projections on the four axes that could separate them (0 where one does).
+    fn bar_depth(&self, c: Vec2, half: Vec2) -> f32 {
+        let d = self.b - self.a;
+        let along = d.try_normalize().unwrap_or(Vec2::X);
+        let across = along.perp();
+        let (mid, reach) = (0.5 * (self.a + self.b), 0.5 * d.length());
+        let mut depth = f32::INFINITY;
+        for axis in [Vec2::X, Vec2::Y, along, across] {
+            let bar = reach * along.dot(axis).abs() + self.r * across.dot(axis).abs();
+            let rect = half.x * axis.x.abs() + half.y * axis.y.abs();
+            let apart = (c - mid).dot(axis).abs();
+            depth = depth.min(bar + rect - apart);
+            if depth <= 0.0 {
+                return 0.0;
+            }
+        }
+        depth
+    }
+}
+
+/// The distance from the segment `a`-`b` to the box of centre `c` and half-size `half` (0
+/// where the segment meets the box).
+pub fn segment_box_distance(a: Vec2, b: Vec2, c: Vec2, half: Vec2) -> f32 {
+    let (lo, hi) = (c - half, c + half);
+    // Clip the segment to the box's slab on each axis (Liang-Barsky): whether any of it is
+    // inside.
+    let d = b - a;
+    let (mut t0, mut t1) = (0.0_f32, 1.0_f32);
+    let mut inside = true;
+    for (p, q0, q1) in [(d.x, lo.x - a.x, hi.x - a.x), (d.y, lo.y - a.y, hi.y - a.y)] {
+        if p.abs() < 1e-9 {
+            if q0 > 0.0 || q1 < 0.0 {
+                inside = false;
+            }
+        } else {
+            let (u0, u1) = if p > 0.0 {
+                (q0 / p, q1 / p)
+            } else {
+                (q1 / p, q0 / p)
+            };
+            t0 = t0.max(u0);
+            t1 = t1.min(u1);
+        }
+    }
+    if inside && t0 <= t1 {
+        return 0.0;
+    }
+    // Apart: the nearest points are an end of the segment, or a corner of the box.
+    let to_box = |v: Vec2| {
+        let dx = (lo.x - v.x).max(v.x - hi.x).max(0.0);
+        let dy = (lo.y - v.y).max(v.y - hi.y).max(0.0);
+        dx.hypot(dy)
+    };
+    let to_segment = |v: Vec2| {
+        let t = if d.length_squared() > 0.0 {
+            ((v - a).dot(d) / d.length_squared()).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        v.distance(a + d * t)
+    };
+    [
+        Vec2::new(lo.x, lo.y),
+        Vec2::new(hi.x, lo.y),
+        Vec2::new(hi.x, hi.y),
+        Vec2::new(lo.x, hi.y),
+    ]
+    .into_iter()
+    .map(to_segment)
+    .chain([to_box(a), to_box(b)])
+    .fold(f32::INFINITY, f32::min)
 }
 
 /// Whether the disc of radius `r` about `centre` meets the box `b`: its point nearest the centre
@@ -137,6 +241,35 @@ mod tests {
         assert_eq!(
             wall.overlap(Vec2::new(112.0, 50.0), Vec2::new(10.0, 5.0)),
             4.0
+        );
+    }
+
+    #[test]
+    fn walls_meet_a_box_exactly_however_long_they_are() {
+        let half = Vec2::new(4.0, 3.0);
+        // A long thin rail between two of the points the overlap samples.
+        let rail = Obstacle::new([0.0, 0.0], [0.0, 1000.0], 1.0);
+        assert!(rail.meets(Vec2::new(0.0, 20.0), half));
+        assert!(rail.meets(Vec2::new(4.5, 20.0), half));
+        assert!(!rail.meets(Vec2::new(5.5, 20.0), half));
+        // Round ends: a box just off the end's corner is clear.
+        assert!(!rail.meets(Vec2::new(4.8, -3.8), half));
+        // A bar is flat at its ends, and as wide as it says.
+        let bar = Obstacle::bar([0.0, 0.0], [100.0, 0.0], 5.0);
+        assert!(bar.meets(Vec2::new(50.0, 7.5), half));
+        assert!(!bar.meets(Vec2::new(50.0, 8.5), half));
+        assert!(!bar.meets(Vec2::new(104.5, 0.0), half));
+        assert!(bar.meets(Vec2::new(103.5, 0.0), half));
+        assert_eq!(bar.overlap(Vec2::new(50.0, 7.0), half), 1.0);
+        // A slanted bar: the box beside its side, off its corner, is clear.
+        let slant = Obstacle::bar([0.0, 0.0], [100.0, 100.0], 2.0);
+        assert!(slant.meets(Vec2::new(50.0, 50.0), half));
+        assert!(!slant.meets(Vec2::new(60.0, 40.0), half));
+        assert!(!slant.meets(Vec2::new(106.0, 106.0), half));
+        assert!(Obstacle::rect(Rect::new(0.0, 0.0, 10.0, 10.0)).meets(Vec2::new(13.5, 5.0), half));
+        assert_eq!(
+            segment_box_distance(Vec2::ZERO, Vec2::new(10.0, 0.0), Vec2::new(5.0, 8.0), half),
+            5.0
         );
     }
 

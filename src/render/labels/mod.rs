@@ -8,14 +8,19 @@
 //! ([`Importance`]). For each label, at its full size and then at two smaller ones, the
 //! candidates are tried in order: a candidate is moved inside the panel if it lies partly
 //! outside (that counts against it), and refused if it covers a label placed already or a
-//! marker's centre. Of those left, the first that covers no obstacle and no marker's disc wins,
-//! else the one that covers least. A label with no place left at any size is dropped (a title
-//! never is: it goes to its first place).
+//! marker's centre, if its text crosses a wall (a line that matters, [`Labels::wall`]), if
+//! it lies nearer a segment it could be taken for than the one it names ([`Label::of_line`]),
+//! or, for a label that names a marker ([`Label::of`]), if it lies nearer another marker or
+//! farther than [`NEAR`] points from its own. Of those left, the first that covers no
+//! obstacle and no marker's disc wins, else the one that covers least. A label with no place
+//! left at any size is dropped; but a title, which then may cross a wall, and goes to its
+//! first place if even that fails: it is never dropped.
 //!
 //! The markers are read from the panel's shapes (filled, opaque discs and squares: solutions,
 //! joints, the joint point); a view adds what its shapes do not show ([`Labels::marker`]: the
-//! phi cylinder's spheres) and the lines a label should rather not cross
-//! ([`Labels::avoid`]: the robot's legs).
+//! phi cylinder's spheres), the lines a label should rather not cross ([`Labels::avoid`]: the
+//! robot's ghosts, a curve) and those it must not ([`Labels::wall`]: the robot's ground,
+//! rails, actuators and platform, the cylinder's Im φ ruler).
 
 mod geometry;
 
@@ -53,14 +58,28 @@ pub enum Importance {
 
 impl Importance {
     /// The sizes tried, as fractions of the label's own: smaller before dropping, except for a
-    /// title, which keeps its size.
+    /// title, which keeps its size, and a solution's number, which shrinks less (a tiny one
+    /// reads as nobody's).
     fn scales(self) -> &'static [f32] {
         match self {
             Importance::Title => &[1.0],
+            Importance::Number => &[1.0, 0.85],
             _ => &[1.0, 0.85, 0.72],
         }
     }
+
+    /// Whether a label of this importance with no place clear of the walls crosses one rather
+    /// than going: only a title does (it is never dropped); any other label goes, a joint's
+    /// name too (where a drawing is so small and crowded that every place round the joint
+    /// crosses a line, the name would only add to the clutter).
+    fn may_cross_walls(self) -> bool {
+        self == Importance::Title
+    }
 }
+
+/// A label that names a marker ([`Label::of`]) lies within this many points of the marker's
+/// edge (its text's nearest point), or it is dropped.
+pub const NEAR: f32 = 10.0;
 
 /// A veil of the background under a label, so that it reads over lines.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -82,6 +101,13 @@ enum Candidate {
     Beside(Vec2, Vec2, f32),
 }
 
+/// A segment a label names ([`Label::of_line`]) and those it could be taken for.
+#[derive(Clone, Debug, PartialEq)]
+struct NamedLine {
+    own: (Vec2, Vec2),
+    others: Vec<(Vec2, Vec2)>,
+}
+
 /// One label waiting for its place: text, style, importance and candidate places in order of
 /// preference.
 #[derive(Clone, Debug, PartialEq)]
@@ -93,6 +119,7 @@ pub struct Label {
     candidates: Vec<Candidate>,
     veil: Option<Veil>,
     owner: Option<Vec2>,
+    line: Option<NamedLine>,
     within: Option<Rect>,
     avoiding: Vec<Obstacle>,
 }
@@ -129,6 +156,7 @@ impl Label {
             candidates: Vec::new(),
             veil: None,
             owner: None,
+            line: None,
             within: None,
             avoiding: Vec::new(),
         }
@@ -185,6 +213,21 @@ impl Label {
     /// refused (two solutions nearly coincide; a number there would name the wrong one).
     pub fn of(mut self, point: [f32; 2]) -> Label {
         self.owner = Some(point.into());
+        self
+    }
+
+    /// The label names the segment `a`-`b` (an actuator it gives the length of): a place
+    /// nearer one of `others` (the segments it could be taken for) than this one is refused.
+    pub fn of_line(
+        mut self,
+        a: impl Into<Vec2>,
+        b: impl Into<Vec2>,
+        others: &[(Vec2, Vec2)],
+    ) -> Label {
+        self.line = Some(NamedLine {
+            own: (a.into(), b.into()),
+            others: others.to_vec(),
+        });
         self
     }
 
@@ -248,6 +291,21 @@ pub struct Placed {
     pub candidate: usize,
 }
 
+/// What became of a label: a record kept until the next frame, for tests that check a drawn
+/// label against what it names.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Record {
+    /// Its text, spans run together.
+    pub text: String,
+    /// How much it matters.
+    pub importance: Importance,
+    /// Its box in target pixels, the veil included.
+    pub rect: Rect,
+    /// The marker it names ([`Label::of`]): centre and radius (0 where no marker of the
+    /// panel is there).
+    pub owner: Option<(Vec2, f32)>,
+}
+
 /// The labels of one panel: what is queued, the markers and obstacles they keep off, and the
 /// boxes taken.
 #[derive(Clone, Debug)]
@@ -257,7 +315,9 @@ pub struct Labels {
     queue: Vec<Label>,
     markers: Vec<(Vec2, f32)>,
     obstacles: Vec<Obstacle>,
+    walls: Vec<Obstacle>,
     taken: Vec<Rect>,
+    placed: Vec<Record>,
 }
 
 impl Default for Labels {
@@ -268,7 +328,9 @@ impl Default for Labels {
             queue: Vec::new(),
             markers: Vec::new(),
             obstacles: Vec::new(),
+            walls: Vec::new(),
             taken: Vec::new(),
+            placed: Vec::new(),
         }
     }
 }
@@ -286,7 +348,14 @@ impl Labels {
         self.queue.clear();
         self.markers.clear();
         self.obstacles.clear();
+        self.walls.clear();
         self.taken.clear();
+        self.placed.clear();
+    }
+
+    /// The labels placed since [`Labels::begin`], in the order they were placed.
+    pub fn placed(&self) -> &[Record] {
+        &self.placed
     }
 
     /// Queues `label` for [`Labels::place`]; one without a candidate is ignored.
@@ -307,6 +376,12 @@ impl Labels {
         self.obstacles.push(obstacle);
     }
 
+    /// A line no label's text may cross (nor come within the panel's air of) where it has a
+    /// place clear of it: the ground, a rail, an actuator, a ruler.
+    pub fn wall(&mut self, obstacle: Obstacle) {
+        self.walls.push(obstacle);
+    }
+
     /// A region no label may take (a notice's card).
     pub fn keep_clear(&mut self, rect: Rect) {
         self.taken.push(rect);
@@ -324,29 +399,103 @@ impl Labels {
         let mut markers = markers_of(shapes, self.air / AIR);
         markers.extend_from_slice(&self.markers);
         let queue = std::mem::take(&mut self.queue);
-        let mut order: Vec<usize> = (0..queue.len()).collect();
-        // Most important first; equals in the order they were queued (a stable sort).
-        order.sort_by(|&a, &b| queue[b].importance.cmp(&queue[a].importance));
         let mut places = vec![None; queue.len()];
-        for i in order {
+        for i in Self::order(&queue) {
             let label = &queue[i];
             let placed = self.find(glyphs, label, &markers);
             if let Some(p) = &placed {
                 self.taken.push(p.rect);
                 draw(glyphs, shapes, text, label, p);
+                self.placed.push(Record {
+                    text: label.spans.iter().map(|(t, _)| t.as_str()).collect(),
+                    importance: label.importance,
+                    rect: p.rect,
+                    owner: label.owner.map(|own| (own, radius_at(&markers, own))),
+                });
             }
             places[i] = placed;
         }
         places
     }
 
-    /// The place of `label`: the first free candidate at the largest size that has one.
+    /// Where `labels` would go if they were queued and placed now (with `shapes`' markers),
+    /// without placing or drawing them: for a view that draws a line beside its labels,
+    /// then makes it a wall and places them for good.
+    pub fn preview(
+        &self,
+        glyphs: &Glyphs,
+        shapes: &ShapeList,
+        labels: &[Label],
+    ) -> Vec<Option<Placed>> {
+        let mut markers = markers_of(shapes, self.air / AIR);
+        markers.extend_from_slice(&self.markers);
+        let mut taken = self.taken.clone();
+        let mut places = vec![None; labels.len()];
+        let mut scratch = Labels {
+            taken: Vec::new(),
+            queue: Vec::new(),
+            placed: Vec::new(),
+            ..self.clone()
+        };
+        for i in Self::order(labels) {
+            scratch.taken.clone_from(&taken);
+            let placed = scratch.find(glyphs, &labels[i], &markers);
+            if let Some(p) = &placed {
+                taken.push(p.rect);
+            }
+            places[i] = placed;
+        }
+        places
+    }
+
+    /// The order labels are placed in: most important first, equals in the order they were
+    /// queued (a stable sort).
+    fn order(labels: &[Label]) -> Vec<usize> {
+        let mut order: Vec<usize> = (0..labels.len()).collect();
+        order.sort_by(|&a, &b| labels[b].importance.cmp(&labels[a].importance));
+        order
+    }
+
+    /// The place of `label`: the first free candidate at the largest size that has one, of
+    /// those whose text crosses no wall; where there is none, a title takes the first free one
+    /// crossing a wall, and its first place if even that fails.
     fn find(&self, glyphs: &Glyphs, label: &Label, markers: &[(Vec2, f32)]) -> Option<Placed> {
+        let clear = self.find_sized(glyphs, label, markers, false);
+        if clear.is_some() || !label.importance.may_cross_walls() {
+            return clear;
+        }
+        self.find_sized(glyphs, label, markers, true).or_else(|| {
+            let spans = label.text_spans();
+            let size = label.size;
+            let w = glyphs.rich_width(&spans, size);
+            let rect = label.boxed(label.candidates[0], &spans, w, size);
+            Some(Placed {
+                rect,
+                size,
+                candidate: 0,
+            })
+        })
+    }
+
+    /// The first free candidate at the largest size that has one (crossing walls only where
+    /// `cross_walls`).
+    fn find_sized(
+        &self,
+        glyphs: &Glyphs,
+        label: &Label,
+        markers: &[(Vec2, f32)],
+        cross_walls: bool,
+    ) -> Option<Placed> {
         let spans = label.text_spans();
         let bounds = label
             .within
             .map_or(self.bounds, |w| intersection(&w, &self.bounds));
         let inside = bounds.inset(self.air, self.air, self.air, self.air);
+        let pad = label.veil.map_or(0.0, |v| v.pad);
+        let ppp = self.air / AIR;
+        let reach = label
+            .owner
+            .map(|own| (own, radius_at(markers, own) + NEAR * ppp));
         for &scale in label.importance.scales() {
             let size = (label.size * scale).round().max(1.0);
             let w = glyphs.rich_width(&spans, size);
@@ -379,7 +528,24 @@ impl Labels {
                         .iter()
                         .any(|(m, _)| m.distance(own) > 0.5 && c.distance(*m) <= c.distance(own))
                 });
-                if hard || named_elsewhere {
+                let named_other_line = label.line.as_ref().is_some_and(|line| {
+                    let own = distance_to_segment(moved, line.own.0, line.own.1);
+                    line.others
+                        .iter()
+                        .any(|(p, q)| distance_to_segment(moved, *p, *q) <= own)
+                });
+                let named_elsewhere = named_elsewhere || named_other_line;
+                // The text itself (the veil may reach over a line), with the panel's air.
+                let text_half =
+                    Vec2::new(0.5 * rect.w - pad + self.air, 0.5 * rect.h - pad + self.air);
+                let on_wall = !cross_walls && self.walls.iter().any(|o| o.meets(moved, text_half));
+                let far = reach.is_some_and(|(own, most)| {
+                    let text = rect.inset(pad, pad, pad, pad);
+                    let dx = (text.x - own.x).max(own.x - text.right()).max(0.0);
+                    let dy = (text.y - own.y).max(own.y - text.bottom()).max(0.0);
+                    dx.hypot(dy) > most
+                });
+                if hard || named_elsewhere || on_wall || far {
                     return None;
                 }
                 let half = Vec2::new(0.5 * rect.w, 0.5 * rect.h);
@@ -387,6 +553,7 @@ impl Labels {
                     .obstacles
                     .iter()
                     .chain(&label.avoiding)
+                    .chain(&self.walls)
                     .map(|o| o.overlap(moved, half))
                     .sum();
                 let on_discs: f32 = markers
@@ -408,18 +575,28 @@ impl Labels {
                 return Some(p);
             }
         }
-        if label.importance == Importance::Title {
-            let size = label.size;
-            let w = glyphs.rich_width(&spans, size);
-            let rect = label.boxed(label.candidates[0], &spans, w, size);
-            return Some(Placed {
-                rect,
-                size,
-                candidate: 0,
-            });
-        }
         None
     }
+}
+
+/// The distance from `p` to the segment `a`-`b`.
+fn distance_to_segment(p: Vec2, a: Vec2, b: Vec2) -> f32 {
+    let d = b - a;
+    let t = if d.length_squared() > 0.0 {
+        ((p - a).dot(d) / d.length_squared()).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    p.distance(a + d * t)
+}
+
+/// The radius of the marker at `point` (0 where none is there).
+fn radius_at(markers: &[(Vec2, f32)], point: Vec2) -> f32 {
+    markers
+        .iter()
+        .filter(|(m, _)| m.distance(point) <= 0.5)
+        .map(|(_, r)| *r)
+        .fold(0.0, f32::max)
 }
 
 /// The rectangle `a` and `b` share (empty, at `a`'s corner, where they share none).
@@ -592,6 +769,100 @@ mod tests {
                 assert!(k == a || c.distance((*d).into()) > own, "{a}: {boxes:?}");
             }
         }
+    }
+
+    #[test]
+    fn a_wall_turns_a_label_to_its_next_place_or_out_but_not_a_title() {
+        let mut labels = Labels::default();
+        labels.begin(Rect::new(0.0, 0.0, 300.0, 100.0), 1.0);
+        // An upright line at x = 100.
+        labels.wall(Obstacle::new([100.0, 0.0], [100.0, 100.0], 1.0));
+        let across = [100.0, 50.0];
+        labels.add(
+            Label::new("l1 = 0.7 m", 17.0, white(), Importance::Length)
+                .at(across, HAlign::Center, VAlign::Center)
+                .at([200.0, 50.0], HAlign::Center, VAlign::Center),
+        );
+        labels.add(Label::new("3", 17.0, white(), Importance::Number).at(
+            [100.0, 20.0],
+            HAlign::Center,
+            VAlign::Center,
+        ));
+        labels.add(Label::new("Robot", 17.0, white(), Importance::Title).at(
+            [100.0, 85.0],
+            HAlign::Center,
+            VAlign::Center,
+        ));
+        let p = placed(&mut labels, &mut ShapeList::new());
+        assert_eq!(p[0].as_ref().map(|p| p.candidate), Some(1), "{p:?}");
+        assert!(
+            p[1].is_none(),
+            "every place of the number crosses the wall: {p:?}"
+        );
+        assert!(p[2].is_some(), "a title is never dropped");
+        // Only what was placed is recorded.
+        let texts: Vec<&str> = labels.placed().iter().map(|r| r.text.as_str()).collect();
+        assert_eq!(texts, ["Robot", "l1 = 0.7 m"]);
+    }
+
+    #[test]
+    fn a_number_stays_near_its_marker_and_a_length_near_its_own_segment() {
+        let mut labels = Labels::default();
+        labels.begin(Rect::new(0.0, 0.0, 400.0, 200.0), 1.0);
+        let mut shapes = ShapeList::new();
+        let disc = [100.0, 100.0];
+        shapes.circle(disc, 6.0, Paint::fill(white()));
+        // Wanted 30 px off the disc, then beside it.
+        labels.add(
+            Label::new("2", 17.0, white(), Importance::Number)
+                .of(disc)
+                .at([136.0, 100.0], HAlign::Left, VAlign::Center)
+                .at([110.0, 100.0], HAlign::Left, VAlign::Center),
+        );
+        // A length label of the segment on the left, wanted nearer the one on the right.
+        let (own, other) = (
+            (Vec2::new(250.0, 20.0), Vec2::new(250.0, 180.0)),
+            (Vec2::new(350.0, 20.0), Vec2::new(350.0, 180.0)),
+        );
+        labels.add(
+            Label::new("l1", 17.0, white(), Importance::Length)
+                .of_line(own.0, own.1, &[other])
+                .at([320.0, 100.0], HAlign::Center, VAlign::Center)
+                .at([280.0, 100.0], HAlign::Center, VAlign::Center),
+        );
+        let p = placed(&mut labels, &mut shapes);
+        assert_eq!(p[0].as_ref().map(|p| p.candidate), Some(1), "{p:?}");
+        assert_eq!(p[1].as_ref().map(|p| p.candidate), Some(1), "{p:?}");
+        let record = &labels.placed()[0];
+        assert_eq!(record.owner, Some((Vec2::from(disc), 6.0)));
+    }
+
+    #[test]
+    fn a_preview_places_nothing() {
+        let mut labels = Labels::default();
+        labels.begin(Rect::new(0.0, 0.0, 300.0, 100.0), 1.0);
+        let at = [100.0, 50.0];
+        let queued = [
+            Label::new("A1", 17.0, white(), Importance::Name).at(
+                at,
+                HAlign::Center,
+                VAlign::Center,
+            ),
+            Label::new("0.5", 17.0, white(), Importance::Tick).at(
+                at,
+                HAlign::Center,
+                VAlign::Center,
+            ),
+        ];
+        let glyphs = Glyphs::new().unwrap();
+        let seen = labels.preview(&glyphs, &ShapeList::new(), &queued);
+        assert!(seen[0].is_some() && seen[1].is_none(), "{seen:?}");
+        assert!(labels.placed().is_empty());
+        // Placed for good, they go where the preview said.
+        for l in queued {
+            labels.add(l);
+        }
+        assert_eq!(placed(&mut labels, &mut ShapeList::new()), seen);
     }
 
     #[test]

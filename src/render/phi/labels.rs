@@ -6,6 +6,9 @@
 use super::*;
 use crate::render::labels::{Importance, Label, Obstacle};
 
+/// How far the veil under an angle label reaches beyond its text, points.
+const ANGLE_VEIL: f32 = 4.0;
+
 impl PhiView {
     /// Title, note, angle and height labels, sphere numbers and the selected solution's ring.
     pub(super) fn overlay_for(
@@ -91,6 +94,8 @@ impl PhiView {
                 }
             }
         }
+        // (The angle labels: text, the centres of its places, its half-width.)
+        let mut angles: Vec<(&str, Vec<glam::Vec2>, f32)> = Vec::new();
         for (k, text) in [
             (0, "0"),
             (1, "\u{3c0}/2"),
@@ -106,32 +111,39 @@ impl PhiView {
             ) else {
                 continue;
             };
+            // (A label goes with its tick: none where the tick is off the scene.)
+            if !visible(tip) {
+                continue;
+            }
             let out = glam::Vec2::from(foot) - glam::Vec2::from(centre);
             let out = out.try_normalize().unwrap_or(glam::Vec2::X);
             let half = glam::Vec2::new(0.5 * cx.glyphs.width(text, label_size), 0.5 * cap);
             // Further out, in steps, while the label would cover a sphere.
             let clearance = out.x.abs() * half.x + out.y.abs() * half.y + 6.0 * ppp;
             let at = |k: f32| glam::Vec2::from(tip) + out * (clearance + k * 8.0 * ppp);
-            if !visible(at(0.0).into()) {
-                continue;
-            }
+            angles.push((text, (0..6).map(|k| at(k as f32)).collect(), half.x));
+        }
+        let angle_label = |text: &str, places: &[glam::Vec2]| {
             let mut l = Label::new(text, label_size, p.text, Importance::Name).veil(
                 p.background.with_alpha(0.7),
-                4.0 * ppp,
+                ANGLE_VEIL * ppp,
                 4.0 * ppp,
             );
-            for k in 0..6 {
-                l = l.at(at(k as f32).into(), HAlign::Center, VAlign::Center);
+            for q in places {
+                l = l.at((*q).into(), HAlign::Center, VAlign::Center);
             }
-            o.labels.add(l);
-        }
-        // The angle labels are placed first: the ruler goes left of them.
-        let places = o.labels.place(cx.glyphs, &mut o.shapes, &mut o.text);
-        for placed in places.iter().flatten() {
-            leftmost = leftmost.min(placed.rect.x + 4.0 * ppp);
-        }
-        for note in notes {
-            o.labels.add(note);
+            l
+        };
+        // The ruler goes left of the angle labels (where they would go), and of the tube, as
+        // far as the panel leaves room; then it is a wall for every label, and an angle label
+        // it would cross, or leave on its far side, goes right of it instead.
+        let queued: Vec<Label> = angles
+            .iter()
+            .map(|(text, places, _)| angle_label(text, places))
+            .collect();
+        let preview = o.labels.preview(cx.glyphs, &o.shapes, &queued);
+        for placed in preview.iter().flatten() {
+            leftmost = leftmost.min(placed.rect.x + ANGLE_VEIL * ppp);
         }
 
         // The Im(phi) ruler, left of everything: its ticks are level with the height lines
@@ -142,14 +154,48 @@ impl PhiView {
         let outline = |h: f32| projection.to_screen(Vec3::new(RADIUS * c, h, -RADIUS * s));
         let x = (leftmost - 18.0 * ppp).max(viewport.x + (RULER_ROOM - 4.0) * ppp);
         let ends = (outline(-HALF_HEIGHT), outline(HALF_HEIGHT));
-        if let (Some(bottom), Some(top)) = ends
-            && scene.contains(outline(0.0).unwrap_or(bottom))
-        {
+        let ruler = match ends {
+            (Some(bottom), Some(top)) if scene.contains(outline(0.0).unwrap_or(bottom)) => {
+                Some((bottom, top))
+            }
+            _ => None,
+        };
+        let width = 1.5 * ppp;
+        if let Some((bottom, top)) = ruler {
+            o.labels
+                .wall(Obstacle::new([x, bottom[1]], [x, top[1]], 0.5 * width));
+        }
+        for (text, places, half) in angles {
+            if ruler.is_none() {
+                o.labels.add(angle_label(text, &places));
+                continue;
+            }
+            // The places clear of the ruler and its ticks on its right; then, for each of the
+            // others, the place level with it just right of them, and a row above or below
+            // that (a sphere by the tick leaves no room level with it).
+            let right = x + (axes::size::TICK + ANGLE_VEIL + 1.0) * ppp + half;
+            let row = cap + (2.0 * ANGLE_VEIL + 3.0) * ppp;
+            let (clear, moved): (Vec<glam::Vec2>, Vec<glam::Vec2>) =
+                places.iter().partition(|q| q.x >= right);
+            let mut l = angle_label(text, &clear);
+            for dy in [0.0, -row, row, -2.0 * row, 2.0 * row] {
+                for q in &moved {
+                    l = l.at([right, q.y + dy], HAlign::Center, VAlign::Center);
+                }
+            }
+            o.labels.add(l);
+        }
+        o.labels.place(cx.glyphs, &mut o.shapes, &mut o.text);
+        for note in notes {
+            o.labels.add(note);
+        }
+
+        if let Some((bottom, top)) = ruler {
             let (y0, y1) = (bottom[1], top[1]);
             let tick = axes::size::TICK * ppp;
             o.shapes
                 .set_clip(scene.inset(-RULER_ROOM * ppp, 0.0, 0.0, 0.0));
-            o.shapes.segment([x, y0], [x, y1], 1.5 * ppp, p.axis);
+            o.shapes.segment([x, y0], [x, y1], width, p.axis);
             // Most telling first; a label is left out where it would touch one placed already
             // (seen from high above the ruler is short).
             let mut ticks: Vec<(String, f32)> = vec![
@@ -195,8 +241,29 @@ impl PhiView {
         // square of the y plane, round here; black on the light theme, where white would
         // vanish), drawn after every number's veil so that none covers it. A number goes up
         // and to the right of its sphere, else to the first free one of the other three
-        // diagonals, the four sides, and the same farther out (two spheres close together
-        // leave no diagonal of one free).
+        // diagonals and the four sides, then just off it in sixteen directions, then the
+        // diagonals and sides a little farther out (two spheres close together leave no
+        // diagonal of one free); never farther than the placer's `NEAR`.
+        // (The real circle, strong and in the text's colour, which a number reads badly on:
+        // it goes off the circle where it can.)
+        let circle: Vec<Option<[f32; 2]>> = (0..=48)
+            .map(|k| {
+                let (s, c) = (TAU * k as f32 / 48.0).sin_cos();
+                projection.to_screen(Vec3::new(RADIUS * c, 0.0, -RADIUS * s))
+            })
+            .collect();
+        for pair in circle.windows(2) {
+            if let [Some(a), Some(b)] = pair {
+                o.labels.avoid(Obstacle::new(*a, *b, 2.5 * ppp));
+            }
+        }
+        // (Sixteen directions round a sphere, for a number close to it.)
+        let round: Vec<glam::Vec2> = (0..16)
+            .map(|k| {
+                let (s, c) = (TAU * k as f32 / 16.0).sin_cos();
+                glam::Vec2::new(c, -s)
+            })
+            .collect();
         let mut ring = None;
         for &(i, q, r) in &placed {
             if i == frame.selected {
@@ -215,7 +282,8 @@ impl PhiView {
                     .veil(p.background.with_alpha(0.55), pad, 3.0 * ppp)
                     .of(q)
                     .around(q, offset, offset)
-                    .around(q, 2.0 * offset, 2.0 * offset),
+                    .beside(q, &round, clear + ppp)
+                    .around(q, offset + 5.0 * ppp, offset + 5.0 * ppp),
             );
             if i == frame.selected {
                 o.labels

@@ -3,6 +3,7 @@
 //! inside the panel, the pose or joint readout and the scale bar.
 
 use super::*;
+use crate::render::labels::NEAR;
 
 /// One frame's drawing of the robot view.
 pub(super) struct Drawing<'a> {
@@ -149,6 +150,10 @@ impl Drawing<'_> {
         self.painter
             .shapes
             .segment([x0, y0], [x1, y0], line, self.colours.ground);
+        // No label crosses the line or the hatching where it can help it.
+        let labels = &mut *self.painter.labels;
+        labels.wall(Obstacle::new([x0, y0], [x1, y0], 0.5 * line));
+        labels.wall(Obstacle::rect(Rect::new(x0, top, x1 - x0, depth)));
     }
 
     /// The Y-axis slider: a channel between two rails along x = 0, over the whole drawing.
@@ -172,6 +177,9 @@ impl Drawing<'_> {
             self.painter
                 .shapes
                 .segment([xr, top], [xr, bottom], 2.5 * u, self.colours.rail);
+            self.painter
+                .labels
+                .wall(Obstacle::new([xr, top], [xr, bottom], 1.25 * u));
         }
     }
 
@@ -203,24 +211,30 @@ impl Drawing<'_> {
                 Paint::filled_outlined(self.painter.palette.background, colour, 2.0 * u),
             );
         }
-        // The solution's number beside the ghost's B1 end, in its colour, off its legs.
+        // The solution's number beside the ghost's B1 end, in its colour, off its legs; then
+        // a little farther, as far as a number may be from its marker.
         let out = unit([b1[0] - pivot[0], b1[1] - pivot[1]], [1.0, 0.0]);
-        let size = (axes::size::LABEL * self.painter.ppp).round();
+        let ppp = self.painter.ppp;
+        let size = (axes::size::LABEL * ppp).round();
+        let (near, far) = (8.0 * u, 3.5 * u + (NEAR - 1.0) * ppp);
         let within = self.mechanism_bounds();
         let labels = &mut *self.painter.labels;
         for (a, b, w) in [(a1, b1, 2.5), (a2, b2, 2.5), (b2, b1, 5.0)] {
             labels.avoid(Obstacle::new(a, b, (0.5 * w + 1.0) * u));
         }
-        labels.add(
-            Label::new(
-                &(i + 1).to_string(),
-                size,
-                self.painter.palette.solution_text[i],
-                Importance::Number,
-            )
-            .beside(b1, &turns(out), 8.0 * u)
-            .within(within),
-        );
+        let mut label = Label::new(
+            &(i + 1).to_string(),
+            size,
+            self.painter.palette.solution_text[i],
+            Importance::Number,
+        )
+        .of(b1)
+        .beside(b1, &turns(out), near)
+        .within(within);
+        if far > near + 2.0 * ppp {
+            label = label.beside(b1, &turns(out), far);
+        }
+        labels.add(label);
     }
 
     /// The selected pose: actuators (rod, then housing over it), the carriage, the platform
@@ -235,12 +249,22 @@ impl Drawing<'_> {
         let outline = size::OUTLINE * u;
         let housing = housing_length(&design);
 
+        // What is drawn here is a wall for the labels, to the outer edge of its outline.
+        let rim = 0.5 * outline;
         for (a, b) in [(p.a1, p.b1), (p.a2, p.b2)] {
             let (pa, pb) = (self.px(a), self.px(b));
             let pe = self.px(housing_end(a, b, housing));
             let dir = unit([pb[0] - pa[0], pb[1] - pa[1]], [0.0, -1.0]);
             // The rod starts inside the housing so that no gap shows between them.
             let rod_start = add(pe, dir, -0.5 * size::HOUSING * u);
+            let labels = &mut *self.painter.labels;
+            labels.wall(Obstacle::bar(rod_start, pb, 0.5 * size::ROD * u + rim));
+            labels.wall(Obstacle::bar(pa, pe, 0.5 * size::HOUSING * u + rim));
+            labels.wall(Obstacle::bar(
+                add(pe, dir, -4.0 * u),
+                pe,
+                0.5 * (size::HOUSING + 3.0) * u + rim,
+            ));
             self.painter.shapes.bar(
                 rod_start,
                 pb,
@@ -274,14 +298,22 @@ impl Drawing<'_> {
             4.0 * u,
             Paint::filled_outlined(self.colours.carriage, ink, outline),
         );
+        let (hx, hy) = (cw * u + rim, ch * u + rim);
+        self.painter.labels.wall(Obstacle::rect(Rect::new(
+            pivot[0] - hx,
+            pivot[1] - hy,
+            2.0 * hx,
+            2.0 * hy,
+        )));
         // The platform: a link from B2 to B1, its rounded ends around the joints.
         let (b1, b2) = (self.px(p.b1), self.px(p.b2));
-        self.painter.shapes.capsule(
-            b2,
-            b1,
-            2.0 * size::JOINT * u + 3.0 * u,
-            Paint::filled_outlined(colour, ink, outline),
-        );
+        let width = 2.0 * size::JOINT * u + 3.0 * u;
+        self.painter
+            .shapes
+            .capsule(b2, b1, width, Paint::filled_outlined(colour, ink, outline));
+        self.painter
+            .labels
+            .wall(Obstacle::new(b2, b1, 0.5 * width + rim));
         for q in [b1, b2, pivot] {
             self.joint(q, size::JOINT * u);
         }
@@ -330,8 +362,11 @@ impl Drawing<'_> {
 
     /// "A1" and "A2" by the base joints (below the ground where there is room); with a pose,
     /// "l1 = ..." beside each actuator and "B1", "B2" beside the platform's ends. Each is
-    /// queued with its places in order of preference; the panel's [`Labels`] puts it where
-    /// it covers the least of the mechanism (the lines given to [`Labels::avoid`]).
+    /// queued with its places in order of preference; the panel's labels
+    /// ([`crate::render::labels`]) put it at the first that crosses none of the walls (the
+    /// ground and its hatching, the rails, the pose's actuators, platform and carriage, given
+    /// where they are drawn) and covers the least of the rest (the ghosts and the slider's
+    /// channel, given to `avoid`), or leave it out where every place would cross a wall.
     fn labels(&mut self, pose: Option<(f64, f64)>, notice: Option<Rect>) {
         let design = self.frame.design;
         let u = self.u;
@@ -345,41 +380,13 @@ impl Drawing<'_> {
         if let Some(n) = notice {
             self.painter.labels.keep_clear(n);
         }
-        // What labels should not cover: the base line, the slider and, with a pose, the
-        // actuators, the platform and the carriage (ghosts are faint; their legs cost less).
-        let px = points.map(|p| [p.a1, p.a2, p.b1, p.b2, p.pivot].map(|q| self.px(q)));
-        let labels = &mut *self.painter.labels;
-        labels.avoid(Obstacle::new(
-            [v.x, base[1]],
-            [v.right(), base[1]],
-            0.5 * line,
-        ));
-        labels.avoid(Obstacle::new(
+        // The slider's channel, which labels would rather leave clear (the lines themselves,
+        // the ground, the rails and the pose, are walls: drawn with them).
+        self.painter.labels.avoid(Obstacle::new(
             [base[0], v.y],
             [base[0], v.bottom()],
             size::GUIDE_HALF_GAP * u,
         ));
-        if let Some([a1, a2, b1, b2, pivot]) = px {
-            let [cw, ch] = size::CARRIAGE;
-            for o in [
-                Obstacle::new(a1, b1, 0.5 * size::HOUSING * u),
-                Obstacle::new(a2, b2, 0.5 * size::HOUSING * u),
-                Obstacle::new(b2, b1, (size::JOINT + 2.0) * u),
-                Obstacle::new(
-                    [pivot[0], pivot[1] - (ch - cw) * u],
-                    [pivot[0], pivot[1] + (ch - cw) * u],
-                    cw * u,
-                ),
-            ] {
-                labels.avoid(o);
-            }
-        }
-        // The hatching, which the A labels may sit on, is kept clear of the others.
-        let hatching = Obstacle::new(
-            [v.x, base[1] + 0.5 * (line + hatch)],
-            [v.right(), base[1] + 0.5 * (line + hatch)],
-            0.5 * (line + hatch),
-        );
 
         // A1, A2: below the hatching first, then beside the joint.
         let diagonal = std::f32::consts::FRAC_1_SQRT_2;
@@ -408,6 +415,18 @@ impl Drawing<'_> {
                     ],
                     gap,
                 );
+            // Then along the ground, a step at a time to either side, below it and above it,
+            // where the slider or an actuator leaves no room by the joint.
+            let step = 1.25 * small;
+            let mut label = label;
+            for k in 1..=3 {
+                for side in [-1.0, 1.0] {
+                    let dx = side * k as f32 * step;
+                    label = label
+                        .beside([below[0] + dx, below[1]], &[Vec2::new(0.0, 1.0)], gap)
+                        .beside([c[0] + dx, c[1]], &[Vec2::new(0.0, -1.0)], gap);
+                }
+            }
             self.painter.labels.add(label);
         }
         let Some(p) = points else { return };
@@ -417,16 +436,21 @@ impl Drawing<'_> {
             (p.b2[0] - p.a2[0]).hypot(p.b2[1] - p.a2[1]),
         );
         let size = (19.0 * ppp).round();
-        for (pa, pb, l, sub) in [(a1, b1, l1, "1"), (a2, b2, l2, "2")] {
+        let actuators = [(a1, b1), (a2, b2)].map(|(a, b)| (Vec2::from(a), Vec2::from(b)));
+        for (k, (pa, pb, l, sub)) in [(a1, b1, l1, "1"), (a2, b2, l2, "2")]
+            .into_iter()
+            .enumerate()
+        {
             let value = format!(" = {} m", axes::format_decimal(l, 0.001));
             let spans = [Span::normal("l"), Span::sub(sub), Span::normal(&value)];
             let dir = unit([pb[0] - pa[0], pb[1] - pa[1]], [0.0, -1.0]);
             let n = Vec2::new(-dir[1], dir[0]);
             // Beside the actuator at a few points along it, on either side, the middle first.
             let gap = 0.5 * size::HOUSING * u + 6.0 * ppp;
-            let mut label = self
-                .pill(&spans, size, Importance::Length)
-                .avoiding(hatching);
+            // (Never nearer the other actuator, which it would seem to measure.)
+            let mut label =
+                self.pill(&spans, size, Importance::Length)
+                    .of_line(pa, pb, &[actuators[1 - k]]);
             // Then the same farther out, where the near places are all taken.
             for reach in [gap, 2.5 * gap + size] {
                 for t in [0.5, 0.62, 0.38, 0.75, 0.25, 0.86, 0.14] {
@@ -434,6 +458,17 @@ impl Drawing<'_> {
                     label = label.beside(at, &[n, -n], reach);
                 }
             }
+            // Last, beyond either end of it (on along it, and turned from that by 30 and 60
+            // degrees either way), where it lies across the slider or the ground.
+            let d = Vec2::from(dir);
+            let ends = [0.0_f32, 30.0, -30.0, 60.0, -60.0].map(|deg| {
+                let (s, c) = deg.to_radians().sin_cos();
+                Vec2::new(c * d.x - s * d.y, s * d.x + c * d.y)
+            });
+            let beyond = size::BASE_JOINT * u + 6.0 * ppp;
+            label = label
+                .beside(pb, &ends, beyond)
+                .beside(pa, &ends.map(|e| -e), beyond);
             self.painter.labels.add(label);
         }
         for (pb, pa, sub) in [(b1, a1, "1"), (b2, a2, "2")] {
@@ -443,10 +478,13 @@ impl Drawing<'_> {
             // turning away from that by steps of 45 degrees.
             let first = unit([out[0] + on[0], out[1] + on[1]], out);
             let spans = [Span::normal("B"), Span::sub(sub)];
+            // Round the joint, then a little farther out, twice.
+            let gap = (size::JOINT + 1.0) * u;
             let label = self
                 .pill(&spans, small, Importance::Name)
-                .avoiding(hatching)
-                .beside(pb, &turns(first), (size::JOINT + 1.0) * u);
+                .beside(pb, &turns(first), gap)
+                .beside(pb, &turns(first), gap + 8.0 * ppp)
+                .beside(pb, &turns(first), gap + 16.0 * ppp);
             self.painter.labels.add(label);
         }
     }
